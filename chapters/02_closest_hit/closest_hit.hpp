@@ -1,0 +1,80 @@
+// Chapter 02: fire a ray through every pixel, test it against every sphere, keep the closest
+// hit, and colour the pixel with that sphere's flat colour (or the background).
+// docs/02-closest-hit.md walks through this file.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "common/camera.hpp"
+#include "common/counters.hpp"
+#include "common/direction_table.hpp"
+#include "common/hit.hpp"
+#include "common/image.hpp"
+#include "common/ray.hpp"
+#include "common/sphere.hpp"
+#include "common/sphere_geometric.hpp"
+
+namespace raystep {
+
+struct FlatScene {
+    std::vector<Sphere> spheres;
+    std::vector<vec3> colours;  // colours[i] belongs to spheres[i]
+    vec3 background;
+};
+
+// Four spheres that overlap in depth, so the picture is only right if the nearest hit wins,
+// and a fifth behind the eye, which must not be drawn.
+inline FlatScene chapter02_scene()
+{
+    FlatScene scene;
+    scene.background = vec3(0.10f, 0.14f, 0.28f);
+    auto add = [&](vec3 center, float radius, vec3 colour) {
+        scene.spheres.push_back({center, radius});
+        scene.colours.push_back(colour);
+    };
+    add({-300.0f, 70.0f, 260.0f}, 400.0f, {0.90f, 0.25f, 0.20f});   // red, middle left
+    add({300.0f, -80.0f, 420.0f}, 520.0f, {0.20f, 0.55f, 0.90f});   // blue, large, behind
+    add({70.0f, 200.0f, 60.0f}, 210.0f, {0.95f, 0.80f, 0.20f});     // yellow, in front of both
+    add({590.0f, 340.0f, 180.0f}, 190.0f, {0.25f, 0.75f, 0.35f});   // green, lower right
+    add({-760.0f, -470.0f, 600.0f}, 360.0f, {0.65f, 0.35f, 0.80f}); // violet, far upper left
+    add({0.0f, 0.0f, -900.0f}, 150.0f, {1.0f, 1.0f, 1.0f});         // behind the eye: unseen
+    return scene;
+}
+
+// The seed's loop: every sphere is tested, the nearest hit so far is kept.
+//! region closest_hit
+inline std::optional<Hit> closest_hit(const Ray& ray, std::span<const Sphere> spheres,
+                                      Counters& counters)
+{
+    std::optional<Hit> closest;
+    for (int i = 0; i < static_cast<int>(spheres.size()); ++i) {
+        ++counters.intersection_tests;
+        const Sphere& s = spheres[static_cast<std::size_t>(i)];
+        const std::optional<float> t =
+            intersect_geometric(ray.origin, ray.direction, s.center, s.radius);
+        if (t && (!closest || *t < closest->t)) closest = Hit{*t, i};
+    }
+    return closest;
+}
+//! endregion
+
+//! region render
+inline void render(const FlatScene& scene, const Camera& camera, const DirectionTable& table,
+                   Image& image, Counters& counters)
+{
+    for (int y = 0; y < camera.height; ++y) {
+        for (int x = 0; x < camera.width; ++x) {
+            const Ray ray{camera.eye, table.at(x, y)};
+            ++counters.primary_rays;
+            const std::optional<Hit> hit = closest_hit(ray, scene.spheres, counters);
+            if (hit) ++counters.hits;
+            image.set(x, y, hit ? scene.colours[static_cast<std::size_t>(hit->object)]
+                                : scene.background);
+        }
+    }
+}
+//! endregion
+
+}  // namespace raystep

@@ -1,0 +1,49 @@
+// The end of every chapter's run: the render time in the report, the image on disk, the JSON
+// beside it, and the report on stdout.
+#pragma once
+
+#include <iostream>
+#include <string>
+
+#include "common/cli.hpp"
+#include "common/image.hpp"
+#include "common/report.hpp"
+#include "common/timing.hpp"
+
+namespace raystep {
+
+inline std::string size_text(int width, int height)
+{
+    return std::to_string(width) + "x" + std::to_string(height);
+}
+
+// The first rows of every report: what was drawn, and at what size.
+inline Report start_report(const std::string& chapter, const std::string& what,
+                           const Options& options)
+{
+    Report report(chapter);
+    report.heading(chapter + ": " + what);
+    report.count("width", "width", static_cast<std::uint64_t>(options.width));
+    report.count("height", "height", static_cast<std::uint64_t>(options.height));
+    return report;
+}
+
+inline void report_render_time(Report& report, const Timing& timing)
+{
+    report.count("frames", "frames rendered", static_cast<std::uint64_t>(timing.runs));
+    report.measured("median_ms", "render time, median", timing.median_ms, "ms");
+    report.measured("min_ms", "render time, best", timing.min_ms, "ms");
+}
+
+// Writes the image, then the JSON, then prints the report: a failure in either write stops
+// the program before it claims success.
+inline void publish(const Options& options, const Image& image, Report& report)
+{
+    write_png(image, options.out);
+    report.text("image", "image written", options.out + " (" +
+                                              size_text(image.width(), image.height()) + ")");
+    if (!options.json.empty()) report.write_json(options.json);
+    if (!options.quiet) report.print(std::cout);
+}
+
+}  // namespace raystep

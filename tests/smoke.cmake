@@ -1,0 +1,31 @@
+# A chapter program at a small size: exit 0, a valid PNG of that size, JSON with the keys every
+# chapter reports. -D PROGRAM=... -D NAME=... -D DIR=... -D PNG_TOOL=...
+file(REMOVE_RECURSE ${DIR})
+file(MAKE_DIRECTORY ${DIR})
+execute_process(COMMAND ${PROGRAM} --size 64x48 --frames 2 --out ${DIR}/${NAME}.png
+                        --json ${DIR}/${NAME}.json --quiet
+                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "${NAME} exited ${code}\n${out}${err}")
+endif()
+if(NOT out STREQUAL "" OR NOT err STREQUAL "")
+  message(FATAL_ERROR "${NAME} --quiet printed something:\n${out}${err}")
+endif()
+execute_process(COMMAND ${PNG_TOOL} check ${DIR}/${NAME}.png 64 48 RESULT_VARIABLE code)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "${NAME} did not write a valid 64x48 PNG")
+endif()
+file(READ ${DIR}/${NAME}.json json)
+foreach(key chapter width height frames median_ms min_ms primary_rays shadow_rays
+            reflection_rays intersection_tests hits)
+  string(JSON value ERROR_VARIABLE missing GET "${json}" ${key})
+  if(missing)
+    message(FATAL_ERROR "${NAME}.json lacks '${key}': ${missing}\n${json}")
+  endif()
+endforeach()
+string(JSON chapter GET "${json}" chapter)
+string(JSON width GET "${json}" width)
+string(JSON frames GET "${json}" frames)
+if(NOT chapter STREQUAL NAME OR NOT width EQUAL 64 OR NOT frames EQUAL 2)
+  message(FATAL_ERROR "${NAME}.json says chapter=${chapter} width=${width} frames=${frames}")
+endif()
