@@ -26,6 +26,7 @@ struct FlatScene {
 
 // Four spheres that overlap in depth, so the picture is only right if the nearest hit wins,
 // and a fifth behind the eye, which must not be drawn.
+//! region scene
 inline FlatScene chapter02_scene()
 {
     FlatScene scene;
@@ -42,6 +43,7 @@ inline FlatScene chapter02_scene()
     add({0.0f, 0.0f, -900.0f}, 150.0f, {1.0f, 1.0f, 1.0f});         // behind the eye: unseen
     return scene;
 }
+//! endregion
 
 // The seed's loop: every sphere is tested, the nearest hit so far is kept.
 //! region closest_hit
