@@ -24,8 +24,8 @@ struct FlatScene {
     vec3 background;
 };
 
-// Four spheres that overlap in depth, so the picture is only right if the nearest hit wins,
-// and a fifth behind the eye, which must not be drawn.
+// Five spheres that overlap in depth, so the picture is only right if the nearest hit wins,
+// and a sixth behind the eye, which must not be drawn.
 //! region scene
 inline FlatScene chapter02_scene()
 {
