@@ -8,11 +8,13 @@ namespace raystep {
 
 // The hit is the smaller root beyond tmin; if the near root is at or before tmin (the origin
 // is inside, or on the surface) the far root is the hit. A root that is NaN or infinite is
-// never a hit: NaN fails every comparison, and the isfinite test catches infinity.
+// never a hit. A NaN root means the arithmetic broke down (an overflow, or a NaN input): then
+// we cannot tell which root comes first, so it is a miss, not "the other root".
 template <typename T>
 std::optional<T> first_root_after(T t_near, T t_far, T tmin)
 {
-    if (t_near > tmin && std::isfinite(t_near)) return t_near;
+    if (std::isnan(t_near) || std::isnan(t_far)) return std::nullopt;
+    if (t_near > tmin) return std::isfinite(t_near) ? std::optional<T>(t_near) : std::nullopt;
     if (t_far > tmin && std::isfinite(t_far)) return t_far;
     return std::nullopt;
 }

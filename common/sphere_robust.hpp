@@ -32,15 +32,17 @@ std::optional<T> intersect_robust(const vec3_t<T>& origin, const vec3_t<T>& dire
     const T discriminant = a * (r2 - glm::dot(f_perp, f_perp));  // = b'^2 - a c, kept exact-ish
     if (discriminant < T(0)) return std::nullopt;
 
-    // sign(0) must be +1 here: std::copysign keeps the sign of -0 too, which is harmless
-    // since then b' = 0 and q is just -sqrt(discriminant).
+    // sign(b'): copysign gives b' = +0 the sign +1 and b' = -0 the sign -1; either is right,
+    // since then q = -(0 +- sqrt(...)) and the two roots are +-sqrt(disc)/a, sorted below.
     const T q = -(b_half + std::copysign(std::sqrt(discriminant), b_half));
-    if (q == T(0)) return std::nullopt;  // tangent at t = 0: the origin grazes the surface
+    // q = 0 only when b' = 0 and the discriminant is 0: the origin on the surface, the ray
+    // tangent there; both roots are 0 (c / q would be 0 / 0).
+    if (q == T(0)) return first_root_after(T(0), T(0), tmin);
     const T c = glm::dot(f, f) - r2;
     const T t0 = c / q;
     const T t1 = q / a;
-    // std::min/max, not fmin/fmax: a NaN root must stay NaN, never be replaced by the other.
-    return first_root_after(std::min(t0, t1), std::max(t0, t1), tmin);
+    // first_root_after turns a NaN root (an overflow upstream) into a miss.
+    return t0 < t1 ? first_root_after(t0, t1, tmin) : first_root_after(t1, t0, tmin);
 }
 //! endregion
 
