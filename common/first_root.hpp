@@ -10,6 +10,7 @@ namespace raystep {
 // is inside, or on the surface) the far root is the hit. A root that is NaN or infinite is
 // never a hit. A NaN root means the arithmetic broke down (an overflow, or a NaN input): then
 // we cannot tell which root comes first, so it is a miss, not "the other root".
+//! region first_root_after
 template <typename T>
 std::optional<T> first_root_after(T t_near, T t_far, T tmin)
 {
@@ -18,5 +19,6 @@ std::optional<T> first_root_after(T t_near, T t_far, T tmin)
     if (t_far > tmin && std::isfinite(t_far)) return t_far;
     return std::nullopt;
 }
+//! endregion
 
 }  // namespace raystep

@@ -4,6 +4,8 @@ include(${doctest_DIR}/doctest.cmake)
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(raystep_tests main.cpp ${unit_sources})
 target_link_libraries(raystep_tests PRIVATE raystep_common doctest::doctest)
+# test_intersection.cpp: chapter 03's binary128 reference takes its square root from libquadmath.
+target_link_libraries(raystep_tests PRIVATE quadmath)
 target_compile_definitions(raystep_tests PRIVATE RAYSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(raystep_tests ADD_LABELS 1)
 
@@ -57,3 +59,24 @@ add_custom_target(docs
   DEPENDS docsync ${RAYSTEP_CHAPTERS}
   COMMENT "Refreshing the code and reports quoted in docs/ and README.md"
   VERBATIM USES_TERMINAL)
+
+# ---- Chapter 03's cases mode: the committed example prints its TSV; a bad line is one line on
+# stderr naming the line number, exit 2; a missing or empty file, exit 2.
+set(ch03 $<TARGET_FILE:03_algebraic_vs_geometric>)
+set(ch03_examples ${PROJECT_SOURCE_DIR}/chapters/03_algebraic_vs_geometric)
+add_test(NAME 03_algebraic_vs_geometric.cases_example
+         COMMAND ${CMAKE_COMMAND} -D EXIT=0
+                 "-D STDOUT=^case.method.precision.hit.t.3.algebraic.float.hit.4.*5.robust.double.miss.nan.*12.reference.binary128.miss.nan"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${ch03_examples}/examples.cases)
+add_test(NAME 03_algebraic_vs_geometric.cases_bad_line
+         COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=bad.cases: line 4: '0,5' is not a number"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${ch03_examples}/bad.cases)
+add_test(NAME 03_algebraic_vs_geometric.cases_missing_file
+         COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=cannot read cases file"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${scratch}/no-such.cases)
+add_test(NAME 03_algebraic_vs_geometric.cases_empty_file
+         COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=no cases"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${ch03_examples}/comments-only.cases)
+add_test(NAME 03_algebraic_vs_geometric.cases_without_file
+         COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=expected 'cases FILE'"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases)

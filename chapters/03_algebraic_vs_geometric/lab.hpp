@@ -22,6 +22,8 @@
 namespace raystep {
 
 // ---- Seeded random numbers, the same on every machine (std:: distributions are not).
+// Careful: the order in which C++ evaluates function arguments (and the operands of * or +)
+// is unspecified, so two draws never share one expression here; each gets its own statement.
 class Random {
 public:
     explicit Random(std::uint64_t seed) : state_(seed) {}
@@ -39,12 +41,19 @@ public:
     dvec3 unit_vector()
     {
         while (true) {
-            const dvec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+            const double x = uniform(-1, 1);
+            const double y = uniform(-1, 1);
+            const double z = uniform(-1, 1);
+            const dvec3 v(x, y, z);
             const double l2 = glm::dot(v, v);
             if (l2 > 1e-4 && l2 <= 1.0) return v / std::sqrt(l2);
         }
     }
-    dvec3 in_ball(double radius) { return unit_vector() * (radius * std::cbrt(uniform())); }
+    dvec3 in_ball(double radius)
+    {
+        const dvec3 direction = unit_vector();
+        return direction * (radius * std::cbrt(uniform()));
+    }
 
 private:
     std::uint64_t state_;
@@ -52,7 +61,14 @@ private:
 
 // Every generated input is a float: the float methods see exactly what the double ones and
 // the reference see.
-inline double to_float(double v) { return static_cast<double>(static_cast<float>(v)); }
+// The volatile matters: g++ 12 at -O3 (its SLP vectorizer) turned the round trip
+// double -> float -> double of three neighbouring values into nothing, so the cases were not
+// float at all and differed between -O2 and -O3. A volatile float cannot be optimized away.
+inline double to_float(double v)
+{
+    const volatile float rounded = static_cast<float>(v);
+    return static_cast<double>(rounded);
+}
 inline dvec3 to_float(const dvec3& v) { return {to_float(v.x), to_float(v.y), to_float(v.z)}; }
 
 inline Case make_case(dvec3 origin, dvec3 direction, dvec3 center, double radius, double tmin = 0)
@@ -208,9 +224,11 @@ inline std::vector<Family> make_families(std::uint64_t seed = 3)
         Random rng(seed + 3);
         std::vector<Case> v;
         const double distances[] = {100, 200, 2000, 4100};
-        for (int i = 0; i < 600; ++i)
-            v.push_back(make_case({rng.uniform(-1.2, 1.2), rng.uniform(-1.2, 1.2), -distances[i % 4]},
-                                  {0, 0, 1}, {0, 0, 0}, 1.0));
+        for (int i = 0; i < 600; ++i) {
+            const double x = rng.uniform(-1.2, 1.2);
+            const double y = rng.uniform(-1.2, 1.2);
+            v.push_back(make_case({x, y, -distances[i % 4]}, {0, 0, 1}, {0, 0, 0}, 1.0));
+        }
         add("rtg_ortho", "RTG 7-3: r = 1 at 100 .. 4100, parallel rays", v);
     }
     {  // tiny spheres: r = 1e-3 at 1e3, r = 1e-6 at 1 and 1e-2
@@ -232,7 +250,9 @@ inline std::vector<Family> make_families(std::uint64_t seed = 3)
             const double elevation = rng.uniform(-0.6, 0.02), azimuth = rng.uniform(0, 6.283185307179586);
             const dvec3 d(std::cos(elevation) * std::cos(azimuth), std::sin(elevation),
                           std::cos(elevation) * std::sin(azimuth));
-            v.push_back(make_case({rng.uniform(-10, 10), h, rng.uniform(-10, 10)}, d, {0, -R, 0}, R));
+            const double x = rng.uniform(-10, 10);
+            const double z = rng.uniform(-10, 10);
+            v.push_back(make_case({x, h, z}, d, {0, -R, 0}, R));
         }
         add("ground", "R = 1e3 .. 1e7 as ground, eye 0.1 .. 10 up", v);
     }
@@ -246,7 +266,8 @@ inline std::vector<Family> make_families(std::uint64_t seed = 3)
                 v.push_back(make_case({3 * scale, 4 * scale, -20 * scale}, {0, 0, 1}, {0, 0, 0}, 5 * scale));
                 continue;
             }
-            const double offset = (rng.below(2) ? 1 : -1) * rng.log_uniform(1e-7, 1e-2);
+            const double sign = rng.below(2) ? 1 : -1;
+            const double offset = sign * rng.log_uniform(1e-7, 1e-2);
             const dvec3 center = rng.in_ball(10.0);
             const dvec3 d = rng.unit_vector();
             dvec3 side = glm::normalize(glm::cross(d, rng.unit_vector()));
@@ -276,7 +297,8 @@ inline std::vector<Family> make_families(std::uint64_t seed = 3)
         for (int i = 0; i < 400; ++i) {
             const double r = rng.log_uniform(0.1, 100.0);
             const dvec3 center = rng.in_ball(10.0);
-            const dvec3 origin = center + rng.unit_vector() * (r * rng.log_uniform(1.001, 100.0));
+            const dvec3 away = rng.unit_vector();
+            const dvec3 origin = center + away * (r * rng.log_uniform(1.001, 100.0));
             dvec3 d = rng.unit_vector();
             if (glm::dot(d, center - origin) > 0) d = -d;
             v.push_back(make_case(origin, d, center, r));
@@ -421,33 +443,28 @@ Inputs<T> inputs_in(const Family& family)
     return in;
 }
 
-// ns per call: the median of `passes` timed passes, each calling the method about 20,000
-// times. The sum of the results keeps the compiler from dropping the calls.
+// One timed pass: the method called `repeats` times on every case of the family, in ns per
+// call. The sum of the results keeps the compiler from dropping the calls.
 template <typename T, int M>
-double time_method(const Inputs<T>& in, int passes)
+double time_pass(const Inputs<T>& in, int repeats)
 {
     const std::size_t n = in.radius.size();
-    if (n == 0) return 0.0;
-    const int repeats = static_cast<int>(std::max<std::size_t>(1, 20000 / n));
-    std::vector<double> ns;
-    volatile T sink = 0;
-    for (int p = 0; p < passes; ++p) {
-        T sum = 0;
-        const Stopwatch watch;
-        for (int rep = 0; rep < repeats; ++rep)
-            for (std::size_t i = 0; i < n; ++i) {
-                const std::optional<T> t = intersect_with<T, M>(in.origin[i], in.direction[i],
-                                                                in.center[i], in.radius[i], in.tmin[i]);
-                sum += t ? *t : T(1);
-            }
-        ns.push_back(watch.elapsed_ms() * 1e6 / (static_cast<double>(repeats) * static_cast<double>(n)));
-        sink = sink + sum;
-    }
-    return median(ns);
+    T sum = 0;
+    const Stopwatch watch;
+    for (int rep = 0; rep < repeats; ++rep)
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::optional<T> t =
+                intersect_with<T, M>(in.origin[i], in.direction[i], in.center[i], in.radius[i], in.tmin[i]);
+            sum += t ? *t : T(1);
+        }
+    const double ns = watch.elapsed_ms() * 1e6 / (static_cast<double>(repeats) * static_cast<double>(n));
+    volatile T sink = sum;
+    static_cast<void>(sink);
+    return ns;
 }
 
 template <typename T, int M>
-Row evaluate(const Family& family, int passes)
+Row evaluate(const Family& family)
 {
     Row row;
     row.family = family.name;
@@ -473,18 +490,42 @@ Row evaluate(const Family& family, int passes)
         row.max_relative = *std::max_element(relative.begin(), relative.end());
         row.median_ulps = median(ulps);
     }
-    row.ns_per_call = passes > 0 ? time_method<T, M>(in, passes) : 0.0;
     return row;
 }
 
 template <typename T>
-void evaluate_all(const Family& family, int passes, std::vector<Row>& rows)
+void evaluate_all(const Family& family, std::vector<Row>& rows)
 {
-    rows.push_back(evaluate<T, kAlgebraic>(family, passes));
-    rows.push_back(evaluate<T, kHalfB>(family, passes));
-    rows.push_back(evaluate<T, kGeometric>(family, passes));
-    rows.push_back(evaluate<T, kPerpDiscriminant>(family, passes));
-    rows.push_back(evaluate<T, kRobust>(family, passes));
+    rows.push_back(evaluate<T, kAlgebraic>(family));
+    rows.push_back(evaluate<T, kHalfB>(family));
+    rows.push_back(evaluate<T, kGeometric>(family));
+    rows.push_back(evaluate<T, kPerpDiscriminant>(family));
+    rows.push_back(evaluate<T, kRobust>(family));
+}
+
+// ns per call for the ten rows of one family (`rows` points at its five float rows, then
+// its five double rows): the median of `passes` passes of about 20,000 calls each. The
+// passes take turns between the methods, so a slow moment of a shared machine falls on all
+// of them alike rather than on whichever ran then.
+inline void time_family(const Family& family, int passes, Row* rows)
+{
+    const Inputs<float> f = inputs_in<float>(family);
+    const Inputs<double> d = inputs_in<double>(family);
+    const int repeats = static_cast<int>(std::max<std::size_t>(1, 20000 / std::max<std::size_t>(1, family.cases.size())));
+    std::vector<std::vector<double>> ns(2 * kMethodCount);
+    for (int p = 0; p < passes; ++p) {
+        ns[0].push_back(time_pass<float, kAlgebraic>(f, repeats));
+        ns[1].push_back(time_pass<float, kHalfB>(f, repeats));
+        ns[2].push_back(time_pass<float, kGeometric>(f, repeats));
+        ns[3].push_back(time_pass<float, kPerpDiscriminant>(f, repeats));
+        ns[4].push_back(time_pass<float, kRobust>(f, repeats));
+        ns[5].push_back(time_pass<double, kAlgebraic>(d, repeats));
+        ns[6].push_back(time_pass<double, kHalfB>(d, repeats));
+        ns[7].push_back(time_pass<double, kGeometric>(d, repeats));
+        ns[8].push_back(time_pass<double, kPerpDiscriminant>(d, repeats));
+        ns[9].push_back(time_pass<double, kRobust>(d, repeats));
+    }
+    for (int k = 0; k < 2 * kMethodCount; ++k) rows[k].ns_per_call = median(ns[static_cast<std::size_t>(k)]);
 }
 
 // Every family x method x precision; passes = 0 skips the timing (the tests).
@@ -492,8 +533,11 @@ inline std::vector<Row> run_lab(const std::vector<Family>& families, int passes)
 {
     std::vector<Row> rows;
     for (const Family& family : families) {
-        evaluate_all<float>(family, passes, rows);
-        evaluate_all<double>(family, passes, rows);
+        if (family.cases.empty()) continue;
+        const std::size_t first = rows.size();
+        evaluate_all<float>(family, rows);
+        evaluate_all<double>(family, rows);
+        if (passes > 0) time_family(family, passes, &rows[first]);
     }
     return rows;
 }

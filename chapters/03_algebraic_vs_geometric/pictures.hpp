@@ -278,9 +278,6 @@ inline std::string error_time_svg(const std::vector<Row>& rows, const std::vecto
     const int columns = 5, panel_w = 220, panel_h = 170, left = 60, top = 50, gap_x = 30, gap_y = 55;
     const int panel_rows = (static_cast<int>(families.size()) + columns - 1) / columns;
     const int width = left + columns * (panel_w + gap_x), height = top + panel_rows * (panel_h + gap_y) + 60;
-    double max_ns = 1.0;
-    for (const Row& r : rows) max_ns = std::max(max_ns, r.ns_per_call);
-    max_ns = std::ceil(max_ns / 10.0) * 10.0;
     const char* shapes_help = "algebraic: circle, half_b: square, geometric: triangle, "
                               "perp_discriminant: diamond, robust: star";
     std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) +
@@ -321,6 +318,18 @@ inline std::string error_time_svg(const std::vector<Row>& rows, const std::vecto
              "\" fill=\"#f7f7f4\" stroke=\"#999\"/>\n";
         s += "<text x=\"" + std::to_string(px) + "\" y=\"" + std::to_string(py - 6) +
              "\" font-weight=\"bold\">" + families[f].name + "</text>\n";
+        // x: from 0 to this family's slowest call, rounded up to a multiple of 4 ns.
+        double max_ns = 4.0;
+        bool any_measured = false;
+        for (const Row& r : rows)
+            if (r.family == families[f].name) {
+                max_ns = std::max(max_ns, r.ns_per_call);
+                any_measured |= r.measured > 0;
+            }
+        max_ns = std::ceil(max_ns / 4.0) * 4.0;
+        if (!any_measured)
+            s += "<text x=\"" + std::to_string(px + panel_w / 2) + "\" y=\"" + std::to_string(py + panel_h / 2) +
+                 "\" text-anchor=\"middle\" fill=\"#666\">no hits to measure t on</text>\n";
         // y: log10 of the error from 1e-17 (drawn as "exact") to 1e0 and beyond.
         auto y_of = [&](double e) {
             const double l = std::clamp(std::log10(std::max(e, 1e-17)), -17.0, 0.0);
@@ -341,11 +350,11 @@ inline std::string error_time_svg(const std::vector<Row>& rows, const std::vecto
         s += "<text x=\"" + std::to_string(px + panel_w) + "\" y=\"" + std::to_string(py + panel_h + 26) +
              "\" text-anchor=\"end\">ns per call</text>\n";
         for (const Row& r : rows) {
-            if (r.family != families[f].name) continue;
+            if (r.family != families[f].name || !r.measured) continue;
             int method = 0;
             while (kMethodNames[static_cast<std::size_t>(method)] != r.method) ++method;
             const double x = px + panel_w * std::min(1.0, r.ns_per_call / max_ns);
-            const double y = y_of(r.measured ? r.median_relative : 1e-17);
+            const double y = y_of(r.median_relative);
             s += marker(method, x, y, r.precision == "float" ? "#f28e2b" : "#4e79a7") + "\n";
             if (r.wrong_share() > 0.01)
                 s += "<circle cx=\"" + svg_number(x) + "\" cy=\"" + svg_number(y) +
