@@ -73,11 +73,11 @@ int run_cases(const std::string& path)
 // ---- The table, as text (timings after a "~") and as TSV.
 std::string table_text(const std::vector<Row>& rows, const std::string& family)
 {
-    std::string s = "family      method             prec    cases fragile  wrong  median_rel    max_rel  med_ulps     ns/call\n";
+    std::string s = "family      method             prec    cases fragile  wrong  median_rel    max_rel  med_ulps  ns/call\n";
     for (const Row& r : rows) {
         if (family != "all" && r.family != family) continue;
         char line[256];
-        std::snprintf(line, sizeof line, "%-11s %-18s %-6s %6d %7d %5.1f%% %11.2e %10.2e %9.3g  ~ %6.1f\n",
+        std::snprintf(line, sizeof line, "%-11s %-18s %-6s %6d %7d %5.1f%% %11.2e %10.2e %9.3g  ~ %.1f\n",
                       r.family.c_str(), r.method.c_str(), r.precision.c_str(), r.cases, r.fragile,
                       100.0 * r.wrong_share(), r.median_relative, r.max_relative, r.median_ulps,
                       r.ns_per_call);
