@@ -8,7 +8,6 @@
 // This is the intersection every chapter after 03 uses.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 #include <optional>
 

@@ -188,6 +188,28 @@ TEST_CASE("special values: NaN and infinite inputs miss; no method ever returns 
     }
 }
 
+TEST_CASE("the origin on the surface, the ray tangent there: both roots 0, a hit only if tmin < 0")
+{
+    // b' = 0 and the discriminant is 0, so the robust form's q is 0 (c / q would be 0 / 0).
+    Case c = make_case({1, 0, 0}, {0, 1, 0}, {0, 0, 0}, 1.0, -1.0);
+    CHECK(reference_intersect(c).hit);
+    for (int m = 0; m < kMethodCount; ++m) {
+        CAPTURE(kMethodNames[static_cast<std::size_t>(m)]);
+        const std::optional<float> f = run<float>(m, c);
+        REQUIRE(f);
+        CHECK(*f == 0.0f);
+        const std::optional<double> d = run<double>(m, c);
+        REQUIRE(d);
+        CHECK(*d == 0.0);
+    }
+    c.tmin = 0.0;  // the default: a ray leaving a surface must not hit it again at t = 0
+    CHECK_FALSE(reference_intersect(c).hit);
+    for (int m = 0; m < kMethodCount; ++m) {
+        CHECK_FALSE(run<float>(m, c));
+        CHECK_FALSE(run<double>(m, c));
+    }
+}
+
 TEST_CASE("non-unit directions: t is the parameter of the given d, the same hit point")
 {
     for (double length : {1e-3, 1e3}) {

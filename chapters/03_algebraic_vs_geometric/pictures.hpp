@@ -275,7 +275,7 @@ inline std::string svg_number(double v)
 
 inline std::string error_time_svg(const std::vector<Row>& rows, const std::vector<Family>& families)
 {
-    const int columns = 5, panel_w = 220, panel_h = 170, left = 60, top = 50, gap_x = 30, gap_y = 55;
+    const int columns = 5, panel_w = 220, panel_h = 170, left = 60, top = 50, gap_x = 55, gap_y = 55;
     const int panel_rows = (static_cast<int>(families.size()) + columns - 1) / columns;
     const int width = left + columns * (panel_w + gap_x), height = top + panel_rows * (panel_h + gap_y) + 60;
     const char* shapes_help = "algebraic: circle, half_b: square, geometric: triangle, "
