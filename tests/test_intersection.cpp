@@ -120,7 +120,7 @@ TEST_CASE("r = 1 at 2e3 .. 1e6 in float: robust keeps every ray right, the textb
         if (!robust.measured) continue;
         ++measured;
         CAPTURE(lab.sensitivity);
-        // The bound from this ray's own sensitivity; and the issue's flat 1e-6, which holds
+        // The bound from this ray's own sensitivity; and a flat 1e-6 (the chapter's promise), which holds
         // too (the bound exceeds it only for rays that pass within a few % of the rim).
         CHECK(robust.relative <= bound<float>(lab));
         CHECK(robust.relative <= 1e-6);
@@ -136,7 +136,7 @@ TEST_CASE("origin inside (r = 1, 1e3, 1e6, and at the centre): every method with
 {
     // From inside, c < 0: the far root adds terms of like sign, nothing cancels, and each
     // method's t is a handful of roundings from the truth. Two bounds, both asserted: the
-    // sensitivity-derived one, and the issue's flat 10 ulps of t.
+    // sensitivity-derived one, and a flat 10 ulps of t (the chapter's promise).
     const Family inside = make_family("inside", "inside", inside_cases(300, 23));
     for (const LabCase& lab : inside.cases) {
         REQUIRE_FALSE(lab.fragile);

@@ -145,7 +145,7 @@ inline LabCase with_reference(const Case& input)
 }
 //! endregion
 
-// ---- The case families (the issue's list, generated seeded, sized to run in well under a
+// ---- The case families (issue 3's list, generated seeded, sized to run in well under a
 // second together).
 struct Family {
     std::string name;
