@@ -103,9 +103,15 @@ TEST_CASE("RTG's setting: at distance 4100 the textbook float discriminant round
     // C = 4100^2 - 1 = 16,809,999 needs 25 bits; float rounds it to 4100^2, so B^2 - 4AC = 0
     // and the ray through the centre is reported tangent at 4100 instead of hitting at 4099.
     const Case c = make_case({0, 0, -4100}, {0, 0, 1}, {0, 0, 0}, 1.0);
-    CHECK(*run<float>(kAlgebraic, c) == 4100.0f);
-    CHECK(*run<float>(kRobust, c) == 4099.0f);
-    CHECK(*run<double>(kAlgebraic, c) == 4099.0);
+    const std::optional<float> textbook_float = run<float>(kAlgebraic, c);
+    const std::optional<float> robust_float = run<float>(kRobust, c);
+    const std::optional<double> textbook_double = run<double>(kAlgebraic, c);
+    REQUIRE(textbook_float);
+    REQUIRE(robust_float);
+    REQUIRE(textbook_double);
+    CHECK(*textbook_float == 4100.0f);
+    CHECK(*robust_float == 4099.0f);
+    CHECK(*textbook_double == 4099.0);
 }
 
 TEST_CASE("r = 1 at 2e3 .. 1e6 in float: robust keeps every ray right, the textbook forms do not")
