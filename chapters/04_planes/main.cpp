@@ -1,0 +1,69 @@
+// Chapter 04: planes. Spheres on a checkered ground plane in flat colours, and the numbers
+// that show why the ground is a plane and not a huge sphere.
+#include "chapters/04_planes/planes.hpp"
+#include "common/cli.hpp"
+#include "common/ground_scene.hpp"
+#include "common/program.hpp"
+#include "common/publish.hpp"
+#include "common/timing.hpp"
+
+using namespace raystep;
+
+namespace {
+
+int run(int argc, char** argv)
+{
+    CommandLine cli(RAYSTEP_CHAPTER,
+                    "Draws spheres on a checkered ground plane in flat colours, and compares the "
+                    "plane with a sphere of radius 1e6 as the ground.");
+    Options options;
+    if (!cli.parse(argc, argv, options)) return 0;
+
+    const Scene scene = ground_scene();
+    validate(scene);
+    Camera camera;
+    camera.width = options.width;
+    camera.height = options.height;
+    const DirectionTable table(camera);
+
+    Image image(camera.width, camera.height);
+    Counters counters;
+    const Timing timing = time_runs(options.frames, [&] {
+        counters = Counters{};  // count one frame, not all of them
+        render_flat(scene, camera, table, image, counters);
+    });
+
+    Report report = start_report(
+        RAYSTEP_CHAPTER,
+        std::to_string(scene.spheres.size()) + " spheres and " +
+            std::to_string(scene.planes.size()) + " plane, flat colours, robust intersection",
+        options);
+    counters.add_to(report);
+    report_render_time(report, timing);
+
+    // Always at the seed's 640x480, whatever --size: these figures do not depend on it.
+    report.heading("the ground as a plane y = 200, or as a float sphere of radius 1e6 touching it");
+    report.heading("(rays of the centre column at 640x480; errors against the same ray in double)");
+    const Camera seed_camera;
+    for (const int row : {479, 400, 300, 260, 245}) {
+        const GroundError e = ground_error(seed_camera, row, kGroundY);
+        const std::string r = std::to_string(row);
+        report.number("t_row_" + r, "row " + r + ": t, plane hit", e.t, "", 6);
+        report.number("plane_ulps_row_" + r, "row " + r + ": plane, error", e.plane_ulps, "ulp", 2);
+        report.number("sphere_robust_ulps_row_" + r, "row " + r + ": sphere, robust, error",
+                      e.robust_ulps, "ulp", 3);
+        report.number("sphere_algebraic_ulps_row_" + r, "row " + r + ": sphere, textbook, error",
+                      e.algebraic_ulps, "ulp", 3);
+        report.number("sphere_robust_units_row_" + r, "row " + r + ": sphere, robust, error",
+                      e.robust_units, "units", 2);
+    }
+    publish(options, image, report);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    return run_program(RAYSTEP_CHAPTER, [&] { return run(argc, argv); });
+}
