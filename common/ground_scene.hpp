@@ -13,7 +13,7 @@ inline constexpr float kGroundY = 200.0f;
 inline Scene ground_scene()
 {
     Scene scene;
-    scene.background = vec3(0.10f, 0.14f, 0.28f);
+    scene.background = vec3(0.03f, 0.05f, 0.12f);  // linear: about (0.19, 0.25, 0.38) in sRGB
     auto material = [](vec3 colour, float specular, float shininess) {
         Material m;
         m.colour = colour;
@@ -34,8 +34,8 @@ inline Scene ground_scene()
     scene.add_sphere({{-560.0f, -170.0f, 640.0f}, 150.0f},                   // violet, floating
                      material({0.55f, 0.30f, 0.75f}, 0.5f, 30.0f));
     scene.add_plane(make_plane({0.0f, kGroundY, 0.0f}, {0.0f, -1.0f, 0.0f}, "ground"),
-                    material({0.75f, 0.73f, 0.68f}, 0.15f, 10.0f),
-                    Checker{{0.22f, 0.22f, 0.26f}, 120.0f});
+                    material({0.48f, 0.46f, 0.42f}, 0.15f, 10.0f),
+                    Checker{{0.05f, 0.05f, 0.065f}, 120.0f});
     scene.lights.push_back({{-450.0f, -550.0f, -150.0f}, vec3(0.85f)});
     scene.lights.push_back({{600.0f, -350.0f, 50.0f}, vec3(0.45f, 0.42f, 0.38f)});
     return scene;

@@ -1,0 +1,67 @@
+// Chapter 05: shading. The scene of chapter 04, lit by two point lights with the Phong model,
+// written in sRGB; beside it the same image written without the sRGB curve (NAME-linear.png).
+#include "chapters/05_shading/shading.hpp"
+#include "common/cli.hpp"
+#include "common/extra_image.hpp"
+#include "common/ground_scene.hpp"
+#include "common/program.hpp"
+#include "common/publish.hpp"
+#include "common/timing.hpp"
+
+using namespace raystep;
+
+namespace {
+
+int run(int argc, char** argv)
+{
+    CommandLine cli(RAYSTEP_CHAPTER,
+                    "Draws the chapter 04 scene shaded by two point lights (Phong), encoded to "
+                    "sRGB; also writes NAME-linear.png without the sRGB curve.");
+    Options options;
+    if (!cli.parse(argc, argv, options)) return 0;
+
+    const Scene scene = ground_scene();
+    validate(scene);
+    Camera camera;
+    camera.width = options.width;
+    camera.height = options.height;
+    const DirectionTable table(camera);
+
+    Image image(camera.width, camera.height);
+    Counters counters;
+    const Timing timing = time_runs(options.frames, [&] {
+        counters = Counters{};
+        render_shaded(scene, camera, table, image, counters);
+    });
+    Image linear(camera.width, camera.height);
+    Counters linear_counters;
+    render_shaded(scene, camera, table, linear, linear_counters, Encoding::linear);
+    const std::string linear_path = extra_image_path(options.out, "linear");
+    write_png(linear, linear_path);
+
+    Report report = start_report(
+        RAYSTEP_CHAPTER,
+        std::to_string(scene.spheres.size()) + " spheres, " + std::to_string(scene.planes.size()) +
+            " plane, " + std::to_string(scene.lights.size()) + " point lights, Phong, sRGB",
+        options);
+    counters.add_to(report);
+    report_render_time(report, timing);
+    report.heading("linear light to an 8-bit pixel: written as it is, or through the sRGB curve");
+    for (const float v : {0.01f, 0.05f, 0.2f, 0.5f, 0.8f}) {
+        const std::string key = std::to_string(static_cast<int>(v * 100.0f + 0.5f));
+        const std::string label = "linear " + Report::format(v, 2);
+        report.count("byte_linear_" + key, label + ": byte as it is", to_byte(v));
+        report.count("byte_srgb_" + key, label + ": byte in sRGB", to_byte(encode_srgb(v)));
+    }
+    report.text("linear_image", "linear image written",
+                linear_path + " (" + size_text(linear.width(), linear.height()) + ")");
+    publish(options, image, report);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    return run_program(RAYSTEP_CHAPTER, [&] { return run(argc, argv); });
+}
