@@ -1,0 +1,117 @@
+// Chapter 06: shadows. The chapter 05 scene with shadow rays; beside it NAME-acne.png, the same
+// image with shadow rays started at the raw hit point. Then two measurements: any-hit against
+// closest-hit for the shadow rays, and rays spawned from spheres of every size.
+#include <string>
+
+#include "chapters/06_shadows/shadows.hpp"
+#include "common/cli.hpp"
+#include "common/extra_image.hpp"
+#include "common/ground_scene.hpp"
+#include "common/program.hpp"
+#include "common/publish.hpp"
+#include "common/timing.hpp"
+
+using namespace raystep;
+
+namespace {
+
+constexpr int kQueryRuns = 9;  // odd: a true median
+
+std::string percent(std::uint64_t part, std::uint64_t whole)
+{
+    return Report::format(whole ? 100.0 * double(part) / double(whole) : 0.0, 3) + " %";
+}
+
+int run(int argc, char** argv)
+{
+    CommandLine cli(RAYSTEP_CHAPTER,
+                    "Draws the chapter 05 scene with shadows; also writes NAME-acne.png with "
+                    "shadow rays started at the raw hit point. Measures any-hit against "
+                    "closest-hit, and spawned rays on spheres of every size.");
+    Options options;
+    if (!cli.parse(argc, argv, options)) return 0;
+
+    const Scene scene = ground_scene();
+    validate(scene);
+    Camera camera;
+    camera.width = options.width;
+    camera.height = options.height;
+    const DirectionTable table(camera);
+
+    Image image(camera.width, camera.height);
+    Counters counters;
+    const Timing timing = time_runs(options.frames, [&] {
+        counters = Counters{};
+        render_shadowed(scene, camera, table, image, counters);
+    });
+    Image acne(camera.width, camera.height);
+    Counters acne_counters;
+    render_shadowed(scene, camera, table, acne, acne_counters, ShadowOrigin::naive);
+    const std::string acne_path = extra_image_path(options.out, "acne");
+    write_png(acne, acne_path);
+
+    Report report = start_report(
+        RAYSTEP_CHAPTER,
+        std::to_string(scene.spheres.size()) + " spheres, " + std::to_string(scene.planes.size()) +
+            " plane, " + std::to_string(scene.lights.size()) + " point lights, shadows",
+        options);
+    counters.add_to(report);
+    report_render_time(report, timing);
+
+    // Any-hit against closest-hit: the same shadow rays, the same answers, different work.
+    const std::vector<ShadowQuery> queries = frame_shadow_rays(scene, camera, table);
+    Counters any, closest;
+    std::uint64_t blocked_any = 0, blocked_closest = 0;
+    const Timing any_time = time_runs(kQueryRuns, [&] {
+        any = Counters{};
+        blocked_any = 0;
+        for (const ShadowQuery& q : queries) blocked_any += occluded(q.ray, q.distance, scene, any);
+    });
+    const Timing closest_time = time_runs(kQueryRuns, [&] {
+        closest = Counters{};
+        blocked_closest = 0;
+        for (const ShadowQuery& q : queries)
+            blocked_closest += blocked_by_closest_hit(q, scene, closest);
+    });
+    if (blocked_any != blocked_closest) throw std::logic_error("any-hit and closest-hit disagree");
+    report.heading("shadow rays of one frame: any-hit against closest-hit");
+    report.count("shadow_queries", "shadow rays", queries.size());
+    report.count("blocked", "blocked (both agree)", blocked_any);
+    report.count("any_hit_tests", "any-hit: intersection tests", any.intersection_tests);
+    report.count("closest_hit_tests", "closest-hit: intersection tests", closest.intersection_tests);
+    report.measured("any_hit_ms", "any-hit: time, median", any_time.median_ms, "ms");
+    report.measured("closest_hit_ms", "closest-hit: time, median", closest_time.median_ms, "ms");
+    report.measured("closest_over_any", "closest-hit / any-hit time",
+                    closest_time.median_ms / any_time.median_ms, "x");
+    report.text("acne_image", "acne image written",
+                acne_path + " (" + size_text(acne.width(), acne.height()) + ")");
+
+    // Spawned rays: spheres of radius r with centres 100 r from the origin, a scene scaled up
+    // or down as a whole. A fixed epsilon suits one scale; the error-bound offset suits all.
+    report.heading("rays spawned outward from spheres of radius r, centres 100 r away");
+    report.heading("(fixed epsilon " + Report::format(kFixedEpsilon, 3) +
+                   "; a blocker one radius away along the normal)");
+    for (const double r : {1e-4, 1e-2, 1.0, 1e2, 1e4}) {
+        const SpawnStats s = spawn_trials(7, 20, r, r, 100.0 * r, 100.0 * r, 50, 20);
+        const std::string tag = "r = " + Report::format(r, 1) + ": ";
+        const std::string key = "r" + Report::format(r, 1);
+        report.count(key + "_rays", tag + "rays spawned", s.rays);
+        report.text(key + "_naive", tag + "self-hits, raw point", percent(s.naive_self_hits, s.rays));
+        report.text(key + "_epsilon", tag + "self-hits, fixed epsilon",
+                    percent(s.epsilon_self_hits, s.rays));
+        report.text(key + "_offset", tag + "self-hits, offset", percent(s.offset_self_hits, s.rays));
+        report.text(key + "_epsilon_missed", tag + "blockers missed, fixed epsilon",
+                    percent(s.epsilon_missed, s.blockers));
+        report.text(key + "_offset_missed", tag + "blockers missed, offset",
+                    percent(s.offset_missed, s.blockers));
+    }
+    publish(options, image, report);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    return run_program(RAYSTEP_CHAPTER, [&] { return run(argc, argv); });
+}
