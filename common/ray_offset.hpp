@@ -10,7 +10,9 @@
 // alike, where a fixed epsilon fails one or the other. docs/06-shadows.md derives the bounds.
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "common/plane.hpp"
 #include "common/scene.hpp"
@@ -62,6 +64,24 @@ inline SurfacePoint surface_point(const Scene& scene, int object, const vec3& ro
                : on_plane(scene.planes[scene.plane_index(object)], rough);
 }
 
+// The next float above or below v: one step of the bit pattern (what std::nextafter does,
+// without its cost; pbrt-v4's NextFloatUp/NextFloatDown).
+inline float next_float_up(float v)
+{
+    if (std::isinf(v) && v > 0.0f) return v;
+    if (v == 0.0f) v = 0.0f;  // -0 to +0, so the step goes up
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
+    return std::bit_cast<float>(v >= 0.0f ? bits + 1 : bits - 1);
+}
+
+inline float next_float_down(float v)
+{
+    if (std::isinf(v) && v < 0.0f) return v;
+    if (v == 0.0f) v = -0.0f;
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
+    return std::bit_cast<float>(v <= 0.0f ? bits + 1 : bits - 1);
+}
+
 //! region offset_ray_origin
 // The origin of a ray leaving point p (error bound `error`, unit normal n) in direction w.
 // The error box around p reaches at most dot(|n|, error) along n; pushing p that far along
@@ -74,8 +94,8 @@ inline vec3 offset_ray_origin(const vec3& p, const vec3& error, const vec3& n, c
     if (glm::dot(w, n) < 0.0f) offset = -offset;
     vec3 origin = p + offset;
     for (int i = 0; i < 3; ++i) {
-        if (offset[i] > 0.0f) origin[i] = std::nextafter(origin[i], INFINITY);
-        else if (offset[i] < 0.0f) origin[i] = std::nextafter(origin[i], -INFINITY);
+        if (offset[i] > 0.0f) origin[i] = next_float_up(origin[i]);
+        else if (offset[i] < 0.0f) origin[i] = next_float_down(origin[i]);
     }
     return origin;
 }

@@ -1,0 +1,1 @@
+raystep_add_chapter(07_reflections)

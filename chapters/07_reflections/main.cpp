@@ -1,0 +1,81 @@
+// Chapter 07: reflections. Chrome and coloured spheres on a reflective floor, two lights; or,
+// with --scene bench, the benchmark scene of chapter 08; or, with --scene mirrors, two mirrors
+// facing each other. Reports how many rays each depth traced.
+#include <string>
+
+#include "chapters/07_reflections/reflections.hpp"
+#include "chapters/07_reflections/scenes.hpp"
+#include "common/bench_scene.hpp"
+#include "common/cli.hpp"
+#include "common/program.hpp"
+#include "common/publish.hpp"
+#include "common/timing.hpp"
+
+using namespace raystep;
+
+namespace {
+
+int run(int argc, char** argv)
+{
+    CommandLine cli(RAYSTEP_CHAPTER,
+                    "Draws spheres and mirrors with recursive reflection, shadows and Phong "
+                    "shading; reports the rays traced at each depth.");
+    Options options;
+    std::string scene_name = "gallery";
+    int max_depth = -1;  // -1: the scene's own (4 for gallery and bench, 16 for mirrors)
+    cli.add_string("--scene", &scene_name, "NAME",
+                   "gallery (default), bench (the chapter 08 benchmark) or mirrors (two facing mirrors)",
+                   {"gallery", "bench", "mirrors"});
+    cli.add_int("--max-depth", &max_depth, 0, kMaxDepthLimit,
+                "reflection depth limit, 0 to " + std::to_string(kMaxDepthLimit) +
+                    " (default 4; 16 for mirrors)");
+    if (!cli.parse(argc, argv, options)) return 0;
+
+    const Scene scene = scene_name == "bench"     ? bench_scene()
+                        : scene_name == "mirrors" ? facing_mirrors_scene(0.9f)
+                                                  : gallery_scene();
+    validate(scene);
+    TraceSettings settings;
+    settings.max_depth = max_depth >= 0          ? max_depth
+                         : scene_name == "bench"   ? kBenchMaxDepth
+                         : scene_name == "mirrors" ? kMaxDepthLimit
+                                                   : 4;
+    Camera camera;
+    camera.width = options.width;
+    camera.height = options.height;
+    if (scene_name == "mirrors") camera.eye = vec3(0.0f, 0.0f, -600.0f);
+    const DirectionTable table(camera);
+
+    Image image(camera.width, camera.height);
+    Counters counters;
+    DepthCounts per_depth{};
+    const Timing timing = time_runs(options.frames, [&] {
+        counters = Counters{};
+        per_depth = DepthCounts{};
+        render_frame(scene, camera, table, settings, image, counters, per_depth);
+    });
+
+    Report report = start_report(
+        RAYSTEP_CHAPTER,
+        "scene '" + scene_name + "': " + std::to_string(scene.spheres.size()) + " spheres, " +
+            std::to_string(scene.planes.size()) + " planes, " +
+            std::to_string(scene.lights.size()) + " lights, reflections to depth " +
+            std::to_string(settings.max_depth),
+        options);
+    counters.add_to(report);
+    report_render_time(report, timing);
+    report.measured("fps", "frames per second (1 thread)", 1000.0 / timing.median_ms, "");
+    report.heading("rays traced at each depth (0: primary)");
+    for (int d = 0; d <= settings.max_depth; ++d)
+        report.count("rays_depth_" + std::to_string(d), "depth " + std::to_string(d),
+                     per_depth[static_cast<std::size_t>(d)]);
+    publish(options, image, report);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    return run_program(RAYSTEP_CHAPTER, [&] { return run(argc, argv); });
+}
