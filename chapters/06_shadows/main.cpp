@@ -83,6 +83,9 @@ int run(int argc, char** argv)
     report.measured("closest_hit_ms", "closest-hit: time, median", closest_time.median_ms, "ms");
     report.measured("closest_over_any", "closest-hit / any-hit time",
                     closest_time.median_ms / any_time.median_ms, "x");
+    const OffsetRange offsets = frame_offsets(scene, camera, table);
+    report.number("offset_smallest", "origin offset, smallest", offsets.smallest, "units", 3);
+    report.number("offset_largest", "origin offset, largest", offsets.largest, "units", 3);
     report.text("acne_image", "acne image written",
                 acne_path + " (" + size_text(acne.width(), acne.height()) + ")");
 

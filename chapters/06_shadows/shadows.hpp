@@ -5,6 +5,7 @@
 // image breaks out in "acne". docs/06-shadows.md walks through this file.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -88,6 +89,30 @@ inline std::vector<ShadowQuery> frame_shadow_rays(const Scene& scene, const Came
         }
     }
     return queries;
+}
+
+// How far the shadow rays of one frame start from their hit points: the smallest and largest
+// offset d = dot(|n|, error) (common/ray_offset.hpp), over every hit of a primary ray.
+struct OffsetRange {
+    float smallest = INFINITY;
+    float largest = 0.0f;
+};
+
+inline OffsetRange frame_offsets(const Scene& scene, const Camera& camera, const DirectionTable& table)
+{
+    OffsetRange range;
+    Counters ignored;
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        const Ray ray{camera.eye, table[i]};
+        const std::optional<Hit> hit = closest_hit(ray, scene, ignored);
+        if (!hit) continue;
+        const SurfacePoint at = surface_point(scene, hit->object, ray.at(hit->t));
+        const vec3 n = outward_normal(scene, hit->object, at.point);
+        const float d = glm::dot(glm::abs(n), at.error);
+        range.smallest = std::min(range.smallest, d);
+        range.largest = std::max(range.largest, d);
+    }
+    return range;
 }
 
 //! region blocked_closest

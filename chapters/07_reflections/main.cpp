@@ -15,6 +15,11 @@ using namespace raystep;
 
 namespace {
 
+std::string how_many(std::size_t n, const std::string& thing)
+{
+    return std::to_string(n) + " " + thing + (n == 1 ? "" : "s");
+}
+
 int run(int argc, char** argv)
 {
     CommandLine cli(RAYSTEP_CHAPTER,
@@ -57,9 +62,9 @@ int run(int argc, char** argv)
 
     Report report = start_report(
         RAYSTEP_CHAPTER,
-        "scene '" + scene_name + "': " + std::to_string(scene.spheres.size()) + " spheres, " +
-            std::to_string(scene.planes.size()) + " planes, " +
-            std::to_string(scene.lights.size()) + " lights, reflections to depth " +
+        "scene '" + scene_name + "': " + how_many(scene.spheres.size(), "sphere") + ", " +
+            how_many(scene.planes.size(), "plane") + ", " +
+            how_many(scene.lights.size(), "light") + ", reflections to depth " +
             std::to_string(settings.max_depth),
         options);
     counters.add_to(report);
