@@ -36,12 +36,13 @@ public:
 
     static int byte_of(float linear) { return to_byte(encode_srgb(linear)); }
 
-    // The byte of one linear channel: how many steps it has reached.
+    // The byte of one linear channel: how many steps it has reached. A binary search whose
+    // steps add 0 or `half` without a branch, since neighbouring pixels rarely agree on them.
     std::uint8_t byte(float linear) const
     {
         std::size_t i = 0;
         for (std::size_t half = 128; half > 0; half /= 2)
-            if (steps_[i + half] <= linear) i += half;
+            i += static_cast<std::size_t>(steps_[i + half] <= linear) * half;
         return static_cast<std::uint8_t>(i);
     }
 
