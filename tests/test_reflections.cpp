@@ -252,7 +252,8 @@ TEST_CASE("next_float_up and next_float_down are std::nextafter toward plus and 
         CHECK(next_float_down(v) == std::nextafter(v, -INFINITY));
     }
     for (int i = 0; i < 10000; ++i) {
-        const float v = static_cast<float>(rng.uniform(-1.0, 1.0) * rng.log_uniform(1e-30, 1e30));
+        const double sign_and_size = rng.uniform(-1.0, 1.0);
+        const float v = static_cast<float>(sign_and_size * rng.log_uniform(1e-30, 1e30));
         REQUIRE(next_float_up(v) == std::nextafter(v, INFINITY));
         REQUIRE(next_float_down(v) == std::nextafter(v, -INFINITY));
     }

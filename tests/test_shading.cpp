@@ -118,8 +118,10 @@ TEST_CASE("shading is finite and never negative, over random rays into the chapt
     Counters counters;
     int shaded = 0;
     for (int i = 0; i < 20000; ++i) {
-        const Ray ray{vec3(uniform() * 800, uniform() * 150, uniform() * 800 - 400),
-                      glm::normalize(vec3(uniform(), uniform(), uniform()) + vec3(0, 0, 1e-3f))};
+        // One draw per statement: argument order is unspecified.
+        const float ox = uniform() * 800, oy = uniform() * 150, oz = uniform() * 800 - 400;
+        const float dx = uniform(), dy = uniform(), dz = uniform();
+        const Ray ray{vec3(ox, oy, oz), glm::normalize(vec3(dx, dy, dz) + vec3(0, 0, 1e-3f))};
         const auto hit = closest_hit(ray, scene, counters);
         if (!hit) continue;
         ++shaded;

@@ -12,12 +12,27 @@ TEST_CASE("no spawned ray finds its own sphere again: radius 1e-4 to 1e4, centre
 {
     // The test of pbrt-v4's shapes_test.cpp, in our words: random spheres, random hit points,
     // many rays into the outer hemisphere of each.
-    const SpawnStats s = spawn_trials(2024, 400, 1e-4, 1e4, 1.0, 1e6, 25, 40);
-    CHECK(s.points > 8000);
-    CHECK(s.rays > 300000);
-    CHECK(s.offset_self_hits == 0);
-    // Without the offset, about half of them do (this is the acne).
-    CHECK(s.naive_self_hits > s.rays / 4);
+    // Spheres smaller than a few float spacings at their centre cannot be drawn in float at
+    // all (shadows.hpp, resolvable()) and are skipped: about one in six of these.
+    for (const std::uint32_t seed : {2024u, 1u, 4u}) {
+        CAPTURE(seed);
+        const SpawnStats s = spawn_trials(seed, 400, 1e-4, 1e4, 1.0, 1e6, 25, 40);
+        CHECK(s.unresolvable > 0);
+        CHECK(s.unresolvable < 100);
+        CHECK(s.points > 8000);
+        CHECK(s.rays > 300000);
+        CHECK(s.offset_self_hits == 0);
+        // Without the offset, about half of them do (this is the acne).
+        CHECK(s.naive_self_hits > s.rays / 4);
+    }
+}
+
+TEST_CASE("a sphere below the float spacing at its centre counts as unresolvable")
+{
+    CHECK_FALSE(resolvable(Sphere{vec3(1e6f, 0, 0), 1e-4f}));  // floats there are 0.0625 apart
+    CHECK_FALSE(resolvable(Sphere{vec3(0, -3e4f, 0), 0.01f}));  // 0.002 apart
+    CHECK(resolvable(Sphere{vec3(1e6f, 0, 0), 10.0f}));
+    CHECK(resolvable(Sphere{vec3(0), 1e-30f}));  // at the origin floats are dense
 }
 
 TEST_CASE("a fixed epsilon fails a big sphere far out, and a small scene; the offset fails neither")
@@ -41,10 +56,12 @@ TEST_CASE("no spawned ray finds its own plane again, for random planes and point
     Random rng(77);
     std::uint64_t rays = 0, self_hits = 0, naive_self_hits = 0;
     for (int i = 0; i < 300; ++i) {
-        const vec3 q(rng.log_uniform(1.0, 1e6) * rng.unit_vector());
+        const double distance = rng.log_uniform(1.0, 1e6);  // one draw per statement
+        const vec3 q(distance * rng.unit_vector());
         const Plane plane = make_plane(q, vec3(rng.unit_vector()));
         for (int j = 0; j < 20; ++j) {
-            const vec3 o = q + vec3(rng.log_uniform(1e-2, 1e5) * rng.unit_vector());
+            const double away = rng.log_uniform(1e-2, 1e5);
+            const vec3 o = q + vec3(away * rng.unit_vector());
             const vec3 d = vec3(rng.unit_vector());
             const auto t = intersect_plane(o, d, plane.point, plane.normal);
             if (!t) continue;
@@ -87,7 +104,8 @@ TEST_CASE("reprojection puts the point on the sphere, with an error bound that c
     const Sphere s{{1e5f, -3e4f, 2e5f}, 500.0f};
     Random rng(3);
     for (int i = 0; i < 1000; ++i) {
-        const vec3 rough = s.center + vec3((500.0 + rng.uniform(-1.0, 1.0)) * rng.unit_vector());
+        const double radius = 500.0 + rng.uniform(-1.0, 1.0);
+        const vec3 rough = s.center + vec3(radius * rng.unit_vector());
         const SurfacePoint at = on_sphere(s, rough);
         const double distance = glm::length(dvec3(at.point) - dvec3(s.center)) - 500.0;
         // |distance| is at most the error box's reach along the (radial) normal.

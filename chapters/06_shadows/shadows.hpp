@@ -129,6 +129,7 @@ inline bool blocked_by_closest_hit(const ShadowQuery& q, const Scene& scene, Cou
 inline constexpr float kFixedEpsilon = 1e-3f;  // a common choice: skip hits closer than this
 
 struct SpawnStats {
+    std::uint64_t unresolvable = 0;    // spheres smaller than the float spacing: skipped
     std::uint64_t points = 0;          // hit points tried
     std::uint64_t rays = 0;            // outward rays spawned from them (per method)
     std::uint64_t naive_self_hits = 0;   // from the rough point, tmin 0
@@ -138,6 +139,18 @@ struct SpawnStats {
     std::uint64_t epsilon_missed = 0;    // ... that the fixed epsilon skipped
     std::uint64_t offset_missed = 0;     // ... that the offset origin skipped
 };
+
+// Floats near a coordinate x are spaced about |x| / 2^23 apart. A sphere whose radius is not
+// well above that spacing at its centre has next to no representable points on it: no hit
+// point, normal or offset computed in float means anything there (the computed normal snaps
+// to an axis and may point inward). Such a sphere cannot be drawn in float at all; we require
+// a radius of at least 16 spacings (failures were seen up to 2 spacings, never above).
+inline bool resolvable(const Sphere& s)
+{
+    const float extent = std::max({std::abs(s.center.x), std::abs(s.center.y), std::abs(s.center.z)});
+    const float spacing = std::nextafter(extent, INFINITY) - extent;
+    return s.radius >= 16.0f * spacing;
+}
 
 // `spheres` random spheres with radius log-uniform in [r_lo, r_hi] and centre at a distance
 // log-uniform in [d_lo, d_hi] from the origin (a distance of 0 is allowed by d_hi = 0). On each,
@@ -154,12 +167,21 @@ inline SpawnStats spawn_trials(std::uint32_t seed, int spheres, double r_lo, dou
     for (int i = 0; i < spheres; ++i) {
         const float r = static_cast<float>(rng.log_uniform(r_lo, r_hi));
         const double distance = d_hi > 0.0 ? rng.log_uniform(d_lo, d_hi) : 0.0;
-        const Sphere s{vec3(distance * rng.unit_vector()), r};
+        const dvec3 where = rng.unit_vector();
+        const Sphere s{vec3(distance * where), r};
+        if (!resolvable(s)) {
+            ++stats.unresolvable;
+            continue;
+        }
         for (int j = 0; j < points; ++j) {
             // A ray from outside (1.5 to 100 radii from the centre) toward a point inside.
-            const vec3 o = s.center + vec3(rng.log_uniform(1.5, 100.0) * double(r) * rng.unit_vector());
+            // One random draw per statement: the order of operands within an expression is
+            // unspecified, and g++ and clang++ pick differently.
+            const double start = rng.log_uniform(1.5, 100.0) * double(r);
+            const vec3 o = s.center + vec3(start * rng.unit_vector());
             if (glm::length(dvec3(o) - dvec3(s.center)) <= 1.01 * double(r)) continue;
-            const vec3 target = s.center + vec3(0.9 * double(r) * rng.uniform() * rng.unit_vector());
+            const double depth = 0.9 * double(r) * rng.uniform();
+            const vec3 target = s.center + vec3(depth * rng.unit_vector());
             const vec3 d = glm::normalize(target - o);
             const std::optional<float> t = intersect_robust(o, d, s.center, s.radius);
             if (!t) continue;
