@@ -14,23 +14,31 @@ namespace raystep {
 //! region occluded
 inline bool occluded(const Ray& ray, float distance, const Scene& scene, Counters& counters)
 {
+    // Tests are counted in a local and added once: an increment in memory per test would chain
+    // every iteration to the last one.
+    std::uint64_t tests = 0;
+    bool blocked = false;
     for (const Sphere& s : scene.spheres) {
-        ++counters.intersection_tests;
+        ++tests;
         const std::optional<float> t = intersect_robust(ray.origin, ray.direction, s.center, s.radius);
         if (t && *t < distance) {
-            ++counters.hits;
-            return true;  // one blocker is enough: stop here
+            blocked = true;  // one blocker is enough: stop here
+            break;
         }
     }
-    for (const Plane& p : scene.planes) {
-        ++counters.intersection_tests;
-        const std::optional<float> t = intersect_plane(ray.origin, ray.direction, p.point, p.normal);
-        if (t && *t < distance) {
-            ++counters.hits;
-            return true;
+    if (!blocked) {
+        for (const Plane& p : scene.planes) {
+            ++tests;
+            const std::optional<float> t = intersect_plane(ray.origin, ray.direction, p.point, p.normal);
+            if (t && *t < distance) {
+                blocked = true;
+                break;
+            }
         }
     }
-    return false;
+    counters.intersection_tests += tests;
+    counters.hits += blocked;
+    return blocked;
 }
 //! endregion
 

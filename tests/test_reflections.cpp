@@ -172,6 +172,15 @@ TEST_CASE("max depth 0 turns reflections off; the gallery then traces only prima
     for (int d = 1; d <= 4; ++d) CHECK(g.per_depth[static_cast<std::size_t>(d)] <= g.per_depth[static_cast<std::size_t>(d - 1)]);
 }
 
+TEST_CASE("render_frame refuses a depth its per-depth counts have no room for")
+{
+    TraceSettings settings;
+    settings.max_depth = kMaxDepthLimit + 1;
+    CHECK_THROWS_AS(render07(gallery_scene(), settings), UsageError);
+    settings.max_depth = -1;
+    CHECK_THROWS_AS(render07(gallery_scene(), settings), UsageError);
+}
+
 TEST_CASE("the same frame twice gives the same bytes")
 {
     const Frame a = render07(gallery_scene());

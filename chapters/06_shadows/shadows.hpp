@@ -91,6 +91,22 @@ inline std::vector<ShadowQuery> frame_shadow_rays(const Scene& scene, const Came
     return queries;
 }
 
+// A scene where shadow rays are often blocked and have many objects to test: chapter 05's
+// ground and lights under a canopy of 120 spheres in a grid, 12 across and 10 deep.
+inline Scene canopy_scene(const Scene& base)
+{
+    Scene scene;
+    scene.background = base.background;
+    scene.lights = base.lights;
+    for (std::size_t i = 0; i < base.planes.size(); ++i)
+        scene.add_plane(base.planes[i], base.plane_materials[i], base.plane_checkers[i]);
+    Material m = base.sphere_materials[0];
+    for (int row = 0; row < 10; ++row)
+        for (int col = 0; col < 12; ++col)
+            scene.add_sphere({{-660.0f + 120.0f * float(col), -60.0f, 120.0f * float(row)}, 45.0f}, m);
+    return scene;
+}
+
 // How far the shadow rays of one frame start from their hit points: the smallest and largest
 // offset d = dot(|n|, error) (common/ray_offset.hpp), over every hit of a primary ray.
 struct OffsetRange {

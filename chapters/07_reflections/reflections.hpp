@@ -13,11 +13,13 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "common/camera.hpp"
 #include "common/counters.hpp"
 #include "common/direct_light.hpp"
 #include "common/direction_table.hpp"
+#include "common/errors.hpp"
 #include "common/image.hpp"
 #include "common/normal.hpp"
 #include "common/ray_offset.hpp"
@@ -74,6 +76,10 @@ inline void render_frame(const Scene& scene, const Camera& camera, const Directi
                          const TraceSettings& settings, Image& image, Counters& counters,
                          DepthCounts& per_depth)
 {
+    // per_depth has room for depths 0 .. kMaxDepthLimit only.
+    if (settings.max_depth < 0 || settings.max_depth > kMaxDepthLimit)
+        throw UsageError("max depth must be 0 to " + std::to_string(kMaxDepthLimit) + ", got " +
+                         std::to_string(settings.max_depth));
     static const SrgbTable srgb;
     for (int y = 0; y < camera.height; ++y) {
         for (int x = 0; x < camera.width; ++x) {
