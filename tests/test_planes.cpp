@@ -143,12 +143,23 @@ TEST_CASE("the flat render tests every object once per pixel, and the ground fil
     for (int x = 0; x < 64; ++x) CHECK(image.pixel(x, 0)[2] == to_byte(scene.background.b));
 }
 
+TEST_CASE("near the horizon the ray passes over the huge sphere: no reference, no error figure")
+{
+    const GroundError e = ground_error(Camera{}, 242, kGroundY);
+    CHECK(e.plane_hit);
+    CHECK_FALSE(e.sphere_hit);
+    CHECK_FALSE(ground_error(Camera{}, 240, kGroundY).plane_hit);  // the horizon row: parallel
+    CHECK_FALSE(ground_error(Camera{}, 100, kGroundY).plane_hit);  // the sky
+    CHECK(e.t == doctest::Approx(25500.8).epsilon(1e-5));  // the plane is still hit
+}
+
 TEST_CASE("the ground as a plane is exact to an ulp; as a float sphere of radius 1e6 it is not")
 {
     const Camera camera;
     for (const int row : {479, 400, 300, 260, 245}) {
         CAPTURE(row);
         const GroundError e = ground_error(camera, row, kGroundY);
+        REQUIRE(e.sphere_hit);
         CHECK(e.plane_ulps <= 1.0);
         CHECK(e.robust_ulps > 100.0);
         CHECK(e.algebraic_ulps > 100.0);

@@ -48,8 +48,13 @@ int run(int argc, char** argv)
     for (const int row : {479, 400, 300, 260, 245}) {
         const GroundError e = ground_error(seed_camera, row, kGroundY);
         const std::string r = std::to_string(row);
+        if (!e.plane_hit) continue;  // not for these rows, all below the horizon
         report.number("t_row_" + r, "row " + r + ": t, plane hit", e.t, "", 6);
         report.number("plane_ulps_row_" + r, "row " + r + ": plane, error", e.plane_ulps, "ulp", 2);
+        if (!e.sphere_hit) {  // not for these rows; nearer the horizon the sphere curves away
+            report.text("sphere_row_" + r, "row " + r + ": sphere", "missed (it curves away)");
+            continue;
+        }
         report.number("sphere_robust_ulps_row_" + r, "row " + r + ": sphere, robust, error",
                       e.robust_ulps, "ulp", 3);
         report.number("sphere_algebraic_ulps_row_" + r, "row " + r + ": sphere, textbook, error",

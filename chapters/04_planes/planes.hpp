@@ -46,6 +46,8 @@ struct GroundError {
     int row = 0;                 // the pixel row of the ray (centre column)
     double t = 0.0;              // reference t of the plane's hit
     double plane_ulps = 0.0;     // |t_float - t_ref| in float ulps at t
+    bool plane_hit = false;      // does the ray meet the ground plane at all?
+    bool sphere_hit = false;     // does the (double) ray meet the sphere at all?
     double sphere_t = 0.0;       // reference t of the sphere's hit
     double robust_ulps = 0.0;    // |t_float - t_ref| in float ulps, robust formula
     double algebraic_ulps = 0.0; // the same with the textbook formula
@@ -69,9 +71,17 @@ inline GroundError ground_error(const Camera& camera, int row, float ground_y)
 
     GroundError e;
     e.row = row;
-    e.t = *intersect_plane(od, dd, pd, ud);
-    e.plane_ulps = std::abs(double(*intersect_plane(o, d, point, up)) - e.t) / float_ulp(e.t);
-    e.sphere_t = *intersect_robust(od, dd, cd, double(kHugeRadius));
+    const std::optional<double> plane_reference = intersect_plane(od, dd, pd, ud);
+    const std::optional<float> plane = intersect_plane(o, d, point, up);
+    if (!plane_reference || !plane) return e;  // a ray at or above the horizon: no ground
+    e.plane_hit = true;
+    e.t = *plane_reference;
+    e.plane_ulps = std::abs(double(*plane) - e.t) / float_ulp(e.t);
+    // Near the horizon the ray passes over the curved sphere: no reference, nothing to compare.
+    const std::optional<double> reference = intersect_robust(od, dd, cd, double(kHugeRadius));
+    if (!reference) return e;
+    e.sphere_hit = true;
+    e.sphere_t = *reference;
     const std::optional<float> robust = intersect_robust(o, d, centre, kHugeRadius);
     const std::optional<float> algebraic = intersect_algebraic(o, d, centre, kHugeRadius);
     // A miss (the float ray slipping past the sphere) counts as an error of the whole t.
