@@ -181,12 +181,38 @@ TEST_CASE("render_frame refuses a depth its per-depth counts have no room for")
     CHECK_THROWS_AS(render07(gallery_scene(), settings), UsageError);
 }
 
-TEST_CASE("the same frame twice gives the same bytes")
+TEST_CASE("the same frame twice gives the same bytes, with or without the per-depth counts")
 {
     const Frame a = render07(gallery_scene());
     const Frame b = render07(gallery_scene());
     CHECK(a.image.bytes() == b.image.bytes());
     CHECK(a.counters.intersection_tests == b.counters.intersection_tests);
+    const Camera camera = small_camera();
+    const DirectionTable table(camera);
+    Image image(80, 60);
+    Counters counters;
+    render_frame(gallery_scene(), camera, table, TraceSettings{}, image, counters);
+    CHECK(image.bytes() == a.image.bytes());
+    CHECK(counters.reflection_rays == a.counters.reflection_rays);
+}
+
+TEST_CASE("the bench scene traces about the 830,000 rays issue 5 expects, and prunes as it should")
+{
+    const Scene scene = bench_scene();
+    const Camera camera;  // the seed's 640x480
+    const DirectionTable table(camera);
+    Image image(camera.width, camera.height);
+    Counters c;
+    DepthCounts per_depth{};
+    TraceSettings settings;
+    settings.max_depth = kBenchMaxDepth;
+    render_frame(scene, camera, table, settings, image, c, per_depth);
+    const std::uint64_t rays = c.primary_rays + c.shadow_rays + c.reflection_rays;
+    CHECK(rays > 800000);
+    CHECK(rays < 860000);
+    CHECK(per_depth[0] == 640 * 480);
+    CHECK(per_depth[5] == 0);
+    CHECK(c.shadow_rays < 2 * (c.primary_rays + c.reflection_rays));
 }
 
 TEST_CASE("the bench scene: four spheres rest on the ground sphere, one floats")

@@ -91,4 +91,13 @@ inline void render_frame(const Scene& scene, const Camera& camera, const Directi
 }
 //! endregion
 
+// The same frame without the per-depth counts (for callers that only want the image and the
+// counters, such as chapter 08's comparison).
+inline void render_frame(const Scene& scene, const Camera& camera, const DirectionTable& table,
+                         const TraceSettings& settings, Image& image, Counters& counters)
+{
+    DepthCounts per_depth{};
+    render_frame(scene, camera, table, settings, image, counters, per_depth);
+}
+
 }  // namespace raystep
