@@ -1,10 +1,12 @@
-// Random numbers that are the same on every machine: std::mt19937's sequence is fixed by the
-// C++ standard, while std::uniform_real_distribution's mapping is not, so we map bits ourselves.
+// Seeded random numbers that are the same on every machine and with every compiler: the
+// generator is splitmix64 (S. Vigna; a fixed sequence of integer operations), and the mapping
+// to doubles is ours, since std::uniform_real_distribution's is left to each library.
+// Careful: the order in which C++ evaluates function arguments (and the operands of * or +)
+// is unspecified, so two draws must never share one expression; give each its own statement.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
-#include <random>
 
 #include "common/vec.hpp"
 
@@ -12,29 +14,37 @@ namespace raystep {
 
 class Random {
 public:
-    explicit Random(std::uint32_t seed) : engine_(seed) {}
-
-    // Uniform in [0, 1), with 53 random bits.
-    double uniform()
+    explicit Random(std::uint64_t seed) : state_(seed) {}
+    std::uint64_t next()  // splitmix64
     {
-        const std::uint64_t hi = engine_() >> 5, lo = engine_() >> 6;  // 27 + 26 bits
-        return static_cast<double>((hi << 26) | lo) * 0x1p-53;
+        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
     }
+    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
     double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-    // Spread evenly over the orders of magnitude between lo and hi (both > 0).
     double log_uniform(double lo, double hi) { return lo * std::pow(hi / lo, uniform()); }
-
-    // A direction spread evenly over the sphere: z uniform in [-1, 1], the angle around uniform.
+    int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
     dvec3 unit_vector()
     {
-        const double z = uniform(-1.0, 1.0);
-        const double phi = uniform(0.0, 6.283185307179586);
-        const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
-        return {s * std::cos(phi), s * std::sin(phi), z};
+        while (true) {
+            const double x = uniform(-1, 1);
+            const double y = uniform(-1, 1);
+            const double z = uniform(-1, 1);
+            const dvec3 v(x, y, z);
+            const double l2 = glm::dot(v, v);
+            if (l2 > 1e-4 && l2 <= 1.0) return v / std::sqrt(l2);
+        }
+    }
+    dvec3 in_ball(double radius)
+    {
+        const dvec3 direction = unit_vector();
+        return direction * (radius * std::cbrt(uniform()));
     }
 
 private:
-    std::mt19937 engine_;
+    std::uint64_t state_;
 };
 
 }  // namespace raystep
