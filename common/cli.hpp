@@ -37,10 +37,12 @@ inline int parse_int(std::string_view flag, std::string_view text, int min, int 
 {
     int value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || error != std::errc() || end != text.data() + text.size())
+    const bool all_digits_used = !text.empty() && end == text.data() + text.size();
+    if (!all_digits_used || (error != std::errc() && error != std::errc::result_out_of_range))
         throw UsageError(std::string(flag) + ": expected a whole number, got '" +
                          std::string(text) + "'");
-    if (value < min || value > max)
+    // A number too big for an int is out of range too, not "not a number".
+    if (error == std::errc::result_out_of_range || value < min || value > max)
         throw UsageError(std::string(flag) + ": " + std::string(text) + " is out of range (" +
                          std::to_string(min) + " to " + std::to_string(max) + ")");
     return value;
@@ -119,6 +121,10 @@ public:
                 print_usage();
                 return false;
             }
+            if (arg.rfind("--help=", 0) == 0) throw UsageError("--help takes no value");
+            // "-x" is a mistyped option, never a positional; a lone "-" may name stdin.
+            if (arg.size() >= 2 && arg[0] == '-' && arg[1] != '-')
+                throw UsageError("unknown option '" + std::string(arg) + "' (see --help)");
             if (arg.size() < 2 || arg.substr(0, 2) != "--") {
                 if (options.positionals.size() >= max_positionals_)
                     throw UsageError("unexpected argument '" + std::string(arg) + "' (see --help)");
@@ -141,13 +147,17 @@ public:
             Flag* flag = find_flag(name);
             if (!flag) throw UsageError("unknown option '" + std::string(name) + "' (see --help)");
             if (!has_value) {
-                if (i + 1 >= argc)
+                // "--out --quiet" forgot the path: the next word is an option, not a value.
+                // (Negative numbers start with a single "-" and still reach the range check.)
+                if (i + 1 >= argc || is_option_like(argv[i + 1]))
                     throw UsageError(flag->name + ": missing value (expected " + flag->metavar + ")");
                 value = argv[++i];
             }
             flag->apply(flag->name, value);
         }
         if (options.out.empty()) options.out = program_ + ".png";
+        if (options.json == options.out)
+            throw UsageError("--json: same path as --out ('" + options.out + "')");
         return true;
     }
 
@@ -199,6 +209,11 @@ private:
                   o.json = std::string(v);
               }}});
         switches_.insert(switches_.begin(), {"--quiet", "print nothing but errors", &o.quiet});
+    }
+
+    static bool is_option_like(std::string_view word)
+    {
+        return word.size() > 2 && word.substr(0, 2) == "--";
     }
 
     static bool contains(const std::vector<std::string>& list, std::string_view v)

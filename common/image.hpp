@@ -59,8 +59,9 @@ private:
     std::vector<std::uint8_t> rgb_;
 };
 
-// Encodes the PNG in memory first, so nothing touches the disk until the whole file exists.
-inline void write_png(const Image& image, const std::string& path)
+// The PNG file's bytes, encoded in memory, so nothing touches the disk until the whole file
+// exists. `path` only names the file in the error message.
+inline std::string encode_png(const Image& image, const std::string& path)
 {
     std::string png;
     auto append = [](void* context, void* data, int size) {
@@ -70,7 +71,12 @@ inline void write_png(const Image& image, const std::string& path)
     if (!stbi_write_png_to_func(append, &png, image.width(), image.height(), 3,
                                 image.bytes().data(), image.width() * 3))
         throw IoError("cannot encode " + path + " as PNG");
-    write_file_atomically(path, png);
+    return png;
+}
+
+inline void write_png(const Image& image, const std::string& path)
+{
+    write_file_atomically(path, encode_png(image, path));
 }
 
 }  // namespace raystep

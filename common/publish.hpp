@@ -3,6 +3,7 @@
 #pragma once
 
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "common/cli.hpp"
@@ -35,14 +36,18 @@ inline void report_render_time(Report& report, const Timing& timing)
     report.measured("min_ms", "render time, best", timing.min_ms, "ms");
 }
 
-// Writes the image, then the JSON, then prints the report: a failure in either write stops
-// the program before it claims success.
+// Stages the image and the JSON (common/atomic_file.hpp), then puts both in place, then
+// prints the report: a failure in either write stops the program before it claims success,
+// and leaves neither file behind (a new image beside a missing JSON would look like success).
 inline void publish(const Options& options, const Image& image, Report& report)
 {
-    write_png(image, options.out);
+    StagedFile png(options.out, encode_png(image, options.out));
     report.text("image", "image written", options.out + " (" +
                                               size_text(image.width(), image.height()) + ")");
-    if (!options.json.empty()) report.write_json(options.json);
+    std::optional<StagedFile> json;
+    if (!options.json.empty()) json.emplace(options.json, report.json());
+    png.commit();
+    if (json) json->commit();
     if (!options.quiet) report.print(std::cout);
 }
 

@@ -16,9 +16,26 @@ target_link_libraries(docsync PRIVATE raystep_warnings)
 set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake --)
 
-# ---- Every chapter program: runs small and writes a valid PNG and JSON; bad input gets one
-# line on stderr and exit 2; an output it cannot write gets exit 1 and no file; the image in
-# docs/images is what it draws now.
+# ---- The bad inputs every program is tried with: one line each in bad_inputs.txt, which
+# docs/robustness.md shows as a table (docsync builds it from the same file).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.txt)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.txt bad_input_lines REGEX "^[a-z]")
+set(bad_input_names "")
+foreach(line IN LISTS bad_input_lines)
+  if(NOT line MATCHES "^([a-z_]+) \\| [^|]+ \\| ([^ |]+) \\| ([0-9]+) \\| ([^|]+) \\| (.+)$")
+    message(FATAL_ERROR "tests/bad_inputs.txt: cannot read line: ${line}")
+  endif()
+  set(name ${CMAKE_MATCH_1})
+  list(APPEND bad_input_names ${name})
+  set(bad_${name}_setup ${CMAKE_MATCH_2})
+  set(bad_${name}_exit ${CMAKE_MATCH_3})
+  string(STRIP "${CMAKE_MATCH_4}" bad_${name}_args)  # split by bad_input.cmake
+  set(bad_${name}_message "${CMAKE_MATCH_5}")
+endforeach()
+
+# ---- Every chapter program: runs small and writes a valid PNG and JSON; every bad input
+# gets its one line on stderr and its exit code, and leaves nothing behind; the same command
+# draws the same bytes; the image in docs/images is what it draws now.
 foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
   set(program $<TARGET_FILE:${chapter}>)
   add_test(NAME ${chapter}.writes_png_and_json
@@ -27,17 +44,20 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
   add_test(NAME ${chapter}.help
            COMMAND ${CMAKE_COMMAND} -D EXIT=0 -D STDOUT=^usage: -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${program} --help)
-  add_test(NAME ${chapter}.unknown_flag
-           COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=^${chapter}: error: unknown option '--bogus'"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${program} --bogus)
-  add_test(NAME ${chapter}.bad_size
-           COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=--size: expected WxH"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${program} --size 640x48O)
-  add_test(NAME ${chapter}.unwritable_output
-           COMMAND ${CMAKE_COMMAND} -D EXIT=1 -D STDERR_LINES=1 "-D STDERR=cannot write"
-                   -D ABSENT=${scratch}/missing-folder
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake --
-                   ${program} --size 8x8 --out ${scratch}/missing-folder/x.png)
+  foreach(name IN LISTS bad_input_names)
+    add_test(NAME ${chapter}.bad.${name}
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
+                     -D WORKDIR=${scratch}/${chapter}.bad/${name} -D EXIT=${bad_${name}_exit}
+                     "-D ARGS=${bad_${name}_args}" "-D MESSAGE=${bad_${name}_message}"
+                     -D SETUP=${bad_${name}_setup}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.cmake)
+    set_tests_properties(${chapter}.bad.${name} PROPERTIES LABELS bad_input
+                         SKIP_REGULAR_EXPRESSION "SKIP: ")
+  endforeach()
+  add_test(NAME ${chapter}.deterministic
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
+                   -D DIR=${scratch}/${chapter}.deterministic
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/deterministic.cmake)
   add_test(NAME ${chapter}.image_matches_docs
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
                    -D DIR=${scratch}/${chapter}.image -D DOCS_IMAGES=${PROJECT_SOURCE_DIR}/docs/images

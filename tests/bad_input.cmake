@@ -1,0 +1,85 @@
+# One line of tests/bad_inputs.txt, tried on one program:
+#   cmake -D PROGRAM=path -D NAME=chapter -D WORKDIR=dir -D EXIT=N -D "ARGS=a b"
+#         -D "MESSAGE=PROGRAM: error: ..." -D SETUP=setup -P bad_input.cmake
+# Passes when the program exits EXIT with nothing on stdout and exactly MESSAGE (PROGRAM
+# replaced by NAME) as its one line on stderr, and WORKDIR holds nothing but the setup.
+file(REMOVE_RECURSE ${WORKDIR})
+file(MAKE_DIRECTORY ${WORKDIR})
+string(REPLACE "PROGRAM" "${NAME}" expected "${MESSAGE}")
+separate_arguments(args UNIX_COMMAND "${ARGS}")
+
+set(keep "")        # what the setup made: the only things allowed in WORKDIR afterwards
+set(earlier "")     # an image that must stay byte-identical
+set(prefix "")      # a wrapper around the command (a file size limit)
+string(REPLACE "," ";" setup_items "${SETUP}")
+foreach(item IN LISTS setup_items)
+  if(item STREQUAL "-")
+    continue()
+  elseif(item MATCHES "^file:(.+)$")
+    file(WRITE ${WORKDIR}/${CMAKE_MATCH_1} "a regular file, not a folder\n")
+    list(APPEND keep ${CMAKE_MATCH_1})
+  elseif(item MATCHES "^readonly:(.+)$")
+    execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(uid STREQUAL "0")
+      # tests/CMakeLists.txt marks this output as a skip (SKIP_REGULAR_EXPRESSION).
+      message("SKIP: running as root, which writes into a read-only folder anyway; "
+              "out_under_a_file tests a folder that cannot be written instead")
+      return()
+    endif()
+    file(MAKE_DIRECTORY ${WORKDIR}/${CMAKE_MATCH_1})
+    file(CHMOD ${WORKDIR}/${CMAKE_MATCH_1} DIRECTORY_PERMISSIONS OWNER_READ OWNER_EXECUTE)
+    list(APPEND keep ${CMAKE_MATCH_1})
+  elseif(item MATCHES "^earlier:(.+)$")
+    set(earlier ${CMAKE_MATCH_1})
+    execute_process(COMMAND ${PROGRAM} --size 8x8 --out ${earlier} --quiet
+                    WORKING_DIRECTORY ${WORKDIR} RESULT_VARIABLE code)
+    if(NOT code EQUAL 0)
+      message(FATAL_ERROR "could not draw the earlier image ${earlier}")
+    endif()
+    file(SHA256 ${WORKDIR}/${earlier} earlier_hash)
+    list(APPEND keep ${earlier})
+  elseif(item MATCHES "^fsize:([0-9]+)$")
+    # SIGXFSZ ignored (an ignored signal stays ignored across exec), so a write past the limit
+    # fails with EFBIG instead of killing the program.
+    # (Newlines, not semicolons, between the shell's commands: a ";" would split the list.)
+    set(prefix /bin/sh -c "trap '' XFSZ\nulimit -f ${CMAKE_MATCH_1}\nexec \"$0\" \"$@\"")
+  else()
+    message(FATAL_ERROR "unknown setup '${item}'")
+  endif()
+endforeach()
+
+execute_process(COMMAND ${prefix} ${PROGRAM} ${args} WORKING_DIRECTORY ${WORKDIR}
+                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+
+set(shown "${NAME} ${ARGS}")
+set(problems "")
+if(NOT "${code}" STREQUAL "${EXIT}")
+  string(APPEND problems "exit code ${code}, expected ${EXIT}\n")
+endif()
+if(NOT out STREQUAL "")
+  string(APPEND problems "stdout is not empty\n")
+endif()
+if(NOT err STREQUAL "${expected}\n")
+  string(APPEND problems "stderr is not the one line\n  ${expected}\n")
+endif()
+file(GLOB_RECURSE left LIST_DIRECTORIES true RELATIVE ${WORKDIR} ${WORKDIR}/*)
+list(REMOVE_ITEM left ${keep})
+if(left)
+  string(APPEND problems "left behind: ${left}\n")
+endif()
+if(earlier)
+  file(SHA256 ${WORKDIR}/${earlier} hash)
+  if(NOT hash STREQUAL earlier_hash)
+    string(APPEND problems "the earlier ${earlier} changed\n")
+  endif()
+endif()
+if("${ARGS}" MATCHES "/dev/full")
+  execute_process(COMMAND test -c /dev/full RESULT_VARIABLE not_device)
+  if(not_device)
+    string(APPEND problems "/dev/full is no longer a character device\n")
+  endif()
+endif()
+if(problems)
+  message(FATAL_ERROR "${shown}\n${problems}--- stdout:\n${out}--- stderr:\n${err}")
+endif()
+message(STATUS "${shown}: exit ${code}, ${err}")
