@@ -28,7 +28,7 @@ namespace detail {
 
 [[noreturn]] inline void cannot_write(const std::string& path, int error)
 {
-    throw IoError("cannot write " + path + ": " + std::strerror(error));
+    throw IoError("cannot write " + printable(path) + ": " + std::strerror(error));
 }
 
 // Writes all of `bytes` to `fd`, retrying short writes; returns 0 or the errno that stopped it.
@@ -53,7 +53,7 @@ inline void write_in_place(const std::string& path, std::string_view bytes, mode
 {
     if (S_ISDIR(mode)) cannot_write(path, EISDIR);
     if (!S_ISCHR(mode) && !S_ISFIFO(mode))
-        throw IoError("cannot write " + path + ": not a regular file, a device or a pipe");
+        throw IoError("cannot write " + printable(path) + ": not a regular file, a device or a pipe");
     const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
     if (fd < 0) cannot_write(path, errno);
     const int error = write_all(fd, bytes);

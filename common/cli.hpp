@@ -40,10 +40,10 @@ inline int parse_int(std::string_view flag, std::string_view text, int min, int 
     const bool all_digits_used = !text.empty() && end == text.data() + text.size();
     if (!all_digits_used || (error != std::errc() && error != std::errc::result_out_of_range))
         throw UsageError(std::string(flag) + ": expected a whole number, got '" +
-                         std::string(text) + "'");
+                         printable(text) + "'");
     // A number too big for an int is out of range too, not "not a number".
     if (error == std::errc::result_out_of_range || value < min || value > max)
-        throw UsageError(std::string(flag) + ": " + std::string(text) + " is out of range (" +
+        throw UsageError(std::string(flag) + ": " + printable(text) + " is out of range (" +
                          std::to_string(min) + " to " + std::to_string(max) + ")");
     return value;
 }
@@ -53,17 +53,17 @@ inline void parse_size(std::string_view text, int& width, int& height)
 {
     const std::size_t x = text.find('x');
     if (x == std::string_view::npos)
-        throw UsageError("--size: expected WxH (e.g. 640x480), got '" + std::string(text) + "'");
+        throw UsageError("--size: expected WxH (e.g. 640x480), got '" + printable(text) + "'");
     const std::string flag = "--size";
     try {
         width = parse_int(flag, text.substr(0, x), 1, kMaxSide);
         height = parse_int(flag, text.substr(x + 1), 1, kMaxSide);
     } catch (const UsageError&) {
         throw UsageError("--size: expected WxH with each side 1 to " + std::to_string(kMaxSide) +
-                         ", got '" + std::string(text) + "'");
+                         ", got '" + printable(text) + "'");
     }
     if (std::int64_t{width} * height > kMaxPixels)
-        throw UsageError("--size: " + std::string(text) + " is more than " +
+        throw UsageError("--size: " + printable(text) + " is more than " +
                          std::to_string(kMaxPixels) + " pixels");
 }
 
@@ -91,7 +91,7 @@ public:
                               if (!choices.empty() && !contains(choices, v)) {
                                   std::string list;
                                   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-                                  throw UsageError(flag + ": '" + std::string(v) +
+                                  throw UsageError(flag + ": '" + printable(v) +
                                                    "' is not one of " + list);
                               }
                               if (v.empty()) throw UsageError(flag + ": empty value");
@@ -124,10 +124,10 @@ public:
             if (arg.rfind("--help=", 0) == 0) throw UsageError("--help takes no value");
             // "-x" is a mistyped option, never a positional; a lone "-" may name stdin.
             if (arg.size() >= 2 && arg[0] == '-' && arg[1] != '-')
-                throw UsageError("unknown option '" + std::string(arg) + "' (see --help)");
+                throw UsageError("unknown option '" + printable(arg) + "' (see --help)");
             if (arg.size() < 2 || arg.substr(0, 2) != "--") {
                 if (options.positionals.size() >= max_positionals_)
-                    throw UsageError("unexpected argument '" + std::string(arg) + "' (see --help)");
+                    throw UsageError("unexpected argument '" + printable(arg) + "' (see --help)");
                 options.positionals.emplace_back(arg);
                 continue;
             }
@@ -140,12 +140,12 @@ public:
                 has_value = true;
             }
             if (Switch* s = find_switch(name)) {
-                if (has_value) throw UsageError(std::string(name) + " takes no value");
+                if (has_value) throw UsageError(printable(name) + " takes no value");
                 *s->target = true;
                 continue;
             }
             Flag* flag = find_flag(name);
-            if (!flag) throw UsageError("unknown option '" + std::string(name) + "' (see --help)");
+            if (!flag) throw UsageError("unknown option '" + printable(name) + "' (see --help)");
             if (!has_value) {
                 // "--out --quiet" forgot the path: the next word is an option, not a value.
                 // (Negative numbers start with a single "-" and still reach the range check.)
@@ -157,7 +157,7 @@ public:
         }
         if (options.out.empty()) options.out = program_ + ".png";
         if (options.json == options.out)
-            throw UsageError("--json: same path as --out ('" + options.out + "')");
+            throw UsageError("--json: same path as --out ('" + printable(options.out) + "')");
         return true;
     }
 

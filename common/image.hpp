@@ -70,7 +70,7 @@ inline std::string encode_png(const Image& image, const std::string& path)
     };
     if (!stbi_write_png_to_func(append, &png, image.width(), image.height(), 3,
                                 image.bytes().data(), image.width() * 3))
-        throw IoError("cannot encode " + path + " as PNG");
+        throw IoError("cannot encode " + printable(path) + " as PNG");
     return png;
 }
 

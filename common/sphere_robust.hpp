@@ -29,12 +29,17 @@ std::optional<T> intersect_robust(const vec3_t<T>& origin, const vec3_t<T>& dire
     const T b_half = glm::dot(f, direction);          // b' = b / 2
     const vec3_t<T> f_perp = f - (b_half / a) * direction;  // f minus its part along d
     const T r2 = radius * radius;
-    const T discriminant = a * (r2 - glm::dot(f_perp, f_perp));  // = b'^2 - a c, kept exact-ish
+    const T half_chord2 = r2 - glm::dot(f_perp, f_perp);  // (half the chord's length)^2
+    const T discriminant = a * half_chord2;  // = b'^2 - a c, kept exact-ish
     if (discriminant < T(0)) return std::nullopt;
+    // The product overflows where neither factor does (|d| r > 2^64 in float): then take the
+    // square root factor by factor, or q would be infinite and c / q a false hit at t = 0.
+    const T root = std::isfinite(discriminant) ? std::sqrt(discriminant)
+                                               : std::sqrt(a) * std::sqrt(half_chord2);
 
     // sign(0) must be +1 here: std::copysign keeps the sign of -0 too, which is harmless
     // since then b' = 0 and q is just -sqrt(discriminant).
-    const T q = -(b_half + std::copysign(std::sqrt(discriminant), b_half));
+    const T q = -(b_half + std::copysign(root, b_half));
     if (q == T(0)) return std::nullopt;  // tangent at t = 0: the origin grazes the surface
     const T c = glm::dot(f, f) - r2;
     const T t0 = c / q;

@@ -77,3 +77,13 @@ add_custom_target(docs
   DEPENDS docsync ${RAYSTEP_CHAPTERS}
   COMMENT "Refreshing the code and reports quoted in docs/ and README.md"
   VERBATIM USES_TERMINAL)
+
+# ---- Fuzz targets (libFuzzer: clang only). Preset "fuzz" turns this on; tests/fuzz/run.sh runs them.
+option(RAYSTEP_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(RAYSTEP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "raystep: RAYSTEP_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with CXX=clang++ or use the preset 'fuzz'")
+  endif()
+  add_subdirectory(fuzz)
+endif()

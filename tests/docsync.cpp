@@ -10,6 +10,10 @@
 //   ```text
 //   ...what `02_closest_hit --frames 5` prints...
 //   ```
+// and
+//   <!-- bad-inputs: tests/bad_inputs.txt 02_closest_hit -->
+//   | what is tried | command | exit | the one line on stderr |
+//   ...one row per line of the file (the list the bad-input tests run), up to a blank line...
 // --check fails (exit 1) when a quoted block differs from its region, when a printed block
 // differs from what the program prints now (numbers after a "~", the report's mark for a
 // measured time, are not compared), or when a relative link points to a missing file.
@@ -115,6 +119,25 @@ bool same_output(const std::vector<std::string>& a, const std::vector<std::strin
     return true;
 }
 
+// The Markdown table of tests/bad_inputs.txt (its format is described in that file), with
+// PROGRAM replaced by `program`.
+std::vector<std::string> bad_input_table(const fs::path& file, const std::string& program)
+{
+    std::vector<std::string> rows{"| what is tried | command | exit | the one line on stderr |",
+                                  "|---|---|---|---|"};
+    static const std::regex entry(R"(^([a-z_]+) \| ([^|]+) \| ([^ |]+) \| ([0-9]+) \| ([^|]+) \| (.+)$)");
+    for (const std::string& line : read_lines(file)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::smatch m;
+        if (!std::regex_match(line, m, entry))
+            throw std::runtime_error(file.string() + ": cannot read line: " + line);
+        const std::string message = std::regex_replace(m[6].str(), std::regex("PROGRAM"), program);
+        rows.push_back("| " + m[2].str() + " | `" + program + " " + trim(m[5].str()) + "` | " +
+                       m[4].str() + " | `" + message + "` |");
+    }
+    return rows;
+}
+
 // Processes one Markdown file; returns the number of problems found (--check).
 int process(const Settings& s, const fs::path& md)
 {
@@ -123,6 +146,7 @@ int process(const Settings& s, const fs::path& md)
     int problems = 0;
     static const std::regex quote_marker(R"(^<!-- quote: (\S+)#(\S+) -->$)");
     static const std::regex output_marker(R"(^<!-- output: (.+) -->$)");
+    static const std::regex table_marker(R"(^<!-- bad-inputs: (\S+) (\S+) -->$)");
     static const std::regex link(R"(\]\(([^)#\s]+)(#[^)]*)?\))");
     const std::string where = fs::relative(md, s.root).string();
 
@@ -140,6 +164,23 @@ int process(const Settings& s, const fs::path& md)
         std::smatch m;
         std::vector<std::string> wanted;
         std::string what;
+        if (std::regex_match(line, m, table_marker)) {
+            // A Markdown table is not fenced: it runs to the next blank line.
+            wanted = bad_input_table(s.root / m[1].str(), m[2].str());
+            std::size_t end = i + 1;
+            while (end < lines.size() && !trim(lines[end]).empty()) ++end;
+            const std::vector<std::string> present(lines.begin() + static_cast<long>(i) + 1,
+                                                   lines.begin() + static_cast<long>(end));
+            if (present != wanted && !s.update) {
+                std::cerr << where << ":" << i + 1 << ": table of " << m[1].str()
+                          << " is out of date (run: cmake --build --preset release --target docs)\n";
+                ++problems;
+            }
+            const std::vector<std::string>& keep = s.update ? wanted : present;
+            result.insert(result.end(), keep.begin(), keep.end());
+            i = end - 1;
+            continue;
+        }
         if (std::regex_match(line, m, quote_marker)) {
             what = "quote of " + m[1].str() + "#" + m[2].str();
             wanted = region(s.root / m[1].str(), m[2].str());

@@ -1,0 +1,85 @@
+// libFuzzer target: the command-line parser (common/cli.hpp).
+// Bytes -> an argv (words split at NUL bytes; the first byte picks whether positionals are
+// allowed). Properties: parse() returns or throws UsageError, nothing else; every message is
+// one non-empty line; a successful parse leaves every option within its stated limits.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "common/cli.hpp"
+
+namespace {
+
+[[noreturn]] void fail(const char* what, const std::string& detail)
+{
+    std::cerr << "fuzz_cli: " << what << ": " << detail << "\n";
+    std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+    if (size == 0) return 0;
+    static const bool silenced = [] {
+        std::cout.setstate(std::ios::failbit);  // --help prints the usage: not wanted here
+        return true;
+    }();
+    (void)silenced;
+
+    const bool positionals = (data[0] & 1) != 0;
+    std::vector<std::string> words{"fuzzed"};
+    std::string word;
+    for (std::size_t i = 1; i < size; ++i) {
+        if (data[i] == 0) {
+            words.push_back(word);
+            word.clear();
+        } else {
+            word += static_cast<char>(data[i]);
+        }
+    }
+    words.push_back(word);
+    if (words.size() > 64) return 0;
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+
+    raystep::CommandLine cli("fuzzed", "a program with the flags chapters add");
+    int count = 3;
+    std::string mode = "fast";
+    bool verbose = false;
+    cli.add_int("--count", &count, -5, 5, "a number in a range that includes negatives");
+    cli.add_string("--mode", &mode, "MODE", "one of two", {"fast", "slow"});
+    cli.add_switch("--verbose", &verbose, "a switch");
+    if (positionals) cli.allow_positionals("[cases FILE]", 2);
+
+    raystep::Options options;
+    try {
+        if (!cli.parse(static_cast<int>(words.size()), argv.data(), options)) return 0;  // --help
+    } catch (const raystep::UsageError& e) {
+        const std::string message = e.what();
+        if (message.empty()) fail("empty message", "");
+        if (message.find('\n') != std::string::npos || message.find('\r') != std::string::npos)
+            fail("message is more than one line", message);
+        return 0;
+    }
+    // Anything else thrown escapes and libFuzzer reports it as a crash.
+    if (options.width < 1 || options.width > raystep::kMaxSide || options.height < 1 ||
+        options.height > raystep::kMaxSide ||
+        std::int64_t{options.width} * options.height > raystep::kMaxPixels)
+        fail("size out of limits", std::to_string(options.width) + "x" + std::to_string(options.height));
+    if (options.frames < 1 || options.frames > raystep::kMaxFrames)
+        fail("frames out of limits", std::to_string(options.frames));
+    if (options.out.empty()) fail("empty --out", "");
+    if (options.json == options.out) fail("--json same as --out", options.out);
+    if (count < -5 || count > 5) fail("--count out of range", std::to_string(count));
+    if (mode != "fast" && mode != "slow") fail("--mode not a choice", mode);
+    if (!positionals && !options.positionals.empty()) fail("positional accepted", options.positionals[0]);
+    if (options.positionals.size() > 2) fail("too many positionals", "");
+    for (const std::string& p : options.positionals)
+        if (p.size() >= 2 && p[0] == '-') fail("an option taken as a positional", p);
+    return 0;
+}

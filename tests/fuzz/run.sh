@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Runs the fuzz targets for a bounded time each, from build/fuzz (preset "fuzz", clang).
+#   tests/fuzz/run.sh TARGET SECONDS      one target (fuzz_intersect, fuzz_cli)
+#   tests/fuzz/run.sh all SECONDS         every target, SECONDS each
+# Each target keeps its corpus in build/fuzz/corpus/TARGET (so runs build on each other) and
+# writes any crashing input to build/fuzz/findings/. Prints one summary line per target:
+# executions, corpus size, and whether it found anything (exit 1 if it did).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+targets=(fuzz_intersect fuzz_cli)
+[ $# -eq 2 ] || { echo "usage: tests/fuzz/run.sh TARGET|all SECONDS" >&2; exit 2; }
+[[ "$2" =~ ^[0-9]+$ ]] && [ "$2" -gt 0 ] || { echo "run.sh: SECONDS must be a positive whole number" >&2; exit 2; }
+if [ "$1" = all ]; then selected=("${targets[@]}"); else selected=("$1"); fi
+
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j2
+status=0
+for target in "${selected[@]}"; do
+    binary=build/fuzz/fuzz/$target
+    [ -x "$binary" ] || { echo "run.sh: no fuzz target '$target' (have: ${targets[*]})" >&2; exit 2; }
+    corpus=build/fuzz/corpus/$target
+    findings=build/fuzz/findings
+    log=build/fuzz/$target.log
+    mkdir -p "$corpus" "$findings"
+    set +e
+    "$binary" -max_total_time="$2" -max_len=256 -timeout=10 -rss_limit_mb=1024 -print_final_stats=1 \
+        -artifact_prefix="$findings/$target-" "$corpus" >"$log" 2>&1
+    code=$?
+    set -e
+    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+    size=$(find "$corpus" -type f | wc -l)
+    if [ "$code" -eq 0 ]; then
+        echo "$target: ${runs:-?} executions in $2 s, corpus $size inputs, no findings"
+        grep "^tally" "$log" || true
+    else
+        echo "$target: FOUND a problem after ${runs:-?} executions (exit $code); see $log and $findings/"
+        grep -m3 -E "fuzz_|ERROR|runtime error" "$log" || true
+        status=1
+    fi
+done
+exit $status
