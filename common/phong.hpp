@@ -38,7 +38,11 @@ inline vec3 diffuse_and_specular(const Material& m, const vec3& intensity, const
 inline vec3 phong(const Material& m, const PointLight& light, const vec3& point,
                   const vec3& normal, const vec3& to_eye)
 {
-    const vec3 to_light = glm::normalize(light.position - point);
+    const vec3 offset = light.position - point;
+    // A light exactly at the point has no direction (normalize would give NaN): it adds
+    // nothing, like a light behind the surface.
+    if (!(glm::dot(offset, offset) > 0.0f)) return ambient_term(m);
+    const vec3 to_light = glm::normalize(offset);
     return ambient_term(m) + diffuse_and_specular(m, light.intensity, to_light, normal, to_eye);
 }
 

@@ -15,8 +15,16 @@ namespace raystep {
 
 inline std::string describe(const vec3& v)
 {
-    return "(" + Report::format(v.x, 6) + ", " + Report::format(v.y, 6) + ", " +
-           Report::format(v.z, 6) + ")";
+    // Appended piece by piece: g++ 12 at -O3 warns (-Wrestrict, a false positive: GCC bug
+    // 105651) on "(" + std::string, which -Werror turns into a failed build.
+    std::string s = "(";
+    s += Report::format(v.x, 6);
+    s += ", ";
+    s += Report::format(v.y, 6);
+    s += ", ";
+    s += Report::format(v.z, 6);
+    s += ")";
+    return s;
 }
 
 inline void require_finite(const vec3& v, const std::string& what)

@@ -29,6 +29,16 @@
 //   - no root within 2 B of tmin (else which root is "first" is decided by rounding).
 // Then both find a hit or both miss, and |t - t_ref| |d| <= 3 B(t_ref): the residual bound
 // divided by the crossing's cos(angle) > 0.43, plus the reference's own negligible error.
+//
+// The algebraic and the geometric forms subtract |f|^2-sized terms to get the squared half
+// chord h^2 (>= 0.19 r^2 when well-conditioned), which costs them about u |f|^2 / h along
+// the ray, i.e. up to 2.3 u |f|^2 / r: within 3 B only while |f| is a few r. So all three
+// must agree (same hit or miss, same 3 B tolerance) when well-conditioned AND |f| <= 8 r,
+// the origin within 8 radii of the centre, AND (|f| + r) |d| <= 2^60, since the algebraic
+// form squares b = 2 f.d and multiplies a by c (in float, past 2^64 that overflows), AND
+// tmin >= 0: the geometric form's early exit (tca < 0 outside the sphere: "moving away")
+// assumes no hit behind the origin is wanted; with tmin < 0 it misses hits in (tmin, 0).
+// Elsewhere only robust is held to 3 B.
 #pragma once
 
 #include <cmath>
@@ -129,7 +139,7 @@ Reference reference(const Input<T>& in)
 // How many inputs reached each property (to show the checks are not vacuous).
 struct Tally {
     std::uint64_t inputs = 0, safe_range = 0, robust_hits_bounded = 0, well_conditioned = 0,
-                  agreed_hits = 0, agreed_misses = 0;
+                  agreed_hits = 0, agreed_misses = 0, all_three_agreed = 0;
 };
 
 // Every property; returns an empty string when all hold, else what failed.
@@ -175,6 +185,21 @@ std::string check(const Input<T>& in, Tally* tally = nullptr)
     } else {
         ++n.agreed_misses;
     }
+
+    const wide f_length = length(widen(in.origin) - widen(in.center));
+    if (f_length > 8 * wide(in.radius) || in.tmin < T(0) ||
+        (f_length + wide(in.radius)) * length(widen(in.direction)) > wide(0x1p60))
+        return "";
+    for (const auto& [name, t] : {std::pair{"geometric", geometric}, std::pair{"algebraic", algebraic}}) {
+        if (t.has_value() != ref.t.has_value())
+            return std::string(name) + (t ? " hit" : " missed") + " but the reference " +
+                   (ref.t ? "hit" : "missed") + " (well-conditioned, |f| <= 8 r)";
+        if (t && std::fabs(wide(*t) - *ref.t) * length(widen(in.direction)) > 3 * bound(in, *ref.t))
+            return std::string(name) + "'s t = " + std::to_string(static_cast<double>(*t)) +
+                   " differs from the reference " + std::to_string(static_cast<double>(*ref.t)) +
+                   " by more than 3 B (well-conditioned, |f| <= 8 r)";
+    }
+    ++n.all_three_agreed;
     return "";
 }
 

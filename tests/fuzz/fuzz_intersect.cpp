@@ -61,14 +61,15 @@ const bool print_tally_at_exit = [] {
             std::fprintf(stderr,
                          "tally %s: inputs %llu, in safe range %llu, robust hits checked against "
                          "the bound %llu, well-conditioned %llu (hits agreeing %llu, misses "
-                         "agreeing %llu)\n",
+                         "agreeing %llu), all three agreeing (|f| <= 8 r) %llu\n",
                          i == 0 ? "float" : "double",
                          static_cast<unsigned long long>(tally[i].inputs),
                          static_cast<unsigned long long>(tally[i].safe_range),
                          static_cast<unsigned long long>(tally[i].robust_hits_bounded),
                          static_cast<unsigned long long>(tally[i].well_conditioned),
                          static_cast<unsigned long long>(tally[i].agreed_hits),
-                         static_cast<unsigned long long>(tally[i].agreed_misses));
+                         static_cast<unsigned long long>(tally[i].agreed_misses),
+                         static_cast<unsigned long long>(tally[i].all_three_agreed));
     });
     return true;
 }();
