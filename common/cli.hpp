@@ -87,7 +87,8 @@ public:
                     std::vector<std::string> choices = {})
     {
         flags_.push_back({std::move(name), std::move(metavar), std::move(help),
-                          [=](const std::string& flag, std::string_view v) {
+                          [target, choices = std::move(choices)](const std::string& flag,
+                                                                 std::string_view v) {
                               if (!choices.empty() && !contains(choices, v)) {
                                   std::string list;
                                   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;

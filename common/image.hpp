@@ -18,7 +18,9 @@ namespace raystep {
 inline std::uint8_t to_byte(float channel)
 {
     const float clamped = channel < 0.0f ? 0.0f : (channel > 1.0f ? 1.0f : channel);
-    return static_cast<std::uint8_t>(clamped * 255.0f + 0.5f);
+    // clamped >= 0, so adding 0.5 and truncating rounds to nearest (the check warns about
+    // negative values, which cannot occur here).
+    return static_cast<std::uint8_t>(clamped * 255.0f + 0.5f);  // NOLINT(bugprone-incorrect-roundings)
 }
 
 class Image {

@@ -7,6 +7,19 @@ target_link_libraries(raystep_tests PRIVATE raystep_common doctest::doctest)
 target_compile_definitions(raystep_tests PRIVATE RAYSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(raystep_tests ADD_LABELS 1)
 
+# ---- Every common/ header compiles on its own (it includes what it uses). One generated
+# source per header, also what clang-tidy and cppcheck read common/ through (tests/analyse.sh).
+file(GLOB common_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/common/*.hpp)
+set(header_sources "")
+foreach(header IN LISTS common_headers)
+  get_filename_component(stem ${header} NAME_WE)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/headers/${stem}.cpp)
+  file(CONFIGURE OUTPUT ${source} CONTENT "#include \"common/${stem}.hpp\"\n")
+  list(APPEND header_sources ${source})
+endforeach()
+add_library(raystep_header_check OBJECT ${header_sources})
+target_link_libraries(raystep_header_check PRIVATE raystep_common)
+
 # ---- Tools the program tests use.
 add_executable(png_tool png_tool.cpp)
 target_link_libraries(png_tool PRIVATE raystep_stb raystep_warnings)
