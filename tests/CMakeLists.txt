@@ -17,7 +17,7 @@ foreach(header IN LISTS common_headers)
   file(CONFIGURE OUTPUT ${source} CONTENT "#include \"common/${stem}.hpp\"\n")
   list(APPEND header_sources ${source})
 endforeach()
-add_library(raystep_header_check OBJECT ${header_sources})
+add_library(raystep_header_check OBJECT EXCLUDE_FROM_ALL ${header_sources})
 target_link_libraries(raystep_header_check PRIVATE raystep_common)
 
 # ---- Tools the program tests use.
