@@ -57,6 +57,11 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
   add_test(NAME ${chapter}.help
            COMMAND ${CMAKE_COMMAND} -D EXIT=0 -D STDOUT=^usage: -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${program} --help)
+  add_test(NAME ${chapter}.report_says_where_size_and_time
+           COMMAND ${CMAKE_COMMAND} -D EXIT=0 -D STDERR_LINES=0 -D WORKDIR=${scratch}
+                   "-D STDOUT=render time, median +~ [0-9.e+-]+ ms.*image written +${chapter}-report.png \\(32x24\\)"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake --
+                   ${program} --size 32x24 --out ${chapter}-report.png)
   foreach(name IN LISTS bad_input_names)
     add_test(NAME ${chapter}.bad.${name}
              COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}

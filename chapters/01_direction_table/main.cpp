@@ -11,6 +11,7 @@
 #include "common/direction_table.hpp"
 #include "common/image.hpp"
 #include "common/program.hpp"
+#include "common/progress.hpp"
 #include "common/publish.hpp"
 #include "common/timing.hpp"
 
@@ -109,7 +110,10 @@ int run(int argc, char** argv)
     const int frames = std::max(kComparisonFrames, options.frames);
     std::vector<double> fetch_ms, compute_ms, shift_ms, multiply_ms;
     const bool seed_width = camera.width == 640;
+    Progress progress(RAYSTEP_CHAPTER, "comparison frame", static_cast<std::uint64_t>(frames),
+                      options.quiet);
     for (int f = 0; f < frames; ++f) {
+        progress.advance();
         fetch_ms.push_back(time_once([&] { fetch_from_table(table, out); }));
         compute_ms.push_back(time_once([&] { compute_on_the_fly(camera, out); }));
         if (seed_width) {
@@ -117,6 +121,7 @@ int run(int argc, char** argv)
             multiply_ms.push_back(time_once([&] { fetch_with_multiply(table, out); }));
         }
     }
+    progress.clear();
     const Timing fetch = summarize(fetch_ms);
     const Timing compute = summarize(compute_ms);
     const TableError error = table_error(table, camera);

@@ -3,6 +3,7 @@
 #include "chapters/02_closest_hit/closest_hit.hpp"
 #include "common/cli.hpp"
 #include "common/program.hpp"
+#include "common/progress.hpp"
 #include "common/publish.hpp"
 #include "common/timing.hpp"
 
@@ -25,10 +26,14 @@ int run(int argc, char** argv)
 
     Image image(camera.width, camera.height);
     Counters counters;
+    Progress progress(RAYSTEP_CHAPTER, "frame", static_cast<std::uint64_t>(options.frames),
+                      options.quiet);
     const Timing timing = time_runs(options.frames, [&] {
         counters = Counters{};  // count one frame, not all of them
         render(scene, camera, table, image, counters);
+        progress.advance();
     });
+    progress.clear();
 
     Report report = start_report(
         RAYSTEP_CHAPTER,
