@@ -43,16 +43,19 @@ TEST_CASE("a sound sphere, material and light pass validation")
 
 TEST_CASE("a sphere with a NaN or infinite centre is rejected, naming it")
 {
+    //! region sphere_centre
     CHECK(message_for(Sphere{{kNaN, 0, 0}, 1.0f}, "sphere 3") ==
           "sphere 3: centre must be finite, got (nan, 0, 0)");
     CHECK(message_for(Sphere{{0, kInf, 0}, 1.0f}, "sphere 3") ==
           "sphere 3: centre must be finite, got (0, inf, 0)");
     CHECK(message_for(Sphere{{0, 0, -kInf}, 1.0f}, "big one") ==
           "big one: centre must be finite, got (0, 0, -inf)");
+    //! endregion
 }
 
 TEST_CASE("a sphere's radius must be positive and finite")
 {
+    //! region sphere_radius
     CHECK(message_for(Sphere{{0, 0, 0}, 0.0f}, "sphere 2") ==
           "sphere 2: radius must be a positive finite number, got 0");
     CHECK(message_for(Sphere{{0, 0, 0}, -5.0f}, "sphere 2") ==
@@ -62,10 +65,12 @@ TEST_CASE("a sphere's radius must be positive and finite")
     CHECK(message_for(Sphere{{0, 0, 0}, kInf}, "sphere 2") ==
           "sphere 2: radius must be a positive finite number, got inf");
     CHECK(message_for(Sphere{{0, 0, 0}, -0.0f}, "sphere 2") != "");
+    //! endregion
 }
 
 TEST_CASE("a material's colour must be finite and not negative")
 {
+    //! region material_colour
     Material m;
     m.colour = vec3(0.5f, -0.1f, 0.5f);
     CHECK(message_for(m, "red ball") == "red ball: colour must not be negative, got (0.5, -0.1, 0.5)");
@@ -73,10 +78,12 @@ TEST_CASE("a material's colour must be finite and not negative")
     CHECK(message_for(m, "red ball") == "red ball: colour must be finite, got (nan, 0.5, 0.5)");
     m.colour = vec3(0.5f, 0.5f, kInf);
     CHECK(message_for(m, "red ball") == "red ball: colour must be finite, got (0.5, 0.5, inf)");
+    //! endregion
 }
 
 TEST_CASE("reflectivity must lie in [0, 1]; the Phong weights must not be negative or NaN")
 {
+    //! region material_weights
     Material m;
     m.reflectivity = 1.5f;
     CHECK(message_for(m, "mirror") == "mirror: reflectivity must be in [0, 1], got 1.5");
@@ -93,14 +100,17 @@ TEST_CASE("reflectivity must lie in [0, 1]; the Phong weights must not be negati
     m = Material{};
     m.ambient = kInf;
     CHECK(message_for(m, "floor") == "floor: ambient must be in [0, 1e+06], got inf");
+    //! endregion
 }
 
 TEST_CASE("a light needs a finite position and a finite, non-negative intensity")
 {
+    //! region light
     CHECK(message_for(PointLight{{kNaN, 0, 0}, vec3(1)}, "light 2") ==
           "light 2: position must be finite, got (nan, 0, 0)");
     CHECK(message_for(PointLight{{0, 0, 0}, vec3(1, -1, 1)}, "light 2") ==
           "light 2: intensity must not be negative, got (1, -1, 1)");
     CHECK(message_for(PointLight{{0, 0, 0}, vec3(1, kInf, 1)}, "light 2") ==
           "light 2: intensity must be finite, got (1, inf, 1)");
+    //! endregion
 }
