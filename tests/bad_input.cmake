@@ -21,10 +21,15 @@ foreach(item IN LISTS setup_items)
   elseif(item MATCHES "^readonly:(.+)$")
     execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
     if(uid STREQUAL "0")
-      # tests/CMakeLists.txt marks this output as a skip (SKIP_REGULAR_EXPRESSION).
-      message("SKIP: running as root, which writes into a read-only folder anyway; "
-              "out_under_a_file tests a folder that cannot be written instead")
-      return()
+      # Root writes into a read-only folder anyway (CI runs as root): run the program as the
+      # unprivileged user "nobody" (setpriv, util-linux), for whom the mode bits count.
+      find_program(SETPRIV setpriv)
+      if(NOT SETPRIV)
+        # tests/CMakeLists.txt marks this output as a skip (SKIP_REGULAR_EXPRESSION).
+        message("SKIP: running as root without setpriv: permissions would not stop the write")
+        return()
+      endif()
+      set(prefix ${SETPRIV} --reuid=65534 --regid=65534 --clear-groups)
     endif()
     file(MAKE_DIRECTORY ${WORKDIR}/${CMAKE_MATCH_1})
     file(CHMOD ${WORKDIR}/${CMAKE_MATCH_1} DIRECTORY_PERMISSIONS OWNER_READ OWNER_EXECUTE)
