@@ -2,7 +2,7 @@
 // write a temporary file beside the target, flush it to disk, then rename it over the target
 // (rename is atomic within one file system on POSIX). A target that is a device or a pipe
 // (/dev/stdout, /dev/full) is written in place instead: renaming over it would replace the
-// device node itself.
+// device node itself; an existing file behind a symbolic link is replaced where it lies.
 //
 // StagedFile splits this in two, for a program that writes several files: first stage each
 // one (everything that can fail for want of space or permission happens here), then commit
@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <string_view>
@@ -71,11 +72,21 @@ public:
     StagedFile(std::string path, std::string_view bytes) : path_(std::move(path))
     {
         struct stat existing {};
-        if (::stat(path_.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
-            detail::write_in_place(path_, bytes, existing.st_mode);
-            return;
+        if (::stat(path_.c_str(), &existing) == 0) {
+            if (!S_ISREG(existing.st_mode)) {
+                detail::write_in_place(path_, bytes, existing.st_mode);
+                return;
+            }
+            // An existing file reached through a symbolic link (/dev/stdout redirected to a
+            // file, a link into another folder): replace the file it points to, beside it,
+            // not the link itself (as root, /dev/stdout would otherwise become a PNG).
+            if (char* real = ::realpath(path_.c_str(), nullptr)) {
+                target_ = real;
+                std::free(real);
+            }
         }
-        std::string pattern = path_ + ".tmp-XXXXXX";
+        if (target_.empty()) target_ = path_;
+        std::string pattern = target_ + ".tmp-XXXXXX";
         std::vector<char> name(pattern.begin(), pattern.end());
         name.push_back('\0');
         const int fd = ::mkstemp(name.data());
@@ -99,7 +110,7 @@ public:
     void commit()
     {
         if (temp_.empty()) return;  // written in place already, or committed
-        if (::rename(temp_.c_str(), path_.c_str()) != 0) {
+        if (::rename(temp_.c_str(), target_.c_str()) != 0) {
             const int error = errno;
             discard();
             detail::cannot_write(path_, error);
@@ -114,7 +125,8 @@ private:
         temp_.clear();
     }
 
-    std::string path_;
+    std::string path_;    // as the user gave it (for messages)
+    std::string target_;  // the file to replace: path_, or where its symbolic links lead
     std::string temp_;  // the staged file not yet renamed; empty when there is none
 };
 

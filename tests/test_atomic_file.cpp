@@ -107,3 +107,17 @@ TEST_CASE("a device is written in place, and /dev/full stays a device")
     REQUIRE(::stat("/dev/null", &st) == 0);
     CHECK(S_ISCHR(st.st_mode));
 }
+
+TEST_CASE("a write through a symbolic link replaces the file it points to, not the link")
+{
+    const fs::path dir = fresh_folder("symlink");
+    fs::create_directories(dir / "real");
+    write_file_atomically((dir / "real" / "a.txt").string(), "old\n");
+    fs::create_symlink(dir / "real" / "a.txt", dir / "link.txt");
+    write_file_atomically((dir / "link.txt").string(), "new\n");
+    CHECK(fs::is_symlink(dir / "link.txt"));
+    CHECK(read(dir / "real" / "a.txt") == "new\n");
+    CHECK(entries(dir) == 2);           // the folder and the link: no temporary file
+    CHECK(entries(dir / "real") == 1);  // the staged file was made beside the real one
+    fs::remove_all(dir);
+}
