@@ -48,6 +48,14 @@ foreach(item IN LISTS setup_items)
     # fails with EFBIG instead of killing the program.
     # (Newlines, not semicolons, between the shell's commands: a ";" would split the list.)
     set(prefix /bin/sh -c "trap '' XFSZ\nulimit -f ${CMAKE_MATCH_1}\nexec \"$0\" \"$@\"")
+  elseif(item MATCHES "^vmem:([0-9]+)$")
+    if(DEFINED ENV{ASAN_OPTIONS})
+      # AddressSanitizer reserves terabytes of address space for its shadow memory, so it
+      # cannot start under a small ulimit -v (the asan test preset sets ASAN_OPTIONS).
+      message("SKIP: under AddressSanitizer, which cannot run with a small ulimit -v")
+      return()
+    endif()
+    set(prefix /bin/sh -c "ulimit -v ${CMAKE_MATCH_1}\nexec \"$0\" \"$@\"")
   else()
     message(FATAL_ERROR "unknown setup '${item}'")
   endif()
