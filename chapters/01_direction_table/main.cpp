@@ -113,13 +113,13 @@ int run(int argc, char** argv)
     Progress progress(RAYSTEP_CHAPTER, "comparison frame", static_cast<std::uint64_t>(frames),
                       options.quiet);
     for (int f = 0; f < frames; ++f) {
-        progress.advance();
         fetch_ms.push_back(time_once([&] { fetch_from_table(table, out); }));
         compute_ms.push_back(time_once([&] { compute_on_the_fly(camera, out); }));
         if (seed_width) {
             shift_ms.push_back(time_once([&] { fetch_with_seed_index(table, out); }));
             multiply_ms.push_back(time_once([&] { fetch_with_multiply(table, out); }));
         }
+        progress.advance();
     }
     progress.clear();
     const Timing fetch = summarize(fetch_ms);
