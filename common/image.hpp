@@ -18,7 +18,9 @@ namespace raystep {
 inline std::uint8_t to_byte(float channel)
 {
     const float clamped = channel < 0.0f ? 0.0f : (channel > 1.0f ? 1.0f : channel);
-    return static_cast<std::uint8_t>(clamped * 255.0f + 0.5f);
+    // clamped >= 0, so adding 0.5 and truncating rounds to nearest (the check warns about
+    // negative values, which cannot occur here).
+    return static_cast<std::uint8_t>(clamped * 255.0f + 0.5f);  // NOLINT(bugprone-incorrect-roundings)
 }
 
 class Image {
@@ -59,8 +61,9 @@ private:
     std::vector<std::uint8_t> rgb_;
 };
 
-// Encodes the PNG in memory first, so nothing touches the disk until the whole file exists.
-inline void write_png(const Image& image, const std::string& path)
+// The PNG file's bytes, encoded in memory, so nothing touches the disk until the whole file
+// exists. `path` only names the file in the error message.
+inline std::string encode_png(const Image& image, const std::string& path)
 {
     std::string png;
     auto append = [](void* context, void* data, int size) {
@@ -69,8 +72,13 @@ inline void write_png(const Image& image, const std::string& path)
     };
     if (!stbi_write_png_to_func(append, &png, image.width(), image.height(), 3,
                                 image.bytes().data(), image.width() * 3))
-        throw IoError("cannot encode " + path + " as PNG");
-    write_file_atomically(path, png);
+        throw IoError("cannot encode " + printable(path) + " as PNG");
+    return png;
+}
+
+inline void write_png(const Image& image, const std::string& path)
+{
+    write_file_atomically(path, encode_png(image, path));
 }
 
 }  // namespace raystep

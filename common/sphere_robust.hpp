@@ -28,12 +28,17 @@ std::optional<T> intersect_robust(const vec3_t<T>& origin, const vec3_t<T>& dire
     const T b_half = glm::dot(f, direction);          // b' = b / 2
     const vec3_t<T> f_perp = f - (b_half / a) * direction;  // f minus its part along d
     const T r2 = radius * radius;
-    const T discriminant = a * (r2 - glm::dot(f_perp, f_perp));  // = b'^2 - a c, kept exact-ish
+    const T half_chord2 = r2 - glm::dot(f_perp, f_perp);  // (half the chord's length)^2
+    const T discriminant = a * half_chord2;  // = b'^2 - a c, kept exact-ish
     if (discriminant < T(0)) return std::nullopt;
+    // The product overflows where neither factor does (|d| r > 2^64 in float): then take the
+    // square root factor by factor, or q would be infinite and c / q a false hit at t = 0.
+    const T root = std::isfinite(discriminant) ? std::sqrt(discriminant)
+                                               : std::sqrt(a) * std::sqrt(half_chord2);
 
     // sign(b'): copysign gives b' = +0 the sign +1 and b' = -0 the sign -1; either is right,
-    // since then q = -(0 +- sqrt(...)) and the two roots are +-sqrt(disc)/a, sorted below.
-    const T q = -(b_half + std::copysign(std::sqrt(discriminant), b_half));
+    // since then q = -(0 +- sqrt(...)) and the two roots are +-root/a, sorted below.
+    const T q = -(b_half + std::copysign(root, b_half));
     // q = 0 only when b' = 0 and the discriminant is 0: the origin on the surface, the ray
     // tangent there; both roots are 0 (c / q would be 0 / 0).
     if (q == T(0)) return first_root_after(T(0), T(0), tmin);

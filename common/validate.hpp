@@ -15,8 +15,8 @@ namespace raystep {
 
 inline std::string describe(const vec3& v)
 {
-    // Appended piece by piece: g++ 12 warns (-Wrestrict, a false positive, GCC bug 105329)
-    // on "literal" + std::string here, which -Werror turns into a failed build.
+    // Appended piece by piece: g++ 12 at -O3 warns (-Wrestrict, a false positive: GCC bug
+    // 105651) on "(" + std::string, which -Werror turns into a failed build.
     std::string s = "(";
     s += Report::format(v.x, 6);
     s += ", ";

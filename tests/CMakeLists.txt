@@ -9,6 +9,19 @@ target_link_libraries(raystep_tests PRIVATE quadmath)
 target_compile_definitions(raystep_tests PRIVATE RAYSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(raystep_tests ADD_LABELS 1)
 
+# ---- Every common/ header compiles on its own (it includes what it uses). One generated
+# source per header, also what clang-tidy and cppcheck read common/ through (tests/analyse.sh).
+file(GLOB common_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/common/*.hpp)
+set(header_sources "")
+foreach(header IN LISTS common_headers)
+  get_filename_component(stem ${header} NAME_WE)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/headers/${stem}.cpp)
+  file(CONFIGURE OUTPUT ${source} CONTENT "#include \"common/${stem}.hpp\"\n")
+  list(APPEND header_sources ${source})
+endforeach()
+add_library(raystep_header_check OBJECT EXCLUDE_FROM_ALL ${header_sources})
+target_link_libraries(raystep_header_check PRIVATE raystep_common)
+
 # ---- Tools the program tests use.
 add_executable(png_tool png_tool.cpp)
 target_link_libraries(png_tool PRIVATE raystep_stb raystep_warnings)
@@ -18,9 +31,26 @@ target_link_libraries(docsync PRIVATE raystep_warnings)
 set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake --)
 
-# ---- Every chapter program: runs small and writes a valid PNG and JSON; bad input gets one
-# line on stderr and exit 2; an output it cannot write gets exit 1 and no file; the image in
-# docs/images is what it draws now.
+# ---- The bad inputs every program is tried with: one line each in bad_inputs.txt, which
+# docs/robustness.md shows as a table (docsync builds it from the same file).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.txt)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.txt bad_input_lines REGEX "^[a-z]")
+set(bad_input_names "")
+foreach(line IN LISTS bad_input_lines)
+  if(NOT line MATCHES "^([a-z_]+) \\| [^|]+ \\| ([^ |]+) \\| ([0-9]+) \\| ([^|]+) \\| (.+)$")
+    message(FATAL_ERROR "tests/bad_inputs.txt: cannot read line: ${line}")
+  endif()
+  set(name ${CMAKE_MATCH_1})
+  list(APPEND bad_input_names ${name})
+  set(bad_${name}_setup ${CMAKE_MATCH_2})
+  set(bad_${name}_exit ${CMAKE_MATCH_3})
+  string(STRIP "${CMAKE_MATCH_4}" bad_${name}_args)  # split by bad_input.cmake
+  set(bad_${name}_message "${CMAKE_MATCH_5}")
+endforeach()
+
+# ---- Every chapter program: runs small and writes a valid PNG and JSON; every bad input
+# gets its one line on stderr and its exit code, and leaves nothing behind; the same command
+# draws the same bytes; the image in docs/images is what it draws now.
 foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
   set(program $<TARGET_FILE:${chapter}>)
   add_test(NAME ${chapter}.writes_png_and_json
@@ -29,17 +59,25 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
   add_test(NAME ${chapter}.help
            COMMAND ${CMAKE_COMMAND} -D EXIT=0 -D STDOUT=^usage: -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${program} --help)
-  add_test(NAME ${chapter}.unknown_flag
-           COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=^${chapter}: error: unknown option '--bogus'"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${program} --bogus)
-  add_test(NAME ${chapter}.bad_size
-           COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=--size: expected WxH"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${program} --size 640x48O)
-  add_test(NAME ${chapter}.unwritable_output
-           COMMAND ${CMAKE_COMMAND} -D EXIT=1 -D STDERR_LINES=1 "-D STDERR=cannot write"
-                   -D ABSENT=${scratch}/missing-folder
+  add_test(NAME ${chapter}.report_says_where_size_and_time
+           COMMAND ${CMAKE_COMMAND} -D EXIT=0 -D STDERR_LINES=0 -D WORKDIR=${scratch}
+                   "-D STDOUT=render time, median +~ [0-9.e+-]+ ms.*image written +${chapter}-report.png \\(32x24\\)"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake --
-                   ${program} --size 8x8 --out ${scratch}/missing-folder/x.png)
+                   ${program} --size 32x24 --out ${chapter}-report.png)
+  foreach(name IN LISTS bad_input_names)
+    add_test(NAME ${chapter}.bad.${name}
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
+                     -D WORKDIR=${scratch}/${chapter}.bad/${name} -D EXIT=${bad_${name}_exit}
+                     "-D ARGS=${bad_${name}_args}" "-D MESSAGE=${bad_${name}_message}"
+                     -D SETUP=${bad_${name}_setup}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.cmake)
+    set_tests_properties(${chapter}.bad.${name} PROPERTIES LABELS bad_input
+                         SKIP_REGULAR_EXPRESSION "SKIP: ")
+  endforeach()
+  add_test(NAME ${chapter}.deterministic
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
+                   -D DIR=${scratch}/${chapter}.deterministic
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/deterministic.cmake)
   add_test(NAME ${chapter}.image_matches_docs
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
                    -D DIR=${scratch}/${chapter}.image -D DOCS_IMAGES=${PROJECT_SOURCE_DIR}/docs/images
@@ -80,3 +118,13 @@ add_test(NAME 03_algebraic_vs_geometric.cases_empty_file
 add_test(NAME 03_algebraic_vs_geometric.cases_without_file
          COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=expected 'cases FILE'"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases)
+
+# ---- Fuzz targets (libFuzzer: clang only). Preset "fuzz" turns this on; tests/fuzz/run.sh runs them.
+option(RAYSTEP_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(RAYSTEP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "raystep: RAYSTEP_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with CXX=clang++ or use the preset 'fuzz'")
+  endif()
+  add_subdirectory(fuzz)
+endif()

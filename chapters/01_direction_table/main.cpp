@@ -11,6 +11,7 @@
 #include "common/direction_table.hpp"
 #include "common/image.hpp"
 #include "common/program.hpp"
+#include "common/progress.hpp"
 #include "common/publish.hpp"
 #include "common/timing.hpp"
 
@@ -109,6 +110,8 @@ int run(int argc, char** argv)
     const int frames = std::max(kComparisonFrames, options.frames);
     std::vector<double> fetch_ms, compute_ms, shift_ms, multiply_ms;
     const bool seed_width = camera.width == 640;
+    Progress progress(RAYSTEP_CHAPTER, "comparison frame", static_cast<std::uint64_t>(frames),
+                      options.quiet);
     for (int f = 0; f < frames; ++f) {
         fetch_ms.push_back(time_once([&] { fetch_from_table(table, out); }));
         compute_ms.push_back(time_once([&] { compute_on_the_fly(camera, out); }));
@@ -116,7 +119,9 @@ int run(int argc, char** argv)
             shift_ms.push_back(time_once([&] { fetch_with_seed_index(table, out); }));
             multiply_ms.push_back(time_once([&] { fetch_with_multiply(table, out); }));
         }
+        progress.advance();
     }
+    progress.clear();
     const Timing fetch = summarize(fetch_ms);
     const Timing compute = summarize(compute_ms);
     const TableError error = table_error(table, camera);
