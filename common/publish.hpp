@@ -3,10 +3,13 @@
 #pragma once
 
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/cli.hpp"
+#include "common/extra_image.hpp"
 #include "common/image.hpp"
 #include "common/report.hpp"
 #include "common/timing.hpp"
@@ -36,17 +39,25 @@ inline void report_render_time(Report& report, const Timing& timing)
     report.measured("min_ms", "render time, best", timing.min_ms, "ms");
 }
 
-// Stages the image and the JSON (common/atomic_file.hpp), then puts both in place, then
-// prints the report: a failure in either write stops the program before it claims success,
-// and leaves neither file behind (a new image beside a missing JSON would look like success).
-inline void publish(const Options& options, const Image& image, Report& report)
+// Stages the image, the extra files and the JSON (common/atomic_file.hpp), then puts them all
+// in place, then prints the report: a failure in any write stops the program before it claims
+// success, and leaves none of them behind (a new image beside a missing JSON would look like
+// success). The main image is staged first, so an unwritable --out is the error reported.
+inline void publish(const Options& options, const Image& image, Report& report,
+                    const std::vector<ExtraFile>& extras = {})
 {
     StagedFile png(options.out, encode_png(image, options.out));
     report.text("image", "image written", options.out + " (" +
                                               size_text(image.width(), image.height()) + ")");
+    std::vector<std::unique_ptr<StagedFile>> staged;
+    for (const ExtraFile& extra : extras) {
+        staged.push_back(std::make_unique<StagedFile>(extra.path, extra.bytes));
+        report.text("", "also written", extra.path);
+    }
     std::optional<StagedFile> json;
     if (!options.json.empty()) json.emplace(options.json, report.json());
     png.commit();
+    for (auto& file : staged) file->commit();
     if (json) json->commit();
     if (!options.quiet) report.print(std::cout);
 }

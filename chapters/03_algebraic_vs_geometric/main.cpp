@@ -26,13 +26,6 @@ namespace {
 constexpr int kTimedPasses = 9;  // ns per call: the median of 9 passes of ~20,000 calls
 
 // DIR/NAME.png -> DIR/NAME-<what>.<extension>
-std::string beside(const std::string& out, const std::string& what, const std::string& extension)
-{
-    std::string stem = out;
-    if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".png") == 0) stem.resize(stem.size() - 4);
-    return stem + "-" + what + "." + extension;
-}
-
 std::string format(const char* pattern, double value)
 {
     char buffer[64];
@@ -143,20 +136,20 @@ int run(int argc, char** argv)
     const DirectionTable table(camera);
     const FlatScene scene = chapter02_scene();
     const SceneAnswers answers = scene_reference(camera, table, scene);
+    std::vector<ExtraFile> extras;  // written with the main image by publish()
     std::vector<double> worst(kMethodCount);
     std::vector<std::uint64_t> wrong(kMethodCount);
     for (int m = 0; m < kMethodCount; ++m) {
         const std::string name(kMethodNames[static_cast<std::size_t>(m)]);
-        write_png(scene_image(m, camera, table, scene), beside(options.out, "scene-" + name, "png"));
-        write_png(heat_image(m, camera, table, scene, answers, worst[static_cast<std::size_t>(m)],
-                             wrong[static_cast<std::size_t>(m)]),
-                  beside(options.out, "heat-" + name, "png"));
+        extras.push_back(extra_png(options.out, "scene-" + name, scene_image(m, camera, table, scene)));
+        extras.push_back(extra_png(options.out, "heat-" + name,
+                                   heat_image(m, camera, table, scene, answers,
+                                              worst[static_cast<std::size_t>(m)],
+                                              wrong[static_cast<std::size_t>(m)])));
     }
     const Image stiff = stiff_image(options.width, options.height);
-    const std::string tsv = beside(options.out, "table", "tsv");
-    const std::string svg = beside(options.out, "plot", "svg");
-    write_file_atomically(tsv, table_tsv(rows));
-    write_file_atomically(svg, error_time_svg(rows, families));
+    extras.push_back({extra_image_path(options.out, "table", "tsv"), table_tsv(rows)});
+    extras.push_back({extra_image_path(options.out, "plot", "svg"), error_time_svg(rows, families)});
 
     // The frame time the chapter reports: the chapter-02 scene with the robust form in float.
     Counters counters;
@@ -195,9 +188,7 @@ int run(int argc, char** argv)
     report.measured("robust_ns", "robust float, scene rays", robust_ns, "ns per call");
     report.measured("geometric_ns", "geometric float, scene rays", geometric_ns, "ns per call");
     report.measured("robust_vs_geometric", "robust / geometric, float", robust_ns / geometric_ns, "x");
-    report.text("table", "table written", tsv);
-    report.text("plot", "plot written", svg);
-    publish(options, stiff, report);
+    publish(options, stiff, report, extras);
     if (!options.quiet && family != "none") std::cout << '\n' << table_text(rows, family);
     return 0;
 }

@@ -36,8 +36,6 @@ int run(int argc, char** argv)
     Image linear(camera.width, camera.height);
     Counters linear_counters;
     render_shaded(scene, camera, table, linear, linear_counters, Encoding::linear);
-    const std::string linear_path = extra_image_path(options.out, "linear");
-    write_png(linear, linear_path);
 
     Report report = start_report(
         RAYSTEP_CHAPTER,
@@ -53,9 +51,7 @@ int run(int argc, char** argv)
         report.count("byte_linear_" + key, label + ": byte as it is", to_byte(v));
         report.count("byte_srgb_" + key, label + ": byte in sRGB", to_byte(encode_srgb(v)));
     }
-    report.text("linear_image", "linear image written",
-                linear_path + " (" + size_text(linear.width(), linear.height()) + ")");
-    publish(options, image, report);
+    publish(options, image, report, {extra_png(options.out, "linear", linear)});
     return 0;
 }
 

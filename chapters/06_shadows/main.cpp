@@ -101,8 +101,6 @@ int run(int argc, char** argv)
     Image acne(camera.width, camera.height);
     Counters acne_counters;
     render_shadowed(scene, camera, table, acne, acne_counters, ShadowOrigin::naive);
-    const std::string acne_path = extra_image_path(options.out, "acne");
-    write_png(acne, acne_path);
 
     Report report = start_report(
         RAYSTEP_CHAPTER,
@@ -122,8 +120,6 @@ int run(int argc, char** argv)
     const OffsetRange offsets = frame_offsets(scene, camera, table);
     report.number("offset_smallest", "origin offset, smallest", offsets.smallest, "units", 3);
     report.number("offset_largest", "origin offset, largest", offsets.largest, "units", 3);
-    report.text("acne_image", "acne image written",
-                acne_path + " (" + size_text(acne.width(), acne.height()) + ")");
 
     // Spawned rays: spheres of radius r with centres 100 r from the origin, a scene scaled up
     // or down as a whole. A fixed epsilon suits one scale; the error-bound offset suits all.
@@ -144,7 +140,7 @@ int run(int argc, char** argv)
         report.text(key + "_offset_missed", tag + "blockers missed, offset",
                     percent(s.offset_missed, s.blockers));
     }
-    publish(options, image, report);
+    publish(options, image, report, {extra_png(options.out, "acne", acne)});
     return 0;
 }
 
