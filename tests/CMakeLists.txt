@@ -104,11 +104,18 @@ set(ch03 $<TARGET_FILE:03_algebraic_vs_geometric>)
 set(ch03_examples ${PROJECT_SOURCE_DIR}/chapters/03_algebraic_vs_geometric)
 add_test(NAME 03_algebraic_vs_geometric.cases_example
          COMMAND ${CMAKE_COMMAND} -D EXIT=0
-                 "-D STDOUT=^case.method.precision.hit.t.3.algebraic.float.hit.4.*5.robust.double.miss.nan.*12.reference.binary128.miss.nan"
+                 "-D STDOUT=^case.method.precision.hit.t.3.algebraic.float.hit.4.*5.robust.double.miss.nan.*11.reference.binary128.miss.nan"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${ch03_examples}/examples.cases)
 add_test(NAME 03_algebraic_vs_geometric.cases_bad_line
          COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=bad.cases: line 4: '0,5' is not a number"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${ch03_examples}/bad.cases)
+add_test(NAME 03_algebraic_vs_geometric.cases_special_refused
+         COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=special.cases: line 6: 'nan' is not a finite float"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${ch03_examples}/special.cases)
+add_test(NAME 03_algebraic_vs_geometric.cases_special_allowed
+         COMMAND ${CMAKE_COMMAND} -D EXIT=0
+                 "-D STDOUT=^case[^\n]*\n(6[^\n]*miss[^\n]*\n)+(7[^\n]*miss[^\n]*\n)+(8[^\n]*float[^\n]*miss[^\n]*\n)+.*8.reference.binary128.hit.9.99"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} --special cases ${ch03_examples}/special.cases)
 add_test(NAME 03_algebraic_vs_geometric.cases_missing_file
          COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=cannot read cases file"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${scratch}/no-such.cases)

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <istream>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,7 +30,9 @@ struct Case {
 
 namespace detail {
 
-inline double parse_number(std::string_view word, int line)
+// Without `allow_special`, a number must be finite and fit a float (|x| <= 3.4e38): a NaN, an
+// infinity or a huge value in a learner's file is far more often a typo than a question.
+inline double parse_number(std::string_view word, int line, bool allow_special)
 {
     double value = 0.0;
     const char* end = word.data() + word.size();
@@ -41,15 +45,19 @@ inline double parse_number(std::string_view word, int line)
     if (error != std::errc() || stop != end)
         throw UsageError("line " + std::to_string(line) + ": '" + std::string(word) +
                          "' is not a number");
+    if (!allow_special && !(std::fabs(value) <= double(std::numeric_limits<float>::max())))
+        throw UsageError("line " + std::to_string(line) + ": '" + std::string(word) +
+                         "' is not a finite float (NaN, infinity and |x| > 3.4e38 need --special)");
     return value;
 }
 
 }  // namespace detail
 
 // Each line: ox oy oz dx dy dz cx cy cz r [tmin]; '#' starts a comment; blank lines are
-// skipped. NaN and infinity ("nan", "inf") are accepted: they are cases worth trying.
+// skipped. NaN, infinity and values too large for a float are errors unless `allow_special`
+// (--special): then they are cases worth trying.
 //! region read_cases
-inline std::vector<Case> read_cases(std::istream& in)
+inline std::vector<Case> read_cases(std::istream& in, bool allow_special = false)
 {
     std::vector<Case> cases;
     std::string text;
@@ -65,7 +73,7 @@ inline std::vector<Case> read_cases(std::istream& in)
             if (numbers.size() == 11)
                 throw UsageError("line " + std::to_string(line) +
                                  ": more than 11 numbers (ox oy oz dx dy dz cx cy cz r [tmin])");
-            numbers.push_back(detail::parse_number(rest.substr(0, end), line));
+            numbers.push_back(detail::parse_number(rest.substr(0, end), line, allow_special));
             rest.remove_prefix(end);
         }
         if (numbers.empty()) continue;
@@ -88,13 +96,13 @@ inline std::vector<Case> read_cases(std::istream& in)
 //! endregion
 
 // A missing or unreadable file, or one without a single case, is the user's to fix (exit 2).
-inline std::vector<Case> read_cases_file(const std::string& path)
+inline std::vector<Case> read_cases_file(const std::string& path, bool allow_special = false)
 {
     std::ifstream in(path);
     if (!in) throw UsageError("cannot read cases file '" + path + "'");
     std::vector<Case> cases;
     try {
-        cases = read_cases(in);
+        cases = read_cases(in, allow_special);
     } catch (const UsageError& e) {
         throw UsageError(path + ": " + e.what());
     } catch (const IoError& e) {

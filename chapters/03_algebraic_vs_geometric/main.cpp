@@ -47,9 +47,9 @@ void print_method_rows(std::string& out, const Case& c, const char* precision)
     }
 }
 
-int run_cases(const std::string& path)
+int run_cases(const std::string& path, bool allow_special)
 {
-    const std::vector<Case> cases = read_cases_file(path);
+    const std::vector<Case> cases = read_cases_file(path, allow_special);
     std::string out = "case\tmethod\tprecision\thit\tt\n";
     for (const Case& c : cases) {
         print_method_rows<float>(out, c, "float");
@@ -117,12 +117,15 @@ int run(int argc, char** argv)
         choices.emplace_back(name);
     cli.add_string("--family", &family, "NAME",
                    "print the table for one case family only (all, none, or a family name)", choices);
+    bool special = false;
+    cli.add_switch("--special", &special,
+                   "cases mode: accept NaN, infinity and values too large for a float");
     cli.allow_positionals("[cases FILE]", 2);
     if (!cli.parse(argc, argv, options)) return 0;
     if (!options.positionals.empty()) {
         if (options.positionals[0] != "cases" || options.positionals.size() != 2)
             throw UsageError("expected 'cases FILE', got '" + options.positionals[0] + "' (see --help)");
-        return run_cases(options.positionals[1]);
+        return run_cases(options.positionals[1], special);
     }
 
     // The lab: every family, every method, both precisions.
