@@ -1,0 +1,528 @@
+// Chapter 08: the fast path. Sixteen rays at a time against spheres stored as structure of
+// arrays, the robust intersection in SIMD, the square root skipped when no lane can hit, the
+// direction table for primary rays, rows spread over std::threads, and a kernel chosen from
+// the scene (shadows only with lights, reflections only with mirrors, a BVH only above the
+// crossover). Shading is the scalar contract code (shading.hpp), lane by lane, so an image
+// matches the scalar reference (reference.hpp). docs/08-fast.md walks through this file.
+#pragma once
+
+#include <pthread.h>
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "chapters/08_fast/bvh.hpp"
+#include "chapters/08_fast/scenes.hpp"
+#include "chapters/08_fast/shading.hpp"
+#include "chapters/08_fast/simd.hpp"
+#include "common/camera.hpp"
+#include "common/counters.hpp"
+#include "common/image.hpp"
+
+namespace raystep::fast {
+
+using simd::floatv;
+using simd::kLanes;
+using simd::maskv;
+
+// Measured on random scenes with `08_fast --accel brute|bvh` (docs/08-fast.md, "The BVH"):
+// below this many spheres brute force is faster.
+inline constexpr int kBvhCrossover = 48;
+
+// ---- The scene as the kernels read it: structure of arrays.
+//! region soa
+struct SphereSoA {
+    std::vector<float> cx, cy, cz, radius;
+    std::vector<int> index;  // which scene sphere (the BVH stores them in leaf order)
+
+    void push(const Sphere& s, int i)
+    {
+        cx.push_back(s.center.x);
+        cy.push_back(s.center.y);
+        cz.push_back(s.center.z);
+        radius.push_back(s.radius);
+        index.push_back(i);
+    }
+    int size() const { return static_cast<int>(cx.size()); }
+};
+//! endregion
+
+// ---- Sixteen rays.
+struct Packet {
+    floatv ox, oy, oz, dx, dy, dz;
+    floatv a;          // d.d, per ray
+    maskv valid;       // the ray has a usable direction (robust intersection's first test)
+    floatv ix, iy, iz; // 1/d, with zero components nudged (box tests)
+
+    void finish()
+    {
+        a = (dx * dx + dy * dy) + dz * dz;  // glm::dot's order, so the bits match
+        valid = (a > 0.0f) & simd::is_finite(a);
+        const floatv tiny = simd::splat(1e-30f);
+        ix = 1.0f / simd::select(dx == 0.0f, tiny, dx);
+        iy = 1.0f / simd::select(dy == 0.0f, tiny, dy);
+        iz = 1.0f / simd::select(dz == 0.0f, tiny, dz);
+    }
+};
+
+struct LaneHits {
+    maskv hit;
+    floatv t;
+};
+
+// The robust intersection (common/sphere_robust.hpp) for 16 rays and one sphere, the same
+// operations in the same order, so each lane's t has the scalar function's bits.
+//! region intersect_lanes
+template <bool kSkipSqrt>
+inline LaneHits intersect_lanes(const Packet& p, float cx, float cy, float cz, float radius,
+                                maskv live)
+{
+    const floatv fx = p.ox - cx, fy = p.oy - cy, fz = p.oz - cz;
+    const floatv b_half = (fx * p.dx + fy * p.dy) + fz * p.dz;
+    const floatv s = b_half / p.a;
+    const floatv px = fx - s * p.dx, py = fy - s * p.dy, pz = fz - s * p.dz;
+    const float r2 = radius * radius;
+    const floatv discriminant = p.a * (r2 - ((px * px + py * py) + pz * pz));
+    const maskv can_hit = live & p.valid & (discriminant >= 0.0f);
+    if (kSkipSqrt && !simd::any(can_hit)) return {can_hit, discriminant};  // no lane: no sqrt
+
+    const floatv q = -(b_half + simd::copysign(simd::sqrt(discriminant), b_half));
+    const floatv c = ((fx * fx + fy * fy) + fz * fz) - r2;
+    const floatv t0 = c / q;
+    const floatv t1 = q / p.a;
+    const floatv t_near = simd::std_min(t0, t1), t_far = simd::std_max(t0, t1);
+    const maskv near_ok = (t_near > 0.0f) & simd::is_finite(t_near);
+    const maskv far_ok = (t_far > 0.0f) & simd::is_finite(t_far);
+    return {can_hit & (q != 0.0f) & (near_ok | far_ok), simd::select(near_ok, t_near, t_far)};
+}
+//! endregion
+
+// The slab test for a node's box: which live lanes enter it before `t_max`.
+inline maskv enters_box(const Packet& p, const BvhNode& n, floatv t_max, maskv live)
+{
+    const floatv x0 = (n.lo.x - p.ox) * p.ix, x1 = (n.hi.x - p.ox) * p.ix;
+    const floatv y0 = (n.lo.y - p.oy) * p.iy, y1 = (n.hi.y - p.oy) * p.iy;
+    const floatv z0 = (n.lo.z - p.oz) * p.iz, z1 = (n.hi.z - p.oz) * p.iz;
+    using simd::std_max, simd::std_min;
+    const floatv t_in = std_max(std_max(std_min(x0, x1), std_min(y0, y1)), std_min(z0, z1));
+    const floatv t_out = std_min(std_min(std_max(x0, x1), std_max(y0, y1)), std_max(z0, z1));
+    return live & (t_in <= t_out) & (t_out >= 0.0f) & (t_in <= t_max);
+}
+
+// ---- What a kernel leaves out, decided from the scene before rendering.
+struct Kernel {
+    bool shadows = true;      // the scene has lights
+    bool reflections = true;  // some material reflects, and max_depth > 0
+    bool bvh = false;         // more spheres than kBvhCrossover
+    bool skip_sqrt = true;    // for the docs' step table: off shows what the skip gains
+
+    std::string describe() const
+    {
+        std::string s = bvh ? "BVH" : "brute force";
+        s += shadows ? ", shadows" : ", no shadows";
+        s += reflections ? ", reflections" : ", no reflections";
+        if (!skip_sqrt) s += ", sqrt always";
+        return s;
+    }
+};
+
+enum class Accel { automatic, brute, bvh };
+
+inline Kernel choose_kernel(const SphereScene& scene, Accel accel = Accel::automatic)
+{
+    Kernel k;
+    k.shadows = !scene.lights.empty();
+    k.reflections = scene.max_depth > 0 &&
+                    std::any_of(scene.materials.begin(), scene.materials.end(),
+                                [](const Material& m) { return m.reflectivity > 0.0f; });
+    k.bvh = accel == Accel::bvh ||
+            (accel == Accel::automatic && static_cast<int>(scene.spheres.size()) > kBvhCrossover);
+    return k;
+}
+
+struct Settings {
+    int threads = 0;  // 0: every core
+    bool pin = false; // pin thread i to CPU i (the bench does)
+    Accel accel = Accel::automatic;
+    bool skip_sqrt = true;
+    bool direction_table = true;  // off: normalize each primary direction on the spot
+};
+
+// The direction table (common/direction_table.hpp) as structure of arrays, each row padded to
+// a whole number of packets: three loads give a packet its 16 directions.
+struct DirectionTableSoA {
+    int width = 0, height = 0, stride = 0;
+    std::vector<float> x, y, z;
+
+    explicit DirectionTableSoA(const Camera& camera)
+        : width(camera.width), height(camera.height),
+          stride((camera.width + kLanes - 1) / kLanes * kLanes)
+    {
+        const std::size_t n = static_cast<std::size_t>(stride) * static_cast<std::size_t>(height);
+        x.assign(n, 0.0f);
+        y.assign(n, 0.0f);
+        z.assign(n, 1.0f);
+        for (int j = 0; j < height; ++j)
+            for (int i = 0; i < width; ++i) {
+                const vec3 d = camera.direction(i, j);
+                const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(stride) +
+                                      static_cast<std::size_t>(i);
+                x[k] = d.x;
+                y[k] = d.y;
+                z[k] = d.z;
+            }
+    }
+    std::size_t bytes() const { return 3 * x.size() * sizeof(float); }
+};
+
+// ---- The renderer.
+class Renderer {
+public:
+    Renderer(const SphereScene& scene, const Camera& camera, Settings settings = {})
+        : scene_(scene), camera_(camera), settings_(settings), table_(camera)
+    {
+        kernel_ = choose_kernel(scene, settings.accel);
+        kernel_.skip_sqrt = settings.skip_sqrt;
+        if (kernel_.bvh) {
+            bvh_ = build_bvh(scene.spheres);
+            for (int i : bvh_.order) soa_.push(scene.spheres[static_cast<std::size_t>(i)], i);
+        } else {
+            for (std::size_t i = 0; i < scene.spheres.size(); ++i)
+                soa_.push(scene.spheres[i], static_cast<int>(i));
+        }
+    }
+
+    const Kernel& kernel() const { return kernel_; }
+    const Bvh& bvh() const { return bvh_; }
+    std::size_t table_bytes() const { return table_.bytes(); }
+
+    static int default_threads()
+    {
+        const unsigned n = std::thread::hardware_concurrency();
+        return n == 0 ? 1 : static_cast<int>(n);
+    }
+
+    void render(Image& image, Counters& counters) const
+    {
+        // One function per kernel, chosen once per frame: the inner loops carry no test for
+        // what the scene lacks.
+        const int choice = (kernel_.shadows ? 1 : 0) | (kernel_.reflections ? 2 : 0) |
+                           (kernel_.bvh ? 4 : 0) | (kernel_.skip_sqrt ? 8 : 0);
+        switch (choice) {
+#define RAYSTEP_KERNEL(n) \
+    case n: run<(n & 1) != 0, (n & 2) != 0, (n & 4) != 0, (n & 8) != 0>(image, counters); break;
+            RAYSTEP_KERNEL(0) RAYSTEP_KERNEL(1) RAYSTEP_KERNEL(2) RAYSTEP_KERNEL(3)
+            RAYSTEP_KERNEL(4) RAYSTEP_KERNEL(5) RAYSTEP_KERNEL(6) RAYSTEP_KERNEL(7)
+            RAYSTEP_KERNEL(8) RAYSTEP_KERNEL(9) RAYSTEP_KERNEL(10) RAYSTEP_KERNEL(11)
+            RAYSTEP_KERNEL(12) RAYSTEP_KERNEL(13) RAYSTEP_KERNEL(14) RAYSTEP_KERNEL(15)
+#undef RAYSTEP_KERNEL
+        }
+    }
+
+private:
+    static constexpr int kMaxLevels = 16;  // primary + reflections kept per lane
+
+    template <bool kShadows, bool kMirrors, bool kBvh, bool kSkip>
+    void run(Image& image, Counters& counters) const
+    {
+        const int threads = settings_.threads > 0 ? settings_.threads : default_threads();
+        std::atomic<int> next_row{0};
+        std::vector<Counters> per_thread(static_cast<std::size_t>(threads));
+        // Rows are handed out one at a time; a pixel's colour depends only on its ray, so the
+        // image is the same whichever thread draws which row.
+        auto work = [&](int id) {
+            if (settings_.pin) pin_to_cpu(id);
+            Counters& c = per_thread[static_cast<std::size_t>(id)];
+            for (int y = next_row.fetch_add(1); y < camera_.height; y = next_row.fetch_add(1))
+                for (int x0 = 0; x0 < camera_.width; x0 += kLanes)
+                    trace_packet<kShadows, kMirrors, kBvh, kSkip>(x0, y, image, c);
+        };
+        if (threads == 1) {
+            work(0);
+        } else {
+            std::vector<std::thread> pool;
+            pool.reserve(static_cast<std::size_t>(threads));
+            for (int i = 0; i < threads; ++i) pool.emplace_back(work, i);
+            for (std::thread& t : pool) t.join();
+        }
+        for (const Counters& c : per_thread) {
+            counters.primary_rays += c.primary_rays;
+            counters.shadow_rays += c.shadow_rays;
+            counters.reflection_rays += c.reflection_rays;
+            counters.intersection_tests += c.intersection_tests;
+            counters.hits += c.hits;
+        }
+    }
+
+    static void pin_to_cpu(int id)
+    {
+        const int cpus = default_threads();
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        CPU_SET(static_cast<unsigned>(id % cpus), &set);
+        pthread_setaffinity_np(pthread_self(), sizeof set, &set);  // best effort
+    }
+
+    // ---- The closest hit of each live lane: t and the scene index of the sphere (-1: none).
+    //! region closest_lanes
+    template <bool kBvh, bool kSkip>
+    void closest(const Packet& p, maskv live, floatv& best_t, maskv& best_i, Counters& c) const
+    {
+        best_t = simd::splat(INFINITY);
+        best_i = simd::splat_mask(-1);
+        const int live_lanes = std::popcount(simd::movemask(live));
+        if constexpr (!kBvh) {
+            c.intersection_tests += static_cast<std::uint64_t>(live_lanes) *
+                                    static_cast<std::uint64_t>(soa_.size());
+            for (int i = 0; i < soa_.size(); ++i) {
+                const std::size_t k = static_cast<std::size_t>(i);
+                const LaneHits h = intersect_lanes<kSkip>(p, soa_.cx[k], soa_.cy[k], soa_.cz[k],
+                                                          soa_.radius[k], live);
+                const maskv better = h.hit & (h.t < best_t);  // the first of equal hits stays
+                best_t = simd::select(better, h.t, best_t);
+                best_i = simd::select(better, simd::splat_mask(i), best_i);
+            }
+        } else {
+            traverse(p, live, best_t, c, [&](int k, const LaneHits& h) {
+                // The lowest scene index wins a tie, as in index order: the BVH's image is the
+                // brute force's, bit for bit.
+                const maskv idx = simd::splat_mask(soa_.index[static_cast<std::size_t>(k)]);
+                const maskv better =
+                    h.hit & ((h.t < best_t) | ((h.t == best_t) & (idx < best_i)));
+                best_t = simd::select(better, h.t, best_t);
+                best_i = simd::select(better, idx, best_i);
+                return true;
+            });
+            return;
+        }
+    }
+    //! endregion
+
+    // Depth-first through the BVH, nearer child first (by the first live lane's direction),
+    // skipping every box no live lane enters before its current t_max. `leaf` gets each
+    // tested sphere's lanes and returns false to stop.
+    template <typename Leaf>
+    void traverse(const Packet& p, maskv live, floatv& t_max, Counters& c, Leaf&& leaf) const
+    {
+        int stack[64];
+        int top = 0;
+        stack[top++] = 0;
+        const int lane = std::countr_zero(simd::movemask(live));
+        const float dir[3] = {p.dx[lane], p.dy[lane], p.dz[lane]};
+        while (top > 0) {
+            const BvhNode& n = bvh_.nodes[static_cast<std::size_t>(stack[--top])];
+            const maskv in = enters_box(p, n, t_max, live);
+            if (!simd::any(in)) continue;
+            if (n.count > 0) {
+                c.intersection_tests += static_cast<std::uint64_t>(std::popcount(simd::movemask(in))) *
+                                        static_cast<std::uint64_t>(n.count);
+                for (int k = n.first; k < n.first + n.count; ++k) {
+                    const std::size_t j = static_cast<std::size_t>(k);
+                    const LaneHits h =
+                        intersect_lanes<true>(p, soa_.cx[j], soa_.cy[j], soa_.cz[j], soa_.radius[j], in);
+                    if (!leaf(k, h)) return;
+                }
+                continue;
+            }
+            const int self = static_cast<int>(&n - bvh_.nodes.data());
+            const int left = self + 1, right = n.first;
+            if (dir[n.axis] >= 0.0f) {  // left holds the smaller coordinates: visit it first
+                stack[top++] = right;
+                stack[top++] = left;
+            } else {
+                stack[top++] = left;
+                stack[top++] = right;
+            }
+        }
+    }
+
+    // Which live lanes have a sphere between their origin and `distance`.
+    template <bool kBvh, bool kSkip>
+    maskv occluded(const Packet& p, maskv live, floatv distance, Counters& c) const
+    {
+        maskv blocked = simd::splat_mask(0);
+        if constexpr (!kBvh) {
+            for (int i = 0; i < soa_.size(); ++i) {
+                const maskv open = live & ~blocked;
+                if (!simd::any(open)) break;
+                c.intersection_tests += static_cast<std::uint64_t>(std::popcount(simd::movemask(open)));
+                const std::size_t k = static_cast<std::size_t>(i);
+                const LaneHits h = intersect_lanes<kSkip>(p, soa_.cx[k], soa_.cy[k], soa_.cz[k],
+                                                          soa_.radius[k], open);
+                blocked |= h.hit & (h.t < distance);
+            }
+        } else {
+            floatv t_max = distance;
+            traverse(p, live, t_max, c, [&](int, const LaneHits& h) {
+                blocked |= h.hit & (h.t < distance);
+                t_max = simd::select(blocked, simd::splat(-1.0f), t_max);  // done lanes enter no box
+                return simd::any(live & ~blocked);
+            });
+        }
+        return blocked & live;
+    }
+
+    // ---- One packet of 16 pixels of row y, from x0: primary rays, then per level the
+    // shadow rays and the reflection rays of the lanes still going, then the colours combined
+    // from the deepest level up, exactly as the recursion combines them.
+    //! region trace_packet
+    template <bool kShadows, bool kMirrors, bool kBvh, bool kSkip>
+    void trace_packet(int x0, int y, Image& image, Counters& c) const
+    {
+        Packet p;
+        const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(table_.stride) +
+                                static_cast<std::size_t>(x0);
+        std::uint32_t going = 0;  // lanes whose ray is still being traced
+        for (int l = 0; l < kLanes; ++l) {
+            vec3 d(0.0f, 0.0f, 1.0f);
+            if (x0 + l < camera_.width) {
+                going |= 1u << l;
+                d = settings_.direction_table
+                        ? vec3(table_.x[row + static_cast<std::size_t>(l)],
+                               table_.y[row + static_cast<std::size_t>(l)],
+                               table_.z[row + static_cast<std::size_t>(l)])
+                        : camera_.direction(x0 + l, y);
+            }
+            p.dx[l] = d.x;
+            p.dy[l] = d.y;
+            p.dz[l] = d.z;
+        }
+        p.ox = simd::splat(camera_.eye.x);
+        p.oy = simd::splat(camera_.eye.y);
+        p.oz = simd::splat(camera_.eye.z);
+        c.primary_rays += static_cast<std::uint64_t>(std::popcount(going));
+
+        vec3 local[kMaxLevels][kLanes];
+        float mirror[kMaxLevels][kLanes];
+        int levels[kLanes] = {};
+        float weight[kLanes];
+        for (float& w : weight) w = 1.0f;
+        const int max_depth = std::min(scene_.max_depth, kMaxLevels - 1);
+
+        for (int depth = 0; going != 0; ++depth) {
+            p.finish();
+            const maskv live = lanes_mask(going);
+            floatv best_t;
+            maskv best_i;
+            closest<kBvh, kSkip>(p, live, best_t, best_i, c);
+
+            SurfacePoint s[kLanes];
+            std::uint32_t hit = 0;
+            for (std::uint32_t m = going; m != 0; m &= m - 1) {
+                const int l = std::countr_zero(m);
+                levels[l] = depth + 1;
+                mirror[depth][l] = 0.0f;
+                if (best_i[l] < 0) {
+                    local[depth][l] = scene_.background;
+                    continue;
+                }
+                hit |= 1u << l;
+                const std::size_t i = static_cast<std::size_t>(best_i[l]);
+                s[l] = surface_point(lane_ray(p, l), best_t[l], scene_.spheres[i]);
+                local[depth][l] = ambient_term(scene_.materials[i]);
+            }
+            c.hits += static_cast<std::uint64_t>(std::popcount(hit));
+
+            if constexpr (kShadows) {
+                for (const PointLight& light : scene_.lights) {
+                    Packet shadow;
+                    floatv distance = simd::splat(0.0f);
+                    vec3 to_light[kLanes];
+                    std::uint32_t lit = 0;  // lanes that face the light: they get a shadow ray
+                    for (int l = 0; l < kLanes; ++l) {
+                        vec3 o(0.0f), d(0.0f, 0.0f, 1.0f);
+                        if ((hit >> l) & 1u) {
+                            const ShadowQuery q = shadow_query(s[l], light);
+                            if (q.needs_ray) {
+                                lit |= 1u << l;
+                                o = offset_origin(s[l]);
+                                d = q.to_light;
+                                distance[l] = q.distance;
+                                to_light[l] = q.to_light;
+                            }
+                        }
+                        set_lane(shadow, l, o, d);
+                    }
+                    if (lit == 0) continue;
+                    c.shadow_rays += static_cast<std::uint64_t>(std::popcount(lit));
+                    shadow.finish();
+                    const std::uint32_t blocked =
+                        simd::movemask(occluded<kBvh, kSkip>(shadow, lanes_mask(lit), distance, c));
+                    for (std::uint32_t m = lit & ~blocked; m != 0; m &= m - 1) {
+                        const int l = std::countr_zero(m);
+                        const Material& mat = scene_.materials[static_cast<std::size_t>(best_i[l])];
+                        local[depth][l] += diffuse_and_specular(mat, light.intensity, to_light[l],
+                                                                s[l].normal, s[l].to_eye);
+                    }
+                }
+            }
+
+            going = 0;
+            if constexpr (kMirrors) {
+                Packet next;
+                for (int l = 0; l < kLanes; ++l) {
+                    vec3 o(0.0f), d(0.0f, 0.0f, 1.0f);
+                    if ((hit >> l) & 1u) {
+                        const float r = scene_.materials[static_cast<std::size_t>(best_i[l])].reflectivity;
+                        if (reflects(r, weight[l], depth, max_depth)) {
+                            going |= 1u << l;
+                            mirror[depth][l] = r;
+                            weight[l] *= r;
+                            o = offset_origin(s[l]);
+                            d = reflected_direction(lane_ray(p, l), s[l]);
+                        }
+                    }
+                    set_lane(next, l, o, d);
+                }
+                c.reflection_rays += static_cast<std::uint64_t>(std::popcount(going));
+                p = next;
+            }
+        }
+
+        for (int l = 0; l < kLanes && x0 + l < camera_.width; ++l) {
+            vec3 colour = local[levels[l] - 1][l];
+            for (int d = levels[l] - 2; d >= 0; --d)
+                colour = mix_reflection(local[d][l], mirror[d][l], colour);
+            image.set(x0 + l, y, display_value(colour));
+        }
+    }
+    //! endregion
+
+    static maskv lanes_mask(std::uint32_t bits)
+    {
+        maskv m;
+        for (int l = 0; l < kLanes; ++l) m[l] = ((bits >> l) & 1u) ? -1 : 0;
+        return m;
+    }
+
+    static Ray lane_ray(const Packet& p, int l)
+    {
+        return {{p.ox[l], p.oy[l], p.oz[l]}, {p.dx[l], p.dy[l], p.dz[l]}};
+    }
+
+    static void set_lane(Packet& p, int l, const vec3& o, const vec3& d)
+    {
+        p.ox[l] = o.x;
+        p.oy[l] = o.y;
+        p.oz[l] = o.z;
+        p.dx[l] = d.x;
+        p.dy[l] = d.y;
+        p.dz[l] = d.z;
+    }
+
+    const SphereScene& scene_;
+    Camera camera_;
+    Settings settings_;
+    DirectionTableSoA table_;
+    Kernel kernel_;
+    Bvh bvh_;
+    SphereSoA soa_;
+};
+
+}  // namespace raystep::fast

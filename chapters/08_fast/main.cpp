@@ -1,0 +1,106 @@
+// Chapter 08: the fast renderer. Spheres, point lights and mirrors, 16 rays at a time in SIMD
+// over every core, with the kernel chosen from the scene; `--renderer scalar` runs the scalar
+// reference instead, for the step table in docs/08-fast.md.
+#include <sys/resource.h>
+
+#include "chapters/08_fast/fast.hpp"
+#include "chapters/08_fast/reference.hpp"
+#include "common/cli.hpp"
+#include "common/program.hpp"
+#include "common/publish.hpp"
+#include "common/timing.hpp"
+
+using namespace raystep;
+
+namespace {
+
+double peak_rss_mb()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
+}
+
+int run(int argc, char** argv)
+{
+    CommandLine cli(RAYSTEP_CHAPTER,
+                    "Renders spheres with shadows and reflections, 16 rays at a time on every core.");
+    Options options;
+    std::string scene_name = "bench";
+    std::string renderer = "fast";
+    std::string accel = "auto";
+    int threads = 0;
+    bool sqrt_always = false;
+    bool no_table = false;
+    cli.add_string("--scene", &scene_name, "NAME", "bench (default), random50, random500, random5000",
+                   scene_names());
+    cli.add_int("--threads", &threads, 0, 256, "render threads (default 0: every core)");
+    cli.add_string("--accel", &accel, "KIND",
+                   "auto (default: BVH above " + std::to_string(fast::kBvhCrossover) +
+                       " spheres), brute or bvh",
+                   {"auto", "brute", "bvh"});
+    cli.add_string("--renderer", &renderer, "KIND",
+                   "fast (default) or scalar (the one-ray-at-a-time reference)", {"fast", "scalar"});
+    cli.add_switch("--sqrt-always", &sqrt_always, "do not skip the square root when no lane hits");
+    cli.add_switch("--no-table", &no_table, "normalize each primary direction instead of the table");
+    if (!cli.parse(argc, argv, options)) return 0;
+
+    const SphereScene scene = scene_by_name(scene_name);
+    validate(scene);
+    Camera camera;
+    camera.width = options.width;
+    camera.height = options.height;
+
+    fast::Settings settings;
+    settings.threads = threads;
+    settings.accel = accel == "bvh" ? fast::Accel::bvh
+                                    : (accel == "brute" ? fast::Accel::brute : fast::Accel::automatic);
+    settings.skip_sqrt = !sqrt_always;
+    settings.direction_table = !no_table;
+
+    Image image(camera.width, camera.height);
+    Counters counters;
+    std::string what;
+    Timing timing;
+    if (renderer == "scalar") {
+        const DirectionTable table(camera);
+        what = "scalar reference, 1 thread";
+        timing = time_runs(options.frames, [&] {
+            counters = Counters{};
+            reference::render(scene, camera, table, image, counters);
+        });
+    } else {
+        const fast::Renderer fast_renderer(scene, camera, settings);
+        what = fast_renderer.kernel().describe() + ", " +
+               std::to_string(threads > 0 ? threads : fast::Renderer::default_threads()) +
+               " thread(s)";
+        timing = time_runs(options.frames, [&] {
+            counters = Counters{};
+            fast_renderer.render(image, counters);
+        });
+    }
+
+    Report report = start_report(RAYSTEP_CHAPTER,
+                                 "scene " + scene_name + ", " + std::to_string(scene.spheres.size()) +
+                                     " spheres, " + std::to_string(scene.lights.size()) + " lights",
+                                 options);
+    report.text("renderer", "renderer", what);
+    counters.add_to(report);
+    report_render_time(report, timing);
+    const double rays = static_cast<double>(counters.primary_rays + counters.shadow_rays +
+                                            counters.reflection_rays);
+    report.measured("fps", "frames per second", 1000.0 / timing.median_ms, "");
+    report.measured("mrays_per_s", "rays per second", rays / (timing.median_ms * 1e3), "M");
+    report.measured("ns_per_test", "time per ray-sphere test",
+                    timing.median_ms * 1e6 / static_cast<double>(counters.intersection_tests), "ns");
+    report.measured("peak_rss_mb", "peak resident memory", peak_rss_mb(), "MB");
+    publish(options, image, report);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    return run_program(RAYSTEP_CHAPTER, [&] { return run(argc, argv); });
+}

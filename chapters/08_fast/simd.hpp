@@ -1,0 +1,106 @@
+// The small SIMD wrapper chapter 08 is written against: 16 floats (or 16 int32 masks) in one
+// value, with GCC/clang vector extensions. Why this pick (docs/08-fast.md, "Which SIMD"):
+// g++ 12 and clang++ 14 both compile the same source, arithmetic reads like scalar code,
+// nothing new to install, and on a CPU without 512-bit registers the compiler splits each
+// value into two AVX (or four SSE) registers by itself. The few operations the extensions
+// lack (square root, "any lane set") use an intrinsic when the target has it.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#if defined(__AVX512F__) || defined(__AVX__)
+#include <immintrin.h>
+#endif
+
+namespace raystep::simd {
+
+inline constexpr int kLanes = 16;
+
+typedef float floatv __attribute__((vector_size(4 * kLanes)));
+typedef std::int32_t maskv __attribute__((vector_size(4 * kLanes)));  // lanes are 0 or -1
+
+inline floatv splat(float v)
+{
+    floatv r;
+    for (int i = 0; i < kLanes; ++i) r[i] = v;
+    return r;
+}
+
+inline maskv splat_mask(std::int32_t v)
+{
+    maskv r;
+    for (int i = 0; i < kLanes; ++i) r[i] = v;
+    return r;
+}
+
+inline maskv bits(floatv v)
+{
+    maskv r;
+    std::memcpy(&r, &v, sizeof r);
+    return r;
+}
+
+inline floatv from_bits(maskv v)
+{
+    floatv r;
+    std::memcpy(&r, &v, sizeof r);
+    return r;
+}
+
+// mask ? a : b, lane by lane.
+inline floatv select(maskv mask, floatv a, floatv b)
+{
+    return from_bits((mask & bits(a)) | (~mask & bits(b)));
+}
+
+inline maskv select(maskv mask, maskv a, maskv b)
+{
+    return (mask & a) | (~mask & b);
+}
+
+inline floatv sqrt(floatv v)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<floatv>(_mm512_maskz_sqrt_ps(0xFFFF, reinterpret_cast<__m512>(v)));
+#else
+    floatv r;
+    for (int i = 0; i < kLanes; ++i) r[i] = __builtin_sqrtf(v[i]);
+    return r;
+#endif
+}
+
+// One bit per lane: bit i is set when lane i is set.
+inline std::uint32_t movemask(maskv m)
+{
+#if defined(__AVX512F__)
+    const __m512i v = reinterpret_cast<__m512i>(m);
+    return static_cast<std::uint32_t>(_mm512_test_epi32_mask(v, v));
+#else
+    std::uint32_t r = 0;
+    for (int i = 0; i < kLanes; ++i) r |= (m[i] != 0 ? 1u : 0u) << i;
+    return r;
+#endif
+}
+
+inline bool any(maskv m) { return movemask(m) != 0; }
+
+// copysign(magnitude, sign): the bits of |magnitude| with the sign bit of `sign`.
+inline floatv copysign(floatv magnitude, floatv sign)
+{
+    const maskv sign_bit = splat_mask(static_cast<std::int32_t>(0x80000000u));
+    return from_bits((bits(magnitude) & ~sign_bit) | (bits(sign) & sign_bit));
+}
+
+// Finite (not NaN, not infinite): exponent bits not all ones.
+inline maskv is_finite(floatv v)
+{
+    const maskv exponent = splat_mask(0x7f800000);
+    return (bits(v) & exponent) != exponent;
+}
+
+// std::min / std::max exactly: min(a, b) = b < a ? b : a, max(a, b) = a < b ? b : a.
+inline floatv std_min(floatv a, floatv b) { return select(b < a, b, a); }
+inline floatv std_max(floatv a, floatv b) { return select(a < b, b, a); }
+
+}  // namespace raystep::simd
