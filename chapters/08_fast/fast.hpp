@@ -13,6 +13,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <thread>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "chapters/08_fast/scenes.hpp"
 #include "chapters/08_fast/shading.hpp"
 #include "chapters/08_fast/simd.hpp"
+#include "chapters/08_fast/srgb_bytes.hpp"
 #include "common/camera.hpp"
 #include "common/counters.hpp"
 #include "common/image.hpp"
@@ -75,6 +77,27 @@ struct LaneHits {
     maskv hit;
     floatv t;
 };
+
+// Sixteen 3-vectors, and the few GLM operations the shading uses, each in GLM's own order
+// (glm::dot is (x + y) + z, normalize is v * (1 / sqrt(v.v)), reflect is i - n (n.i) 2), so
+// every lane gets the bits the scalar contract code gets.
+struct V3 {
+    floatv x, y, z;
+};
+inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator*(const V3& a, const V3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+inline V3 operator*(const V3& a, floatv k) { return {a.x * k, a.y * k, a.z * k}; }
+inline V3 operator*(floatv k, const V3& a) { return {k * a.x, k * a.y, k * a.z}; }
+inline V3 operator-(const V3& a) { return {-a.x, -a.y, -a.z}; }
+inline floatv dot(const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
+inline V3 splat(const vec3& v) { return {simd::splat(v.x), simd::splat(v.y), simd::splat(v.z)}; }
+inline V3 select(maskv m, const V3& a, const V3& b)
+{
+    return {simd::select(m, a.x, b.x), simd::select(m, a.y, b.y), simd::select(m, a.z, b.z)};
+}
+inline V3 normalize(const V3& v) { return v * (1.0f / simd::sqrt(dot(v, v))); }
+inline V3 reflect(const V3& i, const V3& n) { return i - n * dot(n, i) * simd::splat(2.0f); }
 
 // The robust intersection (common/sphere_robust.hpp) for 16 rays and one sphere, the same
 // operations in the same order, so each lane's t has the scalar function's bits.
@@ -152,6 +175,7 @@ struct Settings {
     Accel accel = Accel::automatic;
     bool skip_sqrt = true;
     bool direction_table = true;  // off: normalize each primary direction on the spot
+    bool simd_shading = true;     // off: shade lane by lane with the scalar contract code
 };
 
 // The direction table (common/direction_table.hpp) as structure of arrays, each row padded to
@@ -195,6 +219,17 @@ public:
         } else {
             for (std::size_t i = 0; i < scene.spheres.size(); ++i)
                 soa_.push(scene.spheres[i], static_cast<int>(i));
+        }
+        field_stride_ = std::max<std::size_t>(scene.spheres.size(), 1);
+        lane_fields_.assign(static_cast<std::size_t>(Field::count) * field_stride_, 0.0f);
+        for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+            const Sphere& sp = scene.spheres[i];
+            const Material& m = scene.materials[i];
+            const float values[] = {sp.center.x, sp.center.y, sp.center.z, m.colour.r, m.colour.g,
+                                    m.colour.b, m.ambient, m.diffuse, m.specular, m.shininess,
+                                    m.reflectivity};
+            for (std::size_t f = 0; f < std::size(values); ++f)
+                lane_fields_[f * field_stride_ + i] = values[f];
         }
     }
 
@@ -241,7 +276,10 @@ private:
             Counters& c = per_thread[static_cast<std::size_t>(id)];
             for (int y = next_row.fetch_add(1); y < camera_.height; y = next_row.fetch_add(1))
                 for (int x0 = 0; x0 < camera_.width; x0 += kLanes)
-                    trace_packet<kShadows, kMirrors, kBvh, kSkip>(x0, y, image, c);
+                    if (settings_.simd_shading)
+                        shade_packet<kShadows, kMirrors, kBvh, kSkip>(x0, y, image, c);
+                    else
+                        trace_packet<kShadows, kMirrors, kBvh, kSkip>(x0, y, image, c);
         };
         if (threads == 1) {
             work(0);
@@ -489,10 +527,141 @@ private:
             vec3 colour = local[levels[l] - 1][l];
             for (int d = levels[l] - 2; d >= 0; --d)
                 colour = mix_reflection(local[d][l], mirror[d][l], colour);
-            image.set(x0 + l, y, display_value(colour));
+            image.set(x0 + l, y, srgb_.display_value(colour));
         }
     }
     //! endregion
+
+
+    // ---- The same packet with the shading in SIMD as well: hit points, normals, shadow and
+    // reflection rays and the Phong sums for 16 lanes at once; only pow stays per lane.
+    //! region shade_packet
+    template <bool kShadows, bool kMirrors, bool kBvh, bool kSkip>
+    void shade_packet(int x0, int y, Image& image, Counters& c) const
+    {
+        Packet p;
+        const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(table_.stride) +
+                                static_cast<std::size_t>(x0);
+        const int lanes = std::min(kLanes, camera_.width - x0);
+        std::uint32_t going = lanes == kLanes ? 0xffffu : (1u << lanes) - 1u;
+        if (settings_.direction_table) {
+            std::memcpy(&p.dx, &table_.x[row], sizeof p.dx);  // padded rows: always 16 entries
+            std::memcpy(&p.dy, &table_.y[row], sizeof p.dy);
+            std::memcpy(&p.dz, &table_.z[row], sizeof p.dz);
+        } else {
+            for (int l = 0; l < kLanes; ++l) {
+                const vec3 d = x0 + l < camera_.width ? camera_.direction(x0 + l, y) : vec3(0, 0, 1);
+                p.dx[l] = d.x;
+                p.dy[l] = d.y;
+                p.dz[l] = d.z;
+            }
+        }
+        p.ox = simd::splat(camera_.eye.x);
+        p.oy = simd::splat(camera_.eye.y);
+        p.oz = simd::splat(camera_.eye.z);
+        c.primary_rays += static_cast<std::uint64_t>(std::popcount(going));
+
+        V3 local[kMaxLevels];
+        floatv mirror[kMaxLevels];
+        maskv last_level = simd::splat_mask(0);  // per lane: the deepest level it reached
+        floatv weight = simd::splat(1.0f);
+        const int max_depth = std::min(scene_.max_depth, kMaxLevels - 1);
+        const V3 background = splat(scene_.background);
+        int depth = 0;
+        for (; going != 0; ++depth) {
+            p.finish();
+            const maskv live = lanes_mask(going);
+            floatv best_t;
+            maskv best_i;
+            closest<kBvh, kSkip>(p, live, best_t, best_i, c);
+            const maskv hit = live & (best_i >= 0);
+            const std::uint32_t hit_bits = simd::movemask(hit);
+            c.hits += static_cast<std::uint64_t>(std::popcount(hit_bits));
+            last_level = simd::select(live, simd::splat_mask(depth), last_level);
+            mirror[depth] = simd::splat(0.0f);
+
+            // Gather each lane's sphere and material (lanes that missed read sphere 0).
+            const maskv which = simd::select(hit, best_i, simd::splat_mask(0));
+            auto field = [&](Field f) {
+                return simd::gather(&lane_fields_[static_cast<std::size_t>(f) * field_stride_], which);
+            };
+            const V3 centre{field(Field::cx), field(Field::cy), field(Field::cz)};
+            const V3 colour{field(Field::r), field(Field::g), field(Field::b)};
+            const floatv ambient = field(Field::ambient), diffuse = field(Field::diffuse);
+            const floatv specular = field(Field::specular), shininess = field(Field::shininess);
+            const floatv reflectivity = field(Field::reflectivity);
+            const V3 d{p.dx, p.dy, p.dz};
+            const V3 point = V3{p.ox, p.oy, p.oz} + select(hit, d * best_t, V3{});
+            V3 normal = normalize(select(hit, point - centre, V3{simd::splat(1.0f), {}, {}}));
+            normal = select(dot(normal, d) > 0.0f, -normal, normal);
+            const V3 to_eye = -d;
+            const V3 origin = point + simd::splat(kSurfaceOffset) * normal;
+            V3 light_sum = colour * ambient;
+
+            if constexpr (kShadows) {
+                for (const PointLight& light : scene_.lights) {
+                    const V3 towards = splat(light.position) - point;
+                    const floatv distance = simd::sqrt(dot(towards, towards));
+                    const V3 to_light{towards.x / distance, towards.y / distance, towards.z / distance};
+                    const floatv l_dot_n = dot(to_light, normal);
+                    const std::uint32_t lit = simd::movemask(hit & (l_dot_n > 0.0f));
+                    if (lit == 0) continue;
+                    c.shadow_rays += static_cast<std::uint64_t>(std::popcount(lit));
+                    Packet shadow;
+                    shadow.ox = origin.x; shadow.oy = origin.y; shadow.oz = origin.z;
+                    shadow.dx = to_light.x; shadow.dy = to_light.y; shadow.dz = to_light.z;
+                    shadow.finish();
+                    const maskv open =
+                        lanes_mask(lit) & ~occluded<kBvh, kSkip>(shadow, lanes_mask(lit), distance, c);
+                    if (!simd::any(open)) continue;
+                    const V3 intensity = splat(light.intensity);
+                    V3 add = (colour * intensity) * (diffuse * l_dot_n);
+                    const floatv r_dot_e = dot(reflect(-to_light, normal), to_eye);
+                    floatv power = simd::splat(0.0f);
+                    const maskv shiny = open & (r_dot_e > 0.0f);
+                    for (std::uint32_t m = simd::movemask(shiny); m != 0; m &= m - 1) {
+                        const int l = std::countr_zero(m);
+                        power[l] = std::pow(r_dot_e[l], shininess[l]);
+                    }
+                    add = select(shiny, add + intensity * (specular * power), add);
+                    light_sum = select(open, light_sum + add, light_sum);
+                }
+            }
+            local[depth] = select(hit, light_sum, background);
+
+            going = 0;
+            if constexpr (kMirrors) {
+                // reflects() for 16 lanes: r > 0, depth below the limit, path weight kept.
+                const maskv more = hit & (reflectivity > 0.0f) &
+                                   ((weight * reflectivity) >= kMinPathWeight);
+                going = depth < max_depth ? simd::movemask(more) : 0u;
+                if (going != 0) {
+                    const maskv go = lanes_mask(going);
+                    mirror[depth] = simd::select(go, reflectivity, mirror[depth]);
+                    weight = simd::select(go, weight * reflectivity, weight);
+                    const V3 r = reflect(d, normal);
+                    p.ox = origin.x; p.oy = origin.y; p.oz = origin.z;
+                    p.dx = r.x; p.dy = r.y; p.dz = r.z;
+                    c.reflection_rays += static_cast<std::uint64_t>(std::popcount(going));
+                }
+            }
+        }
+
+        // From the deepest level up: (1 - r) local + r (what the reflection saw).
+        V3 colour = local[depth - 1];
+        for (int level = depth - 2; level >= 0; --level) {
+            const maskv deeper = last_level > level;
+            const floatv r = mirror[level];
+            const V3 mixed = (simd::splat(1.0f) - r) * local[level] + r * colour;
+            colour = select(deeper, mixed, local[level]);
+        }
+        for (int l = 0; l < lanes; ++l)
+            image.set(x0 + l, y, srgb_.display_value({colour.x[l], colour.y[l], colour.z[l]}));
+    }
+    //! endregion
+
+    // What shading gathers per lane, one array per field, in scene order.
+    enum class Field { cx, cy, cz, r, g, b, ambient, diffuse, specular, shininess, reflectivity, count };
 
     static maskv lanes_mask(std::uint32_t bits)
     {
@@ -523,6 +692,9 @@ private:
     Kernel kernel_;
     Bvh bvh_;
     SphereSoA soa_;
+    SrgbBytes srgb_;
+    std::vector<float> lane_fields_;  // Field f of sphere i at f * field_stride_ + i
+    std::size_t field_stride_ = 0;
 };
 
 }  // namespace raystep::fast

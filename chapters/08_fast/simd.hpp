@@ -20,18 +20,13 @@ inline constexpr int kLanes = 16;
 typedef float floatv __attribute__((vector_size(4 * kLanes)));
 typedef std::int32_t maskv __attribute__((vector_size(4 * kLanes)));  // lanes are 0 or -1
 
-inline floatv splat(float v)
-{
-    floatv r;
-    for (int i = 0; i < kLanes; ++i) r[i] = v;
-    return r;
-}
+static_assert(kLanes == 16, "splat and gather below are written for 16 lanes");
+
+inline floatv splat(float v) { return floatv{v, v, v, v, v, v, v, v, v, v, v, v, v, v, v, v}; }
 
 inline maskv splat_mask(std::int32_t v)
 {
-    maskv r;
-    for (int i = 0; i < kLanes; ++i) r[i] = v;
-    return r;
+    return maskv{v, v, v, v, v, v, v, v, v, v, v, v, v, v, v, v};
 }
 
 inline maskv bits(floatv v)
@@ -79,6 +74,19 @@ inline std::uint32_t movemask(maskv m)
 #else
     std::uint32_t r = 0;
     for (int i = 0; i < kLanes; ++i) r |= (m[i] != 0 ? 1u : 0u) << i;
+    return r;
+#endif
+}
+
+// base[index[i]] in lane i; every index must be valid.
+inline floatv gather(const float* base, maskv index)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<floatv>(
+        _mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xFFFF, reinterpret_cast<__m512i>(index), base, 4));
+#else
+    floatv r;
+    for (int i = 0; i < kLanes; ++i) r[i] = base[index[i]];
     return r;
 #endif
 }

@@ -1,0 +1,76 @@
+// The last step of every pixel, linear colour -> sRGB -> 8 bits, without a pow per channel.
+// encode_srgb (common/srgb.hpp) followed by the byte rounding is a staircase of 256 steps: this
+// table holds, for each byte k, the smallest linear value that gives at least k, found once by
+// bisection over the float bit patterns of [0, 1] with the very functions every chapter uses.
+// A channel's byte is then the number of steps at or below it: eight comparisons. The test
+// checks the table against the real functions around every step and across [0, 1].
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+#include "common/image.hpp"
+#include "common/srgb.hpp"
+
+namespace raystep {
+
+class SrgbBytes {
+public:
+    SrgbBytes()
+    {
+        step_[0] = -INFINITY;
+        for (int k = 1; k < 256; ++k) {
+            std::uint32_t lo = 0, hi = std::bit_cast<std::uint32_t>(1.0f);  // byte(hi) = 255
+            while (lo < hi) {
+                const std::uint32_t mid = lo + (hi - lo) / 2;
+                if (reference(std::bit_cast<float>(mid)) >= k) hi = mid;
+                else lo = mid + 1;
+            }
+            step_[k] = std::bit_cast<float>(lo);
+        }
+        step_[256] = INFINITY;
+        // first_[b]: the byte of the smallest value in bucket b = [b, b+1) / kBuckets.
+        for (int b = 0; b <= kBuckets; ++b) first_[b] = static_cast<std::uint8_t>(search(static_cast<float>(b) / kBuckets));
+    }
+
+    static int reference(float linear) { return to_byte(encode_srgb(linear)); }
+
+    // What reference() returns, for any finite linear value (clamped like encode_srgb): the
+    // bucket gives the byte at its start, and a bucket holds at most a step or two.
+    int byte(float linear) const
+    {
+        const float c = linear < 0.0f ? 0.0f : (linear > 1.0f ? 1.0f : linear);
+        int k = first_[static_cast<int>(c * static_cast<float>(kBuckets))];
+        while (step_[k + 1] <= c) ++k;
+        return k;
+    }
+
+    // The same by bisection over all 256 steps, for the table's own construction and tests.
+    int search(float linear) const
+    {
+        int k = 0;
+        for (int half = 128; half > 0; half /= 2)
+            if (step_[k + half] <= linear) k += half;
+        return k;
+    }
+
+    float step(int k) const { return step_[k]; }
+
+    // The value Image::set turns back into byte k: k/255 lands within a rounding of k.
+    static float display(int k) { return static_cast<float>(k) / 255.0f; }
+
+    // Image::set's input for a linear colour; NaN stays NaN so Image::set still refuses it.
+    vec3 display_value(const vec3& linear) const
+    {
+        auto one = [&](float c) { return std::isnan(c) ? c : display(byte(c)); };
+        return {one(linear.r), one(linear.g), one(linear.b)};
+    }
+
+private:
+    static constexpr int kBuckets = 4096;
+    float step_[257];
+    std::uint8_t first_[kBuckets + 1];
+};
+
+}  // namespace raystep
