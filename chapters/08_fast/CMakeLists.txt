@@ -8,3 +8,19 @@ target_compile_options(raystep_fast_flags INTERFACE -ffp-contract=off
                        $<$<BOOL:${RAYSTEP_NATIVE}>:-march=native>)
 target_link_libraries(raystep_fast_flags INTERFACE Threads::Threads)
 raystep_add_chapter(08_fast LIBRARIES raystep_fast_flags)
+
+# ---- bench: 08_fast against the scalar reference and Embree 3. Not part of the tutorial's
+# build: configure with -DRAYSTEP_BENCH=ON (preset `bench`) and Debian's libembree-dev.
+option(RAYSTEP_BENCH "Build the bench program (needs Embree 3: apt-get install libembree-dev)" OFF)
+if(RAYSTEP_BENCH)
+  find_package(embree 3 CONFIG QUIET)
+  if(embree_FOUND)
+    add_executable(bench bench/bench.cpp)
+    target_link_libraries(bench PRIVATE raystep_common raystep_fast_flags embree)
+    set_target_properties(bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+    message(STATUS "raystep: building bench with Embree ${embree_VERSION}")
+  else()
+    message(WARNING "raystep: bench not built: Embree 3 not found; install the Debian package "
+                    "'libembree-dev' (sudo apt-get install libembree-dev)")
+  endif()
+endif()

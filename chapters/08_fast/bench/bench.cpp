@@ -1,0 +1,353 @@
+// bench: every chapter-08 scene rendered by the scalar reference, 08_fast at 1 and 2 threads,
+// and Embree 3 (rtcIntersect1 and rtcIntersect16, rtcOccluded for shadows) at 1 and 2 threads,
+// with the same shading. Protocol: one warm-up frame each, then --rounds rounds in which every
+// renderer draws one frame in turn (interleaved, so a slow spell on this shared machine hits
+// them all); threads pinned to CPUs. Prints median and best time, fps, Mrays/s, ns per
+// ray-sphere pair, the ratio to Embree at the same thread count, the share of the FLOP limit
+// and the peak memory; --json PATH writes the same. docs/performance.md holds its latest table.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
+#include "chapters/08_fast/bench/embree_renderer.hpp"
+#include "chapters/08_fast/fast.hpp"
+#include "chapters/08_fast/reference.hpp"
+#include "common/atomic_file.hpp"
+#include "common/cli.hpp"
+#include "common/program.hpp"
+#include "common/report.hpp"
+#include "common/timing.hpp"
+
+using namespace raystep;
+
+namespace {
+
+// FLOPs of one ray-sphere test up to the discriminant's sign (fast.hpp, intersect_lanes): the
+// part every pair must pay. f = o - c: 3; b' = f.d: 5; b'/a: 1; f - (b'/a) d: 6; |f_perp|^2: 5;
+// r^2 - that: 1; times a: 1. A hit adds 10 more (sqrt, q, c = f.f - r^2, two divisions).
+constexpr double kFlopsPerTest = 22.0;
+
+double resident_mb()
+{
+    std::ifstream statm("/proc/self/statm");
+    long pages = 0, resident = 0;
+    statm >> pages >> resident;
+    return static_cast<double>(resident) * 4096.0 / (1024.0 * 1024.0);
+}
+
+double peak_rss_mb()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+double cpu_mhz()
+{
+    std::ifstream info("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(info, line))
+        if (line.rfind("cpu MHz", 0) == 0) return std::stod(line.substr(line.find(':') + 1));
+    return 0.0;
+}
+
+// Peak single-precision rate with `threads` threads, measured: 12 independent chains of
+// 512-bit FMAs per thread (2 FLOPs per lane each), best of 3. Without AVX-512 at compile time,
+// the nominal figure is used instead (see nominal_peak).
+double measured_peak_gflops(int threads)
+{
+#if defined(__AVX512F__)
+    constexpr long kIterations = 4'000'000;
+    auto kernel = [](float seed) {
+        __m512 acc[12];
+        for (int i = 0; i < 12; ++i) acc[i] = _mm512_set1_ps(seed + static_cast<float>(i));
+        const __m512 m = _mm512_set1_ps(0.999999f), a = _mm512_set1_ps(1e-7f);
+        for (long k = 0; k < kIterations; ++k)
+            for (int i = 0; i < 12; ++i) acc[i] = _mm512_fmadd_ps(acc[i], m, a);
+        __m512 sum = acc[0];
+        for (int i = 1; i < 12; ++i) sum = _mm512_add_ps(sum, acc[i]);
+        alignas(64) float lanes[16];
+        _mm512_store_ps(lanes, sum);
+        float total = 0.0f;
+        for (float v : lanes) total += v;
+        return total;
+    };
+    double best = 0.0;
+    for (int round = 0; round < 3; ++round) {
+        std::vector<std::thread> pool;
+        std::vector<float> sink(static_cast<std::size_t>(threads));
+        Stopwatch watch;
+        for (int t = 0; t < threads; ++t)
+            pool.emplace_back([&, t] { sink[static_cast<std::size_t>(t)] = kernel(static_cast<float>(t)); });
+        for (auto& th : pool) th.join();
+        const double seconds = watch.elapsed_ms() / 1000.0;
+        const double flops = static_cast<double>(threads) * kIterations * 12.0 * 16.0 * 2.0;
+        if (sink[0] != 12345.0f) best = std::max(best, flops / seconds / 1e9);
+    }
+    return best;
+#else
+    (void)threads;
+    return 0.0;
+#endif
+}
+
+// What the CPU could do on paper: clock x 16 lanes (AVX-512) or 8 (AVX2) x 2 (an FMA is two
+// FLOPs) x 2 FMA units (assumed: Intel server cores since Skylake-SP have two).
+double nominal_peak_gflops(int threads)
+{
+#if defined(__AVX512F__)
+    const double lanes = 16.0;
+#elif defined(__AVX__)
+    const double lanes = 8.0;
+#else
+    const double lanes = 4.0;
+#endif
+    return threads * cpu_mhz() / 1000.0 * lanes * 2.0 * 2.0;
+}
+
+struct Entry {
+    std::string name;
+    std::string family;  // "scalar", "fast", "embree1", "embree16"
+    int threads;
+    std::function<void(Image&, Counters&)> render;
+    double setup_mb = 0.0;  // resident memory the renderer added when built
+    std::vector<double> times;
+    Counters counters;
+    std::size_t differs = 0;  // pixels that differ from 08_fast's image
+    int worst = 0;
+};
+
+std::vector<std::string> split(const std::string& list)
+{
+    std::vector<std::string> out;
+    std::stringstream ss(list);
+    for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+    return out;
+}
+
+std::string fixed(double v, int decimals)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
+    return buffer;
+}
+
+std::string pad(const std::string& s, std::size_t width, bool left = false)
+{
+    if (s.size() >= width) return s;
+    return left ? s + std::string(width - s.size(), ' ') : std::string(width - s.size(), ' ') + s;
+}
+
+int run(int argc, char** argv)
+{
+    CommandLine cli("bench",
+                    "Times the scalar reference, 08_fast and Embree 3 on the chapter-08 scenes.");
+    Options options;
+    std::string scenes = "bench,random50,random500,random5000";
+    int rounds = 7;
+    int scalar_limit = 600;
+    bool quick = false;
+    cli.add_string("--scenes", &scenes, "LIST", "comma-separated scenes (default: all four)");
+    cli.add_int("--rounds", &rounds, 1, 1000, "timed rounds after the warm-up (default 7)");
+    cli.add_int("--scalar-limit", &scalar_limit, 0, 1000000,
+                "skip the scalar reference above this many spheres (default 600)");
+    cli.add_switch("--quick", &quick, "one round, no warm-up (a smoke run, e.g. in CI)");
+    if (!cli.parse(argc, argv, options)) return 0;
+    if (quick) rounds = 1;
+    const std::vector<std::string> scene_list = split(scenes);
+    for (const std::string& s : scene_list)
+        if (std::find(scene_names().begin(), scene_names().end(), s) == scene_names().end())
+            throw UsageError("--scenes: unknown scene '" + s + "'");
+
+    Camera camera;
+    camera.width = options.width;
+    camera.height = options.height;
+    const int cores = fast::Renderer::default_threads();
+    const int max_threads = std::min(2, cores);
+
+    const double peak1 = quick ? 0.0 : measured_peak_gflops(1);
+    const double peak2 = quick ? 0.0 : measured_peak_gflops(max_threads);
+    const double nominal1 = nominal_peak_gflops(1);
+    auto peak = [&](int threads) {
+        const double measured = threads == 1 ? peak1 : peak2;
+        return measured > 0.0 ? measured : nominal_peak_gflops(threads);
+    };
+
+    std::ostringstream json;
+    json << "{\n  \"program\": \"bench\",\n  \"width\": " << camera.width
+         << ",\n  \"height\": " << camera.height << ",\n  \"rounds\": " << rounds
+         << ",\n  \"flops_per_test\": " << kFlopsPerTest << ",\n  \"cpu_mhz\": " << cpu_mhz()
+         << ",\n  \"peak_gflops_nominal_1_thread\": " << nominal1
+         << ",\n  \"peak_gflops_measured_1_thread\": " << peak1
+         << ",\n  \"peak_gflops_measured_2_threads\": " << peak2 << ",\n  \"scenes\": [";
+
+    std::cout << "bench: " << camera.width << "x" << camera.height << ", " << rounds
+              << " interleaved rounds after a warm-up, threads pinned\n";
+    std::cout << "FLOP limit: " << kFlopsPerTest
+              << " FLOPs per ray-sphere pair (brute force), at a peak of ~ " << fixed(peak(1), 1)
+              << " GFLOP/s (1 thread) and ~ " << fixed(peak(max_threads), 1) << " GFLOP/s ("
+              << max_threads << " threads), " << (peak1 > 0.0 ? "measured with FMA chains" : "nominal")
+              << "; nominal ~ "
+              << fixed(nominal1, 1) << " GFLOP/s per thread at ~ " << fixed(cpu_mhz(), 0)
+              << " MHz\n";
+
+    bool first_scene = true;
+    for (const std::string& name : scene_list) {
+        const SphereScene scene = scene_by_name(name);
+        validate(scene);
+        std::vector<std::unique_ptr<Entry>> entries;
+        double before = resident_mb();
+        auto add = [&](std::string label, std::string family, int threads,
+                       std::function<void(Image&, Counters&)> fn) {
+            auto e = std::make_unique<Entry>();
+            e->name = std::move(label);
+            e->family = std::move(family);
+            e->threads = threads;
+            e->render = std::move(fn);
+            const double now = resident_mb();
+            e->setup_mb = now - before;
+            before = now;
+            entries.push_back(std::move(e));
+        };
+
+        const DirectionTable table(camera);
+        if (static_cast<int>(scene.spheres.size()) <= scalar_limit)
+            add("scalar reference", "scalar", 1, [&](Image& im, Counters& c) {
+                reference::render(scene, camera, table, im, c);
+            });
+        std::vector<std::unique_ptr<fast::Renderer>> fast_renderers;
+        for (int t = 1; t <= max_threads; ++t) {
+            fast::Settings s;
+            s.threads = t;
+            s.pin = true;
+            fast_renderers.push_back(std::make_unique<fast::Renderer>(scene, camera, s));
+            const fast::Renderer* r = fast_renderers.back().get();
+            add("08_fast (" + r->kernel().describe() + ")", "fast", t,
+                [r](Image& im, Counters& c) { r->render(im, c); });
+        }
+        const auto embree = std::make_unique<bench::EmbreeRenderer>(scene, camera);
+        for (int t = 1; t <= max_threads; ++t)
+            add("Embree rtcIntersect1", "embree1", t,
+                [&, t](Image& im, Counters& c) { embree->render1(im, c, t, true); });
+        for (int t = 1; t <= max_threads; ++t)
+            add("Embree rtcIntersect16", "embree16", t,
+                [&, t](Image& im, Counters& c) { embree->render16(im, c, t, true); });
+
+        std::vector<Image> images(entries.size(), Image(camera.width, camera.height));
+        if (!quick)
+            for (std::size_t i = 0; i < entries.size(); ++i) {
+                Counters c;
+                entries[i]->render(images[i], c);
+            }
+        for (int round = 0; round < rounds; ++round)
+            for (std::size_t i = 0; i < entries.size(); ++i) {
+                Counters c;
+                Stopwatch watch;
+                entries[i]->render(images[i], c);
+                entries[i]->times.push_back(watch.elapsed_ms());
+                entries[i]->counters = c;
+            }
+
+        // Which image is the fast renderer's (1 thread), to compare the others with.
+        std::size_t fast_index = 0;
+        for (std::size_t i = 0; i < entries.size(); ++i)
+            if (entries[i]->family == "fast") {
+                fast_index = i;
+                break;
+            }
+        for (std::size_t i = 0; i < entries.size(); ++i) {
+            const auto& a = images[fast_index].bytes();
+            const auto& b = images[i].bytes();
+            for (std::size_t p = 0; p < a.size(); p += 3) {
+                int w = 0;
+                for (int k = 0; k < 3; ++k) w = std::max(w, std::abs(int(a[p + k]) - int(b[p + k])));
+                entries[i]->differs += w > 0 ? 1 : 0;
+                entries[i]->worst = std::max(entries[i]->worst, w);
+            }
+        }
+        auto median_of = [&](const std::string& family, int threads) {
+            for (const auto& e : entries)
+                if (e->family == family && e->threads == threads) return median(e->times);
+            return 0.0;
+        };
+
+        const Counters& fc = entries[fast_index]->counters;
+        const double rays =
+            static_cast<double>(fc.primary_rays + fc.shadow_rays + fc.reflection_rays);
+        const double pairs = rays * static_cast<double>(scene.spheres.size());
+        std::cout << "\nscene " << name << ": " << scene.spheres.size() << " spheres, "
+                  << scene.lights.size() << " lights, " << Report::grouped(static_cast<std::uint64_t>(rays))
+                  << " rays a frame (" << Report::grouped(fc.primary_rays) << " primary, "
+                  << Report::grouped(fc.shadow_rays) << " shadow, "
+                  << Report::grouped(fc.reflection_rays) << " reflection)\n";
+        std::cout << "  " << pad("renderer", 52, true) << pad("thr", 4) << pad("median ms", 11)
+                  << pad("best ms", 10) << pad("fps", 9) << pad("Mrays/s", 10)
+                  << pad("ns/pair", 10) << pad("x rtc1", 9) << pad("x rtc16", 9)
+                  << pad("FLOP lim", 10) << pad("px != fast", 12) << "\n";
+        if (!first_scene) json << ",";
+        first_scene = false;
+        json << "\n    {\"scene\": \"" << name << "\", \"spheres\": " << scene.spheres.size()
+             << ", \"rays\": " << static_cast<std::uint64_t>(rays) << ", \"renderers\": [";
+        for (std::size_t i = 0; i < entries.size(); ++i) {
+            const Entry& e = *entries[i];
+            const double med = median(e.times);
+            const double best = *std::min_element(e.times.begin(), e.times.end());
+            const double fps = 1000.0 / med;
+            const double mrays = rays / (med * 1e3);
+            const double ns_pair = med * 1e6 / pairs;
+            const double x1 = median_of("embree1", e.threads) / med;
+            const double x16 = median_of("embree16", e.threads) / med;
+            const double limit_ms = pairs * kFlopsPerTest / (peak(e.threads) * 1e9) * 1e3;
+            const double share = limit_ms / med;
+            std::cout << "  " << pad(e.name, 52, true) << pad(std::to_string(e.threads), 4)
+                      << pad("~" + fixed(med, 2), 11) << pad("~" + fixed(best, 2), 10)
+                      << pad("~" + fixed(fps, 1), 9) << pad("~" + fixed(mrays, 1), 10)
+                      << pad("~" + fixed(ns_pair, 3), 10) << pad("~" + fixed(x1, 2), 9)
+                      << pad("~" + fixed(x16, 2), 9) << pad("~" + fixed(100.0 * share, 1) + "%", 10)
+                      << pad(std::to_string(e.differs), 12) << "\n";
+            json << (i ? "," : "") << "\n      {\"renderer\": \"" << e.name << "\", \"family\": \""
+                 << e.family << "\", \"threads\": " << e.threads << ", \"median_ms\": " << med
+                 << ", \"min_ms\": " << best << ", \"fps\": " << fps << ", \"mrays_per_s\": " << mrays
+                 << ", \"ns_per_pair\": " << ns_pair << ", \"ratio_to_rtcIntersect1\": " << x1
+                 << ", \"ratio_to_rtcIntersect16\": " << x16 << ", \"flop_limit_ms\": " << limit_ms
+                 << ", \"flop_limit_share\": " << share << ", \"setup_mb\": " << e.setup_mb
+                 << ", \"pixels_differing_from_fast\": " << e.differs
+                 << ", \"largest_difference\": " << e.worst << ", \"times_ms\": [";
+            for (std::size_t k = 0; k < e.times.size(); ++k) json << (k ? ", " : "") << e.times[k];
+            json << "]}";
+        }
+        json << "\n    ]}";
+        std::cout << "  FLOP limit (brute force, " << max_threads << " threads): ~ "
+                  << fixed(pairs * kFlopsPerTest / (peak(max_threads) * 1e9) * 1e3, 3)
+                  << " ms a frame; memory added by building: ";
+        for (std::size_t i = 0; i < entries.size(); ++i)
+            std::cout << (i ? ", " : "") << entries[i]->family << "/" << entries[i]->threads << "t ~ "
+                      << fixed(entries[i]->setup_mb, 1) << " MB";
+        std::cout << "\n";
+    }
+    const double peak_mb = peak_rss_mb();
+    std::cout << "\npeak resident memory of the whole run: ~ " << fixed(peak_mb, 1) << " MB\n";
+    json << "\n  ],\n  \"peak_rss_mb\": " << peak_mb << "\n}\n";
+    if (!options.json.empty()) write_file_atomically(options.json, json.str());
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    return run_program("bench", [&] { return run(argc, argv); });
+}
