@@ -96,8 +96,41 @@ inline V3 select(maskv m, const V3& a, const V3& b)
 {
     return {simd::select(m, a.x, b.x), simd::select(m, a.y, b.y), simd::select(m, a.z, b.z)};
 }
+inline floatv abs(floatv v) { return simd::from_bits(simd::bits(v) & simd::splat_mask(0x7fffffff)); }
+inline V3 abs(const V3& v) { return {abs(v.x), abs(v.y), abs(v.z)}; }
+
+// shading::next_float_up / next_float_down, lane by lane.
+inline floatv next_float_up(floatv v)
+{
+    const floatv v0 = simd::select(v == 0.0f, simd::splat(0.0f), v);
+    const maskv b = simd::bits(v0);
+    const floatv up = simd::from_bits(simd::select(v0 >= 0.0f, b + 1, b - 1));
+    return simd::select(v == INFINITY, v, up);
+}
+inline floatv next_float_down(floatv v)
+{
+    const floatv v0 = simd::select(v == 0.0f, simd::splat(-0.0f), v);
+    const maskv b = simd::bits(v0);
+    const floatv down = simd::from_bits(simd::select(v0 <= 0.0f, b + 1, b - 1));
+    return simd::select(v == -INFINITY, v, down);
+}
+
 inline V3 normalize(const V3& v) { return v * (1.0f / simd::sqrt(dot(v, v))); }
 inline V3 reflect(const V3& i, const V3& n) { return i - n * dot(n, i) * simd::splat(2.0f); }
+
+// shading::offset_origin for 16 lanes.
+inline V3 offset_origin(const V3& p, const V3& error, const V3& n, const V3& w)
+{
+    const floatv d = dot(abs(n), error);
+    V3 offset = d * n;
+    offset = select(dot(w, n) < 0.0f, -offset, offset);
+    const V3 o = p + offset;
+    auto step = [](floatv coordinate, floatv off) {
+        return simd::select(off > 0.0f, next_float_up(coordinate),
+                            simd::select(off < 0.0f, next_float_down(coordinate), coordinate));
+    };
+    return {step(o.x, offset.x), step(o.y, offset.y), step(o.z, offset.z)};
+}
 
 // The robust intersection (common/sphere_robust.hpp) for 16 rays and one sphere, the same
 // operations in the same order, so each lane's t has the scalar function's bits.
@@ -141,7 +174,7 @@ inline maskv enters_box(const Packet& p, const BvhNode& n, floatv t_max, maskv l
 // ---- What a kernel leaves out, decided from the scene before rendering.
 struct Kernel {
     bool shadows = true;      // the scene has lights
-    bool reflections = true;  // some material reflects, and max_depth > 0
+    bool reflections = true;  // some material shading::reflects, and max_depth > 0
     bool bvh = false;         // more spheres than kBvhCrossover
     bool skip_sqrt = true;    // for the docs' step table: off shows what the skip gains
 
@@ -225,7 +258,7 @@ public:
         for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
             const Sphere& sp = scene.spheres[i];
             const Material& m = scene.materials[i];
-            const float values[] = {sp.center.x, sp.center.y, sp.center.z, m.colour.r, m.colour.g,
+            const float values[] = {sp.center.x, sp.center.y, sp.center.z, sp.radius, m.colour.r, m.colour.g,
                                     m.colour.b, m.ambient, m.diffuse, m.specular, m.shininess,
                                     m.reflectivity};
             for (std::size_t f = 0; f < std::size(values); ++f)
@@ -436,8 +469,8 @@ private:
         p.oz = simd::splat(camera_.eye.z);
         c.primary_rays += static_cast<std::uint64_t>(std::popcount(going));
 
-        vec3 local[kMaxLevels][kLanes];
-        float mirror[kMaxLevels][kLanes];
+        vec3 local[kMaxLevels][kLanes];  // what each level keeps of its own light
+        float mirror[kMaxLevels][kLanes];  // k where a reflection ray was traced, else 0
         int levels[kLanes] = {};
         float weight[kLanes];
         for (float& w : weight) w = 1.0f;
@@ -450,7 +483,7 @@ private:
             maskv best_i;
             closest<kBvh, kSkip>(p, live, best_t, best_i, c);
 
-            SurfacePoint s[kLanes];
+            shading::SurfacePoint s[kLanes];
             std::uint32_t hit = 0;
             for (std::uint32_t m = going; m != 0; m &= m - 1) {
                 const int l = std::countr_zero(m);
@@ -462,7 +495,7 @@ private:
                 }
                 hit |= 1u << l;
                 const std::size_t i = static_cast<std::size_t>(best_i[l]);
-                s[l] = surface_point(lane_ray(p, l), best_t[l], scene_.spheres[i]);
+                s[l] = shading::surface_point(lane_ray(p, l), best_t[l], scene_.spheres[i]);
                 local[depth][l] = ambient_term(scene_.materials[i]);
             }
             c.hits += static_cast<std::uint64_t>(std::popcount(hit));
@@ -476,10 +509,10 @@ private:
                     for (int l = 0; l < kLanes; ++l) {
                         vec3 o(0.0f), d(0.0f, 0.0f, 1.0f);
                         if ((hit >> l) & 1u) {
-                            const ShadowQuery q = shadow_query(s[l], light);
+                            const shading::ShadowQuery q = shading::shadow_query(s[l], light);
                             if (q.needs_ray) {
                                 lit |= 1u << l;
-                                o = offset_origin(s[l]);
+                                o = shading::offset_origin(s[l], q.to_light);
                                 d = q.to_light;
                                 distance[l] = q.distance;
                                 to_light[l] = q.to_light;
@@ -501,6 +534,11 @@ private:
                 }
             }
 
+            for (std::uint32_t m = hit; m != 0; m &= m - 1) {
+                const int l = std::countr_zero(m);
+                const float k = scene_.materials[static_cast<std::size_t>(best_i[l])].reflectivity;
+                local[depth][l] = shading::kept_light(local[depth][l], k);
+            }
             going = 0;
             if constexpr (kMirrors) {
                 Packet next;
@@ -508,12 +546,12 @@ private:
                     vec3 o(0.0f), d(0.0f, 0.0f, 1.0f);
                     if ((hit >> l) & 1u) {
                         const float r = scene_.materials[static_cast<std::size_t>(best_i[l])].reflectivity;
-                        if (reflects(r, weight[l], depth, max_depth)) {
+                        if (shading::reflects(r, weight[l], depth, max_depth)) {
                             going |= 1u << l;
                             mirror[depth][l] = r;
                             weight[l] *= r;
-                            o = offset_origin(s[l]);
-                            d = reflected_direction(lane_ray(p, l), s[l]);
+                            d = shading::reflected_direction(lane_ray(p, l), s[l]);
+                            o = shading::offset_origin(s[l], d);
                         }
                     }
                     set_lane(next, l, o, d);
@@ -526,7 +564,7 @@ private:
         for (int l = 0; l < kLanes && x0 + l < camera_.width; ++l) {
             vec3 colour = local[levels[l] - 1][l];
             for (int d = levels[l] - 2; d >= 0; --d)
-                colour = mix_reflection(local[d][l], mirror[d][l], colour);
+                colour = shading::add_reflection(local[d][l], mirror[d][l], colour);
             image.set(x0 + l, y, srgb_.display_value(colour));
         }
     }
@@ -586,16 +624,22 @@ private:
                 return simd::gather(&lane_fields_[static_cast<std::size_t>(f) * field_stride_], which);
             };
             const V3 centre{field(Field::cx), field(Field::cy), field(Field::cz)};
+            const floatv radius = field(Field::radius);
             const V3 colour{field(Field::r), field(Field::g), field(Field::b)};
             const floatv ambient = field(Field::ambient), diffuse = field(Field::diffuse);
             const floatv specular = field(Field::specular), shininess = field(Field::shininess);
             const floatv reflectivity = field(Field::reflectivity);
             const V3 d{p.dx, p.dy, p.dz};
-            const V3 point = V3{p.ox, p.oy, p.oz} + select(hit, d * best_t, V3{});
-            V3 normal = normalize(select(hit, point - centre, V3{simd::splat(1.0f), {}, {}}));
+            // shading::surface_point for 16 lanes: back onto the sphere, with the error bound.
+            V3 offset_from_centre = select(hit, V3{p.ox, p.oy, p.oz} + d * best_t - centre,
+                                           V3{simd::splat(1.0f), {}, {}});
+            offset_from_centre = offset_from_centre * (radius / simd::sqrt(dot(offset_from_centre, offset_from_centre)));
+            const V3 point = centre + offset_from_centre;
+            const V3 error = simd::splat(shading::gamma(5)) * abs(offset_from_centre) +
+                             simd::splat(shading::gamma(1)) * abs(point);
+            V3 normal = normalize(point - centre);
             normal = select(dot(normal, d) > 0.0f, -normal, normal);
             const V3 to_eye = -d;
-            const V3 origin = point + simd::splat(kSurfaceOffset) * normal;
             V3 light_sum = colour * ambient;
 
             if constexpr (kShadows) {
@@ -607,6 +651,7 @@ private:
                     const std::uint32_t lit = simd::movemask(hit & (l_dot_n > 0.0f));
                     if (lit == 0) continue;
                     c.shadow_rays += static_cast<std::uint64_t>(std::popcount(lit));
+                    const V3 origin = offset_origin(point, error, normal, to_light);
                     Packet shadow;
                     shadow.ox = origin.x; shadow.oy = origin.y; shadow.oz = origin.z;
                     shadow.dx = to_light.x; shadow.dy = to_light.y; shadow.dz = to_light.z;
@@ -627,19 +672,23 @@ private:
                     light_sum = select(open, light_sum + add, light_sum);
                 }
             }
+            // shading::kept_light: a mirror keeps (1 - k) of its own light.
+            light_sum = select(reflectivity == 0.0f, light_sum,
+                               (simd::splat(1.0f) - reflectivity) * light_sum);
             local[depth] = select(hit, light_sum, background);
 
             going = 0;
             if constexpr (kMirrors) {
-                // reflects() for 16 lanes: r > 0, depth below the limit, path weight kept.
+                // shading::reflects() for 16 lanes: r > 0, depth below the limit, path weight kept.
                 const maskv more = hit & (reflectivity > 0.0f) &
-                                   ((weight * reflectivity) >= kMinPathWeight);
+                                   ((weight * reflectivity) >= shading::kMinPathWeight);
                 going = depth < max_depth ? simd::movemask(more) : 0u;
                 if (going != 0) {
                     const maskv go = lanes_mask(going);
                     mirror[depth] = simd::select(go, reflectivity, mirror[depth]);
                     weight = simd::select(go, weight * reflectivity, weight);
                     const V3 r = reflect(d, normal);
+                    const V3 origin = offset_origin(point, error, normal, r);
                     p.ox = origin.x; p.oy = origin.y; p.oz = origin.z;
                     p.dx = r.x; p.dy = r.y; p.dz = r.z;
                     c.reflection_rays += static_cast<std::uint64_t>(std::popcount(going));
@@ -647,13 +696,11 @@ private:
             }
         }
 
-        // From the deepest level up: (1 - r) local + r (what the reflection saw).
+        // From the deepest level up: what a level kept, plus k of what its reflection saw.
         V3 colour = local[depth - 1];
         for (int level = depth - 2; level >= 0; --level) {
             const maskv deeper = last_level > level;
-            const floatv r = mirror[level];
-            const V3 mixed = (simd::splat(1.0f) - r) * local[level] + r * colour;
-            colour = select(deeper, mixed, local[level]);
+            colour = select(deeper, local[level] + mirror[level] * colour, local[level]);
         }
         for (int l = 0; l < lanes; ++l)
             image.set(x0 + l, y, srgb_.display_value({colour.x[l], colour.y[l], colour.z[l]}));
@@ -661,7 +708,7 @@ private:
     //! endregion
 
     // What shading gathers per lane, one array per field, in scene order.
-    enum class Field { cx, cy, cz, r, g, b, ambient, diffuse, specular, shininess, reflectivity, count };
+    enum class Field { cx, cy, cz, radius, r, g, b, ambient, diffuse, specular, shininess, reflectivity, count };
 
     static maskv lanes_mask(std::uint32_t bits)
     {

@@ -1,11 +1,13 @@
 // Chapter 08's scalar reference: the contract's recursive ray tracer, one ray at a time, every
-// sphere tested with the robust intersection. The SIMD renderer must draw the same image.
+// sphere tested with the robust intersection (what chapter 07's render_frame does for a scene
+// of spheres). The SIMD renderer must draw the same image.
 #pragma once
 
 #include <optional>
 
 #include "chapters/08_fast/scenes.hpp"
 #include "chapters/08_fast/shading.hpp"
+#include "chapters/08_fast/srgb_bytes.hpp"
 #include "common/camera.hpp"
 #include "common/counters.hpp"
 #include "common/direction_table.hpp"
@@ -45,31 +47,32 @@ inline vec3 trace(const SphereScene& scene, const Ray& ray, int depth, float wei
     ++counters.hits;
     const std::size_t i = static_cast<std::size_t>(hit->object);
     const Material& m = scene.materials[i];
-    const SurfacePoint s = surface_point(ray, hit->t, scene.spheres[i]);
+    const shading::SurfacePoint s = shading::surface_point(ray, hit->t, scene.spheres[i]);
     vec3 local = ambient_term(m);
     for (const PointLight& light : scene.lights) {
-        const ShadowQuery q = shadow_query(s, light);
+        const shading::ShadowQuery q = shading::shadow_query(s, light);
         if (!q.needs_ray) continue;
         ++counters.shadow_rays;
-        if (occluded(scene, {offset_origin(s), q.to_light}, q.distance, counters)) continue;
+        if (occluded(scene, {shading::offset_origin(s, q.to_light), q.to_light}, q.distance, counters)) continue;
         local += diffuse_and_specular(m, light.intensity, q.to_light, s.normal, s.to_eye);
     }
-    const float r = m.reflectivity;
-    if (!reflects(r, weight, depth, scene.max_depth)) return local;
+    const float k = m.reflectivity;
+    const vec3 kept = shading::kept_light(local, k);
+    if (!shading::reflects(k, weight, depth, scene.max_depth)) return kept;
     ++counters.reflection_rays;
-    const vec3 reflected = trace(scene, {offset_origin(s), reflected_direction(ray, s)}, depth + 1,
-                                 weight * r, counters);
-    return mix_reflection(local, r, reflected);
+    const vec3 r = shading::reflected_direction(ray, s);
+    return shading::add_reflection(kept, k, trace(scene, {shading::offset_origin(s, r), r}, depth + 1, weight * k, counters));
 }
 
 inline void render(const SphereScene& scene, const Camera& camera, const DirectionTable& table,
                    Image& image, Counters& counters)
 {
+    static const SrgbBytes srgb;
     for (int y = 0; y < camera.height; ++y)
         for (int x = 0; x < camera.width; ++x) {
             ++counters.primary_rays;
             const vec3 c = trace(scene, {camera.eye, table.at(x, y)}, 0, 1.0f, counters);
-            image.set(x, y, display_value(c));
+            image.set(x, y, srgb.display_value(c));
         }
 }
 

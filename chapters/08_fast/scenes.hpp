@@ -38,13 +38,15 @@ inline void validate(const SphereScene& scene)
 }
 
 namespace bench_ground {
-inline constexpr float kRadius = 5000.0f;
-inline const vec3 kCenter{0.0f, 5150.0f, 300.0f};
-// The ground's surface above (x, z): y = 5150 - sqrt(5000^2 - x^2 - (z - 300)^2).
-inline float top(float x, float z)
+inline constexpr double kRadius = 5000.0, kX = 0.0, kY = 5150.0, kZ = 300.0;
+inline const vec3 kCenter{float(kX), float(kY), float(kZ)};
+// Where a sphere of radius r resting on the ground above (x, z) has its centre: r above the
+// ground's top, y = 5150 - sqrt(5000^2 - x^2 - (z - 300)^2) (y points down). Computed in
+// double and rounded once, as chapter 07's common/bench_scene.hpp does.
+inline vec3 resting_centre(double x, double z, double r)
 {
-    const float dz = z - kCenter.z;
-    return kCenter.y - std::sqrt(kRadius * kRadius - x * x - dz * dz);
+    const double top = kY - std::sqrt(kRadius * kRadius - (x - kX) * (x - kX) - (z - kZ) * (z - kZ));
+    return {float(x), float(top - r), float(z)};
 }
 }  // namespace bench_ground
 
@@ -64,7 +66,7 @@ inline Material bench_material(vec3 colour, float reflectivity)
 inline SphereScene bench_base()
 {
     SphereScene s;
-    s.spheres.push_back({bench_ground::kCenter, bench_ground::kRadius});
+    s.spheres.push_back({bench_ground::kCenter, float(bench_ground::kRadius)});
     s.materials.push_back(bench_material({0.55f, 0.55f, 0.50f}, 0.3f));
     s.lights.push_back({{-500.0f, -600.0f, -300.0f}, vec3(0.8f)});
     s.lights.push_back({{400.0f, -500.0f, 100.0f}, {0.5f, 0.5f, 0.45f}});
@@ -72,17 +74,17 @@ inline SphereScene bench_base()
 }
 
 //! region bench_scene
-inline SphereScene bench_scene()
+inline SphereScene bench_spheres()
 {
     SphereScene s = bench_base();
-    auto resting = [&](float x, float z, float r, vec3 colour, float reflectivity) {
-        s.spheres.push_back({{x, bench_ground::top(x, z) - r, z}, r});
+    auto resting = [&](double x, double z, double r, vec3 colour, float reflectivity) {
+        s.spheres.push_back({bench_ground::resting_centre(x, z, r), float(r)});
         s.materials.push_back(bench_material(colour, reflectivity));
     };
-    resting(0.0f, 100.0f, 150.0f, {0.9f, 0.2f, 0.2f}, 0.5f);
-    resting(-330.0f, 0.0f, 100.0f, {0.2f, 0.8f, 0.3f}, 0.3f);
-    resting(320.0f, -50.0f, 110.0f, {0.2f, 0.3f, 0.9f}, 0.4f);
-    resting(-120.0f, -250.0f, 50.0f, {0.9f, 0.8f, 0.2f}, 0.0f);
+    resting(0.0, 100.0, 150.0, {0.9f, 0.2f, 0.2f}, 0.5f);
+    resting(-330.0, 0.0, 100.0, {0.2f, 0.8f, 0.3f}, 0.3f);
+    resting(320.0, -50.0, 110.0, {0.2f, 0.3f, 0.9f}, 0.4f);
+    resting(-120.0, -250.0, 50.0, {0.9f, 0.8f, 0.2f}, 0.0f);
     s.spheres.push_back({{120.0f, -250.0f, 450.0f}, 180.0f});
     s.materials.push_back(bench_material({0.9f, 0.9f, 0.9f}, 0.5f));
     return s;
@@ -129,7 +131,7 @@ inline SphereScene random_scene(int count, std::uint64_t seed = 2001)
         const vec3 colour{random.uniform(0.15f, 0.95f), random.uniform(0.15f, 0.95f),
                           random.uniform(0.15f, 0.95f)};
         const float reflectivity = random.next() % 4 == 0 ? 0.4f : 0.0f;
-        s.spheres.push_back({{x, bench_ground::top(x, z) - r, z}, r});
+        s.spheres.push_back({bench_ground::resting_centre(x, z, r), r});
         s.materials.push_back(bench_material(colour, reflectivity));
     }
     return s;
@@ -143,7 +145,7 @@ inline const std::vector<std::string>& scene_names()
 
 inline SphereScene scene_by_name(const std::string& name)
 {
-    if (name == "bench") return bench_scene();
+    if (name == "bench") return bench_spheres();
     if (name == "random50") return random_scene(50);
     if (name == "random500") return random_scene(500);
     if (name == "random5000") return random_scene(5000);

@@ -54,7 +54,7 @@ Image render_fast(const SphereScene& scene, const Camera& camera, fast::Settings
 
 TEST_CASE("08_fast draws the scalar reference's image of the bench scene (at most 1 level on 0.05% of pixels)")
 {
-    const SphereScene scene = bench_scene();
+    const SphereScene scene = bench_spheres();
     const Camera camera = camera_of(640, 480);
     Image reference(640, 480);
     Counters expected, got;
@@ -74,7 +74,7 @@ TEST_CASE("08_fast draws the scalar reference's image of the bench scene (at mos
 
 TEST_CASE("08_fast with scalar shading, without the sqrt skip or the table draws the same image")
 {
-    const SphereScene scene = bench_scene();
+    const SphereScene scene = bench_spheres();
     const Camera camera = camera_of(200, 150);
     Counters c0, c1, c2, c3;
     const Image base = render_fast(scene, camera, {}, c0);
@@ -149,16 +149,16 @@ TEST_CASE("the BVH holds every sphere once, each inside its leaf's box")
 
 TEST_CASE("the kernel follows the scene: no shadow rays without lights, no reflections without mirrors")
 {
-    SphereScene dark = bench_scene();
+    SphereScene dark = bench_spheres();
     dark.lights.clear();
-    SphereScene matte = bench_scene();
+    SphereScene matte = bench_spheres();
     for (Material& m : matte.materials) m.reflectivity = 0.0f;
 
     CHECK_FALSE(fast::choose_kernel(dark).shadows);
     CHECK(fast::choose_kernel(dark).reflections);
     CHECK(fast::choose_kernel(matte).shadows);
     CHECK_FALSE(fast::choose_kernel(matte).reflections);
-    CHECK_FALSE(fast::choose_kernel(bench_scene()).bvh);
+    CHECK_FALSE(fast::choose_kernel(bench_spheres()).bvh);
     CHECK_FALSE(fast::choose_kernel(random_scene(fast::kBvhCrossover - 1)).bvh);  // + the ground
     CHECK(fast::choose_kernel(random_scene(fast::kBvhCrossover)).bvh);
     CHECK(fast::choose_kernel(random_scene(500)).bvh);
@@ -167,7 +167,7 @@ TEST_CASE("the kernel follows the scene: no shadow rays without lights, no refle
     Counters dark_c, matte_c, full_c;
     render_fast(dark, camera, {}, dark_c);
     render_fast(matte, camera, {}, matte_c);
-    render_fast(bench_scene(), camera, {}, full_c);
+    render_fast(bench_spheres(), camera, {}, full_c);
     CHECK(dark_c.shadow_rays == 0);
     CHECK(dark_c.reflection_rays > 0);
     CHECK(matte_c.reflection_rays == 0);

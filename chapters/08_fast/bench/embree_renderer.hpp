@@ -125,24 +125,24 @@ private:
         ++c.hits;
         const std::size_t i = rh.hit.primID;
         const Material& m = scene_.materials[i];
-        const SurfacePoint s = surface_point(ray, rh.ray.tfar, scene_.spheres[i]);
+        const shading::SurfacePoint s = shading::surface_point(ray, rh.ray.tfar, scene_.spheres[i]);
         vec3 local = ambient_term(m);
         for (const PointLight& light : scene_.lights) {
-            const ShadowQuery q = shadow_query(s, light);
+            const shading::ShadowQuery q = shading::shadow_query(s, light);
             if (!q.needs_ray) continue;
             ++c.shadow_rays;
             RTCRay shadow{};
-            set_ray(shadow, {offset_origin(s), q.to_light}, q.distance);
+            set_ray(shadow, {shading::offset_origin(s, q.to_light), q.to_light}, q.distance);
             rtcOccluded1(rtc_scene_, &context, &shadow);
             if (shadow.tfar < 0.0f) continue;  // -inf: occluded
             local += diffuse_and_specular(m, light.intensity, q.to_light, s.normal, s.to_eye);
         }
-        const float r = m.reflectivity;
-        if (!reflects(r, weight, depth, scene_.max_depth)) return local;
+        const float k = m.reflectivity;
+        const vec3 kept = shading::kept_light(local, k);
+        if (!shading::reflects(k, weight, depth, scene_.max_depth)) return kept;
         ++c.reflection_rays;
-        const vec3 reflected =
-            trace1({offset_origin(s), reflected_direction(ray, s)}, depth + 1, weight * r, c);
-        return mix_reflection(local, r, reflected);
+        const vec3 r = shading::reflected_direction(ray, s);
+        return shading::add_reflection(kept, k, trace1({shading::offset_origin(s, r), r}, depth + 1, weight * k, c));
     }
 
     void trace16(int x0, int y, Image& image, Counters& c) const
@@ -179,7 +179,7 @@ private:
             rtcIntersect16(valid, rtc_scene_, &context, &rh);
             rtcInitIntersectContext(&context);
 
-            SurfacePoint s[16];
+            shading::SurfacePoint s[16];
             bool hit[16] = {};
             for (int l = 0; l < 16; ++l) {
                 if (!going[l]) continue;
@@ -192,22 +192,22 @@ private:
                 hit[l] = true;
                 ++c.hits;
                 const std::size_t i = rh.hit.primID[l];
-                s[l] = surface_point(rays[l], rh.ray.tfar[l], scene_.spheres[i]);
+                s[l] = shading::surface_point(rays[l], rh.ray.tfar[l], scene_.spheres[i]);
                 local[depth][l] = ambient_term(scene_.materials[i]);
             }
             for (const PointLight& light : scene_.lights) {
                 alignas(64) RTCRay16 shadow;
-                ShadowQuery q[16];
+                shading::ShadowQuery q[16];
                 bool any_lit = false;
                 for (int l = 0; l < 16; ++l) {
                     valid[l] = 0;
                     if (!hit[l]) continue;
-                    q[l] = shadow_query(s[l], light);
+                    q[l] = shading::shadow_query(s[l], light);
                     if (!q[l].needs_ray) continue;
                     valid[l] = -1;
                     any_lit = true;
                     ++c.shadow_rays;
-                    set_lane(shadow, l, {offset_origin(s[l]), q[l].to_light}, q[l].distance);
+                    set_lane(shadow, l, {shading::offset_origin(s[l], q[l].to_light), q[l].to_light}, q[l].distance);
                 }
                 if (!any_lit) continue;
                 rtcOccluded16(valid, rtc_scene_, &context, &shadow);
@@ -223,18 +223,20 @@ private:
                 going[l] = false;
                 if (!was || !hit[l]) continue;
                 const float r = scene_.materials[rh.hit.primID[l]].reflectivity;
-                if (!reflects(r, weight[l], depth, max_depth)) continue;
+                local[depth][l] = shading::kept_light(local[depth][l], r);
+                if (!shading::reflects(r, weight[l], depth, max_depth)) continue;
                 going[l] = true;
                 ++c.reflection_rays;
                 mirror[depth][l] = r;
                 weight[l] *= r;
-                rays[l] = {offset_origin(s[l]), reflected_direction(rays[l], s[l])};
+                const vec3 w = shading::reflected_direction(rays[l], s[l]);
+                rays[l] = {shading::offset_origin(s[l], w), w};
             }
         }
         for (int l = 0; l < 16 && x0 + l < camera_.width; ++l) {
             vec3 colour = local[levels[l] - 1][l];
             for (int d = levels[l] - 2; d >= 0; --d)
-                colour = mix_reflection(local[d][l], mirror[d][l], colour);
+                colour = shading::add_reflection(local[d][l], mirror[d][l], colour);
             image.set(x0 + l, y, srgb_.display_value(colour));
         }
     }
