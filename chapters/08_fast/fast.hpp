@@ -33,9 +33,9 @@ using simd::floatv;
 using simd::kLanes;
 using simd::maskv;
 
-// Measured on random scenes with `08_fast --accel brute|bvh` (docs/08-fast.md, "The BVH"):
-// below this many spheres brute force is faster.
-inline constexpr int kBvhCrossover = 48;
+// Measured with `08_fast --crossover` (docs/08-fast.md, "Brute force or a BVH"): the BVH
+// starts to win between 9 and 17 spheres; above this many it is used.
+inline constexpr int kBvhCrossover = 16;
 
 // ---- The scene as the kernels read it: structure of arrays.
 //! region soa
@@ -140,10 +140,20 @@ inline LaneHits intersect_lanes(const Packet& p, float cx, float cy, float cz, f
                                 maskv live)
 {
     const floatv fx = p.ox - cx, fy = p.oy - cy, fz = p.oz - cz;
+    const float r2 = radius * radius;
+    if constexpr (kSkipSqrt) {
+        // A cheap, conservative look first, without a division: the ray's squared distance
+        // from the centre, |f x d|^2 / a, against r^2 with a margin far above both forms'
+        // rounding (a few 2^-24 of |f|^2). No lane within reach: no division, no sqrt.
+        const floatv ux = fy * p.dz - fz * p.dy, uy = fz * p.dx - fx * p.dz, uz = fx * p.dy - fy * p.dx;
+        const floatv ff = (fx * fx + fy * fy) + fz * fz;
+        const floatv reach = p.a * (r2 + 1e-5f * ff);
+        if (!simd::any(live & p.valid & (((ux * ux + uy * uy) + uz * uz) <= reach)))
+            return {simd::splat_mask(0), simd::splat(0.0f)};
+    }
     const floatv b_half = (fx * p.dx + fy * p.dy) + fz * p.dz;
     const floatv s = b_half / p.a;
     const floatv px = fx - s * p.dx, py = fy - s * p.dy, pz = fz - s * p.dz;
-    const float r2 = radius * radius;
     const floatv discriminant = p.a * (r2 - ((px * px + py * py) + pz * pz));
     const maskv can_hit = live & p.valid & (discriminant >= 0.0f);
     if (kSkipSqrt && !simd::any(can_hit)) return {can_hit, discriminant};  // no lane: no sqrt
@@ -253,7 +263,8 @@ public:
             for (std::size_t i = 0; i < scene.spheres.size(); ++i)
                 soa_.push(scene.spheres[i], static_cast<int>(i));
         }
-        field_stride_ = std::max<std::size_t>(scene.spheres.size(), 1);
+        // Up to 16 spheres, each field fits one register and a permute fetches it.
+        field_stride_ = std::max<std::size_t>(scene.spheres.size(), kLanes);
         lane_fields_.assign(static_cast<std::size_t>(Field::count) * field_stride_, 0.0f);
         for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
             const Sphere& sp = scene.spheres[i];
@@ -621,7 +632,8 @@ private:
             // Gather each lane's sphere and material (lanes that missed read sphere 0).
             const maskv which = simd::select(hit, best_i, simd::splat_mask(0));
             auto field = [&](Field f) {
-                return simd::gather(&lane_fields_[static_cast<std::size_t>(f) * field_stride_], which);
+                const float* table = &lane_fields_[static_cast<std::size_t>(f) * field_stride_];
+                return field_stride_ == kLanes ? simd::lookup16(table, which) : simd::gather(table, which);
             };
             const V3 centre{field(Field::cx), field(Field::cy), field(Field::cz)};
             const floatv radius = field(Field::radius);
@@ -712,9 +724,7 @@ private:
 
     static maskv lanes_mask(std::uint32_t bits)
     {
-        maskv m;
-        for (int l = 0; l < kLanes; ++l) m[l] = ((bits >> l) & 1u) ? -1 : 0;
-        return m;
+        return simd::from_bitmask(bits);
     }
 
     static Ray lane_ray(const Packet& p, int l)

@@ -3,6 +3,7 @@
 // reference instead, for the step table in docs/08-fast.md.
 #include <sys/resource.h>
 
+#include "chapters/08_fast/experiments.hpp"
 #include "chapters/08_fast/fast.hpp"
 #include "chapters/08_fast/reference.hpp"
 #include "common/cli.hpp"
@@ -13,6 +14,16 @@
 using namespace raystep;
 
 namespace {
+
+// User + system CPU time of the whole process so far: on a shared machine it counts only the
+// time this program ran, unlike the wall clock.
+double cpu_ms()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return (static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1e3 +
+            static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e3);
+}
 
 double peak_rss_mb()
 {
@@ -32,6 +43,9 @@ int run(int argc, char** argv)
     int threads = 0;
     bool sqrt_always = false;
     bool no_table = false;
+    bool scalar_shading = false;
+    bool steps = false;
+    bool crossover = false;
     cli.add_string("--scene", &scene_name, "NAME", "bench (default), random50, random500, random5000",
                    scene_names());
     cli.add_int("--threads", &threads, 0, 256, "render threads (default 0: every core)");
@@ -43,6 +57,11 @@ int run(int argc, char** argv)
                    "fast (default) or scalar (the one-ray-at-a-time reference)", {"fast", "scalar"});
     cli.add_switch("--sqrt-always", &sqrt_always, "do not skip the square root when no lane hits");
     cli.add_switch("--no-table", &no_table, "normalize each primary direction instead of the table");
+    cli.add_switch("--scalar-shading", &scalar_shading, "shade lane by lane with the scalar code");
+    cli.add_switch("--steps", &steps,
+                   "time each optimisation step (--frames rounds) and print the table; no image");
+    cli.add_switch("--crossover", &crossover,
+                   "time brute force against the BVH on random scenes (--frames rounds); no image");
     if (!cli.parse(argc, argv, options)) return 0;
 
     const SphereScene scene = scene_by_name(scene_name);
@@ -57,14 +76,33 @@ int run(int argc, char** argv)
                                     : (accel == "brute" ? fast::Accel::brute : fast::Accel::automatic);
     settings.skip_sqrt = !sqrt_always;
     settings.direction_table = !no_table;
+    settings.simd_shading = !scalar_shading;
+
+    if (steps || crossover) {
+        std::cout << RAYSTEP_CHAPTER << ": " << (steps ? "steps, scene " + scene_name : std::string("crossover"))
+                  << ", " << size_text(camera.width, camera.height) << ", " << options.frames
+                  << " interleaved rounds after a warm-up\n";
+        if (steps) {
+            const DirectionTable table(camera);
+            std::vector<std::unique_ptr<fast::Renderer>> keep;
+            std::vector<experiments::Step> list = experiments::make_steps(scene, camera, table, keep);
+            experiments::time_steps(list, camera.width, camera.height, options.frames);
+            experiments::print_steps(list, std::cout);
+        } else {
+            experiments::crossover(camera, {4, 8, 16, 24, 32, 48, 64, 96, 128}, options.frames, std::cout);
+        }
+        return 0;
+    }
 
     Image image(camera.width, camera.height);
     Counters counters;
     std::string what;
     Timing timing;
+    double cpu_before = 0.0;
     if (renderer == "scalar") {
         const DirectionTable table(camera);
         what = "scalar reference, 1 thread";
+        cpu_before = cpu_ms();
         timing = time_runs(options.frames, [&] {
             counters = Counters{};
             reference::render(scene, camera, table, image, counters);
@@ -74,12 +112,14 @@ int run(int argc, char** argv)
         what = fast_renderer.kernel().describe() + ", " +
                std::to_string(threads > 0 ? threads : fast::Renderer::default_threads()) +
                " thread(s)";
+        cpu_before = cpu_ms();
         timing = time_runs(options.frames, [&] {
             counters = Counters{};
             fast_renderer.render(image, counters);
         });
     }
 
+    const double cpu_per_frame = (cpu_ms() - cpu_before) / options.frames;
     Report report = start_report(RAYSTEP_CHAPTER,
                                  "scene " + scene_name + ", " + std::to_string(scene.spheres.size()) +
                                      " spheres, " + std::to_string(scene.lights.size()) + " lights",
@@ -89,6 +129,7 @@ int run(int argc, char** argv)
     report_render_time(report, timing);
     const double rays = static_cast<double>(counters.primary_rays + counters.shadow_rays +
                                             counters.reflection_rays);
+    report.measured("cpu_ms", "CPU time per frame, all threads", cpu_per_frame, "ms");
     report.measured("fps", "frames per second", 1000.0 / timing.median_ms, "");
     report.measured("mrays_per_s", "rays per second", rays / (timing.median_ms * 1e3), "M");
     report.measured("ns_per_test", "time per ray-sphere test",

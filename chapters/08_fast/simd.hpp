@@ -91,6 +91,27 @@ inline floatv gather(const float* base, maskv index)
 #endif
 }
 
+// table[index[i]] in lane i, for a table of at most 16 entries held in one register (a
+// permute: far cheaper than a gather from memory). Indices must be in 0..15.
+inline floatv lookup16(const float* table, maskv index)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<floatv>(
+        _mm512_permutexvar_ps(reinterpret_cast<__m512i>(index), _mm512_loadu_ps(table)));
+#else
+    floatv r;
+    for (int i = 0; i < kLanes; ++i) r[i] = table[index[i] & 15];
+    return r;
+#endif
+}
+
+// The mask whose lane i is set when bit i of `bits` is.
+inline maskv from_bitmask(std::uint32_t bits)
+{
+    const maskv lane_bit{1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384, 32768};
+    return (splat_mask(static_cast<std::int32_t>(bits)) & lane_bit) != 0;
+}
+
 inline bool any(maskv m) { return movemask(m) != 0; }
 
 // copysign(magnitude, sign): the bits of |magnitude| with the sign bit of `sign`.

@@ -6,6 +6,7 @@
 // checks the table against the real functions around every step and across [0, 1].
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -32,6 +33,9 @@ public:
         step_[256] = INFINITY;
         // first_[b]: the byte of the smallest value in bucket b = [b, b+1) / kBuckets.
         for (int b = 0; b <= kBuckets; ++b) first_[b] = static_cast<std::uint8_t>(search(static_cast<float>(b) / kBuckets));
+        // The curve is steepest at the knee (c = 0.0031308), ~3300 bytes per unit there: a
+        // bucket of 1/4096 spans at most one step, so one comparison finishes the lookup.
+        for (int b = 0; b < kBuckets; ++b) max_span_ = std::max(max_span_, first_[b + 1] - first_[b]);
     }
 
     static int reference(float linear) { return to_byte(encode_srgb(linear)); }
@@ -42,7 +46,9 @@ public:
     {
         const float c = linear < 0.0f ? 0.0f : (linear > 1.0f ? 1.0f : linear);
         int k = first_[static_cast<int>(c * static_cast<float>(kBuckets))];
-        while (step_[k + 1] <= c) ++k;
+        k += static_cast<int>(step_[k + 1] <= c);  // no branch: which way it goes is a coin toss
+        if (max_span_ > 1)                          // never, for this curve (see the constructor)
+            while (step_[k + 1] <= c) ++k;
         return k;
     }
 
@@ -56,6 +62,7 @@ public:
     }
 
     float step(int k) const { return step_[k]; }
+    int max_span() const { return max_span_; }  // most steps in one bucket
 
     // The value Image::set turns back into byte k: k/255 lands within a rounding of k.
     static float display(int k) { return static_cast<float>(k) / 255.0f; }
@@ -71,6 +78,7 @@ private:
     static constexpr int kBuckets = 4096;
     float step_[257];
     std::uint8_t first_[kBuckets + 1];
+    int max_span_ = 0;
 };
 
 }  // namespace raystep

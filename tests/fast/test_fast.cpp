@@ -188,6 +188,7 @@ TEST_CASE("the kernel follows the scene: no shadow rays without lights, no refle
 TEST_CASE("the sRGB byte table gives encode_srgb's byte at every step and across [0, 1]")
 {
     const SrgbBytes table;
+    CHECK(table.max_span() == 1);  // one comparison after the bucket suffices
     for (int k = 1; k < 256; ++k) {
         const float step = table.step(k);
         CHECK(SrgbBytes::reference(step) == k);

@@ -1,0 +1,169 @@
+// The two measurements docs/08-fast.md is built on, as functions 08_fast runs on request:
+//   steps:     the renderer with one optimisation more per row, from the scalar reference to
+//              the final kernel, interleaved rounds, each image compared with the scalar one;
+//   crossover: brute force against the BVH on random scenes of growing size, to place the
+//              switch (fast.hpp, kBvhCrossover).
+// Times are printed with "~" (measured); everything else is deterministic.
+#pragma once
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "chapters/08_fast/fast.hpp"
+#include "chapters/08_fast/reference.hpp"
+#include "common/report.hpp"
+#include "common/timing.hpp"
+
+namespace raystep::experiments {
+
+struct Step {
+    std::string what;
+    std::function<void(Image&, Counters&)> render;
+    std::vector<double> times;
+    std::size_t differs = 0;  // pixels that differ from the first row's image
+    int worst = 0;
+};
+
+inline std::string cell(const std::string& s, std::size_t width, bool left = false)
+{
+    if (s.size() >= width) return s + " ";
+    return left ? s + std::string(width - s.size(), ' ') : std::string(width - s.size(), ' ') + s;
+}
+
+inline std::string fixed(double v, int decimals)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
+    return buffer;
+}
+
+inline void compare_images(const Image& a, const Image& b, std::size_t& differs, int& worst)
+{
+    differs = 0;
+    worst = 0;
+    const auto& x = a.bytes();
+    const auto& y = b.bytes();
+    for (std::size_t p = 0; p < x.size(); p += 3) {
+        int w = 0;
+        for (int k = 0; k < 3; ++k) w = std::max(w, std::abs(int(x[p + k]) - int(y[p + k])));
+        differs += w > 0 ? 1 : 0;
+        worst = std::max(worst, w);
+    }
+}
+
+// Renders every step once (warm-up), then `rounds` rounds of one frame per step.
+inline void time_steps(std::vector<Step>& steps, int width, int height, int rounds)
+{
+    std::vector<Image> images(steps.size(), Image(width, height));
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        Counters c;
+        steps[i].render(images[i], c);
+    }
+    for (int r = 0; r < rounds; ++r)
+        for (std::size_t i = 0; i < steps.size(); ++i) {
+            Counters c;
+            Stopwatch watch;
+            steps[i].render(images[i], c);
+            steps[i].times.push_back(watch.elapsed_ms());
+        }
+    for (std::size_t i = 0; i < steps.size(); ++i)
+        compare_images(images[0], images[i], steps[i].differs, steps[i].worst);
+}
+
+//! region steps
+// One optimisation more per row; every row draws the same picture.
+inline std::vector<Step> make_steps(const SphereScene& scene, const Camera& camera,
+                                    const DirectionTable& table,
+                                    std::vector<std::unique_ptr<fast::Renderer>>& keep)
+{
+    std::vector<Step> steps;
+    const bool scalar_affordable = scene.spheres.size() <= 600;
+    if (scalar_affordable)
+        steps.push_back({"scalar reference: one ray at a time", [&](Image& im, Counters& c) {
+                             reference::render(scene, camera, table, im, c);
+                         }});
+    auto add = [&](std::string what, fast::Settings s) {
+        keep.push_back(std::make_unique<fast::Renderer>(scene, camera, s));
+        const fast::Renderer* r = keep.back().get();
+        steps.push_back({std::move(what), [r](Image& im, Counters& c) { r->render(im, c); }});
+    };
+    fast::Settings s;
+    s.threads = 1;
+    s.simd_shading = false;
+    s.skip_sqrt = false;
+    s.direction_table = false;
+    s.accel = fast::Accel::brute;
+    add("+ 16 rays per packet, SoA spheres, SIMD hit search", s);
+    s.skip_sqrt = true;
+    add("+ skip division and sqrt when no lane can hit", s);
+    s.direction_table = true;
+    add("+ primary directions from the table", s);
+    s.simd_shading = true;
+    add("+ shading in SIMD too (pow stays per lane)", s);
+    if (fast::choose_kernel(scene).bvh) {
+        s.accel = fast::Accel::automatic;
+        add("+ BVH (the scene has more than " + std::to_string(fast::kBvhCrossover) + " spheres)", s);
+    }
+    s.threads = 2;
+    add("+ 2 threads", s);
+    return steps;
+}
+//! endregion
+
+inline void print_steps(const std::vector<Step>& steps, std::ostream& out)
+{
+    out << cell("step", 55, true) << cell("median ms", 11) << cell("best ms", 10)
+        << cell("x previous", 12) << cell("x first", 10) << cell("pixels != first", 17) << "\n";
+    double previous = 0.0, first = 0.0;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        const double med = median(steps[i].times);
+        const double best = *std::min_element(steps[i].times.begin(), steps[i].times.end());
+        if (i == 0) first = previous = med;
+        out << cell(steps[i].what, 55, true) << cell("~" + fixed(med, 2), 11)
+            << cell("~" + fixed(best, 2), 10) << cell("~" + fixed(previous / med, 2), 12)
+            << cell("~" + fixed(first / med, 2), 10) << cell(std::to_string(steps[i].differs), 17)
+            << "\n";
+        previous = med;
+    }
+}
+
+// Brute force and the BVH, 1 thread, on random scenes of `counts` spheres (plus the ground).
+inline void crossover(const Camera& camera, const std::vector<int>& counts, int rounds,
+                      std::ostream& out)
+{
+    out << cell("spheres", 9) << cell("brute ms", 11) << cell("BVH ms", 10)
+        << cell("brute / BVH", 13) << cell("tests brute", 14) << cell("tests BVH", 12) << "\n";
+    for (int n : counts) {
+        const SphereScene scene = random_scene(n);
+        fast::Settings s;
+        s.threads = 1;
+        s.accel = fast::Accel::brute;
+        const fast::Renderer brute(scene, camera, s);
+        s.accel = fast::Accel::bvh;
+        const fast::Renderer bvh(scene, camera, s);
+        Image image(camera.width, camera.height);
+        Counters cb, cv;
+        brute.render(image, cb);
+        bvh.render(image, cv);
+        std::vector<double> tb, tv;
+        for (int r = 0; r < rounds; ++r) {
+            Counters c;
+            Stopwatch w1;
+            brute.render(image, c);
+            tb.push_back(w1.elapsed_ms());
+            Stopwatch w2;
+            bvh.render(image, c);
+            tv.push_back(w2.elapsed_ms());
+        }
+        out << cell(std::to_string(scene.spheres.size()), 9) << cell("~" + fixed(median(tb), 2), 11)
+            << cell("~" + fixed(median(tv), 2), 10) << cell("~" + fixed(median(tb) / median(tv), 2), 13)
+            << cell(Report::grouped(cb.intersection_tests), 14)
+            << cell(Report::grouped(cv.intersection_tests), 12) << "\n";
+    }
+}
+
+}  // namespace raystep::experiments
