@@ -9,7 +9,7 @@ target_compile_options(raystep_fast_flags INTERFACE -ffp-contract=off
 target_link_libraries(raystep_fast_flags INTERFACE Threads::Threads)
 raystep_add_chapter(08_fast LIBRARIES raystep_fast_flags)
 
-# ---- bench: 08_fast against the scalar reference and Embree 3. Not part of the tutorial's
+# ---- bench: 08_fast against chapter 07 and Embree 3. Not part of the tutorial's
 # build: configure with -DRAYSTEP_BENCH=ON (preset `bench`) and Debian's libembree-dev.
 option(RAYSTEP_BENCH "Build the bench program (needs Embree 3: apt-get install libembree-dev)" OFF)
 if(RAYSTEP_BENCH)

@@ -1,5 +1,5 @@
 // The two measurements docs/08-fast.md is built on, as functions 08_fast runs on request:
-//   steps:     the renderer with one optimisation more per row, from the scalar reference to
+//   steps:     the renderer with one optimisation more per row, from chapter 07's renderer to
 //              the final kernel, interleaved rounds, each image compared with the scalar one;
 //   crossover: brute force against the BVH on random scenes of growing size, to place the
 //              switch (fast.hpp, kBvhCrossover).
@@ -9,12 +9,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "chapters/08_fast/fast.hpp"
-#include "chapters/08_fast/reference.hpp"
+#include "chapters/08_fast/chapter07.hpp"
 #include "common/report.hpp"
 #include "common/timing.hpp"
 
@@ -82,14 +83,16 @@ inline std::vector<Step> make_steps(const SphereScene& scene, const Camera& came
 {
     std::vector<Step> steps;
     const bool scalar_affordable = scene.spheres.size() <= 600;
-    if (scalar_affordable)
-        steps.push_back({"scalar reference: one ray at a time", [&](Image& im, Counters& c) {
-                             reference::render(scene, camera, table, im, c);
-                         }});
+    if (scalar_affordable) {
+        auto ch07 = std::make_shared<Chapter07Renderer>(scene);
+        steps.push_back({"chapter 07's renderer: one ray at a time",
+                         [ch07, &camera, &table](Image& im, Counters& c) { ch07->render(camera, table, im, c); },
+                         {}, 0, 0});
+    }
     auto add = [&](std::string what, fast::Settings s) {
         keep.push_back(std::make_unique<fast::Renderer>(scene, camera, s));
         const fast::Renderer* r = keep.back().get();
-        steps.push_back({std::move(what), [r](Image& im, Counters& c) { r->render(im, c); }});
+        steps.push_back({std::move(what), [r](Image& im, Counters& c) { r->render(im, c); }, {}, 0, 0});
     };
     fast::Settings s;
     s.threads = 1;

@@ -3,7 +3,7 @@
 // direction table for primary rays, rows spread over std::threads, and a kernel chosen from
 // the scene (shadows only with lights, reflections only with mirrors, a BVH only above the
 // crossover). Shading is the scalar contract code (shading.hpp), lane by lane, so an image
-// matches the scalar reference (reference.hpp). docs/08-fast.md walks through this file.
+// matches chapter 07's (chapter07.hpp). docs/08-fast.md walks through this file.
 #pragma once
 
 #include <pthread.h>
@@ -647,8 +647,8 @@ private:
                                            V3{simd::splat(1.0f), {}, {}});
             offset_from_centre = offset_from_centre * (radius / simd::sqrt(dot(offset_from_centre, offset_from_centre)));
             const V3 point = centre + offset_from_centre;
-            const V3 error = simd::splat(shading::gamma(5)) * abs(offset_from_centre) +
-                             simd::splat(shading::gamma(1)) * abs(point);
+            const V3 error = simd::splat(raystep::gamma(5)) * abs(offset_from_centre) +
+                             simd::splat(raystep::gamma(1)) * abs(point);
             V3 normal = normalize(point - centre);
             normal = select(dot(normal, d) > 0.0f, -normal, normal);
             const V3 to_eye = -d;

@@ -1,11 +1,11 @@
 // Chapter 08: the fast renderer. Spheres, point lights and mirrors, 16 rays at a time in SIMD
 // over every core, with the kernel chosen from the scene; `--renderer scalar` runs the scalar
-// reference instead, for the step table in docs/08-fast.md.
+// renderer of chapter 07 instead.
 #include <sys/resource.h>
 
 #include "chapters/08_fast/experiments.hpp"
 #include "chapters/08_fast/fast.hpp"
-#include "chapters/08_fast/reference.hpp"
+#include "chapters/08_fast/chapter07.hpp"
 #include "common/cli.hpp"
 #include "common/program.hpp"
 #include "common/publish.hpp"
@@ -54,7 +54,7 @@ int run(int argc, char** argv)
                        " spheres), brute or bvh",
                    {"auto", "brute", "bvh"});
     cli.add_string("--renderer", &renderer, "KIND",
-                   "fast (default) or scalar (the one-ray-at-a-time reference)", {"fast", "scalar"});
+                   "fast (default) or scalar (chapter 07's renderer, one ray at a time)", {"fast", "scalar"});
     cli.add_switch("--sqrt-always", &sqrt_always, "do not skip the square root when no lane hits");
     cli.add_switch("--no-table", &no_table, "normalize each primary direction instead of the table");
     cli.add_switch("--scalar-shading", &scalar_shading, "shade lane by lane with the scalar code");
@@ -101,11 +101,12 @@ int run(int argc, char** argv)
     double cpu_before = 0.0;
     if (renderer == "scalar") {
         const DirectionTable table(camera);
-        what = "scalar reference, 1 thread";
+        const Chapter07Renderer chapter07(scene);
+        what = "chapter 07's renderer, 1 thread";
         cpu_before = cpu_ms();
         timing = time_runs(options.frames, [&] {
             counters = Counters{};
-            reference::render(scene, camera, table, image, counters);
+            chapter07.render(camera, table, image, counters);
         });
     } else {
         const fast::Renderer fast_renderer(scene, camera, settings);

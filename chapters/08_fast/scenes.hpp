@@ -1,5 +1,5 @@
-// The scenes chapter 08 renders: the bench scene of issue 5 (exact, so any peer can render the
-// same work) and the scaling scenes, N seeded random spheres on the same ground.
+// The scenes chapter 08 renders: the bench scene of issue 5 (common/bench_scene.hpp) and the
+// scaling scenes, N seeded random spheres on the same ground, as spheres in a flat list.
 #pragma once
 
 #include <cmath>
@@ -7,10 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "common/bench_scene.hpp"
 #include "common/errors.hpp"
 #include "common/light.hpp"
 #include "common/material.hpp"
 #include "common/sphere.hpp"
+#include "common/scene.hpp"
 #include "common/validate.hpp"
 #include "common/vec.hpp"
 
@@ -37,59 +39,47 @@ inline void validate(const SphereScene& scene)
     require_non_negative(scene.background, "background");
 }
 
-namespace bench_ground {
-inline constexpr double kRadius = 5000.0, kX = 0.0, kY = 5150.0, kZ = 300.0;
-inline const vec3 kCenter{float(kX), float(kY), float(kZ)};
-// Where a sphere of radius r resting on the ground above (x, z) has its centre: r above the
-// ground's top, y = 5150 - sqrt(5000^2 - x^2 - (z - 300)^2) (y points down). Computed in
-// double and rounded once, as chapter 07's common/bench_scene.hpp does.
-inline vec3 resting_centre(double x, double z, double r)
+// Chapter 07's scene type, spheres only (08_fast has no plane kernel), and back.
+inline SphereScene from_scene(const Scene& scene, int max_depth)
 {
-    const double top = kY - std::sqrt(kRadius * kRadius - (x - kX) * (x - kX) - (z - kZ) * (z - kZ));
+    if (!scene.planes.empty()) throw UsageError("scene: 08_fast renders spheres only, not planes");
+    SphereScene s;
+    s.spheres = scene.spheres;
+    s.materials = scene.sphere_materials;
+    s.lights = scene.lights;
+    s.background = scene.background;
+    s.max_depth = max_depth;
+    return s;
+}
+
+inline Scene to_scene(const SphereScene& s)
+{
+    Scene scene;
+    for (std::size_t i = 0; i < s.spheres.size(); ++i) scene.add_sphere(s.spheres[i], s.materials[i]);
+    scene.lights = s.lights;
+    scene.background = s.background;
+    return scene;
+}
+
+// The bench scene of issue 5: chapter 07's common/bench_scene.hpp, the single definition.
+inline SphereScene bench_spheres() { return from_scene(bench_scene(), kBenchMaxDepth); }
+
+// Where a sphere of radius r resting on the bench ground above (x, z) has its centre, as
+// common/bench_scene.hpp places its spheres: in double, rounded once.
+inline vec3 resting_centre(const Sphere& ground, double x, double z, double r)
+{
+    const double R = ground.radius, cx = ground.center.x, cy = ground.center.y, cz = ground.center.z;
+    const double top = cy - std::sqrt(R * R - (x - cx) * (x - cx) - (z - cz) * (z - cz));
     return {float(x), float(top - r), float(z)};
 }
-}  // namespace bench_ground
 
 inline Material bench_material(vec3 colour, float reflectivity)
 {
-    Material m;
+    Material m = bench_scene().sphere_materials[0];  // the bench's Phong weights
     m.colour = colour;
-    m.ambient = 0.1f;
-    m.diffuse = 0.9f;
-    m.specular = 0.6f;
-    m.shininess = 32.0f;
     m.reflectivity = reflectivity;
     return m;
 }
-
-// Ground and lights every chapter-08 scene shares.
-inline SphereScene bench_base()
-{
-    SphereScene s;
-    s.spheres.push_back({bench_ground::kCenter, float(bench_ground::kRadius)});
-    s.materials.push_back(bench_material({0.55f, 0.55f, 0.50f}, 0.3f));
-    s.lights.push_back({{-500.0f, -600.0f, -300.0f}, vec3(0.8f)});
-    s.lights.push_back({{400.0f, -500.0f, 100.0f}, {0.5f, 0.5f, 0.45f}});
-    return s;
-}
-
-//! region bench_scene
-inline SphereScene bench_spheres()
-{
-    SphereScene s = bench_base();
-    auto resting = [&](double x, double z, double r, vec3 colour, float reflectivity) {
-        s.spheres.push_back({bench_ground::resting_centre(x, z, r), float(r)});
-        s.materials.push_back(bench_material(colour, reflectivity));
-    };
-    resting(0.0, 100.0, 150.0, {0.9f, 0.2f, 0.2f}, 0.5f);
-    resting(-330.0, 0.0, 100.0, {0.2f, 0.8f, 0.3f}, 0.3f);
-    resting(320.0, -50.0, 110.0, {0.2f, 0.3f, 0.9f}, 0.4f);
-    resting(-120.0, -250.0, 50.0, {0.9f, 0.8f, 0.2f}, 0.0f);
-    s.spheres.push_back({{120.0f, -250.0f, 450.0f}, 180.0f});
-    s.materials.push_back(bench_material({0.9f, 0.9f, 0.9f}, 0.5f));
-    return s;
-}
-//! endregion
 
 // A tiny seeded generator (SplitMix64, Steele, Lea and Flood, OOPSLA 2014) with our own
 // float conversion: std::uniform_real_distribution is not the same on every library, and
@@ -120,7 +110,10 @@ private:
 // mirror of reflectivity 0.4. The same N always gives the same scene.
 inline SphereScene random_scene(int count, std::uint64_t seed = 2001)
 {
-    SphereScene s = bench_base();
+    SphereScene s = bench_spheres();  // the ground (sphere 0), the lights, the background
+    s.spheres.resize(1);
+    s.materials.resize(1);
+    const Sphere ground = s.spheres[0];
     SceneRandom random(seed + static_cast<std::uint64_t>(count));
     const float scale = std::sqrt(50.0f / static_cast<float>(count));
     for (int i = 0; i < count; ++i) {
@@ -131,7 +124,7 @@ inline SphereScene random_scene(int count, std::uint64_t seed = 2001)
         const vec3 colour{random.uniform(0.15f, 0.95f), random.uniform(0.15f, 0.95f),
                           random.uniform(0.15f, 0.95f)};
         const float reflectivity = random.next() % 4 == 0 ? 0.4f : 0.0f;
-        s.spheres.push_back({bench_ground::resting_centre(x, z, r), r});
+        s.spheres.push_back({resting_centre(ground, x, z, r), r});
         s.materials.push_back(bench_material(colour, reflectivity));
     }
     return s;

@@ -97,7 +97,7 @@ inline floatv lookup16(const float* table, maskv index)
 {
 #if defined(__AVX512F__)
     return reinterpret_cast<floatv>(
-        _mm512_permutexvar_ps(reinterpret_cast<__m512i>(index), _mm512_loadu_ps(table)));
+        _mm512_maskz_permutexvar_ps(0xFFFF, reinterpret_cast<__m512i>(index), _mm512_loadu_ps(table)));
 #else
     floatv r;
     for (int i = 0; i < kLanes; ++i) r[i] = table[index[i] & 15];

@@ -1,4 +1,4 @@
-// bench: every chapter-08 scene rendered by the scalar reference, 08_fast at 1 and 2 threads,
+// bench: every chapter-08 scene rendered by chapter 07's renderer, 08_fast at 1 and 2 threads,
 // and Embree 3 (rtcIntersect1 and rtcIntersect16, rtcOccluded for shadows) at 1 and 2 threads,
 // with the same shading. Protocol: one warm-up frame each, then --rounds rounds in which every
 // renderer draws one frame in turn (interleaved, so a slow spell on this shared machine hits
@@ -24,7 +24,7 @@
 
 #include "chapters/08_fast/bench/embree_renderer.hpp"
 #include "chapters/08_fast/fast.hpp"
-#include "chapters/08_fast/reference.hpp"
+#include "chapters/08_fast/chapter07.hpp"
 #include "common/atomic_file.hpp"
 #include "common/cli.hpp"
 #include "common/program.hpp"
@@ -154,7 +154,7 @@ std::string pad(const std::string& s, std::size_t width, bool left = false)
 int run(int argc, char** argv)
 {
     CommandLine cli("bench",
-                    "Times the scalar reference, 08_fast and Embree 3 on the chapter-08 scenes.");
+                    "Times chapter 07's renderer, 08_fast and Embree 3 on the chapter-08 scenes.");
     Options options;
     std::string scenes = "bench,random50,random500,random5000";
     int rounds = 7;
@@ -163,7 +163,7 @@ int run(int argc, char** argv)
     cli.add_string("--scenes", &scenes, "LIST", "comma-separated scenes (default: all four)");
     cli.add_int("--rounds", &rounds, 1, 1000, "timed rounds after the warm-up (default 7)");
     cli.add_int("--scalar-limit", &scalar_limit, 0, 1000000,
-                "skip the scalar reference above this many spheres (default 600)");
+                "skip chapter 07's renderer above this many spheres (default 600)");
     cli.add_switch("--quick", &quick, "one round, no warm-up (a smoke run, e.g. in CI)");
     if (!cli.parse(argc, argv, options)) return 0;
     if (quick) rounds = 1;
@@ -224,9 +224,10 @@ int run(int argc, char** argv)
         };
 
         const DirectionTable table(camera);
+        const Chapter07Renderer chapter07(scene);
         if (static_cast<int>(scene.spheres.size()) <= scalar_limit)
-            add("scalar reference", "scalar", 1, [&](Image& im, Counters& c) {
-                reference::render(scene, camera, table, im, c);
+            add("chapter 07 (scalar, recursive)", "scalar", 1, [&](Image& im, Counters& c) {
+                chapter07.render(camera, table, im, c);
             });
         std::vector<std::unique_ptr<fast::Renderer>> fast_renderers;
         for (int t = 1; t <= max_threads; ++t) {

@@ -90,7 +90,7 @@ public:
     EmbreeRenderer(const EmbreeRenderer&) = delete;
     EmbreeRenderer& operator=(const EmbreeRenderer&) = delete;
 
-    // rtcIntersect1 / rtcOccluded1, one ray at a time, recursive like the scalar reference.
+    // rtcIntersect1 / rtcOccluded1, one ray at a time, recursive like chapter 07.
     void render1(Image& image, Counters& counters, int threads, bool pin) const
     {
         parallel_rows(camera_.height, threads, pin, counters, [&](int y, Counters& c) {
