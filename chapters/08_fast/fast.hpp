@@ -169,6 +169,15 @@ inline LaneHits intersect_lanes(const Packet& p, float cx, float cy, float cz, f
 }
 //! endregion
 
+// common/plane_intersect.hpp's intersect_plane for 16 rays and one plane, in its order.
+inline LaneHits intersect_plane_lanes(const Packet& p, const Plane& plane, maskv live)
+{
+    const floatv denominator = (p.dx * plane.normal.x + p.dy * plane.normal.y) + p.dz * plane.normal.z;
+    const floatv qx = plane.point.x - p.ox, qy = plane.point.y - p.oy, qz = plane.point.z - p.oz;
+    const floatv t = ((qx * plane.normal.x + qy * plane.normal.y) + qz * plane.normal.z) / denominator;
+    return {live & (denominator != 0.0f) & (t > 0.0f) & simd::is_finite(t), t};
+}
+
 // The slab test for a node's box: which live lanes enter it before `t_max`.
 inline maskv enters_box(const Packet& p, const BvhNode& n, floatv t_max, maskv live)
 {
@@ -204,9 +213,10 @@ inline Kernel choose_kernel(const SphereScene& scene, Accel accel = Accel::autom
 {
     Kernel k;
     k.shadows = !scene.lights.empty();
+    auto mirror = [](const Material& m) { return m.reflectivity > 0.0f; };
     k.reflections = scene.max_depth > 0 &&
-                    std::any_of(scene.materials.begin(), scene.materials.end(),
-                                [](const Material& m) { return m.reflectivity > 0.0f; });
+                    (std::any_of(scene.materials.begin(), scene.materials.end(), mirror) ||
+                     std::any_of(scene.plane_materials.begin(), scene.plane_materials.end(), mirror));
     k.bvh = accel == Accel::bvh ||
             (accel == Accel::automatic && static_cast<int>(scene.spheres.size()) > kBvhCrossover);
     return k;
@@ -263,18 +273,24 @@ public:
             for (std::size_t i = 0; i < scene.spheres.size(); ++i)
                 soa_.push(scene.spheres[i], static_cast<int>(i));
         }
-        // Up to 16 spheres, each field fits one register and a permute fetches it.
-        field_stride_ = std::max<std::size_t>(scene.spheres.size(), kLanes);
+        // Objects are spheres, then planes (chapter 07's numbering). Up to 16 objects, each
+        // field fits one register and a permute fetches it.
+        const std::size_t spheres = scene.spheres.size(), objects = spheres + scene.planes.size();
+        field_stride_ = std::max<std::size_t>(objects, kLanes);
         lane_fields_.assign(static_cast<std::size_t>(Field::count) * field_stride_, 0.0f);
-        for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-            const Sphere& sp = scene.spheres[i];
-            const Material& m = scene.materials[i];
-            const float values[] = {sp.center.x, sp.center.y, sp.center.z, sp.radius, m.colour.r, m.colour.g,
-                                    m.colour.b, m.ambient, m.diffuse, m.specular, m.shininess,
-                                    m.reflectivity};
+        for (std::size_t i = 0; i < objects; ++i) {
+            const bool sphere = i < spheres;
+            const Sphere sp = sphere ? scene.spheres[i] : Sphere{vec3(0.0f), 1.0f};
+            const Plane pl = sphere ? Plane{vec3(0.0f), vec3(0.0f, -1.0f, 0.0f)} : scene.planes[i - spheres];
+            const Material& m = sphere ? scene.materials[i] : scene.plane_materials[i - spheres];
+            const float values[] = {sp.center.x, sp.center.y, sp.center.z, sp.radius,
+                                    pl.normal.x, pl.normal.y, pl.normal.z, pl.point.x, pl.point.y, pl.point.z,
+                                    m.colour.r, m.colour.g, m.colour.b, m.ambient, m.diffuse,
+                                    m.specular, m.shininess, m.reflectivity};
             for (std::size_t f = 0; f < std::size(values); ++f)
                 lane_fields_[f * field_stride_ + i] = values[f];
         }
+        scene07_ = to_scene(scene);
     }
 
     const Kernel& kernel() const { return kernel_; }
@@ -381,7 +397,14 @@ private:
                 best_i = simd::select(better, idx, best_i);
                 return true;
             });
-            return;
+        }
+        // Planes after the spheres, as chapter 07 numbers them: a tie keeps the sphere.
+        for (std::size_t j = 0; j < scene_.planes.size(); ++j) {
+            c.intersection_tests += static_cast<std::uint64_t>(live_lanes);
+            const LaneHits h = intersect_plane_lanes(p, scene_.planes[j], live);
+            const maskv better = h.hit & (h.t < best_t);
+            best_t = simd::select(better, h.t, best_t);
+            best_i = simd::select(better, simd::splat_mask(static_cast<std::int32_t>(scene_.spheres.size() + j)), best_i);
         }
     }
     //! endregion
@@ -447,6 +470,13 @@ private:
                 return simd::any(live & ~blocked);
             });
         }
+        for (const Plane& plane : scene_.planes) {
+            const maskv open = live & ~blocked;
+            if (!simd::any(open)) break;
+            c.intersection_tests += static_cast<std::uint64_t>(std::popcount(simd::movemask(open)));
+            const LaneHits h = intersect_plane_lanes(p, plane, open);
+            blocked |= h.hit & (h.t < distance);
+        }
         return blocked & live;
     }
 
@@ -495,6 +525,7 @@ private:
             closest<kBvh, kSkip>(p, live, best_t, best_i, c);
 
             shading::SurfacePoint s[kLanes];
+            Material mat[kLanes];
             std::uint32_t hit = 0;
             for (std::uint32_t m = going; m != 0; m &= m - 1) {
                 const int l = std::countr_zero(m);
@@ -505,9 +536,8 @@ private:
                     continue;
                 }
                 hit |= 1u << l;
-                const std::size_t i = static_cast<std::size_t>(best_i[l]);
-                s[l] = shading::surface_point(lane_ray(p, l), best_t[l], scene_.spheres[i]);
-                local[depth][l] = ambient_term(scene_.materials[i]);
+                s[l] = shading::surface_point(scene07_, best_i[l], lane_ray(p, l), best_t[l], mat[l]);
+                local[depth][l] = ambient_term(mat[l]);
             }
             c.hits += static_cast<std::uint64_t>(std::popcount(hit));
 
@@ -538,8 +568,7 @@ private:
                         simd::movemask(occluded<kBvh, kSkip>(shadow, lanes_mask(lit), distance, c));
                     for (std::uint32_t m = lit & ~blocked; m != 0; m &= m - 1) {
                         const int l = std::countr_zero(m);
-                        const Material& mat = scene_.materials[static_cast<std::size_t>(best_i[l])];
-                        local[depth][l] += diffuse_and_specular(mat, light.intensity, to_light[l],
+                        local[depth][l] += diffuse_and_specular(mat[l], light.intensity, to_light[l],
                                                                 s[l].normal, s[l].to_eye);
                     }
                 }
@@ -547,7 +576,7 @@ private:
 
             for (std::uint32_t m = hit; m != 0; m &= m - 1) {
                 const int l = std::countr_zero(m);
-                const float k = scene_.materials[static_cast<std::size_t>(best_i[l])].reflectivity;
+                const float k = mat[l].reflectivity;
                 local[depth][l] = shading::kept_light(local[depth][l], k);
             }
             going = 0;
@@ -556,7 +585,7 @@ private:
                 for (int l = 0; l < kLanes; ++l) {
                     vec3 o(0.0f), d(0.0f, 0.0f, 1.0f);
                     if ((hit >> l) & 1u) {
-                        const float r = scene_.materials[static_cast<std::size_t>(best_i[l])].reflectivity;
+                        const float r = mat[l].reflectivity;
                         if (shading::reflects(r, weight[l], depth, max_depth)) {
                             going |= 1u << l;
                             mirror[depth][l] = r;
@@ -637,19 +666,42 @@ private:
             };
             const V3 centre{field(Field::cx), field(Field::cy), field(Field::cz)};
             const floatv radius = field(Field::radius);
-            const V3 colour{field(Field::r), field(Field::g), field(Field::b)};
+            V3 colour{field(Field::r), field(Field::g), field(Field::b)};
             const floatv ambient = field(Field::ambient), diffuse = field(Field::diffuse);
             const floatv specular = field(Field::specular), shininess = field(Field::shininess);
             const floatv reflectivity = field(Field::reflectivity);
             const V3 d{p.dx, p.dy, p.dz};
-            // shading::surface_point for 16 lanes: back onto the sphere, with the error bound.
-            V3 offset_from_centre = select(hit, V3{p.ox, p.oy, p.oz} + d * best_t - centre,
-                                           V3{simd::splat(1.0f), {}, {}});
+            // common/ray_offset.hpp's on_sphere for 16 lanes: back onto the sphere, with the
+            // error bound; then the outward normal there.
+            const V3 rough = V3{p.ox, p.oy, p.oz} + d * best_t;
+            V3 offset_from_centre = select(hit, rough - centre, V3{simd::splat(1.0f), {}, {}});
             offset_from_centre = offset_from_centre * (radius / simd::sqrt(dot(offset_from_centre, offset_from_centre)));
-            const V3 point = centre + offset_from_centre;
-            const V3 error = simd::splat(raystep::gamma(5)) * abs(offset_from_centre) +
-                             simd::splat(raystep::gamma(1)) * abs(point);
+            V3 point = centre + offset_from_centre;
+            V3 error = simd::splat(raystep::gamma(5)) * abs(offset_from_centre) +
+                       simd::splat(raystep::gamma(1)) * abs(point);
             V3 normal = normalize(point - centre);
+            if (!scene_.planes.empty()) {
+                // on_plane for the lanes that hit a plane, and the checker's colour there.
+                const maskv on_plane = hit & (best_i >= static_cast<std::int32_t>(scene_.spheres.size()));
+                if (simd::any(on_plane)) {
+                    const V3 n{field(Field::nx), field(Field::ny), field(Field::nz)};
+                    const V3 q{field(Field::px), field(Field::py), field(Field::pz)};
+                    const V3 flat = rough - dot(rough - q, n) * n;
+                    point = select(on_plane, flat, point);
+                    error = select(on_plane, simd::splat(raystep::gamma(7)) * ((abs(flat) + abs(rough)) + abs(q)), error);
+                    normal = select(on_plane, n, normal);
+                    for (std::uint32_t m = simd::movemask(on_plane); m != 0; m &= m - 1) {
+                        const int l = std::countr_zero(m);
+                        const std::size_t j = static_cast<std::size_t>(best_i[l]) - scene_.spheres.size();
+                        const vec3 c = checker_colour(scene_.planes[j], scene_.plane_checkers[j],
+                                                      scene_.plane_materials[j].colour,
+                                                      {point.x[l], point.y[l], point.z[l]});
+                        colour.x[l] = c.x;
+                        colour.y[l] = c.y;
+                        colour.z[l] = c.z;
+                    }
+                }
+            }
             normal = select(dot(normal, d) > 0.0f, -normal, normal);
             const V3 to_eye = -d;
             V3 light_sum = colour * ambient;
@@ -720,7 +772,7 @@ private:
     //! endregion
 
     // What shading gathers per lane, one array per field, in scene order.
-    enum class Field { cx, cy, cz, radius, r, g, b, ambient, diffuse, specular, shininess, reflectivity, count };
+    enum class Field { cx, cy, cz, radius, nx, ny, nz, px, py, pz, r, g, b, ambient, diffuse, specular, shininess, reflectivity, count };
 
     static maskv lanes_mask(std::uint32_t bits)
     {
@@ -750,7 +802,8 @@ private:
     Bvh bvh_;
     SphereSoA soa_;
     SrgbBytes srgb_;
-    std::vector<float> lane_fields_;  // Field f of sphere i at f * field_stride_ + i
+    std::vector<float> lane_fields_;  // Field f of object i at f * field_stride_ + i
+    Scene scene07_;                   // the same scene as chapter 07 holds it (per-lane shading)
     std::size_t field_stride_ = 0;
 };
 

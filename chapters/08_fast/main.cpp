@@ -37,7 +37,7 @@ int run(int argc, char** argv)
     CommandLine cli(RAYSTEP_CHAPTER,
                     "Renders spheres with shadows and reflections, 16 rays at a time on every core.");
     Options options;
-    std::string scene_name = "bench";
+    std::string scene_name = "chapter07";
     std::string renderer = "fast";
     std::string accel = "auto";
     int threads = 0;
@@ -46,7 +46,7 @@ int run(int argc, char** argv)
     bool scalar_shading = false;
     bool steps = false;
     bool crossover = false;
-    cli.add_string("--scene", &scene_name, "NAME", "bench (default), random50, random500, random5000",
+    cli.add_string("--scene", &scene_name, "NAME", "chapter07 (default: 07_reflections' gallery), bench, random50, random500, random5000",
                    scene_names());
     cli.add_int("--threads", &threads, 0, 256, "render threads (default 0: every core)");
     cli.add_string("--accel", &accel, "KIND",

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "chapters/07_reflections/scenes.hpp"
 #include "common/bench_scene.hpp"
 #include "common/errors.hpp"
 #include "common/light.hpp"
@@ -21,31 +22,23 @@ namespace raystep {
 struct SphereScene {
     std::vector<Sphere> spheres;
     std::vector<Material> materials;  // materials[i] belongs to spheres[i]
+    std::vector<Plane> planes;        // chapter 07's gallery has a floor; tested after spheres
+    std::vector<Material> plane_materials;
+    std::vector<Checker> plane_checkers;
     std::vector<PointLight> lights;
     vec3 background{0.10f, 0.14f, 0.28f};
     int max_depth = 4;  // reflection rays after the primary ray, at most
 };
 
-inline void validate(const SphereScene& scene)
-{
-    if (scene.spheres.size() != scene.materials.size())
-        throw UsageError("scene: one material per sphere");
-    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-        validate(scene.spheres[i], "sphere " + std::to_string(i));
-        validate(scene.materials[i], "sphere " + std::to_string(i));
-    }
-    for (std::size_t i = 0; i < scene.lights.size(); ++i)
-        validate(scene.lights[i], "light " + std::to_string(i));
-    require_non_negative(scene.background, "background");
-}
-
-// Chapter 07's scene type, spheres only (08_fast has no plane kernel), and back.
+// Chapter 07's scene type, and back.
 inline SphereScene from_scene(const Scene& scene, int max_depth)
 {
-    if (!scene.planes.empty()) throw UsageError("scene: 08_fast renders spheres only, not planes");
     SphereScene s;
     s.spheres = scene.spheres;
     s.materials = scene.sphere_materials;
+    s.planes = scene.planes;
+    s.plane_materials = scene.plane_materials;
+    s.plane_checkers = scene.plane_checkers;
     s.lights = scene.lights;
     s.background = scene.background;
     s.max_depth = max_depth;
@@ -56,10 +49,15 @@ inline Scene to_scene(const SphereScene& s)
 {
     Scene scene;
     for (std::size_t i = 0; i < s.spheres.size(); ++i) scene.add_sphere(s.spheres[i], s.materials[i]);
+    for (std::size_t i = 0; i < s.planes.size(); ++i)
+        scene.add_plane(s.planes[i], s.plane_materials[i], s.plane_checkers[i]);
     scene.lights = s.lights;
     scene.background = s.background;
     return scene;
 }
+
+// Every value checked before anything is drawn (common/scene.hpp's checks).
+inline void validate(const SphereScene& s) { validate(to_scene(s)); }
 
 // The bench scene of issue 5: chapter 07's common/bench_scene.hpp, the single definition.
 inline SphereScene bench_spheres() { return from_scene(bench_scene(), kBenchMaxDepth); }
@@ -132,12 +130,14 @@ inline SphereScene random_scene(int count, std::uint64_t seed = 2001)
 
 inline const std::vector<std::string>& scene_names()
 {
-    static const std::vector<std::string> names{"bench", "random50", "random500", "random5000"};
+    static const std::vector<std::string> names{"chapter07", "bench", "random50", "random500",
+                                                "random5000"};
     return names;
 }
 
 inline SphereScene scene_by_name(const std::string& name)
 {
+    if (name == "chapter07") return from_scene(gallery_scene(), 4);  // 07_reflections' default
     if (name == "bench") return bench_spheres();
     if (name == "random50") return random_scene(50);
     if (name == "random500") return random_scene(500);

@@ -36,6 +36,18 @@ inline SurfacePoint surface_point(const Ray& ray, float t, const Sphere& sphere)
     return {at.point, at.error, facing(sphere_normal(sphere, at.point), ray.direction), -ray.direction};
 }
 
+// The same for any object of a chapter-07 scene (spheres, then planes), with its material and
+// the colour at the point (a plane's checker).
+inline SurfacePoint surface_point(const Scene& scene, int object, const Ray& ray, float t,
+                                  Material& material)
+{
+    const raystep::SurfacePoint at = raystep::surface_point(scene, object, ray.at(t));
+    material = scene.material(object);
+    material.colour = scene.colour_at(object, at.point);
+    return {at.point, at.error, facing(outward_normal(scene, object, at.point), ray.direction),
+            -ray.direction};
+}
+
 // Where a ray leaving s toward w starts (common/ray_offset.hpp, offset_ray_origin).
 inline vec3 offset_origin(const SurfacePoint& s, const vec3& w)
 {

@@ -71,6 +71,32 @@ TEST_CASE("08_fast draws chapter 07's image of the bench scene (at most 1 level 
     CHECK(got.primary_rays + got.shadow_rays + got.reflection_rays > 800000);  // issue 5: ~830k
 }
 
+TEST_CASE("08_fast draws chapter 07's gallery (spheres and a checkered floor plane), with and without a BVH")
+{
+    const SphereScene scene = scene_by_name("chapter07");
+    REQUIRE(scene.planes.size() == 1);
+    const Camera camera = camera_of(320, 240);
+    Image reference(320, 240);
+    Counters expected;
+    Chapter07Renderer(scene).render(camera, DirectionTable(camera), reference, expected);
+    for (fast::Accel accel : {fast::Accel::brute, fast::Accel::bvh}) {
+        for (bool simd_shading : {true, false}) {
+            fast::Settings s;
+            s.accel = accel;
+            s.simd_shading = simd_shading;
+            Counters got;
+            const Image image = render_fast(scene, camera, s, got);
+            const Diff d = compare(reference, image);
+            INFO("BVH " << (accel == fast::Accel::bvh) << ", SIMD shading " << simd_shading
+                        << ": pixels that differ: " << d.off << ", largest difference " << d.worst);
+            CHECK(d.worst <= 1);
+            CHECK(static_cast<double>(d.off) <= 0.0005 * 320 * 240);
+            CHECK(got.shadow_rays == expected.shadow_rays);
+            CHECK(got.reflection_rays == expected.reflection_rays);
+        }
+    }
+}
+
 TEST_CASE("08_fast with scalar shading, without the sqrt skip or the table draws the same image")
 {
     const SphereScene scene = bench_spheres();

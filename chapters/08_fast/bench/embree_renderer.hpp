@@ -62,6 +62,8 @@ public:
     EmbreeRenderer(const SphereScene& scene, const Camera& camera)
         : scene_(scene), camera_(camera), table_(camera)
     {
+        if (!scene.planes.empty())
+            throw UsageError("the Embree renderer of the bench draws spheres only, not planes");
         device_ = rtcNewDevice(nullptr);
         if (!device_) throw std::runtime_error("Embree: rtcNewDevice failed");
         rtc_scene_ = rtcNewScene(device_);
