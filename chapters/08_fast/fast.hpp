@@ -693,12 +693,12 @@ private:
                     for (std::uint32_t m = simd::movemask(on_plane); m != 0; m &= m - 1) {
                         const int l = std::countr_zero(m);
                         const std::size_t j = static_cast<std::size_t>(best_i[l]) - scene_.spheres.size();
-                        const vec3 c = checker_colour(scene_.planes[j], scene_.plane_checkers[j],
+                        const vec3 checker = checker_colour(scene_.planes[j], scene_.plane_checkers[j],
                                                       scene_.plane_materials[j].colour,
                                                       {point.x[l], point.y[l], point.z[l]});
-                        colour.x[l] = c.x;
-                        colour.y[l] = c.y;
-                        colour.z[l] = c.z;
+                        colour.x[l] = checker.x;
+                        colour.y[l] = checker.y;
+                        colour.z[l] = checker.z;
                     }
                 }
             }
