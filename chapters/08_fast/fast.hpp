@@ -209,6 +209,7 @@ struct Kernel {
 
 enum class Accel { automatic, brute, bvh };
 
+//! region choose_kernel
 inline Kernel choose_kernel(const SphereScene& scene, Accel accel = Accel::automatic)
 {
     Kernel k;
@@ -221,6 +222,7 @@ inline Kernel choose_kernel(const SphereScene& scene, Accel accel = Accel::autom
             (accel == Accel::automatic && static_cast<int>(scene.spheres.size()) > kBvhCrossover);
     return k;
 }
+//! endregion
 
 struct Settings {
     int threads = 0;  // 0: every core
@@ -331,6 +333,7 @@ private:
         std::vector<Counters> per_thread(static_cast<std::size_t>(threads));
         // Rows are handed out one at a time; a pixel's colour depends only on its ray, so the
         // image is the same whichever thread draws which row.
+        //! region rows
         auto work = [&](int id) {
             if (settings_.pin) pin_to_cpu(id);
             Counters& c = per_thread[static_cast<std::size_t>(id)];
@@ -349,6 +352,7 @@ private:
             for (int i = 0; i < threads; ++i) pool.emplace_back(work, i);
             for (std::thread& t : pool) t.join();
         }
+        //! endregion
         for (const Counters& c : per_thread) {
             counters.primary_rays += c.primary_rays;
             counters.shadow_rays += c.shadow_rays;
@@ -766,10 +770,33 @@ private:
             const maskv deeper = last_level > level;
             colour = select(deeper, local[level] + mirror[level] * colour, local[level]);
         }
-        for (int l = 0; l < lanes; ++l)
-            image.set(x0 + l, y, srgb_.display_value({colour.x[l], colour.y[l], colour.z[l]}));
+        write_pixels(x0, y, lanes, colour, image);
     }
     //! endregion
+
+    // SrgbBytes::byte for 16 lanes: clamp, bucket, one comparison. A NaN lane (a bug
+    // upstream) goes the scalar way, where Image::set refuses it.
+    maskv srgb_bytes(floatv v) const
+    {
+        const floatv c = simd::select(v < 0.0f, simd::splat(0.0f), simd::select(v > 1.0f, simd::splat(1.0f), v));
+        const maskv bucket = simd::to_int(c * static_cast<float>(SrgbBytes::kBuckets));
+        const maskv k = simd::gather(srgb_.first_table(), bucket);
+        return k - (simd::gather(srgb_.step_table(), k + 1) <= c);  // a true mask is -1
+    }
+
+    void write_pixels(int x0, int y, int lanes, const V3& colour, Image& image) const
+    {
+        const bool nan = simd::any((colour.x != colour.x) | (colour.y != colour.y) | (colour.z != colour.z));
+        if (nan || srgb_.max_span() > 1) {
+            for (int l = 0; l < lanes; ++l)
+                image.set(x0 + l, y, srgb_.display_value({colour.x[l], colour.y[l], colour.z[l]}));
+            return;
+        }
+        const maskv r = srgb_bytes(colour.x), g = srgb_bytes(colour.y), b = srgb_bytes(colour.z);
+        for (int l = 0; l < lanes; ++l)
+            image.set(x0 + l, y, {srgb_.display_of_byte(r[l]), srgb_.display_of_byte(g[l]),
+                                  srgb_.display_of_byte(b[l])});
+    }
 
     // What shading gathers per lane, one array per field, in scene order.
     enum class Field { cx, cy, cz, radius, nx, ny, nz, px, py, pz, r, g, b, ambient, diffuse, specular, shininess, reflectivity, count };

@@ -15,10 +15,12 @@
 
 namespace raystep::simd {
 
+//! region types
 inline constexpr int kLanes = 16;
 
 typedef float floatv __attribute__((vector_size(4 * kLanes)));
 typedef std::int32_t maskv __attribute__((vector_size(4 * kLanes)));  // lanes are 0 or -1
+//! endregion
 
 static_assert(kLanes == 16, "splat and gather below are written for 16 lanes");
 
@@ -90,6 +92,21 @@ inline floatv gather(const float* base, maskv index)
     return r;
 #endif
 }
+
+inline maskv gather(const std::int32_t* base, maskv index)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<maskv>(_mm512_mask_i32gather_epi32(
+        _mm512_setzero_si512(), 0xFFFF, reinterpret_cast<__m512i>(index), base, 4));
+#else
+    maskv r;
+    for (int i = 0; i < kLanes; ++i) r[i] = base[index[i]];
+    return r;
+#endif
+}
+
+// Truncation toward zero, lane by lane (static_cast<int>).
+inline maskv to_int(floatv v) { return __builtin_convertvector(v, maskv); }
 
 // table[index[i]] in lane i, for a table of at most 16 entries held in one register (a
 // permute: far cheaper than a gather from memory). Indices must be in 0..15.

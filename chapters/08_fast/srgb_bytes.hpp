@@ -36,6 +36,8 @@ public:
         // The curve is steepest at the knee (c = 0.0031308), ~3300 bytes per unit there: a
         // bucket of 1/4096 spans at most one step, so one comparison finishes the lookup.
         for (int b = 0; b < kBuckets; ++b) max_span_ = std::max(max_span_, first_[b + 1] - first_[b]);
+        for (int b = 0; b <= kBuckets; ++b) first32_[b] = first_[b];
+        for (int k = 0; k < 256; ++k) display_[k] = display(k);
     }
 
     static int reference(float linear) { return to_byte(encode_srgb(linear)); }
@@ -66,6 +68,12 @@ public:
 
     // The value Image::set turns back into byte k: k/255 lands within a rounding of k.
     static float display(int k) { return static_cast<float>(k) / 255.0f; }
+    float display_of_byte(int k) const { return display_[k]; }  // the same, from a table
+
+    // For 16 lanes at once (fast.hpp): the tables and the bucket count.
+    static constexpr int kBuckets = 4096;
+    const std::int32_t* first_table() const { return first32_; }
+    const float* step_table() const { return step_; }
 
     // Image::set's input for a linear colour; NaN stays NaN so Image::set still refuses it.
     vec3 display_value(const vec3& linear) const
@@ -75,8 +83,9 @@ public:
     }
 
 private:
-    static constexpr int kBuckets = 4096;
     float step_[257];
+    std::int32_t first32_[kBuckets + 1];
+    float display_[256];
     std::uint8_t first_[kBuckets + 1];
     int max_span_ = 0;
 };
