@@ -336,13 +336,14 @@ private:
         //! region rows
         auto work = [&](int id) {
             if (settings_.pin) pin_to_cpu(id);
-            Counters& c = per_thread[static_cast<std::size_t>(id)];
+            Counters c;  // on this thread's stack: threads never write to one cache line
             for (int y = next_row.fetch_add(1); y < camera_.height; y = next_row.fetch_add(1))
                 for (int x0 = 0; x0 < camera_.width; x0 += kLanes)
                     if (settings_.simd_shading)
                         shade_packet<kShadows, kMirrors, kBvh, kSkip>(x0, y, image, c);
                     else
                         trace_packet<kShadows, kMirrors, kBvh, kSkip>(x0, y, image, c);
+            per_thread[static_cast<std::size_t>(id)] = c;
         };
         if (threads == 1) {
             work(0);

@@ -181,10 +181,9 @@ int run(int argc, char** argv)
     const double peak1 = quick ? 0.0 : measured_peak_gflops(1);
     const double peak2 = quick ? 0.0 : measured_peak_gflops(max_threads);
     const double nominal1 = nominal_peak_gflops(1);
-    auto peak = [&](int threads) {
-        const double measured = threads == 1 ? peak1 : peak2;
-        return measured > 0.0 ? measured : nominal_peak_gflops(threads);
-    };
+    // The limit is the hardware's: threads x the one-thread peak (the two-thread measurement
+    // is printed too, but another program on the second core lowers it).
+    auto peak = [&](int threads) { return peak1 > 0.0 ? threads * peak1 : nominal_peak_gflops(threads); };
 
     std::ostringstream json;
     json << "{\n  \"program\": \"bench\",\n  \"width\": " << camera.width
@@ -198,8 +197,8 @@ int run(int argc, char** argv)
               << " interleaved rounds after a warm-up, threads pinned\n";
     std::cout << "FLOP limit: " << kFlopsPerTest
               << " FLOPs per ray-sphere pair (brute force), at a peak of ~ " << fixed(peak(1), 1)
-              << " GFLOP/s (1 thread) and ~ " << fixed(peak(max_threads), 1) << " GFLOP/s ("
-              << max_threads << " threads), " << (peak1 > 0.0 ? "measured with FMA chains" : "nominal")
+              << " GFLOP/s a thread (" << (peak1 > 0.0 ? "measured with FMA chains" : "nominal")
+              << "; " << max_threads << " threads measured together: ~ " << fixed(peak2, 1) << ")"
               << "; nominal ~ "
               << fixed(nominal1, 1) << " GFLOP/s per thread at ~ " << fixed(cpu_mhz(), 0)
               << " MHz\n";

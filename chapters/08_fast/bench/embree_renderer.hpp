@@ -38,8 +38,9 @@ void parallel_rows(int height, int threads, bool pin, Counters& counters, Row&& 
             CPU_SET(static_cast<unsigned>(id) % cpus, &set);
             pthread_setaffinity_np(pthread_self(), sizeof set, &set);
         }
-        for (int y = next.fetch_add(1); y < height; y = next.fetch_add(1))
-            row(y, per[static_cast<std::size_t>(id)]);
+        Counters c;  // on this thread's stack: no false sharing between threads
+        for (int y = next.fetch_add(1); y < height; y = next.fetch_add(1)) row(y, c);
+        per[static_cast<std::size_t>(id)] = c;
     };
     if (threads <= 1) {
         work(0);
