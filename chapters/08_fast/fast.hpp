@@ -33,9 +33,9 @@ using simd::floatv;
 using simd::kLanes;
 using simd::maskv;
 
-// Measured with `08_fast --crossover` (docs/08-fast.md, "Brute force or a BVH"): the BVH
-// starts to win between 9 and 17 spheres; above this many it is used.
-inline constexpr int kBvhCrossover = 16;
+// Measured with `08_fast --crossover` (docs/08-fast.md, "Brute force or a BVH"): brute force
+// wins up to 9 spheres, the two are even at 17, the BVH wins from 25; above this many it is used.
+inline constexpr int kBvhCrossover = 20;
 
 // ---- The scene as the kernels read it: structure of arrays.
 //! region soa
