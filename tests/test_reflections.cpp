@@ -172,12 +172,47 @@ TEST_CASE("max depth 0 turns reflections off; the gallery then traces only prima
     for (int d = 1; d <= 4; ++d) CHECK(g.per_depth[static_cast<std::size_t>(d)] <= g.per_depth[static_cast<std::size_t>(d - 1)]);
 }
 
-TEST_CASE("the same frame twice gives the same bytes")
+TEST_CASE("render_frame refuses a depth its per-depth counts have no room for")
+{
+    TraceSettings settings;
+    settings.max_depth = kMaxDepthLimit + 1;
+    CHECK_THROWS_AS(render07(gallery_scene(), settings), UsageError);
+    settings.max_depth = -1;
+    CHECK_THROWS_AS(render07(gallery_scene(), settings), UsageError);
+}
+
+TEST_CASE("the same frame twice gives the same bytes, with or without the per-depth counts")
 {
     const Frame a = render07(gallery_scene());
     const Frame b = render07(gallery_scene());
     CHECK(a.image.bytes() == b.image.bytes());
     CHECK(a.counters.intersection_tests == b.counters.intersection_tests);
+    const Camera camera = small_camera();
+    const DirectionTable table(camera);
+    Image image(80, 60);
+    Counters counters;
+    render_frame(gallery_scene(), camera, table, TraceSettings{}, image, counters);
+    CHECK(image.bytes() == a.image.bytes());
+    CHECK(counters.reflection_rays == a.counters.reflection_rays);
+}
+
+TEST_CASE("the bench scene traces about the 830,000 rays issue 5 expects, and prunes as it should")
+{
+    const Scene scene = bench_scene();
+    const Camera camera;  // the seed's 640x480
+    const DirectionTable table(camera);
+    Image image(camera.width, camera.height);
+    Counters c;
+    DepthCounts per_depth{};
+    TraceSettings settings;
+    settings.max_depth = kBenchMaxDepth;
+    render_frame(scene, camera, table, settings, image, c, per_depth);
+    const std::uint64_t rays = c.primary_rays + c.shadow_rays + c.reflection_rays;
+    CHECK(rays > 800000);
+    CHECK(rays < 860000);
+    CHECK(per_depth[0] == 640 * 480);
+    CHECK(per_depth[5] == 0);
+    CHECK(c.shadow_rays < 2 * (c.primary_rays + c.reflection_rays));
 }
 
 TEST_CASE("the bench scene: four spheres rest on the ground sphere, one floats")
@@ -252,7 +287,8 @@ TEST_CASE("next_float_up and next_float_down are std::nextafter toward plus and 
         CHECK(next_float_down(v) == std::nextafter(v, -INFINITY));
     }
     for (int i = 0; i < 10000; ++i) {
-        const float v = static_cast<float>(rng.uniform(-1.0, 1.0) * rng.log_uniform(1e-30, 1e30));
+        const double sign_and_size = rng.uniform(-1.0, 1.0);
+        const float v = static_cast<float>(sign_and_size * rng.log_uniform(1e-30, 1e30));
         REQUIRE(next_float_up(v) == std::nextafter(v, INFINITY));
         REQUIRE(next_float_down(v) == std::nextafter(v, -INFINITY));
     }
