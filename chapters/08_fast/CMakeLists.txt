@@ -4,12 +4,12 @@
 option(RAYSTEP_NATIVE "Compile chapter 08 with -march=native" ON)
 find_package(Threads REQUIRED)
 add_library(raystep_fast_flags INTERFACE)
-# -Wno-psabi: without AVX-512 (RAYSTEP_NATIVE=OFF or an older CPU) g++ notes that 64-byte
+# -Wno-psabi: without AVX-512 (RAYSTEP_NATIVE=OFF or an older CPU) g++ and clang note that 64-byte
 # vectors are passed differently than they would be with it; every function here is inline
 # and compiled one way per program, so there is no mixed ABI to warn about.
 target_compile_options(raystep_fast_flags INTERFACE -ffp-contract=off
                        $<$<BOOL:${RAYSTEP_NATIVE}>:-march=native>
-                       $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
+                       -Wno-psabi)
 target_link_libraries(raystep_fast_flags INTERFACE Threads::Threads)
 raystep_add_chapter(08_fast LIBRARIES raystep_fast_flags)
 
