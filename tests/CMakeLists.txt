@@ -65,3 +65,18 @@ if(TARGET raystep_fast_flags)
   target_link_libraries(raystep_fast_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
   doctest_discover_tests(raystep_fast_tests TEST_PREFIX "fast: " ADD_LABELS 1)
 endif()
+if(TARGET 08_fast)
+  # The same image from 1 and 2 threads, and from 08_fast and 07_reflections on the bench.
+  add_test(NAME 08_fast.threads_same_image
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast> -D DIR=${scratch}/08_fast.threads
+                   -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene random50 --size 203x97 --threads 1"
+                   "-D B=--scene random50 --size 203x97 --threads 2"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_image.cmake)
+  if(TARGET 07_reflections)
+    add_test(NAME 08_fast.bench_same_image_as_07
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
+                     -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.vs07
+                     -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench" "-D B=--scene bench"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_image.cmake)
+  endif()
+endif()

@@ -1,0 +1,22 @@
+# Two runs of one program that must draw the same image, byte for byte (png_tool diff with no
+# tolerance): -D PROGRAM=... [-D PROGRAM_B=...] -D DIR=... -D PNG_TOOL=... -D A="args" -D B="args"
+file(REMOVE_RECURSE ${DIR})
+file(MAKE_DIRECTORY ${DIR})
+separate_arguments(args_a UNIX_COMMAND "${A}")
+separate_arguments(args_b UNIX_COMMAND "${B}")
+set(program_a ${PROGRAM})
+set(program_b ${PROGRAM})
+if(PROGRAM_B)
+  set(program_b ${PROGRAM_B})
+endif()
+foreach(run a b)
+  execute_process(COMMAND ${program_${run}} ${args_${run}} --out ${DIR}/${run}.png --quiet
+                  RESULT_VARIABLE code ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "${program_${run}} ${args_${run}} exited ${code}: ${err}")
+  endif()
+endforeach()
+execute_process(COMMAND ${PNG_TOOL} diff ${DIR}/a.png ${DIR}/b.png 0 0 RESULT_VARIABLE code)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "'${A}' and '${B}' drew different images")
+endif()
