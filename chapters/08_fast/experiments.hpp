@@ -117,19 +117,20 @@ inline std::vector<Step> make_steps(const SphereScene& scene, const Camera& came
 }
 //! endregion
 
+// Deterministic columns first, padded; the measured ones after, unpadded (a measured number's
+// width must not move anything docsync compares: only the numbers after a "~" are masked).
 inline void print_steps(const std::vector<Step>& steps, std::ostream& out)
 {
-    out << cell("step", 55, true) << cell("median ms", 11) << cell("best ms", 10)
-        << cell("x previous", 12) << cell("x first", 10) << cell("pixels != first", 17) << "\n";
+    out << cell("step", 55, true) << cell("px != first", 12)
+        << "   median, best, x previous row, x first row\n";
     double previous = 0.0, first = 0.0;
     for (std::size_t i = 0; i < steps.size(); ++i) {
         const double med = median(steps[i].times);
         const double best = *std::min_element(steps[i].times.begin(), steps[i].times.end());
         if (i == 0) first = previous = med;
-        out << cell(steps[i].what, 55, true) << cell("~" + fixed(med, 2), 11)
-            << cell("~" + fixed(best, 2), 10) << cell("~" + fixed(previous / med, 2), 12)
-            << cell("~" + fixed(first / med, 2), 10) << cell(std::to_string(steps[i].differs), 17)
-            << "\n";
+        out << cell(steps[i].what, 55, true) << cell(std::to_string(steps[i].differs), 12)
+            << "   ~" << fixed(med, 2) << " ms, ~" << fixed(best, 2) << " ms, x ~"
+            << fixed(previous / med, 2) << ", x ~" << fixed(first / med, 2) << "\n";
         previous = med;
     }
 }
@@ -138,8 +139,8 @@ inline void print_steps(const std::vector<Step>& steps, std::ostream& out)
 inline void crossover(const Camera& camera, const std::vector<int>& counts, int rounds,
                       std::ostream& out)
 {
-    out << cell("spheres", 9) << cell("brute ms", 11) << cell("BVH ms", 10)
-        << cell("brute / BVH", 13) << cell("tests brute", 14) << cell("tests BVH", 12) << "\n";
+    out << cell("spheres", 9) << cell("tests brute", 14) << cell("tests BVH", 12)
+        << "   brute ms, BVH ms, brute / BVH\n";
     for (int n : counts) {
         const SphereScene scene = random_scene(n);
         fast::Settings s;
@@ -162,10 +163,10 @@ inline void crossover(const Camera& camera, const std::vector<int>& counts, int 
             bvh.render(image, c);
             tv.push_back(w2.elapsed_ms());
         }
-        out << cell(std::to_string(scene.spheres.size()), 9) << cell("~" + fixed(median(tb), 2), 11)
-            << cell("~" + fixed(median(tv), 2), 10) << cell("~" + fixed(median(tb) / median(tv), 2), 13)
+        out << cell(std::to_string(scene.spheres.size()), 9)
             << cell(Report::grouped(cb.intersection_tests), 14)
-            << cell(Report::grouped(cv.intersection_tests), 12) << "\n";
+            << cell(Report::grouped(cv.intersection_tests), 12) << "   ~" << fixed(median(tb), 2)
+            << " ms, ~" << fixed(median(tv), 2) << " ms, ~" << fixed(median(tb) / median(tv), 2) << "\n";
     }
 }
 
