@@ -62,14 +62,18 @@ struct Packet {
     maskv valid;       // the ray has a usable direction (robust intersection's first test)
     floatv ix, iy, iz; // 1/d, with zero components nudged (box tests)
 
+    // d.d and the validity test always; the inverse directions only for a BVH's boxes.
+    template <bool kBoxes = true>
     void finish()
     {
         a = (dx * dx + dy * dy) + dz * dz;  // glm::dot's order, so the bits match
         valid = (a > 0.0f) & simd::is_finite(a);
-        const floatv tiny = simd::splat(1e-30f);
-        ix = 1.0f / simd::select(dx == 0.0f, tiny, dx);
-        iy = 1.0f / simd::select(dy == 0.0f, tiny, dy);
-        iz = 1.0f / simd::select(dz == 0.0f, tiny, dz);
+        if constexpr (kBoxes) {
+            const floatv tiny = simd::splat(1e-30f);
+            ix = 1.0f / simd::select(dx == 0.0f, tiny, dx);
+            iy = 1.0f / simd::select(dy == 0.0f, tiny, dy);
+            iz = 1.0f / simd::select(dz == 0.0f, tiny, dz);
+        }
     }
 };
 
@@ -523,7 +527,7 @@ private:
         const int max_depth = std::min(scene_.max_depth, kMaxLevels - 1);
 
         for (int depth = 0; going != 0; ++depth) {
-            p.finish();
+            p.template finish<kBvh>();
             const maskv live = lanes_mask(going);
             floatv best_t;
             maskv best_i;
@@ -568,7 +572,7 @@ private:
                     }
                     if (lit == 0) continue;
                     c.shadow_rays += static_cast<std::uint64_t>(std::popcount(lit));
-                    shadow.finish();
+                    shadow.template finish<kBvh>();
                     const std::uint32_t blocked =
                         simd::movemask(occluded<kBvh, kSkip>(shadow, lanes_mask(lit), distance, c));
                     for (std::uint32_t m = lit & ~blocked; m != 0; m &= m - 1) {
@@ -652,7 +656,7 @@ private:
         const V3 background = splat(scene_.background);
         int depth = 0;
         for (; going != 0; ++depth) {
-            p.finish();
+            p.template finish<kBvh>();
             const maskv live = lanes_mask(going);
             floatv best_t;
             maskv best_i;
@@ -724,7 +728,7 @@ private:
                     Packet shadow;
                     shadow.ox = origin.x; shadow.oy = origin.y; shadow.oz = origin.z;
                     shadow.dx = to_light.x; shadow.dy = to_light.y; shadow.dz = to_light.z;
-                    shadow.finish();
+                    shadow.template finish<kBvh>();
                     const maskv open =
                         lanes_mask(lit) & ~occluded<kBvh, kSkip>(shadow, lanes_mask(lit), distance, c);
                     if (!simd::any(open)) continue;
