@@ -134,4 +134,25 @@ if(RAYSTEP_FUZZ)
                         "configure with CXX=clang++ or use the preset 'fuzz'")
   endif()
   add_subdirectory(fuzz)
+# ---- Chapter 08's unit tests, compiled with chapter 08's flags (-march=native,
+# -ffp-contract=off) so they test the SIMD code 08_fast runs.
+if(TARGET raystep_fast_flags)
+  add_executable(raystep_fast_tests main.cpp fast/test_fast.cpp)
+  target_link_libraries(raystep_fast_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
+  doctest_discover_tests(raystep_fast_tests TEST_PREFIX "fast: " ADD_LABELS 1)
+endif()
+if(TARGET 08_fast)
+  # The same image from 1 and 2 threads, and from 08_fast and 07_reflections on the bench.
+  add_test(NAME 08_fast.threads_same_image
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast> -D DIR=${scratch}/08_fast.threads
+                   -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene random50 --size 203x97 --threads 1"
+                   "-D B=--scene random50 --size 203x97 --threads 2"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_image.cmake)
+  if(TARGET 07_reflections)
+    add_test(NAME 08_fast.bench_same_image_as_07
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
+                     -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.vs07
+                     -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench" "-D B=--scene bench"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_image.cmake)
+  endif()
 endif()

@@ -1,0 +1,148 @@
+// Chapter 08: the fast renderer. Spheres, point lights and mirrors, 16 rays at a time in SIMD
+// over every core, with the kernel chosen from the scene; `--renderer scalar` runs the scalar
+// renderer of chapter 07 instead.
+#include <sys/resource.h>
+
+#include "chapters/08_fast/experiments.hpp"
+#include "chapters/08_fast/fast.hpp"
+#include "chapters/08_fast/chapter07.hpp"
+#include "common/cli.hpp"
+#include "common/program.hpp"
+#include "common/publish.hpp"
+#include "common/timing.hpp"
+
+using namespace raystep;
+
+namespace {
+
+// User + system CPU time of the whole process so far: on a shared machine it counts only the
+// time this program ran, unlike the wall clock.
+double cpu_ms()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return (static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1e3 +
+            static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e3);
+}
+
+double peak_rss_mb()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
+}
+
+int run(int argc, char** argv)
+{
+    CommandLine cli(RAYSTEP_CHAPTER,
+                    "Renders spheres with shadows and reflections, 16 rays at a time on every core.");
+    Options options;
+    std::string scene_name = "chapter07";
+    std::string renderer = "fast";
+    std::string accel = "auto";
+    int threads = 0;
+    bool sqrt_always = false;
+    bool no_table = false;
+    bool scalar_shading = false;
+    bool steps = false;
+    bool crossover = false;
+    cli.add_string("--scene", &scene_name, "NAME", "chapter07 (default: 07_reflections' gallery), bench, random50, random500, random5000",
+                   scene_names());
+    cli.add_int("--threads", &threads, 0, 256, "render threads (default 0: every core)");
+    cli.add_string("--accel", &accel, "KIND",
+                   "auto (default: BVH above " + std::to_string(fast::kBvhCrossover) +
+                       " spheres), brute or bvh",
+                   {"auto", "brute", "bvh"});
+    cli.add_string("--renderer", &renderer, "KIND",
+                   "fast (default) or scalar (chapter 07's renderer, one ray at a time)", {"fast", "scalar"});
+    cli.add_switch("--sqrt-always", &sqrt_always, "do not skip the square root when no lane hits");
+    cli.add_switch("--no-table", &no_table, "normalize each primary direction instead of the table");
+    cli.add_switch("--scalar-shading", &scalar_shading, "shade lane by lane with the scalar code");
+    cli.add_switch("--steps", &steps,
+                   "time each optimisation step (--frames rounds) and print the table; no image");
+    cli.add_switch("--crossover", &crossover,
+                   "time brute force against the BVH on random scenes (--frames rounds); no image");
+    if (!cli.parse(argc, argv, options)) return 0;
+
+    const SphereScene scene = scene_by_name(scene_name);
+    validate(scene);
+    Camera camera;
+    camera.width = options.width;
+    camera.height = options.height;
+
+    fast::Settings settings;
+    settings.threads = threads;
+    settings.accel = accel == "bvh" ? fast::Accel::bvh
+                                    : (accel == "brute" ? fast::Accel::brute : fast::Accel::automatic);
+    settings.skip_sqrt = !sqrt_always;
+    settings.direction_table = !no_table;
+    settings.simd_shading = !scalar_shading;
+
+    if (steps || crossover) {
+        std::cout << RAYSTEP_CHAPTER << ": " << (steps ? "steps, scene " + scene_name : std::string("crossover"))
+                  << ", " << size_text(camera.width, camera.height) << ", " << options.frames
+                  << " interleaved rounds after a warm-up\n";
+        if (steps) {
+            const DirectionTable table(camera);
+            std::vector<std::unique_ptr<fast::Renderer>> keep;
+            std::vector<experiments::Step> list = experiments::make_steps(scene, camera, table, keep);
+            experiments::time_steps(list, camera.width, camera.height, options.frames);
+            experiments::print_steps(list, std::cout);
+        } else {
+            experiments::crossover(camera, {4, 8, 16, 24, 32, 48, 64, 96, 128}, options.frames, std::cout);
+        }
+        return 0;
+    }
+
+    Image image(camera.width, camera.height);
+    Counters counters;
+    std::string what;
+    Timing timing;
+    double cpu_before = 0.0;
+    if (renderer == "scalar") {
+        const DirectionTable table(camera);
+        const Chapter07Renderer chapter07(scene);
+        what = "chapter 07's renderer, 1 thread";
+        cpu_before = cpu_ms();
+        timing = time_runs(options.frames, [&] {
+            counters = Counters{};
+            chapter07.render(camera, table, image, counters);
+        });
+    } else {
+        const fast::Renderer fast_renderer(scene, camera, settings);
+        what = fast_renderer.kernel().describe() + ", " +
+               std::to_string(threads > 0 ? threads : fast::Renderer::default_threads()) +
+               " thread(s)";
+        cpu_before = cpu_ms();
+        timing = time_runs(options.frames, [&] {
+            counters = Counters{};
+            fast_renderer.render(image, counters);
+        });
+    }
+
+    const double cpu_per_frame = (cpu_ms() - cpu_before) / options.frames;
+    Report report = start_report(RAYSTEP_CHAPTER,
+                                 "scene " + scene_name + ", " + std::to_string(scene.spheres.size()) +
+                                     " spheres, " + std::to_string(scene.lights.size()) + " lights",
+                                 options);
+    report.text("renderer", "renderer", what);
+    counters.add_to(report);
+    report_render_time(report, timing);
+    const double rays = static_cast<double>(counters.primary_rays + counters.shadow_rays +
+                                            counters.reflection_rays);
+    report.measured("cpu_ms", "CPU time per frame, all threads", cpu_per_frame, "ms");
+    report.measured("fps", "frames per second", 1000.0 / timing.median_ms, "");
+    report.measured("mrays_per_s", "rays per second", rays / (timing.median_ms * 1e3), "M");
+    report.measured("ns_per_test", "time per ray-sphere test",
+                    timing.median_ms * 1e6 / static_cast<double>(counters.intersection_tests), "ns");
+    report.measured("peak_rss_mb", "peak resident memory", peak_rss_mb(), "MB");
+    publish(options, image, report);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    return run_program(RAYSTEP_CHAPTER, [&] { return run(argc, argv); });
+}
