@@ -134,6 +134,8 @@ if(RAYSTEP_FUZZ)
                         "configure with CXX=clang++ or use the preset 'fuzz'")
   endif()
   add_subdirectory(fuzz)
+endif()
+
 # ---- Chapter 08's unit tests, compiled with chapter 08's flags (-march=native,
 # -ffp-contract=off) so they test the SIMD code 08_fast runs.
 if(TARGET raystep_fast_flags)
