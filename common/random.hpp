@@ -25,6 +25,13 @@ public:
     double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
     double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
     double log_uniform(double lo, double hi) { return lo * std::pow(hi / lo, uniform()); }
+    // Uniform float in [lo, hi) from the top 24 bits, each step exact in float: for scenes
+    // built in float, the same on every machine.
+    float uniform_float(float lo, float hi)
+    {
+        const float u = static_cast<float>(next() >> 40) * (1.0f / 16777216.0f);
+        return lo + (hi - lo) * u;
+    }
     int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
     dvec3 unit_vector()
     {

@@ -1,14 +1,15 @@
 // Seeded property tests over wide magnitudes: the three intersections against a long double
 // reference (the properties and the bound: tests/intersection_properties.hpp), and Phong
-// shading's values (common/phong.hpp). The generator is our own (SplitMix64, with our own
-// mapping to [0, 1)), not <random>'s distributions, whose output differs between standard
-// libraries: the same seed gives the same cases everywhere.
+// shading's values (common/phong.hpp). The generator is common/random.hpp's, not <random>'s
+// distributions, whose output differs between standard libraries: the same seed gives the
+// same cases everywhere.
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <cstdint>
 
 #include "common/phong.hpp"
+#include "common/random.hpp"
 #include "tests/intersection_properties.hpp"
 
 using namespace raystep;
@@ -16,48 +17,43 @@ using namespace raystep::properties;
 
 namespace {
 
-class Random {
-public:
-    explicit Random(std::uint64_t seed) : state_(seed) {}
+// Spread evenly over the powers of two from 2^lo to 2^hi.
+double power_of_two(Random& random, double lo, double hi)
+{
+    return std::exp2(random.uniform(lo, hi));
+}
 
-    std::uint64_t next()  // SplitMix64 (S. Vigna)
-    {
-        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
-    }
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1p-53; }  // [0, 1)
-    double between(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-    double power_of_two(double lo, double hi) { return std::exp2(between(lo, hi)); }
-    dvec3 in_ball()  // uniform in the unit ball, by rejection
-    {
-        for (;;) {
-            const dvec3 v(between(-1, 1), between(-1, 1), between(-1, 1));
-            if (glm::dot(v, v) <= 1.0 && glm::dot(v, v) > 1e-6) return v;
-        }
-    }
-    dvec3 unit() { return glm::normalize(in_ball()); }
+// A point uniform in the unit ball.
+dvec3 in_ball(Random& random)
+{
+    return random.in_ball(1.0);
+}
 
-private:
-    std::uint64_t state_;
-};
+// Three draws, one statement each: the order of a constructor's arguments is unspecified.
+vec3 random_vec3(Random& random, double lo, double hi)
+{
+    const double x = random.uniform(lo, hi);
+    const double y = random.uniform(lo, hi);
+    const double z = random.uniform(lo, hi);
+    return vec3(x, y, z);
+}
 
 // A ray aimed near a sphere, at a scale anywhere from 2^-16 to 2^30; the origin from a
 // quarter radius to `max_distance` radii from the centre (inside and outside), the direction
 // of any length from 2^-10 to 2^10, tmin usually 0.
 Input<double> random_case(Random& random, double max_distance)
 {
-    const double scale = random.power_of_two(-16, 30);
-    const dvec3 center = scale * 64.0 * random.in_ball();
-    const double radius = scale * random.power_of_two(-4, 4);
-    const dvec3 origin =
-        center + radius * random.power_of_two(-2, std::log2(max_distance)) * random.unit();
-    const dvec3 aim = center + 1.3 * radius * random.in_ball();
-    const dvec3 direction = random.power_of_two(-10, 10) * glm::normalize(aim - origin);
-    const double tmin =
-        random.uniform() < 0.8 ? 0.0 : random.between(-2, 2) * glm::length(aim - origin) /
-                                           glm::length(direction);
+    const double scale = power_of_two(random, -16, 30);
+    const dvec3 center = scale * 64.0 * in_ball(random);
+    const double radius = scale * power_of_two(random, -4, 4);
+    const double distance = radius * power_of_two(random, -2, std::log2(max_distance));
+    const dvec3 origin = center + distance * random.unit_vector();
+    const dvec3 aim = center + 1.3 * radius * in_ball(random);
+    const dvec3 direction = power_of_two(random, -10, 10) * glm::normalize(aim - origin);
+    const bool zero_tmin = random.uniform() < 0.8;
+    const double tmin = zero_tmin ? 0.0
+                                  : random.uniform(-2, 2) * glm::length(aim - origin) /
+                                        glm::length(direction);
     return {origin, direction, center, radius, tmin};
 }
 
@@ -133,21 +129,22 @@ TEST_CASE("Phong shading: finite and non-negative for every valid material and l
     int lit = 0;
     for (int i = 0; i < 100000; ++i) {
         Material m;
-        m.colour = vec3(random.between(0, 2), random.between(0, 2), random.between(0, 2));
-        m.ambient = static_cast<float>(random.between(0, 2));
-        m.diffuse = static_cast<float>(random.between(0, 2));
-        m.specular = static_cast<float>(random.between(0, 2));
-        m.shininess = static_cast<float>(random.uniform() < 0.1 ? 0.0 : random.power_of_two(-4, 19));
-        const vec3 intensity(random.between(0, 10), random.between(0, 10), random.between(0, 10));
-        const vec3 normal(random.unit());
+        m.colour = random_vec3(random, 0, 2);
+        m.ambient = static_cast<float>(random.uniform(0, 2));
+        m.diffuse = static_cast<float>(random.uniform(0, 2));
+        m.specular = static_cast<float>(random.uniform(0, 2));
+        const bool matte = random.uniform() < 0.1;
+        m.shininess = static_cast<float>(matte ? 0.0 : power_of_two(random, -4, 19));
+        const vec3 intensity = random_vec3(random, 0, 10);
+        const vec3 normal(random.unit_vector());
         // Ordinary directions, and the edge cases exactly: the light along the normal, the eye
         // on the mirror direction, light and eye grazing the surface.
-        vec3 to_light(random.unit());
-        vec3 to_eye(random.unit());
+        vec3 to_light(random.unit_vector());
+        vec3 to_eye(random.unit_vector());
         switch (i % 5) {
             case 1: to_light = normal; break;
             case 2: to_eye = glm::reflect(-to_light, normal); break;
-            case 3: to_light = glm::normalize(glm::cross(normal, vec3(random.unit()))); break;
+            case 3: to_light = glm::normalize(glm::cross(normal, vec3(random.unit_vector()))); break;
             default: break;
         }
         const vec3 c = ambient_term(m) + diffuse_and_specular(m, intensity, to_light, normal, to_eye);

@@ -12,6 +12,7 @@
 #include "common/errors.hpp"
 #include "common/light.hpp"
 #include "common/material.hpp"
+#include "common/random.hpp"
 #include "common/sphere.hpp"
 #include "common/scene.hpp"
 #include "common/validate.hpp"
@@ -79,30 +80,6 @@ inline Material bench_material(vec3 colour, float reflectivity)
     return m;
 }
 
-// A tiny seeded generator (SplitMix64, Steele, Lea and Flood, OOPSLA 2014) with our own
-// float conversion: std::uniform_real_distribution is not the same on every library, and
-// the scaling scenes must be.
-class SceneRandom {
-public:
-    explicit SceneRandom(std::uint64_t seed) : state_(seed) {}
-    std::uint64_t next()
-    {
-        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
-    // Uniform in [lo, hi), from the top 24 bits (exact in float).
-    float uniform(float lo, float hi)
-    {
-        const float u = static_cast<float>(next() >> 40) * (1.0f / 16777216.0f);
-        return lo + (hi - lo) * u;
-    }
-
-private:
-    std::uint64_t state_;
-};
-
 // N spheres resting on the bench ground, spread over the part of it the camera sees (farther
 // rows wider), radii shrinking as N grows so the ground stays visible; one in four is a
 // mirror of reflectivity 0.4. The same N always gives the same scene.
@@ -112,15 +89,15 @@ inline SphereScene random_scene(int count, std::uint64_t seed = 2001)
     s.spheres.resize(1);
     s.materials.resize(1);
     const Sphere ground = s.spheres[0];
-    SceneRandom random(seed + static_cast<std::uint64_t>(count));
+    Random random(seed + static_cast<std::uint64_t>(count));  // common/random.hpp
     const float scale = std::sqrt(50.0f / static_cast<float>(count));
     for (int i = 0; i < count; ++i) {
-        const float z = random.uniform(-300.0f, 2700.0f);
+        const float z = random.uniform_float(-300.0f, 2700.0f);
         const float half_width = 500.0f + 0.8f * (z + 600.0f);
-        const float x = random.uniform(-half_width, half_width);
-        const float r = scale * random.uniform(20.0f, 70.0f);
-        const vec3 colour{random.uniform(0.15f, 0.95f), random.uniform(0.15f, 0.95f),
-                          random.uniform(0.15f, 0.95f)};
+        const float x = random.uniform_float(-half_width, half_width);
+        const float r = scale * random.uniform_float(20.0f, 70.0f);
+        const vec3 colour{random.uniform_float(0.15f, 0.95f), random.uniform_float(0.15f, 0.95f),
+                          random.uniform_float(0.15f, 0.95f)};
         const float reflectivity = random.next() % 4 == 0 ? 0.4f : 0.0f;
         s.spheres.push_back({resting_centre(ground, x, z, r), r});
         s.materials.push_back(bench_material(colour, reflectivity));
