@@ -1,11 +1,14 @@
-// encode_srgb (common/srgb.hpp) costs a std::pow per channel, the most expensive step of a
-// cheap pixel. Its 8-bit result only changes at 255 linear values, so we find those once and
-// look each channel up in a small table instead. The bytes are exactly those of
-// to_byte(encode_srgb(c)), which only assumes that this function never decreases as c grows
-// (tests/test_reflections.cpp checks it around every step and at random values).
+// The last step of every pixel, linear colour -> sRGB -> 8 bits, without a std::pow per
+// channel (the most expensive step of a cheap pixel). to_byte(encode_srgb(c)) is a staircase
+// of 256 steps: this table holds, for each byte k, the smallest linear value that gives at
+// least k, found once by bisection over the float bit patterns of [0, 1] with the very
+// functions every chapter uses, so its bytes are exactly theirs (it only assumes that the
+// curve never decreases). A channel's byte is then read from a bucket of [0, 1] and at most
+// one comparison. Chapter 07 uses it one pixel at a time, chapter 08 for 16 lanes at once;
+// tests/test_reflections.cpp and tests/fast/test_fast.cpp check it around every step.
 #pragma once
 
-#include <array>
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -20,61 +23,74 @@ class SrgbTable {
 public:
     SrgbTable()
     {
-        // steps_[k] (k = 1..255): the smallest float c >= 0 whose byte is at least k, found by
-        // bisection on the bit patterns (ordered like the values for c >= 0).
-        steps_[0] = -INFINITY;
+        step_[0] = -INFINITY;
         for (int k = 1; k < 256; ++k) {
-            std::uint32_t lo = 0, hi = std::bit_cast<std::uint32_t>(1.0f);
+            std::uint32_t lo = 0, hi = std::bit_cast<std::uint32_t>(1.0f);  // byte(hi) = 255
             while (lo < hi) {
                 const std::uint32_t mid = lo + (hi - lo) / 2;
                 if (byte_of(std::bit_cast<float>(mid)) >= k) hi = mid;
                 else lo = mid + 1;
             }
-            steps_[static_cast<std::size_t>(k)] = std::bit_cast<float>(lo);
+            step_[k] = std::bit_cast<float>(lo);
         }
-        for (std::size_t i = 0; i < bucket_start_.size(); ++i) {
-            const float first = std::bit_cast<float>(static_cast<std::uint32_t>(
-                (i + (std::bit_cast<std::uint32_t>(kSmallest) >> 16)) << 16));
-            int b = 0;
-            while (b < 255 && steps_[static_cast<std::size_t>(b) + 1] <= first) ++b;
-            bucket_start_[i] = static_cast<std::uint8_t>(b);
-        }
+        step_[256] = INFINITY;
+        // first_[b]: the byte of the smallest value in bucket b = [b, b+1) / kBuckets.
+        for (int b = 0; b <= kBuckets; ++b) first_[b] = static_cast<std::uint8_t>(search(static_cast<float>(b) / kBuckets));
+        // The curve is steepest at the knee (c = 0.0031308), ~3300 bytes per unit there: a
+        // bucket of 1/4096 spans at most one step, so one comparison finishes the lookup.
+        for (int b = 0; b < kBuckets; ++b) max_span_ = std::max(max_span_, first_[b + 1] - first_[b]);
+        for (int b = 0; b <= kBuckets; ++b) first32_[b] = first_[b];
+        for (int k = 0; k < 256; ++k) display_[k] = display_of(k);
     }
 
     static int byte_of(float linear) { return to_byte(encode_srgb(linear)); }
 
-    // The byte of one linear channel: how many steps it has reached. The float's top bits (its
-    // exponent and 7 bits of mantissa) pick a bucket less than 1 % wide, whose first byte is
-    // stored; at most a step or two lie inside a bucket, and a comparison or two settle them.
-    std::uint8_t byte(float linear) const
+    // What byte_of() returns, for any linear value (clamped like encode_srgb; NaN gives 0):
+    // the bucket gives the byte at its start, and a bucket holds at most a step or two.
+    int byte(float linear) const
     {
-        if (!(linear >= kSmallest)) return 0;  // below the first step, negative or NaN
-        if (linear >= 1.0f) return 255;
-        int b = bucket_start_[bucket(linear)];
-        while (b < 255 && steps_[static_cast<std::size_t>(b) + 1] <= linear) ++b;
-        return static_cast<std::uint8_t>(b);
+        const float c = linear > 0.0f ? (linear < 1.0f ? linear : 1.0f) : 0.0f;
+        int k = first_[static_cast<int>(c * static_cast<float>(kBuckets))];
+        k += static_cast<int>(step_[k + 1] <= c);  // no branch: which way it goes is a coin toss
+        if (max_span_ > 1)                          // never, for this curve (see the constructor)
+            while (step_[k + 1] <= c) ++k;
+        return k;
     }
 
-    // What Image::set takes: the byte as a display value (to_byte(k / 255) is k again). NaN
-    // passes through, so that Image::set still stops on it.
+    // The same by bisection over all 256 steps, for the table's own construction and tests.
+    int search(float linear) const
+    {
+        int k = 0;
+        for (int half = 128; half > 0; half /= 2)
+            if (step_[k + half] <= linear) k += half;
+        return k;
+    }
+
+    float step(int k) const { return step_[k]; }
+    int max_span() const { return max_span_; }  // most steps in one bucket
+
+    // The value Image::set turns back into byte k: k/255 lands within a rounding of k.
+    static float display_of(int k) { return static_cast<float>(k) / 255.0f; }
+    float display_of_byte(int k) const { return display_[k]; }  // the same, from a table
+
+    // For 16 lanes at once (chapters/08_fast/fast.hpp): the tables and the bucket count.
+    static constexpr int kBuckets = 4096;
+    const std::int32_t* first_table() const { return first32_; }
+    const float* step_table() const { return step_; }
+
+    // Image::set's input for a linear colour; NaN stays NaN so Image::set still refuses it.
     vec3 display(const vec3& linear) const
     {
-        if (std::isnan(linear.r) || std::isnan(linear.g) || std::isnan(linear.b)) return linear;
-        return vec3(byte(linear.r), byte(linear.g), byte(linear.b)) * (1.0f / 255.0f);
+        auto one = [&](float c) { return std::isnan(c) ? c : display_of(byte(c)); };
+        return {one(linear.r), one(linear.g), one(linear.b)};
     }
 
 private:
-    // 2^-13: every linear value below it is byte 0 (the first step is near 1.5e-4).
-    static constexpr float kSmallest = 0x1p-13f;
-    static constexpr std::size_t kBuckets = 13 * 128;  // [2^-13, 1): 13 octaves, 128 buckets each
-
-    static std::size_t bucket(float linear)
-    {
-        return (std::bit_cast<std::uint32_t>(linear) >> 16) - (std::bit_cast<std::uint32_t>(kSmallest) >> 16);
-    }
-
-    std::array<float, 256> steps_{};
-    std::array<std::uint8_t, kBuckets> bucket_start_{};
+    float step_[257];
+    std::int32_t first32_[kBuckets + 1];
+    float display_[256];
+    std::uint8_t first_[kBuckets + 1];
+    int max_span_ = 0;
 };
 
 }  // namespace raystep

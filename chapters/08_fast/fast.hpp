@@ -22,7 +22,7 @@
 #include "chapters/08_fast/scenes.hpp"
 #include "chapters/08_fast/shading.hpp"
 #include "chapters/08_fast/simd.hpp"
-#include "chapters/08_fast/srgb_bytes.hpp"
+#include "common/srgb_table.hpp"
 #include "common/camera.hpp"
 #include "common/counters.hpp"
 #include "common/image.hpp"
@@ -614,7 +614,7 @@ private:
             vec3 colour = local[levels[l] - 1][l];
             for (int d = levels[l] - 2; d >= 0; --d)
                 colour = shading::add_reflection(local[d][l], mirror[d][l], colour);
-            image.set(x0 + l, y, srgb_.display_value(colour));
+            image.set(x0 + l, y, srgb_.display(colour));
         }
     }
     //! endregion
@@ -779,12 +779,12 @@ private:
     }
     //! endregion
 
-    // SrgbBytes::byte for 16 lanes: clamp, bucket, one comparison. A NaN lane (a bug
+    // SrgbTable::byte for 16 lanes: clamp, bucket, one comparison. A NaN lane (a bug
     // upstream) goes the scalar way, where Image::set refuses it.
     maskv srgb_bytes(floatv v) const
     {
         const floatv c = simd::select(v < 0.0f, simd::splat(0.0f), simd::select(v > 1.0f, simd::splat(1.0f), v));
-        const maskv bucket = simd::to_int(c * static_cast<float>(SrgbBytes::kBuckets));
+        const maskv bucket = simd::to_int(c * static_cast<float>(SrgbTable::kBuckets));
         const maskv k = simd::gather(srgb_.first_table(), bucket);
         return k - (simd::gather(srgb_.step_table(), k + 1) <= c);  // a true mask is -1
     }
@@ -794,7 +794,7 @@ private:
         const bool nan = simd::any((colour.x != colour.x) | (colour.y != colour.y) | (colour.z != colour.z));
         if (nan || srgb_.max_span() > 1) {
             for (int l = 0; l < lanes; ++l)
-                image.set(x0 + l, y, srgb_.display_value({colour.x[l], colour.y[l], colour.z[l]}));
+                image.set(x0 + l, y, srgb_.display({colour.x[l], colour.y[l], colour.z[l]}));
             return;
         }
         const maskv r = srgb_bytes(colour.x), g = srgb_bytes(colour.y), b = srgb_bytes(colour.z);
@@ -833,7 +833,7 @@ private:
     Kernel kernel_;
     Bvh bvh_;
     SphereSoA soa_;
-    SrgbBytes srgb_;
+    SrgbTable srgb_;
     std::vector<float> lane_fields_;  // Field f of object i at f * field_stride_ + i
     Scene scene07_;                   // the same scene as chapter 07 holds it (per-lane shading)
     std::size_t field_stride_ = 0;

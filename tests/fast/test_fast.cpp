@@ -212,25 +212,25 @@ TEST_CASE("the kernel follows the scene: no shadow rays without lights, no refle
 
 TEST_CASE("the sRGB byte table gives encode_srgb's byte at every step and across [0, 1]")
 {
-    const SrgbBytes table;
+    const SrgbTable table;
     CHECK(table.max_span() == 1);  // one comparison after the bucket suffices
     for (int k = 1; k < 256; ++k) {
         const float step = table.step(k);
-        CHECK(SrgbBytes::reference(step) == k);
-        CHECK(SrgbBytes::reference(std::nextafter(step, -1.0f)) == k - 1);
+        CHECK(SrgbTable::byte_of(step) == k);
+        CHECK(SrgbTable::byte_of(std::nextafter(step, -1.0f)) == k - 1);
         CHECK(table.byte(step) == k);
         CHECK(table.byte(std::nextafter(step, -1.0f)) == k - 1);
-        CHECK(static_cast<int>(to_byte(SrgbBytes::display(k))) == k);
+        CHECK(static_cast<int>(to_byte(SrgbTable::display_of(k))) == k);
     }
     // Every 1000th float in [0, 1], and values outside it.
     const std::uint32_t one = std::bit_cast<std::uint32_t>(1.0f);
     int wrong = 0;
     for (std::uint32_t b = 0; b <= one; b += 997)
-        wrong += table.byte(std::bit_cast<float>(b)) != SrgbBytes::reference(std::bit_cast<float>(b));
+        wrong += table.byte(std::bit_cast<float>(b)) != SrgbTable::byte_of(std::bit_cast<float>(b));
     CHECK(wrong == 0);
     CHECK(table.byte(-3.0f) == 0);
     CHECK(table.byte(7.0f) == 255);
-    CHECK(std::isnan(table.display_value(vec3(NAN, 0.5f, 0.5f)).r));
+    CHECK(std::isnan(table.display(vec3(NAN, 0.5f, 0.5f)).r));
 }
 
 TEST_CASE("the SIMD intersection gives the scalar robust intersection's bits, far spheres and grazing rays included")

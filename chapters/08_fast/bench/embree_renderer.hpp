@@ -15,7 +15,7 @@
 
 #include "chapters/08_fast/scenes.hpp"
 #include "chapters/08_fast/shading.hpp"
-#include "chapters/08_fast/srgb_bytes.hpp"
+#include "common/srgb_table.hpp"
 #include "common/camera.hpp"
 #include "common/counters.hpp"
 #include "common/direction_table.hpp"
@@ -100,7 +100,7 @@ public:
             for (int x = 0; x < camera_.width; ++x) {
                 ++c.primary_rays;
                 const vec3 colour = trace1({camera_.eye, table_.at(x, y)}, 0, 1.0f, c);
-                image.set(x, y, srgb_.display_value(colour));
+                image.set(x, y, srgb_.display(colour));
             }
         });
     }
@@ -240,7 +240,7 @@ private:
             vec3 colour = local[levels[l] - 1][l];
             for (int d = levels[l] - 2; d >= 0; --d)
                 colour = shading::add_reflection(local[d][l], mirror[d][l], colour);
-            image.set(x0 + l, y, srgb_.display_value(colour));
+            image.set(x0 + l, y, srgb_.display(colour));
         }
     }
 
@@ -280,7 +280,7 @@ private:
     const SphereScene& scene_;
     Camera camera_;
     DirectionTable table_;
-    SrgbBytes srgb_;
+    SrgbTable srgb_;
     RTCDevice device_ = nullptr;
     RTCScene rtc_scene_ = nullptr;
 };
