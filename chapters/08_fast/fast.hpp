@@ -268,9 +268,9 @@ struct DirectionTableSoA {
 class Renderer {
 public:
     Renderer(const SphereScene& scene, const Camera& camera, Settings settings = {})
-        : scene_(scene), camera_(camera), settings_(settings), table_(camera)
+        : scene_(scene), camera_(camera), settings_(settings), table_(camera),
+          kernel_(choose_kernel(scene, settings.accel))
     {
-        kernel_ = choose_kernel(scene, settings.accel);
         kernel_.skip_sqrt = settings.skip_sqrt;
         if (kernel_.bvh) {
             bvh_ = build_bvh(scene.spheres);
@@ -317,7 +317,7 @@ public:
                            (kernel_.bvh ? 4 : 0) | (kernel_.skip_sqrt ? 8 : 0);
         switch (choice) {
 #define RAYSTEP_KERNEL(n) \
-    case n: run<(n & 1) != 0, (n & 2) != 0, (n & 4) != 0, (n & 8) != 0>(image, counters); break;
+    case n: run<((n) & 1) != 0, ((n) & 2) != 0, ((n) & 4) != 0, ((n) & 8) != 0>(image, counters); break;
             RAYSTEP_KERNEL(0) RAYSTEP_KERNEL(1) RAYSTEP_KERNEL(2) RAYSTEP_KERNEL(3)
             RAYSTEP_KERNEL(4) RAYSTEP_KERNEL(5) RAYSTEP_KERNEL(6) RAYSTEP_KERNEL(7)
             RAYSTEP_KERNEL(8) RAYSTEP_KERNEL(9) RAYSTEP_KERNEL(10) RAYSTEP_KERNEL(11)
@@ -590,7 +590,7 @@ private:
             }
             going = 0;
             if constexpr (kMirrors) {
-                Packet next;
+                Packet next{};
                 for (int l = 0; l < kLanes; ++l) {
                     vec3 o(0.0f), d(0.0f, 0.0f, 1.0f);
                     if ((hit >> l) & 1u) {
@@ -648,7 +648,7 @@ private:
         p.oz = simd::splat(camera_.eye.z);
         c.primary_rays += static_cast<std::uint64_t>(std::popcount(going));
 
-        V3 local[kMaxLevels];
+        V3 local[kMaxLevels]{};
         floatv mirror[kMaxLevels];
         maskv last_level = simd::splat_mask(0);  // per lane: the deepest level it reached
         floatv weight = simd::splat(1.0f);
@@ -690,16 +690,16 @@ private:
                        simd::splat(raystep::gamma(1)) * abs(point);
             V3 normal = normalize(point - centre);
             if (!scene_.planes.empty()) {
-                // on_plane for the lanes that hit a plane, and the checker's colour there.
-                const maskv on_plane = hit & (best_i >= static_cast<std::int32_t>(scene_.spheres.size()));
-                if (simd::any(on_plane)) {
+                // The lanes that hit a plane: their point, error, normal, and the checker's colour.
+                const maskv plane_lanes = hit & (best_i >= static_cast<std::int32_t>(scene_.spheres.size()));
+                if (simd::any(plane_lanes)) {
                     const V3 n{field(Field::nx), field(Field::ny), field(Field::nz)};
                     const V3 q{field(Field::px), field(Field::py), field(Field::pz)};
                     const V3 flat = rough - dot(rough - q, n) * n;
-                    point = select(on_plane, flat, point);
-                    error = select(on_plane, simd::splat(raystep::gamma(7)) * ((abs(flat) + abs(rough)) + abs(q)), error);
-                    normal = select(on_plane, n, normal);
-                    for (std::uint32_t m = simd::movemask(on_plane); m != 0; m &= m - 1) {
+                    point = select(plane_lanes, flat, point);
+                    error = select(plane_lanes, simd::splat(raystep::gamma(7)) * ((abs(flat) + abs(rough)) + abs(q)), error);
+                    normal = select(plane_lanes, n, normal);
+                    for (std::uint32_t m = simd::movemask(plane_lanes); m != 0; m &= m - 1) {
                         const int l = std::countr_zero(m);
                         const std::size_t j = static_cast<std::size_t>(best_i[l]) - scene_.spheres.size();
                         const vec3 checker = checker_colour(scene_.planes[j], scene_.plane_checkers[j],
@@ -791,7 +791,7 @@ private:
 
     void write_pixels(int x0, int y, int lanes, const V3& colour, Image& image) const
     {
-        const bool nan = simd::any((colour.x != colour.x) | (colour.y != colour.y) | (colour.z != colour.z));
+        const bool nan = simd::any(simd::is_nan(colour.x) | simd::is_nan(colour.y) | simd::is_nan(colour.z));
         if (nan || srgb_.max_span() > 1) {
             for (int l = 0; l < lanes; ++l)
                 image.set(x0 + l, y, srgb_.display({colour.x[l], colour.y[l], colour.z[l]}));

@@ -33,14 +33,14 @@ inline maskv splat_mask(std::int32_t v)
 
 inline maskv bits(floatv v)
 {
-    maskv r;
+    maskv r{};
     std::memcpy(&r, &v, sizeof r);
     return r;
 }
 
 inline floatv from_bits(maskv v)
 {
-    floatv r;
+    floatv r{};  // (cppcheck cannot see the loop fill every lane)
     std::memcpy(&r, &v, sizeof r);
     return r;
 }
@@ -61,7 +61,7 @@ inline floatv sqrt(floatv v)
 #if defined(__AVX512F__)
     return reinterpret_cast<floatv>(_mm512_maskz_sqrt_ps(0xFFFF, reinterpret_cast<__m512>(v)));
 #else
-    floatv r;
+    floatv r{};  // (cppcheck cannot see the loop fill every lane)
     for (int i = 0; i < kLanes; ++i) r[i] = __builtin_sqrtf(v[i]);
     return r;
 #endif
@@ -87,7 +87,7 @@ inline floatv gather(const float* base, maskv index)
     return reinterpret_cast<floatv>(
         _mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xFFFF, reinterpret_cast<__m512i>(index), base, 4));
 #else
-    floatv r;
+    floatv r{};  // (cppcheck cannot see the loop fill every lane)
     for (int i = 0; i < kLanes; ++i) r[i] = base[index[i]];
     return r;
 #endif
@@ -99,7 +99,7 @@ inline maskv gather(const std::int32_t* base, maskv index)
     return reinterpret_cast<maskv>(_mm512_mask_i32gather_epi32(
         _mm512_setzero_si512(), 0xFFFF, reinterpret_cast<__m512i>(index), base, 4));
 #else
-    maskv r;
+    maskv r{};
     for (int i = 0; i < kLanes; ++i) r[i] = base[index[i]];
     return r;
 #endif
@@ -116,7 +116,7 @@ inline floatv lookup16(const float* table, maskv index)
     return reinterpret_cast<floatv>(
         _mm512_maskz_permutexvar_ps(0xFFFF, reinterpret_cast<__m512i>(index), _mm512_loadu_ps(table)));
 #else
-    floatv r;
+    floatv r{};  // (cppcheck cannot see the loop fill every lane)
     for (int i = 0; i < kLanes; ++i) r[i] = table[index[i] & 15];
     return r;
 #endif
@@ -139,6 +139,12 @@ inline floatv copysign(floatv magnitude, floatv sign)
 }
 
 // Finite (not NaN, not infinite): exponent bits not all ones.
+// Lanes holding NaN, the one value that is not equal to itself.
+inline maskv is_nan(floatv v)
+{
+    return v != v;  // NOLINT(misc-redundant-expression): the comparison is the test
+}
+
 inline maskv is_finite(floatv v)
 {
     const maskv exponent = splat_mask(0x7f800000);
