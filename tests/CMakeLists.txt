@@ -32,21 +32,28 @@ set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake --)
 
 # ---- The bad inputs every program is tried with: one line each in bad_inputs.txt, which
-# docs/robustness.md shows as a table (docsync builds it from the same file).
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.txt)
-file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.txt bad_input_lines REGEX "^[a-z]")
-set(bad_input_names "")
-foreach(line IN LISTS bad_input_lines)
-  if(NOT line MATCHES "^([a-z_]+) \\| [^|]+ \\| ([^ |]+) \\| ([0-9]+) \\| ([^|]+) \\| (.+)$")
-    message(FATAL_ERROR "tests/bad_inputs.txt: cannot read line: ${line}")
-  endif()
-  set(name ${CMAKE_MATCH_1})
-  list(APPEND bad_input_names ${name})
-  set(bad_${name}_setup ${CMAKE_MATCH_2})
-  set(bad_${name}_exit ${CMAKE_MATCH_3})
-  string(STRIP "${CMAKE_MATCH_4}" bad_${name}_args)  # split by bad_input.cmake
-  set(bad_${name}_message "${CMAKE_MATCH_5}")
-endforeach()
+# docs/robustness.md shows as a table (docsync builds it from the same file). Chapter 03's
+# bad cases files are in bad_cases.txt, in the same format, tried on that program only.
+# raystep_read_bad_inputs(FILE LIST): the names of FILE's lines into LIST, and for each NAME
+# bad_NAME_setup, _exit, _args and _message.
+macro(raystep_read_bad_inputs file list)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(STRINGS ${file} bad_input_lines REGEX "^[a-z]")
+  set(${list} "")
+  foreach(line IN LISTS bad_input_lines)
+    if(NOT line MATCHES "^([a-z_]+) \\| [^|]+ \\| ([^ |]+) \\| ([0-9]+) \\| ([^|]+) \\| (.+)$")
+      message(FATAL_ERROR "${file}: cannot read line: ${line}")
+    endif()
+    set(name ${CMAKE_MATCH_1})
+    list(APPEND ${list} ${name})
+    set(bad_${name}_setup ${CMAKE_MATCH_2})
+    set(bad_${name}_exit ${CMAKE_MATCH_3})
+    string(STRIP "${CMAKE_MATCH_4}" bad_${name}_args)  # split by bad_input.cmake
+    set(bad_${name}_message "${CMAKE_MATCH_5}")
+  endforeach()
+endmacro()
+raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.txt bad_input_names)
+raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/bad_cases.txt bad_cases_names)
 
 # ---- Every chapter program: runs small and writes a valid PNG and JSON; every bad input
 # gets its one line on stderr and its exit code, and leaves nothing behind; the same command
@@ -64,12 +71,16 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
                    "-D STDOUT=render time, median +~ [0-9.e+-]+ ms.*image written +${chapter}-report.png \\(32x24\\)"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake --
                    ${program} --size 32x24 --out ${chapter}-report.png)
-  foreach(name IN LISTS bad_input_names)
+  set(names ${bad_input_names})
+  if(chapter STREQUAL "03_algebraic_vs_geometric")
+    list(APPEND names ${bad_cases_names})
+  endif()
+  foreach(name IN LISTS names)
     add_test(NAME ${chapter}.bad.${name}
              COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
                      -D WORKDIR=${scratch}/${chapter}.bad/${name} -D EXIT=${bad_${name}_exit}
                      "-D ARGS=${bad_${name}_args}" "-D MESSAGE=${bad_${name}_message}"
-                     -D SETUP=${bad_${name}_setup}
+                     -D SETUP=${bad_${name}_setup} -D SOURCE=${PROJECT_SOURCE_DIR}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.cmake)
     set_tests_properties(${chapter}.bad.${name} PROPERTIES LABELS bad_input
                          SKIP_REGULAR_EXPRESSION "SKIP: ")
@@ -98,33 +109,18 @@ add_custom_target(docs
   COMMENT "Refreshing the code and reports quoted in docs/ and README.md"
   VERBATIM USES_TERMINAL)
 
-# ---- Chapter 03's cases mode: the committed example prints its TSV; a bad line is one line on
-# stderr naming the line number, exit 2; a missing or empty file, exit 2.
+# ---- Chapter 03's cases mode: the committed example prints its TSV, and --special takes the
+# special values (the bad files are rows of bad_cases.txt, above).
 set(ch03 $<TARGET_FILE:03_algebraic_vs_geometric>)
 set(ch03_examples ${PROJECT_SOURCE_DIR}/chapters/03_algebraic_vs_geometric)
 add_test(NAME 03_algebraic_vs_geometric.cases_example
          COMMAND ${CMAKE_COMMAND} -D EXIT=0
                  "-D STDOUT=^case.method.precision.hit.t.3.algebraic.float.hit.4.*5.robust.double.miss.nan.*11.reference.binary128.miss.nan"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${ch03_examples}/examples.cases)
-add_test(NAME 03_algebraic_vs_geometric.cases_bad_line
-         COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=bad.cases: line 4: '0,5' is not a number"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${ch03_examples}/bad.cases)
-add_test(NAME 03_algebraic_vs_geometric.cases_special_refused
-         COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=special.cases: line 6: 'nan' is not a finite float"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${ch03_examples}/special.cases)
 add_test(NAME 03_algebraic_vs_geometric.cases_special_allowed
          COMMAND ${CMAKE_COMMAND} -D EXIT=0
                  "-D STDOUT=^case[^\n]*\n(6[^\n]*miss[^\n]*\n)+(7[^\n]*miss[^\n]*\n)+(8[^\n]*float[^\n]*miss[^\n]*\n)+.*8.reference.binary128.hit.9.99"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} --special cases ${ch03_examples}/special.cases)
-add_test(NAME 03_algebraic_vs_geometric.cases_missing_file
-         COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=cannot read cases file"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${scratch}/no-such.cases)
-add_test(NAME 03_algebraic_vs_geometric.cases_empty_file
-         COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=no cases"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${ch03_examples}/comments-only.cases)
-add_test(NAME 03_algebraic_vs_geometric.cases_without_file
-         COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=expected 'cases FILE'"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases)
 
 # ---- Fuzz targets (libFuzzer: clang only). Preset "fuzz" turns this on; tests/fuzz/run.sh runs them.
 option(RAYSTEP_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)

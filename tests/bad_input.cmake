@@ -1,6 +1,7 @@
 # One line of tests/bad_inputs.txt, tried on one program:
 #   cmake -D PROGRAM=path -D NAME=chapter -D WORKDIR=dir -D EXIT=N -D "ARGS=a b"
-#         -D "MESSAGE=PROGRAM: error: ..." -D SETUP=setup -P bad_input.cmake
+#         -D "MESSAGE=PROGRAM: error: ..." -D SETUP=setup -D SOURCE=source_tree -P bad_input.cmake
+# (or one line of tests/bad_cases.txt, the same format).
 # Passes when the program exits EXIT with nothing on stdout and exactly MESSAGE (PROGRAM
 # replaced by NAME) as its one line on stderr, and WORKDIR holds nothing but the setup.
 file(REMOVE_RECURSE ${WORKDIR})
@@ -18,6 +19,14 @@ foreach(item IN LISTS setup_items)
   elseif(item MATCHES "^file:(.+)$")
     file(WRITE ${WORKDIR}/${CMAKE_MATCH_1} "a regular file, not a folder\n")
     list(APPEND keep ${CMAKE_MATCH_1})
+  elseif(item MATCHES "^empty:(.+)$")
+    file(WRITE ${WORKDIR}/${CMAKE_MATCH_1} "")
+    list(APPEND keep ${CMAKE_MATCH_1})
+  elseif(item MATCHES "^copy:(.+)$")
+    # A file of the source tree (SOURCE), under its own name: the command names it bare.
+    get_filename_component(copied ${CMAKE_MATCH_1} NAME)
+    file(COPY_FILE ${SOURCE}/${CMAKE_MATCH_1} ${WORKDIR}/${copied})
+    list(APPEND keep ${copied})
   elseif(item MATCHES "^readonly:(.+)$")
     execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
     if(uid STREQUAL "0")

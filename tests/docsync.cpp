@@ -131,9 +131,11 @@ std::vector<std::string> bad_input_table(const fs::path& file, const std::string
         std::smatch m;
         if (!std::regex_match(line, m, entry))
             throw std::runtime_error(file.string() + ": cannot read line: " + line);
+        // A '|' inside a cell, even in a code span, ends the cell unless escaped.
+        const auto cell = [](const std::string& text) { return std::regex_replace(text, std::regex("\\|"), "\\|"); };
         const std::string message = std::regex_replace(m[6].str(), std::regex("PROGRAM"), program);
-        rows.push_back("| " + m[2].str() + " | `" + program + " " + trim(m[5].str()) + "` | " +
-                       m[4].str() + " | `" + message + "` |");
+        rows.push_back("| " + cell(m[2].str()) + " | `" + cell(program + " " + trim(m[5].str())) + "` | " +
+                       m[4].str() + " | `" + cell(message) + "` |");
     }
     return rows;
 }

@@ -234,7 +234,7 @@ TEST_CASE("cases reader: numbers, comments, an optional tmin; a bad line names i
 {
     std::istringstream good("# a comment\n0 0 -5  0 0 1  0 0 0 1\n\n0 0 0 0 0 1 0 0 0 1 0.5 # tmin\n"
                             "nan 0 0 0 0 1 0 0 0 inf\n");
-    const std::vector<Case> cases = read_cases(good);
+    const std::vector<Case> cases = read_cases(good, true);  // --special: NaN and inf allowed
     REQUIRE(cases.size() == 3);
     CHECK(cases[0].line == 2);
     CHECK(cases[0].origin.z == -5.0);
@@ -257,4 +257,12 @@ TEST_CASE("cases reader: numbers, comments, an optional tmin; a bad line names i
     CHECK(error_of("0 0 -5 0 0 1 0 0 0 1 0 7\n").rfind("line 1: more than 11 numbers", 0) == 0);
     CHECK(error_of("0 0 -5 0 0 1 0 0 0 1e999\n").rfind("line 1: '1e999' is out of range", 0) == 0);
     CHECK(error_of("# only a comment\n") == "no error");
+    // Without --special, NaN, infinity and values past float's largest are refused, line named.
+    CHECK(error_of("0 0 -5 0 0 1 0 0 0 1\nnan 0 -5 0 0 1 0 0 0 1\n")
+              .rfind("line 2: 'nan' is not a finite float", 0) == 0);
+    CHECK(error_of("0 0 -5 0 0 -inf 0 0 0 1\n").rfind("line 1: '-inf' is not a finite float", 0) == 0);
+    CHECK(error_of("0 0 -5 0 0 1 0 0 0 3.5e38\n").rfind("line 1: '3.5e38' is not a finite float", 0) == 0);
+    CHECK(error_of("0 0 -5 0 0 1 0 0 0 3.4e38\n") == "no error");
+    // A control character in a word is shown as \xNN (fuzz_cases found byte 0x04 echoed raw).
+    CHECK(error_of("\n\n\x04\n") == "line 3: '\\x04' is not a number");
 }

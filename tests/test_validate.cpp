@@ -7,6 +7,7 @@
 
 #include "common/light.hpp"
 #include "common/material.hpp"
+#include "common/plane.hpp"
 #include "common/validate.hpp"
 
 using namespace raystep;
@@ -113,4 +114,24 @@ TEST_CASE("a light needs a finite position and a finite, non-negative intensity"
     CHECK(message_for(PointLight{{0, 0, 0}, vec3(1, kInf, 1)}, "light 2") ==
           "light 2: intensity must be finite, got (1, inf, 1)");
     //! endregion
+}
+
+TEST_CASE("a plane needs a normal with a direction: not zero, not NaN or infinite, not too long")
+{
+    //! region plane_normal
+    CHECK(message_for(Plane{{0, 200, 0}, {0, 0, 0}}, "plane 0") ==
+          "plane 0: normal must have a non-zero finite length, got (0, 0, 0)");
+    CHECK(message_for(Plane{{0, 200, 0}, {0, kNaN, 0}}, "plane 0") ==
+          "plane 0: normal must be finite, got (0, nan, 0)");
+    CHECK(message_for(Plane{{0, 200, 0}, {kInf, -1, 0}}, "plane 0") ==
+          "plane 0: normal must be finite, got (inf, -1, 0)");
+    // Finite, but its squared length is not: 1e40 overflows a float, 1e-46 underflows to 0.
+    CHECK(message_for(Plane{{0, 200, 0}, {1e20f, 0, 0}}, "plane 0") ==
+          "plane 0: normal must have a non-zero finite length, got (1e+20, 0, 0)");
+    CHECK(message_for(Plane{{0, 200, 0}, {0, 1e-23f, 0}}, "plane 0") ==
+          "plane 0: normal must have a non-zero finite length, got (0, 1e-23, 0)");
+    CHECK(message_for(Plane{{0, kNaN, 0}, {0, -1, 0}}, "plane 0") ==
+          "plane 0: point must be finite, got (0, nan, 0)");
+    //! endregion
+    CHECK(message_for(Plane{{0, 200, 0}, {0, -1e-20f, 0}}, "plane 0") == "");  // tiny, but a direction
 }

@@ -39,14 +39,15 @@ inline double parse_number(std::string_view word, int line, bool allow_special)
     // from_chars takes no leading '+'; accept it, people write it.
     const char* begin = word.data() + (word.size() > 1 && word[0] == '+' ? 1 : 0);
     const auto [stop, error] = std::from_chars(begin, end, value);
+    // The word is echoed with its control characters as \xNN: the message stays one line.
     if (error == std::errc::result_out_of_range)
-        throw UsageError("line " + std::to_string(line) + ": '" + std::string(word) +
+        throw UsageError("line " + std::to_string(line) + ": '" + printable(word) +
                          "' is out of range for a double");
     if (error != std::errc() || stop != end)
-        throw UsageError("line " + std::to_string(line) + ": '" + std::string(word) +
+        throw UsageError("line " + std::to_string(line) + ": '" + printable(word) +
                          "' is not a number");
     if (!allow_special && !(std::fabs(value) <= double(std::numeric_limits<float>::max())))
-        throw UsageError("line " + std::to_string(line) + ": '" + std::string(word) +
+        throw UsageError("line " + std::to_string(line) + ": '" + printable(word) +
                          "' is not a finite float (NaN, infinity and |x| > 3.4e38 need --special)");
     return value;
 }
@@ -99,16 +100,16 @@ inline std::vector<Case> read_cases(std::istream& in, bool allow_special = false
 inline std::vector<Case> read_cases_file(const std::string& path, bool allow_special = false)
 {
     std::ifstream in(path);
-    if (!in) throw UsageError("cannot read cases file '" + path + "'");
+    if (!in) throw UsageError("cannot read cases file '" + printable(path) + "'");
     std::vector<Case> cases;
     try {
         cases = read_cases(in, allow_special);
     } catch (const UsageError& e) {
-        throw UsageError(path + ": " + e.what());
+        throw UsageError(printable(path) + ": " + e.what());
     } catch (const IoError& e) {
-        throw UsageError("cannot read cases file '" + path + "': " + e.what());
+        throw UsageError("cannot read cases file '" + printable(path) + "': " + e.what());
     }
-    if (cases.empty()) throw UsageError(path + ": no cases (each line: ox oy oz dx dy dz cx cy cz r [tmin])");
+    if (cases.empty()) throw UsageError(printable(path) + ": no cases (each line: ox oy oz dx dy dz cx cy cz r [tmin])");
     return cases;
 }
 

@@ -18,8 +18,5 @@ add_custom_target(fuzzers)
 raystep_add_fuzzer(fuzz_intersect fuzz_intersect.cpp)
 raystep_add_fuzzer(fuzz_cli fuzz_cli.cpp)
 
-# ---- Chapter 03's cases reader goes here once chapters/03_algebraic_vs_geometric lands:
-# a target fuzz_cases (fuzz_cases.cpp) feeding bytes to
-# std::vector<Case> read_cases(std::istream&) from chapters/03_algebraic_vs_geometric/cases.hpp,
-# whose only allowed failure is raystep::UsageError("line N: ...") (one line, N in range).
-# Add it to tests/fuzz/run.sh's list and to .ci/run's short run as well.
+# Chapter 03's reader of the learners' cases files (chapters/03_algebraic_vs_geometric/cases.hpp).
+raystep_add_fuzzer(fuzz_cases fuzz_cases.cpp)
