@@ -69,7 +69,9 @@ inline SurfacePoint surface_point(const Scene& scene, int object, const vec3& ro
 inline float next_float_up(float v)
 {
     if (std::isinf(v) && v > 0.0f) return v;
-    if (v == 0.0f) v = 0.0f;  // -0 to +0, so the step goes up
+    // -0 to +0, so the step goes up (cppcheck sees only the values compare equal, not the sign).
+    // cppcheck-suppress duplicateConditionalAssign
+    if (v == 0.0f) v = 0.0f;
     const std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
     return std::bit_cast<float>(v >= 0.0f ? bits + 1 : bits - 1);
 }
@@ -77,7 +79,7 @@ inline float next_float_up(float v)
 inline float next_float_down(float v)
 {
     if (std::isinf(v) && v < 0.0f) return v;
-    if (v == 0.0f) v = -0.0f;
+    if (v == 0.0f) v = -0.0f;  // +0 to -0, so the step goes down
     const std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
     return std::bit_cast<float>(v <= 0.0f ? bits + 1 : bits - 1);
 }

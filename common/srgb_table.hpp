@@ -66,7 +66,7 @@ public:
 private:
     // 2^-13: every linear value below it is byte 0 (the first step is near 1.5e-4).
     static constexpr float kSmallest = 0x1p-13f;
-    static constexpr std::size_t kBuckets = 13 * 128;  // [2^-13, 1): 13 octaves, 128 buckets each
+    static constexpr std::size_t kBuckets = std::size_t{13} * 128;  // [2^-13, 1): 13 octaves, 128 buckets each
 
     static std::size_t bucket(float linear)
     {

@@ -83,9 +83,10 @@ inline void draw_text(Image& image, int x, int y, std::string_view text, int sca
 {
     for (char c : text) {
         if (const Glyph* g = find_glyph(c)) {
-            for (int row = 0; row < 7; ++row)
+            for (int row = 0; row < 7; ++row) {
+                const char* pattern = g->rows[static_cast<std::size_t>(row)];  // 5 of ' ' or '#'
                 for (int col = 0; col < 5; ++col) {
-                    if (g->rows[static_cast<std::size_t>(row)][col] != '#') continue;
+                    if (pattern[col] != '#') continue;
                     for (int sy = 0; sy < scale; ++sy)
                         for (int sx = 0; sx < scale; ++sx) {
                             const int px = x + col * scale + sx, py = y + row * scale + sy;
@@ -93,6 +94,7 @@ inline void draw_text(Image& image, int x, int y, std::string_view text, int sca
                                 image.set(px, py, colour);
                         }
                 }
+            }
         }
         x += 6 * scale;
     }

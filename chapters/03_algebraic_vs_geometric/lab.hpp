@@ -475,7 +475,7 @@ inline void time_family(const Family& family, int passes, Row* rows)
     const Inputs<float> f = inputs_in<float>(family);
     const Inputs<double> d = inputs_in<double>(family);
     const int repeats = static_cast<int>(std::max<std::size_t>(1, 20000 / std::max<std::size_t>(1, family.cases.size())));
-    std::vector<std::vector<double>> ns(2 * kMethodCount);
+    std::vector<std::vector<double>> ns(std::size_t{2} * kMethodCount);
     for (int p = 0; p < passes; ++p) {
         ns[0].push_back(time_pass<float, kAlgebraic>(f, repeats));
         ns[1].push_back(time_pass<float, kHalfB>(f, repeats));

@@ -64,10 +64,14 @@ std::optional<T> intersect_with(const vec3_t<T>& o, const vec3_t<T>& d, const ve
                                 T tmin)
 {
     if constexpr (M == kAlgebraic) return intersect_algebraic(o, d, c, r, tmin);
-    if constexpr (M == kHalfB) return intersect_half_b(o, d, c, r, tmin);
-    if constexpr (M == kGeometric) return intersect_geometric(o, d, c, r, tmin);
-    if constexpr (M == kPerpDiscriminant) return intersect_perp_discriminant(o, d, c, r, tmin);
-    if constexpr (M == kRobust) return intersect_robust(o, d, c, r, tmin);
+    else if constexpr (M == kHalfB) return intersect_half_b(o, d, c, r, tmin);
+    else if constexpr (M == kGeometric) return intersect_geometric(o, d, c, r, tmin);
+    else if constexpr (M == kPerpDiscriminant) return intersect_perp_discriminant(o, d, c, r, tmin);
+    else {
+        // Any other M would fall off the end without a value (cppcheck: missingReturn).
+        static_assert(M == kRobust, "intersect_with: not a Method");
+        return intersect_robust(o, d, c, r, tmin);
+    }
 }
 
 // The same, chosen at run time (for the images and the cases mode, where speed is no issue).

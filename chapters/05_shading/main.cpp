@@ -1,5 +1,8 @@
 // Chapter 05: shading. The scene of chapter 04, lit by two point lights with the Phong model,
 // written in sRGB; beside it the same image written without the sRGB curve (NAME-linear.png).
+#include <cmath>
+#include <string>
+
 #include "chapters/05_shading/shading.hpp"
 #include "common/cli.hpp"
 #include "common/extra_image.hpp"
@@ -46,7 +49,7 @@ int run(int argc, char** argv)
     report_render_time(report, timing);
     report.heading("linear light to an 8-bit pixel: written as it is, or through the sRGB curve");
     for (const float v : {0.01f, 0.05f, 0.2f, 0.5f, 0.8f}) {
-        const std::string key = std::to_string(static_cast<int>(v * 100.0f + 0.5f));
+        const std::string key = std::to_string(std::lround(v * 100.0f));
         const std::string label = "linear " + Report::format(v, 2);
         report.count("byte_linear_" + key, label + ": byte as it is", to_byte(v));
         report.count("byte_srgb_" + key, label + ": byte in sRGB", to_byte(encode_srgb(v)));

@@ -51,7 +51,7 @@ void compare_shadow_queries(Report& report, const std::string& key, const std::s
     std::uint64_t blocked_any = 0, blocked_closest = 0;
     // Interleaved, so that a slow spell of a shared machine falls on both alike.
     std::vector<double> any_ms, closest_ms;
-    for (int run = 0; run < kQueryRuns; ++run) {
+    for (int pass = 0; pass < kQueryRuns; ++pass) {
         any = Counters{};
         closest = Counters{};
         Stopwatch any_watch;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
@@ -25,6 +26,23 @@ namespace {
     std::abort();
 }
 
+// How many inputs ended each way, printed at exit (docs/robustness.md quotes it): to show
+// that the fuzzer gets past the first error to files with cases in them.
+struct Tally {
+    unsigned long long inputs = 0, refused = 0, no_cases = 0, with_cases = 0, cases = 0, special = 0;
+} tally;
+
+const bool print_tally_at_exit = [] {
+    std::atexit([] {
+        std::fprintf(stderr,
+                     "tally: inputs %llu, refused with a line named %llu, read without a case %llu, "
+                     "read with cases %llu (cases %llu, of them with --special %llu)\n",
+                     tally.inputs, tally.refused, tally.no_cases, tally.with_cases, tally.cases,
+                     tally.special);
+    });
+    return true;
+}();
+
 bool fits_a_float(double x)
 {
     return std::isfinite(x) && std::fabs(x) <= double(std::numeric_limits<float>::max()) &&
@@ -36,6 +54,7 @@ bool fits_a_float(double x)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     if (size == 0) return 0;
+    ++tally.inputs;
     const bool allow_special = (data[0] & 1) != 0;
     const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
     // The lines std::getline reads: one per '\n', and one more for text after the last.
@@ -62,10 +81,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const long n = std::stol(message.substr(5, digits - 5));
         if (n < 1 || n > lines)
             fail("message names a line outside the input", message + " (lines: " + std::to_string(lines) + ")");
+        ++tally.refused;
         return 0;
     }
     // Anything else thrown (IoError included: a string cannot fail to be read) escapes, and
     // libFuzzer reports it as a crash.
+    ++(cases.empty() ? tally.no_cases : tally.with_cases);
+    tally.cases += cases.size();
+    if (allow_special) tally.special += cases.size();
     int previous = 0;
     for (const raystep::Case& c : cases) {
         if (c.line <= previous || c.line > lines)
