@@ -108,14 +108,14 @@ inline floatv next_float_up(floatv v)
 {
     const floatv v0 = simd::select(v == 0.0f, simd::splat(0.0f), v);
     const maskv b = simd::bits(v0);
-    const floatv up = simd::from_bits(simd::select(v0 >= 0.0f, b + 1, b - 1));
+    const floatv up = simd::from_bits(simd::select(v0 >= 0.0f, simd::add_to_bits(b, 1), simd::add_to_bits(b, -1)));
     return simd::select(v == INFINITY, v, up);
 }
 inline floatv next_float_down(floatv v)
 {
     const floatv v0 = simd::select(v == 0.0f, simd::splat(-0.0f), v);
     const maskv b = simd::bits(v0);
-    const floatv down = simd::from_bits(simd::select(v0 <= 0.0f, b + 1, b - 1));
+    const floatv down = simd::from_bits(simd::select(v0 <= 0.0f, simd::add_to_bits(b, 1), simd::add_to_bits(b, -1)));
     return simd::select(v == -INFINITY, v, down);
 }
 

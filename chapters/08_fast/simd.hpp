@@ -6,6 +6,7 @@
 // lack (square root, "any lane set") use an intrinsic when the target has it.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <cstring>
 
@@ -36,6 +37,14 @@ inline maskv bits(floatv v)
     maskv r{};
     std::memcpy(&r, &v, sizeof r);
     return r;
+}
+
+// A lane's bit pattern plus k, wrapping like unsigned integers: one float step up or down
+// when k = +-1. (Signed lanes would overflow at -0.0f's pattern, 0x80000000: undefined.)
+typedef std::uint32_t bitsv __attribute__((vector_size(4 * kLanes)));
+inline maskv add_to_bits(maskv b, std::int32_t k)
+{
+    return std::bit_cast<maskv>(std::bit_cast<bitsv>(b) + static_cast<std::uint32_t>(k));
 }
 
 inline floatv from_bits(maskv v)
