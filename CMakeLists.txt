@@ -51,7 +51,10 @@ target_link_libraries(raystep_common INTERFACE glm::glm raystep_stb raystep_warn
 target_compile_definitions(raystep_common INTERFACE GLM_FORCE_RADIANS GLM_FORCE_EXPLICIT_CTOR)
 
 # ---- Chapters: every folder chapters/NN_slug builds the executable NN_slug.
-set(RAYSTEP_IMAGE_DIR ${CMAKE_BINARY_DIR}/images)
+# Every preset builds in build/<preset>; the images of all of them land in one place,
+# build/images/, where the README says they are.
+set(RAYSTEP_IMAGE_DIR ${PROJECT_SOURCE_DIR}/build/images CACHE PATH
+    "Where the images target writes every chapter's image")
 set(RAYSTEP_CHAPTERS "" CACHE INTERNAL "")
 function(raystep_add_chapter name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
