@@ -89,9 +89,7 @@ int run(int argc, char** argv)
     Options options;
     if (!cli.parse(argc, argv, options)) return 0;
 
-    Camera camera;
-    camera.width = options.width;
-    camera.height = options.height;
+    const Camera camera{.width = options.width, .height = options.height};
 
     // Build the table --frames times: the build time is the median.
     std::vector<DirectionTable> keep;

@@ -18,9 +18,7 @@ int run(int argc, char** argv)
     Options options;
     if (!cli.parse(argc, argv, options)) return 0;
 
-    Camera camera;
-    camera.width = options.width;
-    camera.height = options.height;
+    const Camera camera{.width = options.width, .height = options.height};
     const DirectionTable table(camera);
     const FlatScene scene = chapter02_scene();
 

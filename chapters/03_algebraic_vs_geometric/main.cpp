@@ -133,9 +133,7 @@ int run(int argc, char** argv)
     const std::vector<Row> rows = run_lab(families, kTimedPasses);
 
     // The pictures.
-    Camera camera;
-    camera.width = options.width;
-    camera.height = options.height;
+    const Camera camera{.width = options.width, .height = options.height};
     const DirectionTable table(camera);
     const FlatScene scene = chapter02_scene();
     const SceneAnswers answers = scene_reference(camera, table, scene);

@@ -21,9 +21,7 @@ int run(int argc, char** argv)
 
     const Scene scene = ground_scene();
     validate(scene);
-    Camera camera;
-    camera.width = options.width;
-    camera.height = options.height;
+    const Camera camera{.width = options.width, .height = options.height};
     const DirectionTable table(camera);
 
     Image image(camera.width, camera.height);

@@ -45,10 +45,7 @@ int run(int argc, char** argv)
                          : scene_name == "bench"   ? kBenchMaxDepth
                          : scene_name == "mirrors" ? kMaxDepthLimit
                                                    : 4;
-    Camera camera;
-    camera.width = options.width;
-    camera.height = options.height;
-    if (scene_name == "mirrors") camera.eye = vec3(0.0f, 0.0f, -600.0f);
+    const Camera camera{.width = options.width, .height = options.height};
     const DirectionTable table(camera);
 
     Image image(camera.width, camera.height);

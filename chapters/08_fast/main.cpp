@@ -66,9 +66,7 @@ int run(int argc, char** argv)
 
     const SphereScene scene = scene_by_name(scene_name);
     validate(scene);
-    Camera camera;
-    camera.width = options.width;
-    camera.height = options.height;
+    const Camera camera{.width = options.width, .height = options.height};
 
     fast::Settings settings;
     settings.threads = threads;

@@ -172,9 +172,7 @@ int run(int argc, char** argv)
         if (std::find(scene_names().begin(), scene_names().end(), s) == scene_names().end())
             throw UsageError("--scenes: unknown scene '" + s + "'");
 
-    Camera camera;
-    camera.width = options.width;
-    camera.height = options.height;
+    const Camera camera{.width = options.width, .height = options.height};
     const int cores = fast::Renderer::default_threads();
     const int max_threads = std::min(2, cores);
 
