@@ -28,6 +28,8 @@ add_executable(png_tool tools/png_tool.cpp)
 target_link_libraries(png_tool PRIVATE raystep_stb raystep_warnings)
 add_executable(docsync tools/docsync.cpp)
 target_link_libraries(docsync PRIVATE raystep_warnings)
+add_executable(layout_check tools/layout_check.cpp)
+target_link_libraries(layout_check PRIVATE raystep_warnings)
 
 set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --)
@@ -103,10 +105,22 @@ endforeach()
 add_test(NAME docs.quotes_match_source
          COMMAND docsync --check --root ${PROJECT_SOURCE_DIR} --bin $<TARGET_FILE_DIR:01_direction_table>
                  --work ${scratch}/docsync)
+# ---- The shape of common/: no tracer header reaches the program shell, every header's first
+# comment names the chapter that introduces it, and docs/00's table of headers is current. The
+# second test runs the check on a small tree that breaks each rule: it must fail.
+add_test(NAME layout.shell_apart_and_header_table
+         COMMAND layout_check --check --root ${PROJECT_SOURCE_DIR} --page docs/00-introduction.md)
+add_test(NAME layout.check_fails_on_a_tracer_header_that_includes_the_shell
+         COMMAND layout_check --check --root ${CMAKE_CURRENT_SOURCE_DIR}/programs/layout_fixture
+                 --page page.md)
+set_tests_properties(layout.check_fails_on_a_tracer_header_that_includes_the_shell
+                     PROPERTIES PASS_REGULAR_EXPRESSION
+                     "common/scene/b.hpp includes the shell: common/scene/b.hpp -> common/scene/c.hpp -> common/shell/a.hpp")
 add_custom_target(docs
+  COMMAND layout_check --update --root ${PROJECT_SOURCE_DIR} --page docs/00-introduction.md
   COMMAND docsync --update --root ${PROJECT_SOURCE_DIR} --bin $<TARGET_FILE_DIR:01_direction_table>
           --work ${scratch}/docsync
-  DEPENDS docsync ${RAYSTEP_CHAPTERS}
+  DEPENDS docsync layout_check ${RAYSTEP_CHAPTERS}
   COMMENT "Refreshing the code and reports quoted in docs/ and README.md"
   VERBATIM USES_TERMINAL)
 

@@ -1,0 +1,2 @@
+#include "common/scene/b.hpp"
+int main() { return 0; }

@@ -1,0 +1,2 @@
+// A shell header, introduced in chapter 01.
+#pragma once
