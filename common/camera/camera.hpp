@@ -2,6 +2,7 @@
 // width x height pixels. Pixel (x, y) is seen along (x - width/2, y - height/2, focal);
 // x grows to the right, y down the screen (as in the seed) and z into it: with y down,
 // this is a right-handed frame.
+// Introduced in chapter 01.
 #pragma once
 
 #include "common/maths/vec.hpp"

@@ -1,5 +1,6 @@
 // The direction table: every primary ray's unit direction, computed once so the render loop
 // fetches it instead of paying a square root per pixel. docs/01-direction-table.md.
+// Introduced in chapter 01.
 #pragma once
 
 #include <cstddef>

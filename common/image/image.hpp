@@ -1,5 +1,6 @@
 // An 8-bit RGB image in memory: the buffer every chapter draws into. Encoding it as a PNG
 // file is the program shell's job (common/shell/png.hpp).
+// Introduced in chapter 01.
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,7 @@
 // Encoding linear light for the screen. The renderer adds light linearly; a PNG's 8 bits
 // are meant to be read through the sRGB curve (IEC 61966-2-1:1999), which spends more codes
 // on dark tones, where the eye tells them apart. docs/05-shading.md shows the difference.
+// Introduced in chapter 05.
 #pragma once
 
 #include <cmath>

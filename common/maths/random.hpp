@@ -3,6 +3,7 @@
 // to doubles is ours, since std::uniform_real_distribution's is left to each library.
 // Careful: the order in which C++ evaluates function arguments (and the operands of * or +)
 // is unspecified, so two draws must never share one expression; give each its own statement.
+// Introduced in chapter 03.
 #pragma once
 
 #include <cmath>

@@ -1,4 +1,5 @@
 // A ray: an origin and a direction; the point at parameter t is origin + t * direction.
+// Introduced in chapter 02.
 #pragma once
 
 #include "common/maths/vec.hpp"

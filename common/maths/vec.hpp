@@ -1,4 +1,5 @@
 // Vector maths: GLM's types and functions, plus the few names raystep adds.
+// Introduced in chapter 01.
 #pragma once
 
 #include <glm/glm.hpp>

@@ -1,5 +1,6 @@
 // A checker pattern on a plane: squares of side `size`, alternating two colours, laid out in
 // two directions along the plane. It gives the eye a sense of depth and of where the plane is.
+// Introduced in chapter 04.
 #pragma once
 
 #include <cmath>

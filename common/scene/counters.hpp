@@ -1,5 +1,6 @@
 // What a render did, counted: every ray traced by kind, every ray-object test, every hit.
 // The counters are how a chapter shows that it left out what its scene does not need.
+// Introduced in chapter 01.
 #pragma once
 
 #include <cstdint>

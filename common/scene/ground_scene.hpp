@@ -2,6 +2,7 @@
 // ground plane, lit by two point lights above and to the sides. No material reflects, so
 // chapter 07's renderer traces no reflection ray here. y points down: the ground at y = 200 is
 // below the eye, and "up" is -y.
+// Introduced in chapter 04.
 #pragma once
 
 #include "common/scene/scene.hpp"

@@ -1,4 +1,5 @@
 // The hit record: where along the ray the closest surface is, and which object it belongs to.
+// Introduced in chapter 02.
 #pragma once
 
 namespace raystep {

@@ -1,4 +1,5 @@
 // A point light: all its light leaves one point, with an RGB intensity (linear).
+// Introduced in chapter 04.
 #pragma once
 
 #include <string>

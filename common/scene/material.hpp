@@ -1,5 +1,6 @@
 // A surface's material: its colour and the weights of the Phong terms (common/shading/phong.hpp),
 // and how much of a mirror it is (chapter 07). Colours are linear RGB.
+// Introduced in chapter 04.
 #pragma once
 
 #include <string>

@@ -1,6 +1,7 @@
 // Surface normals: which way a surface faces at a point. Shading needs the normal on the side
 // the ray came from: a ray inside a sphere, or under a plane, sees the surface's back, and the
 // outward normal would point away from it (docs/05-shading.md, "the normal inside a sphere").
+// Introduced in chapter 05.
 #pragma once
 
 #include "common/scene/scene.hpp"

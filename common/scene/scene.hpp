@@ -1,6 +1,7 @@
 // A scene: spheres and planes, each with a material (common/scene/material.hpp), the point lights,
 // and the colour of rays that miss everything. Chapters 04 to 07 draw scenes of this shape;
 // each uses what it has learned so far (04 only the colours, 05 the lights, 07 reflectivity).
+// Introduced in chapter 04.
 #pragma once
 
 #include <string>

@@ -1,6 +1,7 @@
 // The closest hit in a scene of spheres and planes: every object is tested, the nearest hit
 // beyond tmin wins (chapter 02's loop, now over two kinds of shape). Spheres use the robust
 // intersection of chapter 03.
+// Introduced in chapter 04.
 #pragma once
 
 #include <optional>

@@ -3,6 +3,7 @@
 // SceneError that names the object and the value. Every scene in the book is built by the
 // program itself, so a failed check is the program's bug, not the user's (common/shell/program.hpp
 // reports it as an internal error, exit code 3).
+// Introduced in chapter 04.
 #pragma once
 
 #include <cmath>

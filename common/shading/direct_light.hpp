@@ -1,6 +1,7 @@
 // The light a surface point receives straight from the point lights, with shadows: the
 // ambient term, then, for every light in front of the surface that no object blocks, its
 // diffuse and specular light (common/shading/phong.hpp). Chapters 06 and 07 shade with this.
+// Introduced in chapter 06.
 #pragma once
 
 #include "common/scene/counters.hpp"

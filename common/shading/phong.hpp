@@ -2,6 +2,7 @@
 // CACM 18(6), 1975), in the form of The Ray Tracer Challenge (J. Buck, 2019), except that
 // the ambient term is counted once for the surface, not once per light.
 // docs/05-shading.md derives it.
+// Introduced in chapter 05.
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,7 @@
 // The shadow query: is anything between a point and a light? Any blocker answers it, so the
 // loop stops at the first hit closer than the light, where the closest-hit loop would test
 // every object and keep the nearest (docs/06-shadows.md measures the difference).
+// Introduced in chapter 06.
 #pragma once
 
 #include "common/scene/counters.hpp"

@@ -1,4 +1,5 @@
 // Choosing the hit from the two roots of a ray-sphere quadratic.
+// Introduced in chapter 02.
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,7 @@
 // A plane: every point p with dot(p - point, normal) = 0. The normal is stored at unit length
 // (make_plane normalizes it); which way it points does not matter to the intersection, only to
 // the side a normal faces before shading flips it toward the ray (common/scene/normal.hpp).
+// Introduced in chapter 04.
 #pragma once
 
 #include <cmath>

@@ -1,5 +1,6 @@
 // Ray-plane intersection: substitute the ray into the plane's equation, which is linear in t.
 // docs/04-planes.md derives it.
+// Introduced in chapter 04.
 #pragma once
 
 #include <cmath>

@@ -1,4 +1,5 @@
 // A sphere: every point at distance `radius` from `center`.
+// Introduced in chapter 02.
 #pragma once
 
 #include "common/maths/vec.hpp"

@@ -1,6 +1,7 @@
 // Ray-sphere intersection, the algebraic way: substitute the ray into the sphere's equation
 // and solve the quadratic A t^2 + B t + C = 0 with the textbook formula.
 // docs/03-algebraic-vs-geometric.md derives it and shows where it loses digits.
+// Introduced in chapter 03.
 #pragma once
 
 #include <cmath>

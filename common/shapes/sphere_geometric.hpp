@@ -1,5 +1,6 @@
 // Ray-sphere intersection, the geometric way (the seed's method), completed for an origin
 // inside the sphere. docs/02-closest-hit.md explains the steps; docs/03 measures them.
+// Introduced in chapter 02.
 #pragma once
 
 #include <cmath>

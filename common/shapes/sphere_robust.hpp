@@ -6,6 +6,7 @@
 //   2. the roots as C/q and q/A with q = -(b' + sign(b') sqrt(...)): the two terms of q have
 //      the same sign, so the sum never cancels.
 // This is the intersection every chapter after 03 uses.
+// Introduced in chapter 03.
 #pragma once
 
 #include <cmath>

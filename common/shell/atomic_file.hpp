@@ -7,6 +7,7 @@
 // StagedFile splits this in two, for a program that writes several files: first stage each
 // one (everything that can fail for want of space or permission happens here), then commit
 // them all (only the renames). A run that fails while staging leaves nothing behind.
+// Introduced in chapter 01.
 #pragma once
 
 #include <fcntl.h>

@@ -2,6 +2,7 @@
 // plus the flags a chapter adds. Parsing is strict: a value must be all number, in range;
 // anything else is a UsageError naming the flag, which common/shell/program.hpp turns into one
 // line on stderr and exit code 2.
+// Introduced in chapter 01.
 #pragma once
 
 #include <charconv>

@@ -1,6 +1,7 @@
 // The two kinds of failure a program reports, and the exit codes they map to
 // (common/shell/program.hpp): a bad command line or input is the user's to fix (exit 2); a file
 // that cannot be written is the machine's (exit 1).
+// Introduced in chapter 01.
 #pragma once
 
 #include <cstdio>

@@ -2,6 +2,7 @@
 // (the image test compares every docs/images/NAME-*.png too). They are handed to publish()
 // (common/shell/publish.hpp), which stages them with the main image and the JSON and puts them in
 // place together, so a failed write leaves none of them behind.
+// Introduced in chapter 01.
 #pragma once
 
 #include <string>

@@ -1,5 +1,6 @@
 // Encoding an image as a PNG file's bytes (stb_image_write), in memory, so that nothing
 // touches the disk until the whole file exists (common/shell/publish.hpp writes it).
+// Introduced in chapter 01.
 #pragma once
 
 #include <stb/stb_image_write.h>

@@ -3,6 +3,7 @@
 // cannot be written (IoError), for memory that ran out, or anything else the machine refused;
 // 3 for the program's own mistake (std::logic_error: a built-in scene that fails validation,
 // a NaN colour), which no input of the user's can fix.
+// Introduced in chapter 01.
 #pragma once
 
 #include <exception>

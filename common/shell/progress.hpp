@@ -3,6 +3,7 @@
 // log gets nothing), and only once the work has taken over a second: short runs stay silent.
 // The line is rewritten in place (\r) and erased when the work ends or fails, so an error
 // message after it starts on a clean line. advance() may be called from several threads.
+// Introduced in chapter 01.
 #pragma once
 
 #include <unistd.h>

@@ -1,5 +1,6 @@
 // The end of every chapter's run: the render time in the report, the image on disk, the JSON
 // beside it, and the report on stdout.
+// Introduced in chapter 01.
 #pragma once
 
 #include <iostream>

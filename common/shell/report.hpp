@@ -3,6 +3,7 @@
 //
 // Convention: a value printed with a leading "~" is a measured time (or a ratio of times):
 // it changes from run to run. Every other figure is deterministic for a given command.
+// Introduced in chapter 01.
 #pragma once
 
 #include <algorithm>

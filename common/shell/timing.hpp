@@ -1,5 +1,6 @@
 // Timing: a stopwatch, and the median of repeated runs (robust to the odd slow run on a
 // shared, noisy machine; the minimum is reported beside it as the best case).
+// Introduced in chapter 01.
 #pragma once
 
 #include <algorithm>
