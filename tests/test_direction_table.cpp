@@ -25,7 +25,41 @@ TEST_CASE("every entry is of unit length within 2 ulps, and within 2 ulps of the
     // rounding of normalize's square root, division and multiplication.
     CHECK(error.max_length_error <= 2.0 * 0x1p-23);
     CHECK(error.max_component_ulps <= 2);
-    CHECK(error.max_component_ulps >= 0);
+}
+
+TEST_CASE("the error measure sees a table that is off: one row away from the right one")
+{
+    // 640 x 482 has the seed's width, so its focal distance, but its rows are centred on
+    // y = 241: row y of that camera looks where row y - 1 of the seed's looks. At the centre
+    // pixel the y component is off by 1/255.
+    const DirectionTable table{Camera{}};
+    const Camera shifted{.width = 640, .height = 482};
+    const TableError error = table_error(table, shifted);
+    CHECK(error.max_component_error > 1e-3);
+    CHECK(error.max_component_ulps > 1000);
+}
+
+TEST_CASE("v.v is exact in float at 640 x 480: the sum of the squares is below 2^24")
+{
+    const Camera camera;
+    for (int y = 0; y < camera.height; ++y) {
+        for (int x = 0; x < camera.width; ++x) {
+            const vec3 v = camera.through_pixel(x, y);
+            const double exact = double(v.x) * v.x + double(v.y) * v.y + double(v.z) * v.z;
+            REQUIRE(exact < 0x1p24);
+            REQUIRE(double(glm::dot(v, v)) == exact);
+        }
+    }
+}
+
+TEST_CASE("--size 320x240 gives the 640 x 480 direction at pixel (2x, 2y), bit for bit")
+{
+    // v at half size is exactly half of v at (2x, 2y), focal included (127.5 = 255 / 2), and
+    // halving is exact in float, so normalizing gives the same floats.
+    const DirectionTable half{Camera{.width = 320, .height = 240}};
+    const DirectionTable seed{Camera{}};
+    for (int y = 0; y < 240; ++y)
+        for (int x = 0; x < 320; ++x) REQUIRE(half.at(x, y) == seed.at(2 * x, 2 * y));
 }
 
 TEST_CASE("the centre pixel looks straight ahead: exactly (0, 0, 1)")

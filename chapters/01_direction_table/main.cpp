@@ -33,9 +33,9 @@ vec3 direction_colour(const vec3& d)
 // One "frame" of each way of getting the directions. Each does the same small piece of work
 // with every direction (a dot product stored per pixel, as a shader would), so that the
 // compiler cannot drop the loop and both pay the same for everything but the direction.
-const vec3 kProbe{0.3f, -0.2f, 0.9f};
-
 //! region fetch_vs_compute
+const vec3 kProbe{0.3f, -0.2f, 0.9f};  // any fixed vector will do: the work done per direction
+
 void fetch_from_table(const DirectionTable& table, std::vector<float>& out)
 {
     for (std::size_t i = 0; i < table.size(); ++i) out[i] = glm::dot(table[i], kProbe);
