@@ -122,6 +122,16 @@ add_test(NAME 03_algebraic_vs_geometric.cases_special_allowed
                  "-D STDOUT=^case[^\n]*\n(6[^\n]*miss[^\n]*\n)+(7[^\n]*miss[^\n]*\n)+(8[^\n]*float[^\n]*miss[^\n]*\n)+.*8.reference.binary128.hit.9.99"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} --special cases ${ch03_examples}/special.cases)
 
+# Small and odd sizes: the stiff scene's cells are then smaller than their margins, and every
+# pixel the program draws must still fall inside the image (1x1 once wrote outside it).
+file(MAKE_DIRECTORY ${scratch})
+foreach(size 1x1 1x2 2x1 3x1 8x2 17x1 64x1 997x13)
+  add_test(NAME 03_algebraic_vs_geometric.size_${size}
+           COMMAND ${CMAKE_COMMAND} -D EXIT=0 -D STDERR_LINES=0 -D WORKDIR=${scratch}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake --
+                   ${ch03} --size ${size} --family none --out 03-size-${size}.png)
+endforeach()
+
 # ---- Fuzz targets (libFuzzer: clang only). Preset "fuzz" turns this on; tests/fuzz/run.sh runs them.
 option(RAYSTEP_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 if(RAYSTEP_FUZZ)

@@ -152,7 +152,9 @@ inline Image stiff_image(int width, int height)
                     else if (hit.object >= 0)
                         colour = shade_hit(ray, spheres[static_cast<std::size_t>(hit.object)], hit.t,
                                            sphere_colour);
-                    if (x0 + i < width && y0 + j < height) image.set(x0 + i, y0 + j, colour);
+                    // At small sizes a cell is smaller than its margins: clip on all sides.
+                    const int px = x0 + i, py = y0 + j;
+                    if (px >= 0 && py >= 0 && px < width && py < height) image.set(px, py, colour);
                 }
         }
     }
