@@ -7,12 +7,15 @@
 #include <cmath>
 #include <fstream>
 #include <istream>
+#include <ios>
 #include <limits>
+#include <streambuf>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "common/errors.hpp"
+#include "common/progress.hpp"
 #include "common/vec.hpp"
 
 namespace raystep {
@@ -30,6 +33,18 @@ struct Case {
 
 namespace detail {
 
+// The most characters of a line's numbers (its comment aside) the reader takes: eleven numbers
+// need far fewer, and a runaway line (a binary file, a missing newline) is not held whole.
+inline constexpr std::size_t kMaxLineLength = 4096;
+
+// A word of the input as an error message shows it: control characters as \xNN, so the
+// message stays one line, and cut to 40 characters.
+inline std::string echo(std::string_view word)
+{
+    constexpr std::size_t kShown = 40;
+    return word.size() <= kShown ? printable(word) : printable(word.substr(0, kShown)) + "...";
+}
+
 // Without `allow_special`, a number must be finite and fit a float (|x| <= 3.4e38): a NaN, an
 // infinity or a huge value in a learner's file is far more often a typo than a question.
 inline double parse_number(std::string_view word, int line, bool allow_special)
@@ -39,31 +54,66 @@ inline double parse_number(std::string_view word, int line, bool allow_special)
     // from_chars takes no leading '+'; accept it, people write it.
     const char* begin = word.data() + (word.size() > 1 && word[0] == '+' ? 1 : 0);
     const auto [stop, error] = std::from_chars(begin, end, value);
-    // The word is echoed with its control characters as \xNN: the message stays one line.
     if (error == std::errc::result_out_of_range)
-        throw UsageError("line " + std::to_string(line) + ": '" + printable(word) +
+        throw UsageError("line " + std::to_string(line) + ": '" + echo(word) +
                          "' is out of range for a double");
     if (error != std::errc() || stop != end)
-        throw UsageError("line " + std::to_string(line) + ": '" + printable(word) +
-                         "' is not a number");
+        throw UsageError("line " + std::to_string(line) + ": '" + echo(word) + "' is not a number");
     if (!allow_special && !(std::fabs(value) <= double(std::numeric_limits<float>::max())))
-        throw UsageError("line " + std::to_string(line) + ": '" + printable(word) +
+        throw UsageError("line " + std::to_string(line) + ": '" + echo(word) +
                          "' is not a finite float (NaN, infinity and |x| > 3.4e38 need --special)");
     return value;
+}
+
+// Reads one line into `text` without its comment ('#' to the end of the line is skipped, not
+// stored). Returns the characters consumed, 0 at the end of the input.
+inline std::size_t read_line(std::istream& in, std::string& text, int line)
+{
+    text.clear();
+    std::streambuf& buffer = *in.rdbuf();
+    std::size_t consumed = 0;
+    bool comment = false;
+    // The file buffer throws on a read error (a folder, a failing disk): that is the caller's
+    // "read error", as when istream's own getline catches it.
+    const auto next = [&buffer, &in] {
+        try {
+            return buffer.sbumpc();
+        } catch (const std::ios_base::failure&) {
+            in.setstate(std::ios::badbit);
+            return std::char_traits<char>::eof();
+        }
+    };
+    for (int c; (c = next()) != std::char_traits<char>::eof();) {
+        ++consumed;
+        if (c == '\n') return consumed;
+        if (c == '#') comment = true;
+        if (comment) continue;
+        if (text.size() == kMaxLineLength)
+            throw UsageError("line " + std::to_string(line) + ": longer than " +
+                             std::to_string(kMaxLineLength) + " characters ('" + echo(text) + "')");
+        text += static_cast<char>(c);
+    }
+    if (consumed == 0) in.setstate(std::ios::eofbit);
+    return consumed;
 }
 
 }  // namespace detail
 
 // Each line: ox oy oz dx dy dz cx cy cz r [tmin]; '#' starts a comment; blank lines are
 // skipped. NaN, infinity and values too large for a float are errors unless `allow_special`
-// (--special): then they are cases worth trying.
+// (--special): then they are cases worth trying. A byte-order mark at the start is skipped.
+// `progress`, if given, advances by the characters read.
 //! region read_cases
-inline std::vector<Case> read_cases(std::istream& in, bool allow_special = false)
+inline std::vector<Case> read_cases(std::istream& in, bool allow_special = false,
+                                    Progress* progress = nullptr)
 {
     std::vector<Case> cases;
     std::string text;
-    for (int line = 1; std::getline(in, text); ++line) {
-        if (const std::size_t hash = text.find('#'); hash != std::string::npos) text.resize(hash);
+    for (int line = 1;; ++line) {
+        const std::size_t consumed = detail::read_line(in, text, line);
+        if (consumed == 0) break;
+        if (progress) progress->advance(consumed);
+        if (line == 1 && text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8's BOM
         std::vector<double> numbers;
         std::string_view rest = text;
         while (true) {
@@ -97,13 +147,14 @@ inline std::vector<Case> read_cases(std::istream& in, bool allow_special = false
 //! endregion
 
 // A missing or unreadable file, or one without a single case, is the user's to fix (exit 2).
-inline std::vector<Case> read_cases_file(const std::string& path, bool allow_special = false)
+inline std::vector<Case> read_cases_file(const std::string& path, bool allow_special = false,
+                                         Progress* progress = nullptr)
 {
     std::ifstream in(path);
     if (!in) throw UsageError("cannot read cases file '" + printable(path) + "'");
     std::vector<Case> cases;
     try {
-        cases = read_cases(in, allow_special);
+        cases = read_cases(in, allow_special, progress);
     } catch (const UsageError& e) {
         throw UsageError(printable(path) + ": " + e.what());
     } catch (const IoError& e) {

@@ -1,21 +1,29 @@
-// Chapter 03: algebraic vs geometric, the precision lab. Five ray-sphere intersections (the
+// Chapter 03: algebraic vs geometric, the precision lab. Six ray-sphere intersections (the
 // textbook quadratic, its half-b form, the seed's geometric steps, the robust discriminant
-// alone, and the robust form of Ray Tracing Gems ch. 7) in float and double, against a
-// binary128 reference: case families, error against run time, the stiff scene, heat maps.
-// `cases FILE` runs the learner's own rays. docs/03-algebraic-vs-geometric.md reads all this.
+// alone, the robust form of Ray Tracing Gems ch. 7, and that form on rescaled inputs) in float
+// and double, against a binary128 reference: case families, error against run time, the stiff
+// scene, heat maps, and the verdict. `cases FILE` runs the learner's own rays.
+// docs/03-algebraic-vs-geometric.md reads all this.
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "chapters/02_closest_hit/closest_hit.hpp"
 #include "chapters/03_algebraic_vs_geometric/cases.hpp"
 #include "chapters/03_algebraic_vs_geometric/lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/methods.hpp"
 #include "chapters/03_algebraic_vs_geometric/pictures.hpp"
+#include "chapters/03_algebraic_vs_geometric/plot.hpp"
 #include "common/atomic_file.hpp"
 #include "common/cli.hpp"
 #include "common/program.hpp"
+#include "common/progress.hpp"
 #include "common/publish.hpp"
 #include "common/timing.hpp"
 
@@ -49,7 +57,14 @@ void print_method_rows(std::string& out, const Case& c, const char* precision)
 
 int run_cases(const std::string& path, bool allow_special)
 {
-    const std::vector<Case> cases = read_cases_file(path, allow_special);
+    std::error_code no_size;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, no_size);
+    std::vector<Case> cases;
+    {
+        Progress reading(RAYSTEP_CHAPTER, "byte of the cases file", no_size ? 0 : bytes, false);
+        cases = read_cases_file(path, allow_special, &reading);
+    }
+    Progress solving(RAYSTEP_CHAPTER, "case", cases.size(), false);
     std::string out = "case\tmethod\tprecision\thit\tt\n";
     for (const Case& c : cases) {
         print_method_rows<float>(out, c, "float");
@@ -57,58 +72,76 @@ int run_cases(const std::string& path, bool allow_special)
         const Reference ref = reference_intersect(c);
         out += std::to_string(c.line) + "\treference\tbinary128\t" +
                (ref.hit ? "hit\t" + format("%.17g", double(ref.t)) : "miss\tnan") + "\n";
+        solving.advance();
     }
+    solving.clear();
     std::cout << out;
     return 0;
 }
 //! endregion
 
-// ---- The table, as text (timings after a "~") and as TSV.
-std::string table_text(const std::vector<Row>& rows, const std::string& family)
+// Flags that would do nothing in the chosen mode are refused rather than silently ignored.
+void refuse_unused_flags(int argc, char** argv, bool cases_mode)
 {
-    std::string s = "family      method             prec    cases fragile  wrong  median_rel    max_rel  med_ulps  ns/call\n";
-    for (const Row& r : rows) {
-        if (family != "all" && r.family != family) continue;
-        char line[256];
-        std::snprintf(line, sizeof line, "%-11s %-18s %-6s %6d %7d %5.1f%% %11.2e %10.2e %9.3g  ~ %.1f\n",
-                      r.family.c_str(), r.method.c_str(), r.precision.c_str(), r.cases, r.fragile,
-                      100.0 * r.wrong_share(), r.median_relative, r.max_relative, r.median_ulps,
-                      r.ns_per_call);
-        s += line;
+    const std::vector<std::string> lab_only = {"--out", "--json", "--frames", "--size", "--family", "--quiet"};
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg = argv[i];
+        const std::string name(arg.substr(0, arg.find('=')));
+        if (cases_mode && std::find(lab_only.begin(), lab_only.end(), name) != lab_only.end())
+            throw UsageError(name + " does nothing with 'cases FILE' (it prints its table on stdout)");
+        if (!cases_mode && name == "--special")
+            throw UsageError("--special does nothing without 'cases FILE'");
     }
-    return s;
 }
 
-std::string table_tsv(const std::vector<Row>& rows)
+// The report: the frame counters and time, the lab's size, each method's errors on the
+// chapter-02 scene, and the figures the chapter's text names.
+Report lab_report(const Options& options, const Counters& counters, const Timing& timing,
+                  const std::vector<Family>& families, const std::vector<Row>& rows,
+                  const std::vector<double>& worst, const std::vector<std::uint64_t>& wrong)
 {
-    std::string s = "family\tmethod\tprecision\tcases\tfragile\twrong\twrong_share\tmeasured\t"
-                    "median_relative\tmax_relative\tmedian_ulps\tns_per_call\n";
-    for (const Row& r : rows) {
-        char line[512];
-        std::snprintf(line, sizeof line, "%s\t%s\t%s\t%d\t%d\t%d\t%.6g\t%d\t%.6g\t%.6g\t%.6g\t%.4g\n",
-                      r.family.c_str(), r.method.c_str(), r.precision.c_str(), r.cases, r.fragile,
-                      r.wrong, r.wrong_share(), r.measured, r.median_relative, r.max_relative,
-                      r.median_ulps, r.ns_per_call);
-        s += line;
+    Report report = start_report(RAYSTEP_CHAPTER, std::to_string(kMethodCount) +
+                                 " intersection methods x float/double against binary128", options);
+    counters.add_to(report);
+    report_render_time(report, timing);
+    std::size_t case_count = 0;
+    for (const Family& f : families) case_count += f.cases.size();
+    report.count("cases", "lab cases (" + std::to_string(families.size()) + " families)", case_count);
+    for (int m = 0; m < kMethodCount; ++m) {
+        const std::string name(kMethodNames[static_cast<std::size_t>(m)]);
+        report.count("scene_wrong_pixels_" + name, "scene pixels wrong, " + name + " float",
+                     wrong[static_cast<std::size_t>(m)]);
+        report.number("scene_worst_ulps_" + name, "scene worst error, " + name + " float",
+                      worst[static_cast<std::size_t>(m)], "ulps", 3);
     }
-    return s;
-}
-
-const Row& find_row(const std::vector<Row>& rows, const std::string& family, const std::string& method,
-                    const std::string& precision)
-{
-    for (const Row& r : rows)
-        if (r.family == family && r.method == method && r.precision == precision) return r;
-    throw std::logic_error("no row " + family + "/" + method + "/" + precision);
+    for (const char* name : {"algebraic", "geometric", "robust", "robust_scaled"}) {
+        const Row& r = find_row(rows, "far_unit", name, "float");
+        report.number(std::string("far_unit_wrong_") + name, std::string("far_unit rays wrong, ") + name + " float",
+                      100.0 * r.wrong_share(), "%", 3);
+    }
+    for (const char* name : {"robust", "robust_scaled"}) {
+        const Row& r = find_row(rows, "extreme", name, "float");
+        report.number(std::string("extreme_wrong_") + name, std::string("extreme rays wrong, ") + name + " float",
+                      100.0 * r.wrong_share(), "%", 3);
+    }
+    const double robust_ns = find_row(rows, "scene", "robust", "float").ns_per_call;
+    const double scaled_ns = find_row(rows, "scene", "robust_scaled", "float").ns_per_call;
+    const double geometric_ns = find_row(rows, "scene", "geometric", "float").ns_per_call;
+    report.measured("robust_ns", "robust float, scene rays", robust_ns, "ns per call");
+    report.measured("robust_scaled_ns", "robust_scaled float, scene rays", scaled_ns, "ns per call");
+    report.measured("geometric_ns", "geometric float, scene rays", geometric_ns, "ns per call");
+    report.measured("robust_vs_geometric", "robust / geometric, float", robust_ns / geometric_ns, "x");
+    report.measured("robust_scaled_vs_robust", "robust_scaled / robust, float", scaled_ns / robust_ns, "x");
+    return report;
 }
 
 int run(int argc, char** argv)
 {
     CommandLine cli(RAYSTEP_CHAPTER,
-                    "Measures five ray-sphere intersections in float and double against a binary128\n"
-                    "reference: error against run time per case family, the stiff scene, heat maps.\n"
-                    "'cases FILE' instead prints every method's answer for your own rays (lines of\n"
-                    "ox oy oz dx dy dz cx cy cz r [tmin]; '#' starts a comment).");
+                    "Measures six ray-sphere intersections in float and double against a binary128\n"
+                    "reference: error against run time per case family, the stiff scene, heat maps,\n"
+                    "and a verdict. 'cases FILE' instead prints every method's answer for your own\n"
+                    "rays (lines of ox oy oz dx dy dz cx cy cz r [tmin]; '#' starts a comment).");
     Options options;
     std::string family = "all";
     std::vector<std::string> choices = {"all", "none"};
@@ -124,31 +157,46 @@ int run(int argc, char** argv)
     if (!cli.parse(argc, argv, options)) return 0;
     if (!options.positionals.empty()) {
         if (options.positionals[0] != "cases" || options.positionals.size() != 2)
-            throw UsageError("expected 'cases FILE', got '" + options.positionals[0] + "' (see --help)");
+            throw UsageError("expected 'cases FILE', got '" + printable(options.positionals[0]) +
+                             "' (see --help)");
+        refuse_unused_flags(argc, argv, true);
         return run_cases(options.positionals[1], special);
     }
+    refuse_unused_flags(argc, argv, false);
 
     // The lab: every family, every method, both precisions.
-    const std::vector<Family> families = make_families();
-    const std::vector<Row> rows = run_lab(families, kTimedPasses);
+    std::vector<Family> families;
+    std::vector<Row> rows;
+    {
+        Progress progress(RAYSTEP_CHAPTER, "family (references, then timing)", 26, options.quiet);
+        families = make_families(3, &progress);
+        rows = run_lab(families, kTimedPasses, &progress);
+    }
 
     // The pictures.
     const Camera camera{.width = options.width, .height = options.height};
     const DirectionTable table(camera);
     const FlatScene scene = chapter02_scene();
-    const SceneAnswers answers = scene_reference(camera, table, scene);
     std::vector<ExtraFile> extras;  // written with the main image by publish()
     std::vector<double> worst(kMethodCount);
     std::vector<std::uint64_t> wrong(kMethodCount);
-    for (int m = 0; m < kMethodCount; ++m) {
-        const std::string name(kMethodNames[static_cast<std::size_t>(m)]);
-        extras.push_back(extra_png(options.out, "scene-" + name, scene_image(m, camera, table, scene)));
-        extras.push_back(extra_png(options.out, "heat-" + name,
-                                   heat_image(m, camera, table, scene, answers,
-                                              worst[static_cast<std::size_t>(m)],
-                                              wrong[static_cast<std::size_t>(m)])));
+    Image stiff(1, 1);
+    {
+        Progress progress(RAYSTEP_CHAPTER, "picture", 2 * kMethodCount + 2, options.quiet);
+        const SceneAnswers answers = scene_reference(camera, table, scene);
+        progress.advance();
+        for (int m = 0; m < kMethodCount; ++m) {
+            const std::string name(kMethodNames[static_cast<std::size_t>(m)]);
+            extras.push_back(extra_png(options.out, "scene-" + name, scene_image(m, camera, table, scene)));
+            progress.advance();
+            extras.push_back(extra_png(options.out, "heat-" + name,
+                                       heat_image(m, camera, table, scene, answers,
+                                                  worst[static_cast<std::size_t>(m)],
+                                                  wrong[static_cast<std::size_t>(m)])));
+            progress.advance();
+        }
+        stiff = stiff_image(options.width, options.height);
     }
-    const Image stiff = stiff_image(options.width, options.height);
     extras.push_back({extra_image_path(options.out, "table", "tsv"), table_tsv(rows)});
     extras.push_back({extra_image_path(options.out, "plot", "svg"), error_time_svg(rows, families)});
 
@@ -165,31 +213,9 @@ int run(int argc, char** argv)
             }
     });
 
-    Report report = start_report(RAYSTEP_CHAPTER,
-                                 "5 intersection methods x float/double against binary128", options);
-    counters.add_to(report);
-    report_render_time(report, timing);
-    std::size_t case_count = 0;
-    for (const Family& f : families) case_count += f.cases.size();
-    report.count("cases", "lab cases (13 families)", case_count);
-    for (int m = 0; m < kMethodCount; ++m) {
-        const std::string name(kMethodNames[static_cast<std::size_t>(m)]);
-        report.count("scene_wrong_pixels_" + name, "scene pixels wrong, " + name + " float",
-                     wrong[static_cast<std::size_t>(m)]);
-        report.number("scene_worst_ulps_" + name, "scene worst error, " + name + " float",
-                      worst[static_cast<std::size_t>(m)], "ulps", 3);
-    }
-    for (const char* name : {"algebraic", "geometric", "robust"}) {
-        const Row& r = find_row(rows, "far_unit", name, "float");
-        report.number(std::string("far_unit_wrong_") + name, std::string("far_unit rays wrong, ") + name + " float",
-                      100.0 * r.wrong_share(), "%", 3);
-    }
-    const double robust_ns = find_row(rows, "scene", "robust", "float").ns_per_call;
-    const double geometric_ns = find_row(rows, "scene", "geometric", "float").ns_per_call;
-    report.measured("robust_ns", "robust float, scene rays", robust_ns, "ns per call");
-    report.measured("geometric_ns", "geometric float, scene rays", geometric_ns, "ns per call");
-    report.measured("robust_vs_geometric", "robust / geometric, float", robust_ns / geometric_ns, "x");
+    Report report = lab_report(options, counters, timing, families, rows, worst, wrong);
     publish(options, stiff, report, extras);
+    if (!options.quiet) std::cout << '\n' << verdict_text(rows, families);
     if (!options.quiet && family != "none") std::cout << '\n' << table_text(rows, family);
     return 0;
 }

@@ -1,19 +1,25 @@
-// Chapter 03's pictures: the stiff scene per method (the main image), the chapter-02 scene per
-// method, per-pixel error heat maps against the reference, and the error-against-time plot.
-// Everything but the plot is deterministic; the plot shows measured times.
+// Chapter 03's pictures, all deterministic: the stiff scene per method (the main image), the
+// chapter-02 scene per method, and per-pixel error heat maps against the reference. (The
+// error-against-time plot is plot.hpp.)
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "chapters/02_closest_hit/closest_hit.hpp"
-#include "chapters/03_algebraic_vs_geometric/font.hpp"
-#include "chapters/03_algebraic_vs_geometric/lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/judging.hpp"
+#include "chapters/03_algebraic_vs_geometric/methods.hpp"
+#include "chapters/03_algebraic_vs_geometric/reference.hpp"
 #include "common/camera.hpp"
 #include "common/direction_table.hpp"
+#include "common/image.hpp"
+#include "common/label.hpp"
 
 namespace raystep {
 
@@ -111,6 +117,14 @@ inline vec3 shade_hit(const Ray& ray, const Sphere& s, double t, vec3 colour)
     return colour * float(k);
 }
 
+// A method's name as a row label: "perp_discriminant" is shortened, '_' becomes a space.
+inline std::string row_label(std::string_view method)
+{
+    std::string name(method == "perp_discriminant" ? "perp disc" : method);
+    std::replace(name.begin(), name.end(), '_', ' ');
+    return name;
+}
+
 inline Image stiff_image(int width, int height)
 {
     Image image(width, height);
@@ -118,8 +132,13 @@ inline Image stiff_image(int width, int height)
     const std::vector<StiffView> views = stiff_views();
     const int columns = static_cast<int>(views.size()), rows = kMethodCount;
     const int scale = std::max(1, width / 320);
-    const int label_width = width / 5, header = 7 * scale + 4 * scale, footer = 7 * scale + 4 * scale;
-    const int cell_w = (width - label_width) / columns;
+    // The names' column fits the longest name, up to a third of the image.
+    int names_w = width / 5;
+    for (std::string_view method : kMethodNames)
+        names_w = std::max(names_w, label_width(row_label(method), scale) + 6 * scale);
+    names_w = std::min(names_w, width / 3);
+    const int text_h = kLabelLineHeight * scale, header = text_h, footer = text_h;
+    const int cell_w = (width - names_w) / columns;
     const int cell_h = (height - header - footer) / rows;
     const int side = std::max(1, std::min(cell_w, cell_h) - scale * 2);
     const vec3 sphere_colour(0.55f, 0.75f, 1.0f);
@@ -128,9 +147,9 @@ inline Image stiff_image(int width, int height)
         const StiffView& view = views[static_cast<std::size_t>(col)];
         const std::vector<Sphere> spheres =
             view.perspective ? far_spheres() : std::vector<Sphere>{{vec3(0.0f), 1.0f}};
-        const int x0 = label_width + col * cell_w + (cell_w - side) / 2;
-        draw_text(image, x0 + (side - text_width(view.label, scale)) / 2, scale * 2, view.label,
-                  scale, kLabel);
+        const int x0 = names_w + col * cell_w + (cell_w - side) / 2;
+        draw_label(image, x0 + (side - label_width(view.label, scale)) / 2, scale * 2, view.label,
+                   scale, kLabel);
         // The reference depends on the pixel only: once per view, shared by every row.
         std::vector<ReferenceHit> reference(static_cast<std::size_t>(side) * static_cast<std::size_t>(side));
         for (int j = 0; j < side; ++j)
@@ -158,24 +177,19 @@ inline Image stiff_image(int width, int height)
                 }
         }
     }
-    for (int row = 0; row < rows; ++row) {
-        std::string name(kMethodNames[static_cast<std::size_t>(row)]);
-        if (name == "perp_discriminant") name = "perp disc";
-        for (char& c : name)
-            if (c == '_') c = ' ';
-        draw_text(image, scale * 3, header + row * cell_h + (cell_h - 7 * scale) / 2, name, scale, kLabel);
-    }
+    for (int row = 0; row < rows; ++row)
+        draw_label(image, scale * 3, header + row * cell_h + (cell_h - kLabelCapHeight * scale) / 2,
+                   row_label(kMethodNames[static_cast<std::size_t>(row)]), scale, kLabel);
     // Legend: the two colours of a wrong answer.
-    const int y = height - footer + scale * 2;
-    int x = label_width;
-    fill_rect(image, x, y, x + 7 * scale, y + 7 * scale, kMissedHit);
-    x += 9 * scale;
-    draw_text(image, x, y, "MISSED HIT", scale, kLabel);
-    x += text_width("MISSED HIT", scale) + 6 * scale;
-    fill_rect(image, x, y, x + 7 * scale, y + 7 * scale, kFalseHit);
-    x += 9 * scale;
-    draw_text(image, x, y, "FALSE HIT", scale, kLabel);
-    draw_text(image, scale * 3, scale * 2, "FLOAT R=1", scale, kLabel);
+    const int y = height - footer + scale * 2, box = kLabelCapHeight * scale;
+    int x = names_w;
+    for (const auto& [colour, text] : {std::pair{kMissedHit, "missed hit"}, std::pair{kFalseHit, "false hit"}}) {
+        fill_rect(image, x, y, x + box, y + box, colour);
+        x += box + 3 * scale;
+        draw_label(image, x, y, text, scale, kLabel);
+        x += label_width(text, scale) + 8 * scale;
+    }
+    draw_label(image, scale * 3, scale * 2, "float, r = 1", scale, kLabel);
     return image;
 }
 
@@ -255,115 +269,14 @@ inline Image heat_image(int method, const Camera& camera, const DirectionTable& 
     fill_rect(image, x0 - scale, y0 - scale, x0 + bar_w + 48 * scale, camera.height, kDark);
     for (int i = 0; i < bar_w; ++i)
         fill_rect(image, x0 + i, y0, x0 + i + 1, y0 + bar_h, heat(std::exp2(12.0 * i / bar_w) - 1.0));
-    const char* ticks[] = {"0", "4", "16", "64", "256", "1K", "4K ULPS"};
+    const char* ticks[] = {"0", "4", "16", "64", "256", "1K", "4K ulps"};
     const int at[] = {0, 2, 4, 6, 8, 10, 12};
     for (int k = 0; k < 7; ++k) {
-        const int tx = x0 + bar_w * at[k] / 12 - (k == 0 ? 0 : text_width(ticks[k], scale) / 2);
-        draw_text(image, k == 6 ? x0 + bar_w - text_width("4K", scale) / 2 : tx, y0 + bar_h + 2 * scale,
+        const int tx = x0 + bar_w * at[k] / 12 - (k == 0 ? 0 : label_width(ticks[k], scale) / 2);
+        draw_label(image, k == 6 ? x0 + bar_w - label_width("4K", scale) / 2 : tx, y0 + bar_h + 2 * scale,
                   ticks[k], scale, kLabel);
     }
     return image;
-}
-
-// ---- The plot of error against time, as SVG: one panel per family, one point per method and
-// precision at (ns per call, median relative error of t); a ring marks a method that gets
-// more than 1 % of the family's rays wrong.
-inline std::string svg_number(double v)
-{
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.1f", v);
-    return buffer;
-}
-
-inline std::string error_time_svg(const std::vector<Row>& rows, const std::vector<Family>& families)
-{
-    const int columns = 5, panel_w = 220, panel_h = 170, left = 60, top = 50, gap_x = 55, gap_y = 55;
-    const int panel_rows = (static_cast<int>(families.size()) + columns - 1) / columns;
-    const int width = left + columns * (panel_w + gap_x), height = top + panel_rows * (panel_h + gap_y) + 60;
-    const char* shapes_help = "algebraic: circle, half_b: square, geometric: triangle, "
-                              "perp_discriminant: diamond, robust: star";
-    std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) +
-                    "\" height=\"" + std::to_string(height) + "\" font-family=\"sans-serif\" font-size=\"11\">\n";
-    s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    s += "<text x=\"" + std::to_string(left) + "\" y=\"22\" font-size=\"15\">Median relative error of t against ns per call (measured this run), per case family</text>\n";
-    s += "<text x=\"" + std::to_string(left) + "\" y=\"38\">" + std::string(shapes_help) +
-         "; orange: float, blue: double; ring: more than 1 % of rays wrong</text>\n";
-    auto marker = [](int method, double x, double y, const std::string& colour) {
-        const std::string cx = svg_number(x), cy = svg_number(y);
-        const std::string style = " fill=\"" + colour + "\" fill-opacity=\"0.85\" stroke=\"black\" stroke-width=\"0.6\"";
-        switch (method) {
-        case kAlgebraic: return "<circle cx=\"" + cx + "\" cy=\"" + cy + "\" r=\"4\"" + style + "/>";
-        case kHalfB:
-            return "<rect x=\"" + svg_number(x - 3.5) + "\" y=\"" + svg_number(y - 3.5) +
-                   "\" width=\"7\" height=\"7\"" + style + "/>";
-        case kGeometric:
-            return "<polygon points=\"" + svg_number(x) + "," + svg_number(y - 5) + " " + svg_number(x - 4.5) +
-                   "," + svg_number(y + 3.5) + " " + svg_number(x + 4.5) + "," + svg_number(y + 3.5) + "\"" + style + "/>";
-        case kPerpDiscriminant:
-            return "<polygon points=\"" + svg_number(x) + "," + svg_number(y - 5) + " " + svg_number(x + 5) + "," +
-                   cy + " " + svg_number(x) + "," + svg_number(y + 5) + " " + svg_number(x - 5) + "," + cy + "\"" + style + "/>";
-        default: {
-            std::string points;
-            for (int k = 0; k < 10; ++k) {
-                const double angle = -1.5707963 + k * 0.6283185, radius = k % 2 ? 2.4 : 6.0;
-                points += svg_number(x + radius * std::cos(angle)) + "," + svg_number(y + radius * std::sin(angle)) + " ";
-            }
-            return "<polygon points=\"" + points + "\"" + style + "/>";
-        }
-        }
-    };
-    for (std::size_t f = 0; f < families.size(); ++f) {
-        const int px = left + static_cast<int>(f % columns) * (panel_w + gap_x);
-        const int py = top + static_cast<int>(f / columns) * (panel_h + gap_y) + 20;
-        s += "<rect x=\"" + std::to_string(px) + "\" y=\"" + std::to_string(py) + "\" width=\"" +
-             std::to_string(panel_w) + "\" height=\"" + std::to_string(panel_h) +
-             "\" fill=\"#f7f7f4\" stroke=\"#999\"/>\n";
-        s += "<text x=\"" + std::to_string(px) + "\" y=\"" + std::to_string(py - 6) +
-             "\" font-weight=\"bold\">" + families[f].name + "</text>\n";
-        // x: from 0 to this family's slowest call, rounded up to a multiple of 4 ns.
-        double max_ns = 4.0;
-        bool any_measured = false;
-        for (const Row& r : rows)
-            if (r.family == families[f].name) {
-                max_ns = std::max(max_ns, r.ns_per_call);
-                any_measured |= r.measured > 0;
-            }
-        max_ns = std::ceil(max_ns / 4.0) * 4.0;
-        if (!any_measured)
-            s += "<text x=\"" + std::to_string(px + panel_w / 2) + "\" y=\"" + std::to_string(py + panel_h / 2) +
-                 "\" text-anchor=\"middle\" fill=\"#666\">no hits to measure t on</text>\n";
-        // y: log10 of the error from 1e-17 (drawn as "exact") to 1e0 and beyond.
-        auto y_of = [&](double e) {
-            const double l = std::clamp(std::log10(std::max(e, 1e-17)), -17.0, 0.0);
-            return py + panel_h - (l + 17.0) / 17.0 * panel_h;
-        };
-        for (int e = -16; e <= 0; e += 4) {
-            const double y = y_of(std::pow(10.0, e));
-            s += "<line x1=\"" + std::to_string(px) + "\" x2=\"" + std::to_string(px + panel_w) + "\" y1=\"" +
-                 svg_number(y) + "\" y2=\"" + svg_number(y) + "\" stroke=\"#ddd\"/>\n";
-            s += "<text x=\"" + std::to_string(px - 4) + "\" y=\"" + svg_number(y + 4) +
-                 "\" text-anchor=\"end\">1e" + std::to_string(e) + "</text>\n";
-        }
-        for (int k = 0; k <= 4; ++k) {
-            const double ns = max_ns * k / 4, x = px + panel_w * k / 4.0;
-            s += "<text x=\"" + svg_number(x) + "\" y=\"" + std::to_string(py + panel_h + 13) +
-                 "\" text-anchor=\"middle\">" + svg_number(ns) + "</text>\n";
-        }
-        s += "<text x=\"" + std::to_string(px + panel_w) + "\" y=\"" + std::to_string(py + panel_h + 26) +
-             "\" text-anchor=\"end\">ns per call</text>\n";
-        for (const Row& r : rows) {
-            if (r.family != families[f].name || !r.measured) continue;
-            int method = 0;
-            while (kMethodNames[static_cast<std::size_t>(method)] != r.method) ++method;
-            const double x = px + panel_w * std::min(1.0, r.ns_per_call / max_ns);
-            const double y = y_of(r.median_relative);
-            s += marker(method, x, y, r.precision == "float" ? "#f28e2b" : "#4e79a7") + "\n";
-            if (r.wrong_share() > 0.01)
-                s += "<circle cx=\"" + svg_number(x) + "\" cy=\"" + svg_number(y) +
-                     "\" r=\"9\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.5\"/>\n";
-        }
-    }
-    return s + "</svg>\n";
 }
 
 }  // namespace raystep

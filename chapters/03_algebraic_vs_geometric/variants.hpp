@@ -3,18 +3,12 @@
 //   half_b:            the textbook formula with b' = b/2 (a factor 2 is exact in binary
 //                      floating point, so this changes the cost, not the digits);
 //   perp_discriminant: the robust form's discriminant, but the textbook root formula.
-// And the list of every method the chapter measures, callable by number at compile time.
 #pragma once
 
-#include <array>
 #include <cmath>
 #include <optional>
-#include <string_view>
 
 #include "common/first_root.hpp"
-#include "common/sphere_algebraic.hpp"
-#include "common/sphere_geometric.hpp"
-#include "common/sphere_robust.hpp"
 #include "common/vec.hpp"
 
 namespace raystep {
@@ -52,40 +46,5 @@ std::optional<T> intersect_perp_discriminant(const vec3_t<T>& origin, const vec3
     return first_root_after((-b_half - root) / a, (-b_half + root) / a, tmin);
 }
 //! endregion
-
-// The methods in the order the table lists them: from the textbook to the robust form.
-enum Method : int { kAlgebraic, kHalfB, kGeometric, kPerpDiscriminant, kRobust };
-inline constexpr int kMethodCount = 5;
-inline constexpr std::array<std::string_view, kMethodCount> kMethodNames = {
-    "algebraic", "half_b", "geometric", "perp_discriminant", "robust"};
-
-template <typename T, int M>
-std::optional<T> intersect_with(const vec3_t<T>& o, const vec3_t<T>& d, const vec3_t<T>& c, T r,
-                                T tmin)
-{
-    if constexpr (M == kAlgebraic) return intersect_algebraic(o, d, c, r, tmin);
-    else if constexpr (M == kHalfB) return intersect_half_b(o, d, c, r, tmin);
-    else if constexpr (M == kGeometric) return intersect_geometric(o, d, c, r, tmin);
-    else if constexpr (M == kPerpDiscriminant) return intersect_perp_discriminant(o, d, c, r, tmin);
-    else {
-        // Any other M would fall off the end without a value (cppcheck: missingReturn).
-        static_assert(M == kRobust, "intersect_with: not a Method");
-        return intersect_robust(o, d, c, r, tmin);
-    }
-}
-
-// The same, chosen at run time (for the images and the cases mode, where speed is no issue).
-template <typename T>
-std::optional<T> intersect_with(int method, const vec3_t<T>& o, const vec3_t<T>& d,
-                                const vec3_t<T>& c, T r, T tmin)
-{
-    switch (method) {
-    case kAlgebraic: return intersect_with<T, kAlgebraic>(o, d, c, r, tmin);
-    case kHalfB: return intersect_with<T, kHalfB>(o, d, c, r, tmin);
-    case kGeometric: return intersect_with<T, kGeometric>(o, d, c, r, tmin);
-    case kPerpDiscriminant: return intersect_with<T, kPerpDiscriminant>(o, d, c, r, tmin);
-    default: return intersect_with<T, kRobust>(o, d, c, r, tmin);
-    }
-}
 
 }  // namespace raystep
