@@ -1,4 +1,4 @@
-// Chapter 03: the five ray-sphere intersections against the binary128 reference, and the
+// Chapter 03: the six ray-sphere intersections against the binary128 reference, and the
 // lesson in numbers: far from a small sphere the textbook forms misclassify rays, the robust
 // form does not. Tolerances are error bounds from each case's 1-ulp sensitivity.
 #include <doctest/doctest.h>
@@ -265,4 +265,11 @@ TEST_CASE("cases reader: numbers, comments, an optional tmin; a bad line names i
     CHECK(error_of("0 0 -5 0 0 1 0 0 0 3.4e38\n") == "no error");
     // A control character in a word is shown as \xNN (fuzz_cases found byte 0x04 echoed raw).
     CHECK(error_of("\n\n\x04\n") == "line 3: '\\x04' is not a number");
+    // A byte-order mark before the first number is skipped, not read as part of it.
+    CHECK(error_of("\xEF\xBB\xBF" "0 0 -5 0 0 1 0 0 0 1\n") == "no error");
+    // A long word is echoed cut to 40 characters; a runaway line is refused, not held whole.
+    CHECK(error_of(std::string(100, 'x') + "\n") == "line 1: '" + std::string(40, 'x') + "...' is not a number");
+    CHECK(error_of(std::string(5000, '1') + "\n").rfind("line 1: longer than 4096 characters ('111", 0) == 0);
+    // A long comment is skipped, whatever its length.
+    CHECK(error_of("0 0 -5 0 0 1 0 0 0 1 # " + std::string(10000, 'c') + "\n") == "no error");
 }
