@@ -114,29 +114,39 @@ inline void points(Svg& svg, const Panel& p, const std::vector<Row>& rows, const
             svg.element("circle", {{"cx", d.x}, {"cy", d.y}, {"r", 9.5 * p.size}, {"fill", "none"},
                                    {"stroke", kWrongColour}, {"stroke-width", 1.5}});
     }
-    // Points that fall on one another get their names beside them.
+    // In the large panels, points that fall on one another get their names beside them ("="
+    // when their errors are the same), kept inside the panel.
+    if (p.size <= 1.0) return;
     std::vector<bool> named(drawn.size(), false);
-    const double near = 8.0 * p.size;
+    const double near = 5.0 * p.size, font = 9.0 * p.size;
     for (std::size_t i = 0; i < drawn.size(); ++i) {
         if (named[i]) continue;
         std::string names(kMethodNames[static_cast<std::size_t>(drawn[i].method)]);
-        double right = drawn[i].x;
+        bool same_error = true;
+        double left = drawn[i].x, right = drawn[i].x;
         int together = 1;
         for (std::size_t j = i + 1; j < drawn.size(); ++j)
             if (!named[j] && std::fabs(drawn[j].x - drawn[i].x) < near && std::fabs(drawn[j].y - drawn[i].y) < near) {
                 named[j] = true;
-                names += ", " + std::string(kMethodNames[static_cast<std::size_t>(drawn[j].method)]);
+                same_error &= drawn[j].row->median_relative == drawn[i].row->median_relative;
+                names += "|" + std::string(kMethodNames[static_cast<std::size_t>(drawn[j].method)]);
+                left = std::min(left, drawn[j].x);
                 right = std::max(right, drawn[j].x);
                 ++together;
             }
-        if (together > 1)
-            svg.text(names, {{"x", right + 8 * p.size}, {"y", drawn[i].y - 6 * p.size}, {"font-size", 9 * p.size},
-                             {"fill", "#333"}});
+        if (together < 2) continue;
+        std::string text;
+        for (char c : names) text += c == '|' ? (same_error ? std::string(" = ") : std::string(", ")) : std::string(1, c);
+        names = text;
+        const double text_w = 0.55 * font * static_cast<double>(names.size());
+        const bool fits_right = right + 8 * p.size + text_w <= p.x + p.w;
+        svg.text(names, {{"x", fits_right ? right + 8 * p.size : left - 8 * p.size}, {"y", drawn[i].y - 5 * p.size},
+                         {"text-anchor", fits_right ? "start" : "end"}, {"font-size", font}, {"fill", "#333"}});
     }
 }
 
-// The largest time of each family; a family much slower than the rest (subnormal arithmetic)
-// gets its own time axis, so that the others are not squeezed to the left.
+// The largest time of each family; a family much slower than the rest (subnormal arithmetic,
+// or a slow moment of the machine) gets its own time axis, so the others are not squeezed.
 inline double family_max_ns(const std::vector<Row>& rows, const std::string& family)
 {
     double m = 0.0;
@@ -184,7 +194,7 @@ inline std::string error_time_svg(const std::vector<Row>& rows, const std::vecto
              {{"x", 70}, {"y", 48}, {"fill", "#444"}});
     plot::legend(svg, 70, 76);
 
-    // One time axis for every family but those more than three times slower than the median.
+    // One time axis for every family but those more than twice as slow as the median one.
     std::vector<double> maxima;
     for (const Family& f : families) maxima.push_back(plot::family_max_ns(rows, f.name));
     std::vector<double> sorted = maxima;
@@ -192,13 +202,13 @@ inline std::string error_time_svg(const std::vector<Row>& rows, const std::vecto
     const double typical = sorted.empty() ? 4.0 : sorted[sorted.size() / 2];
     double shared = 4.0;
     for (double m : maxima)
-        if (m <= 3 * typical) shared = std::max(shared, m);
+        if (m <= 2 * typical) shared = std::max(shared, m);
     shared = plot::round_up_to_4(shared);
 
     int small = 0;
     for (std::size_t i = 0; i < families.size(); ++i) {
         const Family& f = families[i];
-        const bool own = maxima[i] > 3 * typical;
+        const bool own = maxima[i] > 2 * typical;
         const double ns_max = own ? plot::round_up_to_4(maxima[i]) : shared;
         plot::Panel p{};
         if (f.name == "scene" || f.name == "far_unit") {
