@@ -6,6 +6,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -84,7 +85,7 @@ inline void axes(Svg& svg, const Panel& p, const std::string& title, bool own_ti
     }
     const double axis_y = p.y + p.h + band + font;
     for (int k = 0; k <= 4; ++k)
-        svg.text(Svg::number(p.ns_max * k / 4), {{"x", p.x + p.w * k / 4.0}, {"y", axis_y},
+        svg.text(std::to_string(static_cast<int>(p.ns_max * k / 4)), {{"x", p.x + p.w * k / 4.0}, {"y", axis_y},
                                                  {"text-anchor", "middle"}, {"font-size", font}});
     svg.text("ns per call", {{"x", p.x + p.w}, {"y", axis_y + font + 2}, {"text-anchor", "end"}, {"font-size", font}});
 }
@@ -118,6 +119,7 @@ inline void points(Svg& svg, const Panel& p, const std::vector<Row>& rows, const
     // when their errors are the same), kept inside the panel.
     if (p.size <= 1.0) return;
     std::vector<bool> named(drawn.size(), false);
+    std::vector<std::array<double, 3>> placed;  // the labels so far: x from, x to, baseline
     const double near = 5.0 * p.size, font = 9.0 * p.size;
     for (std::size_t i = 0; i < drawn.size(); ++i) {
         if (named[i]) continue;
@@ -140,8 +142,19 @@ inline void points(Svg& svg, const Panel& p, const std::vector<Row>& rows, const
         names = text;
         const double text_w = 0.55 * font * static_cast<double>(names.size());
         const bool fits_right = right + 8 * p.size + text_w <= p.x + p.w;
-        svg.text(names, {{"x", fits_right ? right + 8 * p.size : left - 8 * p.size}, {"y", drawn[i].y - 5 * p.size},
-                         {"text-anchor", fits_right ? "start" : "end"}, {"font-size", font}, {"fill", "#333"}});
+        const double x0 = fits_right ? right + 8 * p.size : std::max(p.x + 2, left - 8 * p.size - text_w);
+        double y = drawn[i].y - 5 * p.size;
+        // Below any label already placed across the same span.
+        for (bool moved = true; moved;) {
+            moved = false;
+            for (const auto& [bx0, bx1, by] : placed)
+                if (x0 < bx1 && bx0 < x0 + text_w && std::fabs(y - by) < font + 1) {
+                    y = by + font + 2;
+                    moved = true;
+                }
+        }
+        placed.push_back({x0, x0 + text_w, y});
+        svg.text(names, {{"x", x0}, {"y", y}, {"font-size", font}, {"fill", "#333"}});
     }
 }
 
@@ -155,7 +168,8 @@ inline double family_max_ns(const std::vector<Row>& rows, const std::string& fam
     return m;
 }
 
-inline double round_up_to_4(double ns) { return std::max(4.0, std::ceil(ns / 4.0) * 4.0); }
+// Up to a multiple of 8 ns, so that the quarter ticks are whole numbers.
+inline double round_up_to_8(double ns) { return std::max(8.0, std::ceil(ns / 8.0) * 8.0); }
 
 inline void legend(Svg& svg, double x, double y)
 {
@@ -203,13 +217,13 @@ inline std::string error_time_svg(const std::vector<Row>& rows, const std::vecto
     double shared = 4.0;
     for (double m : maxima)
         if (m <= 2 * typical) shared = std::max(shared, m);
-    shared = plot::round_up_to_4(shared);
+    shared = plot::round_up_to_8(shared);
 
     int small = 0;
     for (std::size_t i = 0; i < families.size(); ++i) {
         const Family& f = families[i];
         const bool own = maxima[i] > 2 * typical;
-        const double ns_max = own ? plot::round_up_to_4(maxima[i]) : shared;
+        const double ns_max = own ? plot::round_up_to_8(maxima[i]) : shared;
         plot::Panel p{};
         if (f.name == "scene" || f.name == "far_unit") {
             p = {f.name == "scene" ? 70.0 : 590.0, 130.0, 440.0, double(large_h), ns_max, 1.3};
