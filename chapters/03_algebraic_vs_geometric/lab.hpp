@@ -78,18 +78,19 @@ inline std::string table_tsv(const std::vector<Row>& rows)
 }
 
 // ---- The verdict, in float (what the later chapters render in). Its words rest on the error
-// figures, which are the same on every run; the times are printed after a "~", as measured,
-// and no word depends on which of two close times came out ahead.
+// figures, which are the same on every run; the times are printed after a "~", as measured
+// (and unpadded: a docs check masks the numbers, not the spaces around them), and no word
+// depends on which of two close times came out ahead.
 //! region verdict
 inline std::string verdict_text(const std::vector<Row>& rows, const std::vector<Family>& families)
 {
     std::string s = "verdict, float: rays wrong and median error (the same every run), ns per call (~, this run)\n";
-    s += "  method             scene: wrong  med_ulps   far_unit: wrong  med_ulps   ns/call: scene far_unit\n";
+    s += "  method             scene: wrong  med_ulps   far_unit: wrong  med_ulps   ns/call (scene, far_unit)\n";
     char line[256];
     for (std::string_view method : kMethodNames) {
         const Row& scene = find_row(rows, "scene", method, "float");
         const Row& far = find_row(rows, "far_unit", method, "float");
-        std::snprintf(line, sizeof line, "  %-18s %12.1f%% %9.3g %16.1f%% %9.3g   ~ %13.1f %8.1f\n",
+        std::snprintf(line, sizeof line, "  %-18s %12.1f%% %9.3g %16.1f%% %9.3g   ~ %.1f, %.1f\n",
                       std::string(method).c_str(), 100.0 * scene.wrong_share(), scene.median_ulps,
                       100.0 * far.wrong_share(), far.median_ulps, scene.ns_per_call, far.ns_per_call);
         s += line;
