@@ -7,6 +7,7 @@
 #include <stb/stb_easy_font.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <string>
 #include <string_view>
@@ -57,7 +58,7 @@ inline void draw_label(Image& image, int x, int y, std::string_view text, int sc
     std::vector<char> vertices(1024 * (s.size() + 1));
     const int quads = stb_easy_font_print(0.0f, 0.0f, s.data(), nullptr, vertices.data(),
                                           static_cast<int>(vertices.size()));
-    for (int q = 0; q < quads; ++q) {
+    for (std::size_t q = 0; q < static_cast<std::size_t>(quads); ++q) {
         float corner[2][2];  // vertex 0 (top left) and vertex 2 (bottom right) of the quad
         std::memcpy(corner[0], vertices.data() + q * 64, sizeof corner[0]);
         std::memcpy(corner[1], vertices.data() + q * 64 + 32, sizeof corner[1]);

@@ -56,7 +56,8 @@ int exponent_of(T x)
 {
     const auto biased = static_cast<int>((std::bit_cast<Bits<T>>(x) >> kMantissaBits<T>) &
                                          ((Bits<T>{1} << (sizeof(T) * 8 - 1 - kMantissaBits<T>)) - 1));
-    return std::clamp(biased - kBias<T>, 1 - kBias<T>, kBias<T> - 1);
+    constexpr int bias = kBias<T>;
+    return std::clamp(biased - bias, 1 - bias, bias - 1);
 }
 
 template <typename T>
@@ -89,8 +90,8 @@ template <typename T>
                                                       const vec3_t<T>& center, T radius, T tmin)
 {
     // o - c can overflow only if |o| or |c| is 2^(bias - 1) or more: then subtract quarters.
-    const int pre = exponent_of(std::max(largest_magnitude(origin), largest_magnitude(center))) >=
-                            kBias<T> - 1 ? 2 : 0;
+    constexpr int top = std::numeric_limits<T>::max_exponent - 2;  // bias - 1
+    const int pre = exponent_of(std::max(largest_magnitude(origin), largest_magnitude(center))) >= top ? 2 : 0;
     const T quarter = power_of_two<T>(-pre);
     const vec3_t<T> f_pre = origin * quarter - center * quarter;  // (o - c) 2^-pre
     const T r_pre = radius * quarter;

@@ -43,12 +43,12 @@ inline void marker(Svg& svg, int method, double x, double y, double size, std::s
         {{6.2, 270}, {2.6, 306}, {6.2, 342}, {2.6, 18}, {6.2, 54}, {2.6, 90}, {6.2, 126}, {2.6, 162}, {6.2, 198}, {2.6, 234}},
         {{5.8, 45}, {2.0, 90}, {5.8, 135}, {2.0, 180}, {5.8, 225}, {2.0, 270}, {5.8, 315}, {2.0, 0}},
     };
-    std::string points;
+    std::string outline;
     for (const auto& [radius, degrees] : corners[static_cast<std::size_t>(shape)]) {
         const double a = degrees * 3.14159265358979 / 180.0;
-        points += Svg::number(x + radius * size * std::cos(a)) + "," + Svg::number(y + radius * size * std::sin(a)) + " ";
+        outline += Svg::number(x + radius * size * std::cos(a)) + "," + Svg::number(y + radius * size * std::sin(a)) + " ";
     }
-    svg.element("polygon", {{"points", std::string_view(points)}, {"fill", fill}, {"stroke", stroke}});
+    svg.element("polygon", {{"points", std::string_view(outline)}, {"fill", fill}, {"stroke", stroke}});
 }
 
 struct Panel {
@@ -62,7 +62,7 @@ inline constexpr double kZeroBand = 18.0;  // below the area: errors of exactly 
 inline double y_of(const Panel& p, double error)
 {
     if (error == 0.0) return p.y + p.h + kZeroBand * p.size / 2 + 2;
-    const double l = std::clamp(std::log10(error), -17.0, 0.0);
+    const double l = std::clamp(std::log10(std::max(error, 1e-300)), -17.0, 0.0);
     return p.y + p.h - (l + 17.0) / 17.0 * p.h;
 }
 
@@ -125,7 +125,8 @@ inline void points(Svg& svg, const Panel& p, const std::vector<Row>& rows, const
         if (named[i]) continue;
         std::string names(kMethodNames[static_cast<std::size_t>(drawn[i].method)]);
         bool same_error = true;
-        double left = drawn[i].x, right = drawn[i].x;
+        double left = drawn[i].x;
+        double right = left;
         int together = 1;
         for (std::size_t j = i + 1; j < drawn.size(); ++j)
             if (!named[j] && std::fabs(drawn[j].x - drawn[i].x) < near && std::fabs(drawn[j].y - drawn[i].y) < near) {
@@ -210,6 +211,7 @@ inline std::string error_time_svg(const std::vector<Row>& rows, const std::vecto
 
     // One time axis for every family but those more than twice as slow as the median one.
     std::vector<double> maxima;
+    maxima.reserve(families.size());
     for (const Family& f : families) maxima.push_back(plot::family_max_ns(rows, f.name));
     std::vector<double> sorted = maxima;
     std::sort(sorted.begin(), sorted.end());

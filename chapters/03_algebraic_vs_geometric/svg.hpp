@@ -18,11 +18,11 @@ public:
 
     // The picture is drawn in a width x height box and scales to whatever shows it.
     Svg(int width, int height, int font_size)
-    {
-        out_ = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + std::to_string(width) + " " +
+        : out_("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + std::to_string(width) + " " +
                std::to_string(height) + "\" width=\"" + std::to_string(width) + "\" height=\"" +
                std::to_string(height) + "\" font-family=\"sans-serif\" font-size=\"" +
-               std::to_string(font_size) + "\">\n";
+               std::to_string(font_size) + "\">\n")
+    {
     }
 
     // <name a="v" .../>
