@@ -3,10 +3,13 @@
 // and the verdict the chapter opens with. docs/03-algebraic-vs-geometric.md reads all this.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "chapters/03_algebraic_vs_geometric/families.hpp"
@@ -112,6 +115,21 @@ inline std::string verdict_text(const std::vector<Row>& rows, const std::vector<
         }
         s += "\n";
     }
+    // The methods by rays wrong over every family: the most accurate first (a stable sort keeps
+    // the list's order between equals).
+    std::vector<std::pair<int, std::string_view>> ranked;
+    int total = 0;
+    for (const Family& f : families) total += static_cast<int>(f.cases.size());
+    for (std::string_view method : kMethodNames) {
+        int wrong = 0;
+        for (const Family& f : families) wrong += find_row(rows, f.name, method, "float").wrong;
+        ranked.emplace_back(wrong, method);
+    }
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    s += "  rays wrong of " + std::to_string(total) + ", fewest first:";
+    for (const auto& [wrong, method] : ranked) s += " " + std::string(method) + " " + std::to_string(wrong) + ",";
+    s.back() = '\n';
     const Row& geometric = find_row(rows, "scene", "geometric", "float");
     s += "  time / geometric's, scene rays:";
     for (std::string_view method : kMethodNames) {

@@ -168,8 +168,11 @@ int run(int argc, char** argv)
     std::vector<Family> families;
     std::vector<Row> rows;
     {
-        Progress progress(RAYSTEP_CHAPTER, "family (references, then timing)", 26, options.quiet);
+        Progress progress(RAYSTEP_CHAPTER, "references and sensitivities, family", 13, options.quiet);
         families = make_families(3, &progress);
+    }
+    {
+        Progress progress(RAYSTEP_CHAPTER, "judging and timing, family", families.size(), options.quiet);
         rows = run_lab(families, kTimedPasses, &progress);
     }
 
