@@ -2,9 +2,12 @@
 // huge, grazing, overflowing and NaN cases, generated seeded, each with its reference answer.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "chapters/02_closest_hit/closest_hit.hpp"
@@ -113,11 +116,19 @@ inline std::vector<Case> scene_cases(int n, std::uint64_t seed, double shift = 0
     return cases;
 }
 
+// The families' names in the order make_families builds them: the choices of --family, known
+// before any case is made.
+inline constexpr std::array<std::string_view, 13> kFamilyNames = {
+    "scene", "far_unit", "rtg_ortho", "tiny", "ground", "grazing", "surface",
+    "inside", "behind", "non_unit", "translated", "extreme", "special"};
+
 // `progress`, if given, advances by one per family.
 inline std::vector<Family> make_families(std::uint64_t seed = 3, Progress* progress = nullptr)
 {
     std::vector<Family> families;
     auto add = [&](std::string name, std::string what, const std::vector<Case>& inputs) {
+        if (families.size() >= kFamilyNames.size() || name != kFamilyNames[families.size()])
+            throw std::logic_error("make_families: '" + name + "' is not next in kFamilyNames");
         families.push_back(make_family(std::move(name), std::move(what), inputs));
         if (progress) progress->advance();
     };

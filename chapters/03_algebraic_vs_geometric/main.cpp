@@ -145,9 +145,7 @@ int run(int argc, char** argv)
     Options options;
     std::string family = "all";
     std::vector<std::string> choices = {"all", "none"};
-    for (const char* name : {"scene", "far_unit", "rtg_ortho", "tiny", "ground", "grazing", "surface",
-                             "inside", "behind", "non_unit", "translated", "extreme", "special"})
-        choices.emplace_back(name);
+    for (std::string_view name : kFamilyNames) choices.emplace_back(name);
     cli.add_string("--family", &family, "NAME",
                    "print the table for one case family only (all, none, or a family name)", choices);
     bool special = false;
@@ -168,7 +166,8 @@ int run(int argc, char** argv)
     std::vector<Family> families;
     std::vector<Row> rows;
     {
-        Progress progress(RAYSTEP_CHAPTER, "references and sensitivities, family", 13, options.quiet);
+        Progress progress(RAYSTEP_CHAPTER, "references and sensitivities, family", kFamilyNames.size(),
+                          options.quiet);
         families = make_families(3, &progress);
     }
     {
