@@ -14,9 +14,9 @@
 #include <string_view>
 #include <vector>
 
-#include "common/errors.hpp"
-#include "common/progress.hpp"
-#include "common/vec.hpp"
+#include "common/shell/errors.hpp"
+#include "common/shell/progress.hpp"
+#include "common/maths/vec.hpp"
 
 namespace raystep {
 

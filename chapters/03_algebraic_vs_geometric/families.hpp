@@ -13,10 +13,10 @@
 #include "chapters/02_closest_hit/closest_hit.hpp"
 #include "chapters/03_algebraic_vs_geometric/cases.hpp"
 #include "chapters/03_algebraic_vs_geometric/judging.hpp"
-#include "common/camera.hpp"
-#include "common/progress.hpp"
-#include "common/random.hpp"
-#include "common/vec.hpp"
+#include "common/camera/camera.hpp"
+#include "common/shell/progress.hpp"
+#include "common/maths/random.hpp"
+#include "common/maths/vec.hpp"
 
 namespace raystep {
 

@@ -14,8 +14,8 @@
 
 #include "chapters/03_algebraic_vs_geometric/cases.hpp"
 #include "chapters/03_algebraic_vs_geometric/reference.hpp"
-#include "common/timing.hpp"
-#include "common/vec.hpp"
+#include "common/shell/timing.hpp"
+#include "common/maths/vec.hpp"
 
 namespace raystep {
 

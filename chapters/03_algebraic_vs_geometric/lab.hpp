@@ -16,7 +16,7 @@
 #include "chapters/03_algebraic_vs_geometric/judging.hpp"
 #include "chapters/03_algebraic_vs_geometric/lab_timing.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
-#include "common/progress.hpp"
+#include "common/shell/progress.hpp"
 
 namespace raystep {
 

@@ -10,7 +10,7 @@
 
 #include "chapters/03_algebraic_vs_geometric/judging.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
-#include "common/timing.hpp"
+#include "common/shell/timing.hpp"
 
 namespace raystep {
 

@@ -20,12 +20,12 @@
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
 #include "chapters/03_algebraic_vs_geometric/pictures.hpp"
 #include "chapters/03_algebraic_vs_geometric/plot.hpp"
-#include "common/atomic_file.hpp"
-#include "common/cli.hpp"
-#include "common/program.hpp"
-#include "common/progress.hpp"
-#include "common/publish.hpp"
-#include "common/timing.hpp"
+#include "common/shell/atomic_file.hpp"
+#include "common/shell/cli.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/progress.hpp"
+#include "common/shell/publish.hpp"
+#include "common/shell/timing.hpp"
 
 using namespace raystep;
 

@@ -9,11 +9,11 @@
 #include <tuple>
 
 #include "chapters/03_algebraic_vs_geometric/variants.hpp"
-#include "common/sphere_algebraic.hpp"
-#include "common/sphere_geometric.hpp"
-#include "common/sphere_robust.hpp"
-#include "common/sphere_robust_scaled.hpp"
-#include "common/vec.hpp"
+#include "common/shapes/sphere_algebraic.hpp"
+#include "common/shapes/sphere_geometric.hpp"
+#include "common/shapes/sphere_robust.hpp"
+#include "common/shapes/sphere_robust_scaled.hpp"
+#include "common/maths/vec.hpp"
 
 namespace raystep {
 

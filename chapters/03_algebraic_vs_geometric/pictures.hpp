@@ -16,10 +16,10 @@
 #include "chapters/03_algebraic_vs_geometric/judging.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
 #include "chapters/03_algebraic_vs_geometric/reference.hpp"
-#include "common/camera.hpp"
-#include "common/direction_table.hpp"
-#include "common/image.hpp"
-#include "common/label.hpp"
+#include "common/camera/camera.hpp"
+#include "common/camera/direction_table.hpp"
+#include "common/image/image.hpp"
+#include "common/image/label.hpp"
 
 namespace raystep {
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <optional>
 
-#include "common/first_root.hpp"
-#include "common/vec.hpp"
+#include "common/shapes/first_root.hpp"
+#include "common/maths/vec.hpp"
 
 namespace raystep {
 

@@ -16,8 +16,8 @@
 
 #include "chapters/08_fast/fast.hpp"
 #include "chapters/08_fast/chapter07.hpp"
-#include "common/report.hpp"
-#include "common/timing.hpp"
+#include "common/shell/report.hpp"
+#include "common/shell/timing.hpp"
 
 namespace raystep::experiments {
 

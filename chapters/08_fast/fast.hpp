@@ -22,10 +22,10 @@
 #include "chapters/08_fast/scenes.hpp"
 #include "chapters/08_fast/shading.hpp"
 #include "chapters/08_fast/simd.hpp"
-#include "common/srgb_table.hpp"
-#include "common/camera.hpp"
-#include "common/counters.hpp"
-#include "common/image.hpp"
+#include "common/image/srgb_table.hpp"
+#include "common/camera/camera.hpp"
+#include "common/scene/counters.hpp"
+#include "common/image/image.hpp"
 
 namespace raystep::fast {
 
@@ -136,7 +136,7 @@ inline V3 offset_origin(const V3& p, const V3& error, const V3& n, const V3& w)
     return {step(o.x, offset.x), step(o.y, offset.y), step(o.z, offset.z)};
 }
 
-// The robust intersection (common/sphere_robust.hpp) for 16 rays and one sphere, the same
+// The robust intersection (common/shapes/sphere_robust.hpp) for 16 rays and one sphere, the same
 // operations in the same order, so each lane's t has the scalar function's bits.
 //! region intersect_lanes
 template <bool kSkipSqrt>
@@ -173,7 +173,7 @@ inline LaneHits intersect_lanes(const Packet& p, float cx, float cy, float cz, f
 }
 //! endregion
 
-// common/plane_intersect.hpp's intersect_plane for 16 rays and one plane, in its order.
+// common/shapes/plane_intersect.hpp's intersect_plane for 16 rays and one plane, in its order.
 inline LaneHits intersect_plane_lanes(const Packet& p, const Plane& plane, maskv live)
 {
     const floatv denominator = (p.dx * plane.normal.x + p.dy * plane.normal.y) + p.dz * plane.normal.z;
@@ -237,7 +237,7 @@ struct Settings {
     bool simd_shading = true;     // off: shade lane by lane with the scalar contract code
 };
 
-// The direction table (common/direction_table.hpp) as structure of arrays, each row padded to
+// The direction table (common/camera/direction_table.hpp) as structure of arrays, each row padded to
 // a whole number of packets: three loads give a packet its 16 directions.
 struct DirectionTableSoA {
     int width = 0, height = 0, stride = 0;
@@ -680,7 +680,7 @@ private:
             const floatv specular = field(Field::specular), shininess = field(Field::shininess);
             const floatv reflectivity = field(Field::reflectivity);
             const V3 d{p.dx, p.dy, p.dz};
-            // common/ray_offset.hpp's on_sphere for 16 lanes: back onto the sphere, with the
+            // common/shading/ray_offset.hpp's on_sphere for 16 lanes: back onto the sphere, with the
             // error bound; then the outward normal there.
             const V3 rough = V3{p.ox, p.oy, p.oz} + d * best_t;
             V3 offset_from_centre = select(hit, rough - centre, V3{simd::splat(1.0f), {}, {}});

@@ -1,4 +1,4 @@
-// The scenes chapter 08 renders: the bench scene of issue 5 (common/bench_scene.hpp) and the
+// The scenes chapter 08 renders: the bench scene of issue 5 (common/scene/bench_scene.hpp) and the
 // scaling scenes, N seeded random spheres on the same ground, as spheres in a flat list.
 #pragma once
 
@@ -8,15 +8,15 @@
 #include <vector>
 
 #include "chapters/07_reflections/scenes.hpp"
-#include "common/bench_scene.hpp"
-#include "common/errors.hpp"
-#include "common/light.hpp"
-#include "common/material.hpp"
-#include "common/random.hpp"
-#include "common/sphere.hpp"
-#include "common/scene.hpp"
-#include "common/validate.hpp"
-#include "common/vec.hpp"
+#include "common/scene/bench_scene.hpp"
+#include "common/shell/errors.hpp"
+#include "common/scene/light.hpp"
+#include "common/scene/material.hpp"
+#include "common/maths/random.hpp"
+#include "common/shapes/sphere.hpp"
+#include "common/scene/scene.hpp"
+#include "common/scene/validate.hpp"
+#include "common/maths/vec.hpp"
 
 namespace raystep {
 
@@ -57,14 +57,14 @@ inline Scene to_scene(const SphereScene& s)
     return scene;
 }
 
-// Every value checked before anything is drawn (common/scene.hpp's checks).
+// Every value checked before anything is drawn (common/scene/scene.hpp's checks).
 inline void validate(const SphereScene& s) { validate(to_scene(s)); }
 
-// The bench scene of issue 5: chapter 07's common/bench_scene.hpp, the single definition.
+// The bench scene of issue 5: chapter 07's common/scene/bench_scene.hpp, the single definition.
 inline SphereScene bench_spheres() { return from_scene(bench_scene(), kBenchMaxDepth); }
 
 // Where a sphere of radius r resting on the bench ground above (x, z) has its centre, as
-// common/bench_scene.hpp places its spheres: in double, rounded once.
+// common/scene/bench_scene.hpp places its spheres: in double, rounded once.
 inline vec3 resting_centre(const Sphere& ground, double x, double z, double r)
 {
     const double R = ground.radius, cx = ground.center.x, cy = ground.center.y, cz = ground.center.z;
@@ -89,7 +89,7 @@ inline SphereScene random_scene(int count, std::uint64_t seed = 2001)
     s.spheres.resize(1);
     s.materials.resize(1);
     const Sphere ground = s.spheres[0];
-    Random random(seed + static_cast<std::uint64_t>(count));  // common/random.hpp
+    Random random(seed + static_cast<std::uint64_t>(count));  // common/maths/random.hpp
     const float scale = std::sqrt(50.0f / static_cast<float>(count));
     for (int i = 0; i < count; ++i) {
         const float z = random.uniform_float(-300.0f, 2700.0f);

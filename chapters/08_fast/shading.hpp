@@ -1,5 +1,5 @@
 // The shading contract (BRIEF, chapters 05-08) as chapters 06 and 07 implement it
-// (common/ray_offset.hpp, common/normal.hpp, common/direct_light.hpp, chapter 07's trace()),
+// (common/shading/ray_offset.hpp, common/scene/normal.hpp, common/shading/direct_light.hpp, chapter 07's trace()),
 // cut into the pieces chapter 08's packet renderers call lane by lane. fast.hpp's SIMD
 // shading repeats each piece for 16 lanes in the same order, so the same hit gives the same
 // bits: the hit point moved back onto the sphere with a bound on its rounding error
@@ -8,15 +8,15 @@
 
 #include <cmath>
 
-#include "common/light.hpp"
-#include "common/normal.hpp"
-#include "common/ray_offset.hpp"
-#include "common/material.hpp"
-#include "common/phong.hpp"
-#include "common/ray.hpp"
-#include "common/sphere.hpp"
-#include "common/srgb.hpp"
-#include "common/vec.hpp"
+#include "common/scene/light.hpp"
+#include "common/scene/normal.hpp"
+#include "common/shading/ray_offset.hpp"
+#include "common/scene/material.hpp"
+#include "common/shading/phong.hpp"
+#include "common/maths/ray.hpp"
+#include "common/shapes/sphere.hpp"
+#include "common/image/srgb.hpp"
+#include "common/maths/vec.hpp"
 
 namespace raystep::shading {
 
@@ -24,7 +24,7 @@ namespace raystep::shading {
 inline constexpr float kMinPathWeight = 0.5f / 255.0f;
 
 struct SurfacePoint {
-    vec3 point;   // on the sphere, within `error` per coordinate (common/ray_offset.hpp)
+    vec3 point;   // on the sphere, within `error` per coordinate (common/shading/ray_offset.hpp)
     vec3 error;
     vec3 normal;  // unit, facing the incoming ray
     vec3 to_eye;  // unit, back along the incoming ray
@@ -48,7 +48,7 @@ inline SurfacePoint surface_point(const Scene& scene, int object, const Ray& ray
             -ray.direction};
 }
 
-// Where a ray leaving s toward w starts (common/ray_offset.hpp, offset_ray_origin).
+// Where a ray leaving s toward w starts (common/shading/ray_offset.hpp, offset_ray_origin).
 inline vec3 offset_origin(const SurfacePoint& s, const vec3& w)
 {
     return offset_ray_origin(s.point, s.error, s.normal, w);

@@ -25,11 +25,11 @@
 #include "chapters/08_fast/bench/embree_renderer.hpp"
 #include "chapters/08_fast/fast.hpp"
 #include "chapters/08_fast/chapter07.hpp"
-#include "common/atomic_file.hpp"
-#include "common/cli.hpp"
-#include "common/program.hpp"
-#include "common/report.hpp"
-#include "common/timing.hpp"
+#include "common/shell/atomic_file.hpp"
+#include "common/shell/cli.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/report.hpp"
+#include "common/shell/timing.hpp"
 
 using namespace raystep;
 

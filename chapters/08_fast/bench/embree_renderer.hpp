@@ -15,11 +15,11 @@
 
 #include "chapters/08_fast/scenes.hpp"
 #include "chapters/08_fast/shading.hpp"
-#include "common/srgb_table.hpp"
-#include "common/camera.hpp"
-#include "common/counters.hpp"
-#include "common/direction_table.hpp"
-#include "common/image.hpp"
+#include "common/image/srgb_table.hpp"
+#include "common/camera/camera.hpp"
+#include "common/scene/counters.hpp"
+#include "common/camera/direction_table.hpp"
+#include "common/image/image.hpp"
 
 namespace raystep::bench {
 

@@ -1,0 +1,72 @@
+// Text labels drawn into an Image with stb's bitmap font (stb_easy_font.h, in libstb-dev):
+// the font turns a string into axis-aligned quads on a pixel grid, and we fill each quad,
+// `scale` image pixels per font pixel. Printable ASCII, upper and lower case; a line is 12
+// font pixels high, capitals 7.
+#pragma once
+
+#include <stb/stb_easy_font.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/image/image.hpp"
+#include "common/maths/vec.hpp"
+
+namespace raystep {
+
+inline constexpr int kLabelCapHeight = 7;    // font pixels from the top of a capital to its base
+inline constexpr int kLabelLineHeight = 12;  // font pixels from one line to the next
+
+// Pixels outside the image are skipped, so a label may run off an edge.
+inline void fill_rect(Image& image, int x0, int y0, int x1, int y1, vec3 colour)
+{
+    for (int y = std::max(0, y0); y < std::min(image.height(), y1); ++y)
+        for (int x = std::max(0, x0); x < std::min(image.width(), x1); ++x) image.set(x, y, colour);
+}
+
+namespace label_detail {
+
+// The font knows printable ASCII only (it indexes a table by the character), and wants a
+// writable, NUL-terminated string: anything else becomes '?'.
+inline std::string font_text(std::string_view text)
+{
+    std::string s(text);
+    for (char& c : s)
+        if (c != '\n' && (c < ' ' || c > '~')) c = '?';
+    return s;
+}
+
+}  // namespace label_detail
+
+// Width in image pixels of the longest line of `text`.
+inline int label_width(std::string_view text, int scale)
+{
+    std::string s = label_detail::font_text(text);
+    return stb_easy_font_width(s.data()) * scale;
+}
+
+// Draws `text` with its top-left corner at (x, y); '\n' starts a new line.
+inline void draw_label(Image& image, int x, int y, std::string_view text, int scale, vec3 colour)
+{
+    std::string s = label_detail::font_text(text);
+    // Each quad is four vertices of 16 bytes (x, y, z as floats, then a colour); a glyph has
+    // at most a dozen quads, so 1 KiB per character never truncates.
+    std::vector<char> vertices(1024 * (s.size() + 1));
+    const int quads = stb_easy_font_print(0.0f, 0.0f, s.data(), nullptr, vertices.data(),
+                                          static_cast<int>(vertices.size()));
+    for (std::size_t q = 0; q < static_cast<std::size_t>(quads); ++q) {
+        float corner[2][2];  // vertex 0 (top left) and vertex 2 (bottom right) of the quad
+        std::memcpy(corner[0], vertices.data() + q * 64, sizeof corner[0]);
+        std::memcpy(corner[1], vertices.data() + q * 64 + 32, sizeof corner[1]);
+        // The font's coordinates are whole numbers: the quads tile its pixel grid.
+        fill_rect(image, x + static_cast<int>(corner[0][0]) * scale, y + static_cast<int>(corner[0][1]) * scale,
+                  x + static_cast<int>(corner[1][0]) * scale, y + static_cast<int>(corner[1][1]) * scale,
+                  colour);
+    }
+}
+
+}  // namespace raystep
