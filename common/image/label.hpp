@@ -2,6 +2,7 @@
 // the font turns a string into axis-aligned quads on a pixel grid, and we fill each quad,
 // `scale` image pixels per font pixel. Printable ASCII, upper and lower case; a line is 12
 // font pixels high, capitals 7.
+// Introduced in chapter 03.
 #pragma once
 
 #include <stb/stb_easy_font.h>

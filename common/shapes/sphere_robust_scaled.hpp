@@ -14,6 +14,7 @@
 // root is a miss, and the hit is the first root beyond tmin (compared in the caller's units,
 // so tmin is never rescaled). Where intersect_robust has no overflow or underflow anywhere,
 // every value here is its value times a power of two: the answer has robust's bits exactly.
+// Introduced in chapter 03.
 #pragma once
 
 #include <algorithm>
