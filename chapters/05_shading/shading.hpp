@@ -10,8 +10,8 @@
 #include "common/scene/counters.hpp"
 #include "common/camera/direction_table.hpp"
 #include "common/image/image.hpp"
-#include "common/scene/normal.hpp"
 #include "common/shading/phong.hpp"
+#include "common/shading/surface.hpp"
 #include "common/scene/scene.hpp"
 #include "common/scene/scene_hit.hpp"
 #include "common/image/srgb.hpp"
@@ -22,16 +22,8 @@ namespace raystep {
 //! region shade
 inline vec3 shade(const Scene& scene, const Ray& ray, const Hit& hit)
 {
-    const vec3 p = ray.at(hit.t);
-    const vec3 n = facing(outward_normal(scene, hit.object, p), ray.direction);
-    const vec3 to_eye = -ray.direction;  // unit: every ray we trace has a unit direction
-    Material m = scene.material(hit.object);
-    m.colour = scene.colour_at(hit.object, p);  // the checker square's colour on a plane
-
-    vec3 light = ambient_term(m);
-    for (const PointLight& l : scene.lights)
-        light += diffuse_and_specular(m, l.intensity, glm::normalize(l.position - p), n, to_eye);
-    return light;
+    const Surface s = surface_at(scene, ray, hit);
+    return phong(s.material, scene.lights, s.point, s.normal, s.to_eye);
 }
 //! endregion
 

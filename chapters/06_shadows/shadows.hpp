@@ -16,7 +16,6 @@
 #include "common/shading/direct_light.hpp"
 #include "common/camera/direction_table.hpp"
 #include "common/image/image.hpp"
-#include "common/scene/normal.hpp"
 #include "common/maths/random.hpp"
 #include "common/shading/ray_offset.hpp"
 #include "common/scene/scene.hpp"
@@ -33,14 +32,12 @@ enum class ShadowOrigin { offset, naive };
 inline vec3 shade(const Scene& scene, const Ray& ray, const Hit& hit, Counters& counters,
                   ShadowOrigin origin = ShadowOrigin::offset)
 {
-    const vec3 rough = ray.at(hit.t);
-    const SurfacePoint at = origin == ShadowOrigin::offset
-                                ? surface_point(scene, hit.object, rough)
-                                : SurfacePoint{rough, vec3(0.0f)};  // no offset at all
-    const vec3 n = facing(outward_normal(scene, hit.object, at.point), ray.direction);
-    Material m = scene.material(hit.object);
-    m.colour = scene.colour_at(hit.object, at.point);
-    return direct_light(scene, m, at, n, -ray.direction, counters);
+    Surface s = surface_at(scene, ray, hit);
+    if (origin == ShadowOrigin::naive) {
+        s.point = ray.at(hit.t);  // the rough point, and no offset at all
+        s.error = vec3(0.0f);
+    }
+    return direct_light(scene, s, counters);
 }
 //! endregion
 
@@ -77,14 +74,13 @@ inline std::vector<ShadowQuery> frame_shadow_rays(const Scene& scene, const Came
             const Ray ray{camera.eye, table.at(x, y)};
             const std::optional<Hit> hit = closest_hit(ray, scene, ignored);
             if (!hit) continue;
-            const SurfacePoint at = surface_point(scene, hit->object, ray.at(hit->t));
-            const vec3 n = facing(outward_normal(scene, hit->object, at.point), ray.direction);
+            const Surface s = surface_at(scene, ray, *hit);
             for (const PointLight& l : scene.lights) {
-                const vec3 to_light = l.position - at.point;
+                const vec3 to_light = l.position - s.point;
                 const float distance = glm::length(to_light);
                 const vec3 dir = to_light / distance;
-                if (!(glm::dot(dir, n) > 0.0f)) continue;
-                queries.push_back({{offset_ray_origin(at.point, at.error, n, dir), dir}, distance});
+                if (!(glm::dot(dir, s.normal) > 0.0f)) continue;
+                queries.push_back({{offset_ray_origin(s.point, s.error, s.normal, dir), dir}, distance});
             }
         }
     }
@@ -122,9 +118,8 @@ inline OffsetRange frame_offsets(const Scene& scene, const Camera& camera, const
         const Ray ray{camera.eye, table[i]};
         const std::optional<Hit> hit = closest_hit(ray, scene, ignored);
         if (!hit) continue;
-        const SurfacePoint at = surface_point(scene, hit->object, ray.at(hit->t));
-        const vec3 n = outward_normal(scene, hit->object, at.point);
-        const float d = glm::dot(glm::abs(n), at.error);
+        const Surface s = surface_at(scene, ray, *hit);
+        const float d = glm::dot(glm::abs(s.normal), s.error);
         range.smallest = std::min(range.smallest, d);
         range.largest = std::max(range.largest, d);
     }

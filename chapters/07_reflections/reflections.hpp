@@ -21,7 +21,6 @@
 #include "common/camera/direction_table.hpp"
 #include "common/shell/errors.hpp"
 #include "common/image/image.hpp"
-#include "common/scene/normal.hpp"
 #include "common/shading/ray_offset.hpp"
 #include "common/scene/scene.hpp"
 #include "common/scene/scene_hit.hpp"
@@ -49,19 +48,16 @@ inline vec3 trace(const Scene& scene, const Ray& ray, int depth, float weight,
     const std::optional<Hit> hit = closest_hit(ray, scene, counters);
     if (!hit) return scene.background;
 
-    const SurfacePoint at = surface_point(scene, hit->object, ray.at(hit->t));
-    const vec3 n = facing(outward_normal(scene, hit->object, at.point), ray.direction);
-    Material m = scene.material(hit->object);
-    m.colour = scene.colour_at(hit->object, at.point);
-    const vec3 local = direct_light(scene, m, at, n, -ray.direction, counters);
+    const Surface s = surface_at(scene, ray, *hit);
+    const vec3 local = direct_light(scene, s, counters);
 
-    const float k = m.reflectivity;
+    const float k = s.material.reflectivity;
     if (k == 0.0f) return local;  // not a mirror at all
     vec3 colour = (1.0f - k) * local;
     if (depth < settings.max_depth && weight * k >= settings.min_weight) {
-        const vec3 r = glm::reflect(ray.direction, n);  // d - 2 (d.n) n
+        const vec3 r = glm::reflect(ray.direction, s.normal);  // d - 2 (d.n) n
         ++counters.reflection_rays;
-        const Ray reflected{offset_ray_origin(at.point, at.error, n, r), r};
+        const Ray reflected{offset_ray_origin(s.point, s.error, s.normal, r), r};
         colour += k * trace(scene, reflected, depth + 1, weight * k, settings, counters, per_depth);
     }
     return colour;

@@ -21,13 +21,14 @@ inline vec3 facing(const vec3& normal, const vec3& d)
 {
     return glm::dot(normal, d) > 0.0f ? -normal : normal;
 }
+//! endregion
 
+// The outward normal of object number `object` of a scene at its point p.
 inline vec3 outward_normal(const Scene& scene, int object, const vec3& p)
 {
     return scene.is_sphere(object)
                ? sphere_normal(scene.spheres[static_cast<std::size_t>(object)], p)
                : scene.planes[scene.plane_index(object)].normal;  // the same everywhere
 }
-//! endregion
 
 }  // namespace raystep

@@ -8,24 +8,23 @@
 #include "common/shading/ray_offset.hpp"
 #include "common/scene/scene.hpp"
 #include "common/shading/shadow_ray.hpp"
+#include "common/shading/surface.hpp"
 
 namespace raystep {
 
-// `n` faces the incoming ray, `to_eye` points back along it, `m` has the colour at the point.
 //! region direct_light
-inline vec3 direct_light(const Scene& scene, const Material& m, const SurfacePoint& at,
-                         const vec3& n, const vec3& to_eye, Counters& counters)
+inline vec3 direct_light(const Scene& scene, const Surface& s, Counters& counters)
 {
-    vec3 light = ambient_term(m);
+    vec3 light = ambient_term(s.material);
     for (const PointLight& l : scene.lights) {
-        const vec3 to_light = l.position - at.point;
+        const vec3 to_light = l.position - s.point;
         const float distance = glm::length(to_light);
         const vec3 dir = to_light / distance;
-        if (!(glm::dot(dir, n) > 0.0f)) continue;  // behind the surface: no light, no shadow ray
+        if (!(glm::dot(dir, s.normal) > 0.0f)) continue;  // behind the surface: no light, no shadow ray
         ++counters.shadow_rays;
-        const Ray shadow{offset_ray_origin(at.point, at.error, n, dir), dir};
+        const Ray shadow{offset_ray_origin(s.point, s.error, s.normal, dir), dir};
         if (occluded(shadow, distance, scene, counters)) continue;
-        light += diffuse_and_specular(m, l.intensity, dir, n, to_eye);
+        light += diffuse_and_specular(s.material, l.intensity, dir, s.normal, s.to_eye);
     }
     return light;
 }

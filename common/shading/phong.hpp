@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <vector>
 
 #include "common/scene/light.hpp"
 #include "common/scene/material.hpp"
@@ -34,16 +35,21 @@ inline vec3 diffuse_and_specular(const Material& m, const vec3& intensity, const
 }
 //! endregion
 
-// The whole model for one unblocked light: ambient + diffuse + specular.
-inline vec3 phong(const Material& m, const PointLight& light, const vec3& point,
+// The whole model with every light reaching the point (no shadows yet: chapter 05): the
+// ambient term once, then each light's diffuse and specular. A light exactly at the point has
+// no direction (normalize would give NaN): it adds nothing, like a light behind the surface.
+//! region phong
+inline vec3 phong(const Material& m, const std::vector<PointLight>& lights, const vec3& point,
                   const vec3& normal, const vec3& to_eye)
 {
-    const vec3 offset = light.position - point;
-    // A light exactly at the point has no direction (normalize would give NaN): it adds
-    // nothing, like a light behind the surface.
-    if (!(glm::dot(offset, offset) > 0.0f)) return ambient_term(m);
-    const vec3 to_light = glm::normalize(offset);
-    return ambient_term(m) + diffuse_and_specular(m, light.intensity, to_light, normal, to_eye);
+    vec3 light = ambient_term(m);
+    for (const PointLight& l : lights) {
+        const vec3 offset = l.position - point;
+        if (!(glm::dot(offset, offset) > 0.0f)) continue;
+        light += diffuse_and_specular(m, l.intensity, glm::normalize(offset), normal, to_eye);
+    }
+    return light;
 }
+//! endregion
 
 }  // namespace raystep

@@ -160,7 +160,7 @@ TEST_CASE("Phong with the light exactly at the point: no NaN (the direction to i
 {
     const Material m;
     const PointLight light{{1, 2, 3}, vec3(1)};
-    const vec3 c = phong(m, light, vec3(1, 2, 3), vec3(0, 0, -1), vec3(0, 0, -1));
+    const vec3 c = phong(m, {light}, vec3(1, 2, 3), vec3(0, 0, -1), vec3(0, 0, -1));
     CHECK(std::isfinite(c.r));
     CHECK(c.r >= 0);
 }

@@ -19,7 +19,7 @@ float rtc_case(vec3 to_eye, vec3 light_position)
 {
     const Material m;
     const PointLight light{light_position, vec3(1.0f)};
-    const vec3 c = phong(m, light, vec3(0), vec3(0, 0, -1), to_eye);
+    const vec3 c = phong(m, {light}, vec3(0), vec3(0, 0, -1), to_eye);
     CHECK(c.r == c.g);
     CHECK(c.g == c.b);
     return c.r;
@@ -92,8 +92,51 @@ TEST_CASE("a plane's normal faces the ray from either side")
 {
     Scene scene;
     scene.add_plane(make_plane(vec3(0, 200, 0), vec3(0, -1, 0)), Material{});
-    CHECK(facing(outward_normal(scene, 0, vec3(0, 200, 0)), vec3(0, 1, 0)) == vec3(0, -1, 0));
-    CHECK(facing(outward_normal(scene, 0, vec3(0, 200, 0)), vec3(0, -1, 0)) == vec3(0, 1, 0));
+    Counters counters;
+    const Ray from_above{{0, 0, 0}, {0, 1, 0}}, from_below{{0, 400, 0}, {0, -1, 0}};
+    const auto above = closest_hit(from_above, scene, counters);
+    const auto below = closest_hit(from_below, scene, counters);
+    REQUIRE(above);
+    REQUIRE(below);
+    CHECK(surface_at(scene, from_above, *above).normal == vec3(0, -1, 0));
+    CHECK(surface_at(scene, from_below, *below).normal == vec3(0, 1, 0));
+}
+
+TEST_CASE("surface_at: the point on the surface, the facing normal, the eye and the colour there")
+{
+    Scene scene;
+    Material red;
+    red.colour = {0.8f, 0.1f, 0.1f};
+    red.reflectivity = 0.25f;
+    scene.add_sphere({{0, 0, 100}, 10}, red);
+    Material pale;
+    pale.colour = vec3(0.9f);
+    scene.add_plane(make_plane(vec3(0, 50, 0), vec3(0, -1, 0)), pale, Checker{vec3(0.1f), 20.0f});
+    Counters counters;
+
+    const Ray at_sphere{{0, 0, 0}, {0, 0, 1}};
+    const auto sphere_hit = closest_hit(at_sphere, scene, counters);
+    REQUIRE(sphere_hit);
+    const Surface s = surface_at(scene, at_sphere, *sphere_hit);
+    CHECK(s.point.z == doctest::Approx(90.0f));
+    CHECK(s.normal == vec3(0, 0, -1));
+    CHECK(s.to_eye == vec3(0, 0, -1));
+    CHECK(s.material.colour == red.colour);
+    CHECK(s.material.reflectivity == 0.25f);
+    CHECK(s.error.z > 0.0f);  // a bound, however small
+
+    // Two points of the ground in neighbouring checker squares: the two colours.
+    const Ray near{{5, 0, 0}, glm::normalize(vec3(0, 50, 5))};   // lands at (5, 50, 5)
+    const Ray next{{25, 0, 0}, glm::normalize(vec3(0, 50, 5))};  // lands at (25, 50, 5)
+    const auto near_hit = closest_hit(near, scene, counters);
+    const auto next_hit = closest_hit(next, scene, counters);
+    REQUIRE(near_hit);
+    REQUIRE(next_hit);
+    const Surface a = surface_at(scene, near, *near_hit), b = surface_at(scene, next, *next_hit);
+    CHECK(a.point.y == 50.0f);
+    CHECK(a.normal == vec3(0, -1, 0));
+    CHECK(a.material.colour != b.material.colour);
+    CHECK((a.material.colour == pale.colour || b.material.colour == pale.colour));
 }
 
 TEST_CASE("sRGB: the curve of IEC 61966-2-1 at its ends, its joint and mid-grey")
