@@ -1,5 +1,6 @@
 // Chapter 04: planes. Spheres on a checkered ground plane in flat colours, and the numbers
 // that show why the ground is a plane and not a huge sphere.
+#include "chapters/04_planes/ground_lab.hpp"
 #include "chapters/04_planes/planes.hpp"
 #include "common/shell/cli.hpp"
 #include "common/scene/ground_scene.hpp"

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <string>
 
+#include "chapters/06_shadows/acne_lab.hpp"
+#include "chapters/06_shadows/anyhit_lab.hpp"
 #include "chapters/06_shadows/shadows.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
@@ -16,64 +18,9 @@ using namespace raystep;
 
 namespace {
 
-constexpr int kQueryRuns = 11;  // odd: a true median
-
 std::string percent(std::uint64_t part, std::uint64_t whole)
 {
     return Report::format(whole ? 100.0 * double(part) / double(whole) : 0.0, 3) + " %";
-}
-
-// Each way of answering in a function of its own, kept out of line, so that the compiler
-// makes its inlining choices for each loop alone (inlined into one big function, g++ stopped
-// inlining the sphere test in one of them, and the comparison measured that instead).
-[[gnu::noinline]] std::uint64_t blocked_any_hit(const std::vector<ShadowQuery>& queries,
-                                                const Scene& scene, Counters& counters)
-{
-    std::uint64_t blocked = 0;
-    for (const ShadowQuery& q : queries) blocked += occluded(q.ray, q.distance, scene, counters);
-    return blocked;
-}
-
-[[gnu::noinline]] std::uint64_t blocked_closest_hit(const std::vector<ShadowQuery>& queries,
-                                                    const Scene& scene, Counters& counters)
-{
-    std::uint64_t blocked = 0;
-    for (const ShadowQuery& q : queries) blocked += blocked_by_closest_hit(q, scene, counters);
-    return blocked;
-}
-
-// The shadow rays of one frame of `scene`, answered by any-hit and by closest-hit.
-void compare_shadow_queries(Report& report, const std::string& key, const std::string& what,
-                            const Scene& scene, const Camera& camera, const DirectionTable& table)
-{
-    const std::vector<ShadowQuery> queries = frame_shadow_rays(scene, camera, table);
-    Counters any, closest;
-    std::uint64_t blocked_any = 0, blocked_closest = 0;
-    // Interleaved, so that a slow spell of a shared machine falls on both alike.
-    std::vector<double> any_ms, closest_ms;
-    for (int pass = 0; pass < kQueryRuns; ++pass) {
-        any = Counters{};
-        closest = Counters{};
-        Stopwatch any_watch;
-        blocked_any = blocked_any_hit(queries, scene, any);
-        any_ms.push_back(any_watch.elapsed_ms());
-        Stopwatch closest_watch;
-        blocked_closest = blocked_closest_hit(queries, scene, closest);
-        closest_ms.push_back(closest_watch.elapsed_ms());
-    }
-    const Timing any_time = summarize(any_ms);
-    const Timing closest_time = summarize(closest_ms);
-    if (blocked_any != blocked_closest) throw std::logic_error("any-hit and closest-hit disagree");
-    report.heading("shadow rays of one frame, " + what + ": any-hit against closest-hit");
-    report.count(key + "shadow_queries", "shadow rays", queries.size());
-    report.count(key + "blocked", "blocked (both agree)", blocked_any);
-    report.count(key + "any_hit_tests", "any-hit: intersection tests", any.intersection_tests);
-    report.count(key + "closest_hit_tests", "closest-hit: intersection tests",
-                 closest.intersection_tests);
-    report.measured(key + "any_hit_ms", "any-hit: time, median", any_time.median_ms, "ms");
-    report.measured(key + "closest_hit_ms", "closest-hit: time, median", closest_time.median_ms, "ms");
-    report.measured(key + "closest_over_any", "closest-hit / any-hit time",
-                    closest_time.median_ms / std::max(any_time.median_ms, 1e-9), "x");
 }
 
 int run(int argc, char** argv)

@@ -3,6 +3,8 @@
 // diffuse and specular light (common/shading/phong.hpp). Chapters 06 and 07 shade with this.
 #pragma once
 
+#include <optional>
+
 #include "common/scene/counters.hpp"
 #include "common/shading/phong.hpp"
 #include "common/shading/ray_offset.hpp"
@@ -12,19 +14,37 @@
 
 namespace raystep {
 
+// A shadow ray, and the distance to its light: a blocker beyond the light casts no shadow.
+struct ShadowRay {
+    Ray ray;
+    float distance;
+};
+
+//! region shadow_ray_toward
+// The shadow ray from surface s toward light l, started just off the surface
+// (common/shading/ray_offset.hpp), or none: a light behind the surface adds no light, and
+// needs no ray to find that out.
+inline std::optional<ShadowRay> shadow_ray_toward(const Surface& s, const PointLight& l)
+{
+    const vec3 to_light = l.position - s.point;
+    const float distance = glm::length(to_light);
+    const vec3 dir = to_light / distance;
+    if (!(glm::dot(dir, s.normal) > 0.0f)) return std::nullopt;
+    return ShadowRay{{offset_ray_origin(s.point, s.error, s.normal, dir), dir}, distance};
+}
+//! endregion
+
 //! region direct_light
 inline vec3 direct_light(const Scene& scene, const Surface& s, Counters& counters)
 {
     vec3 light = ambient_term(s.material);
     for (const PointLight& l : scene.lights) {
-        const vec3 to_light = l.position - s.point;
-        const float distance = glm::length(to_light);
-        const vec3 dir = to_light / distance;
-        if (!(glm::dot(dir, s.normal) > 0.0f)) continue;  // behind the surface: no light, no shadow ray
+        const std::optional<ShadowRay> shadow = shadow_ray_toward(s, l);
+        if (!shadow) continue;  // behind the surface: no light, no shadow ray
         ++counters.shadow_rays;
-        const Ray shadow{offset_ray_origin(s.point, s.error, s.normal, dir), dir};
-        if (occluded(shadow, distance, scene, counters)) continue;
-        light += diffuse_and_specular(s.material, l.intensity, dir, s.normal, s.to_eye);
+        if (occluded(shadow->ray, shadow->distance, scene, counters)) continue;
+        light += diffuse_and_specular(s.material, l.intensity, shadow->ray.direction, s.normal,
+                                      s.to_eye);
     }
     return light;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "chapters/04_planes/ground_lab.hpp"
 #include "chapters/04_planes/planes.hpp"
 #include "common/scene/ground_scene.hpp"
 

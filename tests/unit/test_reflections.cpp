@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "chapters/05_shading/shading.hpp"
+#include "chapters/06_shadows/acne_lab.hpp"
+#include "chapters/06_shadows/anyhit_lab.hpp"
 #include "chapters/06_shadows/shadows.hpp"
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
@@ -149,7 +151,7 @@ TEST_CASE("on chapter 05's scene as it is, 07 traces no reflection ray and only 
     const Scene scene = ground_scene();  // 05 draws this scene; its lights need shadow rays
     const Camera camera = small_camera();
     const DirectionTable table(camera);
-    const std::vector<ShadowQuery> needed = frame_shadow_rays(scene, camera, table);
+    const std::vector<ShadowRay> needed = frame_shadow_rays(scene, camera, table);
     const Frame f = render07(scene);
     CHECK(f.counters.reflection_rays == 0);
     CHECK(f.counters.shadow_rays == needed.size());

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "chapters/06_shadows/acne_lab.hpp"
+#include "chapters/06_shadows/anyhit_lab.hpp"
 #include "chapters/06_shadows/shadows.hpp"
 #include "common/scene/ground_scene.hpp"
 
@@ -159,7 +161,7 @@ TEST_CASE("the render traces one shadow ray per hit and light in front, and any-
     Image image(80, 60);
     Counters c;
     render_shadowed(scene, camera, table, image, c);
-    const std::vector<ShadowQuery> queries = frame_shadow_rays(scene, camera, table);
+    const std::vector<ShadowRay> queries = frame_shadow_rays(scene, camera, table);
     CHECK(c.shadow_rays == queries.size());
     CHECK(c.reflection_rays == 0);
     CHECK(c.primary_rays == 80 * 60);
@@ -167,7 +169,7 @@ TEST_CASE("the render traces one shadow ray per hit and light in front, and any-
     CHECK(c.shadow_rays < 2 * 80 * 60);
     Counters a, b;
     std::uint64_t blocked = 0;
-    for (const ShadowQuery& q : queries) {
+    for (const ShadowRay& q : queries) {
         const bool any = occluded(q.ray, q.distance, scene, a);
         REQUIRE(any == blocked_by_closest_hit(q, scene, b));
         blocked += any;
