@@ -18,7 +18,6 @@ namespace raystep {
 inline constexpr float kHugeRadius = 1e6f;
 
 struct GroundError {
-    int row = 0;                 // the pixel row of the ray (centre column)
     double t = 0.0;              // reference t of the plane's hit
     double plane_ulps = 0.0;     // |t_float - t_ref| in float ulps at t
     bool plane_hit = false;      // does the ray meet the ground plane at all?
@@ -45,7 +44,6 @@ inline GroundError ground_error(const Camera& camera, int row, float ground_y)
     const dvec3 od(o), dd(d), pd(point), ud(up), cd(centre);
 
     GroundError e;
-    e.row = row;
     const std::optional<double> plane_reference = intersect_plane(od, dd, pd, ud);
     const std::optional<float> plane = intersect_plane(o, d, point, up);
     if (!plane_reference || !plane) return e;  // a ray at or above the horizon: no ground

@@ -3,22 +3,10 @@
 #pragma once
 
 #include "common/scene/ground_scene.hpp"
+#include "common/scene/placement.hpp"
 #include "common/scene/scene.hpp"
 
 namespace raystep {
-
-inline Material make_material(vec3 colour, float diffuse, float specular, float shininess,
-                              float reflectivity)
-{
-    Material m;
-    m.colour = colour;
-    m.ambient = 0.1f;
-    m.diffuse = diffuse;
-    m.specular = specular;
-    m.shininess = shininess;
-    m.reflectivity = reflectivity;
-    return m;
-}
 
 // Two chrome spheres side by side, each showing the other; coloured spheres around them, some
 // glossy, some matte, one half mirror; a slightly reflective checkered floor; a warm key light
@@ -28,7 +16,7 @@ inline Scene gallery_scene()
     Scene scene;
     scene.background = vec3(0.02f, 0.025f, 0.06f);
     auto resting = [&](float x, float z, float r, const Material& m) {
-        scene.add_sphere({{x, kGroundY - r, z}, r}, m);
+        scene.add_sphere(resting_on_plane(kGroundY, x, z, r), m);
     };
     const Material chrome = make_material({0.90f, 0.90f, 0.92f}, 0.3f, 0.9f, 300.0f, 0.85f);
     resting(-190.0f, 330.0f, 190.0f, chrome);

@@ -36,7 +36,6 @@ public:
     int height() const { return height_; }
     std::size_t size() const { return directions_.size(); }
     std::size_t bytes() const { return directions_.size() * sizeof(vec3); }
-    const vec3* data() const { return directions_.data(); }
 
 private:
     int width_;

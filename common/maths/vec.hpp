@@ -13,11 +13,4 @@ using glm::vec3;
 template <typename T>
 using vec3_t = glm::vec<3, T, glm::defaultp>;
 
-// |v|^2 without the square root: most tests compare squared lengths.
-template <typename T>
-constexpr T length_squared(const vec3_t<T>& v)
-{
-    return glm::dot(v, v);
-}
-
 }  // namespace raystep

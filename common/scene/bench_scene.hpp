@@ -1,12 +1,11 @@
-// The benchmark scene of issue 5, shared by chapter 07 (which renders it with --scene bench)
+// The benchmark scene, shared by chapter 07 (which renders it with --scene bench)
 // and chapter 08 (which renders it fast and compares with chapter 07). Five spheres on a huge
 // ground sphere (four resting on it, one floating), two lights, reflections to depth 4, the
 // seed's camera at 640x480.
 // Every value here is part of the benchmark's definition: change none of them.
 #pragma once
 
-#include <cmath>
-
+#include "common/scene/placement.hpp"
 #include "common/scene/scene.hpp"
 
 namespace raystep {
@@ -17,25 +16,14 @@ inline Scene bench_scene()
 {
     Scene scene;
     scene.background = vec3(0.10f, 0.14f, 0.28f);
+    // The Phong weights of every object; only the colour and the reflectivity vary.
     auto material = [](vec3 colour, float reflectivity) {
-        Material m;
-        m.colour = colour;
-        m.ambient = 0.1f;
-        m.diffuse = 0.9f;
-        m.specular = 0.6f;
-        m.shininess = 32.0f;
-        m.reflectivity = reflectivity;
-        return m;
+        return make_material(colour, 0.9f, 0.6f, 32.0f, reflectivity);
     };
-    constexpr double R = 5000.0, cx = 0.0, cy = 5150.0, cz = 300.0;
-    scene.add_sphere({{float(cx), float(cy), float(cz)}, float(R)},
-                     material({0.55f, 0.55f, 0.50f}, 0.3f));
-    // The top of the ground sphere above (x, z), y pointing down; a sphere of radius r rests
-    // on it with its centre r above that point (computed in double, then rounded once).
+    const Sphere ground{{0.0f, 5150.0f, 300.0f}, 5000.0f};
+    scene.add_sphere(ground, material({0.55f, 0.55f, 0.50f}, 0.3f));
     auto resting = [&](double x, double z, double r, vec3 colour, float reflectivity) {
-        const double top = cy - std::sqrt(R * R - (x - cx) * (x - cx) - (z - cz) * (z - cz));
-        scene.add_sphere({{float(x), float(top - r), float(z)}, float(r)},
-                         material(colour, reflectivity));
+        scene.add_sphere(resting_on_sphere(ground, x, z, r), material(colour, reflectivity));
     };
     resting(0.0, 100.0, 150.0, {0.9f, 0.2f, 0.2f}, 0.5f);
     resting(-330.0, 0.0, 100.0, {0.2f, 0.8f, 0.3f}, 0.3f);

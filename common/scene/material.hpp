@@ -18,6 +18,20 @@ struct Material {
     float reflectivity = 0.0f;  // 0: no mirror at all, 1: a perfect mirror
 };
 
+// A material from its colour and weights, with the ambient weight every scene here uses.
+inline Material make_material(vec3 colour, float diffuse, float specular, float shininess,
+                              float reflectivity = 0.0f)
+{
+    Material m;
+    m.colour = colour;
+    m.ambient = 0.1f;
+    m.diffuse = diffuse;
+    m.specular = specular;
+    m.shininess = shininess;
+    m.reflectivity = reflectivity;
+    return m;
+}
+
 inline void validate(const Material& m, const std::string& name)
 {
     require_non_negative(m.colour, name + ": colour");

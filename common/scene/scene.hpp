@@ -37,7 +37,6 @@ struct Scene {
     }
 
     // Objects are numbered spheres first, then planes: Hit::object is such a number.
-    int object_count() const { return static_cast<int>(spheres.size() + planes.size()); }
     bool is_sphere(int object) const { return object < static_cast<int>(spheres.size()); }
     std::size_t plane_index(int object) const
     {

@@ -198,7 +198,7 @@ TEST_CASE("the same frame twice gives the same bytes, with or without the per-de
     CHECK(counters.reflection_rays == a.counters.reflection_rays);
 }
 
-TEST_CASE("the bench scene traces about the 830,000 rays issue 5 expects, and prunes as it should")
+TEST_CASE("the bench scene traces about the 830,000 rays it is defined by, and prunes as it should")
 {
     const Scene scene = bench_scene();
     const Camera camera;  // the seed's 640x480
@@ -229,7 +229,7 @@ TEST_CASE("the bench scene: four spheres rest on the ground sphere, one floats")
     for (std::size_t i = 1; i <= 4; ++i) {
         CAPTURE(i);
         const Sphere& s = scene.spheres[i];
-        // The issue's placement: centre r straight above the ground's top at (x, z).
+        // The placement: centre r straight above the ground's top at (x, z).
         const double x = s.center.x, z = s.center.z;
         const double top = 5150.0 - std::sqrt(5000.0 * 5000.0 - x * x - (z - 300.0) * (z - 300.0));
         CHECK(s.center.y == static_cast<float>(top - double(s.radius)));
