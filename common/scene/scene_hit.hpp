@@ -10,6 +10,7 @@
 #include "common/shapes/plane_intersect.hpp"
 #include "common/maths/ray.hpp"
 #include "common/scene/scene.hpp"
+#include "common/shapes/sphere_miss.hpp"
 #include "common/shapes/sphere_robust.hpp"
 
 namespace raystep {
@@ -21,6 +22,10 @@ inline std::optional<Hit> closest_hit(const Ray& ray, const Scene& scene, Counte
     std::optional<Hit> closest;
     int object = 0;
     for (const Sphere& s : scene.spheres) {
+        if (tmin >= 0.0f && surely_misses(ray.origin, ray.direction, s.center, s.radius)) {
+            ++object;
+            continue;
+        }
         const std::optional<float> t =
             intersect_robust(ray.origin, ray.direction, s.center, s.radius, tmin);
         if (t && (!closest || *t < closest->t)) closest = Hit{*t, object};

@@ -7,6 +7,7 @@
 #include "common/shapes/plane_intersect.hpp"
 #include "common/maths/ray.hpp"
 #include "common/scene/scene.hpp"
+#include "common/shapes/sphere_miss.hpp"
 #include "common/shapes/sphere_robust.hpp"
 
 namespace raystep {
@@ -20,6 +21,7 @@ inline bool occluded(const Ray& ray, float distance, const Scene& scene, Counter
     bool blocked = false;
     for (const Sphere& s : scene.spheres) {
         ++tests;
+        if (surely_misses(ray.origin, ray.direction, s.center, s.radius)) continue;
         const std::optional<float> t = intersect_robust(ray.origin, ray.direction, s.center, s.radius);
         if (t && *t < distance) {
             blocked = true;  // one blocker is enough: stop here
