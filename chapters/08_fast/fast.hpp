@@ -739,7 +739,7 @@ private:
                     const maskv shiny = open & (r_dot_e > 0.0f);
                     for (std::uint32_t m = simd::movemask(shiny); m != 0; m &= m - 1) {
                         const int l = std::countr_zero(m);
-                        power[l] = std::pow(r_dot_e[l], shininess[l]);
+                        power[l] = raystep::power(r_dot_e[l], shininess[l]);  // as common/shading/phong.hpp
                     }
                     add = select(shiny, add + intensity * (specular * power), add);
                     light_sum = select(open, light_sum + add, light_sum);

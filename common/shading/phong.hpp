@@ -13,6 +13,20 @@
 
 namespace raystep {
 
+// x to the power n. A whole n below 256 (every material in this book has one) takes at most
+// 15 multiplies, by squaring, where std::pow pays for a logarithm and an exponential; the two
+// differ by a few roundings.
+//! region power
+inline float power(float x, float n)
+{
+    if (!(n >= 0.0f && n < 256.0f) || n != std::floor(n)) return std::pow(x, n);
+    float result = 1.0f;
+    for (int bits = static_cast<int>(n); bits > 0; bits >>= 1, x *= x)
+        if (bits & 1) result *= x;
+    return result;
+}
+//! endregion
+
 //! region phong_terms
 inline vec3 ambient_term(const Material& m)
 {
@@ -30,7 +44,7 @@ inline vec3 diffuse_and_specular(const Material& m, const vec3& intensity, const
     vec3 light = m.colour * intensity * (m.diffuse * l_dot_n);
     const vec3 r = glm::reflect(-to_light, normal);  // the light's mirror direction
     const float r_dot_e = glm::dot(r, to_eye);
-    if (r_dot_e > 0.0f) light += intensity * (m.specular * std::pow(r_dot_e, m.shininess));
+    if (r_dot_e > 0.0f) light += intensity * (m.specular * power(r_dot_e, m.shininess));
     return light;
 }
 //! endregion

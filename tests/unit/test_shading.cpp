@@ -88,6 +88,23 @@ TEST_CASE("a ray from inside a sphere is lit by a light inside it, not left blac
     CHECK(c.r == doctest::Approx(0.1f + 0.9f + 0.9f));
 }
 
+TEST_CASE("power: a whole exponent by squaring, within a few roundings of std::pow; others are std::pow")
+{
+    for (const float n : {0.0f, 1.0f, 2.0f, 3.0f, 10.0f, 32.0f, 60.0f, 200.0f, 255.0f}) {
+        for (const float x : {0.0f, 0.1f, 0.5f, 0.9f, 0.999f, 1.0f}) {
+            CAPTURE(n);
+            CAPTURE(x);
+            const float want = std::pow(x, n);
+            CHECK(std::abs(power(x, n) - want) <= 1e-5f * want + 1e-30f);
+        }
+    }
+    CHECK(power(0.7f, 0.0f) == 1.0f);
+    CHECK(power(0.7f, 1.0f) == 0.7f);
+    CHECK(power(0.5f, 32.0f) == std::ldexp(1.0f, -32));  // exact: powers of two
+    for (const float n : {0.5f, 31.9f, 256.0f, 1000.0f})
+        CHECK(power(0.8f, n) == std::pow(0.8f, n));  // not a whole number below 256: std::pow
+}
+
 TEST_CASE("a plane's normal faces the ray from either side")
 {
     Scene scene;
