@@ -21,8 +21,9 @@ inline std::optional<Hit> closest_hit(const Ray& ray, const Scene& scene, Counte
 {
     std::optional<Hit> closest;
     int object = 0;
+    const float a = glm::dot(ray.direction, ray.direction);
     for (const Sphere& s : scene.spheres) {
-        if (tmin >= 0.0f && surely_misses(ray.origin, ray.direction, s.center, s.radius)) {
+        if (tmin >= 0.0f && surely_misses(ray.origin, ray.direction, a, s.center, s.radius)) {
             ++object;
             continue;
         }

@@ -19,9 +19,10 @@ inline bool occluded(const Ray& ray, float distance, const Scene& scene, Counter
     // every iteration to the last one.
     std::uint64_t tests = 0;
     bool blocked = false;
+    const float a = glm::dot(ray.direction, ray.direction);
     for (const Sphere& s : scene.spheres) {
         ++tests;
-        if (surely_misses(ray.origin, ray.direction, s.center, s.radius)) continue;
+        if (surely_misses(ray.origin, ray.direction, a, s.center, s.radius)) continue;
         const std::optional<float> t = intersect_robust(ray.origin, ray.direction, s.center, s.radius);
         if (t && *t < distance) {
             blocked = true;  // one blocker is enough: stop here

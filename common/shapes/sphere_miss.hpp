@@ -10,7 +10,9 @@
 namespace raystep {
 
 //! region surely_misses
-inline bool surely_misses(const vec3& origin, const vec3& direction, const vec3& centre, float radius)
+// `a` is the ray's direction squared, dot(direction, direction), the same for every sphere.
+inline bool surely_misses(const vec3& origin, const vec3& direction, float a, const vec3& centre,
+                          float radius)
 {
     const vec3 f = origin - centre;
     const float b_half = glm::dot(f, direction);
@@ -19,11 +21,10 @@ inline bool surely_misses(const vec3& origin, const vec3& direction, const vec3&
     // Behind: the origin outside (f.f > r^2) and the centre behind it (f.d > 0). These are the
     // very values intersect_robust computes, and with them both its roots come out negative.
     if (f2 > r2 && b_half > 0.0f) return true;
-    // To one side: b'^2 - a c < 0 by a margin of 1e-4 of the terms, far above the few float
-    // roundings either way of computing it can be off by. NaN or infinity compares false.
-    const float a = glm::dot(direction, direction);
-    const float excess = a * f2 - b_half * b_half - a * r2;  // -(b'^2 - a c)
-    return excess > 1e-4f * (a * f2 + a * r2);
+    // To one side: b'^2 - a c < 0, with c = f.f - r^2, by a margin of 1e-4 of the terms, far
+    // above the few roundings by which either way of computing it can be off. A NaN or an
+    // infinity compares false: then intersect_robust decides.
+    return a * (f2 - r2) - b_half * b_half > 1e-4f * a * (f2 + r2);
 }
 //! endregion
 
