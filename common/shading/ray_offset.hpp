@@ -85,21 +85,24 @@ inline float next_float_down(float v)
 }
 
 //! region offset_ray_origin
+// One coordinate of p moved by `offset`, then one float further the same way: p + offset is
+// itself rounded, and the extra step makes sure the rounding did not undo the move.
+inline float pushed(float p, float offset)
+{
+    const float moved = p + offset;
+    if (offset > 0.0f) return next_float_up(moved);
+    if (offset < 0.0f) return next_float_down(moved);
+    return moved;
+}
+
 // The origin of a ray leaving point p (error bound `error`, unit normal n) in direction w.
 // The error box around p reaches at most dot(|n|, error) along n; pushing p that far along
-// +n or -n (the side w goes to) puts the whole box behind the start. The last step rounds each
-// coordinate one float further outward, since p + offset is itself rounded.
+// +n or -n (the side w goes to) puts the whole box behind the start.
 inline vec3 offset_ray_origin(const vec3& p, const vec3& error, const vec3& n, const vec3& w)
 {
     const float d = glm::dot(glm::abs(n), error);
-    vec3 offset = d * n;
-    if (glm::dot(w, n) < 0.0f) offset = -offset;
-    vec3 origin = p + offset;
-    for (int i = 0; i < 3; ++i) {
-        if (offset[i] > 0.0f) origin[i] = next_float_up(origin[i]);
-        else if (offset[i] < 0.0f) origin[i] = next_float_down(origin[i]);
-    }
-    return origin;
+    const vec3 offset = glm::dot(w, n) < 0.0f ? -d * n : d * n;
+    return {pushed(p.x, offset.x), pushed(p.y, offset.y), pushed(p.z, offset.z)};
 }
 //! endregion
 
