@@ -81,7 +81,7 @@ inline void render_frame(const Scene& scene, const Camera& camera, const Directi
         for (int x = 0; x < camera.width; ++x) {
             const Ray ray{camera.eye, table.at(x, y)};
             ++counters.primary_rays;
-            image.set(x, y, srgb.display(trace(scene, ray, 0, 1.0f, settings, counters, per_depth)));
+            srgb.set_pixel(image, x, y, trace(scene, ray, 0, 1.0f, settings, counters, per_depth));
         }
     }
 }

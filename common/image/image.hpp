@@ -21,6 +21,15 @@ inline std::uint8_t to_byte(float channel)
     return static_cast<std::uint8_t>(clamped * 255.0f + 0.5f);  // NOLINT(bugprone-incorrect-roundings)
 }
 
+// A NaN colour is a bug upstream, and a silent black pixel would hide it, so it stops the
+// program.
+inline void refuse_nan(int x, int y, const vec3& colour)
+{
+    if (std::isnan(colour.r) || std::isnan(colour.g) || std::isnan(colour.b))
+        throw std::logic_error("NaN colour at pixel (" + std::to_string(x) + ", " +
+                               std::to_string(y) + ")");
+}
+
 class Image {
 public:
     Image(int width, int height)
@@ -29,17 +38,20 @@ public:
     {
     }
 
-    // Colours are display values in [0, 1], clamped. A NaN colour is a bug upstream, and
-    // a silent black pixel would hide it, so it stops the program.
+    // Colours are display values in [0, 1], clamped; NaN is refused.
     void set(int x, int y, vec3 colour)
     {
-        if (std::isnan(colour.r) || std::isnan(colour.g) || std::isnan(colour.b))
-            throw std::logic_error("NaN colour at pixel (" + std::to_string(x) + ", " +
-                                   std::to_string(y) + ")");
+        refuse_nan(x, y, colour);
+        set_bytes(x, y, to_byte(colour.r), to_byte(colour.g), to_byte(colour.b));
+    }
+
+    // The same with the bytes already worked out (chapter 07 reads them from a table).
+    void set_bytes(int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b)
+    {
         std::uint8_t* p = &rgb_[offset(x, y)];
-        p[0] = to_byte(colour.r);
-        p[1] = to_byte(colour.g);
-        p[2] = to_byte(colour.b);
+        p[0] = r;
+        p[1] = g;
+        p[2] = b;
     }
 
     const std::uint8_t* pixel(int x, int y) const { return &rgb_[offset(x, y)]; }

@@ -85,6 +85,15 @@ public:
         return {one(linear.r), one(linear.g), one(linear.b)};
     }
 
+    // Pixel (x, y) of `image` set to what image.set(x, y, display(linear)) writes, without
+    // the trip from byte to float and back; NaN is refused the same way.
+    void set_pixel(Image& image, int x, int y, const vec3& linear) const
+    {
+        refuse_nan(x, y, linear);
+        const auto b = [&](float c) { return static_cast<std::uint8_t>(byte(c)); };
+        image.set_bytes(x, y, b(linear.r), b(linear.g), b(linear.b));
+    }
+
 private:
     float step_[257];
     std::int32_t first32_[kBuckets + 1];

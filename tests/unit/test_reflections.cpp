@@ -281,6 +281,25 @@ TEST_CASE("the sRGB table gives exactly the bytes of to_byte(encode_srgb(c))")
     CHECK(std::isnan(table.display(vec3(NAN, 0, 0)).r));
 }
 
+TEST_CASE("set_pixel writes the bytes Image::set writes for display(), and refuses NaN")
+{
+    const SrgbTable table;
+    Image direct(64, 1), through_float(64, 1);
+    Random rng(10);
+    for (int i = 0; i < 20000; ++i) {
+        const float r = static_cast<float>(rng.uniform(-0.2, 1.3));
+        const float g = static_cast<float>(rng.uniform(0.0, 0.01));
+        const float b = static_cast<float>(rng.uniform(0.0, 3.0));
+        const int x = i % 64;
+        table.set_pixel(direct, x, 0, {r, g, b});
+        through_float.set(x, 0, table.display({r, g, b}));
+        REQUIRE(direct.pixel(x, 0)[0] == through_float.pixel(x, 0)[0]);
+        REQUIRE(direct.pixel(x, 0)[1] == through_float.pixel(x, 0)[1]);
+        REQUIRE(direct.pixel(x, 0)[2] == through_float.pixel(x, 0)[2]);
+    }
+    CHECK_THROWS_AS(table.set_pixel(direct, 0, 0, vec3(0.5f, NAN, 0.5f)), std::logic_error);
+}
+
 TEST_CASE("next_float_up and next_float_down are std::nextafter toward plus and minus infinity")
 {
     Random rng(4);
