@@ -45,6 +45,7 @@ int run(int argc, char** argv)
                          : scene_name == "bench"   ? kBenchMaxDepth
                          : scene_name == "mirrors" ? kMaxDepthLimit
                                                    : 4;
+    settings.min_weight = min_weight_for(scene);
     const Camera camera{.width = options.width, .height = options.height};
     const DirectionTable table(camera);
 
@@ -56,6 +57,12 @@ int run(int argc, char** argv)
         per_depth = DepthCounts{};
         render_frame(scene, camera, table, settings, image, counters, per_depth);
     });
+    // What the weight cut-off saved: the same frame with every path traced to the depth limit.
+    TraceSettings uncut = settings;
+    uncut.min_weight = 0.0f;
+    Image uncut_image(camera.width, camera.height);
+    Counters uncut_counters;
+    render_frame(scene, camera, table, uncut, uncut_image, uncut_counters);
 
     Report report = start_report(
         RAYSTEP_CHAPTER,
@@ -67,6 +74,9 @@ int run(int argc, char** argv)
     counters.add_to(report);
     report_render_time(report, timing);
     report.measured("fps", "frames per second (1 thread)", 1000.0 / timing.median_ms, "");
+    report.number("brightest_light", "brightest light a ray can bring back", brightest_light(scene), "", 3);
+    report.number("min_weight", "weight cut-off", settings.min_weight, "", 3);
+    report.count("reflection_rays_uncut", "reflection rays with no cut-off", uncut_counters.reflection_rays);
     report.heading("rays traced at each depth (0: primary)");
     for (int d = 0; d <= settings.max_depth; ++d)
         report.count("rays_depth_" + std::to_string(d), "depth " + std::to_string(d),

@@ -2,14 +2,16 @@
 // mixes what it brings back into its own colour:
 //     colour = (1 - reflectivity) * local + reflectivity * trace(reflected ray)
 // which is recursive, so it is bounded twice: by a maximum depth, and by the path's weight
-// (the product of the reflectivities so far), below which a reflection can no longer change
-// an 8-bit pixel. A reflection ray that is not traced adds nothing: the pixel keeps
-// (1 - reflectivity) * local. docs/07-reflections.md walks through this file.
+// (the product of the reflectivities so far), below which a reflection cannot move its pixel
+// by half an 8-bit code, even after the sRGB curve. A reflection ray that is not traced adds
+// nothing: the pixel keeps (1 - reflectivity) * local. docs/07-reflections.md walks through
+// this file.
 //
 // render_frame() is also chapter 08's reference renderer (tools there call it on
 // common/scene/bench_scene.hpp), so it is plain scalar code: no virtual call, no allocation per ray.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -30,10 +32,43 @@ namespace raystep {
 
 inline constexpr int kMaxDepthLimit = 16;  // the most --max-depth accepts
 
+//! region min_weight
+// The most light a ray can bring back from `scene`, in any channel: a surface sends at most
+// its ambient part and every light's full diffuse and specular part; a mirror's mix,
+// (1 - k) * local + k * reflected, is never more than the larger of the two; a miss brings the
+// background.
+inline float brightest_light(const Scene& scene)
+{
+    vec3 most = scene.background;
+    auto surface = [&](const Material& m, const vec3& colour) {
+        vec3 local = colour * m.ambient;
+        for (const PointLight& l : scene.lights)
+            local += (colour * m.diffuse + vec3(m.specular)) * l.intensity;
+        most = glm::max(most, local);
+    };
+    for (const Material& m : scene.sphere_materials) surface(m, m.colour);
+    for (std::size_t i = 0; i < scene.planes.size(); ++i) {
+        surface(scene.plane_materials[i], scene.plane_materials[i].colour);
+        surface(scene.plane_materials[i], scene.plane_checkers[i].other_colour);
+    }
+    return std::max({most.r, most.g, most.b});
+}
+
+// The path weight below which a reflection cannot move its pixel by half a code: it would add
+// at most weight * brightest_light in linear light; the sRGB curve is steepest at black, where
+// its slope is 12.92, so the encoded value moves by at most 12.92 times that; a code is 1/255.
+inline float min_weight_for(const Scene& scene)
+{
+    return 0.5f / (255.0f * 12.92f * std::max(brightest_light(scene), 1e-30f));
+}
+//! endregion
+
 //! region settings
 struct TraceSettings {
-    int max_depth = 4;                 // primary rays are depth 0; reflections 1 .. max_depth
-    float min_weight = 0.5f / 255.0f;  // half an 8-bit step: below it a path changes no pixel
+    int max_depth = 4;  // primary rays are depth 0; reflections 1 .. max_depth
+    // The weight cut-off: min_weight_for(scene); this default holds for scenes whose rays
+    // bring back at most 1, and 0 traces every path to max_depth.
+    float min_weight = 0.5f / (255.0f * 12.92f);
 };
 //! endregion
 

@@ -59,19 +59,42 @@ TEST_CASE("two facing perfect mirrors: the depth limit ends the recursion, one r
     }
 }
 
-TEST_CASE("two facing half mirrors: the weight cut-off ends it first, after 8 bounces")
+TEST_CASE("two facing half mirrors: the weight cut-off ends it first, after 12 bounces")
 {
-    // The path weight after n bounces is 0.5^n; a bounce is traced while 0.5^n >= 0.5/255,
-    // i.e. n <= log2(510) = 8.99.
+    // The brightest light here is the mirrors' own, 0.1 * 0.8 + 0.9 * 0.8 = 0.8. The path weight
+    // after n bounces is 0.5^n; a bounce is traced while 0.5^n >= 0.5 / (255 * 12.92 * 0.8),
+    // i.e. n <= log2(5271) = 12.4.
     const Scene scene = facing_mirrors_scene(0.5f);
+    CHECK(brightest_light(scene) == doctest::Approx(0.8f));
     TraceSettings settings;
     settings.max_depth = kMaxDepthLimit;
+    settings.min_weight = min_weight_for(scene);
     Counters counters;
     DepthCounts per_depth{};
     trace(scene, {vec3(0), vec3(1, 0, 0)}, 0, 1.0f, settings, counters, per_depth);
-    CHECK(counters.reflection_rays == 8);
-    CHECK(per_depth[8] == 1);
-    CHECK(per_depth[9] == 0);
+    CHECK(counters.reflection_rays == 12);
+    CHECK(per_depth[12] == 1);
+    CHECK(per_depth[13] == 0);
+}
+
+TEST_CASE("brightest_light bounds every ray's colour, so the cut-off moves no pixel by a code")
+{
+    const Scene scene = gallery_scene();
+    const float brightest = brightest_light(scene);
+    TraceSettings cut, uncut;
+    cut.min_weight = min_weight_for(scene);
+    uncut.min_weight = 0.0f;
+    const Camera camera = small_camera();
+    const DirectionTable table(camera);
+    Counters counters;
+    DepthCounts per_depth{};
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        const vec3 c = trace(scene, {camera.eye, table[i]}, 0, 1.0f, uncut, counters, per_depth);
+        REQUIRE(std::max({c.r, c.g, c.b}) <= brightest);
+    }
+    const Frame a = render07(scene, cut), b = render07(scene, uncut);
+    for (std::size_t i = 0; i < a.image.bytes().size(); ++i)
+        REQUIRE(std::abs(int(a.image.bytes()[i]) - int(b.image.bytes()[i])) <= 1);
 }
 
 TEST_CASE("the mirrors scene renders to the end: every pixel's path is bounded")
