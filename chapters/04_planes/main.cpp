@@ -54,6 +54,7 @@ int run(int argc, char** argv)
             report.text("sphere_row_" + r, "row " + r + ": sphere", "missed (it curves away)");
             continue;
         }
+        report.number("sphere_t_row_" + r, "row " + r + ": t, sphere hit", e.sphere_t, "", 6);
         report.number("sphere_robust_ulps_row_" + r, "row " + r + ": sphere, robust, error",
                       e.robust_ulps, "ulp", 3);
         report.number("sphere_algebraic_ulps_row_" + r, "row " + r + ": sphere, textbook, error",

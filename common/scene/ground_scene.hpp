@@ -11,6 +11,7 @@ namespace raystep {
 
 inline constexpr float kGroundY = 200.0f;
 
+//! region ground_scene
 inline Scene ground_scene()
 {
     Scene scene;
@@ -32,5 +33,6 @@ inline Scene ground_scene()
     scene.lights.push_back({{600.0f, -350.0f, 50.0f}, vec3(0.45f, 0.42f, 0.38f)});
     return scene;
 }
+//! endregion
 
 }  // namespace raystep
