@@ -20,8 +20,10 @@
 
 namespace raystep::shading {
 
-// Below this path weight a reflection cannot change an 8-bit pixel (half a step).
-inline constexpr float kMinPathWeight = 0.5f / 255.0f;
+// Chapter 07's default weight cut-off (its TraceSettings): below it a reflection cannot move
+// a pixel by half a code after the sRGB curve (slope 12.92 at most), where rays bring back at
+// most 1; chapter 07's min_weight_for(scene) gives the bound for any scene.
+inline constexpr float kMinPathWeight = 0.5f / (255.0f * 12.92f);
 
 struct SurfacePoint {
     vec3 point;   // on the sphere, within `error` per coordinate (common/shading/ray_offset.hpp)
