@@ -1,5 +1,6 @@
 // Chapter 04: planes. Spheres on a checkered ground plane in flat colours, and the numbers
 // that show why the ground is a plane and not a huge sphere.
+#include "chapters/04_planes/ground_lab.hpp"
 #include "chapters/04_planes/planes.hpp"
 #include "common/shell/cli.hpp"
 #include "common/scene/ground_scene.hpp"
@@ -53,6 +54,7 @@ int run(int argc, char** argv)
             report.text("sphere_row_" + r, "row " + r + ": sphere", "missed (it curves away)");
             continue;
         }
+        report.number("sphere_t_row_" + r, "row " + r + ": t, sphere hit", e.sphere_t, "", 6);
         report.number("sphere_robust_ulps_row_" + r, "row " + r + ": sphere, robust, error",
                       e.robust_ulps, "ulp", 3);
         report.number("sphere_algebraic_ulps_row_" + r, "row " + r + ": sphere, textbook, error",

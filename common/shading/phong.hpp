@@ -6,12 +6,27 @@
 #pragma once
 
 #include <cmath>
+#include <vector>
 
 #include "common/scene/light.hpp"
 #include "common/scene/material.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep {
+
+// x to the power n. A whole n below 256 (every material in this book has one) takes at most
+// 15 multiplies, by squaring, where std::pow pays for a logarithm and an exponential; the two
+// differ by a few roundings.
+//! region power
+inline float power(float x, float n)
+{
+    if (!(n >= 0.0f && n < 256.0f) || n != std::floor(n)) return std::pow(x, n);
+    float result = 1.0f;
+    for (int bits = static_cast<int>(n); bits > 0; bits >>= 1, x *= x)
+        if (bits & 1) result *= x;
+    return result;
+}
+//! endregion
 
 //! region phong_terms
 inline vec3 ambient_term(const Material& m)
@@ -30,21 +45,26 @@ inline vec3 diffuse_and_specular(const Material& m, const vec3& intensity, const
     vec3 light = m.colour * intensity * (m.diffuse * l_dot_n);
     const vec3 r = glm::reflect(-to_light, normal);  // the light's mirror direction
     const float r_dot_e = glm::dot(r, to_eye);
-    if (r_dot_e > 0.0f) light += intensity * (m.specular * std::pow(r_dot_e, m.shininess));
+    if (r_dot_e > 0.0f) light += intensity * (m.specular * power(r_dot_e, m.shininess));
     return light;
 }
 //! endregion
 
-// The whole model for one unblocked light: ambient + diffuse + specular.
-inline vec3 phong(const Material& m, const PointLight& light, const vec3& point,
+// The whole model with every light reaching the point (no shadows yet: chapter 05): the
+// ambient term once, then each light's diffuse and specular. A light exactly at the point has
+// no direction (normalize would give NaN): it adds nothing, like a light behind the surface.
+//! region phong
+inline vec3 phong(const Material& m, const std::vector<PointLight>& lights, const vec3& point,
                   const vec3& normal, const vec3& to_eye)
 {
-    const vec3 offset = light.position - point;
-    // A light exactly at the point has no direction (normalize would give NaN): it adds
-    // nothing, like a light behind the surface.
-    if (!(glm::dot(offset, offset) > 0.0f)) return ambient_term(m);
-    const vec3 to_light = glm::normalize(offset);
-    return ambient_term(m) + diffuse_and_specular(m, light.intensity, to_light, normal, to_eye);
+    vec3 light = ambient_term(m);
+    for (const PointLight& l : lights) {
+        const vec3 offset = l.position - point;
+        if (!(glm::dot(offset, offset) > 0.0f)) continue;
+        light += diffuse_and_specular(m, l.intensity, glm::normalize(offset), normal, to_eye);
+    }
+    return light;
 }
+//! endregion
 
 }  // namespace raystep

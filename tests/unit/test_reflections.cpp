@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "chapters/05_shading/shading.hpp"
+#include "chapters/06_shadows/acne_lab.hpp"
+#include "chapters/06_shadows/anyhit_lab.hpp"
 #include "chapters/06_shadows/shadows.hpp"
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
@@ -57,19 +59,42 @@ TEST_CASE("two facing perfect mirrors: the depth limit ends the recursion, one r
     }
 }
 
-TEST_CASE("two facing half mirrors: the weight cut-off ends it first, after 8 bounces")
+TEST_CASE("two facing half mirrors: the weight cut-off ends it first, after 12 bounces")
 {
-    // The path weight after n bounces is 0.5^n; a bounce is traced while 0.5^n >= 0.5/255,
-    // i.e. n <= log2(510) = 8.99.
+    // The brightest light here is the mirrors' own, 0.1 * 0.8 + 0.9 * 0.8 = 0.8. The path weight
+    // after n bounces is 0.5^n; a bounce is traced while 0.5^n >= 0.5 / (255 * 12.92 * 0.8),
+    // i.e. n <= log2(5271) = 12.4.
     const Scene scene = facing_mirrors_scene(0.5f);
+    CHECK(brightest_light(scene) == doctest::Approx(0.8f));
     TraceSettings settings;
     settings.max_depth = kMaxDepthLimit;
+    settings.min_weight = min_weight_for(scene);
     Counters counters;
     DepthCounts per_depth{};
     trace(scene, {vec3(0), vec3(1, 0, 0)}, 0, 1.0f, settings, counters, per_depth);
-    CHECK(counters.reflection_rays == 8);
-    CHECK(per_depth[8] == 1);
-    CHECK(per_depth[9] == 0);
+    CHECK(counters.reflection_rays == 12);
+    CHECK(per_depth[12] == 1);
+    CHECK(per_depth[13] == 0);
+}
+
+TEST_CASE("brightest_light bounds every ray's colour, so the cut-off moves no pixel by a code")
+{
+    const Scene scene = gallery_scene();
+    const float brightest = brightest_light(scene);
+    TraceSettings cut, uncut;
+    cut.min_weight = min_weight_for(scene);
+    uncut.min_weight = 0.0f;
+    const Camera camera = small_camera();
+    const DirectionTable table(camera);
+    Counters counters;
+    DepthCounts per_depth{};
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        const vec3 c = trace(scene, {camera.eye, table[i]}, 0, 1.0f, uncut, counters, per_depth);
+        REQUIRE(std::max({c.r, c.g, c.b}) <= brightest);
+    }
+    const Frame a = render07(scene, cut), b = render07(scene, uncut);
+    for (std::size_t i = 0; i < a.image.bytes().size(); ++i)
+        REQUIRE(std::abs(int(a.image.bytes()[i]) - int(b.image.bytes()[i])) <= 1);
 }
 
 TEST_CASE("the mirrors scene renders to the end: every pixel's path is bounded")
@@ -149,7 +174,7 @@ TEST_CASE("on chapter 05's scene as it is, 07 traces no reflection ray and only 
     const Scene scene = ground_scene();  // 05 draws this scene; its lights need shadow rays
     const Camera camera = small_camera();
     const DirectionTable table(camera);
-    const std::vector<ShadowQuery> needed = frame_shadow_rays(scene, camera, table);
+    const std::vector<ShadowRay> needed = frame_shadow_rays(scene, camera, table);
     const Frame f = render07(scene);
     CHECK(f.counters.reflection_rays == 0);
     CHECK(f.counters.shadow_rays == needed.size());
@@ -196,7 +221,7 @@ TEST_CASE("the same frame twice gives the same bytes, with or without the per-de
     CHECK(counters.reflection_rays == a.counters.reflection_rays);
 }
 
-TEST_CASE("the bench scene traces about the 830,000 rays issue 5 expects, and prunes as it should")
+TEST_CASE("the bench scene traces about the 830,000 rays it is defined by, and prunes as it should")
 {
     const Scene scene = bench_scene();
     const Camera camera;  // the seed's 640x480
@@ -227,7 +252,7 @@ TEST_CASE("the bench scene: four spheres rest on the ground sphere, one floats")
     for (std::size_t i = 1; i <= 4; ++i) {
         CAPTURE(i);
         const Sphere& s = scene.spheres[i];
-        // The issue's placement: centre r straight above the ground's top at (x, z).
+        // The placement: centre r straight above the ground's top at (x, z).
         const double x = s.center.x, z = s.center.z;
         const double top = 5150.0 - std::sqrt(5000.0 * 5000.0 - x * x - (z - 300.0) * (z - 300.0));
         CHECK(s.center.y == static_cast<float>(top - double(s.radius)));
@@ -277,6 +302,25 @@ TEST_CASE("the sRGB table gives exactly the bytes of to_byte(encode_srgb(c))")
     CHECK(table.byte(-INFINITY) == 0);
     for (int k = 0; k < 256; ++k) REQUIRE(int(to_byte(float(k) * (1.0f / 255.0f))) == k);
     CHECK(std::isnan(table.display(vec3(NAN, 0, 0)).r));
+}
+
+TEST_CASE("set_pixel writes the bytes Image::set writes for display(), and refuses NaN")
+{
+    const SrgbTable table;
+    Image direct(64, 1), through_float(64, 1);
+    Random rng(10);
+    for (int i = 0; i < 20000; ++i) {
+        const float r = static_cast<float>(rng.uniform(-0.2, 1.3));
+        const float g = static_cast<float>(rng.uniform(0.0, 0.01));
+        const float b = static_cast<float>(rng.uniform(0.0, 3.0));
+        const int x = i % 64;
+        table.set_pixel(direct, x, 0, {r, g, b});
+        through_float.set(x, 0, table.display({r, g, b}));
+        REQUIRE(direct.pixel(x, 0)[0] == through_float.pixel(x, 0)[0]);
+        REQUIRE(direct.pixel(x, 0)[1] == through_float.pixel(x, 0)[1]);
+        REQUIRE(direct.pixel(x, 0)[2] == through_float.pixel(x, 0)[2]);
+    }
+    CHECK_THROWS_AS(table.set_pixel(direct, 0, 0, vec3(0.5f, NAN, 0.5f)), std::logic_error);
 }
 
 TEST_CASE("next_float_up and next_float_down are std::nextafter toward plus and minus infinity")
