@@ -3,6 +3,7 @@
 // only where a hit is possible. Most tests in a scene are misses: spheres behind a secondary
 // ray's origin, or well to one side of the ray. It answers "miss" only where intersect_robust
 // would (tmin >= 0), so the image is the same with or without it.
+// Introduced in chapter 04.
 #pragma once
 
 #include "common/maths/vec.hpp"
