@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "common/placement.hpp"
 #include "common/scene.hpp"
 
 namespace raystep {
@@ -27,15 +28,11 @@ inline Scene bench_scene()
         m.reflectivity = reflectivity;
         return m;
     };
-    constexpr double R = 5000.0, cx = 0.0, cy = 5150.0, cz = 300.0;
-    scene.add_sphere({{float(cx), float(cy), float(cz)}, float(R)},
-                     material({0.55f, 0.55f, 0.50f}, 0.3f));
-    // The top of the ground sphere above (x, z), y pointing down; a sphere of radius r rests
-    // on it with its centre r above that point (computed in double, then rounded once).
+    const Sphere ground{{0.0f, 5150.0f, 300.0f}, 5000.0f};
+    scene.add_sphere(ground, material({0.55f, 0.55f, 0.50f}, 0.3f));
+    // A sphere of radius r resting on the ground above (x, z) (common/placement.hpp).
     auto resting = [&](double x, double z, double r, vec3 colour, float reflectivity) {
-        const double top = cy - std::sqrt(R * R - (x - cx) * (x - cx) - (z - cz) * (z - cz));
-        scene.add_sphere({{float(x), float(top - r), float(z)}, float(r)},
-                         material(colour, reflectivity));
+        scene.add_sphere({resting_centre(ground, x, z, r), float(r)}, material(colour, reflectivity));
     };
     resting(0.0, 100.0, 150.0, {0.9f, 0.2f, 0.2f}, 0.5f);
     resting(-330.0, 0.0, 100.0, {0.2f, 0.8f, 0.3f}, 0.3f);

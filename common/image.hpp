@@ -48,6 +48,9 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
     const std::vector<std::uint8_t>& bytes() const { return rgb_; }
+    // Row y's bytes, RGB RGB ..., for a renderer that writes whole runs of pixels at once
+    // (chapter 08): the caller keeps within the row and writes only bytes, so no NaN can land.
+    std::uint8_t* row(int y) { return &rgb_[offset(0, y)]; }
 
 private:
     std::size_t offset(int x, int y) const

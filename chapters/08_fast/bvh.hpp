@@ -1,6 +1,6 @@
 // A bounding volume hierarchy over spheres: a binary tree of axis-aligned boxes, built by
 // splitting the spheres at the median of their centres along the box's longest axis, with at
-// most kLeafSize spheres per leaf. Chapter 08 uses it above a measured crossover (fast.hpp).
+// most kLeafSize spheres per leaf. Chapter 08 uses it above a measured crossover (renderer.hpp).
 #pragma once
 
 #include <algorithm>
@@ -25,14 +25,12 @@ struct Bvh {
     static constexpr int kLeafSize = 4;
     std::vector<BvhNode> nodes;  // nodes[0] is the root
     std::vector<int> order;      // sphere indices, each leaf's a contiguous range
-    int depth = 0;
 };
 
 namespace detail {
 
-inline int build_node(Bvh& bvh, const std::vector<Sphere>& spheres, int first, int count, int level)
+inline int build_node(Bvh& bvh, const std::vector<Sphere>& spheres, int first, int count)
 {
-    bvh.depth = std::max(bvh.depth, level + 1);
     const int index = static_cast<int>(bvh.nodes.size());
     bvh.nodes.push_back({});
     vec3 lo(INFINITY), hi(-INFINITY), clo(INFINITY), chi(-INFINITY);
@@ -60,8 +58,8 @@ inline int build_node(Bvh& bvh, const std::vector<Sphere>& spheres, int first, i
         });
         node.axis = axis;
         node.count = 0;
-        build_node(bvh, spheres, first, count / 2, level + 1);  // lands at index + 1
-        node.first = build_node(bvh, spheres, first + count / 2, count - count / 2, level + 1);
+        build_node(bvh, spheres, first, count / 2);  // lands at index + 1
+        node.first = build_node(bvh, spheres, first + count / 2, count - count / 2);
     }
     bvh.nodes[static_cast<std::size_t>(index)] = node;
     return index;
@@ -75,7 +73,7 @@ inline Bvh build_bvh(const std::vector<Sphere>& spheres)
     bvh.order.resize(spheres.size());
     std::iota(bvh.order.begin(), bvh.order.end(), 0);
     bvh.nodes.reserve(2 * spheres.size() / Bvh::kLeafSize + 2);
-    if (!spheres.empty()) detail::build_node(bvh, spheres, 0, static_cast<int>(spheres.size()), 0);
+    if (!spheres.empty()) detail::build_node(bvh, spheres, 0, static_cast<int>(spheres.size()));
     return bvh;
 }
 

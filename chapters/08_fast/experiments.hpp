@@ -1,9 +1,9 @@
 // The two measurements docs/08-fast.md is built on, as functions 08_fast runs on request:
-//   steps:     the renderer with one optimisation more per row, from chapter 07's renderer to
-//              the final kernel, interleaved rounds, each image compared with the scalar one;
+//   steps:     the renderer with one trick more per row, from chapter 07's renderer to the
+//              final kernel, interleaved rounds, each image compared with chapter 07's;
 //   crossover: brute force against the BVH on random scenes of growing size, to place the
-//              switch (fast.hpp, kBvhCrossover).
-// Times are printed with "~" (measured); everything else is deterministic.
+//              switch (kernel.hpp, kBvhCrossover).
+// Times are printed after a "~" (measured); everything else is deterministic.
 #pragma once
 
 #include <algorithm>
@@ -14,8 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "chapters/08_fast/fast.hpp"
-#include "chapters/08_fast/chapter07.hpp"
+#include "chapters/07_reflections/reflections.hpp"
+#include "chapters/08_fast/renderer.hpp"
+#include "chapters/08_fast/scenes.hpp"
+#include "common/progress.hpp"
 #include "common/report.hpp"
 #include "common/timing.hpp"
 
@@ -26,7 +28,7 @@ struct Step {
     std::function<void(Image&, Counters&)> render;
     std::vector<double> times;
     std::size_t differs = 0;  // pixels that differ from the first row's image
-    int worst = 0;
+    int worst = 0;            // the largest difference there, in levels
 };
 
 inline std::string cell(const std::string& s, std::size_t width, bool left = false)
@@ -50,66 +52,72 @@ inline void compare_images(const Image& a, const Image& b, std::size_t& differs,
     const auto& y = b.bytes();
     for (std::size_t p = 0; p < x.size(); p += 3) {
         int w = 0;
-        for (int k = 0; k < 3; ++k) w = std::max(w, std::abs(int(x[p + k]) - int(y[p + k])));
+        for (std::size_t k = 0; k < 3; ++k) w = std::max(w, std::abs(int(x[p + k]) - int(y[p + k])));
         differs += w > 0 ? 1 : 0;
         worst = std::max(worst, w);
     }
 }
 
 // Renders every step once (warm-up), then `rounds` rounds of one frame per step.
-inline void time_steps(std::vector<Step>& steps, int width, int height, int rounds)
+inline void time_steps(std::vector<Step>& steps, int width, int height, int rounds, Progress& progress)
 {
     std::vector<Image> images(steps.size(), Image(width, height));
-    for (std::size_t i = 0; i < steps.size(); ++i) {
-        Counters c;
-        steps[i].render(images[i], c);
-    }
-    for (int r = 0; r < rounds; ++r)
+    for (int r = -1; r < rounds; ++r)
         for (std::size_t i = 0; i < steps.size(); ++i) {
             Counters c;
             Stopwatch watch;
             steps[i].render(images[i], c);
-            steps[i].times.push_back(watch.elapsed_ms());
+            if (r >= 0) steps[i].times.push_back(watch.elapsed_ms());
+            progress.advance();
         }
     for (std::size_t i = 0; i < steps.size(); ++i)
         compare_images(images[0], images[i], steps[i].differs, steps[i].worst);
 }
 
 //! region steps
-// One optimisation more per row; every row draws the same picture.
-inline std::vector<Step> make_steps(const SphereScene& scene, const Camera& camera,
+// One trick more per row. The exact ones keep chapter 07's image; the shortcuts may move a
+// pixel by a level, and the table shows how many do.
+inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Camera& camera,
                                     const DirectionTable& table,
                                     std::vector<std::unique_ptr<fast::Renderer>>& keep)
 {
     std::vector<Step> steps;
-    const bool scalar_affordable = scene.spheres.size() <= 600;
-    if (scalar_affordable) {
-        auto ch07 = std::make_shared<Chapter07Renderer>(scene);
+    if (scene.spheres.size() <= 600) {  // chapter 07's renderer is affordable
+        TraceSettings trace;
+        trace.max_depth = max_depth;
         steps.push_back({"chapter 07's renderer: one ray at a time",
-                         [ch07, &camera, &table](Image& im, Counters& c) { ch07->render(camera, table, im, c); },
-                         {}, 0, 0});
+                         [&scene, &camera, &table, trace](Image& im, Counters& c) {
+                             render_frame(scene, camera, table, trace, im, c);
+                         }, {}, 0, 0});
     }
-    auto add = [&](std::string what, fast::Settings s) {
+    auto add = [&](std::string what, const fast::Settings& s) {
         keep.push_back(std::make_unique<fast::Renderer>(scene, camera, s));
         const fast::Renderer* r = keep.back().get();
         steps.push_back({std::move(what), [r](Image& im, Counters& c) { r->render(im, c); }, {}, 0, 0});
     };
-    fast::Settings s;
+    fast::Settings s = fast::Settings::exact();
+    s.max_depth = max_depth;
     s.threads = 1;
-    s.simd_shading = false;
-    s.skip_sqrt = false;
-    s.direction_table = false;
     s.accel = fast::Accel::brute;
-    add("+ 16 rays per packet, SoA spheres, SIMD hit search", s);
+    s.skip_sqrt = s.direction_table = s.eye_terms = s.packed_pixels = false;
+    add("+ 16 rays a packet, SoA spheres, SIMD hits and shading", s);
     s.skip_sqrt = true;
-    add("+ skip division and sqrt when no lane can hit", s);
+    add("+ no sqrt or division where no lane can hit", s);
     s.direction_table = true;
     add("+ primary directions from the table", s);
-    s.simd_shading = true;
-    add("+ shading in SIMD too (pow stays per lane)", s);
-    if (fast::choose_kernel(scene).bvh) {
+    s.eye_terms = true;
+    add("+ eye - centre terms once per sphere", s);
+    s.packed_pixels = true;
+    add("+ 16 pixels' bytes written at once", s);
+    s.divide_once = true;
+    add("+ 1/(d.d) once per ray, not divisions per sphere", s);
+    s.shading.whole_power = true;
+    add("+ x^shininess by squaring, not std::pow", s);
+    s.shading.rsqrt = true;
+    add("+ rsqrt and a Newton step, not sqrt and divisions", s);
+    if (fast::choose_kernel(scene, fast::Settings{}).bvh) {
         s.accel = fast::Accel::automatic;
-        add("+ BVH (the scene has more than " + std::to_string(fast::kBvhCrossover) + " spheres)", s);
+        add("+ BVH (more than " + std::to_string(fast::kBvhCrossover) + " spheres)", s);
     }
     s.threads = 2;
     add("+ 2 threads", s);
@@ -121,28 +129,29 @@ inline std::vector<Step> make_steps(const SphereScene& scene, const Camera& came
 // width must not move anything docsync compares: only the numbers after a "~" are masked).
 inline void print_steps(const std::vector<Step>& steps, std::ostream& out)
 {
-    out << cell("step", 55, true) << cell("px != first", 12)
+    out << cell("step", 54, true) << cell("px != first", 12) << cell("levels", 7)
         << "   median, best, x previous row, x first row\n";
     double previous = 0.0, first = 0.0;
     for (std::size_t i = 0; i < steps.size(); ++i) {
         const double med = median(steps[i].times);
         const double best = *std::min_element(steps[i].times.begin(), steps[i].times.end());
         if (i == 0) first = previous = med;
-        out << cell(steps[i].what, 55, true) << cell(std::to_string(steps[i].differs), 12)
-            << "   ~" << fixed(med, 2) << " ms, ~" << fixed(best, 2) << " ms, x ~"
-            << fixed(previous / med, 2) << ", x ~" << fixed(first / med, 2) << "\n";
+        out << cell(steps[i].what, 54, true) << cell(std::to_string(steps[i].differs), 12)
+            << cell(std::to_string(steps[i].worst), 7) << "   ~" << fixed(med, 2) << " ms, ~"
+            << fixed(best, 2) << " ms, x ~" << fixed(previous / med, 2) << ", x ~"
+            << fixed(first / med, 2) << "\n";
         previous = med;
     }
 }
 
 // Brute force and the BVH, 1 thread, on random scenes of `counts` spheres (plus the ground).
 inline void crossover(const Camera& camera, const std::vector<int>& counts, int rounds,
-                      std::ostream& out)
+                      Progress& progress, std::ostream& out)
 {
     out << cell("spheres", 9) << cell("tests brute", 14) << cell("tests BVH", 12)
         << "   brute ms, BVH ms, brute / BVH\n";
     for (int n : counts) {
-        const SphereScene scene = random_scene(n);
+        const Scene scene = random_scene(n);
         fast::Settings s;
         s.threads = 1;
         s.accel = fast::Accel::brute;
@@ -162,7 +171,9 @@ inline void crossover(const Camera& camera, const std::vector<int>& counts, int 
             Stopwatch w2;
             bvh.render(image, c);
             tv.push_back(w2.elapsed_ms());
+            progress.advance();
         }
+        progress.clear();  // the row starts on a clean line
         out << cell(std::to_string(scene.spheres.size()), 9)
             << cell(Report::grouped(cb.intersection_tests), 14)
             << cell(Report::grouped(cv.intersection_tests), 12) << "   ~" << fixed(median(tb), 2)

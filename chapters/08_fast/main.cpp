@@ -1,11 +1,11 @@
-// Chapter 08: the fast renderer. Spheres, point lights and mirrors, 16 rays at a time in SIMD
-// over every core, with the kernel chosen from the scene; `--renderer scalar` runs the scalar
-// renderer of chapter 07 instead.
+// Chapter 08: the fast renderer. Spheres, planes, point lights and mirrors, 16 rays at a time
+// in SIMD over every core, with the kernel chosen from the scene and settings;
+// `--renderer scalar` runs chapter 07's renderer instead, `--exact` drops every shortcut.
 #include <sys/resource.h>
 
 #include "chapters/08_fast/experiments.hpp"
-#include "chapters/08_fast/fast.hpp"
-#include "chapters/08_fast/chapter07.hpp"
+#include "chapters/08_fast/renderer.hpp"
+#include "chapters/08_fast/scenes.hpp"
 #include "common/cli.hpp"
 #include "common/program.hpp"
 #include "common/publish.hpp"
@@ -43,7 +43,7 @@ int run(int argc, char** argv)
     int threads = 0;
     bool sqrt_always = false;
     bool no_table = false;
-    bool scalar_shading = false;
+    bool exact = false;
     bool steps = false;
     bool crossover = false;
     cli.add_string("--scene", &scene_name, "NAME", "chapter07 (default: 07_reflections' gallery), bench, random50, random500, random5000",
@@ -57,24 +57,24 @@ int run(int argc, char** argv)
                    "fast (default) or scalar (chapter 07's renderer, one ray at a time)", {"fast", "scalar"});
     cli.add_switch("--sqrt-always", &sqrt_always, "do not skip the square root when no lane hits");
     cli.add_switch("--no-table", &no_table, "normalize each primary direction instead of the table");
-    cli.add_switch("--scalar-shading", &scalar_shading, "shade lane by lane with the scalar code");
+    cli.add_switch("--exact", &exact, "no shortcuts: chapter 07's image, bit for bit");
     cli.add_switch("--steps", &steps,
                    "time each optimisation step (--frames rounds) and print the table; no image");
     cli.add_switch("--crossover", &crossover,
                    "time brute force against the BVH on random scenes (--frames rounds); no image");
     if (!cli.parse(argc, argv, options)) return 0;
 
-    const SphereScene scene = scene_by_name(scene_name);
+    const Scene scene = scene_by_name(scene_name);
     validate(scene);
     const Camera camera{.width = options.width, .height = options.height};
 
-    fast::Settings settings;
+    fast::Settings settings = exact ? fast::Settings::exact() : fast::Settings{};
+    settings.max_depth = kBenchMaxDepth;
     settings.threads = threads;
     settings.accel = accel == "bvh" ? fast::Accel::bvh
                                     : (accel == "brute" ? fast::Accel::brute : fast::Accel::automatic);
     settings.skip_sqrt = !sqrt_always;
     settings.direction_table = !no_table;
-    settings.simd_shading = !scalar_shading;
 
     if (steps || crossover) {
         std::cout << RAYSTEP_CHAPTER << ": " << (steps ? "steps, scene " + scene_name : std::string("crossover"))
@@ -83,11 +83,18 @@ int run(int argc, char** argv)
         if (steps) {
             const DirectionTable table(camera);
             std::vector<std::unique_ptr<fast::Renderer>> keep;
-            std::vector<experiments::Step> list = experiments::make_steps(scene, camera, table, keep);
-            experiments::time_steps(list, camera.width, camera.height, options.frames);
+            std::vector<experiments::Step> list =
+                experiments::make_steps(scene, settings.max_depth, camera, table, keep);
+            Progress progress(RAYSTEP_CHAPTER, "frame", list.size() * static_cast<std::size_t>(options.frames + 1),
+                              options.quiet);
+            experiments::time_steps(list, camera.width, camera.height, options.frames, progress);
+            progress.clear();
             experiments::print_steps(list, std::cout);
         } else {
-            experiments::crossover(camera, {4, 8, 16, 24, 32, 48, 64, 96, 128}, options.frames, std::cout);
+            const std::vector<int> counts{4, 8, 16, 24, 32, 48, 64, 96, 128};
+            Progress progress(RAYSTEP_CHAPTER, "frame pair", counts.size() * static_cast<std::size_t>(options.frames),
+                              options.quiet);
+            experiments::crossover(camera, counts, options.frames, progress, std::cout);
         }
         return 0;
     }
@@ -99,18 +106,18 @@ int run(int argc, char** argv)
     double cpu_before = 0.0;
     if (renderer == "scalar") {
         const DirectionTable table(camera);
-        const Chapter07Renderer chapter07(scene);
+        TraceSettings trace;
+        trace.max_depth = settings.max_depth;
         what = "chapter 07's renderer, 1 thread";
         cpu_before = cpu_ms();
         timing = time_runs(options.frames, [&] {
             counters = Counters{};
-            chapter07.render(camera, table, image, counters);
+            render_frame(scene, camera, table, trace, image, counters);
         });
     } else {
         const fast::Renderer fast_renderer(scene, camera, settings);
-        what = fast_renderer.kernel().describe() + ", " +
-               std::to_string(threads > 0 ? threads : fast::Renderer::default_threads()) +
-               " thread(s)";
+        what = describe(fast_renderer.kernel()) + (exact ? ", exact" : "") + ", " +
+               std::to_string(threads > 0 ? threads : fast::Renderer::default_threads()) + " thread(s)";
         cpu_before = cpu_ms();
         timing = time_runs(options.frames, [&] {
             counters = Counters{};

@@ -14,6 +14,10 @@
 #include <immintrin.h>
 #endif
 
+// Every function on the packet path is inlined into the kernel that calls it: a call would pass
+// its 64-byte values through memory.
+#define RAYSTEP_HOT [[gnu::always_inline]] inline
+
 namespace raystep::simd {
 
 //! region types
@@ -147,7 +151,6 @@ inline floatv copysign(floatv magnitude, floatv sign)
     return from_bits((bits(magnitude) & ~sign_bit) | (bits(sign) & sign_bit));
 }
 
-// Finite (not NaN, not infinite): exponent bits not all ones.
 // Lanes holding NaN, the one value that is not equal to itself.
 inline maskv is_nan(floatv v)
 {
@@ -158,6 +161,34 @@ inline maskv is_finite(floatv v)
 {
     const maskv exponent = splat_mask(0x7f800000);
     return (bits(v) & exponent) != exponent;
+}
+
+// 1 / sqrt(v) to about float precision without a division or a square root: the hardware's
+// estimate (relative error below 2^-14) and one Newton step y (3 - v y^2) / 2, which squares
+// the error. It is not the correctly rounded value, so an image using it may differ from
+// chapter 07's by a level here and there (docs/08-fast.md counts the pixels).
+inline floatv rsqrt(floatv v)
+{
+#if defined(__AVX512F__)
+    const floatv y = reinterpret_cast<floatv>(_mm512_maskz_rsqrt14_ps(0xFFFF, reinterpret_cast<__m512>(v)));
+    return y * (1.5f - (0.5f * v) * (y * y));
+#else
+    return 1.0f / sqrt(v);
+#endif
+}
+
+// x^n for a whole number n >= 0 per lane, by squaring: x^32 is five multiplies where std::pow
+// works through a logarithm and an exponential. Its rounding differs from std::pow's by a few
+// units in the last place.
+inline floatv pow_whole(floatv x, maskv n)
+{
+    floatv result = splat(1.0f);
+    while (any(n != 0)) {
+        result = select((n & 1) != 0, result * x, result);
+        x = x * x;
+        n = n >> 1;
+    }
+    return result;
 }
 
 // std::min / std::max exactly: min(a, b) = b < a ? b : a, max(a, b) = a < b ? b : a.

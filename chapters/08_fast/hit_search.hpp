@@ -1,0 +1,194 @@
+// The hit search for packets: the closest hit of each ray, and whether anything blocks a
+// shadow ray, over the scene's spheres (structure of arrays: one array per coordinate, so a
+// sphere's fields are one broadcast each) and planes; by brute force or through a BVH.
+// Counted as chapter 07 counts: a closest-hit query tests every object (or every object in the
+// boxes it enters) and counts a hit when it finds one; a shadow query stops at its first
+// blocker, and a blocked shadow ray counts as a hit.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <vector>
+
+#include "chapters/08_fast/bvh.hpp"
+#include "chapters/08_fast/packet.hpp"
+#include "common/counters.hpp"
+#include "common/scene.hpp"
+
+namespace raystep::fast {
+
+inline std::uint64_t lanes_in(maskv m) { return static_cast<std::uint64_t>(std::popcount(simd::movemask(m))); }
+
+// One thread's (or one renderer's) counts added to a total.
+inline void add_counts(Counters& total, const Counters& part)
+{
+    total.primary_rays += part.primary_rays;
+    total.shadow_rays += part.shadow_rays;
+    total.reflection_rays += part.reflection_rays;
+    total.intersection_tests += part.intersection_tests;
+    total.hits += part.hits;
+}
+
+//! region soa
+struct SphereSoA {
+    std::vector<float> cx, cy, cz, r2;  // centre and squared radius
+    std::vector<float> ex, ey, ez, eff; // the eye minus the centre, and its squared length
+    std::vector<int> index;             // which scene sphere (a BVH stores them in leaf order)
+
+    void push(const Sphere& s, int i, const vec3& eye)
+    {
+        cx.push_back(s.center.x);
+        cy.push_back(s.center.y);
+        cz.push_back(s.center.z);
+        r2.push_back(s.radius * s.radius);
+        const vec3 f = eye - s.center;
+        ex.push_back(f.x);
+        ey.push_back(f.y);
+        ez.push_back(f.z);
+        eff.push_back((f.x * f.x + f.y * f.y) + f.z * f.z);
+        index.push_back(i);
+    }
+    int size() const { return static_cast<int>(cx.size()); }
+};
+//! endregion
+
+class HitSearch {
+public:
+    HitSearch(const Scene& scene, const vec3& eye, bool use_bvh) : planes_(scene.planes)
+    {
+        first_plane_ = static_cast<std::int32_t>(scene.spheres.size());
+        if (use_bvh) {
+            bvh_ = build_bvh(scene.spheres);
+            for (int i : bvh_.order) soa_.push(scene.spheres[static_cast<std::size_t>(i)], i, eye);
+        } else {
+            for (std::size_t i = 0; i < scene.spheres.size(); ++i)
+                soa_.push(scene.spheres[i], static_cast<int>(i), eye);
+        }
+    }
+
+    // Where a test of sphere k starts: from the eye's terms (primary rays) or the rays' origins.
+    Offset offset(const Packet& p, std::size_t k, bool from_eye) const
+    {
+        if (from_eye)
+            return {simd::splat(soa_.ex[k]), simd::splat(soa_.ey[k]), simd::splat(soa_.ez[k]), simd::splat(soa_.eff[k])};
+        return offset_from(p, soa_.cx[k], soa_.cy[k], soa_.cz[k]);
+    }
+
+    // The closest hit of each live lane: t and the object (chapter 07's numbering: spheres,
+    // then planes; -1: none).
+    //! region closest_lanes
+    template <bool kBvh, bool kSkip, bool kDivideOnce>
+    void closest(const Packet& p, maskv live, bool from_eye, floatv& best_t, maskv& best_i,
+                 Counters& c) const
+    {
+        best_t = simd::splat(INFINITY);
+        best_i = simd::splat_mask(-1);
+        if constexpr (!kBvh) {
+            c.intersection_tests += lanes_in(live) * static_cast<std::uint64_t>(soa_.size());
+            for (int i = 0; i < soa_.size(); ++i) {
+                const std::size_t k = static_cast<std::size_t>(i);
+                const LaneHits h = intersect_lanes<kSkip, kDivideOnce>(p, offset(p, k, from_eye), soa_.r2[k], live);
+                const maskv better = h.hit & (h.t < best_t);  // the first of equal hits stays
+                best_t = simd::select(better, h.t, best_t);
+                best_i = simd::select(better, simd::splat_mask(i), best_i);
+            }
+        } else {
+            traverse<kDivideOnce>(p, live, from_eye, best_t, c, [&](std::size_t k, const LaneHits& h) {
+                // The lowest scene index wins a tie, as in index order: the BVH's image is the
+                // brute force's, bit for bit.
+                const maskv idx = simd::splat_mask(soa_.index[k]);
+                const maskv better = h.hit & ((h.t < best_t) | ((h.t == best_t) & (idx < best_i)));
+                best_t = simd::select(better, h.t, best_t);
+                best_i = simd::select(better, idx, best_i);
+                return true;
+            });
+        }
+        for (std::size_t j = 0; j < planes_.size(); ++j) {
+            c.intersection_tests += lanes_in(live);
+            const LaneHits h = intersect_plane_lanes(p, planes_[j], live);
+            const maskv better = h.hit & (h.t < best_t);  // a tie keeps the sphere
+            best_t = simd::select(better, h.t, best_t);
+            best_i = simd::select(better, simd::splat_mask(first_plane_ + static_cast<std::int32_t>(j)), best_i);
+        }
+        c.hits += lanes_in(live & (best_i >= 0));
+    }
+    //! endregion
+
+    // Which live lanes have an object between their origin and `distance`.
+    template <bool kBvh, bool kSkip, bool kDivideOnce>
+    maskv occluded(const Packet& p, maskv live, floatv distance, Counters& c) const
+    {
+        maskv blocked = simd::splat_mask(0);
+        if constexpr (!kBvh) {
+            for (int i = 0; i < soa_.size(); ++i) {
+                const maskv open = live & ~blocked;
+                if (!simd::any(open)) break;
+                c.intersection_tests += lanes_in(open);
+                const std::size_t k = static_cast<std::size_t>(i);
+                const LaneHits h = intersect_lanes<kSkip, kDivideOnce>(p, offset(p, k, false), soa_.r2[k], open);
+                blocked |= h.hit & (h.t < distance);
+            }
+        } else {
+            floatv t_max = distance;
+            traverse<kDivideOnce>(p, live, false, t_max, c, [&](std::size_t, const LaneHits& h) {
+                blocked |= h.hit & (h.t < distance);
+                t_max = simd::select(blocked, simd::splat(-1.0f), t_max);  // done lanes enter no box
+                return simd::any(live & ~blocked);
+            });
+        }
+        for (const Plane& plane : planes_) {
+            const maskv open = live & ~blocked;
+            if (!simd::any(open)) break;
+            c.intersection_tests += lanes_in(open);
+            const LaneHits h = intersect_plane_lanes(p, plane, open);
+            blocked |= h.hit & (h.t < distance);
+        }
+        blocked &= live;
+        c.hits += lanes_in(blocked);
+        return blocked;
+    }
+
+private:
+    // Depth-first through the BVH, nearer child first (by the first live lane's direction),
+    // skipping every box no live lane enters before its current t_max. `leaf` gets each
+    // tested sphere's lanes and returns false to stop.
+    template <bool kDivideOnce, typename Leaf>
+    void traverse(const Packet& p, maskv live, bool from_eye, floatv& t_max, Counters& c, Leaf&& leaf) const
+    {
+        int stack[64];
+        int top = 0;
+        stack[top++] = 0;
+        const int lane = std::countr_zero(simd::movemask(live));
+        const float dir[3] = {p.dx[lane], p.dy[lane], p.dz[lane]};
+        while (top > 0) {
+            const BvhNode& n = bvh_.nodes[static_cast<std::size_t>(stack[--top])];
+            const maskv in = enters_box(p, n, t_max, live);
+            if (!simd::any(in)) continue;
+            if (n.count > 0) {
+                c.intersection_tests += lanes_in(in) * static_cast<std::uint64_t>(n.count);
+                for (int i = n.first; i < n.first + n.count; ++i) {
+                    const std::size_t k = static_cast<std::size_t>(i);
+                    if (!leaf(k, intersect_lanes<true, kDivideOnce>(p, offset(p, k, from_eye), soa_.r2[k], in)))
+                        return;
+                }
+                continue;
+            }
+            const int self = static_cast<int>(&n - bvh_.nodes.data());
+            const int left = self + 1, right = n.first;
+            if (dir[n.axis] >= 0.0f) {  // left holds the smaller coordinates: visit it first
+                stack[top++] = right;
+                stack[top++] = left;
+            } else {
+                stack[top++] = left;
+                stack[top++] = right;
+            }
+        }
+    }
+
+    SphereSoA soa_;
+    Bvh bvh_;
+    std::vector<Plane> planes_;
+    std::int32_t first_plane_ = 0;
+};
+
+}  // namespace raystep::fast

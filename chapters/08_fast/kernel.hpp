@@ -1,0 +1,71 @@
+// What chapter 08 may leave out or shorten, chosen once per frame: the render settings a
+// caller picks, and the kernel they and the scene select.
+#pragma once
+
+#include <string>
+
+#include "chapters/08_fast/shade.hpp"
+#include "common/scene.hpp"
+
+namespace raystep::fast {
+
+// Measured with `08_fast --crossover` (docs/08-fast.md, "Brute force or a BVH"): above this
+// many spheres the BVH is used.
+inline constexpr int kBvhCrossover = 20;
+
+enum class Accel { automatic, brute, bvh };
+
+struct Settings {
+    int max_depth = 4;            // reflection rays after the primary ray, at most
+    int threads = 0;              // 0: every core
+    bool pin = false;             // pin thread i to CPU i (the bench does)
+    Accel accel = Accel::automatic;
+    // Exact tricks: the image stays chapter 07's, bit for bit.
+    bool skip_sqrt = true;        // no square root or division for a sphere no lane can hit
+    bool direction_table = true;  // primary directions read, not computed
+    bool eye_terms = true;        // primary rays: each sphere's eye - centre terms computed once
+    bool packed_pixels = true;    // 16 pixels' bytes written at once, not one Image::set each
+    // Shortcuts: a pixel here and there may differ from chapter 07's by a level.
+    bool divide_once = true;      // multiply by 1/(d.d) per ray rather than divide per sphere
+    ShadingShortcuts shading;
+
+    // Every shortcut off: chapter 07's image, bit for bit.
+    static Settings exact()
+    {
+        Settings s;
+        s.divide_once = false;
+        s.shading.whole_power = false;
+        s.shading.rsqrt = false;
+        return s;
+    }
+};
+
+// The choices that change the kernel's code: each is a template parameter of the renderer, so
+// the inner loops test none of them.
+struct Kernel {
+    bool bvh = false;
+    bool skip_sqrt = true;
+    bool divide_once = true;
+};
+
+//! region choose_kernel
+inline Kernel choose_kernel(const Scene& scene, const Settings& settings)
+{
+    Kernel k;
+    k.bvh = settings.accel == Accel::bvh ||
+            (settings.accel == Accel::automatic && static_cast<int>(scene.spheres.size()) > kBvhCrossover);
+    k.skip_sqrt = settings.skip_sqrt;
+    k.divide_once = settings.divide_once;
+    return k;
+}
+//! endregion
+
+inline std::string describe(const Kernel& k)
+{
+    std::string s = k.bvh ? "BVH" : "brute force";
+    if (!k.skip_sqrt) s += ", sqrt always";
+    if (!k.divide_once) s += ", exact divisions";
+    return s;
+}
+
+}  // namespace raystep::fast

@@ -1,0 +1,71 @@
+// Sixteen 3-vectors, one floatv per coordinate, and the few vector operations the packet
+// renderer needs, each in GLM's own order (glm::dot is (x + y) + z, normalize is
+// v * (1 / sqrt(v.v)), reflect is i - n (n.i) 2), so an exact lane gets the bits the scalar
+// code of chapters 06 and 07 gets.
+#pragma once
+
+#include <cmath>
+
+#include "chapters/08_fast/simd.hpp"
+#include "common/vec.hpp"
+
+namespace raystep::fast {
+
+using simd::floatv;
+using simd::kLanes;
+using simd::maskv;
+
+struct V3 {
+    floatv x, y, z;
+};
+inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator*(const V3& a, const V3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+inline V3 operator*(const V3& a, floatv k) { return {a.x * k, a.y * k, a.z * k}; }
+inline V3 operator*(floatv k, const V3& a) { return {k * a.x, k * a.y, k * a.z}; }
+inline V3 operator-(const V3& a) { return {-a.x, -a.y, -a.z}; }
+inline floatv dot(const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
+inline V3 splat(const vec3& v) { return {simd::splat(v.x), simd::splat(v.y), simd::splat(v.z)}; }
+inline V3 select(maskv m, const V3& a, const V3& b)
+{
+    return {simd::select(m, a.x, b.x), simd::select(m, a.y, b.y), simd::select(m, a.z, b.z)};
+}
+inline floatv abs(floatv v) { return simd::from_bits(simd::bits(v) & simd::splat_mask(0x7fffffff)); }
+inline V3 abs(const V3& v) { return {abs(v.x), abs(v.y), abs(v.z)}; }
+
+inline V3 normalize(const V3& v) { return v * (1.0f / simd::sqrt(dot(v, v))); }
+inline V3 reflect(const V3& i, const V3& n) { return i - n * dot(n, i) * simd::splat(2.0f); }
+
+// common/ray_offset.hpp's next_float_up and next_float_down, lane by lane.
+RAYSTEP_HOT floatv next_float_up(floatv v)
+{
+    const floatv v0 = simd::select(v == 0.0f, simd::splat(0.0f), v);
+    const maskv b = simd::bits(v0);
+    const floatv up = simd::from_bits(simd::select(v0 >= 0.0f, simd::add_to_bits(b, 1), simd::add_to_bits(b, -1)));
+    return simd::select(v == INFINITY, v, up);
+}
+RAYSTEP_HOT floatv next_float_down(floatv v)
+{
+    const floatv v0 = simd::select(v == 0.0f, simd::splat(-0.0f), v);
+    const maskv b = simd::bits(v0);
+    const floatv down = simd::from_bits(simd::select(v0 <= 0.0f, simd::add_to_bits(b, 1), simd::add_to_bits(b, -1)));
+    return simd::select(v == -INFINITY, v, down);
+}
+
+// common/ray_offset.hpp's offset_ray_origin for 16 lanes: the point p (within `error` of the
+// surface) pushed along the normal n to the side the direction w leaves by, then one float
+// step further in each coordinate the push moved.
+RAYSTEP_HOT V3 offset_origin(const V3& p, const V3& error, const V3& n, const V3& w)
+{
+    const floatv d = dot(abs(n), error);
+    V3 offset = d * n;
+    offset = select(dot(w, n) < 0.0f, -offset, offset);
+    const V3 o = p + offset;
+    auto step = [](floatv coordinate, floatv off) {
+        return simd::select(off > 0.0f, next_float_up(coordinate),
+                            simd::select(off < 0.0f, next_float_down(coordinate), coordinate));
+    };
+    return {step(o.x, offset.x), step(o.y, offset.y), step(o.z, offset.z)};
+}
+
+}  // namespace raystep::fast

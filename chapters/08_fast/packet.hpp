@@ -1,0 +1,110 @@
+// Sixteen rays in one value each (a packet), and the tests that intersect all sixteen with one
+// object at once: a sphere (common/sphere_robust.hpp's robust test), a plane
+// (common/plane_intersect.hpp) and a BVH node's box (the slab test).
+#pragma once
+
+#include <cmath>
+
+#include "chapters/08_fast/bvh.hpp"
+#include "chapters/08_fast/lanes3.hpp"
+#include "common/plane.hpp"
+
+namespace raystep::fast {
+
+struct Packet {
+    floatv ox, oy, oz, dx, dy, dz;
+    floatv a;           // d.d, per ray
+    floatv inv_a;       // 1 / a: one division per ray, where the exact test divides per sphere
+    maskv valid;        // the ray has a usable direction (the robust test's first check)
+    floatv ix, iy, iz;  // 1/d, with zero components nudged (box tests only)
+
+    // d.d and the validity test always; the inverse directions only for a BVH's boxes.
+    template <bool kBoxes>
+    void finish()
+    {
+        a = (dx * dx + dy * dy) + dz * dz;  // glm::dot's order, so the bits match
+        valid = (a > 0.0f) & simd::is_finite(a);
+        inv_a = 1.0f / a;
+        if constexpr (kBoxes) {
+            const floatv tiny = simd::splat(1e-30f);
+            ix = 1.0f / simd::select(dx == 0.0f, tiny, dx);
+            iy = 1.0f / simd::select(dy == 0.0f, tiny, dy);
+            iz = 1.0f / simd::select(dz == 0.0f, tiny, dz);
+        }
+    }
+};
+
+struct LaneHits {
+    maskv hit;
+    floatv t;
+};
+
+// A ray origin minus a sphere's centre, per lane, and its squared length: the part of the
+// sphere test that depends only on where the rays start. Primary rays all start at the eye,
+// so for them it is computed once per sphere and frame (SphereSoA::from_eye).
+struct Offset {
+    floatv x, y, z, ff;
+};
+
+inline Offset offset_from(const Packet& p, float cx, float cy, float cz)
+{
+    const floatv x = p.ox - cx, y = p.oy - cy, z = p.oz - cz;
+    return {x, y, z, (x * x + y * y) + z * z};
+}
+
+// The robust intersection (common/sphere_robust.hpp) for 16 rays and one sphere of squared
+// radius r2. Exact (kDivideOnce false): the same operations in the same order, so each lane's
+// t has the scalar function's bits. kDivideOnce multiplies by the packet's 1/a instead of
+// dividing by a twice per sphere: t within a rounding or two of the exact one.
+// kSkip: when no lane can hit, stop before the square root and the divisions.
+//! region intersect_lanes
+template <bool kSkip, bool kDivideOnce>
+RAYSTEP_HOT LaneHits intersect_lanes(const Packet& p, const Offset& f, float r2, maskv live)
+{
+    if constexpr (kSkip && !kDivideOnce) {
+        // Before the division b/a, a cheap conservative look: the ray's squared distance from
+        // the centre, |f x d|^2 / a, against r^2 with a margin far above both forms' rounding.
+        const floatv ux = f.y * p.dz - f.z * p.dy, uy = f.z * p.dx - f.x * p.dz, uz = f.x * p.dy - f.y * p.dx;
+        const floatv reach = p.a * (r2 + 1e-5f * f.ff);
+        if (!simd::any(live & p.valid & (((ux * ux + uy * uy) + uz * uz) <= reach)))
+            return {simd::splat_mask(0), simd::splat(0.0f)};
+    }
+    const floatv b_half = (f.x * p.dx + f.y * p.dy) + f.z * p.dz;
+    const floatv s = kDivideOnce ? b_half * p.inv_a : b_half / p.a;
+    const floatv px = f.x - s * p.dx, py = f.y - s * p.dy, pz = f.z - s * p.dz;
+    const floatv discriminant = p.a * (r2 - ((px * px + py * py) + pz * pz));
+    const maskv can_hit = live & p.valid & (discriminant >= 0.0f);
+    if (kSkip && !simd::any(can_hit)) return {can_hit, discriminant};  // no lane: no sqrt
+
+    const floatv q = -(b_half + simd::copysign(simd::sqrt(discriminant), b_half));
+    const floatv t0 = (f.ff - r2) / q;
+    const floatv t1 = kDivideOnce ? q * p.inv_a : q / p.a;
+    const floatv t_near = simd::std_min(t0, t1), t_far = simd::std_max(t0, t1);
+    const maskv near_ok = (t_near > 0.0f) & simd::is_finite(t_near);
+    const maskv far_ok = (t_far > 0.0f) & simd::is_finite(t_far);
+    return {can_hit & (q != 0.0f) & (near_ok | far_ok), simd::select(near_ok, t_near, t_far)};
+}
+//! endregion
+
+// common/plane_intersect.hpp's intersect_plane for 16 rays and one plane, in its order.
+inline LaneHits intersect_plane_lanes(const Packet& p, const Plane& plane, maskv live)
+{
+    const floatv denominator = (p.dx * plane.normal.x + p.dy * plane.normal.y) + p.dz * plane.normal.z;
+    const floatv qx = plane.point.x - p.ox, qy = plane.point.y - p.oy, qz = plane.point.z - p.oz;
+    const floatv t = ((qx * plane.normal.x + qy * plane.normal.y) + qz * plane.normal.z) / denominator;
+    return {live & (denominator != 0.0f) & (t > 0.0f) & simd::is_finite(t), t};
+}
+
+// The slab test for a node's box: which live lanes enter it before `t_max`.
+inline maskv enters_box(const Packet& p, const BvhNode& n, floatv t_max, maskv live)
+{
+    const floatv x0 = (n.lo.x - p.ox) * p.ix, x1 = (n.hi.x - p.ox) * p.ix;
+    const floatv y0 = (n.lo.y - p.oy) * p.iy, y1 = (n.hi.y - p.oy) * p.iy;
+    const floatv z0 = (n.lo.z - p.oz) * p.iz, z1 = (n.hi.z - p.oz) * p.iz;
+    using simd::std_max, simd::std_min;
+    const floatv t_in = std_max(std_max(std_min(x0, x1), std_min(y0, y1)), std_min(z0, z1));
+    const floatv t_out = std_min(std_min(std_max(x0, x1), std_max(y0, y1)), std_max(z0, z1));
+    return live & (t_in <= t_out) & (t_out >= 0.0f) & (t_in <= t_max);
+}
+
+}  // namespace raystep::fast

@@ -1,0 +1,51 @@
+// The last step of a packet: 16 linear colours to sRGB bytes, written into the image. The
+// bytes come from common/srgb_table.hpp's table, for 16 lanes at once (a bucket and one
+// comparison per channel), so they are exactly the bytes chapter 07 writes.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "chapters/08_fast/lanes3.hpp"
+#include "common/image.hpp"
+#include "common/srgb_table.hpp"
+
+namespace raystep::fast {
+
+class PixelWriter {
+public:
+    explicit PixelWriter(bool packed) : packed_(packed) {}
+
+    // Lanes 0 .. lanes-1 of `colour` become pixels x0 .. x0+lanes-1 of row y. A NaN lane (a
+    // bug upstream) goes through Image::set, which refuses it.
+    RAYSTEP_HOT void write(int x0, int y, int lanes, const V3& colour, Image& image) const
+    {
+        const bool nan = simd::any(simd::is_nan(colour.x) | simd::is_nan(colour.y) | simd::is_nan(colour.z));
+        if (!packed_ || nan || srgb_.max_span() > 1) {
+            for (int l = 0; l < lanes; ++l)
+                image.set(x0 + l, y, srgb_.display({colour.x[l], colour.y[l], colour.z[l]}));
+            return;
+        }
+        // Each lane's three bytes in the low bytes of one word; the words' first three bytes
+        // laid end to end are the row's RGB bytes.
+        const maskv rgb = bytes(colour.x) | (bytes(colour.y) << 8) | (bytes(colour.z) << 16);
+        std::uint8_t packed[4 * kLanes];
+        for (int l = 0; l < kLanes; ++l) std::memcpy(packed + 3 * l, &rgb[l], 4);
+        std::memcpy(image.row(y) + 3 * x0, packed, static_cast<std::size_t>(3 * lanes));
+    }
+
+private:
+    // SrgbTable::byte for 16 lanes: clamp, bucket, one comparison.
+    RAYSTEP_HOT maskv bytes(floatv v) const
+    {
+        const floatv c = simd::select(v < 0.0f, simd::splat(0.0f), simd::select(v > 1.0f, simd::splat(1.0f), v));
+        const maskv bucket = simd::to_int(c * static_cast<float>(SrgbTable::kBuckets));
+        const maskv k = simd::gather(srgb_.first_table(), bucket);
+        return k - (simd::gather(srgb_.step_table(), k + 1) <= c);  // a true mask is -1
+    }
+
+    bool packed_;
+    SrgbTable srgb_;
+};
+
+}  // namespace raystep::fast

@@ -1,0 +1,218 @@
+// Chapter 08's renderer: packets of 16 pixels of one row, each traced level by level (the
+// primary rays, then the reflection rays of the lanes still going), rows spread over threads,
+// and the kernel's template parameters chosen from the scene and settings once per frame.
+// docs/08-fast.md walks through this file and the ones it includes.
+#pragma once
+
+#include <pthread.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <cstring>
+#include <thread>
+#include <type_traits>
+#include <vector>
+
+#include "chapters/07_reflections/reflections.hpp"
+#include "chapters/08_fast/hit_search.hpp"
+#include "chapters/08_fast/kernel.hpp"
+#include "chapters/08_fast/pixels.hpp"
+#include "chapters/08_fast/shade.hpp"
+#include "common/camera.hpp"
+#include "common/counters.hpp"
+#include "common/image.hpp"
+
+namespace raystep::fast {
+
+// The direction table (common/direction_table.hpp) as structure of arrays, each row padded to
+// a whole number of packets: three loads give a packet its 16 directions.
+struct DirectionTableSoA {
+    int stride = 0;
+    std::vector<float> x, y, z;
+
+    explicit DirectionTableSoA(const Camera& camera) : stride((camera.width + kLanes - 1) / kLanes * kLanes)
+    {
+        const std::size_t n = static_cast<std::size_t>(stride) * static_cast<std::size_t>(camera.height);
+        x.assign(n, 0.0f);
+        y.assign(n, 0.0f);
+        z.assign(n, 1.0f);
+        for (int j = 0; j < camera.height; ++j)
+            for (int i = 0; i < camera.width; ++i) {
+                const vec3 d = camera.direction(i, j);
+                const std::size_t k = static_cast<std::size_t>(j * stride + i);
+                x[k] = d.x;
+                y[k] = d.y;
+                z[k] = d.z;
+            }
+    }
+};
+
+// Calls f(std::true_type{}) or f(std::false_type{}): a run-time flag made a template argument.
+template <typename F>
+void with_flag(bool flag, F&& f)
+{
+    if (flag) f(std::true_type{});
+    else f(std::false_type{});
+}
+
+class Renderer {
+public:
+    Renderer(const Scene& scene, const Camera& camera, Settings settings = {})
+        : scene_(scene), camera_(camera), settings_(settings), kernel_(choose_kernel(scene, settings)),
+          table_(camera), search_(scene_, camera.eye, kernel_.bvh), shader_(scene_, settings.shading),
+          pixels_(settings.packed_pixels)
+    {
+        trace_.max_depth = std::clamp(settings.max_depth, 0, kMaxDepthLimit);
+    }
+    Renderer(const Renderer&) = delete;  // the parts below hold references to scene_
+    Renderer& operator=(const Renderer&) = delete;
+
+    const Kernel& kernel() const { return kernel_; }
+
+    static int default_threads()
+    {
+        const unsigned n = std::thread::hardware_concurrency();
+        return n == 0 ? 1 : static_cast<int>(n);
+    }
+
+    //! region dispatch
+    void render(Image& image, Counters& counters) const
+    {
+        with_flag(kernel_.bvh, [&](auto bvh) {
+            with_flag(kernel_.skip_sqrt, [&](auto skip) {
+                with_flag(kernel_.divide_once, [&](auto once) {
+                    run<decltype(bvh)::value, decltype(skip)::value, decltype(once)::value>(image, counters);
+                });
+            });
+        });
+    }
+    //! endregion
+
+private:
+    static constexpr int kLevels = kMaxDepthLimit + 1;  // the primary ray and every reflection
+
+    template <bool kBvh, bool kSkip, bool kOnce>
+    void run(Image& image, Counters& counters) const
+    {
+        const int threads = settings_.threads > 0 ? settings_.threads : default_threads();
+        std::atomic<int> next_row{0};
+        std::vector<Counters> per_thread(static_cast<std::size_t>(threads));
+        // Rows are handed out one at a time; a pixel's colour depends only on its ray, so the
+        // image is the same whichever thread draws which row.
+        //! region rows
+        auto work = [&](int id) {
+            if (settings_.pin) pin_to_cpu(id);
+            Counters c;  // on this thread's stack: threads never write to one cache line
+            for (int y = next_row.fetch_add(1); y < camera_.height; y = next_row.fetch_add(1))
+                for (int x0 = 0; x0 < camera_.width; x0 += kLanes) trace_packet<kBvh, kSkip, kOnce>(x0, y, image, c);
+            per_thread[static_cast<std::size_t>(id)] = c;
+        };
+        std::vector<std::thread> helpers;  // this thread is worker 0
+        helpers.reserve(static_cast<std::size_t>(threads - 1));
+        for (int i = 1; i < threads; ++i) helpers.emplace_back(work, i);
+        work(0);
+        for (std::thread& t : helpers) t.join();
+        //! endregion
+        for (const Counters& c : per_thread) add_counts(counters, c);
+    }
+
+    static void pin_to_cpu(int id)
+    {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        CPU_SET(static_cast<unsigned>(id % default_threads()), &set);
+        pthread_setaffinity_np(pthread_self(), sizeof set, &set);  // best effort
+    }
+
+    Packet primary_packet(int x0, int y) const
+    {
+        Packet p;
+        if (settings_.direction_table) {
+            const std::size_t at = static_cast<std::size_t>(y * table_.stride + x0);
+            std::memcpy(&p.dx, &table_.x[at], sizeof p.dx);  // padded rows: always 16 entries
+            std::memcpy(&p.dy, &table_.y[at], sizeof p.dy);
+            std::memcpy(&p.dz, &table_.z[at], sizeof p.dz);
+        } else {
+            for (int l = 0; l < kLanes; ++l) {
+                const vec3 d = x0 + l < camera_.width ? camera_.direction(x0 + l, y) : vec3(0, 0, 1);
+                p.dx[l] = d.x;
+                p.dy[l] = d.y;
+                p.dz[l] = d.z;
+            }
+        }
+        p.ox = simd::splat(camera_.eye.x);
+        p.oy = simd::splat(camera_.eye.y);
+        p.oz = simd::splat(camera_.eye.z);
+        return p;
+    }
+
+    // ---- 16 pixels of row y from x0: per level the closest hits, their direct light and the
+    // reflection rays of the lanes that go on; then the colours combined from the deepest level
+    // up, as chapter 07's recursion combines them.
+    //! region trace_packet
+    template <bool kBvh, bool kSkip, bool kOnce>
+    void trace_packet(int x0, int y, Image& image, Counters& c) const
+    {
+        const int lanes = std::min(kLanes, camera_.width - x0);
+        std::uint32_t going = lanes == kLanes ? 0xffffu : (1u << lanes) - 1u;  // lanes still traced
+        c.primary_rays += static_cast<std::uint64_t>(lanes);
+        Packet p = primary_packet(x0, y);
+        V3 kept[kLevels];       // what each level keeps of its own light
+        floatv mirror[kLevels]; // k where a reflection ray was traced, else 0
+        maskv last_level = simd::splat_mask(0);
+        floatv weight = simd::splat(1.0f);
+        const V3 background = splat(scene_.background);
+        int depth = 0;
+        for (; going != 0; ++depth) {
+            p.template finish<kBvh>();
+            const maskv live = simd::from_bitmask(going);
+            floatv t;
+            maskv object;
+            search_.closest<kBvh, kSkip, kOnce>(p, live, depth == 0 && settings_.eye_terms, t, object, c);
+            const maskv hit = live & (object >= 0);
+            last_level = simd::select(live, simd::splat_mask(depth), last_level);
+            mirror[depth] = simd::splat(0.0f);
+            kept[depth] = background;
+            going = 0;
+            if (!simd::any(hit)) continue;
+
+            const Surface s = shader_.surface_at(p, hit, t, object);
+            const V3 d{p.dx, p.dy, p.dz};
+            const V3 light = shader_.direct_light<kBvh, kSkip, kOnce>(s, -d, hit, search_, c);
+            const floatv k = s.reflectivity;  // a mirror keeps (1 - k) of its own light
+            kept[depth] = select(hit, select(k == 0.0f, light, (1.0f - k) * light), background);
+
+            // Chapter 07's rule: a reflection ray while the depth and the path weight allow.
+            const maskv more = hit & (k > 0.0f) & ((weight * k) >= trace_.min_weight);
+            going = depth < trace_.max_depth ? simd::movemask(more) : 0u;
+            if (going == 0) continue;
+            const maskv go = simd::from_bitmask(going);
+            mirror[depth] = simd::select(go, k, mirror[depth]);
+            weight = simd::select(go, weight * k, weight);
+            const V3 r = reflect(d, s.normal);
+            const V3 origin = offset_origin(s.point, s.error, s.normal, r);
+            p.ox = origin.x, p.oy = origin.y, p.oz = origin.z;
+            p.dx = r.x, p.dy = r.y, p.dz = r.z;
+            c.reflection_rays += lanes_in(go);
+        }
+        // From the deepest level up: what a level kept, plus k of what its reflection saw.
+        V3 colour = kept[depth - 1];
+        for (int level = depth - 2; level >= 0; --level)
+            colour = select(last_level > level, kept[level] + mirror[level] * colour, kept[level]);
+        pixels_.write(x0, y, lanes, colour, image);
+    }
+    //! endregion
+
+    const Scene scene_;
+    const Camera camera_;
+    const Settings settings_;
+    const Kernel kernel_;
+    TraceSettings trace_;  // chapter 07's depth and path-weight limits
+    const DirectionTableSoA table_;
+    const HitSearch search_;
+    const Shader shader_;
+    const PixelWriter pixels_;
+};
+
+}  // namespace raystep::fast
