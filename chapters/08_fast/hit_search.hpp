@@ -120,13 +120,18 @@ public:
     {
         maskv blocked = simd::splat_mask(0);
         if constexpr (!kBvh) {
+            const floatv a_distance = p.a * distance;
             for (int i = 0; i < soa_.size(); ++i) {
                 const maskv open = live & ~blocked;
                 if (!simd::any(open)) break;
                 c.intersection_tests += lanes_in(open);
                 const std::size_t k = static_cast<std::size_t>(i);
-                const LaneHits h = intersect_lanes<kSkip, kDivideOnce>(p, offset(p, k, false), soa_.r2[k], open);
-                blocked |= h.hit & (h.t < distance);
+                if constexpr (kDivideOnce) {
+                    blocked |= blocks_lanes<kSkip>(p, offset(p, k, false), soa_.r2[k], a_distance, open);
+                } else {
+                    const LaneHits h = intersect_lanes<kSkip, false>(p, offset(p, k, false), soa_.r2[k], open);
+                    blocked |= h.hit & (h.t < distance);
+                }
             }
         } else {
             floatv t_max = distance;

@@ -52,6 +52,13 @@ RAYSTEP_HOT floatv next_float_down(floatv v)
     return simd::select(v == -INFINITY, v, down);
 }
 
+// One float step further the way `offset` moved the coordinate (none where it did not move).
+RAYSTEP_HOT floatv step_away(floatv coordinate, floatv offset)
+{
+    return simd::select(offset > 0.0f, next_float_up(coordinate),
+                        simd::select(offset < 0.0f, next_float_down(coordinate), coordinate));
+}
+
 // common/ray_offset.hpp's offset_ray_origin for 16 lanes: the point p (within `error` of the
 // surface) pushed along the normal n to the side the direction w leaves by, then one float
 // step further in each coordinate the push moved.
@@ -61,11 +68,7 @@ RAYSTEP_HOT V3 offset_origin(const V3& p, const V3& error, const V3& n, const V3
     V3 offset = d * n;
     offset = select(dot(w, n) < 0.0f, -offset, offset);
     const V3 o = p + offset;
-    auto step = [](floatv coordinate, floatv off) {
-        return simd::select(off > 0.0f, next_float_up(coordinate),
-                            simd::select(off < 0.0f, next_float_down(coordinate), coordinate));
-    };
-    return {step(o.x, offset.x), step(o.y, offset.y), step(o.z, offset.z)};
+    return {step_away(o.x, offset.x), step_away(o.y, offset.y), step_away(o.z, offset.z)};
 }
 
 }  // namespace raystep::fast

@@ -86,6 +86,31 @@ RAYSTEP_HOT LaneHits intersect_lanes(const Packet& p, const Offset& f, float r2,
 }
 //! endregion
 
+// Whether the sphere holds a hit between 0 and the lane's `distance` (a shadow ray's question),
+// without computing t: no division and, when a lane's nearer root is clearly short of the
+// distance, no square root either. With s = sqrt(discriminant), the roots are (-b' -+ s) / a;
+// from outside (c > 0) they share a sign, and a hit is short of D when -b' - s < aD, that is
+// when m = -b' - aD < 0 or m^2 < s^2; from inside (c <= 0) the far root is the one, short of
+// D when s < aD + b' = n, that is n > 0 and s^2 < n^2. Decided within a rounding or two of
+// the exact test's t < D.
+//! region blocks_lanes
+template <bool kSkip>
+RAYSTEP_HOT maskv blocks_lanes(const Packet& p, const Offset& f, float r2, floatv a_distance, maskv live)
+{
+    const floatv b_half = (f.x * p.dx + f.y * p.dy) + f.z * p.dz;
+    const floatv s = b_half * p.inv_a;
+    const floatv px = f.x - s * p.dx, py = f.y - s * p.dy, pz = f.z - s * p.dz;
+    const floatv discriminant = p.a * (r2 - ((px * px + py * py) + pz * pz));
+    const maskv can_hit = live & p.valid & (discriminant >= 0.0f);
+    if (kSkip && !simd::any(can_hit)) return can_hit;
+    const floatv c = f.ff - r2;
+    const floatv m = -b_half - a_distance, n = a_distance + b_half;
+    const maskv from_outside = (c > 0.0f) & (b_half < 0.0f) & ((m < 0.0f) | (m * m < discriminant));
+    const maskv from_inside = (c <= 0.0f) & (n > 0.0f) & (discriminant < n * n);
+    return can_hit & (from_outside | from_inside);
+}
+//! endregion
+
 // common/plane_intersect.hpp's intersect_plane for 16 rays and one plane, in its order.
 inline LaneHits intersect_plane_lanes(const Packet& p, const Plane& plane, maskv live)
 {

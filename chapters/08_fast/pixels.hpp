@@ -29,9 +29,20 @@ public:
         // Each lane's three bytes in the low bytes of one word; the words' first three bytes
         // laid end to end are the row's RGB bytes.
         const maskv rgb = bytes(colour.x) | (bytes(colour.y) << 8) | (bytes(colour.z) << 16);
+        std::uint8_t* row = image.row(y) + 3 * x0;
+#if defined(__AVX512VBMI__)
+        // One byte shuffle drops every fourth byte; one masked store writes 3 * lanes bytes.
+        const __m512i keep3 = _mm512_set_epi8(
+            0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 62, 61, 60, 58, 57, 56, 54, 53, 52, 50,
+            49, 48, 46, 45, 44, 42, 41, 40, 38, 37, 36, 34, 33, 32, 30, 29, 28, 26, 25, 24, 22, 21,
+            20, 18, 17, 16, 14, 13, 12, 10, 9, 8, 6, 5, 4, 2, 1, 0);
+        const __m512i packed = _mm512_maskz_permutexvar_epi8(~0ull, keep3, reinterpret_cast<__m512i>(rgb));
+        _mm512_mask_storeu_epi8(row, (1ull << (3 * lanes)) - 1, packed);
+#else
         std::uint8_t packed[4 * kLanes];
         for (int l = 0; l < kLanes; ++l) std::memcpy(packed + 3 * l, &rgb[l], 4);
-        std::memcpy(image.row(y) + 3 * x0, packed, static_cast<std::size_t>(3 * lanes));
+        std::memcpy(row, packed, static_cast<std::size_t>(3 * lanes));
+#endif
     }
 
 private:
