@@ -147,10 +147,33 @@ if(TARGET 08_fast)
                    "-D B=--scene random50 --size 203x97 --threads 2"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_image.cmake)
   if(TARGET 07_reflections)
+    # The contract between the two: at most one level on at most 0.05 % of pixels; with
+    # --exact, the same bytes; and the same counts on the bench scene and the gallery.
     add_test(NAME 08_fast.bench_same_image_as_07
              COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
                      -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.vs07
                      -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench" "-D B=--scene bench"
+                     -D LEVELS=1 -D SHARE=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_image.cmake)
+    add_test(NAME 08_fast.bench_within_contract_of_07
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
+                     -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.contract07
+                     -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench" "-D B=--scene bench"
+                     -D LEVELS=0 -D SHARE=0.0005 -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_image.cmake)
+    add_test(NAME 08_fast.exact_same_image_as_07
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
+                     -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.exact07
+                     -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench --exact" "-D B=--scene bench"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_image.cmake)
+    foreach(scene bench:bench chapter07:gallery)
+      string(REPLACE ":" ";" names ${scene})
+      list(GET names 0 scene_08)
+      list(GET names 1 scene_07)
+      add_test(NAME 08_fast.${scene_08}_same_counts_as_07
+               COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
+                       -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.counts.${scene_08}
+                       "-D A=--scene ${scene_08} --size 160x120 --exact --accel brute"
+                       "-D B=--scene ${scene_07} --size 160x120"
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_counts.cmake)
+    endforeach()
   endif()
 endif()

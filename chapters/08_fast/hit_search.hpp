@@ -93,7 +93,8 @@ public:
                 best_i = simd::select(better, simd::splat_mask(i), best_i);
             }
         } else {
-            traverse<kDivideOnce>(p, live, from_eye, best_t, c, [&](std::size_t k, const LaneHits& h) {
+            traverse(p, live, best_t, c, [&](std::size_t k, maskv in) {
+                const LaneHits h = intersect_lanes<true, kDivideOnce>(p, offset(p, k, from_eye), soa_.r2[k], in);
                 // The lowest scene index wins a tie, as in index order: the BVH's image is the
                 // brute force's, bit for bit.
                 const maskv idx = simd::splat_mask(soa_.index[k]);
@@ -119,24 +120,19 @@ public:
     maskv occluded(const Packet& p, maskv live, floatv distance, Counters& c) const
     {
         maskv blocked = simd::splat_mask(0);
+        const floatv a_distance = p.a * distance;
         if constexpr (!kBvh) {
-            const floatv a_distance = p.a * distance;
             for (int i = 0; i < soa_.size(); ++i) {
                 const maskv open = live & ~blocked;
                 if (!simd::any(open)) break;
                 c.intersection_tests += lanes_in(open);
                 const std::size_t k = static_cast<std::size_t>(i);
-                if constexpr (kDivideOnce) {
-                    blocked |= blocks_lanes<kSkip>(p, offset(p, k, false), soa_.r2[k], a_distance, open);
-                } else {
-                    const LaneHits h = intersect_lanes<kSkip, false>(p, offset(p, k, false), soa_.r2[k], open);
-                    blocked |= h.hit & (h.t < distance);
-                }
+                blocked |= blocks<kDivideOnce, kSkip>(p, k, a_distance, distance, open);
             }
         } else {
             floatv t_max = distance;
-            traverse<kDivideOnce>(p, live, false, t_max, c, [&](std::size_t, const LaneHits& h) {
-                blocked |= h.hit & (h.t < distance);
+            traverse(p, live, t_max, c, [&](std::size_t k, maskv in) {
+                blocked |= blocks<kDivideOnce>(p, k, a_distance, distance, in);
                 t_max = simd::select(blocked, simd::splat(-1.0f), t_max);  // done lanes enter no box
                 return simd::any(live & ~blocked);
             });
@@ -154,11 +150,20 @@ public:
     }
 
 private:
+    // Which lanes sphere k blocks before `distance`: without t (blocks_lanes), or from t exactly.
+    template <bool kDivideOnce, bool kSkip = true>
+    RAYSTEP_HOT maskv blocks(const Packet& p, std::size_t k, floatv a_distance, floatv distance, maskv open) const
+    {
+        if constexpr (kDivideOnce) return blocks_lanes<kSkip>(p, offset(p, k, false), soa_.r2[k], a_distance, open);
+        const LaneHits h = intersect_lanes<kSkip, false>(p, offset(p, k, false), soa_.r2[k], open);
+        return h.hit & (h.t < distance);
+    }
+
     // Depth-first through the BVH, nearer child first (by the first live lane's direction),
     // skipping every box no live lane enters before its current t_max. `leaf` gets each
-    // tested sphere's lanes and returns false to stop.
-    template <bool kDivideOnce, typename Leaf>
-    void traverse(const Packet& p, maskv live, bool from_eye, floatv& t_max, Counters& c, Leaf&& leaf) const
+    // sphere of a leaf a lane enters, with those lanes, and returns false to stop.
+    template <typename Leaf>
+    void traverse(const Packet& p, maskv live, floatv& t_max, Counters& c, Leaf&& leaf) const
     {
         int stack[64];
         int top = 0;
@@ -173,8 +178,7 @@ private:
                 c.intersection_tests += lanes_in(in) * static_cast<std::uint64_t>(n.count);
                 for (int i = n.first; i < n.first + n.count; ++i) {
                     const std::size_t k = static_cast<std::size_t>(i);
-                    if (!leaf(k, intersect_lanes<true, kDivideOnce>(p, offset(p, k, from_eye), soa_.r2[k], in)))
-                        return;
+                    if (!leaf(k, in)) return;
                 }
                 continue;
             }

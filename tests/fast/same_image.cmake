@@ -1,5 +1,6 @@
-# Two runs of one program that must draw the same image, byte for byte (png_tool diff with no
-# tolerance): -D PROGRAM=... [-D PROGRAM_B=...] -D DIR=... -D PNG_TOOL=... -D A="args" -D B="args"
+# Two runs of one program (or two programs) that must draw the same image: byte for byte, or
+# with -D LEVELS=n -D SHARE=s at most a share s of pixels differing by more than n levels
+# (png_tool diff): -D PROGRAM=... [-D PROGRAM_B=...] -D DIR=... -D PNG_TOOL=... -D A="args" -D B="args"
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR})
 separate_arguments(args_a UNIX_COMMAND "${A}")
@@ -16,7 +17,13 @@ foreach(run a b)
     message(FATAL_ERROR "${program_${run}} ${args_${run}} exited ${code}: ${err}")
   endif()
 endforeach()
-execute_process(COMMAND ${PNG_TOOL} diff ${DIR}/a.png ${DIR}/b.png 0 0 RESULT_VARIABLE code)
+if(NOT DEFINED LEVELS)
+  set(LEVELS 0)
+endif()
+if(NOT DEFINED SHARE)
+  set(SHARE 0)
+endif()
+execute_process(COMMAND ${PNG_TOOL} diff ${DIR}/a.png ${DIR}/b.png ${LEVELS} ${SHARE} RESULT_VARIABLE code)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "'${A}' and '${B}' drew different images")
 endif()

@@ -1,16 +1,21 @@
-// Chapter 08: the SIMD renderer against chapter 07's renderer, threads, the BVH, the kernels a
-// scene selects, the sRGB byte table and the SIMD intersection. Built with chapter 08's own
-// flags (-march=native), so it tests the code 08_fast runs.
+// Chapter 08: the SIMD renderer against chapter 07's renderer (images and counts), each exact
+// trick, the shortcuts' tolerance, threads, the BVH, the sRGB byte table and the SIMD
+// intersection tests. Built with chapter 08's own flags (-march=native), so it tests the code
+// 08_fast runs.
 #include <doctest/doctest.h>
 
 #include <bit>
 #include <cstdlib>
 #include <random>
 
-#include "chapters/08_fast/fast.hpp"
-#include "chapters/08_fast/chapter07.hpp"
+#include "chapters/07_reflections/reflections.hpp"
+#include "chapters/08_fast/renderer.hpp"
+#include "chapters/08_fast/scenes.hpp"
+#include "common/sphere_robust.hpp"
 
 using namespace raystep;
+using simd::floatv;
+using simd::maskv;
 
 namespace {
 
@@ -41,8 +46,16 @@ Diff compare(const Image& a, const Image& b)
     return d;
 }
 
-Image render_fast(const SphereScene& scene, const Camera& camera, fast::Settings settings,
-                  Counters& counters)
+// The contract between chapters 07 and 08: at most one level, on at most 0.05 % of pixels.
+void check_within_contract(const Image& reference, const Image& image)
+{
+    const Diff d = compare(reference, image);
+    INFO("pixels that differ: " << d.off << ", largest difference " << d.worst);
+    CHECK(d.worst <= 1);
+    CHECK(static_cast<double>(d.off) <= 0.0005 * reference.width() * reference.height());
+}
+
+Image render_fast(const Scene& scene, const Camera& camera, fast::Settings settings, Counters& counters)
 {
     Image image(camera.width, camera.height);
     const fast::Renderer renderer(scene, camera, settings);
@@ -50,74 +63,83 @@ Image render_fast(const SphereScene& scene, const Camera& camera, fast::Settings
     return image;
 }
 
+Image render_07(const Scene& scene, const Camera& camera, Counters& counters)
+{
+    Image image(camera.width, camera.height);
+    render_frame(scene, camera, DirectionTable(camera), TraceSettings{}, image, counters);
+    return image;
+}
+
+void check_same_counts(const Counters& a, const Counters& b)
+{
+    CHECK(a.primary_rays == b.primary_rays);
+    CHECK(a.shadow_rays == b.shadow_rays);
+    CHECK(a.reflection_rays == b.reflection_rays);
+    CHECK(a.intersection_tests == b.intersection_tests);
+    CHECK(a.hits == b.hits);
+}
+
 }  // namespace
 
-TEST_CASE("08_fast draws chapter 07's image of the bench scene (at most 1 level on 0.05% of pixels)")
+TEST_CASE("08_fast draws chapter 07's image of the bench scene: exactly without shortcuts, within the contract with them")
 {
-    const SphereScene scene = bench_spheres();
+    const Scene scene = bench_scene();
     const Camera camera = camera_of(640, 480);
-    Image reference(640, 480);
-    Counters expected, got;
-    Chapter07Renderer(scene).render(camera, DirectionTable(camera), reference, expected);
-    const Image fast_image = render_fast(scene, camera, {}, got);
-    const Diff d = compare(reference, fast_image);
-    INFO("pixels that differ: " << d.off << ", largest difference " << d.worst);
-    CHECK(d.worst <= 1);
-    CHECK(static_cast<double>(d.off) <= 0.0005 * 640 * 480);
-    // The same rays were traced: the packets only group them.
-    CHECK(got.primary_rays == expected.primary_rays);
-    CHECK(got.shadow_rays == expected.shadow_rays);
-    CHECK(got.reflection_rays == expected.reflection_rays);
-    CHECK(got.primary_rays + got.shadow_rays + got.reflection_rays > 800000);  // issue 5: ~830k
+    Counters expected, exact_c, fast_c;
+    const Image reference = render_07(scene, camera, expected);
+    CHECK(render_fast(scene, camera, fast::Settings::exact(), exact_c).bytes() == reference.bytes());
+    check_within_contract(reference, render_fast(scene, camera, {}, fast_c));
+    // The same rays, tests and hits, counted as chapter 07 counts them.
+    check_same_counts(exact_c, expected);
+    CHECK(fast_c.primary_rays + fast_c.shadow_rays + fast_c.reflection_rays > 800000);  // ~830k
 }
 
 TEST_CASE("08_fast draws chapter 07's gallery (spheres and a checkered floor plane), with and without a BVH")
 {
-    const SphereScene scene = scene_by_name("chapter07");
+    const Scene scene = scene_by_name("chapter07");
     REQUIRE(scene.planes.size() == 1);
     const Camera camera = camera_of(320, 240);
-    Image reference(320, 240);
     Counters expected;
-    Chapter07Renderer(scene).render(camera, DirectionTable(camera), reference, expected);
+    const Image reference = render_07(scene, camera, expected);
     for (fast::Accel accel : {fast::Accel::brute, fast::Accel::bvh}) {
-        for (bool simd_shading : {true, false}) {
-            fast::Settings s;
+        for (bool exact : {true, false}) {
+            fast::Settings s = exact ? fast::Settings::exact() : fast::Settings{};
             s.accel = accel;
-            s.simd_shading = simd_shading;
             Counters got;
             const Image image = render_fast(scene, camera, s, got);
-            const Diff d = compare(reference, image);
-            INFO("BVH " << (accel == fast::Accel::bvh) << ", SIMD shading " << simd_shading
-                        << ": pixels that differ: " << d.off << ", largest difference " << d.worst);
-            CHECK(d.worst <= 1);
-            CHECK(static_cast<double>(d.off) <= 0.0005 * 320 * 240);
-            CHECK(got.shadow_rays == expected.shadow_rays);
-            CHECK(got.reflection_rays == expected.reflection_rays);
+            INFO("BVH " << (accel == fast::Accel::bvh) << ", exact " << exact);
+            if (exact) CHECK(image.bytes() == reference.bytes());
+            check_within_contract(reference, image);
+            CHECK(got.primary_rays == expected.primary_rays);
+            if (accel == fast::Accel::brute && exact) check_same_counts(got, expected);
         }
     }
 }
 
-TEST_CASE("08_fast with scalar shading, without the sqrt skip or the table draws the same image")
+TEST_CASE("each exact trick leaves the image as it was, bit for bit")
 {
-    const SphereScene scene = bench_spheres();
-    const Camera camera = camera_of(200, 150);
-    Counters c0, c1, c2, c3;
-    const Image base = render_fast(scene, camera, {}, c0);
-    fast::Settings scalar_shading;
-    scalar_shading.simd_shading = false;
-    fast::Settings no_skip;
-    no_skip.skip_sqrt = false;
-    fast::Settings no_table;
-    no_table.direction_table = false;
-    CHECK(base.bytes() == render_fast(scene, camera, scalar_shading, c1).bytes());
-    CHECK(base.bytes() == render_fast(scene, camera, no_skip, c2).bytes());
-    CHECK(base.bytes() == render_fast(scene, camera, no_table, c3).bytes());
+    const Scene scene = bench_scene();
+    const Camera camera = camera_of(203, 150);  // not a multiple of 16 wide: a partial packet
+    Counters c;
+    const Image base = render_fast(scene, camera, {}, c);
+    fast::Settings s;
+    s.skip_sqrt = false;
+    CHECK(base.bytes() == render_fast(scene, camera, s, c).bytes());
+    s = {};
+    s.direction_table = false;
+    CHECK(base.bytes() == render_fast(scene, camera, s, c).bytes());
+    s = {};
+    s.eye_terms = false;
+    CHECK(base.bytes() == render_fast(scene, camera, s, c).bytes());
+    s = {};
+    s.packed_pixels = false;
+    CHECK(base.bytes() == render_fast(scene, camera, s, c).bytes());
 }
 
 TEST_CASE("08_fast's image and counters do not depend on the number of threads")
 {
-    const SphereScene scene = random_scene(50);
-    const Camera camera = camera_of(203, 97);  // not a multiple of 16 wide: a partial packet
+    const Scene scene = random_scene(50);
+    const Camera camera = camera_of(203, 97);
     Counters one, two, three;
     fast::Settings s;
     s.threads = 1;
@@ -128,14 +150,13 @@ TEST_CASE("08_fast's image and counters do not depend on the number of threads")
     const Image c = render_fast(scene, camera, s, three);
     CHECK(a.bytes() == b.bytes());
     CHECK(a.bytes() == c.bytes());
-    CHECK(one.intersection_tests == two.intersection_tests);
-    CHECK(one.shadow_rays == three.shadow_rays);
-    CHECK(one.hits == three.hits);
+    check_same_counts(one, two);
+    check_same_counts(one, three);
 }
 
 TEST_CASE("the BVH and brute force draw the same image of random500, with far fewer tests")
 {
-    const SphereScene scene = random_scene(500);
+    const Scene scene = random_scene(500);
     const Camera camera = camera_of(320, 240);
     Counters brute_c, bvh_c;
     fast::Settings brute;
@@ -155,7 +176,7 @@ TEST_CASE("the BVH and brute force draw the same image of random500, with far fe
 
 TEST_CASE("the BVH holds every sphere once, each inside its leaf's box")
 {
-    const SphereScene scene = random_scene(500);
+    const Scene scene = random_scene(500);
     const Bvh bvh = build_bvh(scene.spheres);
     std::vector<int> seen(scene.spheres.size(), 0);
     for (const BvhNode& n : bvh.nodes) {
@@ -174,40 +195,31 @@ TEST_CASE("the BVH holds every sphere once, each inside its leaf's box")
 
 TEST_CASE("the kernel follows the scene: no shadow rays without lights, no reflections without mirrors")
 {
-    SphereScene dark = bench_spheres();
+    Scene dark = bench_scene();
     dark.lights.clear();
-    SphereScene matte = bench_spheres();
-    for (Material& m : matte.materials) m.reflectivity = 0.0f;
-
-    CHECK_FALSE(fast::choose_kernel(dark).shadows);
-    CHECK(fast::choose_kernel(dark).reflections);
-    CHECK(fast::choose_kernel(matte).shadows);
-    CHECK_FALSE(fast::choose_kernel(matte).reflections);
-    CHECK_FALSE(fast::choose_kernel(bench_spheres()).bvh);
-    CHECK_FALSE(fast::choose_kernel(random_scene(fast::kBvhCrossover - 1)).bvh);  // + the ground
-    CHECK(fast::choose_kernel(random_scene(fast::kBvhCrossover)).bvh);
-    CHECK(fast::choose_kernel(random_scene(500)).bvh);
+    Scene matte = bench_scene();
+    for (Material& m : matte.sphere_materials) m.reflectivity = 0.0f;
+    const fast::Settings automatic;
+    CHECK_FALSE(fast::choose_kernel(bench_scene(), automatic).bvh);
+    CHECK_FALSE(fast::choose_kernel(random_scene(fast::kBvhCrossover - 1), automatic).bvh);  // + the ground
+    CHECK(fast::choose_kernel(random_scene(fast::kBvhCrossover), automatic).bvh);
+    CHECK(fast::choose_kernel(random_scene(500), automatic).bvh);
 
     const Camera camera = camera_of(160, 120);
-    Counters dark_c, matte_c, full_c;
+    for (const Scene* s : {&dark, &matte}) {
+        Counters expected, got;
+        const Image reference = render_07(*s, camera, expected);
+        check_within_contract(reference, render_fast(*s, camera, {}, got));
+        CHECK(got.shadow_rays == expected.shadow_rays);
+        CHECK(got.reflection_rays == expected.reflection_rays);
+    }
+    Counters dark_c, matte_c;
     render_fast(dark, camera, {}, dark_c);
     render_fast(matte, camera, {}, matte_c);
-    render_fast(bench_spheres(), camera, {}, full_c);
     CHECK(dark_c.shadow_rays == 0);
     CHECK(dark_c.reflection_rays > 0);
     CHECK(matte_c.reflection_rays == 0);
     CHECK(matte_c.shadow_rays > 0);
-    CHECK(full_c.shadow_rays > 0);
-    CHECK(full_c.reflection_rays > 0);
-    // Each kernel still draws the reference's picture of its scene.
-    for (const SphereScene* s : {&dark, &matte}) {
-        Image ref(160, 120), fast_image(160, 120);
-        Counters c;
-        Chapter07Renderer(*s).render(camera, DirectionTable(camera), ref, c);
-        const fast::Renderer r(*s, camera);
-        r.render(fast_image, c);
-        CHECK(compare(ref, fast_image).worst <= 1);
-    }
 }
 
 TEST_CASE("the sRGB byte table gives encode_srgb's byte at every step and across [0, 1]")
@@ -233,40 +245,82 @@ TEST_CASE("the sRGB byte table gives encode_srgb's byte at every step and across
     CHECK(std::isnan(table.display(vec3(NAN, 0.5f, 0.5f)).r));
 }
 
-TEST_CASE("the SIMD intersection gives the scalar robust intersection's bits, far spheres and grazing rays included")
-{
-    std::mt19937 gen(8);
-    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    int compared = 0, hits = 0;
-    for (int round = 0; round < 400; ++round) {
-        // Centres from 1 to 1e6 away, radii from 1e-3 to 1e4: the stiff cases of chapter 03.
+namespace {
+
+// Sixteen rays aimed near the rim of a sphere: some graze, some miss by a hair; lane 15 has
+// no direction at all. Centres from 1 to 1e6 away, radii from 1e-3 to 1e4: chapter 03's
+// stiff cases.
+struct RimRays {
+    vec3 centre;
+    float radius;
+    vec3 o[16], d[16];
+    fast::Packet p;
+
+    explicit RimRays(std::mt19937& gen)
+    {
+        std::uniform_real_distribution<float> u(-1.0f, 1.0f);
         const float distance = std::pow(10.0f, 3.0f * (u(gen) + 1.0f));
-        const vec3 centre = distance * glm::normalize(vec3(u(gen), u(gen), u(gen)) + vec3(0, 0, 1.5f));
-        const float radius = std::pow(10.0f, 3.5f * u(gen) + 0.5f);
-        fast::Packet p;
-        vec3 o[16], d[16];
+        centre = distance * glm::normalize(vec3(u(gen), u(gen), u(gen)) + vec3(0, 0, 1.5f));
+        radius = std::pow(10.0f, 3.5f * u(gen) + 0.5f);
         for (int l = 0; l < 16; ++l) {
             o[l] = vec3(u(gen), u(gen), u(gen)) * (l % 4 == 0 ? radius * 2.0f : 1.0f);
-            // Aim near the rim: some lanes graze, some miss by a hair.
             const vec3 aim = centre + radius * (1.0f + 1e-3f * u(gen)) * glm::normalize(vec3(u(gen), u(gen), u(gen)));
             d[l] = l == 15 ? vec3(0.0f) : glm::normalize(aim - o[l]);
-            p.ox[l] = o[l].x; p.oy[l] = o[l].y; p.oz[l] = o[l].z;
-            p.dx[l] = d[l].x; p.dy[l] = d[l].y; p.dz[l] = d[l].z;
+            p.ox[l] = o[l].x, p.oy[l] = o[l].y, p.oz[l] = o[l].z;
+            p.dx[l] = d[l].x, p.dy[l] = d[l].y, p.dz[l] = d[l].z;
         }
-        p.finish();
-        const fast::LaneHits h = fast::intersect_lanes<true>(p, centre.x, centre.y, centre.z, radius,
-                                                             simd::splat_mask(-1));
+        p.finish<false>();
+    }
+    fast::Offset offset() const { return fast::offset_from(p, centre.x, centre.y, centre.z); }
+};
+
+}  // namespace
+
+TEST_CASE("the exact SIMD intersection gives the scalar robust intersection's bits; one division per ray stays within a few float steps")
+{
+    std::mt19937 gen(8);
+    int compared = 0, hits = 0, close = 0;
+    for (int round = 0; round < 400; ++round) {
+        const RimRays r(gen);
+        const maskv all = simd::splat_mask(-1);
+        const fast::LaneHits exact = fast::intersect_lanes<true, false>(r.p, r.offset(), r.radius * r.radius, all);
+        const fast::LaneHits once = fast::intersect_lanes<true, true>(r.p, r.offset(), r.radius * r.radius, all);
         for (int l = 0; l < 16; ++l) {
-            const std::optional<float> t = intersect_robust(o[l], d[l], centre, radius);
+            const std::optional<float> t = intersect_robust(r.o[l], r.d[l], r.centre, r.radius);
             ++compared;
-            REQUIRE(bool(t) == (h.hit[l] != 0));
-            if (t) {
-                ++hits;
-                CHECK(std::bit_cast<std::uint32_t>(*t) == std::bit_cast<std::uint32_t>(h.t[l]));
-            }
+            REQUIRE(bool(t) == (exact.hit[l] != 0));
+            if (!t) continue;
+            ++hits;
+            CHECK(std::bit_cast<std::uint32_t>(*t) == std::bit_cast<std::uint32_t>(exact.t[l]));
+            close += once.hit[l] != 0 && std::abs(once.t[l] - *t) <= 8e-7f * *t;
         }
     }
     CHECK(compared == 6400);
     CHECK(hits > 1000);
     CHECK(hits < 6000);
+    CHECK(close >= hits - hits / 200);  // the grazing few may tip either way
+}
+
+TEST_CASE("the shadow test without t agrees with t < distance but for a few rays grazing the rim")
+{
+    std::mt19937 gen(9);
+    std::uniform_real_distribution<float> share(0.0f, 2.0f);
+    int compared = 0, blocked = 0, disagree = 0;
+    for (int round = 0; round < 400; ++round) {
+        const RimRays r(gen);
+        floatv distance;
+        for (int l = 0; l < 16; ++l) distance[l] = share(gen) * glm::length(r.centre - r.o[l]);
+        const maskv b = fast::blocks_lanes<true>(r.p, r.offset(), r.radius * r.radius, r.p.a * distance,
+                                                 simd::splat_mask(-1));
+        for (int l = 0; l < 16; ++l) {
+            const std::optional<float> t = intersect_robust(r.o[l], r.d[l], r.centre, r.radius);
+            const bool expected = t && *t < distance[l];
+            ++compared;
+            blocked += expected;
+            disagree += expected != (b[l] != 0);
+        }
+    }
+    CHECK(compared == 6400);
+    CHECK(blocked > 500);
+    CHECK(disagree <= compared / 200);
 }
