@@ -89,23 +89,48 @@ public:
     }
     //! endregion
 
+    // The primary rays' closest hits and nothing else (no shading, no pixels): the kernel's
+    // share of a frame, for the bench's intersection-only rows.
+    void render_hits(Counters& counters) const
+    {
+        with_flag(kernel_.bvh, [&](auto bvh) {
+            over_packets(counters, [&](int x0, int y, Counters& c) {
+                const int lanes = std::min(kLanes, camera_.width - x0);
+                c.primary_rays += static_cast<std::uint64_t>(lanes);
+                Packet p = primary_packet(x0, y);
+                p.template finish<decltype(bvh)::value>();
+                floatv t;
+                maskv object;
+                search_.closest<decltype(bvh)::value, true, true>(p, simd::from_bitmask((1u << lanes) - 1u),
+                                                                   settings_.eye_terms, t, object, c);
+            });
+        });
+    }
+
 private:
     static constexpr int kLevels = kMaxDepthLimit + 1;  // the primary ray and every reflection
 
     template <bool kBvh, bool kSkip, bool kOnce>
     void run(Image& image, Counters& counters) const
     {
+        over_packets(counters, [&](int x0, int y, Counters& c) { trace_packet<kBvh, kSkip, kOnce>(x0, y, image, c); });
+    }
+
+    // packet(x0, y, counters) for every packet of the frame, rows handed out one at a time to
+    // the threads; a pixel's colour depends only on its ray, so the image is the same whichever
+    // thread draws which row.
+    template <typename Packet16>
+    void over_packets(Counters& counters, Packet16&& packet) const
+    {
         const int threads = settings_.threads > 0 ? settings_.threads : default_threads();
         std::atomic<int> next_row{0};
         std::vector<Counters> per_thread(static_cast<std::size_t>(threads));
-        // Rows are handed out one at a time; a pixel's colour depends only on its ray, so the
-        // image is the same whichever thread draws which row.
         //! region rows
         auto work = [&](int id) {
             if (settings_.pin) pin_to_cpu(id);
             Counters c;  // on this thread's stack: threads never write to one cache line
             for (int y = next_row.fetch_add(1); y < camera_.height; y = next_row.fetch_add(1))
-                for (int x0 = 0; x0 < camera_.width; x0 += kLanes) trace_packet<kBvh, kSkip, kOnce>(x0, y, image, c);
+                for (int x0 = 0; x0 < camera_.width; x0 += kLanes) packet(x0, y, c);
             per_thread[static_cast<std::size_t>(id)] = c;
         };
         std::vector<std::thread> helpers;  // this thread is worker 0

@@ -1,126 +1,40 @@
 // bench: every chapter-08 scene rendered by chapter 07's renderer, 08_fast at 1 and 2 threads,
 // and Embree 3 (rtcIntersect1 and rtcIntersect16, rtcOccluded for shadows) at 1 and 2 threads,
-// with the same shading. Protocol: one warm-up frame each, then --rounds rounds in which every
+// with the same shading; then the primary rays' closest hits alone ("hits only": no shading,
+// no pixels) for 08_fast and both Embree modes, so the kernels compare apart from shading. Protocol: one warm-up frame each, then --rounds rounds in which every
 // renderer draws one frame in turn (interleaved, so a slow spell on this shared machine hits
 // them all); threads pinned to CPUs. Prints median and best time, fps, Mrays/s, ns per
 // ray-sphere pair, the ratio to Embree at the same thread count, the share of the FLOP limit
 // and the peak memory; --json PATH writes the same. docs/performance.md holds its latest table.
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
-
+#include "chapters/07_reflections/reflections.hpp"
 #include "chapters/08_fast/bench/embree_renderer.hpp"
-#include "chapters/08_fast/fast.hpp"
-#include "chapters/08_fast/chapter07.hpp"
+#include "chapters/08_fast/bench/machine.hpp"
+#include "chapters/08_fast/renderer.hpp"
+#include "chapters/08_fast/scenes.hpp"
 #include "common/atomic_file.hpp"
 #include "common/cli.hpp"
 #include "common/program.hpp"
+#include "common/progress.hpp"
 #include "common/report.hpp"
 #include "common/timing.hpp"
 
 using namespace raystep;
+using namespace raystep::bench;
 
 namespace {
 
-// FLOPs of one ray-sphere test up to the discriminant's sign (fast.hpp, intersect_lanes): the
-// part every pair must pay. f = o - c: 3; b' = f.d: 5; b'/a: 1; f - (b'/a) d: 6; |f_perp|^2: 5;
-// r^2 - that: 1; times a: 1. A hit adds 10 more (sqrt, q, c = f.f - r^2, two divisions).
-constexpr double kFlopsPerTest = 22.0;
-
-double resident_mb()
-{
-    std::ifstream statm("/proc/self/statm");
-    long pages = 0, resident = 0;
-    statm >> pages >> resident;
-    return static_cast<double>(resident) * 4096.0 / (1024.0 * 1024.0);
-}
-
-double peak_rss_mb()
-{
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return static_cast<double>(usage.ru_maxrss) / 1024.0;
-}
-
-double cpu_mhz()
-{
-    std::ifstream info("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(info, line))
-        if (line.rfind("cpu MHz", 0) == 0) return std::stod(line.substr(line.find(':') + 1));
-    return 0.0;
-}
-
-// Peak single-precision rate with `threads` threads, measured: 12 independent chains of
-// 512-bit FMAs per thread (2 FLOPs per lane each), best of 3. Without AVX-512 at compile time,
-// the nominal figure is used instead (see nominal_peak).
-double measured_peak_gflops(int threads)
-{
-#if defined(__AVX512F__)
-    constexpr long kIterations = 4'000'000;
-    auto kernel = [](float seed) {
-        __m512 acc[12];
-        for (int i = 0; i < 12; ++i) acc[i] = _mm512_set1_ps(seed + static_cast<float>(i));
-        const __m512 m = _mm512_set1_ps(0.999999f), a = _mm512_set1_ps(1e-7f);
-        for (long k = 0; k < kIterations; ++k)
-            for (int i = 0; i < 12; ++i) acc[i] = _mm512_fmadd_ps(acc[i], m, a);
-        __m512 sum = acc[0];
-        for (int i = 1; i < 12; ++i) sum = _mm512_add_ps(sum, acc[i]);
-        alignas(64) float lanes[16];
-        _mm512_store_ps(lanes, sum);
-        float total = 0.0f;
-        for (float v : lanes) total += v;
-        return total;
-    };
-    double best = 0.0;
-    for (int round = 0; round < 3; ++round) {
-        std::vector<std::thread> pool;
-        std::vector<float> sink(static_cast<std::size_t>(threads));
-        Stopwatch watch;
-        for (int t = 0; t < threads; ++t)
-            pool.emplace_back([&, t] { sink[static_cast<std::size_t>(t)] = kernel(static_cast<float>(t)); });
-        for (auto& th : pool) th.join();
-        const double seconds = watch.elapsed_ms() / 1000.0;
-        const double flops = static_cast<double>(threads) * kIterations * 12.0 * 16.0 * 2.0;
-        if (sink[0] != 12345.0f) best = std::max(best, flops / seconds / 1e9);
-    }
-    return best;
-#else
-    (void)threads;
-    return 0.0;
-#endif
-}
-
-// What the CPU could do on paper: clock x 16 lanes (AVX-512) or 8 (AVX2) x 2 (an FMA is two
-// FLOPs) x 2 FMA units (assumed: Intel server cores since Skylake-SP have two).
-double nominal_peak_gflops(int threads)
-{
-#if defined(__AVX512F__)
-    const double lanes = 16.0;
-#elif defined(__AVX__)
-    const double lanes = 8.0;
-#else
-    const double lanes = 4.0;
-#endif
-    return threads * cpu_mhz() / 1000.0 * lanes * 2.0 * 2.0;
-}
-
 struct Entry {
     std::string name;
-    std::string family;  // "scalar", "fast", "embree1", "embree16"
+    std::string family;  // "scalar", "fast", "embree1", "embree16"; "-hits" after: hits only
     int threads;
     std::function<void(Image&, Counters&)> render;
     double setup_mb = 0.0;  // resident memory the renderer added when built
@@ -203,7 +117,7 @@ int run(int argc, char** argv)
 
     bool first_scene = true;
     for (const std::string& name : scene_list) {
-        const SphereScene scene = scene_by_name(name);
+        const Scene scene = scene_by_name(name);
         validate(scene);
         std::vector<std::unique_ptr<Entry>> entries;
         double before = resident_mb();
@@ -221,34 +135,48 @@ int run(int argc, char** argv)
         };
 
         const DirectionTable table(camera);
-        const Chapter07Renderer chapter07(scene);
+        TraceSettings trace;
+        trace.max_depth = kBenchMaxDepth;
         if (static_cast<int>(scene.spheres.size()) <= scalar_limit)
             add("chapter 07 (scalar, recursive)", "scalar", 1, [&](Image& im, Counters& c) {
-                chapter07.render(camera, table, im, c);
+                render_frame(scene, camera, table, trace, im, c);
             });
         std::vector<std::unique_ptr<fast::Renderer>> fast_renderers;
         for (int t = 1; t <= max_threads; ++t) {
             fast::Settings s;
+            s.max_depth = kBenchMaxDepth;
             s.threads = t;
             s.pin = true;
             fast_renderers.push_back(std::make_unique<fast::Renderer>(scene, camera, s));
-            const fast::Renderer* r = fast_renderers.back().get();
-            add("08_fast (" + r->kernel().describe() + ")", "fast", t,
-                [r](Image& im, Counters& c) { r->render(im, c); });
         }
-        const auto embree = std::make_unique<bench::EmbreeRenderer>(scene, camera);
+        auto fast_at = [&](int t) { return fast_renderers[static_cast<std::size_t>(t - 1)].get(); };
+        for (int t = 1; t <= max_threads; ++t)
+            add("08_fast (" + describe(fast_at(t)->kernel()) + ")", "fast", t,
+                [r = fast_at(t)](Image& im, Counters& c) { r->render(im, c); });
+        const auto embree = std::make_unique<EmbreeRenderer>(scene, camera, kBenchMaxDepth);
         for (int t = 1; t <= max_threads; ++t)
             add("Embree rtcIntersect1", "embree1", t,
                 [&, t](Image& im, Counters& c) { embree->render1(im, c, t, true); });
         for (int t = 1; t <= max_threads; ++t)
             add("Embree rtcIntersect16", "embree16", t,
                 [&, t](Image& im, Counters& c) { embree->render16(im, c, t, true); });
+        for (int t = 1; t <= max_threads; ++t)
+            add("hits only: 08_fast", "fast-hits", t, [r = fast_at(t)](Image&, Counters& c) { r->render_hits(c); });
+        for (int t = 1; t <= max_threads; ++t)
+            add("hits only: Embree rtcIntersect1", "embree1-hits", t,
+                [&, t](Image&, Counters& c) { embree->primary_hits(c, t, true, false); });
+        for (int t = 1; t <= max_threads; ++t)
+            add("hits only: Embree rtcIntersect16", "embree16-hits", t,
+                [&, t](Image&, Counters& c) { embree->primary_hits(c, t, true, true); });
 
+        Progress progress("bench: scene " + name, "frame",
+                          entries.size() * static_cast<std::uint64_t>(rounds + (quick ? 0 : 1)), options.quiet);
         std::vector<Image> images(entries.size(), Image(camera.width, camera.height));
         if (!quick)
             for (std::size_t i = 0; i < entries.size(); ++i) {
                 Counters c;
                 entries[i]->render(images[i], c);
+                progress.advance();
             }
         for (int round = 0; round < rounds; ++round)
             for (std::size_t i = 0; i < entries.size(); ++i) {
@@ -257,7 +185,9 @@ int run(int argc, char** argv)
                 entries[i]->render(images[i], c);
                 entries[i]->times.push_back(watch.elapsed_ms());
                 entries[i]->counters = c;
+                progress.advance();
             }
+        progress.clear();
 
         // Which image is the fast renderer's (1 thread), to compare the others with.
         std::size_t fast_index = 0;
@@ -304,18 +234,22 @@ int run(int argc, char** argv)
             const double med = median(e.times);
             const double best = *std::min_element(e.times.begin(), e.times.end());
             const double fps = 1000.0 / med;
-            const double mrays = rays / (med * 1e3);
-            const double ns_pair = med * 1e6 / pairs;
-            const double x1 = median_of("embree1", e.threads) / med;
-            const double x16 = median_of("embree16", e.threads) / med;
-            const double limit_ms = pairs * kFlopsPerTest / (peak(e.threads) * 1e9) * 1e3;
+            // Hits-only rows trace the primary rays alone, and compare with hits-only rows.
+            const bool hits_only = e.family.size() > 5 && e.family.substr(e.family.size() - 5) == "-hits";
+            const std::string suffix = hits_only ? "-hits" : "";
+            const double mrays = (hits_only ? static_cast<double>(fc.primary_rays) : rays) / (med * 1e3);
+            const double row_pairs = hits_only ? static_cast<double>(fc.primary_rays * scene.spheres.size()) : pairs;
+            const double ns_pair = med * 1e6 / row_pairs;
+            const double x1 = median_of("embree1" + suffix, e.threads) / med;
+            const double x16 = median_of("embree16" + suffix, e.threads) / med;
+            const double limit_ms = row_pairs * kFlopsPerTest / (peak(e.threads) * 1e9) * 1e3;
             const double share = limit_ms / med;
             std::cout << "  " << pad(e.name, 52, true) << pad(std::to_string(e.threads), 4)
                       << pad("~" + fixed(med, 2), 11) << pad("~" + fixed(best, 2), 10)
                       << pad("~" + fixed(fps, 1), 9) << pad("~" + fixed(mrays, 1), 10)
                       << pad("~" + fixed(ns_pair, 3), 10) << pad("~" + fixed(x1, 2), 9)
                       << pad("~" + fixed(x16, 2), 9) << pad("~" + fixed(100.0 * share, 1) + "%", 10)
-                      << pad(std::to_string(e.differs), 12) << "\n";
+                      << pad(hits_only ? "-" : std::to_string(e.differs), 12) << "\n";
             json << (i ? "," : "") << "\n      {\"renderer\": \"" << e.name << "\", \"family\": \""
                  << e.family << "\", \"threads\": " << e.threads << ", \"median_ms\": " << med
                  << ", \"min_ms\": " << best << ", \"fps\": " << fps << ", \"mrays_per_s\": " << mrays

@@ -1,0 +1,122 @@
+// A scene's spheres as Intel Embree 3 holds them (RTC_GEOMETRY_TYPE_SPHERE_POINT), the ray
+// records Embree reads, and rows spread over threads. Only the bench uses Embree; the
+// tutorial itself does not depend on it.
+#pragma once
+
+#include <embree3/rtcore.h>
+#include <pthread.h>
+
+#include <algorithm>
+#include <atomic>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "chapters/08_fast/hit_search.hpp"
+#include "common/counters.hpp"
+#include "common/errors.hpp"
+#include "common/ray.hpp"
+#include "common/scene.hpp"
+
+namespace raystep::bench {
+
+class EmbreeScene {
+public:
+    explicit EmbreeScene(const Scene& scene)
+    {
+        if (!scene.planes.empty())
+            throw UsageError("the Embree renderer of the bench draws spheres only, not planes");
+        device_ = rtcNewDevice(nullptr);
+        if (!device_) throw std::runtime_error("Embree: rtcNewDevice failed");
+        scene_ = rtcNewScene(device_);
+        RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+        auto* points = static_cast<float*>(rtcSetNewGeometryBuffer(
+            geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), scene.spheres.size()));
+        for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+            points[4 * i + 0] = scene.spheres[i].center.x;
+            points[4 * i + 1] = scene.spheres[i].center.y;
+            points[4 * i + 2] = scene.spheres[i].center.z;
+            points[4 * i + 3] = scene.spheres[i].radius;
+        }
+        rtcCommitGeometry(geometry);
+        rtcAttachGeometry(scene_, geometry);
+        rtcReleaseGeometry(geometry);
+        rtcCommitScene(scene_);
+        if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
+            throw std::runtime_error("Embree: building the scene failed");
+    }
+    ~EmbreeScene()
+    {
+        rtcReleaseScene(scene_);
+        rtcReleaseDevice(device_);
+    }
+    EmbreeScene(const EmbreeScene&) = delete;
+    EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+    RTCScene get() const { return scene_; }
+
+private:
+    RTCDevice device_ = nullptr;
+    RTCScene scene_ = nullptr;
+};
+
+inline void set_ray(RTCRay& r, const Ray& ray, float tfar)
+{
+    r.org_x = ray.origin.x;
+    r.org_y = ray.origin.y;
+    r.org_z = ray.origin.z;
+    r.tnear = 0.0f;
+    r.dir_x = ray.direction.x;
+    r.dir_y = ray.direction.y;
+    r.dir_z = ray.direction.z;
+    r.time = 0.0f;
+    r.tfar = tfar;
+    r.mask = 0xffffffffu;
+    r.id = 0;
+    r.flags = 0;
+}
+
+template <typename Ray16>
+void set_lane(Ray16& r, int l, const Ray& ray, float tfar)
+{
+    r.org_x[l] = ray.origin.x;
+    r.org_y[l] = ray.origin.y;
+    r.org_z[l] = ray.origin.z;
+    r.tnear[l] = 0.0f;
+    r.dir_x[l] = ray.direction.x;
+    r.dir_y[l] = ray.direction.y;
+    r.dir_z[l] = ray.direction.z;
+    r.time[l] = 0.0f;
+    r.tfar[l] = tfar;
+    r.mask[l] = 0xffffffffu;
+    r.id[l] = 0;
+    r.flags[l] = 0;
+}
+
+// Rows handed out one at a time to `threads` threads (pinned to CPU i when `pin`), each with
+// its own counters, summed at the end.
+template <typename Row>
+void parallel_rows(int height, int threads, bool pin, Counters& counters, Row&& row)
+{
+    std::atomic<int> next{0};
+    std::vector<Counters> per(static_cast<std::size_t>(threads));
+    auto work = [&](int id) {
+        if (pin) {
+            cpu_set_t set;
+            CPU_ZERO(&set);
+            const unsigned cpus = std::max(1u, std::thread::hardware_concurrency());
+            CPU_SET(static_cast<unsigned>(id) % cpus, &set);
+            pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+        }
+        Counters c;  // on this thread's stack: no false sharing between threads
+        for (int y = next.fetch_add(1); y < height; y = next.fetch_add(1)) row(y, c);
+        per[static_cast<std::size_t>(id)] = c;
+    };
+    std::vector<std::thread> helpers;  // this thread is worker 0
+    for (int i = 1; i < threads; ++i) helpers.emplace_back(work, i);
+    work(0);
+    for (auto& t : helpers) t.join();
+    for (const Counters& c : per) fast::add_counts(counters, c);
+}
+
+}  // namespace raystep::bench

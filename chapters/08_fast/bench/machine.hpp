@@ -1,0 +1,103 @@
+// What the bench measures the machine with: the FLOPs a ray-sphere test must pay, the peak
+// FLOP rate (measured with chains of FMAs, or nominal), the clock, and memory in use.
+#pragma once
+
+#include <sys/resource.h>
+
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
+#include "common/timing.hpp"
+
+namespace raystep::bench {
+
+// FLOPs of one ray-sphere test up to the discriminant's sign (packet.hpp, intersect_lanes): the
+// part every pair must pay. f = o - c: 3; b' = f.d: 5; b'/a: 1; f - (b'/a) d: 6; |f_perp|^2: 5;
+// r^2 - that: 1; times a: 1. A hit adds 10 more (sqrt, q, c = f.f - r^2, two divisions).
+inline constexpr double kFlopsPerTest = 22.0;
+
+inline double resident_mb()
+{
+    std::ifstream statm("/proc/self/statm");
+    long pages = 0, resident = 0;
+    statm >> pages >> resident;
+    return static_cast<double>(resident) * 4096.0 / (1024.0 * 1024.0);
+}
+
+inline double peak_rss_mb()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+inline double cpu_mhz()
+{
+    std::ifstream info("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(info, line))
+        if (line.rfind("cpu MHz", 0) == 0) return std::stod(line.substr(line.find(':') + 1));
+    return 0.0;
+}
+
+// Peak single-precision rate with `threads` threads, measured: 12 independent chains of
+// 512-bit FMAs per thread (2 FLOPs per lane each), best of 3. Without AVX-512 at compile time,
+// the nominal figure is used instead (see nominal_peak).
+inline double measured_peak_gflops(int threads)
+{
+#if defined(__AVX512F__)
+    constexpr long kIterations = 4'000'000;
+    auto kernel = [](float seed) {
+        __m512 acc[12];
+        for (int i = 0; i < 12; ++i) acc[i] = _mm512_set1_ps(seed + static_cast<float>(i));
+        const __m512 m = _mm512_set1_ps(0.999999f), a = _mm512_set1_ps(1e-7f);
+        for (long k = 0; k < kIterations; ++k)
+            for (int i = 0; i < 12; ++i) acc[i] = _mm512_fmadd_ps(acc[i], m, a);
+        __m512 sum = acc[0];
+        for (int i = 1; i < 12; ++i) sum = _mm512_add_ps(sum, acc[i]);
+        alignas(64) float lanes[16];
+        _mm512_store_ps(lanes, sum);
+        float total = 0.0f;
+        for (float v : lanes) total += v;
+        return total;
+    };
+    double best = 0.0;
+    for (int round = 0; round < 3; ++round) {
+        std::vector<std::thread> pool;
+        std::vector<float> sink(static_cast<std::size_t>(threads));
+        Stopwatch watch;
+        for (int t = 0; t < threads; ++t)
+            pool.emplace_back([&, t] { sink[static_cast<std::size_t>(t)] = kernel(static_cast<float>(t)); });
+        for (auto& th : pool) th.join();
+        const double seconds = watch.elapsed_ms() / 1000.0;
+        const double flops = static_cast<double>(threads) * kIterations * 12.0 * 16.0 * 2.0;
+        if (sink[0] != 12345.0f) best = std::max(best, flops / seconds / 1e9);
+    }
+    return best;
+#else
+    (void)threads;
+    return 0.0;
+#endif
+}
+
+// What the CPU could do on paper: clock x 16 lanes (AVX-512) or 8 (AVX2) x 2 (an FMA is two
+// FLOPs) x 2 FMA units (assumed: Intel server cores since Skylake-SP have two).
+inline double nominal_peak_gflops(int threads)
+{
+#if defined(__AVX512F__)
+    const double lanes = 16.0;
+#elif defined(__AVX__)
+    const double lanes = 8.0;
+#else
+    const double lanes = 4.0;
+#endif
+    return threads * cpu_mhz() / 1000.0 * lanes * 2.0 * 2.0;
+}
+
+}  // namespace raystep::bench
