@@ -36,27 +36,19 @@ inline V3 abs(const V3& v) { return {abs(v.x), abs(v.y), abs(v.z)}; }
 inline V3 normalize(const V3& v) { return v * (1.0f / simd::sqrt(dot(v, v))); }
 inline V3 reflect(const V3& i, const V3& n) { return i - n * dot(n, i) * simd::splat(2.0f); }
 
-// common/ray_offset.hpp's next_float_up and next_float_down, lane by lane.
-RAYSTEP_HOT floatv next_float_up(floatv v)
-{
-    const floatv v0 = simd::select(v == 0.0f, simd::splat(0.0f), v);
-    const maskv b = simd::bits(v0);
-    const floatv up = simd::from_bits(simd::select(v0 >= 0.0f, simd::add_to_bits(b, 1), simd::add_to_bits(b, -1)));
-    return simd::select(v == INFINITY, v, up);
-}
-RAYSTEP_HOT floatv next_float_down(floatv v)
-{
-    const floatv v0 = simd::select(v == 0.0f, simd::splat(-0.0f), v);
-    const maskv b = simd::bits(v0);
-    const floatv down = simd::from_bits(simd::select(v0 <= 0.0f, simd::add_to_bits(b, 1), simd::add_to_bits(b, -1)));
-    return simd::select(v == -INFINITY, v, down);
-}
-
-// One float step further the way `offset` moved the coordinate (none where it did not move).
+// common/ray_offset.hpp's next_float_up(coordinate) where offset > 0, next_float_down where < 0,
+// the coordinate itself where offset is 0, with the same bits as those two: a step of the bit
+// pattern away from zero when the two signs agree and toward it when they differ; from +-0
+// to the smallest float of the offset's sign; +-infinity stays when the step would leave it.
 RAYSTEP_HOT floatv step_away(floatv coordinate, floatv offset)
 {
-    return simd::select(offset > 0.0f, next_float_up(coordinate),
-                        simd::select(offset < 0.0f, next_float_down(coordinate), coordinate));
+    const maskv b = simd::bits(coordinate), o = simd::bits(offset);
+    const maskv same_sign = (b ^ o) >= 0;
+    const maskv stepped = simd::add_bits(b, simd::select(same_sign, simd::splat_mask(1), simd::splat_mask(-1)));
+    const maskv from_zero = (o & simd::splat_mask(static_cast<std::int32_t>(0x80000000u))) | 1;
+    maskv r = simd::select(coordinate == 0.0f, from_zero, stepped);
+    r = simd::select(same_sign & ~simd::is_finite(coordinate), b, r);  // +inf up, -inf down
+    return simd::select((offset > 0.0f) | (offset < 0.0f), simd::from_bits(r), coordinate);
 }
 
 // common/ray_offset.hpp's offset_ray_origin for 16 lanes: the point p (within `error` of the

@@ -43,12 +43,12 @@ inline maskv bits(floatv v)
     return r;
 }
 
-// A lane's bit pattern plus k, wrapping like unsigned integers: one float step up or down
-// when k = +-1. (Signed lanes would overflow at -0.0f's pattern, 0x80000000: undefined.)
+// Bit patterns plus k, lane by lane, wrapping like unsigned integers: one float step up or
+// down when k = +-1. (Signed lanes would overflow at -0.0f's pattern, 0x80000000: undefined.)
 typedef std::uint32_t bitsv __attribute__((vector_size(4 * kLanes)));
-inline maskv add_to_bits(maskv b, std::int32_t k)
+inline maskv add_bits(maskv b, maskv k)
 {
-    return std::bit_cast<maskv>(std::bit_cast<bitsv>(b) + static_cast<std::uint32_t>(k));
+    return std::bit_cast<maskv>(std::bit_cast<bitsv>(b) + std::bit_cast<bitsv>(k));
 }
 
 inline floatv from_bits(maskv v)

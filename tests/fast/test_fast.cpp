@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <bit>
+#include <cfloat>
 #include <cstdlib>
 #include <random>
 
@@ -323,4 +324,21 @@ TEST_CASE("the shadow test without t agrees with t < distance but for a few rays
     CHECK(compared == 6400);
     CHECK(blocked > 500);
     CHECK(disagree <= compared / 200);
+}
+
+TEST_CASE("a float step away along an offset, 16 lanes at once, matches next_float_up and next_float_down bit for bit")
+{
+    const float values[] = {0.0f, -0.0f, 1.0f, -1.0f, 5150.0f, -3.5e-3f, 1e-42f, -1e-42f,
+                            FLT_MAX, -FLT_MAX, INFINITY, -INFINITY, 0x1p-126f, -0x1p-126f, 300.5f, -7.0f};
+    for (float offset : {1e-3f, -1e-3f, 0.0f, -0.0f}) {
+        floatv v;
+        for (int l = 0; l < 16; ++l) v[l] = values[l];
+        const floatv got = fast::step_away(v, simd::splat(offset));
+        for (int l = 0; l < 16; ++l) {
+            const float expected = offset > 0.0f ? next_float_up(values[l])
+                                                 : (offset < 0.0f ? next_float_down(values[l]) : values[l]);
+            INFO("value " << values[l] << ", offset " << offset);
+            CHECK(std::bit_cast<std::uint32_t>(got[l]) == std::bit_cast<std::uint32_t>(expected));
+        }
+    }
 }
