@@ -38,6 +38,11 @@ public:
         shortcuts_.whole_power = shortcuts.whole_power &&
                                  std::all_of(scene.sphere_materials.begin(), scene.sphere_materials.end(), whole) &&
                                  std::all_of(scene.plane_materials.begin(), scene.plane_materials.end(), whole);
+        const auto& first = scene.sphere_materials.empty() ? scene.plane_materials : scene.sphere_materials;
+        auto same = [&](const Material& m) { return !first.empty() && m.shininess == first[0].shininess; };
+        if (shortcuts_.whole_power && std::all_of(scene.sphere_materials.begin(), scene.sphere_materials.end(), same) &&
+            std::all_of(scene.plane_materials.begin(), scene.plane_materials.end(), same))
+            one_shininess_ = static_cast<int>(first[0].shininess);
         build_fields();
     }
 
@@ -91,7 +96,9 @@ private:
         if (!simd::any(shiny)) return diffuse;
         floatv power = simd::splat(0.0f);
         if (shortcuts_.whole_power) {
-            power = simd::pow_whole(simd::select(shiny, r_dot_e, simd::splat(0.0f)), simd::to_int(s.shininess));
+            const floatv x = simd::select(shiny, r_dot_e, simd::splat(0.0f));
+            power = one_shininess_ >= 0 ? simd::pow_whole(x, static_cast<unsigned>(one_shininess_))
+                                        : simd::pow_whole(x, simd::to_int(s.shininess));
         } else {
             for (std::uint32_t m = simd::movemask(shiny); m != 0; m &= m - 1) {
                 const int l = std::countr_zero(m);
@@ -120,6 +127,7 @@ private:
     ShadingShortcuts shortcuts_;
     std::vector<float> fields_;  // field f of object i at f * stride_ + i
     std::size_t stride_ = 0;
+    int one_shininess_ = -1;  // the whole shininess every material shares, or -1
 };
 
 inline void Shader::build_fields()

@@ -191,6 +191,17 @@ inline floatv pow_whole(floatv x, maskv n)
     return result;
 }
 
+// The same when every lane has the same n: no per-lane choice at all (the bits are the same).
+RAYSTEP_HOT floatv pow_whole(floatv x, unsigned n)
+{
+    floatv result = splat(1.0f);
+    for (; n != 0; n >>= 1) {
+        if (n & 1u) result = result * x;
+        x = x * x;
+    }
+    return result;
+}
+
 // std::min / std::max exactly: min(a, b) = b < a ? b : a, max(a, b) = a < b ? b : a.
 inline floatv std_min(floatv a, floatv b) { return select(b < a, b, a); }
 inline floatv std_max(floatv a, floatv b) { return select(a < b, b, a); }
