@@ -72,17 +72,25 @@ RAYSTEP_HOT LaneHits intersect_lanes(const Packet& p, const Offset& f, float r2,
     const floatv b_half = (f.x * p.dx + f.y * p.dy) + f.z * p.dz;
     const floatv s = kDivideOnce ? b_half * p.inv_a : b_half / p.a;
     const floatv px = f.x - s * p.dx, py = f.y - s * p.dy, pz = f.z - s * p.dz;
-    const floatv discriminant = p.a * (r2 - ((px * px + py * py) + pz * pz));
+    const floatv half_chord2 = r2 - ((px * px + py * py) + pz * pz);
+    const floatv discriminant = p.a * half_chord2;
     const maskv can_hit = live & p.valid & (discriminant >= 0.0f);
     if (kSkip && !simd::any(can_hit)) return {can_hit, discriminant};  // no lane: no sqrt
 
-    const floatv q = -(b_half + simd::copysign(simd::sqrt(discriminant), b_half));
+    floatv root = simd::sqrt(discriminant);
+    const maskv overflow = can_hit & ~simd::is_finite(discriminant);
+    if (simd::any(overflow))  // a times the half chord^2 beyond float: factor by factor
+        root = simd::select(overflow, simd::sqrt(p.a) * simd::sqrt(half_chord2), root);
+    const floatv q = -(b_half + simd::copysign(root, b_half));
     const floatv t0 = (f.ff - r2) / q;
     const floatv t1 = kDivideOnce ? q * p.inv_a : q / p.a;
-    const floatv t_near = simd::std_min(t0, t1), t_far = simd::std_max(t0, t1);
+    // first_root_after's rules: roots in order, a NaN root a miss, the first finite one past 0.
+    const maskv ordered = t0 < t1;
+    const floatv t_near = simd::select(ordered, t0, t1), t_far = simd::select(ordered, t1, t0);
     const maskv near_ok = (t_near > 0.0f) & simd::is_finite(t_near);
     const maskv far_ok = (t_far > 0.0f) & simd::is_finite(t_far);
-    return {can_hit & (q != 0.0f) & (near_ok | far_ok), simd::select(near_ok, t_near, t_far)};
+    const maskv no_nan = ~(simd::is_nan(t0) | simd::is_nan(t1));
+    return {can_hit & (q != 0.0f) & no_nan & (near_ok | far_ok), simd::select(near_ok, t_near, t_far)};
 }
 //! endregion
 

@@ -342,3 +342,24 @@ TEST_CASE("a float step away along an offset, 16 lanes at once, matches next_flo
         }
     }
 }
+
+TEST_CASE("the exact SIMD intersection follows the scalar one where a times the half chord overflows")
+{
+    fast::Packet p;
+    const vec3 o(-1e12f, 0.0f, 0.0f), centre(0.0f);
+    for (int l = 0; l < 16; ++l) {
+        const vec3 d(1e19f, 1e5f * static_cast<float>(l), 0.0f);  // |d| r beyond 2^64
+        p.ox[l] = o.x, p.oy[l] = o.y, p.oz[l] = o.z;
+        p.dx[l] = d.x, p.dy[l] = d.y, p.dz[l] = d.z;
+    }
+    p.finish<false>();
+    const float radius = 1e10f;
+    const fast::LaneHits h = fast::intersect_lanes<true, false>(p, fast::offset_from(p, 0.0f, 0.0f, 0.0f),
+                                                                radius * radius, simd::splat_mask(-1));
+    for (int l = 0; l < 16; ++l) {
+        const std::optional<float> t = intersect_robust(o, vec3(p.dx[l], p.dy[l], p.dz[l]), centre, radius);
+        REQUIRE(t);
+        CHECK(h.hit[l] != 0);
+        CHECK(std::bit_cast<std::uint32_t>(*t) == std::bit_cast<std::uint32_t>(h.t[l]));
+    }
+}
