@@ -129,14 +129,14 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
 // width must not move anything docsync compares: only the numbers after a "~" are masked).
 inline void print_steps(const std::vector<Step>& steps, std::ostream& out)
 {
-    out << cell("step", 54, true) << cell("px != first", 12) << cell("levels", 7)
+    out << cell("step", 56, true) << cell("px != first", 12) << cell("levels", 7)
         << "   median, best, x previous row, x first row\n";
     double previous = 0.0, first = 0.0;
     for (std::size_t i = 0; i < steps.size(); ++i) {
         const double med = median(steps[i].times);
         const double best = *std::min_element(steps[i].times.begin(), steps[i].times.end());
         if (i == 0) first = previous = med;
-        out << cell(steps[i].what, 54, true) << cell(std::to_string(steps[i].differs), 12)
+        out << cell(steps[i].what, 56, true) << cell(std::to_string(steps[i].differs), 12)
             << cell(std::to_string(steps[i].worst), 7) << "   ~" << fixed(med, 2) << " ms, ~"
             << fixed(best, 2) << " ms, x ~" << fixed(previous / med, 2) << ", x ~"
             << fixed(first / med, 2) << "\n";
