@@ -73,7 +73,7 @@ public:
     static float display_of(int k) { return static_cast<float>(k) / 255.0f; }
     float display_of_byte(int k) const { return display_[k]; }  // the same, from a table
 
-    // For 16 lanes at once (chapters/08_fast/fast.hpp): the tables and the bucket count.
+    // For 16 lanes at once (chapters/08_fast/pixels.hpp): the tables and the bucket count.
     static constexpr int kBuckets = 4096;
     const std::int32_t* first_table() const { return first32_; }
     const float* step_table() const { return step_; }
