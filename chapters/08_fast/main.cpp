@@ -85,15 +85,15 @@ int run(int argc, char** argv)
             std::vector<std::unique_ptr<fast::Renderer>> keep;
             std::vector<experiments::Step> list =
                 experiments::make_steps(scene, settings.max_depth, camera, table, keep);
-            Progress progress(std::string(RAYSTEP_CHAPTER) + " --steps", "frame", list.size() * static_cast<std::size_t>(options.frames + 1),
-                              options.quiet);
+            const std::size_t frames = list.size() * static_cast<std::size_t>(options.frames + 1);
+            Progress progress(std::string(RAYSTEP_CHAPTER) + " --steps", "frame", frames, options.quiet);
             experiments::time_steps(list, camera.width, camera.height, options.frames, progress);
             progress.clear();
             experiments::print_steps(list, std::cout);
         } else {
             const std::vector<int> counts{4, 8, 16, 24, 32, 48, 64, 96, 128};
-            Progress progress(std::string(RAYSTEP_CHAPTER) + " --crossover", "frame pair", counts.size() * static_cast<std::size_t>(options.frames),
-                              options.quiet);
+            const std::size_t pairs = counts.size() * static_cast<std::size_t>(options.frames);
+            Progress progress(std::string(RAYSTEP_CHAPTER) + " --crossover", "frame pair", pairs, options.quiet);
             experiments::crossover(camera, counts, options.frames, progress, std::cout);
         }
         return 0;
