@@ -83,11 +83,11 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
 {
     std::vector<Step> steps;
     if (scene.spheres.size() <= 600) {  // chapter 07's renderer is affordable
-        TraceSettings trace;
-        trace.max_depth = max_depth;
+        TraceSettings limits;
+        limits.max_depth = max_depth;
         steps.push_back({"chapter 07's renderer: one ray at a time",
-                         [&scene, &camera, &table, trace](Image& im, Counters& c) {
-                             render_frame(scene, camera, table, trace, im, c);
+                         [&scene, &camera, &table, limits](Image& im, Counters& c) {
+                             render_frame(scene, camera, table, limits, im, c);
                          }, {}, 0, 0});
     }
     auto add = [&](std::string what, const fast::Settings& s) {

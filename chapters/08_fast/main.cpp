@@ -106,13 +106,13 @@ int run(int argc, char** argv)
     double cpu_before = 0.0;
     if (renderer == "scalar") {
         const DirectionTable table(camera);
-        TraceSettings trace;
-        trace.max_depth = settings.max_depth;
+        TraceSettings limits;
+        limits.max_depth = settings.max_depth;
         what = "chapter 07's renderer, 1 thread";
         cpu_before = cpu_ms();
         timing = time_runs(options.frames, [&] {
             counters = Counters{};
-            render_frame(scene, camera, table, trace, image, counters);
+            render_frame(scene, camera, table, limits, image, counters);
         });
     } else {
         const fast::Renderer fast_renderer(scene, camera, settings);

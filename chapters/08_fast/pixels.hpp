@@ -29,7 +29,7 @@ public:
         // Each lane's three bytes in the low bytes of one word; the words' first three bytes
         // laid end to end are the row's RGB bytes.
         const maskv rgb = bytes(colour.x) | (bytes(colour.y) << 8) | (bytes(colour.z) << 16);
-        std::uint8_t* row = image.row(y) + 3 * x0;
+        std::uint8_t* row = image.row(y) + 3 * static_cast<std::ptrdiff_t>(x0);
 #if defined(__AVX512VBMI__)
         // One byte shuffle drops every fourth byte; one masked store writes 3 * lanes bytes.
         const __m512i keep3 = _mm512_set_epi8(

@@ -152,7 +152,7 @@ private:
 
     Packet primary_packet(int x0, int y) const
     {
-        Packet p;
+        Packet p{};
         if (settings_.direction_table) {
             const std::size_t at = static_cast<std::size_t>(y * table_.stride + x0);
             std::memcpy(&p.dx, &table_.x[at], sizeof p.dx);  // padded rows: always 16 entries
@@ -222,6 +222,8 @@ private:
             c.reflection_rays += lanes_in(go);
         }
         // From the deepest level up: what a level kept, plus k of what its reflection saw.
+        // (A packet has at least one lane, so the loop ran and kept[0 .. depth-1] are set.)
+        // cppcheck-suppress uninitvar
         V3 colour = kept[depth - 1];
         for (int level = depth - 2; level >= 0; --level)
             colour = select(last_level > level, kept[level] + mirror[level] * colour, kept[level]);

@@ -155,9 +155,8 @@ RAYSTEP_HOT void Shader::on_spheres(const V3& rough, maskv object, Surface& s) c
     const V3 centre{field(Field::cx, object), field(Field::cy, object), field(Field::cz, object)};
     const floatv radius = field(Field::radius, object);
     V3 local = rough - centre;
-    const floatv length_squared = dot(local, local);
-    local = local * (shortcuts_.rsqrt ? radius * simd::rsqrt(length_squared)
-                                      : radius / simd::sqrt(length_squared));
+    const floatv squared = dot(local, local);
+    local = local * (shortcuts_.rsqrt ? radius * simd::rsqrt(squared) : radius / simd::sqrt(squared));
     s.point = centre + local;
     s.error = simd::splat(gamma(5)) * abs(local) + simd::splat(gamma(1)) * abs(s.point);
     // |local| is the radius, so local / radius is the unit normal, without a square root.

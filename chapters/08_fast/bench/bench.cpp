@@ -135,11 +135,11 @@ int run(int argc, char** argv)
         };
 
         const DirectionTable table(camera);
-        TraceSettings trace;
-        trace.max_depth = kBenchMaxDepth;
+        TraceSettings limits;
+        limits.max_depth = kBenchMaxDepth;
         if (static_cast<int>(scene.spheres.size()) <= scalar_limit)
             add("chapter 07 (scalar, recursive)", "scalar", 1, [&](Image& im, Counters& c) {
-                render_frame(scene, camera, table, trace, im, c);
+                render_frame(scene, camera, table, limits, im, c);
             });
         std::vector<std::unique_ptr<fast::Renderer>> fast_renderers;
         for (int t = 1; t <= max_threads; ++t) {
