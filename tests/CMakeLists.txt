@@ -135,7 +135,7 @@ endif()
 # ---- Chapter 08's unit tests, compiled with chapter 08's flags (-march=native,
 # -ffp-contract=off) so they test the SIMD code 08_fast runs.
 if(TARGET raystep_fast_flags)
-  add_executable(raystep_fast_tests main.cpp fast/test_fast.cpp)
+  add_executable(raystep_fast_tests main.cpp fast/test_fast.cpp fast/test_lanes.cpp)
   target_link_libraries(raystep_fast_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
   doctest_discover_tests(raystep_fast_tests TEST_PREFIX "fast: " ADD_LABELS 1)
 endif()
