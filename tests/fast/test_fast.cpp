@@ -11,8 +11,6 @@
 #include "chapters/08_fast/scenes.hpp"
 
 using namespace raystep;
-using simd::floatv;
-using simd::maskv;
 
 namespace {
 
