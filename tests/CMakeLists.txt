@@ -1,8 +1,8 @@
 include(${doctest_DIR}/doctest.cmake)
 
-# ---- Unit tests: every tests/test_*.cpp, one doctest binary, each TEST_CASE a CTest test.
-file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(raystep_tests main.cpp ${unit_sources})
+# ---- Unit tests: every tests/unit/test_*.cpp, one doctest binary, each TEST_CASE a CTest test.
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+add_executable(raystep_tests unit/main.cpp ${unit_sources})
 target_link_libraries(raystep_tests PRIVATE raystep_common doctest::doctest)
 # test_intersection.cpp: chapter 03's binary128 reference takes its square root from libquadmath.
 target_link_libraries(raystep_tests PRIVATE quadmath)
@@ -10,7 +10,7 @@ target_compile_definitions(raystep_tests PRIVATE RAYSTEP_SOURCE_DIR="${PROJECT_S
 doctest_discover_tests(raystep_tests ADD_LABELS 1)
 
 # ---- Every common/ header compiles on its own (it includes what it uses). One generated
-# source per header, also what clang-tidy and cppcheck read common/ through (tests/analyse.sh).
+# source per header, also what clang-tidy and cppcheck read common/ through (tests/tools/analyse.sh).
 file(GLOB common_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/common/*.hpp)
 set(header_sources "")
 foreach(header IN LISTS common_headers)
@@ -23,13 +23,13 @@ add_library(raystep_header_check OBJECT EXCLUDE_FROM_ALL ${header_sources})
 target_link_libraries(raystep_header_check PRIVATE raystep_common)
 
 # ---- Tools the program tests use.
-add_executable(png_tool png_tool.cpp)
+add_executable(png_tool tools/png_tool.cpp)
 target_link_libraries(png_tool PRIVATE raystep_stb raystep_warnings)
-add_executable(docsync docsync.cpp)
+add_executable(docsync tools/docsync.cpp)
 target_link_libraries(docsync PRIVATE raystep_warnings)
 
 set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
-set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake --)
+set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --)
 
 # ---- The bad inputs every program is tried with: one line each in bad_inputs.txt, which
 # docs/robustness.md shows as a table (docsync builds it from the same file). Chapter 03's
@@ -52,8 +52,8 @@ macro(raystep_read_bad_inputs file list)
     set(bad_${name}_message "${CMAKE_MATCH_5}")
   endforeach()
 endmacro()
-raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.txt bad_input_names)
-raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/bad_cases.txt bad_cases_names)
+raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_inputs.txt bad_input_names)
+raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_cases.txt bad_cases_names)
 
 # ---- Every chapter program: runs small and writes a valid PNG and JSON; every bad input
 # gets its one line on stderr and its exit code, and leaves nothing behind; the same command
@@ -63,13 +63,13 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
   add_test(NAME ${chapter}.writes_png_and_json
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
                    -D DIR=${scratch}/${chapter}.smoke -D PNG_TOOL=$<TARGET_FILE:png_tool>
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/smoke.cmake)
   add_test(NAME ${chapter}.help
-           COMMAND ${CMAKE_COMMAND} -D EXIT=0 -D STDOUT=^usage: -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${program} --help)
+           COMMAND ${CMAKE_COMMAND} -D EXIT=0 -D STDOUT=^usage: -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- ${program} --help)
   add_test(NAME ${chapter}.report_says_where_size_and_time
            COMMAND ${CMAKE_COMMAND} -D EXIT=0 -D STDERR_LINES=0 -D WORKDIR=${scratch}
                    "-D STDOUT=render time, median +~ [0-9.e+-]+ ms.*image written +${chapter}-report.png \\(32x24\\)"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake --
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
                    ${program} --size 32x24 --out ${chapter}-report.png)
   set(names ${bad_input_names})
   if(chapter STREQUAL "03_algebraic_vs_geometric")
@@ -81,19 +81,19 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
                      -D WORKDIR=${scratch}/${chapter}.bad/${name} -D EXIT=${bad_${name}_exit}
                      "-D ARGS=${bad_${name}_args}" "-D MESSAGE=${bad_${name}_message}"
                      -D SETUP=${bad_${name}_setup} -D SOURCE=${PROJECT_SOURCE_DIR}
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.cmake)
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_input.cmake)
     set_tests_properties(${chapter}.bad.${name} PROPERTIES LABELS bad_input
                          SKIP_REGULAR_EXPRESSION "SKIP: ")
   endforeach()
   add_test(NAME ${chapter}.deterministic
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
                    -D DIR=${scratch}/${chapter}.deterministic
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/deterministic.cmake)
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/deterministic.cmake)
   add_test(NAME ${chapter}.image_matches_docs
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
                    -D DIR=${scratch}/${chapter}.image -D DOCS_IMAGES=${PROJECT_SOURCE_DIR}/docs/images
                    -D PNG_TOOL=$<TARGET_FILE:png_tool>
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/image_matches_docs.cmake)
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/image_matches_docs.cmake)
   set_tests_properties(${chapter}.image_matches_docs PROPERTIES LABELS images)
 endforeach()
 
@@ -116,11 +116,11 @@ set(ch03_examples ${PROJECT_SOURCE_DIR}/chapters/03_algebraic_vs_geometric)
 add_test(NAME 03_algebraic_vs_geometric.cases_example
          COMMAND ${CMAKE_COMMAND} -D EXIT=0
                  "-D STDOUT=^case.method.precision.hit.t.3.algebraic.float.hit.4.*5.robust.double.miss.nan.*11.reference.binary128.miss.nan"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} cases ${ch03_examples}/examples.cases)
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- ${ch03} cases ${ch03_examples}/examples.cases)
 add_test(NAME 03_algebraic_vs_geometric.cases_special_allowed
          COMMAND ${CMAKE_COMMAND} -D EXIT=0
                  "-D STDOUT=^case[^\n]*\n(6[^\n]*miss[^\n]*\n)+(7[^\n]*miss[^\n]*\n)+(8[^\n]*float[^\n]*miss[^\n]*\n)+.*8.reference.binary128.hit.9.99"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake -- ${ch03} --special cases ${ch03_examples}/special.cases)
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- ${ch03} --special cases ${ch03_examples}/special.cases)
 
 # ---- Fuzz targets (libFuzzer: clang only). Preset "fuzz" turns this on; tests/fuzz/run.sh runs them.
 option(RAYSTEP_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
@@ -135,7 +135,7 @@ endif()
 # ---- Chapter 08's unit tests, compiled with chapter 08's flags (-march=native,
 # -ffp-contract=off) so they test the SIMD code 08_fast runs.
 if(TARGET raystep_fast_flags)
-  add_executable(raystep_fast_tests main.cpp fast/test_fast.cpp fast/test_lanes.cpp)
+  add_executable(raystep_fast_tests unit/main.cpp unit/fast/test_fast.cpp fast/test_lanes.cpp)
   target_link_libraries(raystep_fast_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
   doctest_discover_tests(raystep_fast_tests TEST_PREFIX "fast: " ADD_LABELS 1)
 endif()
@@ -145,7 +145,7 @@ if(TARGET 08_fast)
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast> -D DIR=${scratch}/08_fast.threads
                    -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene random50 --size 203x97 --threads 1"
                    "-D B=--scene random50 --size 203x97 --threads 2"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_image.cmake)
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
   if(TARGET 07_reflections)
     # The contract between the two: at most one level on at most 0.05 % of pixels; with
     # --exact, the same bytes; and the same counts on the bench scene and the gallery.
@@ -153,17 +153,17 @@ if(TARGET 08_fast)
              COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
                      -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.vs07
                      -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench" "-D B=--scene bench"
-                     -D LEVELS=1 -D SHARE=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_image.cmake)
+                     -D LEVELS=1 -D SHARE=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
     add_test(NAME 08_fast.bench_within_contract_of_07
              COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
                      -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.contract07
                      -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench" "-D B=--scene bench"
-                     -D LEVELS=0 -D SHARE=0.0005 -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_image.cmake)
+                     -D LEVELS=0 -D SHARE=0.0005 -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
     add_test(NAME 08_fast.exact_same_image_as_07
              COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
                      -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.exact07
                      -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench --exact" "-D B=--scene bench"
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_image.cmake)
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
     foreach(scene bench:bench chapter07:gallery)
       string(REPLACE ":" ";" names ${scene})
       list(GET names 0 scene_08)
@@ -173,7 +173,7 @@ if(TARGET 08_fast)
                        -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.counts.${scene_08}
                        "-D A=--scene ${scene_08} --size 160x120 --exact --accel brute"
                        "-D B=--scene ${scene_07} --size 160x120"
-                       -P ${CMAKE_CURRENT_SOURCE_DIR}/fast/same_counts.cmake)
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_counts.cmake)
     endforeach()
   endif()
 endif()

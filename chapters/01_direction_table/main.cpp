@@ -5,15 +5,15 @@
 #include <vector>
 
 #include "chapters/01_direction_table/table_lab.hpp"
-#include "common/camera.hpp"
-#include "common/cli.hpp"
-#include "common/counters.hpp"
-#include "common/direction_table.hpp"
-#include "common/image.hpp"
-#include "common/program.hpp"
-#include "common/progress.hpp"
-#include "common/publish.hpp"
-#include "common/timing.hpp"
+#include "common/camera/camera.hpp"
+#include "common/shell/cli.hpp"
+#include "common/scene/counters.hpp"
+#include "common/camera/direction_table.hpp"
+#include "common/image/image.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/progress.hpp"
+#include "common/shell/publish.hpp"
+#include "common/shell/timing.hpp"
 
 using namespace raystep;
 

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "common/camera.hpp"
-#include "common/direction_table.hpp"
+#include "common/camera/camera.hpp"
+#include "common/camera/direction_table.hpp"
 
 namespace raystep {
 

@@ -7,14 +7,14 @@
 #include <span>
 #include <vector>
 
-#include "common/camera.hpp"
-#include "common/counters.hpp"
-#include "common/direction_table.hpp"
-#include "common/hit.hpp"
-#include "common/image.hpp"
-#include "common/ray.hpp"
-#include "common/sphere.hpp"
-#include "common/sphere_geometric.hpp"
+#include "common/camera/camera.hpp"
+#include "common/scene/counters.hpp"
+#include "common/camera/direction_table.hpp"
+#include "common/scene/hit.hpp"
+#include "common/image/image.hpp"
+#include "common/maths/ray.hpp"
+#include "common/shapes/sphere.hpp"
+#include "common/shapes/sphere_geometric.hpp"
 
 namespace raystep {
 

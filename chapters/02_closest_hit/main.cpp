@@ -1,11 +1,11 @@
 // Chapter 02: the closest hit. Spheres with flat colours, the seed's geometric intersection,
 // the direction table for the primary rays. Prints what it traced and how long it took.
 #include "chapters/02_closest_hit/closest_hit.hpp"
-#include "common/cli.hpp"
-#include "common/program.hpp"
-#include "common/progress.hpp"
-#include "common/publish.hpp"
-#include "common/timing.hpp"
+#include "common/shell/cli.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/progress.hpp"
+#include "common/shell/publish.hpp"
+#include "common/shell/timing.hpp"
 
 using namespace raystep;
 

@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "common/errors.hpp"
-#include "common/vec.hpp"
+#include "common/shell/errors.hpp"
+#include "common/maths/vec.hpp"
 
 namespace raystep {
 

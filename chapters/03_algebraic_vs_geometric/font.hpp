@@ -6,7 +6,7 @@
 #include <cctype>
 #include <string_view>
 
-#include "common/image.hpp"
+#include "common/image/image.hpp"
 
 namespace raystep {
 

@@ -16,9 +16,9 @@
 #include "chapters/03_algebraic_vs_geometric/cases.hpp"
 #include "chapters/03_algebraic_vs_geometric/reference.hpp"
 #include "chapters/03_algebraic_vs_geometric/variants.hpp"
-#include "common/camera.hpp"
-#include "common/random.hpp"
-#include "common/timing.hpp"
+#include "common/camera/camera.hpp"
+#include "common/maths/random.hpp"
+#include "common/shell/timing.hpp"
 
 namespace raystep {
 

@@ -13,11 +13,11 @@
 #include "chapters/03_algebraic_vs_geometric/cases.hpp"
 #include "chapters/03_algebraic_vs_geometric/lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/pictures.hpp"
-#include "common/atomic_file.hpp"
-#include "common/cli.hpp"
-#include "common/program.hpp"
-#include "common/publish.hpp"
-#include "common/timing.hpp"
+#include "common/shell/atomic_file.hpp"
+#include "common/shell/cli.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/publish.hpp"
+#include "common/shell/timing.hpp"
 
 using namespace raystep;
 

@@ -12,8 +12,8 @@
 #include "chapters/02_closest_hit/closest_hit.hpp"
 #include "chapters/03_algebraic_vs_geometric/font.hpp"
 #include "chapters/03_algebraic_vs_geometric/lab.hpp"
-#include "common/camera.hpp"
-#include "common/direction_table.hpp"
+#include "common/camera/camera.hpp"
+#include "common/camera/direction_table.hpp"
 
 namespace raystep {
 

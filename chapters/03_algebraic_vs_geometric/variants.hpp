@@ -11,11 +11,11 @@
 #include <optional>
 #include <string_view>
 
-#include "common/first_root.hpp"
-#include "common/sphere_algebraic.hpp"
-#include "common/sphere_geometric.hpp"
-#include "common/sphere_robust.hpp"
-#include "common/vec.hpp"
+#include "common/shapes/first_root.hpp"
+#include "common/shapes/sphere_algebraic.hpp"
+#include "common/shapes/sphere_geometric.hpp"
+#include "common/shapes/sphere_robust.hpp"
+#include "common/maths/vec.hpp"
 
 namespace raystep {
 

@@ -1,11 +1,11 @@
 // Chapter 04: planes. Spheres on a checkered ground plane in flat colours, and the numbers
 // that show why the ground is a plane and not a huge sphere.
 #include "chapters/04_planes/planes.hpp"
-#include "common/cli.hpp"
-#include "common/ground_scene.hpp"
-#include "common/program.hpp"
-#include "common/publish.hpp"
-#include "common/timing.hpp"
+#include "common/shell/cli.hpp"
+#include "common/scene/ground_scene.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/publish.hpp"
+#include "common/shell/timing.hpp"
 
 using namespace raystep;
 

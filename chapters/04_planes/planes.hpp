@@ -1,5 +1,5 @@
-// Chapter 04: planes. The ray-plane intersection (common/plane_intersect.hpp) joins the
-// sphere's in the closest-hit loop (common/scene_hit.hpp); the ground is a checkered plane.
+// Chapter 04: planes. The ray-plane intersection (common/shapes/plane_intersect.hpp) joins the
+// sphere's in the closest-hit loop (common/scene/scene_hit.hpp); the ground is a checkered plane.
 // Each pixel still takes the flat colour of what it sees. And a measurement: why a plane makes
 // a better ground than the old trick of a huge sphere. docs/04-planes.md walks through this.
 #pragma once
@@ -8,15 +8,15 @@
 #include <optional>
 #include <vector>
 
-#include "common/camera.hpp"
-#include "common/counters.hpp"
-#include "common/direction_table.hpp"
-#include "common/image.hpp"
-#include "common/plane_intersect.hpp"
-#include "common/scene.hpp"
-#include "common/scene_hit.hpp"
-#include "common/sphere_algebraic.hpp"
-#include "common/sphere_robust.hpp"
+#include "common/camera/camera.hpp"
+#include "common/scene/counters.hpp"
+#include "common/camera/direction_table.hpp"
+#include "common/image/image.hpp"
+#include "common/shapes/plane_intersect.hpp"
+#include "common/scene/scene.hpp"
+#include "common/scene/scene_hit.hpp"
+#include "common/shapes/sphere_algebraic.hpp"
+#include "common/shapes/sphere_robust.hpp"
 
 namespace raystep {
 

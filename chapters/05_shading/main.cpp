@@ -4,12 +4,12 @@
 #include <string>
 
 #include "chapters/05_shading/shading.hpp"
-#include "common/cli.hpp"
-#include "common/extra_image.hpp"
-#include "common/ground_scene.hpp"
-#include "common/program.hpp"
-#include "common/publish.hpp"
-#include "common/timing.hpp"
+#include "common/shell/cli.hpp"
+#include "common/shell/extra_image.hpp"
+#include "common/scene/ground_scene.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/publish.hpp"
+#include "common/shell/timing.hpp"
 
 using namespace raystep;
 

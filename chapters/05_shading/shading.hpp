@@ -1,20 +1,20 @@
 // Chapter 05: shading. At the hit the renderer finds the surface normal, and every point light
-// adds its diffuse and specular light by the Phong model (common/phong.hpp); the sum, in
+// adds its diffuse and specular light by the Phong model (common/shading/phong.hpp); the sum, in
 // linear light, is encoded to sRGB for the PNG. No shadows yet: every light that faces the
 // surface reaches it. docs/05-shading.md walks through this file.
 #pragma once
 
 #include <optional>
 
-#include "common/camera.hpp"
-#include "common/counters.hpp"
-#include "common/direction_table.hpp"
-#include "common/image.hpp"
-#include "common/normal.hpp"
-#include "common/phong.hpp"
-#include "common/scene.hpp"
-#include "common/scene_hit.hpp"
-#include "common/srgb.hpp"
+#include "common/camera/camera.hpp"
+#include "common/scene/counters.hpp"
+#include "common/camera/direction_table.hpp"
+#include "common/image/image.hpp"
+#include "common/scene/normal.hpp"
+#include "common/shading/phong.hpp"
+#include "common/scene/scene.hpp"
+#include "common/scene/scene_hit.hpp"
+#include "common/image/srgb.hpp"
 
 namespace raystep {
 

@@ -5,12 +5,12 @@
 #include <string>
 
 #include "chapters/06_shadows/shadows.hpp"
-#include "common/cli.hpp"
-#include "common/extra_image.hpp"
-#include "common/ground_scene.hpp"
-#include "common/program.hpp"
-#include "common/publish.hpp"
-#include "common/timing.hpp"
+#include "common/shell/cli.hpp"
+#include "common/shell/extra_image.hpp"
+#include "common/scene/ground_scene.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/publish.hpp"
+#include "common/shell/timing.hpp"
 
 using namespace raystep;
 

@@ -1,7 +1,7 @@
 // Chapter 06: shadows. From every shaded point a shadow ray goes toward each light in front of
-// the surface; a blocker closer than the light keeps that light out (common/direct_light.hpp,
-// common/shadow_ray.hpp). The shadow ray starts off the surface by the hit point's rounding
-// error (common/ray_offset.hpp); started at the raw hit point it finds its own surface and the
+// the surface; a blocker closer than the light keeps that light out (common/shading/direct_light.hpp,
+// common/shading/shadow_ray.hpp). The shadow ray starts off the surface by the hit point's rounding
+// error (common/shading/ray_offset.hpp); started at the raw hit point it finds its own surface and the
 // image breaks out in "acne". docs/06-shadows.md walks through this file.
 #pragma once
 
@@ -11,17 +11,17 @@
 #include <optional>
 #include <vector>
 
-#include "common/camera.hpp"
-#include "common/counters.hpp"
-#include "common/direct_light.hpp"
-#include "common/direction_table.hpp"
-#include "common/image.hpp"
-#include "common/normal.hpp"
-#include "common/random.hpp"
-#include "common/ray_offset.hpp"
-#include "common/scene.hpp"
-#include "common/scene_hit.hpp"
-#include "common/srgb.hpp"
+#include "common/camera/camera.hpp"
+#include "common/scene/counters.hpp"
+#include "common/shading/direct_light.hpp"
+#include "common/camera/direction_table.hpp"
+#include "common/image/image.hpp"
+#include "common/scene/normal.hpp"
+#include "common/maths/random.hpp"
+#include "common/shading/ray_offset.hpp"
+#include "common/scene/scene.hpp"
+#include "common/scene/scene_hit.hpp"
+#include "common/image/srgb.hpp"
 
 namespace raystep {
 
@@ -108,7 +108,7 @@ inline Scene canopy_scene(const Scene& base)
 }
 
 // How far the shadow rays of one frame start from their hit points: the smallest and largest
-// offset d = dot(|n|, error) (common/ray_offset.hpp), over every hit of a primary ray.
+// offset d = dot(|n|, error) (common/shading/ray_offset.hpp), over every hit of a primary ray.
 struct OffsetRange {
     float smallest = INFINITY;
     float largest = 0.0f;

@@ -5,11 +5,11 @@
 
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
-#include "common/bench_scene.hpp"
-#include "common/cli.hpp"
-#include "common/program.hpp"
-#include "common/publish.hpp"
-#include "common/timing.hpp"
+#include "common/scene/bench_scene.hpp"
+#include "common/shell/cli.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/publish.hpp"
+#include "common/shell/timing.hpp"
 
 using namespace raystep;
 

@@ -7,7 +7,7 @@
 // (1 - reflectivity) * local. docs/07-reflections.md walks through this file.
 //
 // render_frame() is also chapter 08's reference renderer (tools there call it on
-// common/bench_scene.hpp), so it is plain scalar code: no virtual call, no allocation per ray.
+// common/scene/bench_scene.hpp), so it is plain scalar code: no virtual call, no allocation per ray.
 #pragma once
 
 #include <array>
@@ -15,17 +15,17 @@
 #include <optional>
 #include <string>
 
-#include "common/camera.hpp"
-#include "common/counters.hpp"
-#include "common/direct_light.hpp"
-#include "common/direction_table.hpp"
-#include "common/errors.hpp"
-#include "common/image.hpp"
-#include "common/normal.hpp"
-#include "common/ray_offset.hpp"
-#include "common/scene.hpp"
-#include "common/scene_hit.hpp"
-#include "common/srgb_table.hpp"
+#include "common/camera/camera.hpp"
+#include "common/scene/counters.hpp"
+#include "common/shading/direct_light.hpp"
+#include "common/camera/direction_table.hpp"
+#include "common/shell/errors.hpp"
+#include "common/image/image.hpp"
+#include "common/scene/normal.hpp"
+#include "common/shading/ray_offset.hpp"
+#include "common/scene/scene.hpp"
+#include "common/scene/scene_hit.hpp"
+#include "common/image/srgb_table.hpp"
 
 namespace raystep {
 

@@ -2,8 +2,8 @@
 // only the depth limit or the weight cut-off can stop).
 #pragma once
 
-#include "common/ground_scene.hpp"
-#include "common/scene.hpp"
+#include "common/scene/ground_scene.hpp"
+#include "common/scene/scene.hpp"
 
 namespace raystep {
 

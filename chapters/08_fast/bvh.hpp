@@ -9,8 +9,8 @@
 #include <numeric>
 #include <vector>
 
-#include "common/sphere.hpp"
-#include "common/vec.hpp"
+#include "common/shapes/sphere.hpp"
+#include "common/maths/vec.hpp"
 
 namespace raystep {
 

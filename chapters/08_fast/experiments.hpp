@@ -17,9 +17,9 @@
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/08_fast/renderer.hpp"
 #include "chapters/08_fast/scenes.hpp"
-#include "common/progress.hpp"
-#include "common/report.hpp"
-#include "common/timing.hpp"
+#include "common/shell/progress.hpp"
+#include "common/shell/report.hpp"
+#include "common/shell/timing.hpp"
 
 namespace raystep::experiments {
 

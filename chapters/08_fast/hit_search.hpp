@@ -12,8 +12,8 @@
 
 #include "chapters/08_fast/bvh.hpp"
 #include "chapters/08_fast/packet.hpp"
-#include "common/counters.hpp"
-#include "common/scene.hpp"
+#include "common/scene/counters.hpp"
+#include "common/scene/scene.hpp"
 
 namespace raystep::fast {
 

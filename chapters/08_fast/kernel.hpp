@@ -5,7 +5,7 @@
 #include <string>
 
 #include "chapters/08_fast/shade.hpp"
-#include "common/scene.hpp"
+#include "common/scene/scene.hpp"
 
 namespace raystep::fast {
 

@@ -6,10 +6,10 @@
 #include "chapters/08_fast/experiments.hpp"
 #include "chapters/08_fast/renderer.hpp"
 #include "chapters/08_fast/scenes.hpp"
-#include "common/cli.hpp"
-#include "common/program.hpp"
-#include "common/publish.hpp"
-#include "common/timing.hpp"
+#include "common/shell/cli.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/publish.hpp"
+#include "common/shell/timing.hpp"
 
 using namespace raystep;
 

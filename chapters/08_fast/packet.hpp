@@ -1,13 +1,13 @@
 // Sixteen rays in one value each (a packet), and the tests that intersect all sixteen with one
-// object at once: a sphere (common/sphere_robust.hpp's robust test), a plane
-// (common/plane_intersect.hpp) and a BVH node's box (the slab test).
+// object at once: a sphere (common/shapes/sphere_robust.hpp's robust test), a plane
+// (common/shapes/plane_intersect.hpp) and a BVH node's box (the slab test).
 #pragma once
 
 #include <cmath>
 
 #include "chapters/08_fast/bvh.hpp"
 #include "chapters/08_fast/lanes3.hpp"
-#include "common/plane.hpp"
+#include "common/shapes/plane.hpp"
 
 namespace raystep::fast {
 
@@ -52,7 +52,7 @@ inline Offset offset_from(const Packet& p, float cx, float cy, float cz)
     return {x, y, z, (x * x + y * y) + z * z};
 }
 
-// The robust intersection (common/sphere_robust.hpp) for 16 rays and one sphere of squared
+// The robust intersection (common/shapes/sphere_robust.hpp) for 16 rays and one sphere of squared
 // radius r2. Exact (kDivideOnce false): the same operations in the same order, so each lane's
 // t has the scalar function's bits. kDivideOnce multiplies by the packet's 1/a instead of
 // dividing by a twice per sphere: t within a rounding or two of the exact one.
@@ -119,7 +119,7 @@ RAYSTEP_HOT maskv blocks_lanes(const Packet& p, const Offset& f, float r2, float
 }
 //! endregion
 
-// common/plane_intersect.hpp's intersect_plane for 16 rays and one plane, in its order.
+// common/shapes/plane_intersect.hpp's intersect_plane for 16 rays and one plane, in its order.
 inline LaneHits intersect_plane_lanes(const Packet& p, const Plane& plane, maskv live)
 {
     const floatv denominator = (p.dx * plane.normal.x + p.dy * plane.normal.y) + p.dz * plane.normal.z;

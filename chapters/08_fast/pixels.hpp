@@ -1,5 +1,5 @@
 // The last step of a packet: 16 linear colours to sRGB bytes, written into the image. The
-// bytes come from common/srgb_table.hpp's table, for 16 lanes at once (a bucket and one
+// bytes come from common/image/srgb_table.hpp's table, for 16 lanes at once (a bucket and one
 // comparison per channel), so they are exactly the bytes chapter 07 writes.
 #pragma once
 
@@ -7,8 +7,8 @@
 #include <cstring>
 
 #include "chapters/08_fast/lanes3.hpp"
-#include "common/image.hpp"
-#include "common/srgb_table.hpp"
+#include "common/image/image.hpp"
+#include "common/image/srgb_table.hpp"
 
 namespace raystep::fast {
 

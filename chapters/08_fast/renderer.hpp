@@ -19,13 +19,13 @@
 #include "chapters/08_fast/kernel.hpp"
 #include "chapters/08_fast/pixels.hpp"
 #include "chapters/08_fast/shade.hpp"
-#include "common/camera.hpp"
-#include "common/counters.hpp"
-#include "common/image.hpp"
+#include "common/camera/camera.hpp"
+#include "common/scene/counters.hpp"
+#include "common/image/image.hpp"
 
 namespace raystep::fast {
 
-// The direction table (common/direction_table.hpp) as structure of arrays, each row padded to
+// The direction table (common/camera/direction_table.hpp) as structure of arrays, each row padded to
 // a whole number of packets: three loads give a packet its 16 directions.
 struct DirectionTableSoA {
     int stride = 0;

@@ -1,4 +1,4 @@
-// The scenes chapter 08 renders: chapter 07's gallery, the bench scene (common/bench_scene.hpp)
+// The scenes chapter 08 renders: chapter 07's gallery, the bench scene (common/scene/bench_scene.hpp)
 // and the scaling scenes, N seeded random spheres standing on the bench scene's ground.
 #pragma once
 
@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "chapters/07_reflections/scenes.hpp"
-#include "common/bench_scene.hpp"
-#include "common/errors.hpp"
-#include "common/placement.hpp"
-#include "common/random.hpp"
-#include "common/scene.hpp"
+#include "common/scene/bench_scene.hpp"
+#include "common/shell/errors.hpp"
+#include "common/scene/placement.hpp"
+#include "common/maths/random.hpp"
+#include "common/scene/scene.hpp"
 
 namespace raystep {
 
@@ -26,7 +26,7 @@ inline Scene random_scene(int count, std::uint64_t seed = 2001)
     s.spheres.resize(1);
     s.sphere_materials.resize(1);
     const Sphere ground = s.spheres[0];
-    Random random(seed + static_cast<std::uint64_t>(count));  // common/random.hpp
+    Random random(seed + static_cast<std::uint64_t>(count));  // common/maths/random.hpp
     const float scale = std::sqrt(50.0f / static_cast<float>(count));
     for (int i = 0; i < count; ++i) {
         const float z = random.uniform_float(-300.0f, 2700.0f);

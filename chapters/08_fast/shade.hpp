@@ -1,5 +1,5 @@
 // Shading for 16 lanes at once, in the steps chapters 06 and 07 take for one ray
-// (common/ray_offset.hpp, common/normal.hpp, common/direct_light.hpp, chapter 07's trace()):
+// (common/shading/ray_offset.hpp, common/scene/normal.hpp, common/shading/direct_light.hpp, chapter 07's trace()):
 // the hit point moved back onto its surface with a bound on its rounding error (pbrt-v4,
 // section 6.8), the normal facing the ray, the ambient term, and for every light in front of
 // the surface a shadow ray started just outside that bound and, when it is open, the diffuse
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "chapters/08_fast/hit_search.hpp"
-#include "common/ray_offset.hpp"
-#include "common/scene.hpp"
+#include "common/shading/ray_offset.hpp"
+#include "common/scene/scene.hpp"
 
 namespace raystep::fast {
 
@@ -85,7 +85,7 @@ public:
     }
 
 private:
-    // common/phong.hpp's diffuse_and_specular for 16 lanes.
+    // common/shading/phong.hpp's diffuse_and_specular for 16 lanes.
     RAYSTEP_HOT V3 diffuse_and_specular(const Surface& s, const PointLight& light, const V3& to_light,
                             floatv l_dot_n, const V3& to_eye, maskv open) const
     {
@@ -148,7 +148,7 @@ inline void Shader::build_fields()
     }
 }
 
-// common/ray_offset.hpp's on_sphere for 16 lanes: back onto the sphere, with the error
+// common/shading/ray_offset.hpp's on_sphere for 16 lanes: back onto the sphere, with the error
 // bound; then the unit outward normal there.
 RAYSTEP_HOT void Shader::on_spheres(const V3& rough, maskv object, Surface& s) const
 {

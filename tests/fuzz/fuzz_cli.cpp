@@ -1,4 +1,4 @@
-// libFuzzer target: the command-line parser (common/cli.hpp).
+// libFuzzer target: the command-line parser (common/shell/cli.hpp).
 // Bytes -> an argv (words split at NUL bytes; the first byte picks whether positionals are
 // allowed). Properties: parse() returns or throws UsageError, nothing else; every message is
 // one non-empty line; a successful parse leaves every option within its stated limits.
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "common/cli.hpp"
+#include "common/shell/cli.hpp"
 
 namespace {
 

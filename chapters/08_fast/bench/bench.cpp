@@ -20,12 +20,12 @@
 #include "chapters/08_fast/bench/machine.hpp"
 #include "chapters/08_fast/renderer.hpp"
 #include "chapters/08_fast/scenes.hpp"
-#include "common/atomic_file.hpp"
-#include "common/cli.hpp"
-#include "common/program.hpp"
-#include "common/progress.hpp"
-#include "common/report.hpp"
-#include "common/timing.hpp"
+#include "common/shell/atomic_file.hpp"
+#include "common/shell/cli.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/progress.hpp"
+#include "common/shell/report.hpp"
+#include "common/shell/timing.hpp"
 
 using namespace raystep;
 using namespace raystep::bench;

@@ -1,5 +1,5 @@
-// The same scenes and chapter 07's shading (common/ray_offset.hpp, common/normal.hpp,
-// common/phong.hpp, the reflection rule of chapter 07's trace()) with Intel Embree 3 finding
+// The same scenes and chapter 07's shading (common/shading/ray_offset.hpp, common/scene/normal.hpp,
+// common/shading/phong.hpp, the reflection rule of chapter 07's trace()) with Intel Embree 3 finding
 // the hits: rays one at a time (rtcIntersect1 / rtcOccluded1) or sixteen at a time
 // (rtcIntersect16 / rtcOccluded16), shading lane by lane. And the primary rays' closest hits
 // alone, for the bench's intersection-only rows.
@@ -10,13 +10,13 @@
 
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/08_fast/bench/embree_scene.hpp"
-#include "common/camera.hpp"
-#include "common/direction_table.hpp"
-#include "common/image.hpp"
-#include "common/normal.hpp"
-#include "common/phong.hpp"
-#include "common/ray_offset.hpp"
-#include "common/srgb_table.hpp"
+#include "common/camera/camera.hpp"
+#include "common/camera/direction_table.hpp"
+#include "common/image/image.hpp"
+#include "common/scene/normal.hpp"
+#include "common/shading/phong.hpp"
+#include "common/shading/ray_offset.hpp"
+#include "common/image/srgb_table.hpp"
 
 namespace raystep::bench {
 

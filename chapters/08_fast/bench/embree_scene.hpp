@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "chapters/08_fast/hit_search.hpp"
-#include "common/counters.hpp"
-#include "common/errors.hpp"
-#include "common/ray.hpp"
-#include "common/scene.hpp"
+#include "common/scene/counters.hpp"
+#include "common/shell/errors.hpp"
+#include "common/maths/ray.hpp"
+#include "common/scene/scene.hpp"
 
 namespace raystep::bench {
 

@@ -13,7 +13,7 @@
 #include <immintrin.h>
 #endif
 
-#include "common/timing.hpp"
+#include "common/shell/timing.hpp"
 
 namespace raystep::bench {
 

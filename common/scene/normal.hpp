@@ -1,0 +1,33 @@
+// Surface normals: which way a surface faces at a point. Shading needs the normal on the side
+// the ray came from: a ray inside a sphere, or under a plane, sees the surface's back, and the
+// outward normal would point away from it (docs/05-shading.md, "the normal inside a sphere").
+#pragma once
+
+#include "common/scene/scene.hpp"
+#include "common/maths/vec.hpp"
+
+namespace raystep {
+
+//! region normals
+// Outward: from the centre through the point. Dividing by the radius would be cheaper but is
+// only unit length for a point exactly on the sphere; normalizing is exact enough anywhere.
+inline vec3 sphere_normal(const Sphere& s, const vec3& p)
+{
+    return glm::normalize(p - s.center);
+}
+
+// The normal turned to face the incoming ray: against its direction d.
+inline vec3 facing(const vec3& normal, const vec3& d)
+{
+    return glm::dot(normal, d) > 0.0f ? -normal : normal;
+}
+
+inline vec3 outward_normal(const Scene& scene, int object, const vec3& p)
+{
+    return scene.is_sphere(object)
+               ? sphere_normal(scene.spheres[static_cast<std::size_t>(object)], p)
+               : scene.planes[scene.plane_index(object)].normal;  // the same everywhere
+}
+//! endregion
+
+}  // namespace raystep

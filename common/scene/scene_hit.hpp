@@ -1,0 +1,41 @@
+// The closest hit in a scene of spheres and planes: every object is tested, the nearest hit
+// beyond tmin wins (chapter 02's loop, now over two kinds of shape). Spheres use the robust
+// intersection of chapter 03.
+#pragma once
+
+#include <optional>
+
+#include "common/scene/counters.hpp"
+#include "common/scene/hit.hpp"
+#include "common/shapes/plane_intersect.hpp"
+#include "common/maths/ray.hpp"
+#include "common/scene/scene.hpp"
+#include "common/shapes/sphere_robust.hpp"
+
+namespace raystep {
+
+//! region closest_hit
+inline std::optional<Hit> closest_hit(const Ray& ray, const Scene& scene, Counters& counters,
+                                      float tmin = 0.0f)
+{
+    std::optional<Hit> closest;
+    int object = 0;
+    for (const Sphere& s : scene.spheres) {
+        const std::optional<float> t =
+            intersect_robust(ray.origin, ray.direction, s.center, s.radius, tmin);
+        if (t && (!closest || *t < closest->t)) closest = Hit{*t, object};
+        ++object;
+    }
+    for (const Plane& p : scene.planes) {
+        const std::optional<float> t =
+            intersect_plane(ray.origin, ray.direction, p.point, p.normal, tmin);
+        if (t && (!closest || *t < closest->t)) closest = Hit{*t, object};
+        ++object;
+    }
+    counters.intersection_tests += static_cast<std::uint64_t>(object);
+    if (closest) ++counters.hits;
+    return closest;
+}
+//! endregion
+
+}  // namespace raystep

@@ -1,0 +1,45 @@
+// The shadow query: is anything between a point and a light? Any blocker answers it, so the
+// loop stops at the first hit closer than the light, where the closest-hit loop would test
+// every object and keep the nearest (docs/06-shadows.md measures the difference).
+#pragma once
+
+#include "common/scene/counters.hpp"
+#include "common/shapes/plane_intersect.hpp"
+#include "common/maths/ray.hpp"
+#include "common/scene/scene.hpp"
+#include "common/shapes/sphere_robust.hpp"
+
+namespace raystep {
+
+//! region occluded
+inline bool occluded(const Ray& ray, float distance, const Scene& scene, Counters& counters)
+{
+    // Tests are counted in a local and added once: an increment in memory per test would chain
+    // every iteration to the last one.
+    std::uint64_t tests = 0;
+    bool blocked = false;
+    for (const Sphere& s : scene.spheres) {
+        ++tests;
+        const std::optional<float> t = intersect_robust(ray.origin, ray.direction, s.center, s.radius);
+        if (t && *t < distance) {
+            blocked = true;  // one blocker is enough: stop here
+            break;
+        }
+    }
+    if (!blocked) {
+        for (const Plane& p : scene.planes) {
+            ++tests;
+            const std::optional<float> t = intersect_plane(ray.origin, ray.direction, p.point, p.normal);
+            if (t && *t < distance) {
+                blocked = true;
+                break;
+            }
+        }
+    }
+    counters.intersection_tests += tests;
+    counters.hits += blocked;
+    return blocked;
+}
+//! endregion
+
+}  // namespace raystep

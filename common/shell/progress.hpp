@@ -1,0 +1,106 @@
+// A progress line on stderr for a long render: "02_closest_hit: frame 3 of 10 (30%), 2.1 s
+// so far, about 4.9 s left". Only when stderr is a terminal and --quiet is off (a pipe or a
+// log gets nothing), and only once the work has taken over a second: short runs stay silent.
+// The line is rewritten in place (\r) and erased when the work ends or fails, so an error
+// message after it starts on a clean line. advance() may be called from several threads.
+#pragma once
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <ostream>
+#include <string>
+
+#include "common/shell/timing.hpp"
+
+namespace raystep {
+
+class Progress {
+public:
+    // `what` names one unit of work ("frame", "row"); `total` is how many there are.
+    Progress(std::string label, std::string what, std::uint64_t total, bool quiet)
+        : Progress(std::move(label), std::move(what), total,
+                   !quiet && ::isatty(STDERR_FILENO) ? &std::cerr : nullptr)
+    {
+    }
+
+    // For tests: write to `out` (nullptr: nowhere) once `delay_ms` have passed.
+    Progress(std::string label, std::string what, std::uint64_t total, std::ostream* out,
+             double delay_ms = 1000.0)
+        : label_(std::move(label)), what_(std::move(what)), total_(total), out_(out),
+          delay_ms_(delay_ms)
+    {
+    }
+
+    Progress(const Progress&) = delete;
+    Progress& operator=(const Progress&) = delete;
+    ~Progress() { clear(); }
+
+    void advance(std::uint64_t units = 1)
+    {
+        const std::uint64_t done = done_.fetch_add(units) + units;
+        if (out_ == nullptr) return;
+        const double elapsed = watch_.elapsed_ms();
+        if (elapsed < delay_ms_ || elapsed < next_print_ms_.load()) return;
+        const std::unique_lock lock(mutex_, std::try_to_lock);
+        if (!lock.owns_lock()) return;  // another thread is printing: skip, never wait
+        next_print_ms_ = elapsed + 200.0;  // five updates a second at most
+        print(done, elapsed);
+    }
+
+    // Erases the line, if one was printed (also done by the destructor).
+    void clear()
+    {
+        const std::lock_guard lock(mutex_);
+        if (out_ == nullptr || width_ == 0) return;
+        *out_ << '\r' << std::string(width_, ' ') << '\r' << std::flush;
+        width_ = 0;
+    }
+
+    // The line for `done` units after `elapsed_ms` (what advance() prints after a "\r").
+    std::string line(std::uint64_t done, double elapsed_ms) const
+    {
+        if (done > total_) done = total_;
+        char text[160];
+        const double fraction = total_ == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total_);
+        const double left_s = done == 0 ? 0.0 : elapsed_ms / 1000.0 * (1.0 - fraction) / fraction;
+        std::snprintf(text, sizeof text, "%s: %s %llu of %llu (%.0f%%), %.1f s so far, %s",
+                      label_.c_str(), what_.c_str(), static_cast<unsigned long long>(done),
+                      static_cast<unsigned long long>(total_), 100.0 * fraction,
+                      elapsed_ms / 1000.0, done == 0 ? "time left unknown" : "");
+        std::string s = text;
+        if (done > 0) {
+            std::snprintf(text, sizeof text, "about %.1f s left", left_s);
+            s += text;
+        }
+        return s;
+    }
+
+private:
+    void print(std::uint64_t done, double elapsed_ms)
+    {
+        std::string s = line(done, elapsed_ms);
+        const std::size_t length = s.size();
+        if (length < width_) s += std::string(width_ - length, ' ');  // cover a longer line
+        width_ = std::max(width_, length);
+        *out_ << '\r' << s << std::flush;
+    }
+
+    std::string label_;
+    std::string what_;
+    std::uint64_t total_;
+    std::ostream* out_;
+    double delay_ms_;
+    Stopwatch watch_;
+    std::atomic<std::uint64_t> done_{0};
+    std::atomic<double> next_print_ms_{0.0};
+    std::mutex mutex_;
+    std::size_t width_ = 0;  // the longest line printed so far; 0: nothing on screen
+};
+
+}  // namespace raystep

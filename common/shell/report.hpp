@@ -1,0 +1,156 @@
+// The report every chapter prints: an aligned table of labelled figures on stdout, and the
+// same figures as one flat JSON object for --json PATH.
+//
+// Convention: a value printed with a leading "~" is a measured time (or a ratio of times):
+// it changes from run to run. Every other figure is deterministic for a given command.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "common/shell/atomic_file.hpp"
+
+namespace raystep {
+
+class Report {
+public:
+    explicit Report(std::string chapter) : chapter_(std::move(chapter))
+    {
+        json_.push_back({"chapter", quote(chapter_)});
+    }
+
+    // A heading line, e.g. what the program drew.
+    void heading(std::string text) { rows_.push_back({std::move(text), "", true}); }
+
+    void text(const std::string& key, std::string label, const std::string& value)
+    {
+        add(key, std::move(label), value, quote(value));
+    }
+
+    void count(const std::string& key, std::string label, std::uint64_t value)
+    {
+        add(key, std::move(label), grouped(value), std::to_string(value));
+    }
+
+    // A deterministic number with a unit, printed with `digits` significant digits.
+    void number(const std::string& key, std::string label, double value,
+                const std::string& unit = "", int digits = 4)
+    {
+        add(key, std::move(label), format(value, digits) + suffix(unit), json_number(value));
+    }
+
+    // A measured time or ratio of times: printed with "~", stored as a plain number.
+    void measured(const std::string& key, std::string label, double value,
+                  const std::string& unit, int digits = 3)
+    {
+        add(key, std::move(label), "~ " + format(value, digits) + suffix(unit),
+            json_number(value));
+    }
+
+    // A JSON-only figure (no line in the table), e.g. a value the table shows merged.
+    void json_only(const std::string& key, double value) { json_.push_back({key, json_number(value)}); }
+
+    void print(std::ostream& out) const
+    {
+        std::size_t width = 0;
+        for (const Row& row : rows_)
+            if (!row.is_heading) width = std::max(width, row.label.size());
+        for (const Row& row : rows_) {
+            if (row.is_heading) {
+                out << row.label << '\n';
+                continue;
+            }
+            out << "  " << row.label << std::string(width + 2 - row.label.size(), ' ')
+                << row.value << '\n';
+        }
+    }
+
+    std::string json() const
+    {
+        std::string s = "{\n";
+        for (std::size_t i = 0; i < json_.size(); ++i) {
+            s += "  " + quote(json_[i].key) + ": " + json_[i].value;
+            s += i + 1 < json_.size() ? ",\n" : "\n";
+        }
+        return s + "}\n";
+    }
+
+    void write_json(const std::string& path) const { write_file_atomically(path, json()); }
+
+    static std::string format(double value, int digits)
+    {
+        if (std::isnan(value)) return "nan";
+        if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+        char buffer[64];
+        std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+        return buffer;
+    }
+
+    // 307200 -> "307,200": easier to read at a glance.
+    static std::string grouped(std::uint64_t value)
+    {
+        std::string digits = std::to_string(value);
+        std::string out;
+        for (std::size_t i = 0; i < digits.size(); ++i) {
+            if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+            out += digits[i];
+        }
+        return out;
+    }
+
+private:
+    struct Row {
+        std::string label;
+        std::string value;
+        bool is_heading = false;
+    };
+    struct JsonField {
+        std::string key;
+        std::string value;
+    };
+
+    void add(const std::string& key, std::string label, std::string value, std::string json)
+    {
+        rows_.push_back({std::move(label), std::move(value), false});
+        if (!key.empty()) json_.push_back({key, std::move(json)});
+    }
+
+    static std::string suffix(const std::string& unit) { return unit.empty() ? "" : " " + unit; }
+
+    static std::string json_number(double value)
+    {
+        if (!std::isfinite(value)) return "null";  // JSON has no NaN or infinity
+        char buffer[64];
+        std::snprintf(buffer, sizeof buffer, "%.9g", value);
+        return buffer;
+    }
+
+    static std::string quote(const std::string& text)
+    {
+        std::string s = "\"";
+        for (char c : text) {
+            if (c == '"' || c == '\\') {
+                s += '\\';
+                s += c;
+            } else if (static_cast<unsigned char>(c) < 0x20) {
+                char buffer[8];
+                std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+                s += buffer;
+            } else {
+                s += c;
+            }
+        }
+        return s + "\"";
+    }
+
+    std::string chapter_;
+    std::vector<Row> rows_;
+    std::vector<JsonField> json_;
+};
+
+}  // namespace raystep

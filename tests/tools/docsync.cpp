@@ -1,0 +1,259 @@
+// docsync: keeps the docs bound to the code and to what the programs print.
+//
+// In README.md and docs/*.md:
+//   <!-- quote: common/shapes/sphere_geometric.hpp#intersect_geometric -->
+//   ```cpp
+//   ...the lines between "//! region intersect_geometric" and "//! endregion"...
+//   ```
+// and
+//   <!-- output: 02_closest_hit --frames 5 -->
+//   ```text
+//   ...what `02_closest_hit --frames 5` prints...
+//   ```
+// and
+//   <!-- bad-inputs: tests/programs/bad_inputs.txt 02_closest_hit -->
+//   | what is tried | command | exit | the one line on stderr |
+//   ...one row per line of the file (the list the bad-input tests run), up to a blank line...
+// --check fails (exit 1) when a quoted block differs from its region, when a printed block
+// differs from what the program prints now (numbers after a "~", the report's mark for a
+// measured time, are not compared), or when a relative link points to a missing file.
+// --update rewrites the blocks instead.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Settings {
+    bool update = false;
+    fs::path root, bin, work;
+};
+
+std::vector<std::string> read_lines(const fs::path& path)
+{
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read " + path.string());
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+std::string trim(const std::string& s)
+{
+    const auto b = s.find_first_not_of(" \t");
+    if (b == std::string::npos) return "";
+    const auto e = s.find_last_not_of(" \t\r");
+    return s.substr(b, e - b + 1);
+}
+
+// The region's lines, without the marker lines of any nested region, dedented.
+std::vector<std::string> region(const fs::path& file, const std::string& name)
+{
+    const std::vector<std::string> lines = read_lines(file);
+    std::vector<std::string> out;
+    bool inside = false;
+    int depth = 0;
+    for (const std::string& line : lines) {
+        const std::string t = trim(line);
+        if (!inside) {
+            if (t == "//! region " + name) inside = true;
+            continue;
+        }
+        if (t.rfind("//! region ", 0) == 0) {
+            ++depth;
+            continue;
+        }
+        if (t == "//! endregion") {
+            if (depth == 0) break;
+            --depth;
+            continue;
+        }
+        out.push_back(line);
+    }
+    if (!inside) throw std::runtime_error(file.string() + " has no region '" + name + "'");
+    std::size_t indent = std::string::npos;
+    for (const std::string& l : out)
+        if (!trim(l).empty()) indent = std::min(indent, l.find_first_not_of(' '));
+    for (std::string& l : out) l = l.size() >= indent ? l.substr(indent) : trim(l);
+    return out;
+}
+
+std::vector<std::string> run(const Settings& s, const std::string& command)
+{
+    fs::create_directories(s.work);
+    // The program name is the first word; everything else passes through the shell as written.
+    const std::string shell = "cd '" + s.work.string() + "' && '" + s.bin.string() + "'/" + command;
+    FILE* pipe = ::popen(shell.c_str(), "r");
+    if (!pipe) throw std::runtime_error("cannot run " + command);
+    std::string text;
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, n);
+    if (::pclose(pipe) != 0) throw std::runtime_error("'" + command + "' failed");
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+// A printed line with its measured numbers (those after a "~") replaced, for comparison.
+std::string mask_measured(const std::string& line)
+{
+    const auto tilde = line.find('~');
+    if (tilde == std::string::npos) return line;
+    static const std::regex number(R"([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
+    return line.substr(0, tilde) + std::regex_replace(line.substr(tilde), number, "N");
+}
+
+bool same_output(const std::vector<std::string>& a, const std::vector<std::string>& b)
+{
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (mask_measured(a[i]) != mask_measured(b[i])) return false;
+    return true;
+}
+
+// The Markdown table of tests/programs/bad_inputs.txt (its format is described in that file), with
+// PROGRAM replaced by `program`.
+std::vector<std::string> bad_input_table(const fs::path& file, const std::string& program)
+{
+    std::vector<std::string> rows{"| what is tried | command | exit | the one line on stderr |",
+                                  "|---|---|---|---|"};
+    static const std::regex entry(R"(^([a-z_]+) \| ([^|]+) \| ([^ |]+) \| ([0-9]+) \| ([^|]+) \| (.+)$)");
+    for (const std::string& line : read_lines(file)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::smatch m;
+        if (!std::regex_match(line, m, entry))
+            throw std::runtime_error(file.string() + ": cannot read line: " + line);
+        // A '|' inside a cell, even in a code span, ends the cell unless escaped.
+        const auto cell = [](const std::string& text) { return std::regex_replace(text, std::regex("\\|"), "\\|"); };
+        const std::string message = std::regex_replace(m[6].str(), std::regex("PROGRAM"), program);
+        rows.push_back("| " + cell(m[2].str()) + " | `" + cell(program + " " + trim(m[5].str())) + "` | " +
+                       m[4].str() + " | `" + cell(message) + "` |");
+    }
+    return rows;
+}
+
+// Processes one Markdown file; returns the number of problems found (--check).
+int process(const Settings& s, const fs::path& md)
+{
+    std::vector<std::string> lines = read_lines(md);
+    std::vector<std::string> result;
+    int problems = 0;
+    static const std::regex quote_marker(R"(^<!-- quote: (\S+)#(\S+) -->$)");
+    static const std::regex output_marker(R"(^<!-- output: (.+) -->$)");
+    static const std::regex table_marker(R"(^<!-- bad-inputs: (\S+) (\S+) -->$)");
+    static const std::regex link(R"(\]\(([^)#\s]+)(#[^)]*)?\))");
+    const std::string where = fs::relative(md, s.root).string();
+
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const std::string& line = lines[i];
+        result.push_back(line);
+        for (auto it = std::sregex_iterator(line.begin(), line.end(), link); it != std::sregex_iterator(); ++it) {
+            const std::string target = (*it)[1];
+            if (target.find("://") != std::string::npos || target.rfind("mailto:", 0) == 0) continue;
+            if (!fs::exists(md.parent_path() / target)) {
+                std::cerr << where << ":" << i + 1 << ": link to missing file " << target << "\n";
+                ++problems;
+            }
+        }
+        std::smatch m;
+        std::vector<std::string> wanted;
+        std::string what;
+        if (std::regex_match(line, m, table_marker)) {
+            // A Markdown table is not fenced: it runs to the next blank line.
+            wanted = bad_input_table(s.root / m[1].str(), m[2].str());
+            std::size_t end = i + 1;
+            while (end < lines.size() && !trim(lines[end]).empty()) ++end;
+            const std::vector<std::string> present(lines.begin() + static_cast<long>(i) + 1,
+                                                   lines.begin() + static_cast<long>(end));
+            if (present != wanted && !s.update) {
+                std::cerr << where << ":" << i + 1 << ": table of " << m[1].str()
+                          << " is out of date (run: cmake --build --preset release --target docs)\n";
+                ++problems;
+            }
+            const std::vector<std::string>& keep = s.update ? wanted : present;
+            result.insert(result.end(), keep.begin(), keep.end());
+            i = end - 1;
+            continue;
+        }
+        if (std::regex_match(line, m, quote_marker)) {
+            what = "quote of " + m[1].str() + "#" + m[2].str();
+            wanted = region(s.root / m[1].str(), m[2].str());
+        } else if (std::regex_match(line, m, output_marker)) {
+            what = "output of '" + m[1].str() + "'";
+            wanted = run(s, m[1].str());
+        } else {
+            continue;
+        }
+        // The fenced block right after the marker.
+        if (i + 1 >= lines.size() || lines[i + 1].rfind("```", 0) != 0)
+            throw std::runtime_error(where + ":" + std::to_string(i + 1) + ": " + what +
+                                     " must be followed by a ``` block");
+        std::size_t end = i + 2;
+        while (end < lines.size() && lines[end].rfind("```", 0) != 0) ++end;
+        if (end >= lines.size())
+            throw std::runtime_error(where + ":" + std::to_string(i + 2) + ": unclosed ``` block");
+        const std::vector<std::string> present(lines.begin() + static_cast<long>(i) + 2,
+                                               lines.begin() + static_cast<long>(end));
+        const bool same = what.rfind("output", 0) == 0 ? same_output(present, wanted) : present == wanted;
+        if (!same && !s.update) {
+            std::cerr << where << ":" << i + 1 << ": " << what << " is out of date "
+                      << "(run: cmake --build --preset release --target docs)\n";
+            ++problems;
+        }
+        result.push_back(lines[i + 1]);
+        const std::vector<std::string>& keep = (s.update && !same) ? wanted : present;
+        result.insert(result.end(), keep.begin(), keep.end());
+        result.push_back(lines[end]);
+        i = end;
+    }
+    if (s.update && result != lines) {
+        std::ofstream out(md);
+        for (const std::string& l : result) out << l << '\n';
+        std::cout << "docsync: updated " << where << "\n";
+    }
+    return problems;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    Settings s;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--check") s.update = false;
+        else if (a == "--update") s.update = true;
+        else if (a == "--root" && i + 1 < argc) s.root = argv[++i];
+        else if (a == "--bin" && i + 1 < argc) s.bin = argv[++i];
+        else if (a == "--work" && i + 1 < argc) s.work = argv[++i];
+        else {
+            std::cerr << "usage: docsync --check|--update --root DIR --bin DIR --work DIR\n";
+            return 2;
+        }
+    }
+    try {
+        std::vector<fs::path> pages{s.root / "README.md"};
+        for (const auto& entry : fs::directory_iterator(s.root / "docs"))
+            if (entry.path().extension() == ".md") pages.push_back(entry.path());
+        int problems = 0;
+        for (const fs::path& page : pages)
+            if (fs::exists(page)) problems += process(s, page);
+        if (problems) {
+            std::cerr << "docsync: " << problems << " problem(s)\n";
+            return 1;
+        }
+        std::cout << "docsync: " << pages.size() << " pages " << (s.update ? "up to date" : "checked") << "\n";
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "docsync: " << e.what() << "\n";
+        return 1;
+    }
+}

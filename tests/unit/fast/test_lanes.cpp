@@ -1,0 +1,161 @@
+// Chapter 08's pieces against the scalar code they stand for: the sRGB byte table, the SIMD
+// sphere tests (exact and with one division per ray), the shadow test without t, and the float
+// step off a surface. Built with chapter 08's own flags (-march=native), so it tests the code
+// 08_fast runs.
+#include <doctest/doctest.h>
+
+#include <bit>
+#include <cfloat>
+#include <cmath>
+#include <optional>
+#include <random>
+
+#include "chapters/08_fast/packet.hpp"
+#include "common/shading/ray_offset.hpp"
+#include "common/shapes/sphere_robust.hpp"
+#include "common/image/srgb_table.hpp"
+
+using namespace raystep;
+using simd::floatv;
+using simd::maskv;
+
+TEST_CASE("the sRGB byte table gives encode_srgb's byte at every step and across [0, 1]")
+{
+    const SrgbTable table;
+    CHECK(table.max_span() == 1);  // one comparison after the bucket suffices
+    for (int k = 1; k < 256; ++k) {
+        const float step = table.step(k);
+        CHECK(SrgbTable::byte_of(step) == k);
+        CHECK(SrgbTable::byte_of(std::nextafter(step, -1.0f)) == k - 1);
+        CHECK(table.byte(step) == k);
+        CHECK(table.byte(std::nextafter(step, -1.0f)) == k - 1);
+        CHECK(static_cast<int>(to_byte(SrgbTable::display_of(k))) == k);
+    }
+    // Every 1000th float in [0, 1], and values outside it.
+    const std::uint32_t one = std::bit_cast<std::uint32_t>(1.0f);
+    int wrong = 0;
+    for (std::uint32_t b = 0; b <= one; b += 997)
+        wrong += table.byte(std::bit_cast<float>(b)) != SrgbTable::byte_of(std::bit_cast<float>(b));
+    CHECK(wrong == 0);
+    CHECK(table.byte(-3.0f) == 0);
+    CHECK(table.byte(7.0f) == 255);
+    CHECK(std::isnan(table.display(vec3(NAN, 0.5f, 0.5f)).r));
+}
+
+namespace {
+
+// Sixteen rays aimed near the rim of a sphere: some graze, some miss by a hair; lane 15 has
+// no direction at all. Centres from 1 to 1e6 away, radii from 1e-3 to 1e4: chapter 03's
+// stiff cases.
+struct RimRays {
+    vec3 centre;
+    float radius;
+    vec3 o[16], d[16];
+    fast::Packet p;
+
+    explicit RimRays(std::mt19937& gen)
+    {
+        std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+        const float distance = std::pow(10.0f, 3.0f * (u(gen) + 1.0f));
+        centre = distance * glm::normalize(vec3(u(gen), u(gen), u(gen)) + vec3(0, 0, 1.5f));
+        radius = std::pow(10.0f, 3.5f * u(gen) + 0.5f);
+        for (int l = 0; l < 16; ++l) {
+            o[l] = vec3(u(gen), u(gen), u(gen)) * (l % 4 == 0 ? radius * 2.0f : 1.0f);
+            const vec3 aim = centre + radius * (1.0f + 1e-3f * u(gen)) * glm::normalize(vec3(u(gen), u(gen), u(gen)));
+            d[l] = l == 15 ? vec3(0.0f) : glm::normalize(aim - o[l]);
+            p.ox[l] = o[l].x, p.oy[l] = o[l].y, p.oz[l] = o[l].z;
+            p.dx[l] = d[l].x, p.dy[l] = d[l].y, p.dz[l] = d[l].z;
+        }
+        p.finish<false>();
+    }
+    fast::Offset offset() const { return fast::offset_from(p, centre.x, centre.y, centre.z); }
+};
+
+}  // namespace
+
+TEST_CASE("the exact SIMD intersection gives the scalar robust intersection's bits; one division per ray stays within a few float steps")
+{
+    std::mt19937 gen(8);
+    int compared = 0, hits = 0, close = 0;
+    for (int round = 0; round < 400; ++round) {
+        const RimRays r(gen);
+        const maskv all = simd::splat_mask(-1);
+        const fast::LaneHits exact = fast::intersect_lanes<true, false>(r.p, r.offset(), r.radius * r.radius, all);
+        const fast::LaneHits once = fast::intersect_lanes<true, true>(r.p, r.offset(), r.radius * r.radius, all);
+        for (int l = 0; l < 16; ++l) {
+            const std::optional<float> t = intersect_robust(r.o[l], r.d[l], r.centre, r.radius);
+            ++compared;
+            REQUIRE(bool(t) == (exact.hit[l] != 0));
+            if (!t) continue;
+            ++hits;
+            CHECK(std::bit_cast<std::uint32_t>(*t) == std::bit_cast<std::uint32_t>(exact.t[l]));
+            close += once.hit[l] != 0 && std::abs(once.t[l] - *t) <= 8e-7f * *t;
+        }
+    }
+    CHECK(compared == 6400);
+    CHECK(hits > 1000);
+    CHECK(hits < 6000);
+    CHECK(close >= hits - hits / 200);  // the grazing few may tip either way
+}
+
+TEST_CASE("the shadow test without t agrees with t < distance but for a few rays grazing the rim")
+{
+    std::mt19937 gen(9);
+    std::uniform_real_distribution<float> share(0.0f, 2.0f);
+    int compared = 0, blocked = 0, disagree = 0;
+    for (int round = 0; round < 400; ++round) {
+        const RimRays r(gen);
+        floatv distance;
+        for (int l = 0; l < 16; ++l) distance[l] = share(gen) * glm::length(r.centre - r.o[l]);
+        const maskv b = fast::blocks_lanes<true>(r.p, r.offset(), r.radius * r.radius, r.p.a * distance,
+                                                 simd::splat_mask(-1));
+        for (int l = 0; l < 16; ++l) {
+            const std::optional<float> t = intersect_robust(r.o[l], r.d[l], r.centre, r.radius);
+            const bool expected = t && *t < distance[l];
+            ++compared;
+            blocked += expected;
+            disagree += expected != (b[l] != 0);
+        }
+    }
+    CHECK(compared == 6400);
+    CHECK(blocked > 500);
+    CHECK(disagree <= compared / 200);
+}
+
+TEST_CASE("a float step away along an offset, 16 lanes at once, matches next_float_up and next_float_down bit for bit")
+{
+    const float values[] = {0.0f, -0.0f, 1.0f, -1.0f, 5150.0f, -3.5e-3f, 1e-42f, -1e-42f,
+                            FLT_MAX, -FLT_MAX, INFINITY, -INFINITY, 0x1p-126f, -0x1p-126f, 300.5f, -7.0f};
+    for (float offset : {1e-3f, -1e-3f, 0.0f, -0.0f}) {
+        floatv v;
+        for (int l = 0; l < 16; ++l) v[l] = values[l];
+        const floatv got = fast::step_away(v, simd::splat(offset));
+        for (int l = 0; l < 16; ++l) {
+            const float expected = offset > 0.0f ? next_float_up(values[l])
+                                                 : (offset < 0.0f ? next_float_down(values[l]) : values[l]);
+            INFO("value " << values[l] << ", offset " << offset);
+            CHECK(std::bit_cast<std::uint32_t>(got[l]) == std::bit_cast<std::uint32_t>(expected));
+        }
+    }
+}
+
+TEST_CASE("the exact SIMD intersection follows the scalar one where a times the half chord overflows")
+{
+    fast::Packet p;
+    const vec3 o(-1e12f, 0.0f, 0.0f), centre(0.0f);
+    for (int l = 0; l < 16; ++l) {
+        const vec3 d(1e19f, 1e5f * static_cast<float>(l), 0.0f);  // |d| r beyond 2^64
+        p.ox[l] = o.x, p.oy[l] = o.y, p.oz[l] = o.z;
+        p.dx[l] = d.x, p.dy[l] = d.y, p.dz[l] = d.z;
+    }
+    p.finish<false>();
+    const float radius = 1e10f;
+    const fast::LaneHits h = fast::intersect_lanes<true, false>(p, fast::offset_from(p, 0.0f, 0.0f, 0.0f),
+                                                                radius * radius, simd::splat_mask(-1));
+    for (int l = 0; l < 16; ++l) {
+        const std::optional<float> t = intersect_robust(o, vec3(p.dx[l], p.dy[l], p.dz[l]), centre, radius);
+        REQUIRE(t);
+        CHECK(h.hit[l] != 0);
+        CHECK(std::bit_cast<std::uint32_t>(*t) == std::bit_cast<std::uint32_t>(h.t[l]));
+    }
+}

@@ -1,0 +1,131 @@
+// The shared command line (common/shell/cli.hpp): what it accepts, and the exact message for what
+// it does not. The per-program tests (tests/programs/bad_inputs.txt) run the same through every
+// chapter; these cover the parts a chapter adds (add_int, add_string, positionals).
+#include <doctest/doctest.h>
+
+#include <initializer_list>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/shell/cli.hpp"
+
+using namespace raystep;
+
+namespace {
+
+struct Parsed {
+    Options options;
+    int count = 3;
+    std::string mode = "fast";
+    bool verbose = false;
+    bool ran = false;     // parse() returned true (not --help)
+    std::string error;    // the UsageError's message, if any
+};
+
+Parsed parse(std::initializer_list<const char*> words, bool positionals = false)
+{
+    std::vector<std::string> storage{"prog"};
+    for (const char* w : words) storage.emplace_back(w);
+    std::vector<char*> argv;
+    for (std::string& s : storage) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    Parsed p;
+    CommandLine cli("prog", "a test program");
+    cli.add_int("--count", &p.count, -5, 5, "a number");
+    cli.add_string("--mode", &p.mode, "MODE", "how", {"fast", "slow"});
+    cli.add_switch("--verbose", &p.verbose, "say more");
+    if (positionals) cli.allow_positionals("[cases FILE]", 2);
+    try {
+        p.ran = cli.parse(static_cast<int>(storage.size()), argv.data(), p.options);
+    } catch (const UsageError& e) {
+        p.error = e.what();
+    }
+    return p;
+}
+
+}  // namespace
+
+TEST_CASE("the defaults, and every flag in both spellings")
+{
+    const Parsed d = parse({});
+    CHECK(d.ran);
+    CHECK(d.options.width == 640);
+    CHECK(d.options.height == 480);
+    CHECK(d.options.out == "prog.png");
+    CHECK(d.options.frames == 1);
+    const Parsed p = parse({"--size", "16384x4096", "--out=a.png", "--frames=7", "--json", "a.json",
+                            "--quiet", "--count=-5", "--mode", "slow", "--verbose"});
+    REQUIRE(p.error == "");
+    CHECK(p.options.width == 16384);
+    CHECK(p.options.height == 4096);  // exactly the pixel budget
+    CHECK(p.options.out == "a.png");
+    CHECK(p.options.frames == 7);
+    CHECK(p.options.json == "a.json");
+    CHECK(p.options.quiet);
+    CHECK(p.count == -5);
+    CHECK(p.mode == "slow");
+    CHECK(p.verbose);
+}
+
+TEST_CASE("--help and -h stop the program without error")
+{
+    std::ostringstream usage;  // the usage goes to stdout: keep it out of the test log
+    std::streambuf* const saved = std::cout.rdbuf(usage.rdbuf());
+    CHECK_FALSE(parse({"--help"}).ran);
+    CHECK_FALSE(parse({"--size", "1x1", "-h"}).ran);
+    CHECK(parse({"--help"}).error == "");
+    std::cout.rdbuf(saved);
+    CHECK(usage.str().rfind("usage: prog [options]\n", 0) == 0);
+}
+
+TEST_CASE("a chapter's own flags get the same strict checks")
+{
+    CHECK(parse({"--count", "6"}).error == "--count: 6 is out of range (-5 to 5)");
+    CHECK(parse({"--count", "-6"}).error == "--count: -6 is out of range (-5 to 5)");
+    CHECK(parse({"--count", "0x1"}).error == "--count: expected a whole number, got '0x1'");
+    CHECK(parse({"--count", " 1"}).error == "--count: expected a whole number, got ' 1'");
+    CHECK(parse({"--mode", "medium"}).error == "--mode: 'medium' is not one of fast, slow");
+    CHECK(parse({"--mode="}).error == "--mode: '' is not one of fast, slow");
+    CHECK(parse({"--verbose=1"}).error == "--verbose takes no value");
+    CHECK(parse({"--mode"}).error == "--mode: missing value (expected MODE)");
+}
+
+TEST_CASE("positionals: refused unless the chapter allows them, and then only so many")
+{
+    CHECK(parse({"cases"}).error == "unexpected argument 'cases' (see --help)");
+    const Parsed p = parse({"cases", "--quiet", "file.txt"}, true);
+    REQUIRE(p.error == "");
+    CHECK(p.options.positionals == std::vector<std::string>{"cases", "file.txt"});
+    CHECK(parse({"a", "b", "c"}, true).error == "unexpected argument 'c' (see --help)");
+    CHECK(parse({"-"}, true).error == "");  // a lone "-" (stdin) is a word, not an option
+    CHECK(parse({"-x"}, true).error == "unknown option '-x' (see --help)");
+}
+
+TEST_CASE("the size limits are where --help says they are")
+{
+    CHECK(parse({"--size", "16384x1"}).error == "");
+    CHECK(parse({"--size", "1x16384"}).error == "");
+    CHECK(parse({"--size", "8192x8192"}).error == "");
+    CHECK(parse({"--size", "8192x8193"}).error == "--size: 8192x8193 is more than 67108864 pixels");
+    CHECK(parse({"--size", "16384x4097"}).error == "--size: 16384x4097 is more than 67108864 pixels");
+    CHECK(parse({"--size", "x480"}).error ==
+          "--size: expected WxH with each side 1 to 16384, got 'x480'");
+    CHECK(parse({"--size", "640X480"}).error == "--size: expected WxH (e.g. 640x480), got '640X480'");
+}
+
+TEST_CASE("a message quoting the user's text stays one line")
+{
+    CHECK(parse({"--size", "64x4\n8"}).error ==
+          "--size: expected WxH with each side 1 to 16384, got '64x4\\x0a8'");
+    CHECK(parse({"--bo\rgus"}).error == "unknown option '--bo\\x0dgus' (see --help)");
+    CHECK(printable("tab\there") == "tab\\x09here");
+    CHECK(printable("caf\xc3\xa9") == "caf\xc3\xa9");  // UTF-8 is text, not control
+}
+
+TEST_CASE("the JSON may not overwrite the image")
+{
+    CHECK(parse({"--json", "prog.png"}).error == "--json: same path as --out ('prog.png')");
+    CHECK(parse({"--out", "a", "--json", "b"}).error == "");
+}

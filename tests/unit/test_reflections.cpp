@@ -1,0 +1,295 @@
+// Chapter 07: recursive reflection, its two cut-offs, and the renderer doing no work a scene
+// does not need (compared with the chapters before it, image for image).
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "chapters/05_shading/shading.hpp"
+#include "chapters/06_shadows/shadows.hpp"
+#include "chapters/07_reflections/reflections.hpp"
+#include "chapters/07_reflections/scenes.hpp"
+#include "common/scene/bench_scene.hpp"
+#include "common/scene/ground_scene.hpp"
+#include "common/maths/random.hpp"
+
+using namespace raystep;
+
+namespace {
+
+struct Frame {
+    Image image{80, 60};
+    Counters counters;
+    DepthCounts per_depth{};
+};
+
+Camera small_camera()
+{
+    Camera camera;
+    camera.width = 80;
+    camera.height = 60;
+    return camera;
+}
+
+Frame render07(const Scene& scene, const TraceSettings& settings = {})
+{
+    const Camera camera = small_camera();
+    const DirectionTable table(camera);
+    Frame f;
+    render_frame(scene, camera, table, settings, f.image, f.counters, f.per_depth);
+    return f;
+}
+
+}  // namespace
+
+TEST_CASE("two facing perfect mirrors: the depth limit ends the recursion, one ray per depth")
+{
+    const Scene scene = facing_mirrors_scene(1.0f);
+    for (const int max_depth : {0, 1, 4, 16}) {
+        CAPTURE(max_depth);
+        TraceSettings settings;
+        settings.max_depth = max_depth;
+        Counters counters;
+        DepthCounts per_depth{};
+        trace(scene, {vec3(0), vec3(1, 0, 0)}, 0, 1.0f, settings, counters, per_depth);
+        CHECK(counters.reflection_rays == static_cast<std::uint64_t>(max_depth));
+        for (int d = 0; d <= kMaxDepthLimit; ++d)
+            CHECK(per_depth[static_cast<std::size_t>(d)] == (d <= max_depth ? 1u : 0u));
+    }
+}
+
+TEST_CASE("two facing half mirrors: the weight cut-off ends it first, after 8 bounces")
+{
+    // The path weight after n bounces is 0.5^n; a bounce is traced while 0.5^n >= 0.5/255,
+    // i.e. n <= log2(510) = 8.99.
+    const Scene scene = facing_mirrors_scene(0.5f);
+    TraceSettings settings;
+    settings.max_depth = kMaxDepthLimit;
+    Counters counters;
+    DepthCounts per_depth{};
+    trace(scene, {vec3(0), vec3(1, 0, 0)}, 0, 1.0f, settings, counters, per_depth);
+    CHECK(counters.reflection_rays == 8);
+    CHECK(per_depth[8] == 1);
+    CHECK(per_depth[9] == 0);
+}
+
+TEST_CASE("the mirrors scene renders to the end: every pixel's path is bounded")
+{
+    TraceSettings settings;
+    settings.max_depth = kMaxDepthLimit;
+    const Frame f = render07(facing_mirrors_scene(0.9f), settings);
+    CHECK(f.per_depth[0] == 80 * 60);
+    std::uint64_t reflected = 0;
+    for (int d = 1; d <= kMaxDepthLimit; ++d) reflected += f.per_depth[static_cast<std::size_t>(d)];
+    CHECK(reflected == f.counters.reflection_rays);
+    // 0.9^n >= 0.5/255 up to n = 59, so the depth limit of 16 is what stops these paths.
+    CHECK(f.per_depth[16] > 0);
+    CHECK(f.counters.reflection_rays <= 16u * 80 * 60);
+}
+
+TEST_CASE("a half mirror mixes its own light and what it reflects, half and half")
+{
+    Scene scene;
+    scene.background = vec3(0.2f, 0.4f, 0.6f);
+    Material m;
+    m.colour = vec3(1);
+    m.reflectivity = 0.5f;
+    scene.add_plane(make_plane(vec3(0, 0, 10), vec3(0, 0, -1)), m);
+    const Ray ray{vec3(0), vec3(0, 0, 1)};
+    Counters c;
+    DepthCounts per_depth{};
+    const vec3 colour = trace(scene, ray, 0, 1.0f, TraceSettings{}, c, per_depth);
+    // No light: local = ambient 0.1; the reflected ray goes back out to the background.
+    const vec3 expected = 0.5f * vec3(0.1f) + 0.5f * scene.background;
+    CHECK(colour.r == doctest::Approx(expected.r));
+    CHECK(colour.g == doctest::Approx(expected.g));
+    CHECK(colour.b == doctest::Approx(expected.b));
+    CHECK(c.reflection_rays == 1);
+    CHECK(c.shadow_rays == 0);
+}
+
+TEST_CASE("no reflective material: chapter 07 draws chapter 06's image with no reflection ray")
+{
+    const Scene scene = ground_scene();
+    const Camera camera = small_camera();
+    const DirectionTable table(camera);
+    Image six(80, 60);
+    Counters c6;
+    render_shadowed(scene, camera, table, six, c6);
+    const Frame f = render07(scene);
+    CHECK(f.counters.reflection_rays == 0);
+    CHECK(f.counters.shadow_rays == c6.shadow_rays);
+    CHECK(f.counters.intersection_tests == c6.intersection_tests);
+    CHECK(f.per_depth[1] == 0);
+    CHECK(f.image.bytes() == six.bytes());
+}
+
+TEST_CASE("no lights and no mirrors: chapters 07 and 06 draw chapter 05's image, no extra ray")
+{
+    // Chapter 05's scene with its lights taken out: then 05 (which has no shadows) and the
+    // later chapters must agree, and trace nothing but primary rays.
+    Scene scene = ground_scene();
+    scene.lights.clear();
+    const Camera camera = small_camera();
+    const DirectionTable table(camera);
+    Image five(80, 60), six(80, 60);
+    Counters c5, c6;
+    render_shaded(scene, camera, table, five, c5);
+    render_shadowed(scene, camera, table, six, c6);
+    const Frame f = render07(scene);
+    CHECK(c6.shadow_rays == 0);
+    CHECK(f.counters.shadow_rays == 0);
+    CHECK(f.counters.reflection_rays == 0);
+    CHECK(f.counters.intersection_tests == c5.intersection_tests);
+    CHECK(six.bytes() == five.bytes());
+    CHECK(f.image.bytes() == five.bytes());
+}
+
+TEST_CASE("on chapter 05's scene as it is, 07 traces no reflection ray and only 06's shadow rays")
+{
+    const Scene scene = ground_scene();  // 05 draws this scene; its lights need shadow rays
+    const Camera camera = small_camera();
+    const DirectionTable table(camera);
+    const std::vector<ShadowQuery> needed = frame_shadow_rays(scene, camera, table);
+    const Frame f = render07(scene);
+    CHECK(f.counters.reflection_rays == 0);
+    CHECK(f.counters.shadow_rays == needed.size());
+}
+
+TEST_CASE("max depth 0 turns reflections off; the gallery then traces only primary and shadow rays")
+{
+    TraceSettings settings;
+    settings.max_depth = 0;
+    const Frame f = render07(gallery_scene(), settings);
+    CHECK(f.counters.reflection_rays == 0);
+    CHECK(f.per_depth[1] == 0);
+    const Frame g = render07(gallery_scene());
+    CHECK(g.counters.reflection_rays > 0);
+    CHECK(g.per_depth[0] == 80 * 60);
+    CHECK(g.per_depth[1] + g.per_depth[2] + g.per_depth[3] + g.per_depth[4] ==
+          g.counters.reflection_rays);
+    CHECK(g.per_depth[5] == 0);
+    // Each depth traces no more rays than the one before: a ray spawns at most one reflection.
+    for (int d = 1; d <= 4; ++d) CHECK(g.per_depth[static_cast<std::size_t>(d)] <= g.per_depth[static_cast<std::size_t>(d - 1)]);
+}
+
+TEST_CASE("render_frame refuses a depth its per-depth counts have no room for")
+{
+    TraceSettings settings;
+    settings.max_depth = kMaxDepthLimit + 1;
+    CHECK_THROWS_AS(render07(gallery_scene(), settings), UsageError);
+    settings.max_depth = -1;
+    CHECK_THROWS_AS(render07(gallery_scene(), settings), UsageError);
+}
+
+TEST_CASE("the same frame twice gives the same bytes, with or without the per-depth counts")
+{
+    const Frame a = render07(gallery_scene());
+    const Frame b = render07(gallery_scene());
+    CHECK(a.image.bytes() == b.image.bytes());
+    CHECK(a.counters.intersection_tests == b.counters.intersection_tests);
+    const Camera camera = small_camera();
+    const DirectionTable table(camera);
+    Image image(80, 60);
+    Counters counters;
+    render_frame(gallery_scene(), camera, table, TraceSettings{}, image, counters);
+    CHECK(image.bytes() == a.image.bytes());
+    CHECK(counters.reflection_rays == a.counters.reflection_rays);
+}
+
+TEST_CASE("the bench scene traces about the 830,000 rays issue 5 expects, and prunes as it should")
+{
+    const Scene scene = bench_scene();
+    const Camera camera;  // the seed's 640x480
+    const DirectionTable table(camera);
+    Image image(camera.width, camera.height);
+    Counters c;
+    DepthCounts per_depth{};
+    TraceSettings settings;
+    settings.max_depth = kBenchMaxDepth;
+    render_frame(scene, camera, table, settings, image, c, per_depth);
+    const std::uint64_t rays = c.primary_rays + c.shadow_rays + c.reflection_rays;
+    CHECK(rays > 800000);
+    CHECK(rays < 860000);
+    CHECK(per_depth[0] == 640 * 480);
+    CHECK(per_depth[5] == 0);
+    CHECK(c.shadow_rays < 2 * (c.primary_rays + c.reflection_rays));
+}
+
+TEST_CASE("the bench scene: four spheres rest on the ground sphere, one floats")
+{
+    const Scene scene = bench_scene();
+    CHECK_NOTHROW(validate(scene));
+    REQUIRE(scene.spheres.size() == 6);
+    REQUIRE(scene.planes.empty());
+    const Sphere& ground = scene.spheres[0];
+    CHECK(ground.center == vec3(0, 5150, 300));
+    CHECK(ground.radius == 5000.0f);
+    for (std::size_t i = 1; i <= 4; ++i) {
+        CAPTURE(i);
+        const Sphere& s = scene.spheres[i];
+        // The issue's placement: centre r straight above the ground's top at (x, z).
+        const double x = s.center.x, z = s.center.z;
+        const double top = 5150.0 - std::sqrt(5000.0 * 5000.0 - x * x - (z - 300.0) * (z - 300.0));
+        CHECK(s.center.y == static_cast<float>(top - double(s.radius)));
+        // Straight above is not quite along the ground's normal: the sphere sinks in a little.
+        const double gap = glm::length(dvec3(s.center) - dvec3(ground.center)) -
+                           double(ground.radius) - double(s.radius);
+        CHECK(gap < 0.0);
+        CHECK(gap > -1.0);
+    }
+    CHECK(scene.spheres[1].center.x == 0.0f);
+    CHECK(scene.spheres[1].center.z == 100.0f);
+    CHECK(scene.spheres[1].radius == 150.0f);
+    CHECK(scene.spheres[5].center == vec3(120, -250, 450));
+    CHECK(scene.sphere_materials[4].reflectivity == 0.0f);
+    CHECK(scene.sphere_materials[1].reflectivity == 0.5f);
+    for (const Material& m : scene.sphere_materials) {
+        CHECK(m.ambient == 0.1f);
+        CHECK(m.diffuse == 0.9f);
+        CHECK(m.specular == 0.6f);
+        CHECK(m.shininess == 32.0f);
+    }
+    REQUIRE(scene.lights.size() == 2);
+    CHECK(scene.lights[0].position == vec3(-500, -600, -300));
+    CHECK(scene.lights[1].intensity == vec3(0.5f, 0.5f, 0.45f));
+    CHECK(scene.background == vec3(0.10f, 0.14f, 0.28f));
+    CHECK(kBenchMaxDepth == 4);
+}
+
+TEST_CASE("the sRGB table gives exactly the bytes of to_byte(encode_srgb(c))")
+{
+    const SrgbTable table;
+    // Around every step, float by float...
+    for (int k = 0; k < 256; ++k) {
+        const float centre = k == 0 ? 0.0f : std::pow((float(k) - 0.5f) / 255.0f, 2.2f);
+        float c = centre;
+        for (int i = 0; i < 200; ++i) c = std::nextafter(c, -INFINITY);
+        for (int i = 0; i < 400; ++i, c = std::nextafter(c, INFINITY))
+            REQUIRE(int(table.byte(c)) == SrgbTable::byte_of(c));
+    }
+    // ... and anywhere, out of range too.
+    Random rng(9);
+    for (int i = 0; i < 200000; ++i) {
+        const float c = static_cast<float>(rng.uniform(-0.2, 1.3));
+        REQUIRE(int(table.byte(c)) == SrgbTable::byte_of(c));
+    }
+    CHECK(table.byte(INFINITY) == 255);
+    CHECK(table.byte(-INFINITY) == 0);
+    for (int k = 0; k < 256; ++k) REQUIRE(int(to_byte(float(k) * (1.0f / 255.0f))) == k);
+    CHECK(std::isnan(table.display(vec3(NAN, 0, 0)).r));
+}
+
+TEST_CASE("next_float_up and next_float_down are std::nextafter toward plus and minus infinity")
+{
+    Random rng(4);
+    for (const float v : {0.0f, -0.0f, 1.0f, -1.0f, 1e-40f, -1e-40f, 3e38f, -3e38f}) {
+        CHECK(next_float_up(v) == std::nextafter(v, INFINITY));
+        CHECK(next_float_down(v) == std::nextafter(v, -INFINITY));
+    }
+    for (int i = 0; i < 10000; ++i) {
+        const double sign_and_size = rng.uniform(-1.0, 1.0);
+        const float v = static_cast<float>(sign_and_size * rng.log_uniform(1e-30, 1e30));
+        REQUIRE(next_float_up(v) == std::nextafter(v, INFINITY));
+        REQUIRE(next_float_down(v) == std::nextafter(v, -INFINITY));
+    }
+}
