@@ -40,12 +40,10 @@ int run(int argc, char** argv)
                         : scene_name == "mirrors" ? facing_mirrors_scene(0.9f)
                                                   : gallery_scene();
     validate(scene);
-    TraceSettings settings;
-    settings.max_depth = max_depth >= 0          ? max_depth
-                         : scene_name == "bench"   ? kBenchMaxDepth
-                         : scene_name == "mirrors" ? kMaxDepthLimit
-                                                   : 4;
-    settings.min_weight = min_weight_for(scene);
+    const TraceSettings settings = trace_settings_for(scene, max_depth >= 0 ? max_depth
+                                                             : scene_name == "bench"   ? kBenchMaxDepth
+                                                             : scene_name == "mirrors" ? kMaxDepthLimit
+                                                                                       : 4);
     const Camera camera{.width = options.width, .height = options.height};
     const DirectionTable table(camera);
 

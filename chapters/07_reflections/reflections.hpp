@@ -72,6 +72,16 @@ struct TraceSettings {
 };
 //! endregion
 
+// The limits `scene` is traced with: depth up to max_depth, and the weight cut-off that holds
+// for this scene's lights. Chapter 08 and the bench trace with the same, so all count alike.
+inline TraceSettings trace_settings_for(const Scene& scene, int max_depth)
+{
+    TraceSettings settings;
+    settings.max_depth = max_depth;
+    settings.min_weight = min_weight_for(scene);
+    return settings;
+}
+
 // Rays traced at each depth: [0] the primary rays, [d] the reflection rays of the d-th bounce.
 using DepthCounts = std::array<std::uint64_t, kMaxDepthLimit + 1>;
 

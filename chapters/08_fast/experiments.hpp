@@ -83,8 +83,7 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
 {
     std::vector<Step> steps;
     if (scene.spheres.size() <= 600) {  // chapter 07's renderer is affordable
-        TraceSettings limits;
-        limits.max_depth = max_depth;
+        const TraceSettings limits = trace_settings_for(scene, max_depth);
         steps.push_back({"chapter 07's renderer: one ray at a time",
                          [&scene, &camera, &table, limits](Image& im, Counters& c) {
                              render_frame(scene, camera, table, limits, im, c);
@@ -98,6 +97,7 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
     fast::Settings s = fast::Settings::exact();
     s.max_depth = max_depth;
     s.threads = 1;
+    s.shading.whole_power = false;
     s.accel = fast::Accel::brute;
     s.skip_sqrt = s.direction_table = s.eye_terms = s.packed_pixels = false;
     add("+ 16 rays a packet, SoA spheres, SIMD hits and shading", s);
@@ -112,7 +112,7 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
     s.divide_once = true;
     add("+ 1/(d.d) once per ray, not divisions per sphere", s);
     s.shading.whole_power = true;
-    add("+ x^shininess by squaring, not std::pow", s);
+    add("+ x^shininess for 16 lanes at once, not lane by lane", s);
     s.shading.rsqrt = true;
     add("+ rsqrt and a Newton step, not sqrt and divisions", s);
     if (fast::choose_kernel(scene, fast::Settings{}).bvh) {

@@ -34,7 +34,6 @@ struct Settings {
     {
         Settings s;
         s.divide_once = false;
-        s.shading.whole_power = false;
         s.shading.rsqrt = false;
         return s;
     }

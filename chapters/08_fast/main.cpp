@@ -106,8 +106,7 @@ int run(int argc, char** argv)
     double cpu_before = 0.0;
     if (renderer == "scalar") {
         const DirectionTable table(camera);
-        TraceSettings limits;
-        limits.max_depth = settings.max_depth;
+        const TraceSettings limits = trace_settings_for(scene, settings.max_depth);
         what = "chapter 07's renderer, 1 thread";
         cpu_before = cpu_ms();
         timing = time_runs(options.frames, [&] {

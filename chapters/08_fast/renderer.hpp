@@ -63,7 +63,7 @@ public:
           table_(camera), search_(scene_, camera.eye, kernel_.bvh), shader_(scene_, settings.shading),
           pixels_(settings.packed_pixels)
     {
-        trace_.max_depth = std::clamp(settings.max_depth, 0, kMaxDepthLimit);
+        trace_ = trace_settings_for(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit));
     }
     Renderer(const Renderer&) = delete;  // the parts below hold references to scene_
     Renderer& operator=(const Renderer&) = delete;

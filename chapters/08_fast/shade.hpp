@@ -17,10 +17,12 @@
 
 namespace raystep::fast {
 
-// The shading shortcuts, each one measured in docs/08-fast.md (pixels changed, time saved).
+// Two choices in shading, each measured in docs/08-fast.md (pixels changed, time saved).
 struct ShadingShortcuts {
-    bool whole_power = true;  // x^shininess by squaring when every shininess is a whole number
-    bool rsqrt = true;        // 1/sqrt by estimate and Newton step, not a square root and divisions
+    // Exact: x^shininess for 16 lanes at once, by the same squarings as chapter 07's power(),
+    // when every shininess is a whole number (otherwise lane by lane, as chapter 07 does).
+    bool whole_power = true;
+    bool rsqrt = true;  // a shortcut: 1/sqrt by estimate and Newton step, not sqrt and divisions
 };
 
 // A hit surface seen by 16 lanes: the point and its error bound, the normal facing the ray,
@@ -102,7 +104,7 @@ private:
         } else {
             for (std::uint32_t m = simd::movemask(shiny); m != 0; m &= m - 1) {
                 const int l = std::countr_zero(m);
-                power[l] = std::pow(r_dot_e[l], s.shininess[l]);
+                power[l] = raystep::power(r_dot_e[l], s.shininess[l]);  // chapter 07's, lane by lane
             }
         }
         return select(shiny, diffuse + intensity * (s.specular * power), diffuse);

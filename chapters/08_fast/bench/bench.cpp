@@ -135,8 +135,7 @@ int run(int argc, char** argv)
         };
 
         const DirectionTable table(camera);
-        TraceSettings limits;
-        limits.max_depth = kBenchMaxDepth;
+        const TraceSettings limits = trace_settings_for(scene, kBenchMaxDepth);
         if (static_cast<int>(scene.spheres.size()) <= scalar_limit)
             add("chapter 07 (scalar, recursive)", "scalar", 1, [&](Image& im, Counters& c) {
                 render_frame(scene, camera, table, limits, im, c);

@@ -25,7 +25,7 @@ public:
     EmbreeRenderer(const Scene& scene, const Camera& camera, int max_depth)
         : scene_(scene), camera_(camera), table_(camera), embree_(scene)
     {
-        trace_.max_depth = max_depth;
+        trace_ = trace_settings_for(scene_, max_depth);
     }
 
     // rtcIntersect1 / rtcOccluded1, one ray at a time, recursive like chapter 07.
