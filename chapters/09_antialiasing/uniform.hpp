@@ -2,34 +2,17 @@
 // patterns of chapters/09_antialiasing/patterns.hpp, averaged by a box filter.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <vector>
 
 #include "chapters/09_antialiasing/film.hpp"
 #include "chapters/09_antialiasing/parallel.hpp"
 #include "chapters/09_antialiasing/patterns.hpp"
-#include "chapters/09_antialiasing/radiance.hpp"
-#include "common/camera/camera.hpp"
+#include "chapters/09_antialiasing/sample.hpp"
 
 namespace raystep {
 
-// Everything a sample needs to know about the picture.
-struct View {
-    const Scene& scene;
-    Camera camera;
-    TraceSettings settings;
-};
-
-//! region sample_ray
-// The ray through offset (u, v) of pixel (x, y): the camera's direction to the pixel's
-// corner plus the offset, normalized per sample (the seed's table of corner directions
-// cannot simply be shifted: a unit vector plus an offset is no longer unit length).
-inline Ray sample_ray(const Camera& camera, int x, int y, const Offset& offset)
-{
-    const vec3 through = camera.through_pixel(x, y) + vec3(offset.u, offset.v, 0.0f);
-    return {camera.eye, glm::normalize(through)};
-}
-//! endregion
 
 // n samples of `pattern` in every pixel, into `film` (which starts empty). `pass` seeds the
 // pixels' generators (the reference draws other numbers than the images it judges);
@@ -41,14 +24,15 @@ inline void render_uniform(const View& view, Pattern pattern, int n, int threads
     std::vector<RayTally> tallies(static_cast<std::size_t>(std::max(1, threads)));
     std::vector<std::vector<Offset>> offsets(tallies.size());
     for (auto& o : offsets) o.reserve(static_cast<std::size_t>(n));
+    const int k = grid_side(n);
+    const float spacing = k > 0 ? 1.0f / static_cast<float>(k) : 1.0f / std::sqrt(static_cast<float>(n));
     for_each_row(view.camera.height, threads, [&](int y, int worker) {
         RayTally& mine = tallies[static_cast<std::size_t>(worker)];
         std::vector<Offset>& pixel = offsets[static_cast<std::size_t>(worker)];
         for (int x = 0; x < view.camera.width; ++x) {
             Random random = pixel_random(x, y, pass);
             pixel_offsets(pattern, n, random, pixel);
-            for (const Offset& o : pixel)
-                film.add(x, y, radiance(view.scene, view.settings, sample_ray(view.camera, x, y, o), mine));
+            for (const Offset& o : pixel) film.add(x, y, sample(view, x, y, o, spacing, mine));
         }
         if (row_done) row_done();
     });
