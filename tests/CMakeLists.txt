@@ -169,3 +169,40 @@ if(TARGET 08_fast)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
   endif()
 endif()
+
+# ---- Chapter 09: its own flags refused with one line and exit 2; the reference cache read
+# back on a second run, and recomputed when the cached file is broken.
+if(TARGET 09_antialiasing)
+  set(ch09 $<TARGET_FILE:09_antialiasing>)
+  set(ch09_bad
+      "spp_zero|--spp 0|--spp: 0 is out of range \\(1 to 256\\)"
+      "spp_too_many|--spp 257|--spp: 257 is out of range \\(1 to 256\\)"
+      "spp_not_square|--method stratified --spp 5|--spp: 5 is not a square number of samples"
+      "method_unknown|--method wavelet|--method: 'wavelet' is not one of adaptive, grid, stratified, halton"
+      "threshold_zero|--threshold 0|--threshold: 0 is out of range \\(1 to 255\\)"
+      "threshold_word|--threshold high|--threshold: expected a whole number, got 'high'"
+      "rounds_too_many|--rounds 5|--rounds: 5 is out of range \\(1 to 4\\)"
+      "checker_unknown|--checker fuzzy|--checker: 'fuzzy' is not one of filtered, point"
+      "threads_negative|--threads -1|--threads: -1 is out of range \\(0 to 64\\)"
+      "table_unknown|--table huge|--table: 'huge' is not one of short, long, none"
+      "reference_spp_not_square|--reference-spp 17|--reference-spp: 17 is not a square number of samples"
+      "reference_spp_too_few|--reference-spp 9|--reference-spp: 9 is out of range \\(16 to 1024\\)"
+      "reference_cache_empty|--reference-cache=|--reference-cache: empty value"
+      "plot_without_table|--table none --plot x.svg|--plot: needs the table"
+      "scene_unknown|--scene nowhere|--scene: 'nowhere' is not one of gallery, specks")
+  foreach(entry IN LISTS ch09_bad)
+    string(REPLACE "|" ";" parts "${entry}")
+    list(GET parts 0 name)
+    list(GET parts 1 args)
+    list(GET parts 2 message)
+    separate_arguments(args UNIX_COMMAND "${args}")
+    add_test(NAME 09_antialiasing.bad_flag.${name}
+             COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1
+                     "-D STDERR=^09_antialiasing: error: ${message}" -D ABSENT=${scratch}/ch09-bad.png
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
+                     ${ch09} --size 16x12 --out ${scratch}/ch09-bad.png ${args})
+  endforeach()
+  add_test(NAME 09_antialiasing.reference_cache
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch09} -D DIR=${scratch}/09_antialiasing.cache
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/reference_cache.cmake)
+endif()
