@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "chapters/09_antialiasing/crops.hpp"
+#include "chapters/09_antialiasing/directions.hpp"
 #include "chapters/09_antialiasing/heat_map.hpp"
 #include "chapters/09_antialiasing/methods.hpp"
 #include "chapters/09_antialiasing/plot.hpp"
@@ -119,6 +120,15 @@ void report_table(Report& report, const std::vector<TableRow>& rows)
                       equal->rays_per_pixel, "", 3);
 }
 
+void report_directions(Report& report, const Camera& camera)
+{
+    const DirectionTimes t = time_directions(camera, 16);
+    report.heading("directions for 16 samples a pixel");
+    report.measured("directions_computed_ms", "computed per sample", t.computed_ms, "ms");
+    report.measured("directions_table_ms", "from a table of corners", t.table_ms, "ms");
+    if (!t.same) throw std::logic_error("the two ways to a sample's direction disagree");
+}
+
 int run(int argc, char** argv)
 {
     CommandLine cli(RAYSTEP_CHAPTER,
@@ -157,7 +167,7 @@ int run(int argc, char** argv)
         options);
     drawn.tally.counters.add_to(report);
     report_render_time(report, timing);
-    report.count("threads", "threads", static_cast<std::uint64_t>(c.threads));
+    report.json_only("threads", c.threads);  // the machine's, so not in the printed table
     std::vector<ExtraFile> extras;
     if (adaptive) {
         report_adaptive(report, drawn.stats, c.adaptive);
@@ -167,18 +177,23 @@ int run(int argc, char** argv)
     if (c.table != "none") {
         const ReferenceKey key{c.scene, options.width, options.height, c.reference_samples};
         const Reference reference = obtain_reference(view, key, c.threads, c.reference_folder, options.quiet);
-        report.text("", "reference", std::to_string(c.reference_samples) + " stratified samples a pixel, " + reference.source);
-        if (reference.ms > 0.0) report.measured("reference_ms", "reference render time", reference.ms, "ms");
+        report.text("", "reference", std::to_string(c.reference_samples) + " stratified samples a pixel, " + key.file_name());
+        report.measured("reference_ms", "reference render time (0: cached)", reference.ms, "ms");
+        if (!reference.cached.empty()) report.text("", "reference not cached", reference.cached);
         const std::vector<TableRow> rows = table_rows(view, c, drawn, reference.image);
         report_table(report, rows);
         const TableRow* one = find_row(rows, "grid", 1);
         const TableRow* sixteen = find_row(rows, "stratified", 16);
         const TableRow* best = find_row(rows, "adaptive+box", 0);
         const TableRow* filtered = find_row(rows, "grid+box", 1);
+        const std::vector<Window> windows = c.scene == "specks" ? std::vector<Window>{kSpecksWindow}
+                                                                : std::vector<Window>{kEdgeWindow, kHorizonWindow};
         if (one && sixteen && best && filtered)
             extras.push_back(extra_png(options.out, "crops",
-                                       crops({&one->image, &sixteen->image, &best->image, &filtered->image, &reference.image}, 8)));
+                                       crops({&one->image, &sixteen->image, &best->image, &filtered->image, &reference.image},
+                                             windows, 8)));
         if (!c.plot.empty()) extras.push_back({c.plot, error_time_svg(rows)});
+        report_directions(report, view.camera);
     }
     publish(options, drawn.image, report, extras);
     return 0;

@@ -48,34 +48,48 @@ inline std::string error_time_svg(const std::vector<TableRow>& rows)
         t_lo = std::min(t_lo, r.ms), t_hi = std::max(t_hi, r.ms);
         e_lo = std::min(e_lo, r.error.all.rmse), e_hi = std::max(e_hi, r.error.all.rmse);
     }
-    const auto floor10 = [](double v) { return std::floor(std::log10(std::max(v, 1e-6))); };
-    const auto ceil10 = [](double v) { return std::ceil(std::log10(std::max(v, 1e-6))); };
+    // The axes run between the 1-2-5 ticks just outside the data (in log10 units).
+    const auto floor10 = [](double v) {
+        const double d = std::floor(std::log10(std::max(v, 1e-6)));
+        double tick = std::pow(10.0, d);
+        for (double m : {2.0, 5.0})
+            if (m * std::pow(10.0, d) <= v) tick = m * std::pow(10.0, d);
+        return std::log10(tick);
+    };
+    const auto ceil10 = [](double v) {
+        const double d = std::floor(std::log10(std::max(v, 1e-6)));
+        for (double m : {1.0, 2.0, 5.0})
+            if (m * std::pow(10.0, d) >= v) return std::log10(m * std::pow(10.0, d));
+        return d + 1.0;
+    };
     const double w = 640, h = 420, left = 70, right = 170, top = 20, bottom = 50;
-    const detail::LogAxis x{floor10(t_lo), std::max(ceil10(t_hi), floor10(t_lo) + 1), left, w - right};
-    const detail::LogAxis y{floor10(e_lo), std::max(ceil10(e_hi), floor10(e_lo) + 1), h - bottom, top};
+    const detail::LogAxis x{floor10(t_lo), std::max(ceil10(t_hi), floor10(t_lo) + 0.3), left, w - right};
+    const detail::LogAxis y{floor10(e_lo), std::max(ceil10(e_hi), floor10(e_lo) + 0.3), h - bottom, top};
     std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"420\" "
                     "viewBox=\"0 0 640 420\" font-family=\"sans-serif\" font-size=\"12\">\n"
                     "<rect width=\"640\" height=\"420\" fill=\"white\"/>\n";
     // Decades and the 2 and 5 between them, as light grid lines; labels at the decades.
-    for (double d = x.lo; d <= x.hi; ++d)
+    for (double d = std::floor(x.lo); d <= x.hi; ++d)
         for (double m : {1.0, 2.0, 5.0}) {
             const double v = m * std::pow(10.0, d);
+            if (std::log10(v) < x.lo - 1e-9) continue;
             if (std::log10(v) > x.hi + 1e-9) break;
             const std::string px = svg_number(x.at(v));
             s += "<line x1=\"" + px + "\" y1=\"" + svg_number(top) + "\" x2=\"" + px + "\" y2=\"" +
                  svg_number(h - bottom) + "\" stroke=\"#e4e4e4\"/>\n";
             s += "<text x=\"" + px + "\" y=\"" + svg_number(h - bottom + 16) +
-                 "\" text-anchor=\"middle\">" + Report::format(v, 3) + "</text>\n";
+                 "\" text-anchor=\"middle\">" + Report::format(v, 6) + "</text>\n";
         }
-    for (double d = y.lo; d <= y.hi; ++d)
+    for (double d = std::floor(y.lo); d <= y.hi; ++d)
         for (double m : {1.0, 2.0, 5.0}) {
             const double v = m * std::pow(10.0, d);
+            if (std::log10(v) < y.lo - 1e-9) continue;
             if (std::log10(v) > y.hi + 1e-9) break;
             const std::string py = svg_number(y.at(v));
             s += "<line x1=\"" + svg_number(left) + "\" y1=\"" + py + "\" x2=\"" + svg_number(w - right) +
                  "\" y2=\"" + py + "\" stroke=\"#e4e4e4\"/>\n";
             s += "<text x=\"" + svg_number(left - 6) + "\" y=\"" + py + "\" dy=\"4\" text-anchor=\"end\">" +
-                 Report::format(v, 3) + "</text>\n";
+                 Report::format(v, 6) + "</text>\n";
         }
     s += "<text x=\"" + svg_number((left + w - right) / 2) + "\" y=\"" + svg_number(h - 12) +
          "\" text-anchor=\"middle\">render time, ms (log scale)</text>\n";

@@ -107,8 +107,8 @@ inline std::string cache_reference(const std::string& folder, const ReferenceKey
 
 struct Reference {
     Image image;
-    std::string source;  // where it came from: the cache, or computed (and cached or not)
     double ms = 0.0;     // the time it took to compute (0 when read from the cache)
+    std::string cached;  // empty, or why a computed reference could not be cached
 };
 
 // Seeds the reference's samples apart from those of the images it judges.
@@ -120,7 +120,7 @@ inline Reference obtain_reference(const View& view, const ReferenceKey& key, int
 {
     const std::string path = folder + "/" + key.file_name();
     if (std::optional<Image> cached = read_reference(path, key))
-        return {std::move(*cached), "read from " + printable(path), 0.0};
+        return {std::move(*cached), 0.0, ""};
     Film film(view.camera.width, view.camera.height);
     RayTally tally;
     Stopwatch watch;
@@ -133,7 +133,7 @@ inline Reference obtain_reference(const View& view, const ReferenceKey& key, int
     const double ms = watch.elapsed_ms();
     Image image = film.developed();
     const std::string cached = cache_reference(folder, key, image);
-    return {std::move(image), "computed, " + cached, ms};
+    return {std::move(image), ms, cached.rfind("cached in ", 0) == 0 ? "" : cached};
 }
 //! endregion
 

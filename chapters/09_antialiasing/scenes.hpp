@@ -23,7 +23,7 @@ inline Scene specks_scene()
             scene.add_sphere({{-600.0f + 120.0f * static_cast<float>(column),
                                -400.0f + 200.0f * static_cast<float>(row), 600.0f}, 2.2f}, white);
     scene.add_plane(make_plane({0.0f, 0.0f, 700.0f}, {0.0f, 0.0f, -1.0f}, "wall"),
-                    make_material({0.15f, 0.16f, 0.2f}, 0.9f, 0.0f, 1.0f, 0.0f));
+                    make_material({0.05f, 0.05f, 0.07f}, 0.9f, 0.0f, 1.0f, 0.0f));
     scene.lights.push_back({{-300.0f, -500.0f, -400.0f}, vec3(1.0f)});
     return scene;
 }

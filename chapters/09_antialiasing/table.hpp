@@ -87,7 +87,7 @@ inline std::optional<EqualError> uniform_rays_for(const std::vector<TableRow>& r
 
 inline std::string table_header()
 {
-    return "  method          spp  rays/px   RMSE   max  off>1   edge RMSE  max  off>1     time";
+    return "  method            spp  rays/px   RMSE   max  off>1   edge RMSE  max  off>1     time";
 }
 
 // One line of the table; the time comes last, after the "~" that marks measured figures.
@@ -95,7 +95,7 @@ inline std::string table_line(const TableRow& row)
 {
     const std::string spp = row.method.sampling == "adaptive" ? "-" : std::to_string(row.method.samples);
     char line[200];
-    std::snprintf(line, sizeof line, "  %-13s %4s %8.2f %6.2f %5d %5.1f%% %11.2f %4d %5.1f%%   ~ %.0f ms",
+    std::snprintf(line, sizeof line, "  %-15s %4s %8.2f %6.2f %5d %5.1f%% %11.2f %4d %5.1f%%   ~ %.0f ms",
                   row.method.label().c_str(), spp.c_str(), row.rays_per_pixel, row.error.all.rmse,
                   row.error.all.max, 100.0 * row.error.all.share_off, row.error.edges.rmse,
                   row.error.edges.max, 100.0 * row.error.edges.share_off, row.ms);

@@ -1,6 +1,6 @@
 # Chapter 09's reference cache: a first run in an empty cache folder computes the reference
-# and caches it; a second reads it back and prints the same table; a cached file that was cut
-# short is recomputed, not trusted. -D PROGRAM=... -D DIR=...
+# (its render time is not 0) and caches it; a second reads it back (time 0) and prints the
+# same table; a cached file emptied is recomputed, not trusted. -D PROGRAM=... -D DIR=...
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR})
 set(args --size 24x18 --reference-spp 16 --reference-cache ${DIR}/cache --out ${DIR}/x.png)
@@ -17,13 +17,16 @@ function(run_once expected result_var)
   string(REGEX REPLACE "~ [0-9.e+]+ ms" "" table "${table}")
   set(${result_var} "${table}" PARENT_SCOPE)
 endfunction()
-run_once("computed, cached in ${DIR}/cache/gallery-24x18-16.ref" first)
-run_once("read from ${DIR}/cache/gallery-24x18-16.ref" second)
+run_once("reference render time \\(0: cached\\) +~ [0-9.e+]*[1-9][0-9.e+]* ms" first)
+if(NOT EXISTS ${DIR}/cache/gallery-24x18-16.ref)
+  message(FATAL_ERROR "no cached reference after the first run")
+endif()
+run_once("reference render time \\(0: cached\\) +~ 0 ms" second)
 if(NOT first STREQUAL second OR first STREQUAL "")
   message(FATAL_ERROR "the table from the cache differs:\n${first}\n---\n${second}")
 endif()
 file(WRITE ${DIR}/cache/gallery-24x18-16.ref "")
-run_once("computed, cached in" third)
+run_once("reference render time \\(0: cached\\) +~ [0-9.e+]*[1-9][0-9.e+]* ms" third)
 if(NOT first STREQUAL third)
   message(FATAL_ERROR "the recomputed table differs:\n${first}\n---\n${third}")
 endif()
