@@ -205,4 +205,9 @@ if(TARGET 09_antialiasing)
   add_test(NAME 09_antialiasing.reference_cache
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch09} -D DIR=${scratch}/09_antialiasing.cache
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/reference_cache.cmake)
+  add_test(NAME 09_antialiasing.specks_image_matches_docs
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch09} -D DIR=${scratch}/09_antialiasing.specks
+                   -D DOCS_IMAGES=${PROJECT_SOURCE_DIR}/docs/images -D PNG_TOOL=$<TARGET_FILE:png_tool>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/specks_matches_docs.cmake)
+  set_tests_properties(09_antialiasing.specks_image_matches_docs PROPERTIES LABELS images)
 endif()

@@ -5,13 +5,13 @@
 // of floor that its share of the pixel sees.
 //
 // The footprint comes from how the hit point moves as the sample moves across the screen
-// (a ray differential, as in pbrt, Pharr, Jakob and Humphreys, section 10.1): for a camera
+// (a ray differential, as in pbrt: Pharr, Jakob and Humphreys, chapter 10): for a camera
 // ray s * D through the screen point D, hitting the plane (p - q) . n = 0,
 //     s = (q - eye) . n / (D . n),    dp/dx = s * (e_x - (e_x . n) / (D . n) * D)
 // (and the same for y). In checker squares along the plane's two axes, the patch is
 // approximated by the box that holds both derivatives; the checker averaged over a box is
 // separable, its two factors the averages of a square wave, whose integral is a triangle
-// wave (the closed form pbrt gives for its box-filtered checkerboard texture, section 10.4).
+// wave (the closed form pbrt gives for its box-filtered checkerboard texture, same chapter).
 #pragma once
 
 #include <algorithm>

@@ -52,7 +52,7 @@ inline Random pixel_random(int x, int y, int pass)
     return Random(mix.next());
 }
 
-// The radical inverse of i in `base`: i's digits mirrored behind the point (Halton 1964).
+// The radical inverse of i in `base`: the digits of i mirrored behind the point (Halton, 1960).
 inline float radical_inverse(std::uint32_t i, std::uint32_t base)
 {
     double inverse = 1.0 / base, scale = inverse, value = 0.0;
