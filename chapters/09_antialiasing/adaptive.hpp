@@ -1,9 +1,9 @@
 // Adaptive sampling: one ray a pixel first, then more only where the picture needs them.
 // A pixel is refined when its neighbourhood (itself and the eight pixels around it) spans
 // more than `threshold` sRGB levels in some channel, as the viewer would see it after the
-// display encode; a refined pixel gets 4, then 16, then 64 more stratified samples, until it
-// settles: the round's samples span no more than the threshold, and the round moved the
-// pixel by no more than half of it.
+// display encode; a refined pixel gets 4 more stratified samples, then 16 (then 64 and 256,
+// with more rounds), until it settles: the round's samples span no more than the threshold,
+// and the round moved the pixel by no more than half of it.
 // A flat region never spans the threshold, so it keeps its one ray a pixel; a feature too
 // thin for any of those first rays to hit leaves no trace to refine, which is where this
 // fails (chapters/09_antialiasing/scenes.hpp has a scene of such features).

@@ -60,11 +60,13 @@ inline std::string reference_bytes(const ReferenceKey& key, const Image& image)
 // or broken.
 inline std::optional<Image> read_reference(const std::string& path, const ReferenceKey& key)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return std::nullopt;
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const std::string header = "raystep-reference\n" + key.text() + "\n";
     const std::size_t pixels = static_cast<std::size_t>(key.width) * static_cast<std::size_t>(key.height) * 3;
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    // The size first: a file of any other length is not read at all.
+    if (!in || static_cast<std::size_t>(in.tellg()) != header.size() + pixels) return std::nullopt;
+    in.seekg(0);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (bytes.size() != header.size() + pixels || bytes.compare(0, header.size(), header) != 0)
         return std::nullopt;
     Image image(key.width, key.height);
