@@ -105,6 +105,21 @@ inline ImageError image_error(const Image& image, const Image& reference,
 }
 //! endregion
 
+//! region horizon_mask
+// The floor just below the horizon (the screen's middle row, where the floor's plane meets
+// the sky at infinity), in the left and right fifths of the image where no sphere stands in
+// front of it: where the checker's squares shrink below a pixel.
+inline std::vector<bool> horizon_mask(int width, int height)
+{
+    std::vector<bool> mask(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), false);
+    for (int y = height / 2; y < height / 2 + height / 16; ++y)
+        for (int x = 0; x < width; ++x)
+            mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] =
+                5 * x < width || 5 * x >= 4 * width;
+    return mask;
+}
+//! endregion
+
 inline ImageError image_error(const Image& image, const Image& reference)
 {
     return image_error(image, reference, edge_mask(reference));

@@ -83,12 +83,13 @@ std::vector<TableRow> table_rows(const View& view, const Choices& c, const Rende
                                  const Image& reference)
 {
     const std::vector<bool> edges = edge_mask(reference);
+    const std::vector<bool> horizon = horizon_mask(reference.width(), reference.height());
     std::vector<TableRow> rows;
     for (const Method& m : table_methods(c.table == "long")) {
         const bool is_drawn = m.label() == c.method.label() &&
                               (m.sampling == "adaptive" || m.samples == c.method.samples);
         rows.push_back(table_row(m, is_drawn ? Rendered(drawn) : render_method(view, m, c.adaptive, c.threads),
-                                 reference, edges));
+                                 reference, edges, horizon));
     }
     return rows;
 }
@@ -104,6 +105,13 @@ void report_table(Report& report, const std::vector<TableRow>& rows)
         report.json_only(key + "edge_rmse", row.error.edges.rmse);
         report.json_only(key + "rays_per_pixel", row.rays_per_pixel);
         report.json_only(key + "ms", row.ms);
+    }
+    report.heading("the far floor alone (left and right fifths, the 1/16 of the height below the horizon)");
+    for (const TableRow& row : rows) {
+        const bool adaptive = row.method.sampling == "adaptive";
+        report.number(row.method.label() + "_" + std::to_string(row.method.samples) + "_horizon_rmse",
+                      row.method.label() + (adaptive ? "" : " " + std::to_string(row.method.samples)) + ", RMSE",
+                      row.horizon.rmse, "", 3);
     }
     const TableRow* adaptive = find_row(rows, "adaptive+box", 0);
     const TableRow* uniform16 = find_row(rows, "stratified", 16);

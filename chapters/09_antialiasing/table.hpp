@@ -19,6 +19,7 @@ struct TableRow {
     double rays_per_pixel = 0.0;  // camera rays, averaged over the image
     double ms = 0.0;              // render time (measured: changes from run to run)
     ImageError error;
+    ErrorFigures horizon;         // over the far floor alone (horizon_mask)
     Image image{1, 1};            // kept for the crops
 };
 
@@ -45,11 +46,12 @@ inline std::vector<Method> table_methods(bool long_table)
 //! endregion
 
 inline TableRow table_row(const Method& method, Rendered&& rendered, const Image& reference,
-                          const std::vector<bool>& edges)
+                          const std::vector<bool>& edges, const std::vector<bool>& horizon)
 {
     const double pixels = static_cast<double>(rendered.image.width()) * rendered.image.height();
+    const ErrorFigures far = image_error(rendered.image, reference, horizon).edges;  // the masked part
     return {method, static_cast<double>(rendered.tally.counters.primary_rays) / pixels,
-            rendered.ms, image_error(rendered.image, reference, edges), std::move(rendered.image)};
+            rendered.ms, image_error(rendered.image, reference, edges), far, std::move(rendered.image)};
 }
 
 inline const TableRow* find_row(const std::vector<TableRow>& rows, const std::string& label, int samples)
