@@ -11,27 +11,27 @@
 #include <vector>
 
 #include "chapters/09_antialiasing/table.hpp"
-#include "common/shell/report.hpp"
 
 namespace raystep {
 
 namespace detail {
-inline std::string svg_number(double v)
+template <typename... Values>
+void append(std::string& s, const char* format, Values... values)
 {
-    char s[32];
-    std::snprintf(s, sizeof s, "%.1f", v);
-    return s;
+    char buffer[512];
+    std::snprintf(buffer, sizeof buffer, format, values...);
+    s += buffer;
 }
 
 struct LogAxis {
-    double lo, hi;   // data range, powers of ten
+    double lo, hi;   // data range, in log10 units
     double from, to; // pixels
     double at(double v) const { return from + (std::log10(v) - lo) / (hi - lo) * (to - from); }
 };
 
-inline std::string series_colour(const std::string& label)
+inline const char* series_colour(const std::string& label)
 {
-    static const std::map<std::string, std::string> colours{
+    static const std::map<std::string, const char*> colours{
         {"grid", "#3b6fb6"}, {"stratified", "#d0672a"}, {"halton", "#3c9a4a"},
         {"adaptive", "#8a4fb0"}, {"grid+box", "#6b6b6b"}, {"stratified+box", "#b03a48"},
         {"adaptive+box", "#111111"}};
@@ -40,9 +40,20 @@ inline std::string series_colour(const std::string& label)
 }
 }  // namespace detail
 
+// The values 1, 2 and 5 times a power of ten that lie on the axis.
+inline std::vector<double> ticks(const detail::LogAxis& axis)
+{
+    std::vector<double> values;
+    for (int d = static_cast<int>(std::floor(axis.lo)); d <= static_cast<int>(std::ceil(axis.hi)); ++d)
+        for (double m : {1.0, 2.0, 5.0}) {
+            const double v = m * std::pow(10.0, d);
+            if (std::log10(v) >= axis.lo - 1e-9 && std::log10(v) <= axis.hi + 1e-9) values.push_back(v);
+        }
+    return values;
+}
+
 inline std::string error_time_svg(const std::vector<TableRow>& rows)
 {
-    using detail::svg_number;
     double t_lo = 1e300, t_hi = 0, e_lo = 1e300, e_hi = 0;
     for (const TableRow& r : rows) {
         t_lo = std::min(t_lo, r.ms), t_hi = std::max(t_hi, r.ms);
@@ -68,54 +79,39 @@ inline std::string error_time_svg(const std::vector<TableRow>& rows)
     std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"420\" "
                     "viewBox=\"0 0 640 420\" font-family=\"sans-serif\" font-size=\"12\">\n"
                     "<rect width=\"640\" height=\"420\" fill=\"white\"/>\n";
-    // Decades and the 2 and 5 between them, as light grid lines; labels at the decades.
-    for (double d = std::floor(x.lo); d <= x.hi; ++d)
-        for (double m : {1.0, 2.0, 5.0}) {
-            const double v = m * std::pow(10.0, d);
-            if (std::log10(v) < x.lo - 1e-9) continue;
-            if (std::log10(v) > x.hi + 1e-9) break;
-            const std::string px = svg_number(x.at(v));
-            s += "<line x1=\"" + px + "\" y1=\"" + svg_number(top) + "\" x2=\"" + px + "\" y2=\"" +
-                 svg_number(h - bottom) + "\" stroke=\"#e4e4e4\"/>\n";
-            s += "<text x=\"" + px + "\" y=\"" + svg_number(h - bottom + 16) +
-                 "\" text-anchor=\"middle\">" + Report::format(v, 6) + "</text>\n";
-        }
-    for (double d = std::floor(y.lo); d <= y.hi; ++d)
-        for (double m : {1.0, 2.0, 5.0}) {
-            const double v = m * std::pow(10.0, d);
-            if (std::log10(v) < y.lo - 1e-9) continue;
-            if (std::log10(v) > y.hi + 1e-9) break;
-            const std::string py = svg_number(y.at(v));
-            s += "<line x1=\"" + svg_number(left) + "\" y1=\"" + py + "\" x2=\"" + svg_number(w - right) +
-                 "\" y2=\"" + py + "\" stroke=\"#e4e4e4\"/>\n";
-            s += "<text x=\"" + svg_number(left - 6) + "\" y=\"" + py + "\" dy=\"4\" text-anchor=\"end\">" +
-                 Report::format(v, 6) + "</text>\n";
-        }
-    s += "<text x=\"" + svg_number((left + w - right) / 2) + "\" y=\"" + svg_number(h - 12) +
-         "\" text-anchor=\"middle\">render time, ms (log scale)</text>\n";
-    s += "<text transform=\"translate(18," + svg_number((top + h - bottom) / 2) +
-         ") rotate(-90)\" text-anchor=\"middle\">RMSE, sRGB levels (log scale)</text>\n";
+    // The 1, 2 and 5 of each decade as light grid lines, each labelled.
+    for (double v : ticks(x)) {
+        detail::append(s, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#e4e4e4\"/>\n", x.at(v), top, x.at(v), h - bottom);
+        detail::append(s, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%g</text>\n", x.at(v), h - bottom + 16, v);
+    }
+    for (double v : ticks(y)) {
+        detail::append(s, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#e4e4e4\"/>\n", left, y.at(v), w - right, y.at(v));
+        detail::append(s, "<text x=\"%.1f\" y=\"%.1f\" dy=\"4\" text-anchor=\"end\">%g</text>\n", left - 6, y.at(v), v);
+    }
+    detail::append(s, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">render time, ms (log scale)</text>\n",
+                   (left + w - right) / 2, h - 12);
+    detail::append(s, "<text transform=\"translate(18,%.1f) rotate(-90)\" text-anchor=\"middle\">RMSE, sRGB levels (log scale)</text>\n",
+                   (top + h - bottom) / 2);
     // Lines through each pattern's sample counts (its one-ray row is the grid's centre).
     std::vector<std::string> labels;
     for (const TableRow& r : rows)
         if (std::find(labels.begin(), labels.end(), r.method.label()) == labels.end()) labels.push_back(r.method.label());
     int legend = 0;
     for (const std::string& label : labels) {
-        const std::string colour = detail::series_colour(label);
-        std::string points;
+        const char* colour = detail::series_colour(label);
+        s += "<polyline points=\"";
         for (const TableRow& r : rows)
             if (r.method.label() == label || (r.method.samples == 1 && r.method.label() == "grid" &&
                                                (label == "stratified" || label == "halton")))
-                points += svg_number(x.at(r.ms)) + "," + svg_number(y.at(r.error.all.rmse)) + " ";
-        s += "<polyline points=\"" + points + "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"1.5\"/>\n";
+                detail::append(s, "%.1f,%.1f ", x.at(r.ms), y.at(r.error.all.rmse));
+        detail::append(s, "\" fill=\"none\" stroke=\"%s\" stroke-width=\"1.5\"/>\n", colour);
         for (const TableRow& r : rows)
             if (r.method.label() == label)
-                s += "<circle cx=\"" + svg_number(x.at(r.ms)) + "\" cy=\"" + svg_number(y.at(r.error.all.rmse)) +
-                     "\" r=\"4\" fill=\"" + colour + "\"/>\n";
+                detail::append(s, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"%s\"/>\n", x.at(r.ms),
+                               y.at(r.error.all.rmse), colour);
         const double ly = top + 10 + 18 * legend++;
-        s += "<circle cx=\"" + svg_number(w - right + 16) + "\" cy=\"" + svg_number(ly) + "\" r=\"4\" fill=\"" +
-             colour + "\"/><text x=\"" + svg_number(w - right + 26) + "\" y=\"" + svg_number(ly) +
-             "\" dy=\"4\">" + label + "</text>\n";
+        detail::append(s, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"%s\"/><text x=\"%.1f\" y=\"%.1f\" dy=\"4\">%s</text>\n",
+                       w - right + 16, ly, colour, w - right + 26, ly, label.c_str());
     }
     return s + "</svg>\n";
 }
