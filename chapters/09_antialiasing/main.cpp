@@ -121,11 +121,14 @@ void report_table(Report& report, const std::vector<TableRow>& rows)
                   100.0 * adaptive->rays_per_pixel / uniform16->rays_per_pixel, "%", 3);
     report.number("adaptive_error_ratio", "its RMSE over stratified-16's",
                   adaptive->error.all.rmse / uniform16->error.all.rmse, "", 3);
-    if (const auto equal = uniform_rays_for(rows, adaptive->error.all.rmse))
+    if (const auto equal = uniform_rays_for(rows, adaptive->error.all.rmse)) {
         report.number("uniform_rays_at_equal_error",
                       std::string("stratified rays a pixel for the same RMSE") +
                           (equal->extrapolated ? " (extrapolated)" : ""),
                       equal->rays_per_pixel, "", 3);
+        report.number("rays_saved_at_equal_error", "rays saved at equal error",
+                      100.0 * (1.0 - adaptive->rays_per_pixel / equal->rays_per_pixel), "%", 3);
+    }
 }
 
 void report_directions(Report& report, const Camera& camera)
