@@ -85,15 +85,14 @@ inline TraceSettings trace_settings_for(const Scene& scene, int max_depth)
 // Rays traced at each depth: [0] the primary rays, [d] the reflection rays of the d-th bounce.
 using DepthCounts = std::array<std::uint64_t, kMaxDepthLimit + 1>;
 
-//! region trace
 inline vec3 trace(const Scene& scene, const Ray& ray, int depth, float weight,
+                  const TraceSettings& settings, Counters& counters, DepthCounts& per_depth);
+
+//! region trace
+// The colour leaving surface `s`, hit by `ray` at `depth` with path weight `weight`.
+inline vec3 shade(const Scene& scene, const Ray& ray, const Surface& s, int depth, float weight,
                   const TraceSettings& settings, Counters& counters, DepthCounts& per_depth)
 {
-    ++per_depth[static_cast<std::size_t>(depth)];
-    const std::optional<Hit> hit = closest_hit(ray, scene, counters);
-    if (!hit) return scene.background;
-
-    const Surface s = surface_at(scene, ray, *hit);
     const vec3 local = direct_light(scene, s, counters);
 
     const float k = s.material.reflectivity;
@@ -106,6 +105,16 @@ inline vec3 trace(const Scene& scene, const Ray& ray, int depth, float weight,
         colour += k * trace(scene, reflected, depth + 1, weight * k, settings, counters, per_depth);
     }
     return colour;
+}
+
+// The colour seen along `ray`: the closest hit's shade, or the background.
+inline vec3 trace(const Scene& scene, const Ray& ray, int depth, float weight,
+                  const TraceSettings& settings, Counters& counters, DepthCounts& per_depth)
+{
+    ++per_depth[static_cast<std::size_t>(depth)];
+    const std::optional<Hit> hit = closest_hit(ray, scene, counters);
+    if (!hit) return scene.background;
+    return shade(scene, ray, surface_at(scene, ray, *hit), depth, weight, settings, counters, per_depth);
 }
 //! endregion
 

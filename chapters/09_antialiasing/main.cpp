@@ -158,7 +158,8 @@ int run(int argc, char** argv)
 
     const Scene scene = scene_named(c.scene);
     validate(scene);
-    const View view{scene, Camera{.width = options.width, .height = options.height}, TraceSettings{}};
+    const View view{scene, Camera{.width = options.width, .height = options.height},
+                    trace_settings_for(scene, 4)};  // chapter 07's depth and cut-off for the gallery
 
     Rendered drawn;
     std::vector<double> times;

@@ -35,7 +35,7 @@ inline std::optional<Hit> first_hit(const Scene& scene, const Ray& ray, RayTally
 
 // The same colour as radiance() for a ray whose first hit is known, with the surface colour
 // there given by the caller (a filtered checker, chapters/09_antialiasing/checker_filter.hpp)
-// instead of the scene's point sample. The rest is chapter 07's trace at depth 0: its light,
+// instead of the scene's point sample. The rest is chapter 07's shade at depth 0: its light,
 // and its reflected ray traced by chapter 07 itself.
 inline vec3 radiance_with_colour(const Scene& scene, const TraceSettings& settings,
                                  const Ray& ray, const Hit& hit, const vec3& colour,
@@ -43,21 +43,9 @@ inline vec3 radiance_with_colour(const Scene& scene, const TraceSettings& settin
 {
     ++tally.counters.primary_rays;
     ++tally.per_depth[0];
-    const SurfacePoint at = surface_point(scene, hit.object, ray.at(hit.t));
-    const vec3 n = facing(outward_normal(scene, hit.object, at.point), ray.direction);
-    Material m = scene.material(hit.object);
-    m.colour = colour;
-    const vec3 local = direct_light(scene, m, at, n, -ray.direction, tally.counters);
-    const float k = m.reflectivity;
-    if (k == 0.0f) return local;
-    vec3 result = (1.0f - k) * local;
-    if (settings.max_depth > 0 && k >= settings.min_weight) {
-        const vec3 r = glm::reflect(ray.direction, n);
-        ++tally.counters.reflection_rays;
-        const Ray reflected{offset_ray_origin(at.point, at.error, n, r), r};
-        result += k * trace(scene, reflected, 1, k, settings, tally.counters, tally.per_depth);
-    }
-    return result;
+    Surface s = surface_at(scene, ray, hit);
+    s.material.colour = colour;
+    return shade(scene, ray, s, 0, 1.0f, settings, tally.counters, tally.per_depth);
 }
 
 inline void add(RayTally& total, const RayTally& part)

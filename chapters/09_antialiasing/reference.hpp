@@ -27,7 +27,7 @@ namespace raystep {
 
 // Raise it whenever a change to the renderer changes what a reference holds: every cached
 // reference of an older version is then recomputed.
-inline constexpr int kReferenceVersion = 1;
+inline constexpr int kReferenceVersion = 2;
 
 struct ReferenceKey {
     std::string scene;
