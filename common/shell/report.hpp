@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/shell/atomic_file.hpp"
+#include "common/shell/text.hpp"
 
 namespace raystep {
 
@@ -130,20 +131,32 @@ private:
         return buffer;
     }
 
+    // A JSON string. JSON text is UTF-8 (RFC 8259, section 8.1) and has no way to carry a raw
+    // byte, so a byte that is not UTF-8 (a path such as $'\xff.png') is written as the four
+    // characters \xff, the spelling the error messages use; control characters are \u escapes.
     static std::string quote(const std::string& text)
     {
         std::string s = "\"";
-        for (char c : text) {
-            if (c == '"' || c == '\\') {
+        for (std::size_t i = 0; i < text.size();) {
+            const auto byte = static_cast<unsigned char>(text[i]);
+            const std::size_t length = utf8_length(text, i);
+            char buffer[8];
+            if (length == 0) {
+                std::snprintf(buffer, sizeof buffer, "\\\\x%02x", byte);
+                s += buffer;
+                ++i;
+                continue;
+            }
+            if (byte == '"' || byte == '\\') {
                 s += '\\';
-                s += c;
-            } else if (static_cast<unsigned char>(c) < 0x20) {
-                char buffer[8];
-                std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+                s += static_cast<char>(byte);
+            } else if (byte < 0x20 || byte == 0x7f) {
+                std::snprintf(buffer, sizeof buffer, "\\u%04x", byte);
                 s += buffer;
             } else {
-                s += c;
+                s.append(text, i, length);
             }
+            i += length;
         }
         return s + "\"";
     }
