@@ -63,6 +63,13 @@ int run(int argc, char** argv)
     cli.add_switch("--crossover", &crossover,
                    "time brute force against the BVH on random scenes (--frames rounds); no image");
     if (!cli.parse(argc, argv, options)) return 0;
+    // The timing modes write no files and build their own renderers: refuse what they ignore.
+    const std::vector<std::string> render_flags{"--out", "--json", "--quiet", "--threads", "--accel",
+        "--renderer", "--sqrt-always", "--no-table", "--scalar-shading"};
+    if (steps) cli.refuse_in_mode("--steps", {"--crossover"});
+    if (steps) cli.refuse_in_mode("--steps", render_flags);
+    if (crossover) cli.refuse_in_mode("--crossover", {"--scene"});
+    if (crossover) cli.refuse_in_mode("--crossover", render_flags);
 
     const SphereScene scene = scene_by_name(scene_name);
     validate(scene);

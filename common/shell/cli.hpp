@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/shell/errors.hpp"
+#include "common/shell/output_path.hpp"
 
 namespace raystep {
 
@@ -143,6 +144,7 @@ public:
             if (Switch* s = find_switch(name)) {
                 if (has_value) throw UsageError(printable(name) + " takes no value");
                 *s->target = true;
+                given_.push_back(s->name);
                 continue;
             }
             Flag* flag = find_flag(name);
@@ -155,11 +157,31 @@ public:
                 value = argv[++i];
             }
             flag->apply(flag->name, value);
+            given_.push_back(flag->name);
         }
         if (options.out.empty()) options.out = program_ + ".png";
-        if (options.json == options.out)
-            throw UsageError("--json: same path as --out ('" + printable(options.out) + "')");
+        // Before any work: a FIFO nobody reads, a folder, one file under two names.
+        std::vector<NamedOutput> outputs{{"--out", options.out}};
+        if (!options.json.empty()) outputs.push_back({"--json", options.json});
+        resolve_outputs(outputs);
         return true;
+    }
+
+    // Whether `name` ("--json") was on the command line (a default does not count).
+    bool given(std::string_view name) const
+    {
+        for (const std::string& g : given_)
+            if (g == name) return true;
+        return false;
+    }
+
+    // For a mode that does not use some flags (a mode that writes no files has no use for
+    // --out): throws UsageError naming the first of `flags` that was given, rather than
+    // accept it and silently do nothing with it.
+    void refuse_in_mode(const std::string& mode, const std::vector<std::string>& flags) const
+    {
+        for (const std::string& flag : flags)
+            if (given(flag)) throw UsageError(flag + ": not used in " + mode + " mode");
     }
 
     std::string usage() const
@@ -196,25 +218,32 @@ private:
                                    std::to_string(kMaxPixels) + " pixels)",
               [&o](const std::string&, std::string_view v) { parse_size(v, o.width, o.height); }},
              {"--out", "PATH", "where to write the PNG (default " + program_ + ".png)",
-              [&o](const std::string&, std::string_view v) {
-                  if (v.empty()) throw UsageError("--out: empty path");
-                  o.out = std::string(v);
-              }},
+              [&o](const std::string& flag, std::string_view v) { o.out = output_path(flag, v); }},
              {"--frames", "N", "render N times, report the median and best time (default 1)",
               [&o](const std::string& flag, std::string_view v) {
                   o.frames = parse_int(flag, v, 1, kMaxFrames);
               }},
              {"--json", "PATH", "also write the report's figures as JSON to PATH",
-              [&o](const std::string&, std::string_view v) {
-                  if (v.empty()) throw UsageError("--json: empty path");
-                  o.json = std::string(v);
-              }}});
+              [&o](const std::string& flag, std::string_view v) { o.json = output_path(flag, v); }}});
         switches_.insert(switches_.begin(), {"--quiet", "print nothing but errors", &o.quiet});
     }
 
+    // "--" too: "--out --" is a forgotten path, not a file named "--".
     static bool is_option_like(std::string_view word)
     {
-        return word.size() > 2 && word.substr(0, 2) == "--";
+        return word.size() >= 2 && word.substr(0, 2) == "--";
+    }
+
+    // A path for --out or --json. "-" is not stdout here (the report goes there): a file of
+    // that name must be spelt ./- so that a typo does not make one.
+    static std::string output_path(const std::string& flag, std::string_view v)
+    {
+        if (v.empty()) throw UsageError(flag + ": empty path");
+        if (v == "-" || v == "--")
+            throw UsageError(flag + ": '" + std::string(v) +
+                             "' is not a file name here (for stdout give /dev/stdout; for a file "
+                             "of that name, ./" + std::string(v) + ")");
+        return std::string(v);
     }
 
     static bool contains(const std::vector<std::string>& list, std::string_view v)
@@ -254,6 +283,7 @@ private:
     std::string positional_usage_;
     std::size_t max_positionals_ = 0;
     bool standard_added_ = false;
+    std::vector<std::string> given_;  // the flags and switches on the command line
 };
 
 }  // namespace raystep

@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "common/shell/atomic_file.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
+#include "common/shell/output_path.hpp"
 #include "common/image/image.hpp"
 #include "common/shell/png.hpp"
 #include "common/shell/report.hpp"
@@ -40,26 +42,41 @@ inline void report_render_time(Report& report, const Timing& timing)
     report.measured("min_ms", "render time, best", timing.min_ms, "ms");
 }
 
-// Stages the image, the extra files and the JSON (common/shell/atomic_file.hpp), then puts them all
-// in place, then prints the report: a failure in any write stops the program before it claims
-// success, and leaves none of them behind (a new image beside a missing JSON would look like
-// success). The main image is staged first, so an unwritable --out is the error reported.
+// Every file a run writes, as messages name them: the image, each extra file, the JSON.
+inline std::vector<NamedOutput> outputs_of(const Options& options,
+                                          const std::vector<ExtraFile>& extras)
+{
+    std::vector<NamedOutput> outputs{{"--out", options.out}};
+    for (const ExtraFile& extra : extras)
+        outputs.push_back({"written beside --out", extra.path});
+    if (!options.json.empty()) outputs.push_back({"--json", options.json});
+    return outputs;
+}
+
+// Checks where every file goes (two names for one file is an error: the second would
+// replace the first), stages the image, the extra files and the JSON
+// (common/shell/atomic_file.hpp), then puts them all in place at once, then prints the
+// report: a failure in any write stops the program before it claims success, and leaves
+// every earlier file as it was (a new image beside a missing JSON would look like success).
+// The main image is staged first, so an unwritable --out is the error reported.
 inline void publish(const Options& options, const Image& image, Report& report,
                     const std::vector<ExtraFile>& extras = {})
 {
-    StagedFile png(options.out, encode_png(image, options.out));
+    std::vector<OutputTarget> targets = resolve_outputs(outputs_of(options, extras));
+    std::vector<std::unique_ptr<StagedFile>> staged;
+    staged.push_back(std::make_unique<StagedFile>(std::move(targets[0]),
+                                                  encode_png(image, options.out)));
     report.text("image", "image written", options.out + " (" +
                                               size_text(image.width(), image.height()) + ")");
-    std::vector<std::unique_ptr<StagedFile>> staged;
-    for (const ExtraFile& extra : extras) {
-        staged.push_back(std::make_unique<StagedFile>(extra.path, extra.bytes));
-        report.text("", "also written", extra.path);
+    for (std::size_t i = 0; i < extras.size(); ++i) {
+        staged.push_back(std::make_unique<StagedFile>(std::move(targets[i + 1]), extras[i].bytes));
+        report.text("", "also written", extras[i].path);
     }
-    std::optional<StagedFile> json;
-    if (!options.json.empty()) json.emplace(options.json, report.json());
-    png.commit();
-    for (auto& file : staged) file->commit();
-    if (json) json->commit();
+    if (!options.json.empty())
+        staged.push_back(std::make_unique<StagedFile>(std::move(targets.back()), report.json()));
+    std::vector<StagedFile*> files;
+    for (auto& file : staged) files.push_back(file.get());
+    commit_all(files);
     if (!options.quiet) report.print(std::cout);
 }
 

@@ -4,14 +4,20 @@
 # (or one line of tests/programs/bad_cases.txt, the same format).
 # Passes when the program exits EXIT with nothing on stdout and exactly MESSAGE (PROGRAM
 # replaced by NAME) as its one line on stderr, and WORKDIR holds nothing but the setup.
+# An immutable file left by an interrupted run would stop the folder's removal.
+if(EXISTS ${WORKDIR})
+  execute_process(COMMAND chattr -R -i ${WORKDIR} OUTPUT_QUIET ERROR_QUIET)
+endif()
 file(REMOVE_RECURSE ${WORKDIR})
 file(MAKE_DIRECTORY ${WORKDIR})
 string(REPLACE "PROGRAM" "${NAME}" expected "${MESSAGE}")
+string(REPLACE "PROGRAM" "${NAME}" ARGS "${ARGS}")
 separate_arguments(args UNIX_COMMAND "${ARGS}")
 
 set(keep "")        # what the setup made: the only things allowed in WORKDIR afterwards
 set(earlier "")     # an image that must stay byte-identical
 set(prefix "")      # a wrapper around the command (a file size limit)
+set(immutable "")   # files made immutable, made mutable again after the run
 string(REPLACE "," ";" setup_items "${SETUP}")
 foreach(item IN LISTS setup_items)
   if(item STREQUAL "-")
@@ -27,6 +33,47 @@ foreach(item IN LISTS setup_items)
     get_filename_component(copied ${CMAKE_MATCH_1} NAME)
     file(COPY_FILE ${SOURCE}/${CMAKE_MATCH_1} ${WORKDIR}/${copied})
     list(APPEND keep ${copied})
+  elseif(item MATCHES "^only:")
+    # Registered for that chapter only (tests/CMakeLists.txt): nothing to do here.
+  elseif(item MATCHES "^dir:(.+)$")
+    file(MAKE_DIRECTORY ${WORKDIR}/${CMAKE_MATCH_1})
+    list(APPEND keep ${CMAKE_MATCH_1})
+  elseif(item MATCHES "^link:([^=]+)=(.+)$")
+    file(CREATE_LINK ${CMAKE_MATCH_2} ${WORKDIR}/${CMAKE_MATCH_1} SYMBOLIC)
+    list(APPEND keep ${CMAKE_MATCH_1})
+  elseif(item MATCHES "^fifo:(.+)$")
+    execute_process(COMMAND mkfifo ${WORKDIR}/${CMAKE_MATCH_1} RESULT_VARIABLE failed)
+    if(failed)
+      message(FATAL_ERROR "mkfifo ${CMAKE_MATCH_1} failed")
+    endif()
+    list(APPEND keep ${CMAKE_MATCH_1})
+  elseif(item MATCHES "^blockdev:(.+)$")
+    # A block device node (the loop device's numbers, 7 0): never opened, only looked at.
+    execute_process(COMMAND mknod ${WORKDIR}/${CMAKE_MATCH_1} b 7 0 RESULT_VARIABLE failed
+                    ERROR_QUIET)
+    if(failed)
+      message("SKIP: cannot make a block device node here (mknod needs root)")
+      return()
+    endif()
+    list(APPEND keep ${CMAKE_MATCH_1})
+  elseif(item MATCHES "^immutable:(.+)$")
+    # An earlier file that nobody, not even root, may replace (chattr +i, ext4, tmpfs, ...).
+    file(WRITE ${WORKDIR}/${CMAKE_MATCH_1} "{}\n")
+    execute_process(COMMAND chattr +i ${WORKDIR}/${CMAKE_MATCH_1} RESULT_VARIABLE failed
+                    ERROR_QUIET)
+    if(failed)
+      message("SKIP: chattr +i does not work here (needs root and a file system that has it)")
+      return()
+    endif()
+    list(APPEND keep ${CMAKE_MATCH_1})
+    list(APPEND immutable ${WORKDIR}/${CMAKE_MATCH_1})
+  elseif(item MATCHES "^stdout:(full|closed)$")
+    # The report's stdout on a full disk, or closed (as `>&-` leaves it).
+    if(CMAKE_MATCH_1 STREQUAL "full")
+      set(prefix /bin/sh -c "exec \"$0\" \"$@\" >/dev/full")
+    else()
+      set(prefix /bin/sh -c "exec \"$0\" \"$@\" >&-")
+    endif()
   elseif(item MATCHES "^readonly:(.+)$")
     execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
     if(uid STREQUAL "0")
@@ -70,8 +117,12 @@ foreach(item IN LISTS setup_items)
   endif()
 endforeach()
 
-execute_process(COMMAND ${prefix} ${PROGRAM} ${args} WORKING_DIRECTORY ${WORKDIR}
+# A time limit: a program that waits for ever (a pipe nobody reads) fails instead of hanging.
+execute_process(COMMAND ${prefix} ${PROGRAM} ${args} WORKING_DIRECTORY ${WORKDIR} TIMEOUT 300
                 RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+foreach(file IN LISTS immutable)
+  execute_process(COMMAND chattr -i ${file})
+endforeach()
 
 set(shown "${NAME} ${ARGS}")
 set(problems "")
@@ -101,7 +152,7 @@ else()
       continue()
     endif()
     file(SIZE ${WORKDIR}/${file} size)
-    if(file MATCHES "\\.tmp-" OR size EQUAL 0 OR file MATCHES "^x\\.(png|json)$" OR
+    if(file MATCHES "\\.tmp-|\\.raystep-" OR size EQUAL 0 OR file MATCHES "^x\\.(png|json)$" OR
        file MATCHES "^${NAME}\\.(png|json)$")
       string(APPEND problems "left behind: ${file} (${size} bytes)\n")
     else()

@@ -2,6 +2,7 @@
 // never a temporary file left behind, never a device node replaced.
 #include <doctest/doctest.h>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -58,9 +59,150 @@ TEST_CASE("a write replaces the old file whole, and leaves only the file")
     write_file_atomically(path, "second\n");
     CHECK(read(path) == "second\n");
     CHECK(entries(dir) == 1);
+    fs::remove_all(dir);
+}
+
+namespace {
+
+mode_t mode_of(const std::string& path)
+{
     struct stat st {};
     REQUIRE(::stat(path.c_str(), &st) == 0);
-    CHECK((st.st_mode & 0777) == 0644);
+    return st.st_mode & 07777;
+}
+
+}  // namespace
+
+TEST_CASE("a new file follows the umask; a replaced file keeps its mode")
+{
+    const fs::path dir = fresh_folder("modes");
+    const mode_t saved = ::umask(027);
+    const std::string fresh = (dir / "new.txt").string();
+    write_file_atomically(fresh, "x\n");
+    CHECK(mode_of(fresh) == 0640);
+    ::umask(saved);
+
+    const std::string secret = (dir / "secret.txt").string();
+    write_file_atomically(secret, "first\n");
+    REQUIRE(::chmod(secret.c_str(), 0600) == 0);
+    write_file_atomically(secret, "second\n");
+    CHECK(mode_of(secret) == 0600);
+    REQUIRE(::chmod(secret.c_str(), 0664) == 0);
+    write_file_atomically(secret, "third\n");
+    CHECK(mode_of(secret) == 0664);
+    CHECK(read(secret) == "third\n");
+    fs::remove_all(dir);
+}
+
+TEST_CASE("a name as long as a name may be is written (the temporary name is short)")
+{
+    const fs::path dir = fresh_folder("long-name");
+    const std::string path = (dir / (std::string(251, 'n') + ".png")).string();  // 255 bytes
+    CHECK(error_of(path, "x") == "");
+    CHECK(read(path) == "x");
+    CHECK(entries(dir) == 1);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("a failed temporary file says so, and where")
+{
+    CHECK(error_of("/proc/version", "x") ==
+          "cannot write /proc/version: cannot create a temporary file in /proc: No such file or directory");
+}
+
+TEST_CASE("committing several files is all or nothing: a failed rename puts the others back")
+{
+    const fs::path dir = fresh_folder("all-or-nothing");
+    const std::string image = (dir / "x.png").string();
+    const std::string fresh = (dir / "new.txt").string();
+    const std::string json = (dir / "x.json").string();
+    write_file_atomically(image, "old image\n");
+    StagedFile a(image, "new image\n");
+    StagedFile b(fresh, "a new file\n");
+    StagedFile c(json, "{}\n");
+    // Now a folder, not empty, where the JSON goes: its rename must fail.
+    fs::create_directories(dir / "x.json" / "inside");
+    try {
+        commit_all({&a, &b, &c});
+        FAIL("the commit succeeded");
+    } catch (const IoError& e) {
+        CHECK(std::string(e.what()).rfind("cannot write " + json + ": ", 0) == 0);
+    }
+    CHECK(read(image) == "old image\n");
+    CHECK_FALSE(fs::exists(fresh));
+    CHECK(entries(dir) == 2);  // x.png and the folder x.json: no staged or kept file
+    fs::remove_all(dir);
+}
+
+TEST_CASE("all committed: every file new, nothing else left")
+{
+    const fs::path dir = fresh_folder("all-committed");
+    const std::string image = (dir / "x.png").string();
+    write_file_atomically(image, "old\n");
+    StagedFile a(image, "new\n");
+    StagedFile b((dir / "x.json").string(), "{}\n");
+    commit_all({&a, &b});
+    CHECK(read(image) == "new\n");
+    CHECK(read(dir / "x.json") == "{}\n");
+    CHECK(entries(dir) == 2);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("links: a dangling one creates its target, a loop is an error, the link stays")
+{
+    const fs::path dir = fresh_folder("links");
+    fs::create_symlink("made.txt", dir / "dangling");
+    CHECK(error_of((dir / "dangling").string(), "made\n") == "");
+    CHECK(fs::is_symlink(dir / "dangling"));
+    CHECK(read(dir / "made.txt") == "made\n");
+    fs::create_symlink("loop", dir / "loop");
+    CHECK(error_of((dir / "loop").string(), "x") ==
+          "cannot write " + (dir / "loop").string() + ": Too many levels of symbolic links");
+    CHECK(fs::is_symlink(dir / "loop"));
+    CHECK(entries(dir) == 3);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("the same file under two names is found; two different files are not")
+{
+    const fs::path dir = fresh_folder("same-file");
+    fs::create_directories(dir / "sub");
+    const std::string a = (dir / "a.png").string();
+    const auto same = [&](const std::string& other) {
+        try {
+            resolve_outputs({{"--out", a}, {"--json", other}});
+        } catch (const UsageError&) {
+            return true;
+        }
+        return false;
+    };
+    CHECK(same((dir / "sub" / ".." / "a.png").string()));
+    CHECK(same((dir / "." / "a.png").string()));
+    CHECK_FALSE(same((dir / "sub" / "a.png").string()));
+    write_file_atomically(a, "x");
+    fs::create_symlink(a, dir / "link.png");
+    CHECK(same((dir / "link.png").string()));
+    fs::create_hard_link(a, dir / "hard.png");
+    CHECK(same((dir / "hard.png").string()));
+    CHECK_FALSE(same("/dev/null"));
+    fs::remove_all(dir);
+}
+
+TEST_CASE("with stdout closed, a staged file does not become descriptor 1")
+{
+    const fs::path dir = fresh_folder("fd1");
+    const int saved = ::dup(STDOUT_FILENO);
+    REQUIRE(saved >= 0);
+    ::close(STDOUT_FILENO);
+    std::string error;
+    {
+        StagedFile staged((dir / "x.png").string(), "x");
+        struct stat st {};
+        error = ::fstat(STDOUT_FILENO, &st) == 0 ? "descriptor 1 is open" : "";
+    }
+    ::dup2(saved, STDOUT_FILENO);
+    ::close(saved);
+    CHECK(error == "");
     fs::remove_all(dir);
 }
 
@@ -94,6 +236,24 @@ TEST_CASE("failures name the path and the reason, and change nothing")
     CHECK(error_of((dir / "plain" / "x").string(), "x") ==
           "cannot write " + (dir / "plain" / "x").string() + ": Not a directory");
     CHECK(entries(dir) == 1);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("a pipe nobody reads is refused at once; a block device is named")
+{
+    const fs::path dir = fresh_folder("fifo");
+    const std::string fifo = (dir / "fifo").string();
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    CHECK(error_of(fifo, "x") == "cannot write " + fifo + ": a pipe (FIFO) that no program is reading");
+    CHECK(entries(dir) == 1);
+    // With a reader (this test, through a descriptor that never blocks), it is written.
+    const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+    REQUIRE(reader >= 0);
+    CHECK(error_of(fifo, "through") == "");
+    char got[16] = {};
+    CHECK(::read(reader, got, sizeof got) == 7);
+    CHECK(std::string(got) == "through");
+    ::close(reader);
     fs::remove_all(dir);
 }
 

@@ -124,8 +124,62 @@ TEST_CASE("a message quoting the user's text stays one line")
     CHECK(printable("caf\xc3\xa9") == "caf\xc3\xa9");  // UTF-8 is text, not control
 }
 
-TEST_CASE("the JSON may not overwrite the image")
+TEST_CASE("the JSON may not overwrite the image, under any name")
 {
-    CHECK(parse({"--json", "prog.png"}).error == "--json: same path as --out ('prog.png')");
+    CHECK(parse({"--json", "prog.png"}).error == "--json 'prog.png' is the same file as --out 'prog.png'");
+    CHECK(parse({"--json", "./prog.png"}).error ==
+          "--json './prog.png' is the same file as --out 'prog.png'");
     CHECK(parse({"--out", "a", "--json", "b"}).error == "");
+}
+
+TEST_CASE("C1 controls and bytes that are not UTF-8 are escaped; long text is cut")
+{
+    CHECK(printable("a\xc2\x9b" "2J") == "a\\xc2\\x9b2J");  // CSI, the C1 form of ESC [
+    CHECK(printable("\xc2\xa0") == "\xc2\xa0");           // U+00A0 is text
+    CHECK(printable("\xff.png") == "\\xff.png");
+    CHECK(printable("\xe2\x82") == "\\xe2\\x82");         // a character cut short
+    CHECK(printable("\xc0\xaf") == "\\xc0\\xaf");         // an overlong '/'
+    CHECK(printable("\xed\xa0\x80") == "\\xed\\xa0\\x80"); // a UTF-16 surrogate
+    CHECK(printable("\xf0\x9f\x98\x80") == "\xf0\x9f\x98\x80");
+    CHECK(printable("\x7f") == "\\x7f");
+    const std::string long_line(100000, 'a');
+    CHECK(printable(long_line) == std::string(kMaxEchoed, 'a') + "...");
+    CHECK(printable(std::string(kMaxEchoed, 'a')) == std::string(kMaxEchoed, 'a'));
+    // Cut at a character, never inside one.
+    const std::string accents = std::string(kMaxEchoed - 1, 'a') + "\xc3\xa9\xc3\xa9";
+    CHECK(printable(accents) == std::string(kMaxEchoed - 1, 'a') + "\xc3\xa9...");
+}
+
+TEST_CASE("'-' and '--' are not taken as file names")
+{
+    CHECK(parse({"--out", "-"}).error ==
+          "--out: '-' is not a file name here (for stdout give /dev/stdout; for a file of that name, ./-)");
+    CHECK(parse({"--json=-"}).error ==
+          "--json: '-' is not a file name here (for stdout give /dev/stdout; for a file of that name, ./-)");
+    CHECK(parse({"--out", "--"}).error == "--out: missing value (expected PATH)");
+    CHECK(parse({"--out=--"}).error ==
+          "--out: '--' is not a file name here (for stdout give /dev/stdout; for a file of that name, ./--)");
+    CHECK(parse({"--out", "./-"}).error == "");
+}
+
+TEST_CASE("a mode refuses the flags it does not use, and only those given")
+{
+    CommandLine cli("prog", "test");
+    bool steps = false;
+    cli.add_switch("--steps", &steps, "a mode");
+    Options options;
+    std::vector<std::string> words{"prog", "--steps", "--frames", "3", "--json", "s.json"};
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(w.data());
+    REQUIRE(cli.parse(static_cast<int>(argv.size()), argv.data(), options));
+    CHECK(cli.given("--steps"));
+    CHECK(cli.given("--json"));
+    CHECK_FALSE(cli.given("--out"));  // its default does not count
+    CHECK_NOTHROW(cli.refuse_in_mode("--steps", {"--out", "--quiet"}));
+    try {
+        cli.refuse_in_mode("--steps", {"--out", "--json"});
+        FAIL("--json was accepted");
+    } catch (const UsageError& e) {
+        CHECK(std::string(e.what()) == "--json: not used in --steps mode");
+    }
 }
