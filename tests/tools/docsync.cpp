@@ -14,6 +14,8 @@
 //   <!-- bad-inputs: tests/programs/bad_inputs.txt 02_closest_hit -->
 //   | what is tried | command | exit | the one line on stderr |
 //   ...one row per line of the file (the list the bad-input tests run), up to a blank line...
+// (rows about one chapter only, setup "only:CHAPTER", appear in that chapter's table; with
+// "<!-- bad-inputs: FILE CHAPTER only -->", the table has those rows alone).
 // --check fails (exit 1) when a quoted block differs from its region, when a printed block
 // differs from what the program prints now (numbers after a "~", the report's mark for a
 // measured time, are not compared), or when a relative link points to a missing file.
@@ -85,9 +87,22 @@ std::vector<std::string> region(const fs::path& file, const std::string& name)
     return out;
 }
 
-std::vector<std::string> run(const Settings& s, const std::string& command)
+// The folder the printed commands run in stands for the repository root: it holds a link to
+// each of the root's entries, so a path in a command (chapters/03_.../examples.cases) means
+// what it means to a reader who types the command at the root, wherever the build folder is,
+// while the files the command writes land here, not in the source tree.
+void mirror_root(const Settings& s)
 {
     fs::create_directories(s.work);
+    for (const auto& entry : fs::directory_iterator(s.root)) {
+        const fs::path link = s.work / entry.path().filename();
+        if (!fs::exists(fs::symlink_status(link))) fs::create_symlink(fs::absolute(entry.path()), link);
+    }
+}
+
+std::vector<std::string> run(const Settings& s, const std::string& command)
+{
+    mirror_root(s);
     // The program name is the first word; everything else passes through the shell as written.
     const std::string shell = "cd '" + s.work.string() + "' && '" + s.bin.string() + "'/" + command;
     FILE* pipe = ::popen(shell.c_str(), "r");
@@ -121,7 +136,9 @@ bool same_output(const std::vector<std::string>& a, const std::vector<std::strin
 
 // The Markdown table of tests/programs/bad_inputs.txt (its format is described in that file), with
 // PROGRAM replaced by `program`.
-std::vector<std::string> bad_input_table(const fs::path& file, const std::string& program)
+// With `own_rows_only`, just the rows about that program (setup "only:PROGRAM").
+std::vector<std::string> bad_input_table(const fs::path& file, const std::string& program,
+                                         bool own_rows_only = false)
 {
     std::vector<std::string> rows{"| what is tried | command | exit | the one line on stderr |",
                                   "|---|---|---|---|"};
@@ -133,8 +150,14 @@ std::vector<std::string> bad_input_table(const fs::path& file, const std::string
             throw std::runtime_error(file.string() + ": cannot read line: " + line);
         // A '|' inside a cell, even in a code span, ends the cell unless escaped.
         const auto cell = [](const std::string& text) { return std::regex_replace(text, std::regex("\\|"), "\\|"); };
+        // Rows about one chapter (setup "only:CHAPTER") are in that chapter's table only.
+        std::smatch only;
+        const std::string setup = m[3].str();
+        const bool for_one = std::regex_search(setup, only, std::regex("(^|,)only:([0-9a-z_]+)"));
+        if ((for_one && only[2].str() != program) || (own_rows_only && !for_one)) continue;
         const std::string message = std::regex_replace(m[6].str(), std::regex("PROGRAM"), program);
-        rows.push_back("| " + cell(m[2].str()) + " | `" + cell(program + " " + trim(m[5].str())) + "` | " +
+        const std::string args = std::regex_replace(trim(m[5].str()), std::regex("PROGRAM"), program);
+        rows.push_back("| " + cell(m[2].str()) + " | `" + cell(program + " " + args) + "` | " +
                        m[4].str() + " | `" + cell(message) + "` |");
     }
     return rows;
@@ -148,7 +171,7 @@ int process(const Settings& s, const fs::path& md)
     int problems = 0;
     static const std::regex quote_marker(R"(^<!-- quote: (\S+)#(\S+) -->$)");
     static const std::regex output_marker(R"(^<!-- output: (.+) -->$)");
-    static const std::regex table_marker(R"(^<!-- bad-inputs: (\S+) (\S+) -->$)");
+    static const std::regex table_marker(R"(^<!-- bad-inputs: (\S+) (\S+)( only)? -->$)");
     static const std::regex link(R"(\]\(([^)#\s]+)(#[^)]*)?\))");
     const std::string where = fs::relative(md, s.root).string();
 
@@ -168,7 +191,7 @@ int process(const Settings& s, const fs::path& md)
         std::string what;
         if (std::regex_match(line, m, table_marker)) {
             // A Markdown table is not fenced: it runs to the next blank line.
-            wanted = bad_input_table(s.root / m[1].str(), m[2].str());
+            wanted = bad_input_table(s.root / m[1].str(), m[2].str(), m[3].matched);
             std::size_t end = i + 1;
             while (end < lines.size() && !trim(lines[end]).empty()) ++end;
             const std::vector<std::string> present(lines.begin() + static_cast<long>(i) + 1,
