@@ -1,8 +1,11 @@
-// A progress line on stderr for a long render: "02_closest_hit: frame 3 of 10 (30%), 2.1 s
-// so far, about 4.9 s left". Only when stderr is a terminal and --quiet is off (a pipe or a
-// log gets nothing), and only once the work has taken over a second: short runs stay silent.
-// The line is rewritten in place (\r) and erased when the work ends or fails, so an error
-// message after it starts on a clean line. advance() may be called from several threads.
+// A progress line on stderr for long work: "02_closest_hit: frame 3 of 10 (30%), 2.1 s so
+// far, about 4.9 s left", or with a phase, "03_algebraic_vs_geometric: timing: family 3 of
+// 13 (23%), ...". Only when stderr is a terminal and --quiet is off (a pipe or a log gets
+// nothing), and only once the work has taken over a second: short runs stay silent.
+// The line is rewritten in place (\r) and erased when the work ends, fails (the destructor
+// runs before common/shell/program.hpp prints the error, so the message starts on a clean
+// line) or is interrupted (common/shell/signal_cleanup.hpp). advance() may be called from
+// several threads; phase() from one.
 #pragma once
 
 #include <unistd.h>
@@ -16,6 +19,7 @@
 #include <ostream>
 #include <string>
 
+#include "common/shell/signal_cleanup.hpp"
 #include "common/shell/timing.hpp"
 
 namespace raystep {
@@ -37,6 +41,19 @@ public:
     {
     }
 
+    // A phase of several: from now on the line says "TEXT: UNIT k of TOTAL", counted from 0
+    // and timed from here. The line stays on screen until the next print.
+    void phase(std::string text, std::string unit, std::uint64_t total)
+    {
+        const std::lock_guard lock(mutex_);
+        phase_ = std::move(text);
+        what_ = std::move(unit);
+        total_ = total;
+        done_ = 0;
+        phase_watch_ = Stopwatch();
+        next_print_ms_ = 0.0;
+    }
+
     Progress(const Progress&) = delete;
     Progress& operator=(const Progress&) = delete;
     ~Progress() { clear(); }
@@ -50,7 +67,7 @@ public:
         const std::unique_lock lock(mutex_, std::try_to_lock);
         if (!lock.owns_lock()) return;  // another thread is printing: skip, never wait
         next_print_ms_ = elapsed + 200.0;  // five updates a second at most
-        print(done, elapsed);
+        print(done, phase_watch_.elapsed_ms());
     }
 
     // Erases the line, if one was printed (also done by the destructor).
@@ -58,19 +75,21 @@ public:
     {
         const std::lock_guard lock(mutex_);
         if (out_ == nullptr || width_ == 0) return;
-        *out_ << '\r' << std::string(width_, ' ') << '\r' << std::flush;
+        *out_ << erase_text() << std::flush;
         width_ = 0;
+        interrupt::set_erase_text("");
     }
 
     // The line for `done` units after `elapsed_ms` (what advance() prints after a "\r").
     std::string line(std::uint64_t done, double elapsed_ms) const
     {
         if (done > total_) done = total_;
-        char text[160];
+        char text[320];
         const double fraction = total_ == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total_);
         const double left_s = done == 0 ? 0.0 : elapsed_ms / 1000.0 * (1.0 - fraction) / fraction;
+        const std::string head = phase_.empty() ? label_ : label_ + ": " + phase_;
         std::snprintf(text, sizeof text, "%s: %s %llu of %llu (%.0f%%), %.1f s so far, %s",
-                      label_.c_str(), what_.c_str(), static_cast<unsigned long long>(done),
+                      head.c_str(), what_.c_str(), static_cast<unsigned long long>(done),
                       static_cast<unsigned long long>(total_), 100.0 * fraction,
                       elapsed_ms / 1000.0, done == 0 ? "time left unknown" : "");
         std::string s = text;
@@ -87,16 +106,23 @@ private:
         std::string s = line(done, elapsed_ms);
         const std::size_t length = s.size();
         if (length < width_) s += std::string(width_ - length, ' ');  // cover a longer line
-        width_ = std::max(width_, length);
+        if (length > width_) {
+            width_ = length;
+            interrupt::set_erase_text(erase_text());  // what a signal writes to erase it
+        }
         *out_ << '\r' << s << std::flush;
     }
 
+    std::string erase_text() const { return '\r' + std::string(width_, ' ') + '\r'; }
+
     std::string label_;
+    std::string phase_;  // empty: none
     std::string what_;
     std::uint64_t total_;
     std::ostream* out_;
     double delay_ms_;
-    Stopwatch watch_;
+    Stopwatch watch_;        // since the start: the delay before the first line
+    Stopwatch phase_watch_;  // since the phase began: the time so far and left
     std::atomic<std::uint64_t> done_{0};
     std::atomic<double> next_print_ms_{0.0};
     std::mutex mutex_;

@@ -39,3 +39,37 @@ TEST_CASE("nothing is printed before the delay, something after it, and it is er
     CHECK(s.back() == '\r');  // erased: the cursor is back at the start of a blank line
     CHECK(s.find("prog: row 1 of 4") != std::string::npos);
 }
+
+TEST_CASE("a phase names what is being done and counts its own steps and time")
+{
+    std::ostringstream out;
+    Progress p("03_algebraic_vs_geometric", "family", 13, &out, 0.0);
+    p.phase("timing the methods", "family", 13);
+    CHECK(p.line(3, 2100.0) ==
+          "03_algebraic_vs_geometric: timing the methods: family 3 of 13 (23%), 2.1 s so far, about 7.0 s left");
+    p.advance(3);
+    CHECK(out.str().find("timing the methods: family 3 of 13") != std::string::npos);
+    p.phase("drawing the pictures", "picture", 4);
+    CHECK(p.line(1, 1000.0) ==
+          "03_algebraic_vs_geometric: drawing the pictures: picture 1 of 4 (25%), 1.0 s so far, about 3.0 s left");
+    p.clear();
+    const std::string s = out.str();
+    CHECK(s.back() == '\r');
+}
+
+TEST_CASE("a printed line leaves a signal the text that erases it; clearing takes it back")
+{
+    std::ostringstream out;
+    {
+        Progress p("prog", "row", 4, &out, 0.0);
+        p.advance();
+        const std::size_t length = interrupt::g_erase_length.load();
+        REQUIRE(length > 2);
+        const std::string erase(interrupt::g_erase, length);
+        CHECK(erase == "\r" + std::string(length - 2, ' ') + "\r");
+        const std::string printed = out.str();
+        REQUIRE(printed.size() > 1);
+        CHECK(length - 2 == printed.size() - 1);  // as wide as the line after its "\r"
+    }
+    CHECK(interrupt::g_erase_length.load() == 0);
+}
