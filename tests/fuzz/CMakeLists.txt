@@ -20,3 +20,7 @@ raystep_add_fuzzer(fuzz_cli fuzz_cli.cpp)
 
 # Chapter 03's reader of the learners' cases files (chapters/03_algebraic_vs_geometric/cases.hpp).
 raystep_add_fuzzer(fuzz_cases fuzz_cases.cpp)
+
+# The command line and then a render at the size it asks for, through chapters 02-07's code.
+raystep_add_fuzzer(fuzz_render fuzz_render.cpp)
+target_link_libraries(fuzz_render PRIVATE quadmath)  # chapter 03's binary128 reference

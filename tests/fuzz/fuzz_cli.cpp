@@ -1,7 +1,8 @@
 // libFuzzer target: the command-line parser (common/shell/cli.hpp).
 // Bytes -> an argv (words split at NUL bytes; the first byte picks whether positionals are
-// allowed). Properties: parse() returns or throws UsageError, nothing else; every message is
-// one non-empty line; a successful parse leaves every option within its stated limits.
+// allowed). Properties: parse() returns or throws UsageError (or IoError about an output),
+// nothing else; every message is one non-empty line of bounded length; a successful parse
+// leaves every option within its stated limits.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -59,11 +60,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     raystep::Options options;
     try {
         if (!cli.parse(static_cast<int>(words.size()), argv.data(), options)) return 0;  // --help
-    } catch (const raystep::UsageError& e) {
+    } catch (const std::runtime_error& e) {
+        // UsageError, or IoError for an --out or --json the file system refuses (a folder,
+        // a FIFO nobody reads): both one line.
         const std::string message = e.what();
         if (message.empty()) fail("empty message", "");
         if (message.find('\n') != std::string::npos || message.find('\r') != std::string::npos)
             fail("message is more than one line", message);
+        if (message.size() > 2 * raystep::kMaxEchoed + 200) fail("message too long", message);
         return 0;
     }
     // Anything else thrown escapes and libFuzzer reports it as a crash.
