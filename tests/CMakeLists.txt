@@ -77,6 +77,10 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
     list(APPEND names ${bad_cases_names})
   endif()
   foreach(name IN LISTS names)
+    # "only:CHAPTER" in the setup: a row about that chapter's own files or modes.
+    if(bad_${name}_setup MATCHES "(^|,)only:([0-9a-z_]+)" AND NOT CMAKE_MATCH_2 STREQUAL chapter)
+      continue()
+    endif()
     add_test(NAME ${chapter}.bad.${name}
              COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
                      -D WORKDIR=${scratch}/${chapter}.bad/${name} -D EXIT=${bad_${name}_exit}
@@ -86,6 +90,17 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
     set_tests_properties(${chapter}.bad.${name} PROPERTIES LABELS bad_input
                          SKIP_REGULAR_EXPRESSION "SKIP: ")
   endforeach()
+  # Every legal size, from one pixel up, and one odd large size.
+  add_test(NAME ${chapter}.draws_tiny_and_odd_sizes
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
+                   -D DIR=${scratch}/${chapter}.sizes -D PNG_TOOL=$<TARGET_FILE:png_tool>
+                   "-D SIZES=1x1 1x2 2x1 3x1 8x2 17x1 64x1 1x64 997x13"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/small_sizes.cmake)
+  # Modes, links, /dev/stdout (in a private mount namespace), pipes: how every file is written.
+  add_test(NAME ${chapter}.file_rules
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/file_rules.sh ${program}
+                   ${scratch}/${chapter}.file_rules)
+  set_tests_properties(${chapter}.file_rules PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: ")
   add_test(NAME ${chapter}.deterministic
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
                    -D DIR=${scratch}/${chapter}.deterministic
@@ -97,6 +112,30 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/image_matches_docs.cmake)
   set_tests_properties(${chapter}.image_matches_docs PROPERTIES LABELS images)
 endforeach()
+
+# ---- Interrupted while writing: no temporary file left (chapter 05, whose second image can
+# be made to block; the code is the same for every chapter).
+if(TARGET 05_shading)
+  add_test(NAME 05_shading.signal_leaves_no_temporary_file
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/signal_cleanup.sh
+                   $<TARGET_FILE:05_shading> ${scratch}/05_shading.signals)
+endif()
+
+# ---- Progress: a long run shows a progress line on a terminal and none in a pipe
+# (programs/progress.cmake). One test per long mode: ARGS make a run of a few seconds, LINE
+# is what the line says after the program's name.
+function(raystep_progress_test name chapter args line)
+  add_test(NAME ${chapter}.progress.${name}
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:${chapter}> -D NAME=${chapter}
+                   -D DIR=${scratch}/${chapter}.progress.${name} "-D ARGS=${args}" "-D LINE=${line}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/progress.cmake)
+  set_tests_properties(${chapter}.progress.${name} PROPERTIES LABELS progress
+                       SKIP_REGULAR_EXPRESSION "SKIP: ")
+endfunction()
+raystep_progress_test(frames 01_direction_table "--size 640x480 --frames 1000 --out p.png"
+                      "comparison frame [0-9]+ of 1000")
+raystep_progress_test(frames 02_closest_hit "--size 640x480 --frames 120 --out p.png"
+                      "frame [0-9]+ of 120")
 
 # ---- The docs: every quoted region is the code it quotes, every printed report is what the
 # program prints now (measured values, marked "~", aside).
