@@ -7,7 +7,8 @@
 # - /dev/stdout with stdout closed is an error, and /dev/stdout stays the link it was. Tried
 #   inside a private mount namespace with its own /dev (unshare, as root): the real /dev is
 #   never touched. Skipped, saying so, where unshare cannot do that.
-# - a pipe with a reader is written (`--out /dev/stdout --quiet | wc -c`).
+# - a pipe with a reader is written (`--out /dev/stdout --quiet | wc -c`); a report into a
+#   pipe whose reader has gone ends quietly.
 set -u
 program=$1
 dir=$2
@@ -36,6 +37,10 @@ ln -s made.png dangling.png
 
 bytes=$("$program" --size 8x8 --out /dev/stdout --quiet | wc -c)
 [ "$bytes" -gt 8 ] || fail "a PNG through a pipe to wc: $bytes bytes"
+
+# A reader that has gone (`| true`): the program ends quietly (SIGPIPE), never with a message.
+err=$( { env --default-signal=PIPE "$program" --size 8x8 --out piped.png | true; } 2>&1 )
+[ -z "$err" ] || fail "a pipe closed early gave a message: $err"
 
 if [ "$(id -u)" = 0 ] && unshare -m true 2>/dev/null; then
     # In the namespace: a tmpfs over /dev holding only the stdout link, then stdout closed.
