@@ -104,7 +104,7 @@ class StagedFile {
 public:
     // Writes `bytes` to a temporary file beside the target and flushes it (or, for a device
     // or a pipe, writes them there now). Throws IoError, leaving nothing behind.
-    StagedFile(std::string path, std::string_view bytes)
+    StagedFile(const std::string& path, std::string_view bytes)
         : StagedFile(resolve_output(path), bytes)
     {
     }

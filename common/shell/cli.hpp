@@ -181,7 +181,7 @@ public:
     void refuse_in_mode(const std::string& mode, const std::vector<std::string>& flags) const
     {
         for (const std::string& flag : flags)
-            if (given(flag)) throw UsageError(flag + ": not used in " + mode + " mode");
+            if (given(flag)) throw UsageError(flag + std::string(": not used in ").append(mode).append(" mode"));
     }
 
     std::string usage() const

@@ -166,7 +166,11 @@ inline OutputTarget resolve_output(const std::string& path)
         const ssize_t n = ::readlink(current.c_str(), target.data(), target.size());
         if (n < 0) cannot_write(path, errno);
         target.resize(static_cast<std::size_t>(n));
-        current = target[0] == '/' ? target : detail::folder_of(current) + "/" + target;
+        if (target[0] == '/') {
+            current = target;
+        } else {
+            current = detail::folder_of(current).append("/").append(target);
+        }
     }
 }
 

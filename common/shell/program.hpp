@@ -22,7 +22,7 @@ namespace raystep {
 // A pipe whose reader has gone (`| head -1`) ends the program quietly by SIGPIPE, as for any
 // Unix tool, unless SIGPIPE is ignored: then the write fails with EPIPE and is reported like
 // the others.
-inline void check_stdout(CheckedStdout& out)
+inline void check_stdout(const CheckedStdout& out)
 {
     std::cout.flush();
     if (out.error() != 0)

@@ -75,6 +75,7 @@ inline void publish(const Options& options, const Image& image, Report& report,
     if (!options.json.empty())
         staged.push_back(std::make_unique<StagedFile>(std::move(targets.back()), report.json()));
     std::vector<StagedFile*> files;
+    files.reserve(staged.size());
     for (auto& file : staged) files.push_back(file.get());
     commit_all(files);
     if (!options.quiet) report.print(std::cout);

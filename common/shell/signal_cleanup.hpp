@@ -92,7 +92,7 @@ inline void set_erase_text(const std::string& text)
 {
     g_erase_length.store(0);
     if (text.empty() || text.size() >= kMaxLine) return;
-    std::memcpy(g_erase, text.data(), text.size());
+    std::memcpy(g_erase, text.c_str(), text.size() + 1);  // with its terminating NUL
     g_erase_length.store(text.size());
     install_once();
 }

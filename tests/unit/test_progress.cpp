@@ -66,7 +66,10 @@ TEST_CASE("a printed line leaves a signal the text that erases it; clearing take
         const std::size_t length = interrupt::g_erase_length.load();
         REQUIRE(length > 2);
         const std::string erase(interrupt::g_erase, length);
-        CHECK(erase == "\r" + std::string(length - 2, ' ') + "\r");
+        std::string blank = "\r";
+        blank.append(length - 2, ' ');
+        blank += '\r';
+        CHECK(erase == blank);
         const std::string printed = out.str();
         REQUIRE(printed.size() > 1);
         CHECK(length - 2 == printed.size() - 1);  // as wide as the line after its "\r"
