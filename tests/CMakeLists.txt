@@ -136,8 +136,16 @@ function(raystep_progress_test name chapter args line)
 endfunction()
 raystep_progress_test(frames 01_direction_table "--size 640x480 --frames 1000 --out p.png"
                       "comparison frame [0-9]+ of 1000")
-raystep_progress_test(frames 02_closest_hit "--size 640x480 --frames 120 --out p.png"
-                      "frame [0-9]+ of 120")
+raystep_progress_test(frames 02_closest_hit "--size 640x480 --frames 400 --out p.png"
+                      "frame [0-9]+ of 400")
+raystep_progress_test(lab 03_algebraic_vs_geometric "--size 1280x960 --out p.png"
+                      "picture [0-9]+ of 14")
+raystep_progress_test(steps 08_fast "--steps --scene bench --frames 20"
+                      "timing the steps, frame [0-9]+ of")
+raystep_progress_test(crossover 08_fast "--crossover --frames 12"
+                      "timing brute force against the BVH, frame pair [0-9]+ of")
+raystep_progress_test(reference 09_antialiasing "--size 320x240 --reference-cache cache --out p.png"
+                      "reference row [0-9]+ of 240")
 
 # ---- The docs: every quoted region is the code it quotes, every printed report is what the
 # program prints now (measured values, marked "~", aside).

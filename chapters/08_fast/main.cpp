@@ -93,14 +93,15 @@ int run(int argc, char** argv)
             std::vector<experiments::Step> list =
                 experiments::make_steps(scene, settings.max_depth, camera, table, keep);
             const std::size_t frames = list.size() * static_cast<std::size_t>(options.frames + 1);
-            Progress progress(std::string(RAYSTEP_CHAPTER) + " --steps", "frame", frames, options.quiet);
+            Progress progress(RAYSTEP_CHAPTER, "timing the steps, frame", frames, options.quiet);
             experiments::time_steps(list, camera.width, camera.height, options.frames, progress);
             progress.clear();
             experiments::print_steps(list, std::cout);
         } else {
             const std::vector<int> counts{4, 8, 16, 24, 32, 48, 64, 96, 128};
             const std::size_t pairs = counts.size() * static_cast<std::size_t>(options.frames);
-            Progress progress(std::string(RAYSTEP_CHAPTER) + " --crossover", "frame pair", pairs, options.quiet);
+            Progress progress(RAYSTEP_CHAPTER, "timing brute force against the BVH, frame pair", pairs,
+                              options.quiet);
             experiments::crossover(camera, counts, options.frames, progress, std::cout);
         }
         return 0;

@@ -10,6 +10,7 @@
 //
 // A new file gets the usual mode (0666 less the umask); a replaced file keeps its mode and,
 // where the user may set it (root), its owner.
+// Introduced in chapter 01.
 #pragma once
 
 #include <fcntl.h>

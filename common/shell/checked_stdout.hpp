@@ -3,6 +3,7 @@
 // stream only remembers that something failed, and errno is long overwritten by the time
 // the program asks. Installed by run_program (common/shell/program.hpp) for the whole run.
 // On a terminal each line is written when it ends, as stdio would; elsewhere in blocks.
+// Introduced in chapter 01.
 #pragma once
 
 #include <unistd.h>

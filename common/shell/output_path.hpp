@@ -10,6 +10,7 @@
 //     refused, naming what it is.
 // Two outputs are the same file when they resolve to the same device and inode (or, for a
 // file still to be created, the same folder and name), whatever their spelling.
+// Introduced in chapter 01.
 #pragma once
 
 #include <fcntl.h>

@@ -6,6 +6,7 @@
 // runs before common/shell/program.hpp prints the error, so the message starts on a clean
 // line) or is interrupted (common/shell/signal_cleanup.hpp). advance() may be called from
 // several threads; phase() from one.
+// Introduced in chapter 01.
 #pragma once
 
 #include <unistd.h>

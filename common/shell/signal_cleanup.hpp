@@ -6,6 +6,7 @@
 //
 // A handler may only call async-signal-safe functions (POSIX.1-2017, section 2.4.3): it reads
 // fixed buffers filled in advance and calls unlink(), write(), sigaction() and raise().
+// Introduced in chapter 01.
 #pragma once
 
 #include <signal.h>

@@ -2,6 +2,7 @@
 // byte is, or that the byte starts none (a stray continuation byte, an overlong or truncated
 // sequence, a UTF-16 surrogate, a code point past U+10FFFF). The rules are those of
 // RFC 3629, section 4.
+// Introduced in chapter 01.
 #pragma once
 
 #include <cstddef>
