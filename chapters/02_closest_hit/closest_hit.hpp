@@ -31,8 +31,8 @@ inline FlatScene chapter02_scene()
 {
     FlatScene scene;
     scene.background = vec3(0.10f, 0.14f, 0.28f);
-    auto add = [&](vec3 center, float radius, vec3 colour) {
-        scene.spheres.push_back({center, radius});
+    auto add = [&](vec3 centre, float radius, vec3 colour) {
+        scene.spheres.push_back({centre, radius});
         scene.colours.push_back(colour);
     };
     add({-300.0f, 70.0f, 260.0f}, 400.0f, {0.90f, 0.25f, 0.20f});   // red, middle left
@@ -55,7 +55,7 @@ inline std::optional<Hit> closest_hit(const Ray& ray, std::span<const Sphere> sp
         ++counters.intersection_tests;
         const Sphere& s = spheres[static_cast<std::size_t>(i)];
         const std::optional<float> t =
-            intersect_geometric(ray.origin, ray.direction, s.center, s.radius);
+            intersect_geometric(ray.origin, ray.direction, s.centre, s.radius);
         if (t && (!closest || *t < closest->t)) closest = Hit{*t, i};
     }
     return closest;

@@ -25,7 +25,7 @@ namespace raystep {
 struct Case {
     dvec3 origin{0.0};
     dvec3 direction{0.0, 0.0, 1.0};
-    dvec3 center{0.0};
+    dvec3 centre{0.0};
     double radius = 1.0;
     double tmin = 0.0;
     int line = 0;  // where it came from in a cases file (0: generated)
@@ -135,7 +135,7 @@ inline std::vector<Case> read_cases(std::istream& in, bool allow_special = false
         Case c;
         c.origin = dvec3(numbers[0], numbers[1], numbers[2]);
         c.direction = dvec3(numbers[3], numbers[4], numbers[5]);
-        c.center = dvec3(numbers[6], numbers[7], numbers[8]);
+        c.centre = dvec3(numbers[6], numbers[7], numbers[8]);
         c.radius = numbers[9];
         c.tmin = numbers.size() == 11 ? numbers[10] : 0.0;
         c.line = line;

@@ -32,12 +32,12 @@ inline double to_float(double v)
 }
 inline dvec3 to_float(const dvec3& v) { return {to_float(v.x), to_float(v.y), to_float(v.z)}; }
 
-inline Case make_case(dvec3 origin, dvec3 direction, dvec3 center, double radius, double tmin = 0)
+inline Case make_case(dvec3 origin, dvec3 direction, dvec3 centre, double radius, double tmin = 0)
 {
     Case c;
     c.origin = to_float(origin);
     c.direction = to_float(direction);
-    c.center = to_float(center);
+    c.centre = to_float(centre);
     c.radius = to_float(radius);
     c.tmin = to_float(tmin);
     return c;
@@ -45,11 +45,11 @@ inline Case make_case(dvec3 origin, dvec3 direction, dvec3 center, double radius
 
 // A ray from `origin` aimed at a random point within `spread` radii of the sphere's centre:
 // some hit, some miss, some graze.
-inline Case aimed_case(Random& rng, dvec3 origin, dvec3 center, double radius, double spread,
+inline Case aimed_case(Random& rng, dvec3 origin, dvec3 centre, double radius, double spread,
                        double tmin = 0)
 {
-    const dvec3 aim = center + rng.in_ball(spread * radius);
-    return make_case(origin, glm::normalize(aim - origin), center, radius, tmin);
+    const dvec3 aim = centre + rng.in_ball(spread * radius);
+    return make_case(origin, glm::normalize(aim - origin), centre, radius, tmin);
 }
 
 // ---- The families (generated seeded, sized to run in well under a second together).
@@ -73,9 +73,9 @@ inline std::vector<Case> far_unit_cases(double near, double far, int n, std::uin
     Random rng(seed);
     std::vector<Case> cases;
     for (int i = 0; i < n; ++i) {
-        const dvec3 center = rng.in_ball(10.0);
+        const dvec3 centre = rng.in_ball(10.0);
         const double distance = rng.log_uniform(near, far);
-        cases.push_back(aimed_case(rng, center + distance * rng.unit_vector(), center, 1.0, 1.5));
+        cases.push_back(aimed_case(rng, centre + distance * rng.unit_vector(), centre, 1.0, 1.5));
     }
     return cases;
 }
@@ -88,9 +88,9 @@ inline std::vector<Case> inside_cases(int n, std::uint64_t seed)
     const double radii[] = {1.0, 1e3, 1e6};
     for (int i = 0; i < n; ++i) {
         const double r = radii[i % 3];
-        const dvec3 center = rng.in_ball(2.0 * r);
-        const dvec3 origin = i % 4 == 0 ? center : center + rng.in_ball(0.9 * r);
-        cases.push_back(make_case(origin, rng.unit_vector(), center, r));
+        const dvec3 centre = rng.in_ball(2.0 * r);
+        const dvec3 origin = i % 4 == 0 ? centre : centre + rng.in_ball(0.9 * r);
+        cases.push_back(make_case(origin, rng.unit_vector(), centre, r));
     }
     return cases;
 }
@@ -108,10 +108,10 @@ inline std::vector<Case> scene_cases(int n, std::uint64_t seed, double shift = 0
     for (int i = 0; i < n; ++i) {
         const Sphere& s = scene.spheres[static_cast<std::size_t>(rng.below(5))];  // the visible five
         const dvec3 eye = dvec3(camera.eye);
-        const dvec3 center = dvec3(s.center);
-        const dvec3 aim = center + rng.in_ball(1.3 * static_cast<double>(s.radius));
+        const dvec3 centre = dvec3(s.centre);
+        const dvec3 aim = centre + rng.in_ball(1.3 * static_cast<double>(s.radius));
         const dvec3 d = glm::normalize(to_float(aim - eye)) * length;
-        cases.push_back(make_case(eye + offset, d, center + offset, s.radius));
+        cases.push_back(make_case(eye + offset, d, centre + offset, s.radius));
     }
     return cases;
 }
@@ -153,8 +153,8 @@ inline std::vector<Family> make_families(std::uint64_t seed = 3, Progress* progr
         const double setups[3][2] = {{1e-3, 1e3}, {1e-6, 1.0}, {1e-6, 1e-2}};
         for (int i = 0; i < 600; ++i) {
             const double r = setups[i % 3][0], distance = setups[i % 3][1];
-            const dvec3 center = rng.in_ball(1.0);
-            v.push_back(aimed_case(rng, center + distance * rng.unit_vector(), center, r, 1.5));
+            const dvec3 centre = rng.in_ball(1.0);
+            v.push_back(aimed_case(rng, centre + distance * rng.unit_vector(), centre, r, 1.5));
         }
         add("tiny", "r = 1e-3 at 1e3, r = 1e-6 at 1 and 1e-2", v);
     }
@@ -184,11 +184,11 @@ inline std::vector<Family> make_families(std::uint64_t seed = 3, Progress* progr
             }
             const double sign = rng.below(2) ? 1 : -1;
             const double offset = sign * rng.log_uniform(1e-7, 1e-2);
-            const dvec3 center = rng.in_ball(10.0);
+            const dvec3 centre = rng.in_ball(10.0);
             const dvec3 d = rng.unit_vector();
             dvec3 side = glm::normalize(glm::cross(d, rng.unit_vector()));
-            const dvec3 origin = center + side * (r * (1 + offset)) - d * (5.0 * r);
-            v.push_back(make_case(origin, d, center, r));
+            const dvec3 origin = centre + side * (r * (1 + offset)) - d * (5.0 * r);
+            v.push_back(make_case(origin, d, centre, r));
         }
         add("grazing", "grazing and exactly tangent rays", v);
     }
@@ -197,12 +197,12 @@ inline std::vector<Family> make_families(std::uint64_t seed = 3, Progress* progr
         std::vector<Case> v;
         for (int i = 0; i < 600; ++i) {
             const double r = rng.log_uniform(0.5, 50.0);
-            const dvec3 center = rng.in_ball(10.0);
+            const dvec3 centre = rng.in_ball(10.0);
             const dvec3 normal = rng.unit_vector();
             const double where[3] = {0.0, 1e-5, -1e-5};  // on, outside, inside (relative)
-            const dvec3 origin = center + normal * (r * (1 + where[i % 3]));
+            const dvec3 origin = centre + normal * (r * (1 + where[i % 3]));
             const double tmin = (i / 3) % 2 ? 1e-3 : 0.0;
-            v.push_back(make_case(origin, rng.unit_vector(), center, r, tmin));
+            v.push_back(make_case(origin, rng.unit_vector(), centre, r, tmin));
         }
         add("surface", "origin on/near the surface, tmin 0 and 1e-3", v);
     }
@@ -212,12 +212,12 @@ inline std::vector<Family> make_families(std::uint64_t seed = 3, Progress* progr
         std::vector<Case> v;
         for (int i = 0; i < 400; ++i) {
             const double r = rng.log_uniform(0.1, 100.0);
-            const dvec3 center = rng.in_ball(10.0);
+            const dvec3 centre = rng.in_ball(10.0);
             const dvec3 away = rng.unit_vector();
-            const dvec3 origin = center + away * (r * rng.log_uniform(1.001, 100.0));
+            const dvec3 origin = centre + away * (r * rng.log_uniform(1.001, 100.0));
             dvec3 d = rng.unit_vector();
-            if (glm::dot(d, center - origin) > 0) d = -d;
-            v.push_back(make_case(origin, d, center, r));
+            if (glm::dot(d, centre - origin) > 0) d = -d;
+            v.push_back(make_case(origin, d, centre, r));
         }
         add("behind", "sphere behind the origin", v);
     }
@@ -239,9 +239,9 @@ inline std::vector<Family> make_families(std::uint64_t seed = 3, Progress* progr
         const double scales[] = {1e-25, 1e-21, 1e20, 1e25};
         for (int i = 0; i < 400; ++i) {
             const double s = scales[i % 4];
-            const dvec3 center = rng.in_ball(10.0 * s);
+            const dvec3 centre = rng.in_ball(10.0 * s);
             if (i % 8 < 4) {  // everything scaled
-                v.push_back(aimed_case(rng, center + rng.unit_vector() * (20.0 * s), center, s, 1.5));
+                v.push_back(aimed_case(rng, centre + rng.unit_vector() * (20.0 * s), centre, s, 1.5));
             } else {  // a unit scene seen along a direction of length s
                 Case c = aimed_case(rng, rng.unit_vector() * 20.0, {0, 0, 0}, 1.0, 1.5);
                 c.direction = to_float(c.direction * s);

@@ -34,7 +34,7 @@ inline double* input_slot(Case& c, int i)
     switch (i) {
     case 0: return &c.origin.x;    case 1: return &c.origin.y;    case 2: return &c.origin.z;
     case 3: return &c.direction.x; case 4: return &c.direction.y; case 5: return &c.direction.z;
-    case 6: return &c.center.x;    case 7: return &c.center.y;    case 8: return &c.center.z;
+    case 6: return &c.centre.x;    case 7: return &c.centre.y;    case 8: return &c.centre.z;
     default: return &c.radius;
     }
 }
@@ -141,7 +141,7 @@ struct Row {
 
 template <typename T>
 struct Inputs {
-    std::vector<vec3_t<T>> origin, direction, center;
+    std::vector<vec3_t<T>> origin, direction, centre;
     std::vector<T> radius, tmin;
 };
 
@@ -153,7 +153,7 @@ Inputs<T> inputs_in(const std::vector<LabCase>& cases)
         const Case& c = lab.input;
         in.origin.push_back(vec3_t<T>(c.origin));
         in.direction.push_back(vec3_t<T>(c.direction));
-        in.center.push_back(vec3_t<T>(c.center));
+        in.centre.push_back(vec3_t<T>(c.centre));
         in.radius.push_back(static_cast<T>(c.radius));
         in.tmin.push_back(static_cast<T>(c.tmin));
     }
@@ -172,7 +172,7 @@ Row evaluate(const std::vector<LabCase>& cases, const Inputs<T>& in, std::string
     std::vector<double> relative, ulps;
     for (std::size_t i = 0; i < cases.size(); ++i) {
         const LabCase& lab = cases[i];
-        const Verdict v = judge<T>(lab, intersect(in.origin[i], in.direction[i], in.center[i],
+        const Verdict v = judge<T>(lab, intersect(in.origin[i], in.direction[i], in.centre[i],
                                                   in.radius[i], in.tmin[i]));
         ++row.cases;
         row.fragile += lab.fragile;

@@ -25,7 +25,7 @@ double time_pass(const Inputs<T>& in, const Call& intersect, int repeats)
     for (int rep = 0; rep < repeats; ++rep)
         for (std::size_t i = 0; i < n; ++i) {
             const std::optional<T> t =
-                intersect(in.origin[i], in.direction[i], in.center[i], in.radius[i], in.tmin[i]);
+                intersect(in.origin[i], in.direction[i], in.centre[i], in.radius[i], in.tmin[i]);
             sum += t ? *t : T(1);
         }
     const double ns = watch.elapsed_ms() * 1e6 / (static_cast<double>(repeats) * static_cast<double>(n));

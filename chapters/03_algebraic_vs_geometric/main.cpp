@@ -46,9 +46,9 @@ std::string format(const char* pattern, double value)
 template <typename T>
 void print_method_rows(std::string& out, const Case& c, const char* precision)
 {
-    const vec3_t<T> o(c.origin), d(c.direction), center(c.center);
+    const vec3_t<T> o(c.origin), d(c.direction), centre(c.centre);
     for (int m = 0; m < kMethodCount; ++m) {
-        const std::optional<T> t = intersect_with<T>(m, o, d, center, static_cast<T>(c.radius),
+        const std::optional<T> t = intersect_with<T>(m, o, d, centre, static_cast<T>(c.radius),
                                                      static_cast<T>(c.tmin));
         out += std::to_string(c.line) + "\t" + std::string(kMethodNames[static_cast<std::size_t>(m)]) +
                "\t" + precision + "\t" + (t ? "hit\t" + format("%.17g", double(*t)) : "miss\tnan") + "\n";

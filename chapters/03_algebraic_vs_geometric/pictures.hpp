@@ -40,7 +40,7 @@ inline PixelHit closest_with(int method, const vec3& origin, const vec3& directi
     PixelHit best;
     for (int i = 0; i < static_cast<int>(spheres.size()); ++i) {
         const Sphere& s = spheres[static_cast<std::size_t>(i)];
-        const std::optional<float> t = intersect_with<float>(method, origin, direction, s.center,
+        const std::optional<float> t = intersect_with<float>(method, origin, direction, s.centre,
                                                              s.radius, 0.0f);
         if (t && (best.object < 0 || *t < best.t)) best = {i, *t};
     }
@@ -61,7 +61,7 @@ inline ReferenceHit closest_reference(const vec3& origin, const vec3& direction,
     ReferenceHit best;
     for (int i = 0; i < static_cast<int>(spheres.size()); ++i) {
         const Sphere& s = spheres[static_cast<std::size_t>(i)];
-        const dvec3 f = dvec3(origin) - dvec3(s.center), d = dvec3(direction);
+        const dvec3 f = dvec3(origin) - dvec3(s.centre), d = dvec3(direction);
         const double a = glm::dot(d, d), b = glm::dot(f, d);
         const dvec3 perp = f - (b / a) * d;
         const double r2 = double(s.radius) * double(s.radius);
@@ -69,7 +69,7 @@ inline ReferenceHit closest_reference(const vec3& origin, const vec3& direction,
         Case c;
         c.origin = dvec3(origin);
         c.direction = d;
-        c.center = dvec3(s.center);
+        c.centre = dvec3(s.centre);
         c.radius = s.radius;
         const Reference ref = reference_intersect(c);
         if (ref.hit && (best.object < 0 || ref.t < best.t)) best = {i, ref.t};
@@ -111,7 +111,7 @@ inline Ray stiff_ray(const StiffView& view, int i, int j, int side)
 inline vec3 shade_hit(const Ray& ray, const Sphere& s, double t, vec3 colour)
 {
     const dvec3 p = dvec3(ray.origin) + t * dvec3(ray.direction);
-    const dvec3 n = (p - dvec3(s.center)) / double(s.radius);
+    const dvec3 n = (p - dvec3(s.centre)) / double(s.radius);
     const double light = glm::dot(n, glm::normalize(dvec3(-0.5, 0.7, -1.0)));
     const double k = std::clamp(0.12 + 0.88 * std::max(0.0, light), 0.0, 1.0);
     return colour * float(k);

@@ -29,16 +29,16 @@ inline quad quad_abs(quad x) { return x < 0 ? -x : x; }
 inline Reference reference_intersect(const Case& k)
 {
     for (double v : {k.origin.x, k.origin.y, k.origin.z, k.direction.x, k.direction.y,
-                     k.direction.z, k.center.x, k.center.y, k.center.z, k.radius})
+                     k.direction.z, k.centre.x, k.centre.y, k.centre.z, k.radius})
         if (!std::isfinite(v)) return {};  // the semantics: a non-finite input is a miss
 
     // A double has 53 bits, so a difference of two doubles within 2^60 of each other and a
     // product of two doubles (106 bits) are exact in 113 bits: f, every d_i d_j, f_i d_j
     // (for float inputs: 24 + 24 bits) and r^2 carry no rounding at all.
     const quad dx = k.direction.x, dy = k.direction.y, dz = k.direction.z;
-    const quad fx = quad(k.origin.x) - quad(k.center.x);
-    const quad fy = quad(k.origin.y) - quad(k.center.y);
-    const quad fz = quad(k.origin.z) - quad(k.center.z);
+    const quad fx = quad(k.origin.x) - quad(k.centre.x);
+    const quad fy = quad(k.origin.y) - quad(k.centre.y);
+    const quad fz = quad(k.origin.z) - quad(k.centre.z);
     const quad r2 = quad(k.radius) * quad(k.radius);
 
     const quad a = dx * dx + dy * dy + dz * dz;

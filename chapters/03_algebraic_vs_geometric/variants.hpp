@@ -16,11 +16,11 @@ namespace raystep {
 //! region intersect_half_b
 template <typename T>
 std::optional<T> intersect_half_b(const vec3_t<T>& origin, const vec3_t<T>& direction,
-                                  const vec3_t<T>& center, T radius, T tmin = T(0))
+                                  const vec3_t<T>& centre, T radius, T tmin = T(0))
 {
     const T a = glm::dot(direction, direction);
     if (!(a > T(0)) || !std::isfinite(a)) return std::nullopt;
-    const vec3_t<T> f = origin - center;
+    const vec3_t<T> f = origin - centre;
     const T b_half = glm::dot(f, direction);
     const T c = glm::dot(f, f) - radius * radius;
     const T discriminant = b_half * b_half - a * c;  // (B^2 - 4AC) / 4
@@ -33,11 +33,11 @@ std::optional<T> intersect_half_b(const vec3_t<T>& origin, const vec3_t<T>& dire
 //! region intersect_perp_discriminant
 template <typename T>
 std::optional<T> intersect_perp_discriminant(const vec3_t<T>& origin, const vec3_t<T>& direction,
-                                             const vec3_t<T>& center, T radius, T tmin = T(0))
+                                             const vec3_t<T>& centre, T radius, T tmin = T(0))
 {
     const T a = glm::dot(direction, direction);
     if (!(a > T(0)) || !std::isfinite(a)) return std::nullopt;
-    const vec3_t<T> f = origin - center;
+    const vec3_t<T> f = origin - centre;
     const T b_half = glm::dot(f, direction);
     const vec3_t<T> f_perp = f - (b_half / a) * direction;
     const T discriminant = a * (radius * radius - glm::dot(f_perp, f_perp));

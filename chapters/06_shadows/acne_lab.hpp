@@ -37,7 +37,7 @@ struct SpawnStats {
 // a radius of at least 16 spacings (failures were seen up to 2 spacings, never above).
 inline bool resolvable(const Sphere& s)
 {
-    const float extent = std::max({std::abs(s.center.x), std::abs(s.center.y), std::abs(s.center.z)});
+    const float extent = std::max({std::abs(s.centre.x), std::abs(s.centre.y), std::abs(s.centre.z)});
     const float spacing = std::nextafter(extent, INFINITY) - extent;
     return s.radius >= 16.0f * spacing;
 }
@@ -68,12 +68,12 @@ inline SpawnStats spawn_trials(std::uint32_t seed, int spheres, double r_lo, dou
             // One random draw per statement: the order of operands within an expression is
             // unspecified, and g++ and clang++ pick differently.
             const double start = rng.log_uniform(1.5, 100.0) * double(r);
-            const vec3 o = s.center + vec3(start * rng.unit_vector());
-            if (glm::length(dvec3(o) - dvec3(s.center)) <= 1.01 * double(r)) continue;
+            const vec3 o = s.centre + vec3(start * rng.unit_vector());
+            if (glm::length(dvec3(o) - dvec3(s.centre)) <= 1.01 * double(r)) continue;
             const double depth = 0.9 * double(r) * rng.uniform();
-            const vec3 target = s.center + vec3(depth * rng.unit_vector());
+            const vec3 target = s.centre + vec3(depth * rng.unit_vector());
             const vec3 d = glm::normalize(target - o);
-            const std::optional<float> t = intersect_robust(o, d, s.center, s.radius);
+            const std::optional<float> t = intersect_robust(o, d, s.centre, s.radius);
             if (!t) continue;
             ++stats.points;
             const vec3 rough = o + *t * d;
@@ -84,11 +84,11 @@ inline SpawnStats spawn_trials(std::uint32_t seed, int spheres, double r_lo, dou
                 if (glm::dot(w, n) < 0.0f) w = -w;
                 if (!(glm::dot(w, n) > 0.0f)) continue;
                 ++stats.rays;
-                if (intersect_robust(rough, w, s.center, s.radius)) ++stats.naive_self_hits;
-                if (intersect_robust(rough, w, s.center, s.radius, kFixedEpsilon))
+                if (intersect_robust(rough, w, s.centre, s.radius)) ++stats.naive_self_hits;
+                if (intersect_robust(rough, w, s.centre, s.radius, kFixedEpsilon))
                     ++stats.epsilon_self_hits;
                 const vec3 origin = offset_ray_origin(at.point, at.error, n, w);
-                if (intersect_robust(origin, w, s.center, s.radius)) ++stats.offset_self_hits;
+                if (intersect_robust(origin, w, s.centre, s.radius)) ++stats.offset_self_hits;
             }
             const vec3 blocker = vec3(dvec3(at.point) + 2.0 * double(r) * dvec3(n));
             ++stats.blockers;

@@ -36,10 +36,10 @@ inline int build_node(Bvh& bvh, const std::vector<Sphere>& spheres, int first, i
     vec3 lo(INFINITY), hi(-INFINITY), clo(INFINITY), chi(-INFINITY);
     for (int i = first; i < first + count; ++i) {
         const Sphere& s = spheres[static_cast<std::size_t>(bvh.order[static_cast<std::size_t>(i)])];
-        lo = glm::min(lo, s.center - vec3(s.radius));
-        hi = glm::max(hi, s.center + vec3(s.radius));
-        clo = glm::min(clo, s.center);
-        chi = glm::max(chi, s.center);
+        lo = glm::min(lo, s.centre - vec3(s.radius));
+        hi = glm::max(hi, s.centre + vec3(s.radius));
+        clo = glm::min(clo, s.centre);
+        chi = glm::max(chi, s.centre);
     }
     // The box test must never reject a ray that hits a sphere inside (the BVH image must be the
     // brute-force image), so each box grows by a margin well above the slab test's rounding.
@@ -52,8 +52,8 @@ inline int build_node(Bvh& bvh, const std::vector<Sphere>& spheres, int first, i
         const auto middle = begin + count / 2;
         // Ties broken by index, so the tree (and the tests it makes) is the same everywhere.
         std::nth_element(begin, middle, begin + count, [&](int a, int b) {
-            const float ka = spheres[static_cast<std::size_t>(a)].center[axis];
-            const float kb = spheres[static_cast<std::size_t>(b)].center[axis];
+            const float ka = spheres[static_cast<std::size_t>(a)].centre[axis];
+            const float kb = spheres[static_cast<std::size_t>(b)].centre[axis];
             return ka < kb || (ka == kb && a < b);
         });
         node.axis = axis;

@@ -37,11 +37,11 @@ struct SphereSoA {
 
     void push(const Sphere& s, int i, const vec3& eye)
     {
-        cx.push_back(s.center.x);
-        cy.push_back(s.center.y);
-        cz.push_back(s.center.z);
+        cx.push_back(s.centre.x);
+        cy.push_back(s.centre.y);
+        cz.push_back(s.centre.z);
         r2.push_back(s.radius * s.radius);
-        const vec3 f = eye - s.center;
+        const vec3 f = eye - s.centre;
         ex.push_back(f.x);
         ey.push_back(f.y);
         ez.push_back(f.z);

@@ -142,7 +142,7 @@ inline void Shader::build_fields()
         const Sphere sp = sphere ? scene_.spheres[i] : Sphere{vec3(0.0f), 1.0f};
         const Plane pl = sphere ? Plane{vec3(0.0f), vec3(0.0f, -1.0f, 0.0f)} : scene_.planes[i - spheres];
         const Material& m = scene_.material(static_cast<int>(i));
-        const float values[] = {sp.center.x, sp.center.y, sp.center.z, sp.radius, 1.0f / sp.radius,
+        const float values[] = {sp.centre.x, sp.centre.y, sp.centre.z, sp.radius, 1.0f / sp.radius,
                                 pl.normal.x, pl.normal.y, pl.normal.z, pl.point.x, pl.point.y, pl.point.z,
                                 m.colour.r, m.colour.g, m.colour.b, m.ambient, m.diffuse,
                                 m.specular, m.shininess, m.reflectivity};

@@ -14,7 +14,7 @@ namespace raystep {
 // only unit length for a point exactly on the sphere; normalizing is exact enough anywhere.
 inline vec3 sphere_normal(const Sphere& s, const vec3& p)
 {
-    return glm::normalize(p - s.center);
+    return glm::normalize(p - s.centre);
 }
 
 // The normal turned to face the incoming ray: against its direction d.

@@ -19,7 +19,7 @@ inline Sphere resting_on_plane(float ground_y, float x, float z, float r)
 // centre rounded to float once.
 inline Sphere resting_on_sphere(const Sphere& ground, double x, double z, double r)
 {
-    const double R = ground.radius, cx = ground.center.x, cy = ground.center.y, cz = ground.center.z;
+    const double R = ground.radius, cx = ground.centre.x, cy = ground.centre.y, cz = ground.centre.z;
     const double top = cy - std::sqrt(R * R - (x - cx) * (x - cx) - (z - cz) * (z - cz));
     return {{float(x), float(top - r), float(z)}, float(r)};
 }

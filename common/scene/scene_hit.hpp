@@ -24,12 +24,12 @@ inline std::optional<Hit> closest_hit(const Ray& ray, const Scene& scene, Counte
     int object = 0;
     const float a = glm::dot(ray.direction, ray.direction);
     for (const Sphere& s : scene.spheres) {
-        if (tmin >= 0.0f && surely_misses(ray.origin, ray.direction, a, s.center, s.radius)) {
+        if (tmin >= 0.0f && surely_misses(ray.origin, ray.direction, a, s.centre, s.radius)) {
             ++object;
             continue;
         }
         const std::optional<float> t =
-            intersect_robust(ray.origin, ray.direction, s.center, s.radius, tmin);
+            intersect_robust(ray.origin, ray.direction, s.centre, s.radius, tmin);
         if (t && (!closest || *t < closest->t)) closest = Hit{*t, object};
         ++object;
     }

@@ -74,7 +74,7 @@ inline void require_in_range(float value, float lo, float hi, const std::string&
 
 inline void validate(const Sphere& sphere, const std::string& name)
 {
-    require_finite(sphere.center, name + ": centre");
+    require_finite(sphere.centre, name + ": centre");
     require_positive(sphere.radius, name + ": radius");
 }
 

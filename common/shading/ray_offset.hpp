@@ -43,9 +43,9 @@ struct SurfacePoint {
 // back one more relative to the result.
 inline SurfacePoint on_sphere(const Sphere& s, const vec3& rough)
 {
-    vec3 local = rough - s.center;
+    vec3 local = rough - s.centre;
     local *= s.radius / glm::length(local);
-    const vec3 p = s.center + local;
+    const vec3 p = s.centre + local;
     return {p, gamma(5) * glm::abs(local) + gamma(1) * glm::abs(p)};
 }
 

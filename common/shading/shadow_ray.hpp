@@ -23,8 +23,8 @@ inline bool occluded(const Ray& ray, float distance, const Scene& scene, Counter
     const float a = glm::dot(ray.direction, ray.direction);
     for (const Sphere& s : scene.spheres) {
         ++tests;
-        if (surely_misses(ray.origin, ray.direction, a, s.center, s.radius)) continue;
-        const std::optional<float> t = intersect_robust(ray.origin, ray.direction, s.center, s.radius);
+        if (surely_misses(ray.origin, ray.direction, a, s.centre, s.radius)) continue;
+        const std::optional<float> t = intersect_robust(ray.origin, ray.direction, s.centre, s.radius);
         if (t && *t < distance) {
             blocked = true;  // one blocker is enough: stop here
             break;

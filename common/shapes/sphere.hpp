@@ -1,4 +1,4 @@
-// A sphere: every point at distance `radius` from `center`.
+// A sphere: every point at distance `radius` from `centre`.
 // Introduced in chapter 02.
 #pragma once
 
@@ -7,7 +7,7 @@
 namespace raystep {
 
 struct Sphere {
-    vec3 center;
+    vec3 centre;
     float radius;
 };
 

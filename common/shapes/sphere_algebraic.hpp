@@ -15,9 +15,9 @@ namespace raystep {
 //! region intersect_algebraic
 template <typename T>
 std::optional<T> intersect_algebraic(const vec3_t<T>& origin, const vec3_t<T>& direction,
-                                     const vec3_t<T>& center, T radius, T tmin = T(0))
+                                     const vec3_t<T>& centre, T radius, T tmin = T(0))
 {
-    const vec3_t<T> co = origin - center;
+    const vec3_t<T> co = origin - centre;
     const T A = glm::dot(direction, direction);
     const T B = T(2) * glm::dot(direction, co);
     const T C = glm::dot(co, co) - radius * radius;

@@ -17,12 +17,12 @@ namespace raystep {
 //! region intersect_geometric
 template <typename T>
 std::optional<T> intersect_geometric(const vec3_t<T>& origin, const vec3_t<T>& direction,
-                                     const vec3_t<T>& center, T radius, T tmin = T(0))
+                                     const vec3_t<T>& centre, T radius, T tmin = T(0))
 {
     const T dd = glm::dot(direction, direction);
     if (!(dd > T(0)) || !std::isfinite(dd)) return std::nullopt;  // no direction: no ray
 
-    const vec3_t<T> oc = center - origin;     // from the ray's origin to the centre
+    const vec3_t<T> oc = centre - origin;     // from the ray's origin to the centre
     const T tca = glm::dot(oc, direction) / dd;  // closest approach along the ray
     const T loc2 = glm::dot(oc, oc);          // squared distance origin-centre
     const T r2 = radius * radius;

@@ -20,12 +20,12 @@ namespace raystep {
 //! region intersect_robust
 template <typename T>
 std::optional<T> intersect_robust(const vec3_t<T>& origin, const vec3_t<T>& direction,
-                                  const vec3_t<T>& center, T radius, T tmin = T(0))
+                                  const vec3_t<T>& centre, T radius, T tmin = T(0))
 {
     const T a = glm::dot(direction, direction);
     if (!(a > T(0)) || !std::isfinite(a)) return std::nullopt;  // no direction: no ray
 
-    const vec3_t<T> f = origin - center;
+    const vec3_t<T> f = origin - centre;
     const T b_half = glm::dot(f, direction);          // b' = b / 2
     const vec3_t<T> f_perp = f - (b_half / a) * direction;  // f minus its part along d
     const T r2 = radius * radius;

@@ -88,13 +88,13 @@ inline constexpr int kSafe = 30;
 // The rescaled computation, for inputs outside that range (kept out of line: it is rare).
 template <typename T>
 [[gnu::noinline]] std::optional<T> intersect_rescaled(const vec3_t<T>& origin, const vec3_t<T>& direction,
-                                                      const vec3_t<T>& center, T radius, T tmin)
+                                                      const vec3_t<T>& centre, T radius, T tmin)
 {
     // o - c can overflow only if |o| or |c| is 2^(bias - 1) or more: then subtract quarters.
     constexpr int top = std::numeric_limits<T>::max_exponent - 2;  // bias - 1
-    const int pre = exponent_of(std::max(largest_magnitude(origin), largest_magnitude(center))) >= top ? 2 : 0;
+    const int pre = exponent_of(std::max(largest_magnitude(origin), largest_magnitude(centre))) >= top ? 2 : 0;
     const T quarter = power_of_two<T>(-pre);
-    const vec3_t<T> f_pre = origin * quarter - center * quarter;  // (o - c) 2^-pre
+    const vec3_t<T> f_pre = origin * quarter - centre * quarter;  // (o - c) 2^-pre
     const T r_pre = radius * quarter;
 
     // The exponents p (positions) and q (direction), and the inputs scaled to [1, 2).
@@ -133,18 +133,18 @@ template <typename T>
 //! region intersect_robust_scaled
 template <typename T>
 std::optional<T> intersect_robust_scaled(const vec3_t<T>& origin, const vec3_t<T>& direction,
-                                         const vec3_t<T>& center, T radius, T tmin = T(0))
+                                         const vec3_t<T>& centre, T radius, T tmin = T(0))
 {
     using namespace scaling;
     const Bits<T> low = std::bit_cast<Bits<T>>(power_of_two<T>(-kSafe));
     const Bits<T> high = std::bit_cast<Bits<T>>(power_of_two<T>(kSafe));
-    const Bits<T> ends = std::max(largest_magnitude_bits(origin), largest_magnitude_bits(center));
-    const Bits<T> position = std::max(largest_magnitude_bits(vec3_t<T>(origin - center)), magnitude_bits(radius));
+    const Bits<T> ends = std::max(largest_magnitude_bits(origin), largest_magnitude_bits(centre));
+    const Bits<T> position = std::max(largest_magnitude_bits(vec3_t<T>(origin - centre)), magnitude_bits(radius));
     const Bits<T> along = largest_magnitude_bits(direction);
     // The usual case: the inputs as they are (NaN's bits are above `high`: rescaled, a miss).
     if (ends < high && position >= low && position < high && along >= low && along < high)
-        return intersect_robust(origin, direction, center, radius, tmin);
-    return intersect_rescaled(origin, direction, center, radius, tmin);
+        return intersect_robust(origin, direction, centre, radius, tmin);
+    return intersect_rescaled(origin, direction, centre, radius, tmin);
 }
 //! endregion
 

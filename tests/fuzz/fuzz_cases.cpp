@@ -96,7 +96,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         previous = c.line;
         if (allow_special) continue;
         const double values[] = {c.origin.x, c.origin.y, c.origin.z, c.direction.x, c.direction.y,
-                                 c.direction.z, c.center.x,  c.center.y, c.center.z,  c.radius,
+                                 c.direction.z, c.centre.x,  c.centre.y, c.centre.z,  c.radius,
                                  c.tmin};
         for (const double v : values)
             if (!fits_a_float(v)) fail("a value that is not a finite float", "line " + std::to_string(c.line));

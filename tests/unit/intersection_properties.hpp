@@ -65,7 +65,7 @@ inline constexpr wide kK = 32;
 
 template <typename T>
 struct Input {
-    vec3_t<T> origin, direction, center;
+    vec3_t<T> origin, direction, centre;
     T radius, tmin;
 };
 
@@ -81,7 +81,7 @@ bool in_safe_range(const Input<T>& in)
     const auto small_enough = [](T x) { return std::isfinite(x) && std::fabs(x) <= T(0x1p40); };
     for (int i = 0; i < 3; ++i)
         if (!small_enough(in.origin[i]) || !small_enough(in.direction[i]) ||
-            !small_enough(in.center[i]))
+            !small_enough(in.centre[i]))
             return false;
     return small_enough(in.radius) && in.radius >= T(0x1p-20) && std::isfinite(in.tmin) &&
            std::fabs(in.tmin) <= T(0x1p60) && length(widen(in.direction)) >= wide(0x1p-20);
@@ -90,7 +90,7 @@ bool in_safe_range(const Input<T>& in)
 template <typename T>
 wide bound(const Input<T>& in, wide t)
 {
-    const wvec3 f = widen(in.origin) - widen(in.center);
+    const wvec3 f = widen(in.origin) - widen(in.centre);
     return kK * kUnit<T> *
            (length(f) + wide(in.radius) + std::fabs(t) * length(widen(in.direction)));
 }
@@ -99,7 +99,7 @@ wide bound(const Input<T>& in, wide t)
 template <typename T>
 wide residual(const Input<T>& in, T t)
 {
-    const wvec3 f = widen(in.origin) - widen(in.center);
+    const wvec3 f = widen(in.origin) - widen(in.centre);
     const wvec3 p = f + wide(t) * widen(in.direction);
     return std::fabs(length(p) - wide(in.radius));
 }
@@ -112,7 +112,7 @@ struct Reference {
 template <typename T>
 Reference reference(const Input<T>& in)
 {
-    const wvec3 f = widen(in.origin) - widen(in.center);
+    const wvec3 f = widen(in.origin) - widen(in.centre);
     const wvec3 d = widen(in.direction);
     const wide a = glm::dot(d, d);
     const wide t_mid = -glm::dot(f, d) / a;
@@ -150,11 +150,11 @@ std::string check(const Input<T>& in, Tally* tally = nullptr)
     Tally& n = tally ? *tally : ignored;
     ++n.inputs;
     const auto robust =
-        intersect_robust(in.origin, in.direction, in.center, in.radius, in.tmin);
+        intersect_robust(in.origin, in.direction, in.centre, in.radius, in.tmin);
     const auto geometric =
-        intersect_geometric(in.origin, in.direction, in.center, in.radius, in.tmin);
+        intersect_geometric(in.origin, in.direction, in.centre, in.radius, in.tmin);
     const auto algebraic =
-        intersect_algebraic(in.origin, in.direction, in.center, in.radius, in.tmin);
+        intersect_algebraic(in.origin, in.direction, in.centre, in.radius, in.tmin);
     // Any input at all: a reported hit is a finite t beyond tmin.
     for (const auto& [name, t] : {std::pair{"robust", robust}, std::pair{"geometric", geometric},
                                   std::pair{"algebraic", algebraic}})
@@ -186,7 +186,7 @@ std::string check(const Input<T>& in, Tally* tally = nullptr)
         ++n.agreed_misses;
     }
 
-    const wide f_length = length(widen(in.origin) - widen(in.center));
+    const wide f_length = length(widen(in.origin) - widen(in.centre));
     if (f_length > 8 * wide(in.radius) || in.tmin < T(0) ||
         (f_length + wide(in.radius)) * length(widen(in.direction)) > wide(0x1p60))
         return "";
@@ -208,10 +208,10 @@ std::string describe(const Input<T>& in)
 {
     char buffer[512];
     std::snprintf(buffer, sizeof buffer,
-                  "origin (%a, %a, %a) direction (%a, %a, %a) center (%a, %a, %a) radius %a tmin %a",
+                  "origin (%a, %a, %a) direction (%a, %a, %a) centre (%a, %a, %a) radius %a tmin %a",
                   double(in.origin.x), double(in.origin.y), double(in.origin.z),
                   double(in.direction.x), double(in.direction.y), double(in.direction.z),
-                  double(in.center.x), double(in.center.y), double(in.center.z),
+                  double(in.centre.x), double(in.centre.y), double(in.centre.z),
                   double(in.radius), double(in.tmin));
     return buffer;
 }

@@ -17,7 +17,7 @@ namespace {
 template <typename T>
 std::optional<T> run(int method, const Case& c)
 {
-    return intersect_with<T>(method, vec3_t<T>(c.origin), vec3_t<T>(c.direction), vec3_t<T>(c.center),
+    return intersect_with<T>(method, vec3_t<T>(c.origin), vec3_t<T>(c.direction), vec3_t<T>(c.centre),
                              static_cast<T>(c.radius), static_cast<T>(c.tmin));
 }
 

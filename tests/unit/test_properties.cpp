@@ -44,22 +44,22 @@ vec3 random_vec3(Random& random, double lo, double hi)
 Input<double> random_case(Random& random, double max_distance)
 {
     const double scale = power_of_two(random, -16, 30);
-    const dvec3 center = scale * 64.0 * in_ball(random);
+    const dvec3 centre = scale * 64.0 * in_ball(random);
     const double radius = scale * power_of_two(random, -4, 4);
     const double distance = radius * power_of_two(random, -2, std::log2(max_distance));
-    const dvec3 origin = center + distance * random.unit_vector();
-    const dvec3 aim = center + 1.3 * radius * in_ball(random);
+    const dvec3 origin = centre + distance * random.unit_vector();
+    const dvec3 aim = centre + 1.3 * radius * in_ball(random);
     const dvec3 direction = power_of_two(random, -10, 10) * glm::normalize(aim - origin);
     const bool zero_tmin = random.uniform() < 0.8;
     const double tmin = zero_tmin ? 0.0
                                   : random.uniform(-2, 2) * glm::length(aim - origin) /
                                         glm::length(direction);
-    return {origin, direction, center, radius, tmin};
+    return {origin, direction, centre, radius, tmin};
 }
 
 Input<float> to_float(const Input<double>& in)
 {
-    return {vec3(in.origin), vec3(in.direction), vec3(in.center), static_cast<float>(in.radius),
+    return {vec3(in.origin), vec3(in.direction), vec3(in.centre), static_cast<float>(in.radius),
             static_cast<float>(in.tmin)};
 }
 
@@ -117,7 +117,7 @@ TEST_CASE("the false hit at t = 0 when the discriminant overflows (found by fuzz
     // |d| r > 2^64 in float: a (r^2 - |f_perp|^2) overflows although each factor is finite.
     const float k = 0x1.454544p+39f;
     const Input<float> in{{0, 0, -0x1.ffff44p+9f}, {k, k, k}, {k, k, k}, k, -0x1p+10f};
-    const auto t = intersect_robust(in.origin, in.direction, in.center, in.radius, in.tmin);
+    const auto t = intersect_robust(in.origin, in.direction, in.centre, in.radius, in.tmin);
     REQUIRE(t);
     CHECK(*t == doctest::Approx(0.42265f).epsilon(1e-4));  // 1 - 1/sqrt(3): the near surface
     CHECK(check(in) == "");

@@ -247,25 +247,25 @@ TEST_CASE("the bench scene: four spheres rest on the ground sphere, one floats")
     REQUIRE(scene.spheres.size() == 6);
     REQUIRE(scene.planes.empty());
     const Sphere& ground = scene.spheres[0];
-    CHECK(ground.center == vec3(0, 5150, 300));
+    CHECK(ground.centre == vec3(0, 5150, 300));
     CHECK(ground.radius == 5000.0f);
     for (std::size_t i = 1; i <= 4; ++i) {
         CAPTURE(i);
         const Sphere& s = scene.spheres[i];
         // The placement: centre r straight above the ground's top at (x, z).
-        const double x = s.center.x, z = s.center.z;
+        const double x = s.centre.x, z = s.centre.z;
         const double top = 5150.0 - std::sqrt(5000.0 * 5000.0 - x * x - (z - 300.0) * (z - 300.0));
-        CHECK(s.center.y == static_cast<float>(top - double(s.radius)));
+        CHECK(s.centre.y == static_cast<float>(top - double(s.radius)));
         // Straight above is not quite along the ground's normal: the sphere sinks in a little.
-        const double gap = glm::length(dvec3(s.center) - dvec3(ground.center)) -
+        const double gap = glm::length(dvec3(s.centre) - dvec3(ground.centre)) -
                            double(ground.radius) - double(s.radius);
         CHECK(gap < 0.0);
         CHECK(gap > -1.0);
     }
-    CHECK(scene.spheres[1].center.x == 0.0f);
-    CHECK(scene.spheres[1].center.z == 100.0f);
+    CHECK(scene.spheres[1].centre.x == 0.0f);
+    CHECK(scene.spheres[1].centre.z == 100.0f);
     CHECK(scene.spheres[1].radius == 150.0f);
-    CHECK(scene.spheres[5].center == vec3(120, -250, 450));
+    CHECK(scene.spheres[5].centre == vec3(120, -250, 450));
     CHECK(scene.sphere_materials[4].reflectivity == 0.0f);
     CHECK(scene.sphere_materials[1].reflectivity == 0.5f);
     for (const Material& m : scene.sphere_materials) {

@@ -20,13 +20,13 @@ namespace {
 
 std::optional<float> scaled_float(const Case& c)
 {
-    return intersect_robust_scaled(vec3(c.origin), vec3(c.direction), vec3(c.center),
+    return intersect_robust_scaled(vec3(c.origin), vec3(c.direction), vec3(c.centre),
                                    static_cast<float>(c.radius), static_cast<float>(c.tmin));
 }
 
 std::optional<double> robust_double(const Case& c)
 {
-    return intersect_robust(c.origin, c.direction, c.center, c.radius, c.tmin);
+    return intersect_robust(c.origin, c.direction, c.centre, c.radius, c.tmin);
 }
 
 // The error bound of the chapter's tests: a few times the case's own 1-ulp sensitivity, plus
@@ -81,7 +81,7 @@ TEST_CASE("robust_scaled: squares past float's range, directions far from unit l
     int robust_wrong = 0;
     for (const Case& c : cases)
         robust_wrong += judge<float>(with_reference(c), intersect_robust(vec3(c.origin), vec3(c.direction),
-                                                                          vec3(c.center), float(c.radius), 0.0f)).wrong;
+                                                                          vec3(c.centre), float(c.radius), 0.0f)).wrong;
     CHECK(robust_wrong >= 3);
 }
 

@@ -107,9 +107,9 @@ TEST_CASE("reprojection puts the point on the sphere, with an error bound that c
     Random rng(3);
     for (int i = 0; i < 1000; ++i) {
         const double radius = 500.0 + rng.uniform(-1.0, 1.0);
-        const vec3 rough = s.center + vec3(radius * rng.unit_vector());
+        const vec3 rough = s.centre + vec3(radius * rng.unit_vector());
         const SurfacePoint at = on_sphere(s, rough);
-        const double distance = glm::length(dvec3(at.point) - dvec3(s.center)) - 500.0;
+        const double distance = glm::length(dvec3(at.point) - dvec3(s.centre)) - 500.0;
         // |distance| is at most the error box's reach along the (radial) normal.
         const vec3 n = sphere_normal(s, at.point);
         REQUIRE(std::abs(distance) <= double(glm::dot(glm::abs(n), at.error)));

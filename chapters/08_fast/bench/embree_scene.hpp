@@ -33,9 +33,9 @@ public:
         auto* points = static_cast<float*>(rtcSetNewGeometryBuffer(
             geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), scene.spheres.size()));
         for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-            points[4 * i + 0] = scene.spheres[i].center.x;
-            points[4 * i + 1] = scene.spheres[i].center.y;
-            points[4 * i + 2] = scene.spheres[i].center.z;
+            points[4 * i + 0] = scene.spheres[i].centre.x;
+            points[4 * i + 1] = scene.spheres[i].centre.y;
+            points[4 * i + 2] = scene.spheres[i].centre.z;
             points[4 * i + 3] = scene.spheres[i].radius;
         }
         rtcCommitGeometry(geometry);

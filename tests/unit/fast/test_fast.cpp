@@ -181,8 +181,8 @@ TEST_CASE("the BVH holds every sphere once, each inside its leaf's box")
             const int i = bvh.order[static_cast<std::size_t>(k)];
             ++seen[static_cast<std::size_t>(i)];
             const Sphere& s = scene.spheres[static_cast<std::size_t>(i)];
-            CHECK(glm::all(glm::lessThanEqual(n.lo, s.center - vec3(s.radius))));
-            CHECK(glm::all(glm::greaterThanEqual(n.hi, s.center + vec3(s.radius))));
+            CHECK(glm::all(glm::lessThanEqual(n.lo, s.centre - vec3(s.radius))));
+            CHECK(glm::all(glm::greaterThanEqual(n.hi, s.centre + vec3(s.radius))));
         }
     }
     for (int count : seen) CHECK(count == 1);
