@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/fuzz/fuzz_words.hpp"
 #include "common/shell/cli.hpp"
 
 namespace {
@@ -25,28 +26,11 @@ namespace {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     if (size == 0) return 0;
-    static const bool silenced = [] {
-        std::cout.setstate(std::ios::failbit);  // --help prints the usage: not wanted here
-        return true;
-    }();
-    (void)silenced;
+    silence_stdout();
 
     const bool positionals = (data[0] & 1) != 0;
-    std::vector<std::string> words{"fuzzed"};
-    std::string word;
-    for (std::size_t i = 1; i < size; ++i) {
-        if (data[i] == 0) {
-            words.push_back(word);
-            word.clear();
-        } else {
-            word += static_cast<char>(data[i]);
-        }
-    }
-    words.push_back(word);
-    if (words.size() > 64) return 0;
-    std::vector<char*> argv;
-    for (std::string& w : words) argv.push_back(w.data());
-    argv.push_back(nullptr);
+    FuzzedCommandLine line = command_line_from(data, size, "fuzzed");
+    if (line.words.size() > 64) return 0;
 
     raystep::CommandLine cli("fuzzed", "a program with the flags chapters add");
     int count = 3;
@@ -59,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     raystep::Options options;
     try {
-        if (!cli.parse(static_cast<int>(words.size()), argv.data(), options)) return 0;  // --help
+        if (!cli.parse(line.argc(), line.argv.data(), options)) return 0;  // --help
     } catch (const std::runtime_error& e) {
         // UsageError, or IoError for an --out or --json the file system refuses (a folder,
         // a FIFO nobody reads): both one line.

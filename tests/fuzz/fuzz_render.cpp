@@ -12,10 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "tests/fuzz/fuzz_words.hpp"
 #include "chapters/02_closest_hit/closest_hit.hpp"
 #include "chapters/03_algebraic_vs_geometric/pictures.hpp"
 #include "chapters/04_planes/planes.hpp"
 #include "chapters/05_shading/shading.hpp"
+#include "chapters/06_shadows/anyhit_lab.hpp"  // the canopy scene
 #include "chapters/06_shadows/shadows.hpp"
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
@@ -57,32 +59,15 @@ Image render_chapter(int which, const Camera& camera)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     if (size == 0) return 0;
-    static const bool silenced = [] {
-        std::cout.setstate(std::ios::failbit);  // --help prints the usage: not wanted here
-        return true;
-    }();
-    (void)silenced;
+    silence_stdout();
 
-    std::vector<std::string> words{"fuzz_render"};
-    std::string word;
-    for (std::size_t i = 1; i < size; ++i) {
-        if (data[i] == 0) {
-            words.push_back(word);
-            word.clear();
-        } else {
-            word += static_cast<char>(data[i]);
-        }
-    }
-    words.push_back(word);
-    if (words.size() > 16) return 0;
-    std::vector<char*> argv;
-    for (std::string& w : words) argv.push_back(w.data());
-    argv.push_back(nullptr);
+    FuzzedCommandLine line = command_line_from(data, size, "fuzz_render");
+    if (line.words.size() > 16) return 0;
 
     CommandLine cli("fuzz_render", "renders what the command line asks for");
     Options options;
     try {
-        if (!cli.parse(static_cast<int>(words.size()), argv.data(), options)) return 0;
+        if (!cli.parse(line.argc(), line.argv.data(), options)) return 0;
     } catch (const UsageError&) {
         return 0;
     } catch (const IoError&) {
