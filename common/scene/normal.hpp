@@ -4,7 +4,7 @@
 // Introduced in chapter 05.
 #pragma once
 
-#include "common/scene/scene.hpp"
+#include "common/shapes/sphere.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep {
@@ -23,13 +23,5 @@ inline vec3 facing(const vec3& normal, const vec3& d)
     return glm::dot(normal, d) > 0.0f ? -normal : normal;
 }
 //! endregion
-
-// The outward normal of object number `object` of a scene at its point p.
-inline vec3 outward_normal(const Scene& scene, int object, const vec3& p)
-{
-    return scene.is_sphere(object)
-               ? sphere_normal(scene.spheres[static_cast<std::size_t>(object)], p)
-               : scene.planes[scene.plane_index(object)].normal;  // the same everywhere
-}
 
 }  // namespace raystep

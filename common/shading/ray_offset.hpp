@@ -17,7 +17,6 @@
 #include <cstdint>
 
 #include "common/shapes/plane.hpp"
-#include "common/scene/scene.hpp"
 #include "common/shapes/sphere.hpp"
 #include "common/maths/vec.hpp"
 
@@ -58,13 +57,6 @@ inline SurfacePoint on_plane(const Plane& plane, const vec3& rough)
     return {p, gamma(7) * (glm::abs(p) + glm::abs(rough) + glm::abs(plane.point))};
 }
 //! endregion
-
-inline SurfacePoint surface_point(const Scene& scene, int object, const vec3& rough)
-{
-    return scene.is_sphere(object)
-               ? on_sphere(scene.spheres[static_cast<std::size_t>(object)], rough)
-               : on_plane(scene.planes[scene.plane_index(object)], rough);
-}
 
 // The next float above or below v: one step of the bit pattern (what std::nextafter does,
 // without its cost; pbrt-v4's NextFloatUp/NextFloatDown).

@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "common/shell/atomic_file.hpp"
 #include "common/shell/text.hpp"
 
 namespace raystep {
@@ -82,7 +81,6 @@ public:
         return s + "}\n";
     }
 
-    void write_json(const std::string& path) const { write_file_atomically(path, json()); }
 
     static std::string format(double value, int digits)
     {

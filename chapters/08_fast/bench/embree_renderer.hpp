@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "chapters/07_reflections/reflections.hpp"
@@ -13,9 +14,10 @@
 #include "common/camera/camera.hpp"
 #include "common/camera/direction_table.hpp"
 #include "common/image/image.hpp"
-#include "common/scene/normal.hpp"
+#include "common/shading/direct_light.hpp"
 #include "common/shading/phong.hpp"
 #include "common/shading/ray_offset.hpp"
+#include "common/shading/surface.hpp"
 #include "common/image/srgb_table.hpp"
 
 namespace raystep::bench {
@@ -84,29 +86,10 @@ public:
 private:
     static constexpr int kLevels = kMaxDepthLimit + 1;
 
-    // A sphere hit as chapter 07 sees it: back onto the sphere, the normal facing the ray.
-    struct LaneSurface {
-        SurfacePoint at;
-        vec3 normal;
-        const Material* material = nullptr;
-    };
-
-    LaneSurface surface(const Ray& ray, float t, unsigned sphere) const
+    // A sphere hit as chapter 07 sees it: the one surface record (common/shading/surface.hpp).
+    Surface surface(const Ray& ray, float t, unsigned sphere) const
     {
-        const Sphere& s = scene_.spheres[sphere];
-        const SurfacePoint at = on_sphere(s, ray.at(t));
-        return {at, facing(sphere_normal(s, at.point), ray.direction), &scene_.sphere_materials[sphere]};
-    }
-
-    // A shadow ray toward `light`, when the light is in front of the surface.
-    static bool shadow_ray(const LaneSurface& s, const PointLight& light, Ray& ray, float& distance)
-    {
-        const vec3 towards = light.position - s.at.point;
-        distance = glm::length(towards);
-        const vec3 dir = towards / distance;
-        if (!(glm::dot(dir, s.normal) > 0.0f)) return false;
-        ray = {offset_ray_origin(s.at.point, s.at.error, s.normal, dir), dir};
-        return true;
+        return surface_at(scene_, ray, Hit{t, static_cast<int>(sphere)});
     }
 
     bool reflects(float k, float weight, int depth) const
@@ -126,27 +109,26 @@ private:
         rtcIntersect1(embree_.get(), &context, &rh);
         if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return scene_.background;
         ++c.hits;
-        const LaneSurface s = surface(ray, rh.ray.tfar, rh.hit.primID);
-        vec3 local = ambient_term(*s.material);
+        const Surface s = surface(ray, rh.ray.tfar, rh.hit.primID);
+        vec3 local = ambient_term(s.material);
         for (const PointLight& light : scene_.lights) {
-            Ray shadow_r;
-            float distance = 0.0f;
-            if (!shadow_ray(s, light, shadow_r, distance)) continue;
+            const std::optional<ShadowRay> shadow_r = shadow_ray_toward(s, light);
+            if (!shadow_r) continue;
             ++c.shadow_rays;
             RTCRay shadow{};
-            set_ray(shadow, shadow_r, distance);
+            set_ray(shadow, shadow_r->ray, shadow_r->distance);
             rtcOccluded1(embree_.get(), &context, &shadow);
             if (shadow.tfar < 0.0f) {  // -inf: occluded
                 ++c.hits;
                 continue;
             }
-            local += diffuse_and_specular(*s.material, light.intensity, shadow_r.direction, s.normal, -ray.direction);
+            local += diffuse_and_specular(s.material, light.intensity, shadow_r->ray.direction, s.normal, s.to_eye);
         }
-        const float k = s.material->reflectivity;
+        const float k = s.material.reflectivity;
         if (!reflects(k, weight, depth)) return kept(local, k);
         ++c.reflection_rays;
         const vec3 r = glm::reflect(ray.direction, s.normal);
-        return kept(local, k) + k * trace1({offset_ray_origin(s.at.point, s.at.error, s.normal, r), r}, depth + 1, weight * k, c);
+        return kept(local, k) + k * trace1({offset_ray_origin(s.point, s.error, s.normal, r), r}, depth + 1, weight * k, c);
     }
 
     void trace16(int x0, int y, Image& image, Counters& c) const;
@@ -192,7 +174,7 @@ inline void EmbreeRenderer::trace16(int x0, int y, Image& image, Counters& c) co
         rtcIntersect16(valid, embree_.get(), &context, &rh);
         rtcInitIntersectContext(&context);
 
-        LaneSurface s[16];
+        Surface s[16];
         bool hit[16] = {};
         for (int l = 0; l < 16; ++l) {
             if (!going[l]) continue;
@@ -205,7 +187,7 @@ inline void EmbreeRenderer::trace16(int x0, int y, Image& image, Counters& c) co
             hit[l] = true;
             ++c.hits;
             s[l] = surface(rays[l], rh.ray.tfar[l], rh.hit.primID[l]);
-            local[depth][l] = ambient_term(*s[l].material);
+            local[depth][l] = ambient_term(s[l].material);
         }
         for (const PointLight& light : scene_.lights) {
             alignas(64) RTCRay16 shadow;
@@ -213,14 +195,14 @@ inline void EmbreeRenderer::trace16(int x0, int y, Image& image, Counters& c) co
             bool any_lit = false;
             for (int l = 0; l < 16; ++l) {
                 valid[l] = 0;
-                Ray r;
-                float distance = 0.0f;
-                if (!hit[l] || !shadow_ray(s[l], light, r, distance)) continue;
+                if (!hit[l]) continue;
+                const std::optional<ShadowRay> r = shadow_ray_toward(s[l], light);
+                if (!r) continue;
                 valid[l] = -1;
                 any_lit = true;
                 ++c.shadow_rays;
-                to_light[l] = r.direction;
-                set_lane(shadow, l, r, distance);
+                to_light[l] = r->ray.direction;
+                set_lane(shadow, l, r->ray, r->distance);
             }
             if (!any_lit) continue;
             rtcOccluded16(valid, embree_.get(), &context, &shadow);
@@ -230,15 +212,15 @@ inline void EmbreeRenderer::trace16(int x0, int y, Image& image, Counters& c) co
                     ++c.hits;
                     continue;
                 }
-                local[depth][l] += diffuse_and_specular(*s[l].material, light.intensity, to_light[l], s[l].normal,
-                                                        -rays[l].direction);
+                local[depth][l] += diffuse_and_specular(s[l].material, light.intensity, to_light[l], s[l].normal,
+                                                        s[l].to_eye);
             }
         }
         for (int l = 0; l < 16; ++l) {
             const bool was = going[l];
             going[l] = false;
             if (!was || !hit[l]) continue;
-            const float k = s[l].material->reflectivity;
+            const float k = s[l].material.reflectivity;
             local[depth][l] = kept(local[depth][l], k);
             if (!reflects(k, weight[l], depth)) continue;
             going[l] = true;
@@ -246,7 +228,7 @@ inline void EmbreeRenderer::trace16(int x0, int y, Image& image, Counters& c) co
             mirror[depth][l] = k;
             weight[l] *= k;
             const vec3 w = glm::reflect(rays[l].direction, s[l].normal);
-            rays[l] = {offset_ray_origin(s[l].at.point, s[l].at.error, s[l].normal, w), w};
+            rays[l] = {offset_ray_origin(s[l].point, s[l].error, s[l].normal, w), w};
         }
     }
     for (int l = 0; l < 16 && x0 + l < camera_.width; ++l) {
