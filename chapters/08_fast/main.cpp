@@ -65,11 +65,15 @@ int run(int argc, char** argv)
     if (!cli.parse(argc, argv, options)) return 0;
     // The timing modes write no files and build their own renderers: refuse what they ignore.
     const std::vector<std::string> render_flags{"--out", "--json", "--quiet", "--threads", "--accel",
-        "--renderer", "--sqrt-always", "--no-table", "--scalar-shading"};
-    if (steps) cli.refuse_in_mode("--steps", {"--crossover"});
-    if (steps) cli.refuse_in_mode("--steps", render_flags);
-    if (crossover) cli.refuse_in_mode("--crossover", {"--scene"});
-    if (crossover) cli.refuse_in_mode("--crossover", render_flags);
+                                                "--renderer", "--sqrt-always", "--no-table", "--exact"};
+    if (steps) {
+        cli.refuse_in_mode("--steps", {"--crossover"});
+        cli.refuse_in_mode("--steps", render_flags);
+    }
+    if (crossover) {
+        cli.refuse_in_mode("--crossover", {"--scene"});
+        cli.refuse_in_mode("--crossover", render_flags);
+    }
 
     const Scene scene = scene_by_name(scene_name);
     validate(scene);

@@ -96,18 +96,18 @@ private:
         const floatv r_dot_e = dot(reflect(-to_light, s.normal), to_eye);
         const maskv shiny = open & (r_dot_e > 0.0f);
         if (!simd::any(shiny)) return diffuse;
-        floatv power = simd::splat(0.0f);
+        floatv highlight = simd::splat(0.0f);  // (r.e)^shininess
         if (shortcuts_.whole_power) {
             const floatv x = simd::select(shiny, r_dot_e, simd::splat(0.0f));
-            power = one_shininess_ >= 0 ? simd::pow_whole(x, static_cast<unsigned>(one_shininess_))
-                                        : simd::pow_whole(x, simd::to_int(s.shininess));
+            highlight = one_shininess_ >= 0 ? simd::pow_whole(x, static_cast<unsigned>(one_shininess_))
+                                            : simd::pow_whole(x, simd::to_int(s.shininess));
         } else {
             for (std::uint32_t m = simd::movemask(shiny); m != 0; m &= m - 1) {
                 const int l = std::countr_zero(m);
-                power[l] = raystep::power(r_dot_e[l], s.shininess[l]);  // chapter 07's, lane by lane
+                highlight[l] = raystep::power(r_dot_e[l], s.shininess[l]);  // chapter 07's, lane by lane
             }
         }
-        return select(shiny, diffuse + intensity * (s.specular * power), diffuse);
+        return select(shiny, diffuse + intensity * (s.specular * highlight), diffuse);
     }
 
     // What shading fetches per lane, one array per field, in object order (spheres, planes).
