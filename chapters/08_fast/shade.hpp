@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "chapters/08_fast/hit_search.hpp"
+#include "common/shading/phong.hpp"
 #include "common/shading/ray_offset.hpp"
 #include "common/scene/scene.hpp"
 
@@ -36,7 +37,8 @@ class Shader {
 public:
     Shader(const Scene& scene, ShadingShortcuts shortcuts) : scene_(scene), shortcuts_(shortcuts)
     {
-        auto whole = [](const Material& m) { return m.shininess == std::floor(m.shininess) && m.shininess <= 1024.0f; };
+        // Only where chapter 07's power() squares too, so that the bits are its bits.
+        auto whole = [](const Material& m) { return squares_to(m.shininess); };
         shortcuts_.whole_power = shortcuts.whole_power &&
                                  std::all_of(scene.sphere_materials.begin(), scene.sphere_materials.end(), whole) &&
                                  std::all_of(scene.plane_materials.begin(), scene.plane_materials.end(), whole);

@@ -18,9 +18,15 @@ namespace raystep {
 // 15 multiplies, by squaring, where std::pow pays for a logarithm and an exponential; the two
 // differ by a few roundings.
 //! region power
+// The exponents power() takes by squaring.
+inline bool squares_to(float n)
+{
+    return n >= 0.0f && n < 256.0f && n == std::floor(n);
+}
+
 inline float power(float x, float n)
 {
-    if (!(n >= 0.0f && n < 256.0f) || n != std::floor(n)) return std::pow(x, n);
+    if (!squares_to(n)) return std::pow(x, n);
     float result = 1.0f;
     for (int bits = static_cast<int>(n); bits > 0; bits >>= 1, x *= x)
         if (bits & 1) result *= x;
