@@ -94,13 +94,14 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
         const fast::Renderer* r = keep.back().get();
         steps.push_back({std::move(what), [r](Image& im, Counters& c) { r->render(im, c); }, {}, 0, 0});
     };
+    const std::string lanes = std::to_string(simd::kLanes);  // 16 with AVX-512, 8 with AVX2
     fast::Settings s = fast::Settings::exact();
     s.max_depth = max_depth;
     s.threads = 1;
     s.shading.whole_power = false;
     s.accel = fast::Accel::brute;
     s.skip_sqrt = s.direction_table = s.eye_terms = s.packed_pixels = false;
-    add("+ 16 rays a packet, SoA spheres, SIMD hits and shading", s);
+    add("+ " + lanes + " rays a packet, SoA spheres, SIMD hits and shading", s);
     s.skip_sqrt = true;
     add("+ no sqrt or division where no lane can hit", s);
     s.direction_table = true;
@@ -108,11 +109,11 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
     s.eye_terms = true;
     add("+ eye - centre terms once per sphere", s);
     s.packed_pixels = true;
-    add("+ 16 pixels' bytes written at once", s);
+    add("+ " + lanes + " pixels' bytes written at once", s);
     s.divide_once = true;
     add("+ 1/(d.d) once per ray, not divisions per sphere", s);
     s.shading.whole_power = true;
-    add("+ x^shininess for 16 lanes at once, not lane by lane", s);
+    add("+ x^shininess for " + lanes + " lanes at once, not lane by lane", s);
     s.shading.rsqrt = true;
     add("+ rsqrt and a Newton step, not sqrt and divisions", s);
     if (fast::choose_kernel(scene, fast::Settings{}).bvh) {

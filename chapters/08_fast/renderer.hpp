@@ -1,16 +1,13 @@
-// Chapter 08's renderer: packets of 16 pixels of one row, each traced level by level (the
-// primary rays, then the reflection rays of the lanes still going), rows spread over threads,
+// Chapter 08's renderer: packets of kLanes pixels of one row (16 or 8, simd.hpp), each traced level by level (the
+// primary rays, then the reflection rays of the lanes still going), rows spread over workers,
 // and the kernel's template parameters chosen from the scene and settings once per frame.
 // docs/08-fast.md walks through this file and the ones it includes.
 #pragma once
-
-#include <pthread.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <cstring>
-#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -19,6 +16,7 @@
 #include "chapters/08_fast/kernel.hpp"
 #include "chapters/08_fast/pixels.hpp"
 #include "chapters/08_fast/shade.hpp"
+#include "chapters/08_fast/workers.hpp"
 #include "common/camera/camera.hpp"
 #include "common/scene/counters.hpp"
 #include "common/image/image.hpp"
@@ -26,7 +24,7 @@
 namespace raystep::fast {
 
 // The direction table (common/camera/direction_table.hpp) as structure of arrays, each row padded to
-// a whole number of packets: three loads give a packet its 16 directions.
+// a whole number of packets: three loads give a packet its directions.
 struct DirectionTableSoA {
     int stride = 0;
     std::vector<float> x, y, z;
@@ -61,7 +59,7 @@ public:
     Renderer(const Scene& scene, const Camera& camera, Settings settings = {})
         : scene_(scene), camera_(camera), settings_(settings), kernel_(choose_kernel(scene, settings)),
           table_(camera), search_(scene_, camera.eye, kernel_.bvh), shader_(scene_, settings.shading),
-          pixels_(settings.packed_pixels)
+          pixels_(settings.packed_pixels), workers_(settings.threads > 0 ? settings.threads : default_threads(), settings.pin)
     {
         trace_ = trace_settings_for(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit));
     }
@@ -70,11 +68,7 @@ public:
 
     const Kernel& kernel() const { return kernel_; }
 
-    static int default_threads()
-    {
-        const unsigned n = std::thread::hardware_concurrency();
-        return n == 0 ? 1 : static_cast<int>(n);
-    }
+    static int default_threads() { return Workers::cpus(); }
 
     //! region dispatch
     void render(Image& image, Counters& counters) const
@@ -117,37 +111,22 @@ private:
     }
 
     // packet(x0, y, counters) for every packet of the frame, rows handed out one at a time to
-    // the threads; a pixel's colour depends only on its ray, so the image is the same whichever
+    // the workers; a pixel's colour depends only on its ray, so the image is the same whichever
     // thread draws which row.
     template <typename Packet16>
     void over_packets(Counters& counters, Packet16&& packet) const
     {
-        const int threads = settings_.threads > 0 ? settings_.threads : default_threads();
         std::atomic<int> next_row{0};
-        std::vector<Counters> per_thread(static_cast<std::size_t>(threads));
+        std::vector<Counters> per_thread(static_cast<std::size_t>(workers_.count()));
         //! region rows
-        auto work = [&](int id) {
-            if (settings_.pin) pin_to_cpu(id);
+        workers_.run([&](int id) {
             Counters c;  // on this thread's stack: threads never write to one cache line
             for (int y = next_row.fetch_add(1); y < camera_.height; y = next_row.fetch_add(1))
                 for (int x0 = 0; x0 < camera_.width; x0 += kLanes) packet(x0, y, c);
             per_thread[static_cast<std::size_t>(id)] = c;
-        };
-        std::vector<std::thread> helpers;  // this thread is worker 0
-        helpers.reserve(static_cast<std::size_t>(threads - 1));
-        for (int i = 1; i < threads; ++i) helpers.emplace_back(work, i);
-        work(0);
-        for (std::thread& t : helpers) t.join();
+        });
         //! endregion
         for (const Counters& c : per_thread) add_counts(counters, c);
-    }
-
-    static void pin_to_cpu(int id)
-    {
-        cpu_set_t set;
-        CPU_ZERO(&set);
-        CPU_SET(static_cast<unsigned>(id % default_threads()), &set);
-        pthread_setaffinity_np(pthread_self(), sizeof set, &set);  // best effort
     }
 
     Packet primary_packet(int x0, int y) const
@@ -155,7 +134,7 @@ private:
         Packet p{};
         if (settings_.direction_table) {
             const std::size_t at = static_cast<std::size_t>(y * table_.stride + x0);
-            std::memcpy(&p.dx, &table_.x[at], sizeof p.dx);  // padded rows: always 16 entries
+            std::memcpy(&p.dx, &table_.x[at], sizeof p.dx);  // padded rows: always kLanes entries
             std::memcpy(&p.dy, &table_.y[at], sizeof p.dy);
             std::memcpy(&p.dz, &table_.z[at], sizeof p.dz);
         } else {
@@ -172,7 +151,7 @@ private:
         return p;
     }
 
-    // ---- 16 pixels of row y from x0: per level the closest hits, their direct light and the
+    // ---- kLanes pixels of row y from x0: per level the closest hits, their direct light and the
     // reflection rays of the lanes that go on; then the colours combined from the deepest level
     // up, as chapter 07's recursion combines them.
     //! region trace_packet
@@ -180,7 +159,7 @@ private:
     void trace_packet(int x0, int y, Image& image, Counters& c) const
     {
         const int lanes = std::min(kLanes, camera_.width - x0);
-        std::uint32_t going = lanes == kLanes ? 0xffffu : (1u << lanes) - 1u;  // lanes still traced
+        std::uint32_t going = lanes == kLanes ? simd::kAllLanes : (1u << lanes) - 1u;  // lanes still traced
         c.primary_rays += static_cast<std::uint64_t>(lanes);
         Packet p = primary_packet(x0, y);
         V3 kept[kLevels];       // what each level keeps of its own light
@@ -240,6 +219,7 @@ private:
     const HitSearch search_;
     const Shader shader_;
     const PixelWriter pixels_;
+    mutable Workers workers_;  // started with the renderer, kept for every frame
 };
 
 }  // namespace raystep::fast

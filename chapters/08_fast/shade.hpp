@@ -122,7 +122,7 @@ private:
         const float* table = &fields_[static_cast<std::size_t>(f) * stride_];
         // Up to 16 objects a field fits one register, and a permute fetches it (far cheaper
         // than a gather from memory).
-        return stride_ == kLanes ? simd::lookup16(table, object) : simd::gather(table, object);
+        return stride_ == 16 ? simd::lookup16(table, object) : simd::gather(table, object);
     }
     void on_spheres(const V3& rough, maskv object, Surface& s) const;
     void on_planes(const V3& rough, maskv plane_lanes, maskv object, Surface& s) const;
@@ -137,7 +137,7 @@ private:
 inline void Shader::build_fields()
 {
     const std::size_t spheres = scene_.spheres.size(), objects = spheres + scene_.planes.size();
-    stride_ = std::max<std::size_t>(objects, kLanes);
+    stride_ = std::max<std::size_t>(objects, 16);  // 16 entries: one lookup16 table
     fields_.assign(static_cast<std::size_t>(Field::count) * stride_, 0.0f);
     for (std::size_t i = 0; i < objects; ++i) {
         const bool sphere = i < spheres;

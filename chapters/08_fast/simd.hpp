@@ -1,40 +1,52 @@
-// The small SIMD wrapper chapter 08 is written against: 16 floats (or 16 int32 masks) in one
-// value, with GCC/clang vector extensions. Why this pick (docs/08-fast.md, "Which SIMD"):
-// g++ 12 and clang++ 14 both compile the same source, arithmetic reads like scalar code,
-// nothing new to install, and on a CPU without 512-bit registers the compiler splits each
-// value into two AVX (or four SSE) registers by itself. The few operations the extensions
-// lack (square root, "any lane set") use an intrinsic when the target has it.
+// The small SIMD wrapper chapter 08 is written against: kLanes floats (or kLanes int32 masks)
+// in one value, with GCC/clang vector extensions. Why this pick (docs/08-fast.md, "Which
+// SIMD"): g++ 12 and clang++ 14 both compile the same source, arithmetic reads like scalar
+// code, nothing new to install. The few operations the extensions lack (square root, "any
+// lane set") use an intrinsic when the target has it.
+//
+// kLanes is one register's width: 16 with AVX-512, 8 with AVX2 (most laptops), 4 below. A
+// value twice a register wide would be split in two by the compiler, but the kernel keeps a
+// few dozen values live, and AVX2's 16 registers then hold half of what it needs: the rest
+// goes to memory and back, and the frame took ten times as long (docs/08-fast.md).
 #pragma once
 
 #include <bit>
 #include <cstdint>
 #include <cstring>
 
-#if defined(__AVX512F__) || defined(__AVX__)
+#if defined(__AVX512F__) || defined(__AVX2__)
 #include <immintrin.h>
+#elif defined(__SSE2__)
+#include <emmintrin.h>
 #endif
 
 // Every function on the packet path is inlined into the kernel that calls it: a call would pass
-// its 64-byte values through memory.
+// its values through memory.
 #define RAYSTEP_HOT [[gnu::always_inline]] inline
 
 namespace raystep::simd {
 
 //! region types
+#if defined(__AVX512F__)
 inline constexpr int kLanes = 16;
+#elif defined(__AVX2__)
+inline constexpr int kLanes = 8;
+#else
+inline constexpr int kLanes = 4;  // SSE2 (every x86-64), or NEON on ARM
+#endif
 
 typedef float floatv __attribute__((vector_size(4 * kLanes)));
 typedef std::int32_t maskv __attribute__((vector_size(4 * kLanes)));  // lanes are 0 or -1
 //! endregion
 
-static_assert(kLanes == 16, "splat and gather below are written for 16 lanes");
+// Every lane's bit fits the 32-bit masks that movemask returns.
+static_assert(kLanes == 4 || kLanes == 8 || kLanes == 16, "one SSE, AVX or AVX-512 register");
 
-inline floatv splat(float v) { return floatv{v, v, v, v, v, v, v, v, v, v, v, v, v, v, v, v}; }
+inline constexpr std::uint32_t kAllLanes = (1u << kLanes) - 1u;
 
-inline maskv splat_mask(std::int32_t v)
-{
-    return maskv{v, v, v, v, v, v, v, v, v, v, v, v, v, v, v, v};
-}
+inline floatv splat(float v) { return floatv{} + v; }
+
+inline maskv splat_mask(std::int32_t v) { return maskv{} + v; }
 
 inline maskv bits(floatv v)
 {
@@ -73,9 +85,14 @@ inline floatv sqrt(floatv v)
 {
 #if defined(__AVX512F__)
     return reinterpret_cast<floatv>(_mm512_maskz_sqrt_ps(0xFFFF, reinterpret_cast<__m512>(v)));
+#elif defined(__AVX2__)
+    return reinterpret_cast<floatv>(_mm256_sqrt_ps(reinterpret_cast<__m256>(v)));
+#elif defined(__SSE2__)
+    return reinterpret_cast<floatv>(_mm_sqrt_ps(reinterpret_cast<__m128>(v)));
 #else
     floatv r{};  // (cppcheck cannot see the loop fill every lane)
-    for (int i = 0; i < kLanes; ++i) r[i] = __builtin_sqrtf(v[i]);
+    // A negative lane (a ray that misses) is NaN without a call: sqrtf would set errno.
+    for (int i = 0; i < kLanes; ++i) r[i] = v[i] >= 0.0f ? __builtin_sqrtf(v[i]) : __builtin_nanf("");
     return r;
 #endif
 }
@@ -86,6 +103,11 @@ inline std::uint32_t movemask(maskv m)
 #if defined(__AVX512F__)
     const __m512i v = reinterpret_cast<__m512i>(m);
     return static_cast<std::uint32_t>(_mm512_test_epi32_mask(v, v));
+#elif defined(__AVX2__)
+    // A set lane is -1, so its sign bit is set: the sign bits, one instruction.
+    return static_cast<std::uint32_t>(_mm256_movemask_ps(reinterpret_cast<__m256>(m)));
+#elif defined(__SSE2__)
+    return static_cast<std::uint32_t>(_mm_movemask_ps(reinterpret_cast<__m128>(m)));
 #else
     std::uint32_t r = 0;
     for (int i = 0; i < kLanes; ++i) r |= (m[i] != 0 ? 1u : 0u) << i;
@@ -99,6 +121,8 @@ inline floatv gather(const float* base, maskv index)
 #if defined(__AVX512F__)
     return reinterpret_cast<floatv>(
         _mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xFFFF, reinterpret_cast<__m512i>(index), base, 4));
+#elif defined(__AVX2__)
+    return reinterpret_cast<floatv>(_mm256_i32gather_ps(base, reinterpret_cast<__m256i>(index), 4));
 #else
     floatv r{};  // (cppcheck cannot see the loop fill every lane)
     for (int i = 0; i < kLanes; ++i) r[i] = base[index[i]];
@@ -111,6 +135,9 @@ inline maskv gather(const std::int32_t* base, maskv index)
 #if defined(__AVX512F__)
     return reinterpret_cast<maskv>(_mm512_mask_i32gather_epi32(
         _mm512_setzero_si512(), 0xFFFF, reinterpret_cast<__m512i>(index), base, 4));
+#elif defined(__AVX2__)
+    return reinterpret_cast<maskv>(
+        _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), reinterpret_cast<__m256i>(index), 4));
 #else
     maskv r{};
     for (int i = 0; i < kLanes; ++i) r[i] = base[index[i]];
@@ -128,6 +155,12 @@ inline floatv lookup16(const float* table, maskv index)
 #if defined(__AVX512F__)
     return reinterpret_cast<floatv>(
         _mm512_maskz_permutexvar_ps(0xFFFF, reinterpret_cast<__m512i>(index), _mm512_loadu_ps(table)));
+#elif defined(__AVX2__)
+    // Two permutes of eight entries each, and per lane the one its index's bit 3 picks.
+    const __m256i i = reinterpret_cast<__m256i>(index);
+    const __m256 upper = _mm256_castsi256_ps(_mm256_slli_epi32(i, 28));  // bit 3 -> the sign bit
+    return reinterpret_cast<floatv>(_mm256_blendv_ps(_mm256_permutevar8x32_ps(_mm256_loadu_ps(table), i),
+                                                     _mm256_permutevar8x32_ps(_mm256_loadu_ps(table + 8), i), upper));
 #else
     floatv r{};  // (cppcheck cannot see the loop fill every lane)
     for (int i = 0; i < kLanes; ++i) r[i] = table[index[i] & 15];
@@ -138,7 +171,8 @@ inline floatv lookup16(const float* table, maskv index)
 // The mask whose lane i is set when bit i of `bits` is.
 inline maskv from_bitmask(std::uint32_t bits)
 {
-    const maskv lane_bit{1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096, 8192, 16384, 32768};
+    maskv lane_bit{};
+    for (int i = 0; i < kLanes; ++i) lane_bit[i] = 1 << i;  // folded to a constant
     return (splat_mask(static_cast<std::int32_t>(bits)) & lane_bit) != 0;
 }
 
@@ -171,6 +205,14 @@ inline floatv rsqrt(floatv v)
 {
 #if defined(__AVX512F__)
     const floatv y = reinterpret_cast<floatv>(_mm512_maskz_rsqrt14_ps(0xFFFF, reinterpret_cast<__m512>(v)));
+    return y * (1.5f - (0.5f * v) * (y * y));
+#elif defined(__AVX2__)
+    // AVX's (and SSE's) estimate is coarser (relative error below 1.5 * 2^-12); one Newton
+    // step still takes it to within a few units in the last place.
+    const floatv y = reinterpret_cast<floatv>(_mm256_rsqrt_ps(reinterpret_cast<__m256>(v)));
+    return y * (1.5f - (0.5f * v) * (y * y));
+#elif defined(__SSE2__)
+    const floatv y = reinterpret_cast<floatv>(_mm_rsqrt_ps(reinterpret_cast<__m128>(v)));
     return y * (1.5f - (0.5f * v) * (y * y));
 #else
     return 1.0f / sqrt(v);

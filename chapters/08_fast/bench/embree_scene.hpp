@@ -4,15 +4,17 @@
 #pragma once
 
 #include <embree3/rtcore.h>
-#include <pthread.h>
 
 #include <algorithm>
 #include <atomic>
+#include <map>
+#include <memory>
 #include <stdexcept>
-#include <thread>
+#include <utility>
 #include <vector>
 
 #include "chapters/08_fast/hit_search.hpp"
+#include "chapters/08_fast/workers.hpp"
 #include "common/scene/counters.hpp"
 #include "common/shell/errors.hpp"
 #include "common/maths/ray.hpp"
@@ -93,6 +95,17 @@ void set_lane(Ray16& r, int l, const Ray& ray, float tfar)
     r.flags[l] = 0;
 }
 
+// The kept render threads for a thread count and pinning (chapters/08_fast/workers.hpp), made
+// on first use and kept to the program's end: the Embree rows start no threads per frame,
+// just as 08_fast's renderer does not.
+inline fast::Workers& workers_for(int threads, bool pin)
+{
+    static std::map<std::pair<int, bool>, std::unique_ptr<fast::Workers>> kept;
+    std::unique_ptr<fast::Workers>& w = kept[{threads, pin}];
+    if (!w) w = std::make_unique<fast::Workers>(threads, pin);
+    return *w;
+}
+
 // Rows handed out one at a time to `threads` threads (pinned to CPU i when `pin`), each with
 // its own counters, summed at the end.
 template <typename Row>
@@ -100,22 +113,11 @@ void parallel_rows(int height, int threads, bool pin, Counters& counters, Row&& 
 {
     std::atomic<int> next{0};
     std::vector<Counters> per(static_cast<std::size_t>(threads));
-    auto work = [&](int id) {
-        if (pin) {
-            cpu_set_t set;
-            CPU_ZERO(&set);
-            const unsigned cpus = std::max(1u, std::thread::hardware_concurrency());
-            CPU_SET(static_cast<unsigned>(id) % cpus, &set);
-            pthread_setaffinity_np(pthread_self(), sizeof set, &set);
-        }
+    workers_for(threads, pin).run([&](int id) {
         Counters c;  // on this thread's stack: no false sharing between threads
         for (int y = next.fetch_add(1); y < height; y = next.fetch_add(1)) row(y, c);
         per[static_cast<std::size_t>(id)] = c;
-    };
-    std::vector<std::thread> helpers;  // this thread is worker 0
-    for (int i = 1; i < threads; ++i) helpers.emplace_back(work, i);
-    work(0);
-    for (auto& t : helpers) t.join();
+    });
     for (const Counters& c : per) fast::add_counts(counters, c);
 }
 

@@ -4,7 +4,9 @@
 // (-march=native), so it tests the code 08_fast runs.
 #include <doctest/doctest.h>
 
+#include <atomic>
 #include <cstdlib>
+#include <vector>
 
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/08_fast/renderer.hpp"
@@ -147,6 +149,34 @@ TEST_CASE("08_fast's image and counters do not depend on the number of threads")
     CHECK(a.bytes() == c.bytes());
     check_same_counts(one, two);
     check_same_counts(one, three);
+}
+
+TEST_CASE("the kept workers run every id once per job, frame after frame, and one renderer draws many frames alike")
+{
+    for (int count : {1, 2, 3}) {
+        fast::Workers workers(count, false);
+        CHECK(workers.count() == count);
+        for (int job = 0; job < 50; ++job) {
+            std::vector<std::atomic<int>> runs(static_cast<std::size_t>(count));
+            workers.run([&](int id) { runs[static_cast<std::size_t>(id)].fetch_add(1); });
+            for (const std::atomic<int>& r : runs) REQUIRE(r.load() == 1);
+        }
+    }
+    // The same renderer, its threads kept between frames: every frame the same bytes and counts.
+    const Scene scene = random_scene(50);
+    fast::Settings s;
+    s.threads = 2;
+    const fast::Renderer renderer(scene, camera_of(97, 41), s);
+    Image first(97, 41), again(97, 41);
+    Counters c1, c2;
+    renderer.render(first, c1);
+    for (int frame = 0; frame < 5; ++frame) {
+        Counters c;
+        renderer.render(again, c);
+        CHECK(again.bytes() == first.bytes());
+        if (frame == 0) c2 = c;
+    }
+    check_same_counts(c1, c2);
 }
 
 TEST_CASE("the BVH and brute force draw the same image of random500, with far fewer tests")

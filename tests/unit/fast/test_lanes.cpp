@@ -7,6 +7,7 @@
 #include <bit>
 #include <cfloat>
 #include <cmath>
+#include <iterator>
 #include <optional>
 #include <random>
 
@@ -44,13 +45,13 @@ TEST_CASE("the sRGB byte table gives encode_srgb's byte at every step and across
 
 namespace {
 
-// Sixteen rays aimed near the rim of a sphere: some graze, some miss by a hair; lane 15 has
-// no direction at all. Centres from 1 to 1e6 away, radii from 1e-3 to 1e4: chapter 03's
+// A packet of rays aimed near the rim of a sphere: some graze, some miss by a hair; the last
+// lane has no direction at all. Centres from 1 to 1e6 away, radii from 1e-3 to 1e4: chapter 03's
 // stiff cases.
 struct RimRays {
     vec3 centre;
     float radius;
-    vec3 o[16], d[16];
+    vec3 o[simd::kLanes], d[simd::kLanes];
     fast::Packet p;
 
     explicit RimRays(std::mt19937& gen)
@@ -59,10 +60,10 @@ struct RimRays {
         const float distance = std::pow(10.0f, 3.0f * (u(gen) + 1.0f));
         centre = distance * glm::normalize(vec3(u(gen), u(gen), u(gen)) + vec3(0, 0, 1.5f));
         radius = std::pow(10.0f, 3.5f * u(gen) + 0.5f);
-        for (int l = 0; l < 16; ++l) {
+        for (int l = 0; l < simd::kLanes; ++l) {
             o[l] = vec3(u(gen), u(gen), u(gen)) * (l % 4 == 0 ? radius * 2.0f : 1.0f);
             const vec3 aim = centre + radius * (1.0f + 1e-3f * u(gen)) * glm::normalize(vec3(u(gen), u(gen), u(gen)));
-            d[l] = l == 15 ? vec3(0.0f) : glm::normalize(aim - o[l]);
+            d[l] = l == simd::kLanes - 1 ? vec3(0.0f) : glm::normalize(aim - o[l]);
             p.ox[l] = o[l].x, p.oy[l] = o[l].y, p.oz[l] = o[l].z;
             p.dx[l] = d[l].x, p.dy[l] = d[l].y, p.dz[l] = d[l].z;
         }
@@ -71,18 +72,21 @@ struct RimRays {
     fast::Offset offset() const { return fast::offset_from(p, centre.x, centre.y, centre.z); }
 };
 
+// 6400 rays in all, whatever the packet width.
+constexpr int kRounds = 6400 / simd::kLanes;
+
 }  // namespace
 
 TEST_CASE("the exact SIMD intersection gives the scalar robust intersection's bits; one division per ray stays within a few float steps")
 {
     std::mt19937 gen(8);
     int compared = 0, hits = 0, close = 0;
-    for (int round = 0; round < 400; ++round) {
+    for (int round = 0; round < kRounds; ++round) {
         const RimRays r(gen);
         const maskv all = simd::splat_mask(-1);
         const fast::LaneHits exact = fast::intersect_lanes<true, false>(r.p, r.offset(), r.radius * r.radius, all);
         const fast::LaneHits once = fast::intersect_lanes<true, true>(r.p, r.offset(), r.radius * r.radius, all);
-        for (int l = 0; l < 16; ++l) {
+        for (int l = 0; l < simd::kLanes; ++l) {
             const std::optional<float> t = intersect_robust(r.o[l], r.d[l], r.centre, r.radius);
             ++compared;
             REQUIRE(bool(t) == (exact.hit[l] != 0));
@@ -103,13 +107,13 @@ TEST_CASE("the shadow test without t agrees with t < distance but for a few rays
     std::mt19937 gen(9);
     std::uniform_real_distribution<float> share(0.0f, 2.0f);
     int compared = 0, blocked = 0, disagree = 0;
-    for (int round = 0; round < 400; ++round) {
+    for (int round = 0; round < kRounds; ++round) {
         const RimRays r(gen);
         floatv distance;
-        for (int l = 0; l < 16; ++l) distance[l] = share(gen) * glm::length(r.centre - r.o[l]);
+        for (int l = 0; l < simd::kLanes; ++l) distance[l] = share(gen) * glm::length(r.centre - r.o[l]);
         const maskv b = fast::blocks_lanes<true>(r.p, r.offset(), r.radius * r.radius, r.p.a * distance,
                                                  simd::splat_mask(-1));
-        for (int l = 0; l < 16; ++l) {
+        for (int l = 0; l < simd::kLanes; ++l) {
             const std::optional<float> t = intersect_robust(r.o[l], r.d[l], r.centre, r.radius);
             const bool expected = t && *t < distance[l];
             ++compared;
@@ -122,19 +126,23 @@ TEST_CASE("the shadow test without t agrees with t < distance but for a few rays
     CHECK(disagree <= compared / 200);
 }
 
-TEST_CASE("a float step away along an offset, 16 lanes at once, matches next_float_up and next_float_down bit for bit")
+TEST_CASE("a float step away along an offset, a packet at once, matches next_float_up and next_float_down bit for bit")
 {
     const float values[] = {0.0f, -0.0f, 1.0f, -1.0f, 5150.0f, -3.5e-3f, 1e-42f, -1e-42f,
                             FLT_MAX, -FLT_MAX, INFINITY, -INFINITY, 0x1p-126f, -0x1p-126f, 300.5f, -7.0f};
+    static_assert(std::size(values) % simd::kLanes == 0);
     for (float offset : {1e-3f, -1e-3f, 0.0f, -0.0f}) {
-        floatv v;
-        for (int l = 0; l < 16; ++l) v[l] = values[l];
-        const floatv got = fast::step_away(v, simd::splat(offset));
-        for (int l = 0; l < 16; ++l) {
-            const float expected = offset > 0.0f ? next_float_up(values[l])
-                                                 : (offset < 0.0f ? next_float_down(values[l]) : values[l]);
-            INFO("value " << values[l] << ", offset " << offset);
-            CHECK(std::bit_cast<std::uint32_t>(got[l]) == std::bit_cast<std::uint32_t>(expected));
+        for (std::size_t first = 0; first < std::size(values); first += simd::kLanes) {
+            floatv v;
+            for (int l = 0; l < simd::kLanes; ++l) v[l] = values[first + static_cast<std::size_t>(l)];
+            const floatv got = fast::step_away(v, simd::splat(offset));
+            for (int l = 0; l < simd::kLanes; ++l) {
+                const float value = v[l];
+                const float expected = offset > 0.0f ? next_float_up(value)
+                                                     : (offset < 0.0f ? next_float_down(value) : value);
+                INFO("value " << value << ", offset " << offset);
+                CHECK(std::bit_cast<std::uint32_t>(got[l]) == std::bit_cast<std::uint32_t>(expected));
+            }
         }
     }
 }
@@ -143,7 +151,7 @@ TEST_CASE("the exact SIMD intersection follows the scalar one where a times the 
 {
     fast::Packet p;
     const vec3 o(-1e12f, 0.0f, 0.0f), centre(0.0f);
-    for (int l = 0; l < 16; ++l) {
+    for (int l = 0; l < simd::kLanes; ++l) {
         const vec3 d(1e19f, 1e5f * static_cast<float>(l), 0.0f);  // |d| r beyond 2^64
         p.ox[l] = o.x, p.oy[l] = o.y, p.oz[l] = o.z;
         p.dx[l] = d.x, p.dy[l] = d.y, p.dz[l] = d.z;
@@ -152,7 +160,7 @@ TEST_CASE("the exact SIMD intersection follows the scalar one where a times the 
     const float radius = 1e10f;
     const fast::LaneHits h = fast::intersect_lanes<true, false>(p, fast::offset_from(p, 0.0f, 0.0f, 0.0f),
                                                                 radius * radius, simd::splat_mask(-1));
-    for (int l = 0; l < 16; ++l) {
+    for (int l = 0; l < simd::kLanes; ++l) {
         const std::optional<float> t = intersect_robust(o, vec3(p.dx[l], p.dy[l], p.dz[l]), centre, radius);
         REQUIRE(t);
         CHECK(h.hit[l] != 0);
