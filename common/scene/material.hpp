@@ -1,5 +1,6 @@
 // A surface's material: its colour and the weights of the Phong terms (common/shading/phong.hpp),
-// and how much of a mirror it is (chapter 07). Colours are linear RGB.
+// how much of a mirror it is (chapter 07), and how much of it is clear glass (chapter 10).
+// Colours are linear RGB.
 // Introduced in chapter 04.
 #pragma once
 
@@ -17,6 +18,11 @@ struct Material {
     float specular = 0.9f;
     float shininess = 200.0f;
     float reflectivity = 0.0f;  // 0: no mirror at all, 1: a perfect mirror
+    // Chapter 10. The defaults are no glass at all: nothing changes for an opaque material.
+    float transparency = 0.0f;      // 0: opaque, 1: all of its light is Fresnel's mix of the
+                                    // reflected and the transmitted ray
+    float refractive_index = 1.0f;  // of what is inside: 1 air, about 1.5 glass
+    vec3 absorption{0.0f};          // per unit length inside, per channel (Beer-Lambert)
 };
 
 // A material from its colour and weights, with the ambient weight every scene here uses.
@@ -41,6 +47,9 @@ inline void validate(const Material& m, const std::string& name)
     require_in_range(m.specular, 0.0f, 1e6f, name + ": specular");
     require_in_range(m.shininess, 0.0f, 1e6f, name + ": shininess");
     require_in_range(m.reflectivity, 0.0f, 1.0f, name + ": reflectivity");
+    require_in_range(m.transparency, 0.0f, 1.0f, name + ": transparency");
+    require_in_range(m.refractive_index, 1.0f, 100.0f, name + ": refractive index");
+    require_non_negative(m.absorption, name + ": absorption");
 }
 
 }  // namespace raystep

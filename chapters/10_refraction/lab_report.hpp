@@ -1,0 +1,126 @@
+// Chapter 10's report: the rays of each kind and depth, Fresnel exact against Schlick (over the
+// angle, and on the image against its cost), the precision of cos^2(theta_t) near the critical
+// angle, and the spawn trials of transmitted rays. What is measured lives in precision_lab.hpp
+// and spawn_lab.hpp; this file runs it and prints it.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "chapters/09_antialiasing/image_error.hpp"
+#include "chapters/10_refraction/precision_lab.hpp"
+#include "chapters/10_refraction/refraction.hpp"
+#include "chapters/10_refraction/spawn_lab.hpp"
+#include "common/image/image.hpp"
+#include "common/shell/report.hpp"
+#include "common/shell/timing.hpp"
+
+namespace raystep {
+
+inline constexpr float kGlassToAir = 1.5f;  // eta for light leaving glass into air
+
+inline std::string percent(std::uint64_t part, std::uint64_t whole)
+{
+    return Report::format(whole ? 100.0 * double(part) / double(whole) : 0.0, 3) + " %";
+}
+
+inline void report_glass_counts(Report& report, const Tally& t, int max_depth)
+{
+    report.count("fresnel_terms", "transparent surfaces shaded (Fresnel terms)", t.glass.fresnel_terms);
+    report.count("total_internal_reflections", "total internal reflections", t.glass.total_internal_reflections);
+    report.heading("rays traced at each depth (0: primary), and how many of them were transmitted");
+    for (int d = 0; d <= max_depth; ++d) {
+        const std::size_t i = static_cast<std::size_t>(d);
+        report.text("", "depth " + std::to_string(d),
+                    Report::format(double(t.per_depth[i]), 9) + " rays, " +
+                        Report::format(double(t.glass.refraction_rays[i]), 9) + " transmitted");
+        report.json_only("rays_depth_" + std::to_string(d), double(t.per_depth[i]));
+        report.json_only("refraction_rays_depth_" + std::to_string(d), double(t.glass.refraction_rays[i]));
+    }
+}
+
+// The two images of one scene, exact Fresnel and Schlick's: how many pixels differ, by how
+// many levels at most, and what each cost.
+inline void report_fresnel_comparison(Report& report, const std::string& drawn_model, const Image& drawn,
+                                      const Timing& drawn_time, const Image& other, const Timing& other_time)
+{
+    std::uint64_t differing = 0;
+    int largest = 0;
+    for (int y = 0; y < drawn.height(); ++y)
+        for (int x = 0; x < drawn.width(); ++x) {
+            const int d = pixel_difference(drawn.pixel(x, y), other.pixel(x, y));
+            differing += d > 0;
+            largest = std::max(largest, d);
+        }
+    const bool exact_drawn = drawn_model == "exact";
+    const Timing& exact = exact_drawn ? drawn_time : other_time;
+    const Timing& schlick = exact_drawn ? other_time : drawn_time;
+    report.heading("the image with Fresnel exact against Schlick");
+    report.text("fresnel_pixels_differing", "pixels differing",
+                percent(differing, std::uint64_t(drawn.width()) * std::uint64_t(drawn.height())));
+    report.count("fresnel_largest_difference", "largest difference, sRGB levels", std::uint64_t(largest));
+    report.measured("fresnel_exact_ms", "render time, exact", exact.median_ms, "ms");
+    report.measured("fresnel_schlick_ms", "render time, Schlick", schlick.median_ms, "ms");
+}
+
+struct LabFigures {
+    std::vector<std::array<double, 5>> cos_errors;  // one row per delta of kDeltas
+    std::vector<RefractSpawnStats> spawns;          // one row per radius of kSpawnRadii
+};
+
+inline constexpr std::array<double, 4> kDeltas{1e-1, 1e-3, 1e-5, 1e-6};
+inline constexpr std::array<double, 6> kSpawnRadii{1e-4, 1e-3, 1.0, 1e2, 1e4, 1e6};
+
+inline LabFigures run_labs()
+{
+    LabFigures f;
+    for (const double delta : kDeltas) f.cos_errors.push_back(worst_cos_t2_error(kGlassToAir, delta));
+    for (const double r : kSpawnRadii)
+        f.spawns.push_back(refract_spawn_trials(10, 20, r, r, 100.0 * r, 100.0 * r, 100, 1.5f));
+    return f;
+}
+
+inline void report_labs(Report& report, const LabFigures& f)
+{
+    report.heading("Fresnel reflectance, exact and Schlick's, air to glass (1.0 to 1.5) and back");
+    for (const double degrees : {0.0, 30.0, 60.0, 80.0, 89.0}) {
+        const float c = static_cast<float>(std::cos(degrees * M_PI / 180.0));
+        const std::string a = Report::format(degrees, 3);
+        report.text("fresnel_in_" + a, "into glass at " + a + " degrees",
+                    Report::format(fresnel_exact(1.0f, 1.5f, c), 4) + " exact, " +
+                        Report::format(fresnel_schlick(1.0f, 1.5f, c), 4) + " Schlick");
+    }
+    for (const double degrees : {0.0, 30.0, 40.0, 41.5, 41.8}) {
+        const float c = static_cast<float>(std::cos(degrees * M_PI / 180.0));
+        const std::string a = Report::format(degrees, 3);
+        report.text("fresnel_out_" + a, "out of glass at " + a + " degrees",
+                    Report::format(fresnel_exact(1.5f, 1.0f, c), 4) + " exact, " +
+                        Report::format(fresnel_schlick(1.5f, 1.0f, c), 4) + " Schlick");
+    }
+    report.heading("cos^2(theta_t), glass to air: worst relative error in units of 2^-24, at angles");
+    report.heading("delta to 2 delta below the critical angle (41.81 degrees)");
+    for (std::size_t i = 0; i < kDeltas.size(); ++i) {
+        std::string row;
+        for (std::size_t k = 0; k < 5; ++k)
+            row += std::string(k ? ", " : "") + cos_forms()[k].name + " " + Report::format(f.cos_errors[i][k], 2);
+        report.text("", "delta " + Report::format(kDeltas[i], 1) + " rad", row);
+        for (std::size_t k = 0; k < 5; ++k)
+            report.json_only(std::string("cos_error_") + cos_forms()[k].name + "_" + Report::format(kDeltas[i], 1),
+                             f.cos_errors[i][k]);
+    }
+    report.heading("transmitted rays on glass spheres of radius r, centres 100 r away, in and out");
+    report.heading("(failures: the own surface found again, or a ray going in that misses the far side;");
+    report.heading("fixed epsilon " + Report::format(kFixedEpsilon, 3) + ")");
+    for (std::size_t i = 0; i < kSpawnRadii.size(); ++i) {
+        const RefractSpawnStats& s = f.spawns[i];
+        const std::string tag = "r = " + Report::format(kSpawnRadii[i], 1) + ": ";
+        const std::string key = "refract_r" + Report::format(kSpawnRadii[i], 1);
+        report.text(key, tag + "failures of " + Report::format(double(s.rays), 9),
+                    "raw " + percent(s.naive_failures, s.rays) + ", epsilon " +
+                        percent(s.epsilon_failures, s.rays) + ", offset " + percent(s.offset_failures, s.rays));
+    }
+}
+
+}  // namespace raystep
