@@ -3,9 +3,9 @@
 // or, with --scene chapter07, the gallery alone, which draws chapter 07's image. Reports the
 // rays of each kind and depth, Fresnel exact against Schlick (pixels and time), the precision
 // of cos(theta_t) near the critical angle, and where transmitted rays must start.
+#include <optional>
 #include <string>
 
-#include "chapters/09_antialiasing/image_error.hpp"
 #include "chapters/10_refraction/lab_report.hpp"
 #include "chapters/10_refraction/render.hpp"
 #include "chapters/10_refraction/scenes.hpp"
@@ -81,11 +81,15 @@ int run(int argc, char** argv)
     Progress progress(RAYSTEP_CHAPTER, "row", rows * static_cast<std::uint64_t>(options.frames), options.quiet);
     progress.phase("the image", "row", rows * static_cast<std::uint64_t>(options.frames));
     const Drawn drawn = draw(scene, camera, settings, c.threads, options.frames, progress);
-    // The same frame with the other Fresnel form, for the comparison.
-    GlassSettings other = settings;
-    other.fresnel = settings.fresnel == FresnelModel::exact ? FresnelModel::schlick : FresnelModel::exact;
-    progress.phase("the other Fresnel form", "row", rows * static_cast<std::uint64_t>(options.frames));
-    const Drawn compared = draw(scene, camera, other, c.threads, options.frames, progress);
+    // The same frame with the other Fresnel form, for the comparison (a scene without glass
+    // has no Fresnel term to compare).
+    std::optional<Drawn> compared;
+    if (settings.glass_shadows) {
+        GlassSettings other = settings;
+        other.fresnel = settings.fresnel == FresnelModel::exact ? FresnelModel::schlick : FresnelModel::exact;
+        progress.phase("the other Fresnel form", "row", rows * static_cast<std::uint64_t>(options.frames));
+        compared = draw(scene, camera, other, c.threads, options.frames, progress);
+    }
     progress.phase("the labs", "step", 1);
     const LabFigures labs = run_labs();
     progress.clear();
@@ -101,7 +105,8 @@ int run(int argc, char** argv)
     report_render_time(report, drawn.timing);
     report.json_only("threads", c.threads);
     report_glass_counts(report, drawn.tally, settings.trace.max_depth);
-    report_fresnel_comparison(report, c.fresnel, drawn.image, drawn.timing, compared.image, compared.timing);
+    if (compared)
+        report_fresnel_comparison(report, c.fresnel, drawn.image, drawn.timing, compared->image, compared->timing);
     report_labs(report, labs);
     std::vector<ExtraFile> extras;
     if (!c.plot.empty()) extras.push_back({c.plot, cos_t2_error_svg(kGlassToAir)});

@@ -117,14 +117,15 @@ inline vec3 shade_glass(const Scene& scene, const Ray& ray, const Surface& s, in
     vec3 colour(0.0f);
     if (tau < 1.0f) colour = (1.0f - tau) * (1.0f - k) * local_light(scene, s, settings, tally.counters);
     const bool deeper = depth < settings.trace.max_depth;
-    if (deeper && weight * reflected_share >= settings.trace.min_weight) {
+    if (deeper && reflected_share > 0.0f && weight * reflected_share >= settings.trace.min_weight) {
         const vec3 r = glm::reflect(ray.direction, s.normal);
         ++tally.counters.reflection_rays;
         const Ray reflected{offset_ray_origin(s.point, s.error, s.normal, r), r};
         colour += reflected_share *
                   trace_glass(scene, reflected, media, depth + 1, weight * reflected_share, settings, tally);
     }
-    if (split.transmitted && deeper && weight * transmitted_share >= settings.trace.min_weight) {
+    if (split.transmitted && deeper && transmitted_share > 0.0f &&
+        weight * transmitted_share >= settings.trace.min_weight) {
         const vec3 t = *split.transmitted;
         ++tally.glass.refraction_rays[static_cast<std::size_t>(depth + 1)];
         // The far side of the surface: offset_ray_origin pushes against n, since t . n < 0.
