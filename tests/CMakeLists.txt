@@ -146,6 +146,8 @@ raystep_progress_test(crossover 08_fast "--crossover --frames 12"
                       "timing brute force against the BVH, frame pair [0-9]+ of")
 raystep_progress_test(reference 09_antialiasing "--size 320x240 --reference-cache cache --out p.png"
                       "reference row [0-9]+ of 240")
+raystep_progress_test(image 10_refraction "--size 1280x960 --frames 2 --threads 1 --out p.png"
+                      "the image: row [0-9]+ of 1920")
 
 # ---- The docs: every quoted region is the code it quotes, every printed report is what the
 # program prints now (measured values, marked "~", aside).
@@ -290,4 +292,51 @@ if(TARGET 09_antialiasing)
                    -D DOCS_IMAGES=${PROJECT_SOURCE_DIR}/docs/images -D PNG_TOOL=$<TARGET_FILE:png_tool>
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/specks_matches_docs.cmake)
   set_tests_properties(09_antialiasing.specks_image_matches_docs PROPERTIES LABELS images)
+endif()
+
+# ---- Chapter 10: its own flags refused with one line and exit 2; on chapter 07's gallery it
+# draws chapter 07's bytes and counts chapter 07's rays; the same image from 1 and 2 threads.
+if(TARGET 10_refraction)
+  set(ch10 $<TARGET_FILE:10_refraction>)
+  set(ch10_bad
+      "scene_unknown|--scene water|--scene: 'water' is not one of glass, chapter07"
+      "fresnel_unknown|--fresnel fast|--fresnel: 'fast' is not one of exact, schlick"
+      "max_depth_too_deep|--max-depth 17|--max-depth: 17 is out of range \\(0 to 16\\)"
+      "max_depth_word|--max-depth deep|--max-depth: expected a whole number, got 'deep'"
+      "threads_negative|--threads -1|--threads: -1 is out of range \\(0 to 64\\)"
+      "plot_empty|--plot=|--plot: empty value")
+  foreach(entry IN LISTS ch10_bad)
+    string(REPLACE "|" ";" parts "${entry}")
+    list(GET parts 0 name)
+    list(GET parts 1 args)
+    list(GET parts 2 message)
+    separate_arguments(args UNIX_COMMAND "${args}")
+    add_test(NAME 10_refraction.bad_flag.${name}
+             COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1
+                     "-D STDERR=^10_refraction: error: ${message}" -D ABSENT=${scratch}/ch10-bad.png
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
+                     ${ch10} --size 16x12 --out ${scratch}/ch10-bad.png ${args})
+  endforeach()
+  add_test(NAME 10_refraction.plot_matches_docs
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D DIR=${scratch}/10_refraction.plot
+                   "-D ARGS=--size 32x24 --plot ${scratch}/10_refraction.plot/figure.svg"
+                   -D FIGURE=${PROJECT_SOURCE_DIR}/docs/figures/10-cos-t-error.svg
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/plot_matches_docs.cmake)
+  add_test(NAME 10_refraction.threads_same_image
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D DIR=${scratch}/10_refraction.threads
+                   -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--size 203x97 --threads 1"
+                   "-D B=--size 203x97 --threads 2"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
+  if(TARGET 07_reflections)
+    add_test(NAME 10_refraction.chapter07_same_image_as_07
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D PROGRAM_B=$<TARGET_FILE:07_reflections>
+                     -D DIR=${scratch}/10_refraction.vs07 -D PNG_TOOL=$<TARGET_FILE:png_tool>
+                     "-D A=--scene chapter07" "-D B=--scene gallery"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
+    add_test(NAME 10_refraction.chapter07_same_counts_as_07
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D PROGRAM_B=$<TARGET_FILE:07_reflections>
+                     -D DIR=${scratch}/10_refraction.counts07
+                     "-D A=--scene chapter07 --size 160x120" "-D B=--scene gallery --size 160x120"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_counts.cmake)
+  endif()
 endif()

@@ -21,7 +21,7 @@ namespace {
 
 struct Choices {
     std::string scene = "glass";
-    int max_depth = 8;
+    int max_depth = kMaxDepthLimit;  // the weight cut-off ends nearly every glass path before
     std::string fresnel = "exact";
     int threads = 0;
     std::string plot;  // the precision figure as SVG; empty: none
@@ -34,7 +34,7 @@ void add_flags(CommandLine& cli, Choices& c)
                    {"glass", "chapter07"});
     cli.add_int("--max-depth", &c.max_depth, 0, kMaxDepthLimit,
                 "depth limit of reflected and transmitted rays, 0 to " + std::to_string(kMaxDepthLimit) +
-                    " (default 8; 4 for chapter07, as chapter 07 draws it)");
+                    " (default " + std::to_string(kMaxDepthLimit) + "; 4 for chapter07, as chapter 07 draws it)");
     cli.add_string("--fresnel", &c.fresnel, "MODEL", "the image's Fresnel term: exact (default) or schlick",
                    {"exact", "schlick"});
     cli.add_int("--threads", &c.threads, 0, 64, "render threads (default 0: every core)");

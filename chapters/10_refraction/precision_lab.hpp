@@ -105,10 +105,10 @@ inline std::string cos_t2_error_svg(float eta)
         }
     }
     for (std::size_t f = 0; f < 5; ++f) {
-        std::snprintf(buf, sizeof buf, "<polyline fill='none' stroke='%s' stroke-width='2' points='%s'/>\n"
-                      "<text x='%.1f' y='%.1f' fill='%s'>%s</text>\n",
-                      colours[f], lines[f].c_str(), x0 + w + 10, y0 + 20 + 18.0 * double(f), colours[f],
-                      cos_forms()[f].name);
+        svg += std::string("<polyline fill='none' stroke='") + colours[f] + "' stroke-width='2' points='" +
+               lines[f] + "'/>\n";
+        std::snprintf(buf, sizeof buf, "<text x='%.1f' y='%.1f' fill='%s'>%s</text>\n", x0 + w + 10,
+                      y0 + 20 + 18.0 * double(f), colours[f], cos_forms()[f].name);
         svg += buf;
     }
     svg += "</svg>\n";
