@@ -34,17 +34,46 @@ inline void report_glass_counts(Report& report, const Tally& t, int max_depth)
     for (int d = 0; d <= max_depth; ++d) {
         const std::size_t i = static_cast<std::size_t>(d);
         report.text("", "depth " + std::to_string(d),
-                    Report::format(double(t.per_depth[i]), 9) + " rays, " +
-                        Report::format(double(t.glass.refraction_rays[i]), 9) + " transmitted");
+                    Report::grouped(t.per_depth[i]) + " rays, " +
+                        Report::grouped(t.glass.refraction_rays[i]) + " transmitted");
         report.json_only("rays_depth_" + std::to_string(d), double(t.per_depth[i]));
         report.json_only("refraction_rays_depth_" + std::to_string(d), double(t.glass.refraction_rays[i]));
     }
 }
 
+// The cost of one Fresnel term, each form: a million cosines, in and out of glass, timed in
+// turn five times (the machine is shared: the medians, and their ratio, are what to read).
+struct FresnelTimes {
+    double exact_ns = 0.0;
+    double schlick_ns = 0.0;
+};
+
+inline FresnelTimes time_fresnel()
+{
+    constexpr int kCalls = 1 << 20;
+    std::vector<float> cosines(kCalls);
+    for (int i = 0; i < kCalls; ++i) cosines[std::size_t(i)] = float(i) / float(kCalls);
+    volatile float sink = 0.0f;  // keeps the loops from being optimised away
+    auto ns_per_call = [&](float (*f)(float, float, float)) {
+        Stopwatch watch;
+        float sum = 0.0f;
+        for (const float c : cosines) sum += f(1.0f, 1.5f, c) + f(1.5f, 1.0f, c);
+        sink = sink + sum;
+        return watch.elapsed_ms() * 1e6 / (2.0 * kCalls);
+    };
+    std::vector<double> exact, schlick;
+    for (int round = 0; round < 5; ++round) {
+        exact.push_back(ns_per_call(fresnel_exact));
+        schlick.push_back(ns_per_call(fresnel_schlick));
+    }
+    return {median(exact), median(schlick)};
+}
+
 // The two images of one scene, exact Fresnel and Schlick's: how many pixels differ, by how
-// many levels at most, and what each cost.
+// many levels at most, and what each cost: the whole frame, one term, and the frame's terms.
 inline void report_fresnel_comparison(Report& report, const std::string& drawn_model, const Image& drawn,
-                                      const Timing& drawn_time, const Image& other, const Timing& other_time)
+                                      const Timing& drawn_time, const Image& other, const Timing& other_time,
+                                      std::uint64_t fresnel_terms, const FresnelTimes& cost)
 {
     std::uint64_t differing = 0;
     int largest = 0;
@@ -63,11 +92,16 @@ inline void report_fresnel_comparison(Report& report, const std::string& drawn_m
     report.count("fresnel_largest_difference", "largest difference, sRGB levels", std::uint64_t(largest));
     report.measured("fresnel_exact_ms", "render time, exact", exact.median_ms, "ms");
     report.measured("fresnel_schlick_ms", "render time, Schlick", schlick.median_ms, "ms");
+    report.measured("fresnel_exact_ns", "one Fresnel term, exact", cost.exact_ns, "ns");
+    report.measured("fresnel_schlick_ns", "one Fresnel term, Schlick", cost.schlick_ns, "ns");
+    report.measured("fresnel_extra_ms", "exact's extra time, this frame's terms",
+                    double(fresnel_terms) * (cost.exact_ns - cost.schlick_ns) * 1e-6, "ms");
 }
 
 struct LabFigures {
     std::vector<std::array<double, 5>> cos_errors;  // one row per delta of kDeltas
     std::vector<RefractSpawnStats> spawns;          // one row per radius of kSpawnRadii
+    FresnelTimes fresnel_times;
 };
 
 inline constexpr std::array<double, 4> kDeltas{1e-1, 1e-3, 1e-5, 1e-6};
@@ -79,6 +113,7 @@ inline LabFigures run_labs()
     for (const double delta : kDeltas) f.cos_errors.push_back(worst_cos_t2_error(kGlassToAir, delta));
     for (const double r : kSpawnRadii)
         f.spawns.push_back(refract_spawn_trials(10, 20, r, r, 100.0 * r, 100.0 * r, 100, 1.5f));
+    f.fresnel_times = time_fresnel();
     return f;
 }
 
@@ -117,7 +152,7 @@ inline void report_labs(Report& report, const LabFigures& f)
         const RefractSpawnStats& s = f.spawns[i];
         const std::string tag = "r = " + Report::format(kSpawnRadii[i], 1) + ": ";
         const std::string key = "refract_r" + Report::format(kSpawnRadii[i], 1);
-        report.text(key, tag + "failures of " + Report::format(double(s.rays), 9),
+        report.text(key, tag + Report::grouped(s.rays) + " rays, failed",
                     "raw " + percent(s.naive_failures, s.rays) + ", epsilon " +
                         percent(s.epsilon_failures, s.rays) + ", offset " + percent(s.offset_failures, s.rays));
     }

@@ -106,7 +106,8 @@ int run(int argc, char** argv)
     report.json_only("threads", c.threads);
     report_glass_counts(report, drawn.tally, settings.trace.max_depth);
     if (compared)
-        report_fresnel_comparison(report, c.fresnel, drawn.image, drawn.timing, compared->image, compared->timing);
+        report_fresnel_comparison(report, c.fresnel, drawn.image, drawn.timing, compared->image, compared->timing,
+                                  drawn.tally.glass.fresnel_terms, labs.fresnel_times);
     report_labs(report, labs);
     std::vector<ExtraFile> extras;
     if (!c.plot.empty()) extras.push_back({c.plot, cos_t2_error_svg(kGlassToAir)});

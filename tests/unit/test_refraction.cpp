@@ -120,6 +120,39 @@ TEST_CASE("refract agrees with a binary128 reference, grazing to near critical, 
     }
 }
 
+// On a sphere the normal comes from a rounded hit point; the reference here takes the hit,
+// the normal and the refraction all in binary128 from the same float ray.
+TEST_CASE("into tiny, unit and huge glass spheres: the transmitted direction within 1e-5 of binary128")
+{
+    Random rng(21);
+    for (const float r : {1e-3f, 1.0f, 1e6f}) {
+        const Sphere s{{0.0f, 0.0f, 3.0f * r}, r};
+        double worst = 0.0;
+        for (int i = 0; i < 500; ++i) {
+            const vec3 target = s.centre + vec3(0.999 * double(r) * rng.unit_vector());
+            const vec3 d = glm::normalize(target);
+            const std::optional<float> t_hit = intersect_robust(vec3(0.0f), d, s.centre, s.radius);
+            if (!t_hit) continue;
+            const SurfacePoint at = on_sphere(s, *t_hit * d);
+            const vec3 n = facing(sphere_normal(s, at.point), d);
+            const std::optional<vec3> t = refract(d, n, 1.0f / 1.5f);
+            REQUIRE(t);
+            // binary128: the nearer root of |t d - c|^2 = r^2, its outward normal, Snell.
+            const quad dx = d.x, dy = d.y, dz = d.z, cz = s.centre.z, R = s.radius;
+            const quad b = dz * cz, disc = b * b - (dx * dx + dy * dy + dz * dz) * (cz * cz - R * R);
+            const quad th = (b - q_sqrt(disc)) / (dx * dx + dy * dy + dz * dz);
+            const quad px = th * dx, py = th * dy, pz = th * dz - cz;
+            const quad len = q_sqrt(px * px + py * py + pz * pz);
+            const quad nx = px / len, ny = py / len, nz = pz / len;
+            const quad c = -(dx * nx + dy * ny + dz * nz), e = quad(1.0f / 1.5f);
+            const quad m = e * c - q_sqrt(1 - e * e * (1 - c * c));
+            worst = std::max(worst, direction_error(*t, {true, e * dx + m * nx, e * dy + m * ny, e * dz + m * nz}));
+        }
+        CAPTURE(r);
+        CHECK(worst < 1e-5);
+    }
+}
+
 TEST_CASE("past the critical angle there is no transmitted ray; at it, the ray grazes the surface")
 {
     const double critical = std::asin(1.0 / 1.5);
