@@ -134,6 +134,18 @@ inline void report_labs(Report& report, const LabFigures& f)
                     Report::format(fresnel_exact(1.5f, 1.0f, c), 4) + " exact, " +
                         Report::format(fresnel_schlick(1.5f, 1.0f, c), 4) + " Schlick");
     }
+    for (const bool into : {true, false}) {
+        const float n1 = into ? 1.0f : 1.5f, n2 = into ? 1.5f : 1.0f;
+        double gap = 0.0, at = 0.0;
+        for (int i = 0; i <= 90000; ++i) {  // every thousandth of a degree
+            const float c = static_cast<float>(std::cos(i * M_PI / 180000.0));
+            const double g = std::abs(double(fresnel_exact(n1, n2, c)) - double(fresnel_schlick(n1, n2, c)));
+            if (g > gap) gap = g, at = i / 1000.0;
+        }
+        report.text(into ? "fresnel_gap_in" : "fresnel_gap_out",
+                    std::string("largest gap, ") + (into ? "into" : "out of") + " glass",
+                    Report::format(gap, 3) + " at " + Report::format(at, 4) + " degrees");
+    }
     report.heading("cos^2(theta_t), glass to air: worst relative error in units of 2^-24, at angles");
     report.heading("delta to 2 delta below the critical angle (41.81 degrees)");
     for (std::size_t i = 0; i < kDeltas.size(); ++i) {
