@@ -6,10 +6,12 @@
 #include <optional>
 #include <string>
 
+#include "chapters/10_refraction/difference_map.hpp"
 #include "chapters/10_refraction/lab_report.hpp"
 #include "chapters/10_refraction/render.hpp"
 #include "chapters/10_refraction/scenes.hpp"
 #include "common/shell/cli.hpp"
+#include "common/shell/extra_image.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/progress.hpp"
 #include "common/shell/publish.hpp"
@@ -110,6 +112,7 @@ int run(int argc, char** argv)
                                   drawn.tally.glass.fresnel_terms, labs.fresnel_times);
     report_labs(report, labs);
     std::vector<ExtraFile> extras;
+    if (compared) extras.push_back(extra_png(options.out, "fresnel", difference_map(drawn.image, compared->image)));
     if (!c.plot.empty()) extras.push_back({c.plot, cos_t2_error_svg(kGlassToAir)});
     publish(options, drawn.image, report, extras);
     return 0;
