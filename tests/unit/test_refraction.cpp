@@ -502,3 +502,28 @@ TEST_CASE("a material's glass values are checked: transparency in [0, 1], index 
     m.absorption = vec3(std::numeric_limits<float>::infinity());
     CHECK(message(m) == "sphere 2: absorption must be finite, got (inf, inf, inf)");
 }
+
+// Every chord of a sphere meets its surface at the same angle at both ends: light that entered
+// a solid sphere from outside meets its inside at theta_t, below critical, however often it is
+// reflected there. Total internal reflection needs a second surface, as in the hollow sphere.
+TEST_CASE("a solid glass sphere never reflects totally what came in from outside; a shell does")
+{
+    auto total_reflections = [](bool hollow) {
+        Scene scene;
+        scene.background = vec3(0.5f);
+        scene.add_sphere({{0, 0, 0}, 100.0f}, glass(1.5f));
+        if (hollow) scene.add_sphere({{0, 0, 0}, 85.0f}, air_inside());
+        scene.lights.push_back({{-300, -300, -300}, vec3(1)});
+        Camera camera;
+        camera.width = 120;
+        camera.height = 90;
+        camera.eye = vec3(0, 0, -400);
+        const DirectionTable table(camera);
+        Image image(camera.width, camera.height);
+        const Tally tally = render_glass(scene, camera, table, uncut(12), 1, image, [] {});
+        REQUIRE(tally.glass.fresnel_terms > 2000);
+        return tally.glass.total_internal_reflections;
+    };
+    CHECK(total_reflections(false) == 0);
+    CHECK(total_reflections(true) > 100);
+}
