@@ -46,6 +46,7 @@ inline std::optional<vec3> refract(const vec3& d, const vec3& n, float eta)
 // polarisations). 1 past the critical angle.
 inline float fresnel_exact(float n1, float n2, float cos_i)
 {
+    if (n1 == n2) return 0.0f;  // no surface to the light (and 0 / 0 for a tangent ray)
     const float k = cos_t_squared(n1 / n2, cos_i);
     if (k < 0.0f) return 1.0f;
     const float cos_t = std::sqrt(k);
@@ -60,6 +61,7 @@ inline float fresnel_exact(float n1, float n2, float cos_i)
 // medium, where past the critical angle there is none and everything is reflected.
 inline float fresnel_schlick(float n1, float n2, float cos_i)
 {
+    if (n1 == n2) return 0.0f;  // the power term would still rise to 1 toward grazing
     float cos = cos_i;
     if (n1 > n2) {
         const float k = cos_t_squared(n1 / n2, cos_i);

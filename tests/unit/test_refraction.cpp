@@ -200,6 +200,11 @@ TEST_CASE("Fresnel exact: head on ((n1-n2)/(n1+n2))^2, 1 past critical, Rp = 0 a
     }
     // Grazing, everything is reflected.
     CHECK(fresnel_exact(1.0f, 1.5f, 1e-6f) == doctest::Approx(1.0).epsilon(1e-4));
+    // Between equal indices there is no surface to the light, even for a tangent ray (0 / 0).
+    for (const float c : {0.0f, 0.5f, 1.0f}) {
+        CHECK(fresnel_exact(2.5f, 2.5f, c) == 0.0f);
+        CHECK(fresnel_schlick(2.5f, 2.5f, c) == 0.0f);
+    }
 }
 
 TEST_CASE("Schlick matches the exact form head on and grazing, and stays within 0.04 between")
