@@ -4,8 +4,6 @@
 // chapter 07's image where there is no glass.
 #include <doctest/doctest.h>
 
-#include <quadmath.h>
-
 #include <cmath>
 #include <limits>
 #include <string>
@@ -18,11 +16,17 @@
 #include "chapters/10_refraction/scenes.hpp"
 #include "chapters/10_refraction/spawn_lab.hpp"
 
+// libquadmath's correctly rounded square root, declared as chapter 03 declares it: <quadmath.h>
+// lives in GCC's private include folder, where clang++ does not look.
+extern "C" __float128 sqrtq(__float128);
+
 using namespace raystep;
 
 namespace {
 
 using quad = __float128;
+quad q_abs(quad x) { return x < 0 ? -x : x; }
+quad q_max(quad a, quad b) { return a < b ? b : a; }
 constexpr double kU = 0x1p-24;  // float's unit roundoff
 
 quad q_sqrt(quad x) { return sqrtq(x); }
@@ -47,7 +51,7 @@ QuadDirection refract_reference(const vec3& d, const vec3& n, float eta)
 double direction_error(const vec3& t, const QuadDirection& r)
 {
     const quad len = q_sqrt(r.x * r.x + r.y * r.y + r.z * r.z);
-    const quad e = fmaxq(fabsq(t.x - r.x), fmaxq(fabsq(t.y - r.y), fabsq(t.z - r.z)));
+    const quad e = q_max(q_abs(t.x - r.x), q_max(q_abs(t.y - r.y), q_abs(t.z - r.z)));
     return double(e / len);
 }
 
