@@ -40,7 +40,10 @@ public:
         _mm512_mask_storeu_epi8(row, (1ull << (3 * lanes)) - 1, packed);
 #else
         std::uint8_t packed[4 * kLanes];
-        for (int l = 0; l < kLanes; ++l) std::memcpy(packed + 3 * l, &rgb[l], 4);
+        for (int l = 0; l < kLanes; ++l) {
+            const std::int32_t word = rgb[l];  // (a vector lane has no address of its own)
+            std::memcpy(packed + 3 * l, &word, 4);
+        }
         std::memcpy(row, packed, static_cast<std::size_t>(3 * lanes));
 #endif
     }
