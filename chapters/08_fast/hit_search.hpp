@@ -66,6 +66,15 @@ public:
         }
     }
 
+    // A new eye for primary rays: every sphere's eye terms again, in the same order (the BVH
+    // does not depend on the eye).
+    void set_eye(const Scene& scene, const vec3& eye)
+    {
+        SphereSoA moved;
+        for (int i : soa_.index) moved.push(scene.spheres[static_cast<std::size_t>(i)], i, eye);
+        soa_ = std::move(moved);
+    }
+
     // Where a test of sphere k starts: from the eye's terms (primary rays) or the rays' origins.
     Offset offset(const Packet& p, std::size_t k, bool from_eye) const
     {

@@ -48,6 +48,22 @@ struct DirectionTableSoA {
     }
 };
 
+// A camera that has turned: every direction of the camera-space table `from` times `turn`
+// (whose columns are the camera's right, down and forward axes in the world), written into
+// `to`. A rotation keeps lengths, so unit directions stay unit: nine products and six sums
+// per direction, no square root.
+//! region turn_table
+inline void turn_table(const DirectionTableSoA& from, const glm::mat3& turn, DirectionTableSoA& to)
+{
+    for (std::size_t k = 0; k < from.x.size(); ++k) {
+        const vec3 d = turn * vec3(from.x[k], from.y[k], from.z[k]);
+        to.x[k] = d.x;
+        to.y[k] = d.y;
+        to.z[k] = d.z;
+    }
+}
+//! endregion
+
 // Calls f(std::true_type{}) or f(std::false_type{}): a run-time flag made a template argument.
 template <typename F>
 void with_flag(bool flag, F&& f)
@@ -60,7 +76,8 @@ class Renderer {
 public:
     Renderer(const Scene& scene, const Camera& camera, Settings settings = {})
         : scene_(scene), camera_(camera), settings_(settings), kernel_(choose_kernel(scene, settings)),
-          table_(camera), search_(scene_, camera.eye, kernel_.bvh), shader_(scene_, settings.shading),
+          camera_table_(camera), table_(camera_table_), eye_(camera.eye),
+          search_(scene_, camera.eye, kernel_.bvh), shader_(scene_, settings.shading),
           pixels_(settings.packed_pixels)
     {
         trace_ = trace_settings_for(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit));
@@ -69,6 +86,30 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     const Kernel& kernel() const { return kernel_; }
+
+    // A moving camera (chapter 11): the eye and the turn from camera space (the constructor's
+    // camera looks along +z) to the world. The table is turned only when the turn changed,
+    // the spheres' eye terms refreshed only when the eye moved; the BVH, built over the
+    // spheres alone, stays as it is.
+    void set_view(const vec3& eye, const glm::mat3& turn)
+    {
+        if (turn != turn_) {
+            turn_ = turn;
+            turn_table(camera_table_, turn_, table_);
+        }
+        if (eye != eye_) {
+            eye_ = eye;
+            search_.set_eye(scene_, eye_);
+        }
+    }
+
+    // New camera-space directions (a jittered table: chapter 11's progressive refinement),
+    // turned by the current turn.
+    void set_camera_table(DirectionTableSoA table)
+    {
+        camera_table_ = std::move(table);
+        turn_table(camera_table_, turn_, table_);
+    }
 
     static int default_threads()
     {
@@ -160,15 +201,17 @@ private:
             std::memcpy(&p.dz, &table_.z[at], sizeof p.dz);
         } else {
             for (int l = 0; l < kLanes; ++l) {
-                const vec3 d = x0 + l < camera_.width ? camera_.direction(x0 + l, y) : vec3(0, 0, 1);
+                // turn_ * v is v itself, bit for bit, while the camera has not turned.
+                const vec3 d = x0 + l < camera_.width ? glm::normalize(turn_ * camera_.through_pixel(x0 + l, y))
+                                                      : vec3(0, 0, 1);
                 p.dx[l] = d.x;
                 p.dy[l] = d.y;
                 p.dz[l] = d.z;
             }
         }
-        p.ox = simd::splat(camera_.eye.x);
-        p.oy = simd::splat(camera_.eye.y);
-        p.oz = simd::splat(camera_.eye.z);
+        p.ox = simd::splat(eye_.x);
+        p.oy = simd::splat(eye_.y);
+        p.oz = simd::splat(eye_.z);
         return p;
     }
 
@@ -236,8 +279,11 @@ private:
     const Settings settings_;
     const Kernel kernel_;
     TraceSettings trace_;  // chapter 07's depth and path-weight limits
-    const DirectionTableSoA table_;
-    const HitSearch search_;
+    DirectionTableSoA camera_table_;  // the directions in camera space
+    DirectionTableSoA table_;         // ... turned into the world: what primary rays read
+    glm::mat3 turn_{1.0f};            // camera space to world (identity: the constructor's camera)
+    vec3 eye_;
+    HitSearch search_;
     const Shader shader_;
     const PixelWriter pixels_;
 };
