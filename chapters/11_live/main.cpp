@@ -1,0 +1,164 @@
+// Chapter 11: live. Chapter 08's renderer in a window, with a camera the keys and the mouse
+// fly, the frame rate on screen, and a still view that refines itself (--window); without
+// --window, the same frames drawn headless along a scripted path: the benchmark.
+#include <iostream>
+
+#include "chapters/08_fast/scenes.hpp"
+#include "chapters/11_live/headless.hpp"
+#include "chapters/11_live/lab.hpp"
+#include "chapters/11_live/window.hpp"
+#include "common/shell/cli.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/publish.hpp"
+
+using namespace raystep;
+
+namespace {
+
+struct Choices {
+    std::string scene = "chapter07";
+    std::string path = "still";
+    std::string events;
+    std::string shots = ".";
+    int threads = 0;
+    int passes = 64;
+    bool window = false;
+    bool lab = false;
+};
+
+fast::Settings settings_for(const Choices& c)
+{
+    fast::Settings s;
+    s.max_depth = kBenchMaxDepth;
+    s.threads = c.threads;
+    return s;
+}
+
+std::string thread_text(int threads)
+{
+    return std::to_string(threads > 0 ? threads : fast::Renderer::default_threads()) + " thread(s)";
+}
+
+int scene_index(const std::string& name)
+{
+    const std::vector<std::string>& names = scene_names();
+    return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
+void add_rates(Report& report, const Timing& timing, std::uint64_t rays_per_frame)
+{
+    report_render_time(report, timing);
+    report.measured("fps", "frames per second, median", 1000.0 / timing.median_ms, "");
+    report.measured("best_fps", "frames per second, best", 1000.0 / timing.min_ms, "");
+    report.measured("mrays_per_s", "rays per second", static_cast<double>(rays_per_frame) / (timing.median_ms * 1e3), "M");
+}
+
+int run_headless(const Options& options, const Choices& c, const Scene& scene)
+{
+    live::Flight flight;
+    flight.path = c.path;
+    flight.passes = c.passes;
+    if (!c.events.empty()) flight.events = live::read_events(c.events);
+    Image image(options.width, options.height);
+    Progress progress(RAYSTEP_CHAPTER, "flying the " + c.path + " path, frame",
+                      static_cast<std::uint64_t>(options.frames), options.quiet);
+    const live::FlightResult r = live::fly(scene, flight, options.frames, settings_for(c), image, progress);
+    progress.clear();
+
+    Report report = start_report(RAYSTEP_CHAPTER,
+                                 "scene " + c.scene + ", " + std::to_string(scene.spheres.size()) + " spheres, path " +
+                                     c.path + (c.events.empty() ? "" : " with events"),
+                                 options);
+    report.text("renderer", "renderer", "chapter 08's, " + thread_text(c.threads));
+    r.last.add_to(report);
+    const Timing timing = r.live.timing();
+    add_rates(report, timing, live::rays_of(r.last));
+    report.measured("chapter08_ms", "chapter 08's frame, seed's camera", r.chapter08.median_ms, "ms");
+    report.measured("ratio_to_08", "frame time / chapter 08's", timing.median_ms / r.chapter08.median_ms, "");
+    report.count("passes", "frames averaged in the image", static_cast<std::uint64_t>(r.passes));
+    if (!c.events.empty())
+        report.count("input_frames", "frames from input to picture, most",
+                     static_cast<std::uint64_t>(r.worst_input_frames));
+    publish(options, image, report);
+    return 0;
+}
+
+int run_window(const Options& options, const Choices& c)
+{
+    live::WindowSetup setup;
+    setup.width = options.width;
+    setup.height = options.height;
+    setup.scene = scene_index(c.scene);
+    setup.settings = settings_for(c);
+    setup.passes = c.passes;
+    setup.shots = c.shots;
+    if (!c.events.empty()) setup.events = live::read_events(c.events);
+    const live::WindowResult r = live::run_window(setup);
+
+    Report report = start_report(RAYSTEP_CHAPTER, "the window, scene " + c.scene + " first", options);
+    report.text("renderer", "renderer", "chapter 08's, " + thread_text(c.threads));
+    r.last.add_to(report);
+    add_rates(report, r.timing, live::rays_of(r.last));
+    report.count("input_frames", "frames from input to picture, most", static_cast<std::uint64_t>(r.worst_input_frames));
+    report.count("screenshots", "screenshots written", static_cast<std::uint64_t>(r.screenshots));
+    if (!options.json.empty()) write_file_atomically(options.json, report.json());
+    if (!options.quiet) report.print(std::cout);
+    return 0;
+}
+
+int run_lab(const Options& options, const Choices& c, const Scene& scene)
+{
+    const fast::Settings settings = settings_for(c);
+    const live::TableTimes t = live::time_tables(scene, options.width, options.height, settings, options.frames);
+    Report report(RAYSTEP_CHAPTER);
+    report.heading(std::string(RAYSTEP_CHAPTER) + ": primary directions for a turning camera, scene " + c.scene +
+                   ", " + size_text(options.width, options.height) + ", " + std::to_string(options.frames) +
+                   " orbit frames, " + thread_text(c.threads));
+    report.measured("turn_ms", "turning the table (one thread)", t.turn_ms, "ms");
+    report.measured("recompute_ms", "recomputing and normalising it (one thread)", t.recompute_ms, "ms");
+    report.measured("frame_table_ms", "frame, table turned", t.frame_table_ms, "ms");
+    report.measured("frame_no_table_ms", "frame, no table (normalised per ray)", t.frame_no_table_ms, "ms");
+    report.measured("frame_08_ms", "frame, chapter 08's fixed camera", t.frame_08_ms, "ms");
+    const live::AverageGap gap = live::averaging_gap(scene, options.width, options.height, settings, c.passes);
+    report.heading("averaging " + std::to_string(c.passes) + " frames of the still view as sRGB bytes, against linear light:");
+    report.number("share_off", "channels that differ", 100.0 * gap.share_off, "%", 3);
+    report.count("most_levels", "largest difference, levels", static_cast<std::uint64_t>(gap.most_levels));
+    report.print(std::cout);
+    return 0;
+}
+
+int run(int argc, char** argv)
+{
+    CommandLine cli(RAYSTEP_CHAPTER, std::string("Renders chapter 08's scenes live in a window (--window), or "
+                                                 "headless along a camera path.\n") + live::kKeyHelp);
+    Options options;
+    Choices c;
+    cli.add_switch("--window", &c.window, "open the window (else: draw --frames frames headless, no display needed)");
+    cli.add_string("--scene", &c.scene, "NAME", "chapter07 (default), bench, random50, random500, random5000 (keys 1-5)",
+                   scene_names());
+    cli.add_string("--path", &c.path, "NAME", "headless camera path: still (default: the seed's camera) or orbit",
+                   live::path_names());
+    cli.add_int("--threads", &c.threads, 0, 256, "render threads (default 0: every core)");
+    cli.add_int("--passes", &c.passes, 1, 256, "frames a still view averages (default 64; 1: no refinement)");
+    cli.add_string("--events", &c.events, "FILE", "an event script: 'FRAME key NAME', 'FRAME drag DX DY', 'FRAME quit'");
+    cli.add_string("--shots", &c.shots, "DIR", "the window's screenshot folder (default: here)");
+    cli.add_switch("--lab", &c.lab, "time the three ways to primary directions on the orbit (--frames rounds); no image");
+    if (!cli.parse(argc, argv, options)) return 0;
+    if (c.window) cli.refuse_in_mode("--window", {"--out", "--frames", "--path", "--lab"});
+    if (c.lab) cli.refuse_in_mode("--lab", {"--out", "--json", "--path", "--events", "--shots", "--quiet"});
+    if (!c.window && cli.given("--shots")) throw UsageError("--shots: needs --window");
+    if (!c.events.empty() && c.path != "still") throw UsageError("--events: starts from the seed's camera, so needs --path still");
+
+    const Scene scene = scene_by_name(c.scene);
+    validate(scene);
+    if (c.lab) return run_lab(options, c, scene);
+    if (c.window) return run_window(options, c);
+    return run_headless(options, c, scene);
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    return run_program(RAYSTEP_CHAPTER, [&] { return run(argc, argv); });
+}

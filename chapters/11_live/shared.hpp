@@ -1,0 +1,62 @@
+// What the window's two threads share (chapters/11_live/window.hpp), and what each is given.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "chapters/08_fast/scenes.hpp"
+#include "chapters/11_live/controls.hpp"
+#include "chapters/11_live/events.hpp"
+#include "chapters/11_live/frame_clock.hpp"
+#include "chapters/11_live/live_view.hpp"
+
+namespace raystep::live {
+
+// SIGINT and SIGTERM end the event loop like Esc: the run ends with code 0.
+inline std::atomic<bool> g_stop_asked{false};
+
+struct WindowSetup {
+    int width = 640, height = 480;
+    int scene = 0;  // in scene_names()
+    fast::Settings settings;
+    int passes = 64;
+    std::vector<ScriptEvent> events;
+    std::string shots = ".";  // the screenshots' folder
+};
+
+struct WindowResult {
+    Timing timing;              // every frame the render thread drew
+    int frames = 0;
+    Counters last;              // the last frame's counts
+    int worst_input_frames = 0; // the most frames from an event to the first frame drawn with it
+    int screenshots = 0;        // written
+};
+
+// Everything below is read and written under `mutex`.
+struct Shared {
+    Shared(int width, int height) : front(width, height) {}
+
+    std::mutex mutex;
+    std::condition_variable wake;  // the render thread waits here for something to draw
+    bool stop = false;
+    // From the event loop: the live state wanted, and its version (one more each change).
+    LiveState wanted;
+    std::uint64_t version = 0;
+    // From the render thread: the newest frame, which version it shows, how refined it is.
+    Image front;
+    std::uint64_t front_version = 0;
+    int front_passes = 0;
+    bool fresh = false;  // not yet shown
+    int frames_done = 0;
+    FrameClock clock;
+    Counters last;
+    // The frames that were the first drawn with a new version: (version, frame number).
+    std::deque<std::pair<std::uint64_t, int>> first_frames;
+};
+
+}  // namespace raystep::live

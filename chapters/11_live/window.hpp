@@ -1,0 +1,110 @@
+// The window: SDL2 (Debian's libsdl2-dev), a streaming texture, and two threads. The render
+// thread draws frame after frame into a back buffer with chapter 08's renderer (and its own
+// threads) and swaps it with the front buffer under the mutex; the main thread handles the
+// events, shows the newest front buffer with the overlay drawn into its pixels, and never
+// waits for a frame. docs/11-live.md draws the picture of the two threads.
+#pragma once
+
+#include <SDL.h>
+#include <signal.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "chapters/11_live/event_loop.hpp"
+#include "chapters/11_live/screen.hpp"
+#include "chapters/11_live/shared.hpp"
+#include "common/shell/signal_cleanup.hpp"
+
+namespace raystep::live {
+
+extern "C" inline void on_stop_signal(int) { g_stop_asked.store(true); }
+
+inline void stop_on_signals()
+{
+    interrupt::install_once();  // first, so a later screenshot does not replace the handlers below
+    struct sigaction stop {};
+    stop.sa_handler = on_stop_signal;
+    ::sigemptyset(&stop.sa_mask);
+    for (const int signal_number : {SIGINT, SIGTERM}) ::sigaction(signal_number, &stop, nullptr);
+}
+
+//! region render_loop
+// The render thread: waits for something to draw (a new camera, or a still view that is not
+// yet refined), draws it into `back`, and swaps it with the front buffer.
+inline void render_loop(Shared& shared, const WindowSetup& setup)
+{
+    LiveView view(scene_by_name(scene_names()[static_cast<std::size_t>(setup.scene)]), setup.width,
+                  setup.height, setup.settings, setup.passes);
+    Image back(setup.width, setup.height);
+    int scene = setup.scene;
+    std::uint64_t drawn = ~std::uint64_t{0};
+    const Stopwatch since_start;
+    for (;;) {
+        LiveState wanted;
+        std::uint64_t version = 0;
+        {
+            std::unique_lock<std::mutex> lock(shared.mutex);
+            shared.wake.wait(lock, [&] { return shared.stop || shared.version != drawn || !view.converged(); });
+            if (shared.stop) return;
+            wanted = shared.wanted;
+            version = shared.version;
+        }
+        if (wanted.scene != scene) {
+            scene = wanted.scene;
+            view.set_scene(scene_by_name(scene_names()[static_cast<std::size_t>(scene)]));
+        }
+        Counters counters;
+        const Stopwatch watch;
+        view.frame(wanted.camera, back, counters);
+        const double ms = watch.elapsed_ms();
+        {
+            const std::lock_guard<std::mutex> lock(shared.mutex);
+            std::swap(shared.front, back);
+            shared.front_version = version;
+            shared.front_passes = view.passes_done();
+            shared.fresh = true;
+            ++shared.frames_done;
+            if (version != drawn) shared.first_frames.emplace_back(version, shared.frames_done);
+            shared.clock.record(ms, since_start.elapsed_ms());
+            shared.last = counters;
+        }
+        drawn = version;
+    }
+}
+//! endregion
+
+// Runs the window until Esc, a closed window, SIGINT or a scripted quit.
+inline WindowResult run_window(const WindowSetup& setup)
+{
+    stop_on_signals();
+    SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");  // ours, above
+    Screen screen(setup.width, setup.height);        // throws IoError without a display
+    Shared shared(setup.width, setup.height);
+    shared.wanted.scene = setup.scene;
+    std::exception_ptr failure;
+    std::thread renderer([&] {
+        try {
+            render_loop(shared, setup);
+        } catch (...) {
+            failure = std::current_exception();
+            const std::lock_guard<std::mutex> lock(shared.mutex);
+            shared.stop = true;
+        }
+    });
+    EventLoop loop(setup, shared, screen);
+    loop.run();
+    {
+        const std::lock_guard<std::mutex> lock(shared.mutex);
+        shared.stop = true;
+    }
+    shared.wake.notify_all();
+    renderer.join();
+    if (failure) std::rethrow_exception(failure);
+    return loop.result();
+}
+
+}  // namespace raystep::live
