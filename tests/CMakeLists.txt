@@ -144,8 +144,77 @@ raystep_progress_test(steps 08_fast "--steps --scene bench --frames 20"
                       "timing the steps, frame [0-9]+ of")
 raystep_progress_test(crossover 08_fast "--crossover --frames 12"
                       "timing brute force against the BVH, frame pair [0-9]+ of")
+if(TARGET 11_live)
+  raystep_progress_test(orbit 11_live "--size 320x240 --path orbit --frames 400 --out p.png"
+                        "flying the orbit path, frame [0-9]+ of 400")
+endif()
 raystep_progress_test(reference 09_antialiasing "--size 320x240 --reference-cache cache --out p.png"
                       "reference row [0-9]+ of 240")
+
+# ---- Chapter 11: its own flags refused with one line and exit 2; the seed's fixed view draws
+# chapter 08's bytes; and, under Xvfb, the real window driven by pushed events.
+if(TARGET 11_live)
+  set(ch11 $<TARGET_FILE:11_live>)
+  set(ch11_bad
+      "path_unknown|--path spiral|--path: 'spiral' is not one of still, orbit"
+      "scene_unknown|--scene nowhere|--scene: 'nowhere' is not one of chapter07, bench, random50, random500, random5000"
+      "threads_negative|--threads -1|--threads: -1 is out of range \\(0 to 256\\)"
+      "passes_zero|--passes 0|--passes: 0 is out of range \\(1 to 256\\)"
+      "passes_word|--passes many|--passes: expected a whole number, got 'many'"
+      "events_missing|--events no-such-file|--events: cannot read 'no-such-file'"
+      "events_empty|--events=|--events: empty value"
+      "events_on_orbit|--path orbit --events x|--events: starts from the seed's camera, so needs --path still"
+      "shots_headless|--shots .|--shots: needs --window"
+      "window_with_out|--window|--out: not used in --window mode"
+      "lab_with_out|--lab|--out: not used in --lab mode")
+  foreach(entry IN LISTS ch11_bad)
+    string(REPLACE "|" ";" parts "${entry}")
+    list(GET parts 0 name)
+    list(GET parts 1 args)
+    list(GET parts 2 message)
+    separate_arguments(args UNIX_COMMAND "${args}")
+    add_test(NAME 11_live.bad_flag.${name}
+             COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1
+                     "-D STDERR=^11_live: error: ${message}" -D ABSENT=${scratch}/ch11-bad.png
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
+                     ${ch11} --size 16x12 --out ${scratch}/ch11-bad.png ${args})
+  endforeach()
+  # A bad event script: the file and the line in the one message.
+  file(WRITE ${scratch}/ch11-bad-events.txt "2 key w\n3 jump\n")
+  add_test(NAME 11_live.bad_flag.events_bad_line
+           COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1
+                   "-D STDERR=^11_live: error: --events .*ch11-bad-events.txt line 2: expected 'key NAME', 'drag DX DY' or 'quit', got '3 jump'"
+                   -D ABSENT=${scratch}/ch11-bad.png -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
+                   ${ch11} --size 16x12 --out ${scratch}/ch11-bad.png --events ${scratch}/ch11-bad-events.txt)
+  if(TARGET 08_fast)
+    add_test(NAME 11_live.seed_view_is_08_image
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch11} -D PROGRAM_B=$<TARGET_FILE:08_fast>
+                     -D DIR=${scratch}/11_live.vs08 -D PNG_TOOL=$<TARGET_FILE:png_tool>
+                     "-D A=--scene bench --frames 1 --path still" "-D B=--scene bench"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
+  endif()
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    foreach(kind screenshot unwritable_screenshot_folder)
+      set(unwritable OFF)
+      if(kind STREQUAL "unwritable_screenshot_folder")
+        set(unwritable ON)
+      endif()
+      add_test(NAME 11_live.window.${kind}
+               COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch11} -D XVFB_RUN=${XVFB_RUN}
+                       -D PNG_TOOL=$<TARGET_FILE:png_tool> -D DIR=${scratch}/11_live.window.${kind}
+                       -D UNWRITABLE=${unwritable} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_window.cmake)
+      set_tests_properties(11_live.window.${kind} PROPERTIES LABELS window)
+    endforeach()
+    add_test(NAME 11_live.window.signals_exit_0
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_signal.sh ${ch11} ${XVFB_RUN}
+                     ${scratch}/11_live.signals)
+    set_tests_properties(11_live.window.signals_exit_0 PROPERTIES LABELS window)
+  else()
+    message(STATUS "raystep: 11_live's window tests skipped: xvfb-run not found; install the Debian "
+                   "packages 'xvfb' and 'xauth' (sudo apt-get install xvfb xauth)")
+  endif()
+endif()
 
 # ---- The docs: every quoted region is the code it quotes, every printed report is what the
 # program prints now (measured values, marked "~", aside).
@@ -210,6 +279,14 @@ if(TARGET raystep_fast_flags)
   add_executable(raystep_fast_tests unit/main.cpp unit/fast/test_fast.cpp unit/fast/test_lanes.cpp)
   target_link_libraries(raystep_fast_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
   doctest_discover_tests(raystep_fast_tests TEST_PREFIX "fast: " ADD_LABELS 1)
+endif()
+# ---- Chapter 11's unit tests (its camera, table, keys, scripts and refinement: no window),
+# with chapter 08's flags like chapter 08's own.
+if(TARGET raystep_fast_flags)
+  add_executable(raystep_live_tests unit/main.cpp unit/live/test_live.cpp)
+  target_link_libraries(raystep_live_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
+  target_compile_definitions(raystep_live_tests PRIVATE RAYSTEP_CHAPTER="11_live")
+  doctest_discover_tests(raystep_live_tests TEST_PREFIX "live: " ADD_LABELS 1)
 endif()
 if(TARGET 08_fast)
   # The same image from 1 and 2 threads, and from 08_fast and 07_reflections on the bench.

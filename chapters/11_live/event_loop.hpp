@@ -74,7 +74,10 @@ public:
             SDL_Event event;
             while (SDL_PollEvent(&event)) handle(event);
             const bool fresh = take_frame();
-            if (fresh || redraw_) {
+            write_screenshots();
+            // A refined still view brings no new frames: the old one is shown again at 60 Hz,
+            // so the overlay stays current and a script's frames go on being counted.
+            if (fresh || redraw_ || SDL_GetTicks() - last_present_ >= 16) {
                 present();
                 if (SDL_GetTicks() - last_title >= 250) {
                     last_title = SDL_GetTicks();
@@ -144,7 +147,6 @@ private:
                               scene_names()[static_cast<std::size_t>(shared_.wanted.scene)]);
             measure_inputs();
         }
-        write_screenshots();
         return true;
     }
 
@@ -177,7 +179,7 @@ private:
             try {
                 write_file_atomically(path, encode_png(picture_, path));
                 ++result_.screenshots;
-                std::cout << RAYSTEP_CHAPTER << ": screenshot written " << path << '\n' << std::flush;
+                if (!setup_.quiet) std::cout << RAYSTEP_CHAPTER << ": screenshot written " << path << '\n' << std::flush;
             } catch (const IoError& e) {
                 std::cerr << RAYSTEP_CHAPTER << ": error: " << e.what() << '\n';
             }
@@ -191,6 +193,7 @@ private:
         screen_.show(shown_);
         ++presented_;
         redraw_ = false;
+        last_present_ = SDL_GetTicks();
     }
 
     struct Probe {
@@ -212,6 +215,7 @@ private:
     std::size_t next_event_ = 0;
     int shot_number_ = 0;
     bool redraw_ = false;
+    Uint32 last_present_ = 0;
     WindowResult result_;
 };
 

@@ -92,6 +92,7 @@ int run_window(const Options& options, const Choices& c)
     setup.settings = settings_for(c);
     setup.passes = c.passes;
     setup.shots = c.shots;
+    setup.quiet = options.quiet;
     if (!c.events.empty()) setup.events = live::read_events(c.events);
     const live::WindowResult r = live::run_window(setup);
 

@@ -26,10 +26,10 @@ inline constexpr float kOrbitRadius = 600.0f;  // the seed's distance from the e
 
 //! region orbit
 // Frame f of the orbit: at angle a on the circle of radius 600 about (0,0,0), looking at it.
-// Half a frame's offset: frame 0 is already off the seed's view, and no two frames repeat a view.
+// Frame 0 is the seed's view; no two frames in a row share a view.
 inline LookCamera orbit_camera(int frame)
 {
-    const float a = kOrbitSwing * std::sin(6.2831853f * (static_cast<float>(frame) + 0.5f) / kOrbitFrames);
+    const float a = kOrbitSwing * std::sin(6.2831853f * static_cast<float>(frame) / kOrbitFrames);
     return looking_at(kOrbitRadius * vec3(-std::sin(a), 0.0f, -std::cos(a)), vec3(0.0f));
 }
 //! endregion

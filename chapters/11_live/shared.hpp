@@ -27,6 +27,7 @@ struct WindowSetup {
     int passes = 64;
     std::vector<ScriptEvent> events;
     std::string shots = ".";  // the screenshots' folder
+    bool quiet = false;       // no line for each screenshot
 };
 
 struct WindowResult {
