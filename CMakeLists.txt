@@ -96,6 +96,10 @@ add_custom_target(docs-images
   COMMENT "Copying build/images into docs/images"
   VERBATIM)
 add_dependencies(docs-images images)
+# Chapter 11's window, photographed under Xvfb (chapters/11_live/CMakeLists.txt).
+if(TARGET 11_live_window_image)
+  add_dependencies(docs-images 11_live_window_image)
+endif()
 
 if(RAYSTEP_TESTS)
   enable_testing()

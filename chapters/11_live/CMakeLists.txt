@@ -7,3 +7,22 @@ if(NOT SDL2_FOUND)
   return()
 endif()
 raystep_add_chapter(11_live LIBRARIES raystep_fast_flags SDL2::SDL2)
+
+# docs-images also photographs the window: a screenshot (P) taken under Xvfb after the
+# events of window.events, into build/images/11_live-window.png.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  set(shots ${CMAKE_BINARY_DIR}/live-window-shot)
+  add_custom_target(11_live_window_image
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${shots}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${shots} ${RAYSTEP_IMAGE_DIR}
+    COMMAND ${XVFB_RUN} -a $<TARGET_FILE:11_live> --window --events ${CMAKE_CURRENT_SOURCE_DIR}/window.events
+            --passes 1 --shots ${shots} --quiet
+    COMMAND ${CMAKE_COMMAND} -E copy ${shots}/11_live-shot-001.png ${RAYSTEP_IMAGE_DIR}/11_live-window.png
+    DEPENDS 11_live
+    COMMENT "Photographing 11_live's window under Xvfb"
+    VERBATIM)
+else()
+  message(STATUS "raystep: 11_live's window image not redrawn by docs-images: xvfb-run not found "
+                 "(sudo apt-get install xvfb xauth)")
+endif()
