@@ -218,9 +218,14 @@ endif()
 
 # ---- The docs: every quoted region is the code it quotes, every printed report is what the
 # program prints now (measured values, marked "~", aside).
+# A chapter not built here (11_live without SDL2) keeps its printed reports as they are.
+set(docsync_skips "")
+if(NOT TARGET 11_live)
+  set(docsync_skips --skip-program 11_live)
+endif()
 add_test(NAME docs.quotes_match_source
          COMMAND docsync --check --root ${PROJECT_SOURCE_DIR} --bin $<TARGET_FILE_DIR:01_direction_table>
-                 --work ${scratch}/docsync)
+                 --work ${scratch}/docsync ${docsync_skips})
 # ---- The shape of common/: no tracer header reaches the program shell, every header's first
 # comment names the chapter that introduces it, and docs/00's table of headers is current. The
 # second test runs the check on a small tree that breaks each rule: it must fail.
@@ -235,7 +240,7 @@ set_tests_properties(layout.check_fails_on_a_tracer_header_that_includes_the_she
 add_custom_target(docs
   COMMAND layout_check --update --root ${PROJECT_SOURCE_DIR} --page docs/00-introduction.md
   COMMAND docsync --update --root ${PROJECT_SOURCE_DIR} --bin $<TARGET_FILE_DIR:01_direction_table>
-          --work ${scratch}/docsync
+          --work ${scratch}/docsync ${docsync_skips}
   DEPENDS docsync layout_check ${RAYSTEP_CHAPTERS}
   COMMENT "Refreshing the code and reports quoted in docs/ and README.md"
   VERBATIM USES_TERMINAL)

@@ -20,6 +20,7 @@
 // differs from what the program prints now (numbers after a "~", the report's mark for a
 // measured time, are not compared), or when a relative link points to a missing file.
 // --update rewrites the blocks instead.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -36,6 +37,7 @@ namespace {
 struct Settings {
     bool update = false;
     fs::path root, bin, work;
+    std::vector<std::string> skipped;  // programs not built here (--skip-program): their blocks stay
 };
 
 std::vector<std::string> read_lines(const fs::path& path)
@@ -210,6 +212,8 @@ int process(const Settings& s, const fs::path& md)
             what = "quote of " + m[1].str() + "#" + m[2].str();
             wanted = region(s.root / m[1].str(), m[2].str());
         } else if (std::regex_match(line, m, output_marker)) {
+            const std::string program = m[1].str().substr(0, m[1].str().find(' '));
+            if (std::find(s.skipped.begin(), s.skipped.end(), program) != s.skipped.end()) continue;
             what = "output of '" + m[1].str() + "'";
             wanted = run(s, m[1].str());
         } else {
@@ -257,8 +261,9 @@ int main(int argc, char** argv)
         else if (a == "--root" && i + 1 < argc) s.root = argv[++i];
         else if (a == "--bin" && i + 1 < argc) s.bin = argv[++i];
         else if (a == "--work" && i + 1 < argc) s.work = argv[++i];
+        else if (a == "--skip-program" && i + 1 < argc) s.skipped.emplace_back(argv[++i]);
         else {
-            std::cerr << "usage: docsync --check|--update --root DIR --bin DIR --work DIR\n";
+            std::cerr << "usage: docsync --check|--update --root DIR --bin DIR --work DIR [--skip-program NAME]...\n";
             return 2;
         }
     }
