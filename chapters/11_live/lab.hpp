@@ -79,18 +79,39 @@ inline TableTimes time_tables(const Scene& scene, int width, int height, fast::S
     return {median(turn), median(recompute), median(frame_with), median(frame_without), median(frame_08)};
 }
 
+// What the window could do instead of averaging light: average the bytes.
+class ByteAverage {
+public:
+    ByteAverage(int width, int height) : sums_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3, 0) {}
+
+    void add(const Image& frame)
+    {
+        for (std::size_t i = 0; i < sums_.size(); ++i) sums_[i] += frame.bytes()[i];
+        ++frames_;
+    }
+
+    std::uint8_t byte(std::size_t i) const  // rounded to nearest
+    {
+        return static_cast<std::uint8_t>((sums_[i] + frames_ / 2) / frames_);
+    }
+
+private:
+    std::vector<std::uint32_t> sums_;
+    std::uint32_t frames_ = 0;
+};
+
 struct AverageGap {
     double share_off = 0;  // of the channels, where the two averages differ
     int most_levels = 0;
 };
 
-// `passes` refinement frames of the seed's view averaged as bytes (what the window does) and
-// as linear light.
+// `passes` refinement frames of the seed's view averaged as linear light (what the window
+// does) and as bytes.
 inline AverageGap averaging_gap(const Scene& scene, int width, int height, fast::Settings settings, int passes)
 {
     fast::Renderer renderer(scene, Camera{.width = width, .height = height}, settings);
-    Accumulator bytes(width, height);
-    LinearAverage light(width, height);
+    Accumulator light(width, height);
+    ByteAverage bytes(width, height);
     Image frame(width, height), average(width, height);
     for (int pass = 0; pass < passes; ++pass) {
         renderer.set_camera_table(camera_table(width, height, kSeedFocal, pass_offset(pass)));
@@ -99,12 +120,12 @@ inline AverageGap averaging_gap(const Scene& scene, int width, int height, fast:
         bytes.add(frame);
         light.add(frame);
     }
-    bytes.develop(average);
+    light.develop(average);
     AverageGap gap;
     std::uint64_t off = 0;
     const std::vector<std::uint8_t>& b = average.bytes();
     for (std::size_t i = 0; i < b.size(); ++i) {
-        const int d = std::abs(static_cast<int>(b[i]) - static_cast<int>(light.byte(i)));
+        const int d = std::abs(static_cast<int>(b[i]) - static_cast<int>(bytes.byte(i)));
         off += d > 0 ? 1 : 0;
         gap.most_levels = std::max(gap.most_levels, d);
     }

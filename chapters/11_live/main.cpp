@@ -121,7 +121,8 @@ int run_lab(const Options& options, const Choices& c, const Scene& scene)
     report.measured("frame_no_table_ms", "frame, no table (normalised per ray)", t.frame_no_table_ms, "ms");
     report.measured("frame_08_ms", "frame, chapter 08's fixed camera", t.frame_08_ms, "ms");
     const live::AverageGap gap = live::averaging_gap(scene, options.width, options.height, settings, c.passes);
-    report.heading("averaging " + std::to_string(c.passes) + " frames of the still view as sRGB bytes, against linear light:");
+    report.heading("averaging " + std::to_string(c.passes) +
+                   " frames of the still view in linear light (what the window does), against averaging the bytes:");
     report.number("share_off", "channels that differ", 100.0 * gap.share_off, "%", 3);
     report.count("most_levels", "largest difference, levels", static_cast<std::uint64_t>(gap.most_levels));
     report.print(std::cout);

@@ -18,7 +18,7 @@
 #include "chapters/09_antialiasing/patterns.hpp"
 #include "chapters/11_live/look_camera.hpp"
 #include "common/image/image.hpp"
-#include "common/image/srgb.hpp"
+#include "common/image/srgb_table.hpp"
 
 namespace raystep::live {
 
@@ -70,74 +70,60 @@ inline fast::DirectionTableSoA camera_table(int width, int height, float focal, 
 }
 //! endregion
 
-// The running average of the frames drawn since the camera last moved. The renderer hands
-// over sRGB bytes, not linear light, so the bytes are averaged: docs/11-live.md measures how
-// far that is from averaging in linear light.
+//! region accumulator
+// The running average of the frames drawn since the camera last moved, in linear light. The
+// renderer hands over sRGB bytes, so each byte is decoded back to the light it stands for
+// (the sRGB curve's inverse, IEC 61966-2-1:1999, one entry of a 256-entry table), the light
+// is summed, and the average is encoded again with the bytes chapter 07 writes. Averaging the
+// bytes themselves would darken every edge between bright and dark: docs/11-live.md
+// measures by how much.
 class Accumulator {
 public:
-    Accumulator(int width, int height) : sums_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3, 0) {}
+    Accumulator(int width, int height)
+        : sums_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3, 0.0f)
+    {
+        for (int b = 0; b < 256; ++b) light_[static_cast<std::size_t>(b)] = static_cast<float>(decode_srgb(b));
+    }
+
+    static double decode_srgb(int byte)
+    {
+        const double c = byte / 255.0;
+        return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    }
 
     void clear()
     {
-        std::fill(sums_.begin(), sums_.end(), 0u);
+        std::fill(sums_.begin(), sums_.end(), 0.0f);
         frames_ = 0;
     }
 
     void add(const Image& frame)
     {
         const std::vector<std::uint8_t>& bytes = frame.bytes();
-        for (std::size_t i = 0; i < sums_.size(); ++i) sums_[i] += bytes[i];
+        for (std::size_t i = 0; i < sums_.size(); ++i) sums_[i] += light_[bytes[i]];
         ++frames_;
     }
 
     int frames() const { return frames_; }
 
-    // The average, rounded to the nearest byte, into `out` (of the same size).
+    // The average, encoded, into `out` (of the same size).
     void develop(Image& out) const
     {
-        const std::uint32_t n = static_cast<std::uint32_t>(frames_), half = n / 2;
+        const float scale = 1.0f / static_cast<float>(frames_);
         for (int y = 0; y < out.height(); ++y) {
             std::uint8_t* row = out.row(y);
             const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width()) * 3;
             for (std::size_t i = 0; i < static_cast<std::size_t>(out.width()) * 3; ++i)
-                row[i] = static_cast<std::uint8_t>((sums_[at + i] + half) / n);
+                row[i] = static_cast<std::uint8_t>(srgb_.byte(sums_[at + i] * scale));
         }
     }
 
 private:
-    std::vector<std::uint32_t> sums_;
+    std::vector<float> sums_;
+    std::array<float, 256> light_{};
+    SrgbTable srgb_;
     int frames_ = 0;
 };
-
-// The same average taken in linear light, for the measurement only: each byte decoded by the
-// sRGB curve's inverse (IEC 61966-2-1:1999), averaged, encoded again.
-class LinearAverage {
-public:
-    LinearAverage(int width, int height) : sums_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3, 0.0) {}
-
-    static double decode(std::uint8_t byte)
-    {
-        const double c = byte / 255.0;
-        return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-    }
-
-    void add(const Image& frame)
-    {
-        const std::vector<std::uint8_t>& bytes = frame.bytes();
-        for (std::size_t i = 0; i < sums_.size(); ++i) sums_[i] += decode(bytes[i]);
-        ++frames_;
-    }
-
-    // The byte channel i of the average.
-    std::uint8_t byte(std::size_t i) const
-    {
-        const float linear = static_cast<float>(sums_[i] / frames_);
-        return to_byte(encode_srgb(linear));
-    }
-
-private:
-    std::vector<double> sums_;
-    int frames_ = 0;
-};
+//! endregion
 
 }  // namespace raystep::live

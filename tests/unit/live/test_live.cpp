@@ -63,7 +63,7 @@ TEST_CASE("the look-at camera: the seed's camera at yaw 0 and pitch 0, an orthon
     CHECK(glm::length(forward_of(at) - to_target) < 1e-6f);
 }
 
-TEST_CASE("pitch stops at 89 degrees up and down; yaw wraps")
+TEST_CASE("pitch stops at 89 degrees up and down, and yaw wraps")
 {
     CHECK(turned(LookCamera{}, 0.0f, 10.0f).pitch == kMaxPitch);
     CHECK(turned(LookCamera{}, 0.0f, -10.0f).pitch == -kMaxPitch);
@@ -145,7 +145,7 @@ TEST_CASE("keys: each moves the camera its way, R resets, the field of view stay
     CHECK_FALSE(control_for_key("6"));
 }
 
-TEST_CASE("event scripts: keys, drags and quit by frame; a bad line names the file and the line")
+TEST_CASE("event scripts: keys, drags and quit by frame, and a bad line names the file and the line")
 {
     std::istringstream good("# a comment\n\n2 key w\n2 drag 5 -3  # turn\n9 quit\n");
     const std::vector<ScriptEvent> events = parse_events(good, "s.txt");
@@ -190,26 +190,30 @@ TEST_CASE("refinement offsets: frame 0 at the corner, then one cycle visits each
     CHECK(quarters.size() == 4);
 }
 
-TEST_CASE("the accumulator averages bytes, rounded to nearest")
+TEST_CASE("the accumulator averages light, not bytes: every byte comes back, black and white make 188")
 {
-    Image a(2, 1), b(2, 1), out(2, 1);
-    a.set_bytes(0, 0, 10, 0, 255);
-    b.set_bytes(0, 0, 11, 1, 254);
-    a.set_bytes(1, 0, 3, 3, 3);
-    b.set_bytes(1, 0, 6, 6, 6);
-    Accumulator sum(2, 1);
-    sum.add(a);
-    sum.add(b);
+    Image ramp(256, 1), out(256, 1);
+    for (int b = 0; b < 256; ++b) {
+        const auto v = static_cast<std::uint8_t>(b);
+        ramp.set_bytes(b, 0, v, v, v);
+    }
+    Accumulator sum(256, 1);
+    for (int k = 0; k < 3; ++k) sum.add(ramp);
     sum.develop(out);
-    CHECK(out.pixel(0, 0)[0] == 11);  // 10.5 rounds up
-    CHECK(out.pixel(0, 0)[1] == 1);
-    CHECK(out.pixel(0, 0)[2] == 255);
-    CHECK(out.pixel(1, 0)[0] == 5);  // 4.5 rounds up
-    sum.clear();
-    CHECK(sum.frames() == 0);
+    CHECK(out.bytes() == ramp.bytes());
+
+    Image black(1, 1), white(1, 1), grey(1, 1);
+    white.set_bytes(0, 0, 255, 255, 255);
+    Accumulator half(1, 1);
+    half.add(black);
+    half.add(white);
+    half.develop(grey);
+    CHECK(grey.pixel(0, 0)[0] == 188);  // half the light is sRGB 0.735, not the bytes' 128
+    half.clear();
+    CHECK(half.frames() == 0);
 }
 
-TEST_CASE("a still view after 16 frames is closer to chapter 09's reference than its first frame; motion starts again")
+TEST_CASE("a still view after 16 frames is closer to chapter 09's reference than its first frame, and motion starts again")
 {
     const Scene scene = scene_by_name("chapter07");
     const int w = 96, h = 72;
@@ -229,7 +233,7 @@ TEST_CASE("a still view after 16 frames is closer to chapter 09's reference than
     CHECK(view.passes_done() == 16);
     const double error_1 = image_error(first, reference).all.rmse, error_16 = image_error(out, reference).all.rmse;
     MESSAGE("rms error against the reference: frame 1 " << error_1 << ", after 16 frames " << error_16);
-    CHECK(error_16 < 0.6 * error_1);
+    CHECK(error_16 < 0.3 * error_1);
 
     view.frame(moved(LookCamera{}, 1.0f, 0.0f, 0.0f), out, counters);
     CHECK(view.passes_done() == 1);
