@@ -9,7 +9,7 @@ endif()
 raystep_add_chapter(11_live LIBRARIES raystep_fast_flags SDL2::SDL2)
 
 # docs-images also photographs the window: a screenshot (P) taken under Xvfb after the
-# events of window.events, into build/images/11_live-window.png.
+# events of window.events, into build/images/11_window.png.
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   set(shots ${CMAKE_BINARY_DIR}/live-window-shot)
@@ -18,7 +18,7 @@ if(XVFB_RUN)
     COMMAND ${CMAKE_COMMAND} -E make_directory ${shots} ${RAYSTEP_IMAGE_DIR}
     COMMAND ${XVFB_RUN} -a $<TARGET_FILE:11_live> --window --events ${CMAKE_CURRENT_SOURCE_DIR}/window.events
             --passes 1 --shots ${shots} --quiet
-    COMMAND ${CMAKE_COMMAND} -E copy ${shots}/11_live-shot-001.png ${RAYSTEP_IMAGE_DIR}/11_live-window.png
+    COMMAND ${CMAKE_COMMAND} -E copy ${shots}/11_live-shot-001.png ${RAYSTEP_IMAGE_DIR}/11_window.png
     DEPENDS 11_live
     COMMENT "Photographing 11_live's window under Xvfb"
     VERBATIM)
