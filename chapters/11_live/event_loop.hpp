@@ -47,12 +47,12 @@ inline std::string rate_text(const FrameClock& clock, int passes, const std::str
 
 inline void draw_overlay(Image& image, const std::string& rate, bool help)
 {
-    const vec3 ink{1.0f, 1.0f, 0.85f}, shade{0.0f, 0.0f, 0.0f};
-    fill_rect(image, 0, 0, label_width(rate, 1) + 8, kLabelLineHeight + 4, shade);
+    const vec3 ink{1.0f, 1.0f, 0.85f}, backing{0.0f, 0.0f, 0.0f};
+    fill_rect(image, 0, 0, label_width(rate, 1) + 8, kLabelLineHeight + 4, backing);
     draw_label(image, 4, 3, rate, 1, ink);
     if (!help) return;
     const int lines = 3, top = image.height() - lines * kLabelLineHeight - 6;
-    fill_rect(image, 0, top, label_width(kKeyHelp, 1) + 8, image.height(), shade);
+    fill_rect(image, 0, top, label_width(kKeyHelp, 1) + 8, image.height(), backing);
     draw_label(image, 4, top + 3, kKeyHelp, 1, ink);
 }
 

@@ -42,7 +42,8 @@ inline std::vector<ScriptEvent> parse_events(std::istream& in, const std::string
             throw UsageError(where + error.what());
         }
         if (!events.empty() && e.frame < events.back().frame)
-            throw UsageError(where + "frame " + frame + " comes before frame " + std::to_string(events.back().frame));
+            throw UsageError(std::string(where).append("frame ").append(frame).append(" comes before frame ")
+                                 .append(std::to_string(events.back().frame)));
         words >> kind;
         std::string a, b, extra;
         words >> a >> b >> extra;
