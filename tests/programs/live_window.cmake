@@ -2,8 +2,8 @@
 # SDL's queue, then a pushed quit. The run must exit 0, write one screenshot that matches the
 # headless render of the same events (within the image tolerance: at most 1 level on 0.05 %
 # of pixels), report at most two frames from an input to its picture, and leave nothing else.
-# With -D SHOTS_IN=FILE the screenshot folder is a path under a regular file: the screenshot
-# fails with one line on stderr and the window goes on to its quit.
+# With -D UNWRITABLE=ON the screenshot folder is a path under a regular file: the screenshot
+# fails with one line on stderr and the window goes on until Esc.
 #   cmake -D PROGRAM=... -D XVFB_RUN=... -D PNG_TOOL=... -D DIR=... [-D UNWRITABLE=ON] -P live_window.cmake
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR}/shots)
@@ -15,8 +15,13 @@ file(WRITE ${DIR}/events.txt
 5 key d
 5 key plus
 8 key p
-14 quit
 ")
+# The first run ends with a pushed quit (what closing the window sends), the other with Esc.
+if(UNWRITABLE)
+  file(APPEND ${DIR}/events.txt "14 key escape\n")
+else()
+  file(APPEND ${DIR}/events.txt "14 quit\n")
+endif()
 set(shots ${DIR}/shots)
 if(UNWRITABLE)
   file(WRITE ${DIR}/plain "a file, not a folder\n")
