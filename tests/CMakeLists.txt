@@ -193,6 +193,13 @@ if(TARGET 11_live)
                      "-D A=--scene bench --frames 1 --path still" "-D B=--scene bench"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
   endif()
+  # No display: one line and exit 1, not a window drawn nowhere.
+  add_test(NAME 11_live.window_without_display
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=SDL_VIDEODRIVER
+                   ${CMAKE_COMMAND} -D EXIT=1 -D STDERR_LINES=1
+                   "-D STDERR=^11_live: error: cannot open a window: no display" -D WORKDIR=${scratch}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- ${ch11} --window --size 64x48)
+  set_tests_properties(11_live.window_without_display PROPERTIES TIMEOUT 30)
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)
     foreach(kind screenshot unwritable_screenshot_folder)

@@ -4,6 +4,7 @@
 
 #include <SDL.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "common/image/image.hpp"
@@ -15,7 +16,18 @@ class Screen {
 public:
     Screen(int width, int height)
     {
+        // Without a display SDL falls back to drivers that draw nowhere (and its probes print
+        // on stderr): a window nobody sees would run until killed. A driver named in
+        // SDL_VIDEODRIVER is taken as asked.
+        const bool named = std::getenv("SDL_VIDEODRIVER") != nullptr;
+        if (!named && std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr)
+            throw IoError("cannot open a window: no display (neither DISPLAY nor WAYLAND_DISPLAY is set)");
         if (SDL_Init(SDL_INIT_VIDEO) != 0) fail("cannot open a window (is there a display?)");
+        const std::string driver = SDL_GetCurrentVideoDriver() ? SDL_GetCurrentVideoDriver() : "";
+        if (!named && (driver == "offscreen" || driver == "dummy")) {
+            close();
+            throw IoError("cannot open a window: no display (SDL found only its " + driver + " driver)");
+        }
         window_ = SDL_CreateWindow(RAYSTEP_CHAPTER, SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height, 0);
         if (window_ == nullptr) fail("cannot open a window");
         renderer_ = SDL_CreateRenderer(window_, -1, 0);
