@@ -49,11 +49,13 @@ struct DirectionTableSoA {
 // A camera that has turned: every direction of the camera-space table `from` times `turn`
 // (whose columns are the camera's right, down and forward axes in the world), written into
 // `to`. A rotation keeps lengths, so unit directions stay unit: nine products and six sums
-// per direction, no square root.
+// per direction, no square root. Entries first .. last-1 only, when given (a share of the
+// work for one thread).
 //! region turn_table
-inline void turn_table(const DirectionTableSoA& from, const glm::mat3& turn, DirectionTableSoA& to)
+inline void turn_table(const DirectionTableSoA& from, const glm::mat3& turn, DirectionTableSoA& to,
+                       std::size_t first = 0, std::size_t last = SIZE_MAX)
 {
-    for (std::size_t k = 0; k < from.x.size(); ++k) {
+    for (std::size_t k = first; k < std::min(last, from.x.size()); ++k) {
         const vec3 d = turn * vec3(from.x[k], from.y[k], from.z[k]);
         to.x[k] = d.x;
         to.y[k] = d.y;
@@ -93,7 +95,7 @@ public:
     {
         if (turn != turn_) {
             turn_ = turn;
-            turn_table(camera_table_, turn_, table_);
+            turn_all();
         }
         if (eye != eye_) {
             eye_ = eye;
@@ -106,7 +108,7 @@ public:
     void set_camera_table(DirectionTableSoA table)
     {
         camera_table_ = std::move(table);
-        turn_table(camera_table_, turn_, table_);
+        turn_all();
     }
 
     static int default_threads() { return Workers::cpus(); }
@@ -143,6 +145,16 @@ public:
     }
 
 private:
+    // The whole table turned, each worker a share of its entries.
+    void turn_all()
+    {
+        const std::size_t size = camera_table_.x.size(), workers = static_cast<std::size_t>(workers_.count());
+        workers_.run([&](int id) {
+            const std::size_t share = static_cast<std::size_t>(id);
+            turn_table(camera_table_, turn_, table_, size * share / workers, size * (share + 1) / workers);
+        });
+    }
+
     static constexpr int kLevels = kMaxDepthLimit + 1;  // the primary ray and every reflection
 
     template <bool kBvh, bool kSkip, bool kOnce>

@@ -126,7 +126,7 @@ private:
     bool caller_pinned_ = false;
     std::mutex mutex_;
     std::condition_variable wake_, done_;
-    static constexpr int kSpins = 4000;  // a few tens of microseconds
+    static constexpr int kSpins = 1000;  // about 20 microseconds on this machine
     const std::function<void(int)>* job_ = nullptr;  // published by generation_'s increment
     std::atomic<std::uint64_t> generation_{0};  // one more for every job
     std::atomic<int> busy_{0};                   // workers still running this job

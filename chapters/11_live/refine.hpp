@@ -91,16 +91,22 @@ public:
         return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
     }
 
-    void clear()
-    {
-        std::fill(sums_.begin(), sums_.end(), 0.0f);
-        frames_ = 0;
-    }
+    // Motion starts again at every frame, so these two are cheap: clear() only forgets, and
+    // the first frame is kept as bytes, a copy, and turned into light only when a second frame
+    // comes to be averaged with it. (Clearing and summing a moving view's every frame cost about
+    // half a millisecond of a 640x480 frame.)
+    void clear() { frames_ = 0; }
 
     void add(const Image& frame)
     {
         const std::vector<std::uint8_t>& bytes = frame.bytes();
-        for (std::size_t i = 0; i < sums_.size(); ++i) sums_[i] += light_[bytes[i]];
+        if (frames_ == 0) {
+            first_ = bytes;
+        } else {
+            if (frames_ == 1)
+                for (std::size_t i = 0; i < sums_.size(); ++i) sums_[i] = light_[first_[i]];
+            for (std::size_t i = 0; i < sums_.size(); ++i) sums_[i] += light_[bytes[i]];
+        }
         ++frames_;
     }
 
@@ -113,13 +119,16 @@ public:
         for (int y = 0; y < out.height(); ++y) {
             std::uint8_t* row = out.row(y);
             const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width()) * 3;
-            for (std::size_t i = 0; i < static_cast<std::size_t>(out.width()) * 3; ++i)
-                row[i] = static_cast<std::uint8_t>(srgb_.byte(sums_[at + i] * scale));
+            for (std::size_t i = 0; i < static_cast<std::size_t>(out.width()) * 3; ++i) {
+                const float sum = frames_ == 1 ? light_[first_[at + i]] : sums_[at + i];
+                row[i] = static_cast<std::uint8_t>(srgb_.byte(sum * scale));
+            }
         }
     }
 
 private:
-    std::vector<float> sums_;
+    std::vector<float> sums_;          // valid from the second frame on
+    std::vector<std::uint8_t> first_;  // the first frame's bytes
     std::array<float, 256> light_{};
     SrgbTable srgb_;
     int frames_ = 0;

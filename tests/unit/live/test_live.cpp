@@ -211,6 +211,19 @@ TEST_CASE("the accumulator averages light, not bytes: every byte comes back, bla
     CHECK(grey.pixel(0, 0)[0] == 188);  // half the light is sRGB 0.735, not the bytes' 128
     half.clear();
     CHECK(half.frames() == 0);
+    // After a clear (the camera moved), the sums are not zeroed but rewritten: one frame
+    // develops to itself, and two to their average, with nothing left of the frames before.
+    half.add(white);
+    half.develop(grey);
+    CHECK(grey.bytes() == white.bytes());
+    half.add(black);
+    half.develop(grey);
+    CHECK(grey.pixel(0, 0)[0] == 188);
+    half.clear();
+    half.add(black);
+    half.add(black);
+    half.develop(grey);
+    CHECK(grey.bytes() == black.bytes());
 }
 
 TEST_CASE("a still view after 16 frames is closer to chapter 09's reference than its first frame, and motion starts again")
