@@ -19,16 +19,6 @@ namespace raystep::fast {
 
 inline std::uint64_t lanes_in(maskv m) { return static_cast<std::uint64_t>(std::popcount(simd::movemask(m))); }
 
-// One thread's (or one renderer's) counts added to a total.
-inline void add_counts(Counters& total, const Counters& part)
-{
-    total.primary_rays += part.primary_rays;
-    total.shadow_rays += part.shadow_rays;
-    total.reflection_rays += part.reflection_rays;
-    total.intersection_tests += part.intersection_tests;
-    total.hits += part.hits;
-}
-
 //! region soa
 struct SphereSoA {
     std::vector<float> cx, cy, cz, r2;  // centre and squared radius

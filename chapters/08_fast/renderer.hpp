@@ -179,7 +179,7 @@ private:
             per_thread[static_cast<std::size_t>(id)] = c;
         });
         //! endregion
-        for (const Counters& c : per_thread) add_counts(counters, c);
+        for (const Counters& c : per_thread) counters += c;
     }
 
     Packet primary_packet(int x0, int y) const

@@ -50,11 +50,7 @@ inline vec3 radiance_with_colour(const Scene& scene, const TraceSettings& settin
 
 inline void add(RayTally& total, const RayTally& part)
 {
-    total.counters.primary_rays += part.counters.primary_rays;
-    total.counters.shadow_rays += part.counters.shadow_rays;
-    total.counters.reflection_rays += part.counters.reflection_rays;
-    total.counters.intersection_tests += part.counters.intersection_tests;
-    total.counters.hits += part.counters.hits;
+    total.counters += part.counters;
     for (std::size_t d = 0; d < total.per_depth.size(); ++d) total.per_depth[d] += part.per_depth[d];
 }
 

@@ -19,11 +19,7 @@ namespace raystep {
 
 inline void add(Tally& into, const Tally& t)
 {
-    into.counters.primary_rays += t.counters.primary_rays;
-    into.counters.shadow_rays += t.counters.shadow_rays;
-    into.counters.reflection_rays += t.counters.reflection_rays;
-    into.counters.intersection_tests += t.counters.intersection_tests;
-    into.counters.hits += t.counters.hits;
+    into.counters += t.counters;
     into.glass.fresnel_terms += t.glass.fresnel_terms;
     into.glass.total_internal_reflections += t.glass.total_internal_reflections;
     for (std::size_t d = 0; d < t.per_depth.size(); ++d) {

@@ -15,6 +15,17 @@ struct Counters {
     std::uint64_t intersection_tests = 0;
     std::uint64_t hits = 0;
 
+    // Another part's counts (one thread's, one pass's) added to these.
+    Counters& operator+=(const Counters& part)
+    {
+        primary_rays += part.primary_rays;
+        shadow_rays += part.shadow_rays;
+        reflection_rays += part.reflection_rays;
+        intersection_tests += part.intersection_tests;
+        hits += part.hits;
+        return *this;
+    }
+
     // Into any table with count(key, label, value): the program shell's Report
     // (common/shell/report.hpp), which the tracer does not include.
     template <typename Table>

@@ -118,7 +118,7 @@ void parallel_rows(int height, int threads, bool pin, Counters& counters, Row&& 
         for (int y = next.fetch_add(1); y < height; y = next.fetch_add(1)) row(y, c);
         per[static_cast<std::size_t>(id)] = c;
     });
-    for (const Counters& c : per) fast::add_counts(counters, c);
+    for (const Counters& c : per) counters += c;
 }
 
 }  // namespace raystep::bench
