@@ -48,6 +48,16 @@ inline bool resolvable(const Sphere& s)
 // directions of the outer hemisphere. Each point also gets a blocker: a second sphere of the
 // same radius whose surface is one radius away along the normal, and a ray along the normal
 // that must find it.
+// A sphere for the trials: radius log-uniform in [r_lo, r_hi], centre at a distance
+// log-uniform in [d_lo, d_hi] from the origin (0 when d_hi is 0), in a random direction.
+inline Sphere trial_sphere(Random& rng, double r_lo, double r_hi, double d_lo, double d_hi)
+{
+    const float r = static_cast<float>(rng.log_uniform(r_lo, r_hi));
+    const double distance = d_hi > 0.0 ? rng.log_uniform(d_lo, d_hi) : 0.0;
+    const dvec3 where = rng.unit_vector();
+    return {vec3(distance * where), r};
+}
+
 //! region spawn_trials
 inline SpawnStats spawn_trials(std::uint32_t seed, int spheres, double r_lo, double r_hi,
                                double d_lo, double d_hi, int points, int directions)
@@ -55,10 +65,8 @@ inline SpawnStats spawn_trials(std::uint32_t seed, int spheres, double r_lo, dou
     Random rng(seed);
     SpawnStats stats;
     for (int i = 0; i < spheres; ++i) {
-        const float r = static_cast<float>(rng.log_uniform(r_lo, r_hi));
-        const double distance = d_hi > 0.0 ? rng.log_uniform(d_lo, d_hi) : 0.0;
-        const dvec3 where = rng.unit_vector();
-        const Sphere s{vec3(distance * where), r};
+        const Sphere s = trial_sphere(rng, r_lo, r_hi, d_lo, d_hi);
+        const float r = s.radius;
         if (!resolvable(s)) {
             ++stats.unresolvable;
             continue;

@@ -40,10 +40,8 @@ inline RefractSpawnStats refract_spawn_trials(std::uint32_t seed, int spheres, d
     Random rng(seed);
     RefractSpawnStats stats;
     for (int i = 0; i < spheres; ++i) {
-        const float r = static_cast<float>(rng.log_uniform(r_lo, r_hi));
-        const double distance = d_hi > 0.0 ? rng.log_uniform(d_lo, d_hi) : 0.0;
-        const dvec3 where = rng.unit_vector();
-        const Sphere s{vec3(distance * where), r};
+        const Sphere s = trial_sphere(rng, r_lo, r_hi, d_lo, d_hi);  // chapter 06's
+        const float r = s.radius;
         if (!resolvable(s)) continue;
         for (int j = 0; j < 2 * points; ++j) {
             // Even j: a ray from outside going in; odd j: a ray from inside going out.
