@@ -219,6 +219,15 @@ if(TARGET 11_live)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_signal.sh ${ch11} ${XVFB_RUN}
                      ${scratch}/11_live.signals)
     set_tests_properties(11_live.window.signals_exit_0 PROPERTIES LABELS window)
+    # Under the sanitizers, no leak check for the window runs alone: SDL's D-Bus and X11
+    # libraries keep a few small allocations to the end of the process (LeakSanitizer reports
+    # about a kilobyte from libdbus, with stacks it cannot unwind); the headless runs and the
+    # unit tests of chapter 11 keep the leak check, and every other sanitizer stays on.
+    if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+      set_tests_properties(11_live.window.screenshot 11_live.window.unwritable_screenshot_folder
+                           11_live.window.signals_exit_0 PROPERTIES ENVIRONMENT
+                           "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1")
+    endif()
   else()
     message(STATUS "raystep: 11_live's window tests skipped: xvfb-run not found; install the Debian "
                    "packages 'xvfb' and 'xauth' (sudo apt-get install xvfb xauth)")
