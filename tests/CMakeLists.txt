@@ -153,6 +153,23 @@ raystep_progress_test(reference 09_antialiasing "--size 320x240 --reference-cach
 raystep_progress_test(image 10_refraction "--size 1280x960 --frames 2 --threads 1 --out p.png"
                       "the image: row [0-9]+ of 1920")
 
+# A chapter's own flags, each refused with one line on stderr and exit 2, and no image left:
+# rows "NAME|ARGS|MESSAGE" (MESSAGE a regular expression after "CHAPTER: error: ").
+function(raystep_bad_flags chapter program rows)
+  foreach(entry IN LISTS rows)
+    string(REPLACE "|" ";" parts "${entry}")
+    list(GET parts 0 name)
+    list(GET parts 1 args)
+    list(GET parts 2 message)
+    separate_arguments(args UNIX_COMMAND "${args}")
+    add_test(NAME ${chapter}.bad_flag.${name}
+             COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1
+                     "-D STDERR=^${chapter}: error: ${message}" -D ABSENT=${scratch}/${chapter}-bad.png
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
+                     ${program} --size 16x12 --out ${scratch}/${chapter}-bad.png ${args})
+  endforeach()
+endfunction()
+
 # ---- Chapter 11: its own flags refused with one line and exit 2; the seed's fixed view draws
 # chapter 08's bytes; and, under Xvfb, the real window driven by pushed events.
 if(TARGET 11_live)
@@ -169,18 +186,7 @@ if(TARGET 11_live)
       "shots_headless|--shots .|--shots: needs --window"
       "window_with_out|--window|--out: not used in --window mode"
       "lab_with_out|--lab|--out: not used in --lab mode")
-  foreach(entry IN LISTS ch11_bad)
-    string(REPLACE "|" ";" parts "${entry}")
-    list(GET parts 0 name)
-    list(GET parts 1 args)
-    list(GET parts 2 message)
-    separate_arguments(args UNIX_COMMAND "${args}")
-    add_test(NAME 11_live.bad_flag.${name}
-             COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1
-                     "-D STDERR=^11_live: error: ${message}" -D ABSENT=${scratch}/ch11-bad.png
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
-                     ${ch11} --size 16x12 --out ${scratch}/ch11-bad.png ${args})
-  endforeach()
+  raystep_bad_flags(11_live ${ch11} "${ch11_bad}")
   # A bad event script: the file and the line in the one message.
   file(WRITE ${scratch}/ch11-bad-events.txt "2 key w\n3 jump\n")
   add_test(NAME 11_live.bad_flag.events_bad_line
@@ -390,18 +396,7 @@ if(TARGET 09_antialiasing)
       "reference_cache_empty|--reference-cache=|--reference-cache: empty value"
       "plot_without_table|--table none --plot x.svg|--plot: needs the table"
       "scene_unknown|--scene nowhere|--scene: 'nowhere' is not one of gallery, specks")
-  foreach(entry IN LISTS ch09_bad)
-    string(REPLACE "|" ";" parts "${entry}")
-    list(GET parts 0 name)
-    list(GET parts 1 args)
-    list(GET parts 2 message)
-    separate_arguments(args UNIX_COMMAND "${args}")
-    add_test(NAME 09_antialiasing.bad_flag.${name}
-             COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1
-                     "-D STDERR=^09_antialiasing: error: ${message}" -D ABSENT=${scratch}/ch09-bad.png
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
-                     ${ch09} --size 16x12 --out ${scratch}/ch09-bad.png ${args})
-  endforeach()
+  raystep_bad_flags(09_antialiasing ${ch09} "${ch09_bad}")
   add_test(NAME 09_antialiasing.reference_cache
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch09} -D DIR=${scratch}/09_antialiasing.cache
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/reference_cache.cmake)
@@ -423,18 +418,7 @@ if(TARGET 10_refraction)
       "max_depth_word|--max-depth deep|--max-depth: expected a whole number, got 'deep'"
       "threads_negative|--threads -1|--threads: -1 is out of range \\(0 to 64\\)"
       "plot_empty|--plot=|--plot: empty value")
-  foreach(entry IN LISTS ch10_bad)
-    string(REPLACE "|" ";" parts "${entry}")
-    list(GET parts 0 name)
-    list(GET parts 1 args)
-    list(GET parts 2 message)
-    separate_arguments(args UNIX_COMMAND "${args}")
-    add_test(NAME 10_refraction.bad_flag.${name}
-             COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1
-                     "-D STDERR=^10_refraction: error: ${message}" -D ABSENT=${scratch}/ch10-bad.png
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
-                     ${ch10} --size 16x12 --out ${scratch}/ch10-bad.png ${args})
-  endforeach()
+  raystep_bad_flags(10_refraction ${ch10} "${ch10_bad}")
   add_test(NAME 10_refraction.plot_matches_docs
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D DIR=${scratch}/10_refraction.plot
                    "-D ARGS=--size 32x24 --plot ${scratch}/10_refraction.plot/figure.svg"
