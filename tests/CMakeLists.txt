@@ -344,6 +344,15 @@ if(TARGET 08_fast)
                    -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene random50 --size 203x97 --threads 1"
                    "-D B=--scene random50 --size 203x97 --threads 2"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
+  # A frame of the bench scene at 640x480 in under 10 MB: the direction table, the image and
+  # the scene, and no second copy of the table while the camera has not turned. (The
+  # sanitizers' shadow memory would count too: not under them.)
+  if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize=")
+    add_test(NAME 08_fast.bench_frame_under_10_mb
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast> -D DIR=${scratch}/08_fast.memory
+                     "-D ARGS=--scene bench --frames 2" -D KEY=peak_rss_mb -D LIMIT=10
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/json_at_most.cmake)
+  endif()
   if(TARGET 07_reflections)
     # The contract between the two: at most one level on at most 0.05 % of pixels; with
     # --exact, the same bytes; and the same counts on the bench scene and the gallery.

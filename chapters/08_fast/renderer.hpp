@@ -29,6 +29,8 @@ struct DirectionTableSoA {
     int stride = 0;
     std::vector<float> x, y, z;
 
+    DirectionTableSoA() = default;
+
     explicit DirectionTableSoA(const Camera& camera) : stride((camera.width + kLanes - 1) / kLanes * kLanes)
     {
         const std::size_t n = static_cast<std::size_t>(stride) * static_cast<std::size_t>(camera.height);
@@ -76,7 +78,7 @@ class Renderer {
 public:
     Renderer(const Scene& scene, const Camera& camera, Settings settings = {})
         : scene_(scene), camera_(camera), settings_(settings), kernel_(choose_kernel(scene, settings)),
-          camera_table_(camera), table_(camera_table_), eye_(camera.eye),
+          camera_table_(camera), eye_(camera.eye),
           search_(scene_, camera.eye, kernel_.bvh), shader_(scene_, settings.shading),
           pixels_(settings.packed_pixels), workers_(settings.threads > 0 ? settings.threads : default_threads(), settings.pin)
     {
@@ -145,9 +147,15 @@ public:
     }
 
 private:
-    // The whole table turned, each worker a share of its entries.
+    // The whole table turned, each worker a share of its entries. Unturned, primary rays read
+    // the camera-space table itself, and the turned copy (3.7 MB at 640x480) is not kept.
     void turn_all()
     {
+        if (turn_ == glm::mat3(1.0f)) {
+            table_ = DirectionTableSoA();
+            return;
+        }
+        if (table_.x.size() != camera_table_.x.size()) table_ = camera_table_;
         const std::size_t size = camera_table_.x.size(), workers = static_cast<std::size_t>(workers_.count());
         workers_.run([&](int id) {
             const std::size_t share = static_cast<std::size_t>(id);
@@ -186,10 +194,11 @@ private:
     {
         Packet p{};
         if (settings_.direction_table) {
-            const std::size_t at = static_cast<std::size_t>(y * table_.stride + x0);
-            std::memcpy(&p.dx, &table_.x[at], sizeof p.dx);  // padded rows: always kLanes entries
-            std::memcpy(&p.dy, &table_.y[at], sizeof p.dy);
-            std::memcpy(&p.dz, &table_.z[at], sizeof p.dz);
+            const DirectionTableSoA& table = table_.x.empty() ? camera_table_ : table_;
+            const std::size_t at = static_cast<std::size_t>(y * table.stride + x0);
+            std::memcpy(&p.dx, &table.x[at], sizeof p.dx);  // padded rows: always kLanes entries
+            std::memcpy(&p.dy, &table.y[at], sizeof p.dy);
+            std::memcpy(&p.dz, &table.z[at], sizeof p.dz);
         } else {
             for (int l = 0; l < kLanes; ++l) {
                 // turn_ * v is v itself, bit for bit, while the camera has not turned.
@@ -271,7 +280,7 @@ private:
     const Kernel kernel_;
     TraceSettings trace_;  // chapter 07's depth and path-weight limits
     DirectionTableSoA camera_table_;  // the directions in camera space
-    DirectionTableSoA table_;         // ... turned into the world: what primary rays read
+    DirectionTableSoA table_;         // ... turned into the world, when turned (else empty)
     glm::mat3 turn_{1.0f};            // camera space to world (identity: the constructor's camera)
     vec3 eye_;
     HitSearch search_;
