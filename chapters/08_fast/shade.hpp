@@ -21,10 +21,18 @@ namespace raystep::fast {
 // Two choices in shading, each measured in docs/08-fast.md (pixels changed, time saved).
 struct ShadingShortcuts {
     // Exact: x^shininess for 16 lanes at once, by the same squarings as chapter 07's power(),
-    // when every shininess is a whole number (otherwise lane by lane, as chapter 07 does).
+    // in every lane whose shininess is a whole number below 256 (the others lane by lane with
+    // std::pow, as chapter 07 does).
     bool whole_power = true;
     bool rsqrt = true;  // a shortcut: 1/sqrt by estimate and Newton step, not sqrt and divisions
 };
+
+// common/shading/phong.hpp's squares_to for 16 lanes: where chapter 07's power() squares (a
+// whole shininess below 256) rather than calling std::pow.
+inline maskv squares_to(floatv n)
+{
+    return (n >= 0.0f) & (n < 256.0f) & (__builtin_convertvector(simd::to_int(n), floatv) == n);
+}
 
 // A hit surface seen by 16 lanes: the point and its error bound, the normal facing the ray,
 // and the material there (lanes that missed hold object 0's values, and are masked out).
@@ -37,14 +45,14 @@ class Shader {
 public:
     Shader(const Scene& scene, ShadingShortcuts shortcuts) : scene_(scene), shortcuts_(shortcuts)
     {
-        // Only where chapter 07's power() squares too, so that the bits are its bits.
-        auto whole = [](const Material& m) { return squares_to(m.shininess); };
-        shortcuts_.whole_power = shortcuts.whole_power &&
-                                 std::all_of(scene.sphere_materials.begin(), scene.sphere_materials.end(), whole) &&
-                                 std::all_of(scene.plane_materials.begin(), scene.plane_materials.end(), whole);
+        // Squarings only where chapter 07's power() squares too, so that the bits are its bits;
+        // when every material has one whole shininess, its squarings are known in advance.
+        auto whole = [](const Material& m) { return raystep::squares_to(m.shininess); };
+        const bool all_whole = std::all_of(scene.sphere_materials.begin(), scene.sphere_materials.end(), whole) &&
+                               std::all_of(scene.plane_materials.begin(), scene.plane_materials.end(), whole);
         const auto& first = scene.sphere_materials.empty() ? scene.plane_materials : scene.sphere_materials;
         auto same = [&](const Material& m) { return !first.empty() && m.shininess == first[0].shininess; };
-        if (shortcuts_.whole_power && std::all_of(scene.sphere_materials.begin(), scene.sphere_materials.end(), same) &&
+        if (shortcuts_.whole_power && all_whole && std::all_of(scene.sphere_materials.begin(), scene.sphere_materials.end(), same) &&
             std::all_of(scene.plane_materials.begin(), scene.plane_materials.end(), same))
             one_shininess_ = static_cast<int>(first[0].shininess);
         build_fields();
@@ -99,15 +107,22 @@ private:
         const maskv shiny = open & (r_dot_e > 0.0f);
         if (!simd::any(shiny)) return diffuse;
         floatv highlight = simd::splat(0.0f);  // (r.e)^shininess
+        maskv by_lane = shiny;                 // the lanes left to chapter 07's power(), one at a time
         if (shortcuts_.whole_power) {
-            const floatv x = simd::select(shiny, r_dot_e, simd::splat(0.0f));
-            highlight = one_shininess_ >= 0 ? simd::pow_whole(x, static_cast<unsigned>(one_shininess_))
-                                            : simd::pow_whole(x, simd::to_int(s.shininess));
-        } else {
-            for (std::uint32_t m = simd::movemask(shiny); m != 0; m &= m - 1) {
-                const int l = std::countr_zero(m);
-                highlight[l] = raystep::power(r_dot_e[l], s.shininess[l]);  // chapter 07's, lane by lane
+            if (one_shininess_ >= 0) {
+                const floatv x = simd::select(shiny, r_dot_e, simd::splat(0.0f));
+                highlight = simd::pow_whole(x, static_cast<unsigned>(one_shininess_));
+                by_lane = simd::splat_mask(0);
+            } else {
+                const maskv whole = shiny & squares_to(s.shininess);
+                const floatv x = simd::select(whole, r_dot_e, simd::splat(0.0f));
+                highlight = simd::pow_whole(x, simd::select(whole, simd::to_int(s.shininess), simd::splat_mask(0)));
+                by_lane = shiny & ~whole;
             }
+        }
+        for (std::uint32_t m = simd::movemask(by_lane); m != 0; m &= m - 1) {
+            const int l = std::countr_zero(m);
+            highlight[l] = raystep::power(r_dot_e[l], s.shininess[l]);  // chapter 07's, lane by lane
         }
         return select(shiny, diffuse + intensity * (s.specular * highlight), diffuse);
     }
@@ -167,8 +182,25 @@ RAYSTEP_HOT void Shader::on_spheres(const V3& rough, maskv object, Surface& s) c
     s.normal = shortcuts_.rsqrt ? local * field(Field::inverse_radius, object) : normalize(s.point - centre);
 }
 
-// on_plane for the lanes that hit a plane, and the checker's colour there (one lane at a time:
-// checker squares are rare enough not to be worth a SIMD version).
+// common/scene/checker.hpp's checker_colour for the lanes `on` a plane, in its order of
+// operations: the square's two indices, and the other colour where their sum is odd. (For a
+// whole number x, fmod(x, 2) != 0 is x - 2 floor(x / 2) != 0, every step exact; and both are
+// true for an infinite or NaN x.)
+inline void checker_lanes(const Plane& plane, const Checker& checker, const V3& point, maskv on, V3& colour)
+{
+    if (!(checker.size > 0.0f)) return;
+    vec3 u, v;
+    plane_axes(plane.normal, u, v);
+    const V3 local = point - splat(plane.point);
+    const floatv size = simd::splat(checker.size);
+    const floatv a = simd::floor(dot(local, splat(u)) / size);
+    const floatv b = simd::floor(dot(local, splat(v)) / size);
+    const floatv sum = a + b;
+    const maskv odd = (sum - 2.0f * simd::floor(sum * 0.5f)) != 0.0f;
+    colour = select(on & odd, splat(checker.other_colour), colour);
+}
+
+// on_plane for the lanes that hit a plane, and the checker's colour there, plane by plane.
 inline void Shader::on_planes(const V3& rough, maskv plane_lanes, maskv object, Surface& s) const
 {
     const V3 n{field(Field::nx, object), field(Field::ny, object), field(Field::nz, object)};
@@ -177,12 +209,10 @@ inline void Shader::on_planes(const V3& rough, maskv plane_lanes, maskv object, 
     s.point = select(plane_lanes, flat, s.point);
     s.error = select(plane_lanes, simd::splat(gamma(7)) * ((abs(flat) + abs(rough)) + abs(q)), s.error);
     s.normal = select(plane_lanes, n, s.normal);
-    for (std::uint32_t m = simd::movemask(plane_lanes); m != 0; m &= m - 1) {
-        const int l = std::countr_zero(m);
-        const vec3 colour = scene_.colour_at(object[l], {s.point.x[l], s.point.y[l], s.point.z[l]});
-        s.colour.x[l] = colour.x;
-        s.colour.y[l] = colour.y;
-        s.colour.z[l] = colour.z;
+    const std::int32_t first = static_cast<std::int32_t>(scene_.spheres.size());
+    for (std::size_t j = 0; j < scene_.planes.size(); ++j) {
+        const maskv on = plane_lanes & (object == first + static_cast<std::int32_t>(j));
+        if (simd::any(on)) checker_lanes(scene_.planes[j], scene_.plane_checkers[j], s.point, on, s.colour);
     }
 }
 

@@ -244,6 +244,22 @@ RAYSTEP_HOT floatv pow_whole(floatv x, unsigned n)
     return result;
 }
 
+// Rounding down, lane by lane, with std::floor's bits (NaN and infinities stay as they are).
+// (The masked AVX-512 form: GCC 12 warns about the unmasked one's undefined source.)
+inline floatv floor(floatv v)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<floatv>(
+        _mm512_maskz_roundscale_ps(0xFFFF, reinterpret_cast<__m512>(v), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
+#elif defined(__AVX2__)
+    return reinterpret_cast<floatv>(_mm256_floor_ps(reinterpret_cast<__m256>(v)));
+#else
+    floatv r{};  // (SSE2 has no rounding instruction; cppcheck cannot see the loop fill every lane)
+    for (int i = 0; i < kLanes; ++i) r[i] = __builtin_floorf(v[i]);
+    return r;
+#endif
+}
+
 // std::min / std::max exactly: min(a, b) = b < a ? b : a, max(a, b) = a < b ? b : a.
 inline floatv std_min(floatv a, floatv b) { return select(b < a, b, a); }
 inline floatv std_max(floatv a, floatv b) { return select(a < b, b, a); }

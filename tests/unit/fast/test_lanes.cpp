@@ -1,7 +1,7 @@
 // Chapter 08's pieces against the scalar code they stand for: the sRGB byte table, the SIMD
-// sphere tests (exact and with one division per ray), the shadow test without t, and the float
-// step off a surface. Built with chapter 08's own flags (-march=native), so it tests the code
-// 08_fast runs.
+// sphere tests (exact and with one division per ray), the shadow test without t, the float
+// step off a surface, the checker pattern and the whole-power test. Built with chapter 08's
+// own flags (-march=native), so it tests the code 08_fast runs.
 #include <doctest/doctest.h>
 
 #include <bit>
@@ -12,6 +12,7 @@
 #include <random>
 
 #include "chapters/08_fast/packet.hpp"
+#include "chapters/08_fast/shade.hpp"
 #include "common/shading/ray_offset.hpp"
 #include "common/shapes/sphere_robust.hpp"
 #include "common/image/srgb_table.hpp"
@@ -166,4 +167,56 @@ TEST_CASE("the exact SIMD intersection follows the scalar one where a times the 
         CHECK(h.hit[l] != 0);
         CHECK(std::bit_cast<std::uint32_t>(*t) == std::bit_cast<std::uint32_t>(h.t[l]));
     }
+}
+
+TEST_CASE("the checker pattern and the whole-power test, a packet at once, give the scalar answers")
+{
+    // Rounding down: std::floor's bits, at halves, negatives, -0, huge values and infinities.
+    const float values[] = {0.0f, -0.0f, 0.5f, -0.5f, 1.0f, -1.0f, 2.5f, -2.5f, 1e-30f, -1e-30f,
+                            16777217.0f, -16777216.0f, 3e38f, -3e38f, INFINITY, -INFINITY};
+    for (std::size_t i = 0; i < std::size(values); i += simd::kLanes) {
+        floatv v{};
+        for (int l = 0; l < simd::kLanes; ++l) v[l] = values[(i + static_cast<std::size_t>(l)) % std::size(values)];
+        const floatv f = simd::floor(v);
+        for (int l = 0; l < simd::kLanes; ++l) CHECK(std::bit_cast<std::uint32_t>(f[l]) == std::bit_cast<std::uint32_t>(std::floor(v[l])));
+    }
+    CHECK(std::isnan(simd::floor(simd::splat(NAN))[0]));
+
+    // Whole shininess below 256 squares; everything else goes to std::pow.
+    const float shininess[] = {0.0f, 1.0f, 32.0f, 255.0f, 255.5f, 256.0f, 300.0f, -1.0f, 0.25f, 1e10f, NAN, INFINITY};
+    for (float n : shininess) CHECK(fast::squares_to(simd::splat(n))[0] == (raystep::squares_to(n) ? -1 : 0));
+
+    // The checker on a tilted plane and on the floor, with points on square edges, at -0, far
+    // out (where every whole float is even) and at infinity.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> spread(-3000.0f, 3000.0f);
+    const Plane planes[] = {{vec3(0.0f, 150.0f, 0.0f), vec3(0.0f, -1.0f, 0.0f)},
+                            {vec3(10.0f, -20.0f, 30.0f), glm::normalize(vec3(0.3f, -1.0f, 0.2f))}};
+    const Checker checker{vec3(0.1f, 0.2f, 0.3f), 50.0f};
+    const vec3 colour(0.9f, 0.8f, 0.7f);
+    int wrong = 0, odd = 0, checked = 0;
+    for (const Plane& plane : planes)
+        for (int round = 0; round < 400; ++round) {
+            fast::V3 p;
+            for (int l = 0; l < simd::kLanes; ++l) {
+                const int kind = (round * simd::kLanes + l) % 8;
+                vec3 q(spread(rng), spread(rng), spread(rng));
+                if (kind == 1) q = vec3(std::round(q.x / 50.0f) * 50.0f, plane.point.y, std::round(q.z / 50.0f) * 50.0f);
+                if (kind == 2) q = vec3(-0.0f, plane.point.y, -0.0f);
+                if (kind == 3) q *= 1e5f;
+                if (kind == 4) q = vec3(INFINITY, plane.point.y, -INFINITY);
+                p.x[l] = q.x, p.y[l] = q.y, p.z[l] = q.z;
+            }
+            fast::V3 lanes = fast::splat(colour);
+            fast::checker_lanes(plane, checker, p, simd::from_bitmask(simd::kAllLanes), lanes);
+            for (int l = 0; l < simd::kLanes; ++l) {
+                const vec3 want = checker_colour(plane, checker, colour, {p.x[l], p.y[l], p.z[l]});
+                wrong += vec3(lanes.x[l], lanes.y[l], lanes.z[l]) != want;
+                odd += want == checker.other_colour;
+                ++checked;
+            }
+        }
+    INFO(checked << " points, " << odd << " on odd squares");
+    CHECK(wrong == 0);
+    CHECK(odd > checked / 4);  // both colours were tested
 }
