@@ -1,8 +1,10 @@
-// The last step of a packet: 16 linear colours to sRGB bytes, written into the image. The
-// bytes come from common/image/srgb_table.hpp's table, for 16 lanes at once (a bucket and one
-// comparison per channel), so they are exactly the bytes chapter 07 writes.
+// The last step of a packet: 16 linear colours to sRGB bytes, written into the image, exactly
+// the bytes chapter 07 writes. The sRGB curve is worked out in SIMD arithmetic, close enough
+// that a byte is certain unless the value lies within a hair of a step between two bytes;
+// those few lanes take common/image/srgb_table.hpp's exact table, one at a time.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -14,7 +16,10 @@ namespace raystep::fast {
 
 class PixelWriter {
 public:
-    explicit PixelWriter(bool packed) : packed_(packed) {}
+    explicit PixelWriter(bool packed) : packed_(packed)
+    {
+        for (int e = -9; e <= 0; ++e) two_to_5e_12_[e + 9] = static_cast<float>(std::exp2(5.0 * e / 12.0));
+    }
 
     // Lanes 0 .. lanes-1 of `colour` become pixels x0 .. x0+lanes-1 of row y. A NaN lane (a
     // bug upstream) goes through Image::set, which refuses it.
@@ -48,18 +53,45 @@ public:
 #endif
     }
 
-private:
-    // SrgbTable::byte for 16 lanes: clamp, bucket, one comparison.
+    // to_byte(encode_srgb(v)) for 16 lanes, without a table lookup per lane (two gathers per
+    // channel took a sixth of a frame). Below the knee, encode_srgb's own operations: exact.
+    // Above it, c = 2^e m with m in [1, 2), so c^(1/2.4) = 2^(5e/12) m^(5/12): the first factor
+    // from a 10-entry table in one register (e is -9 to 0 there), the second a polynomial,
+    // within 2e-6 of it. The byte's level is then known to within kMargin; a lane that close to
+    // a step between two bytes takes the exact table instead (a band 0.004 of a level wide at
+    // each step: a fraction of a percent of the channels).
+    //! region srgb_bytes
     RAYSTEP_HOT maskv bytes(floatv v) const
     {
         const floatv c = simd::select(v < 0.0f, simd::splat(0.0f), simd::select(v > 1.0f, simd::splat(1.0f), v));
-        const maskv bucket = simd::to_int(c * static_cast<float>(SrgbTable::kBuckets));
-        const maskv k = simd::gather(srgb_.first_table(), bucket);
-        return k - (simd::gather(srgb_.step_table(), k + 1) <= c);  // a true mask is -1
+        const maskv linear = c <= 0.0031308f;
+        const maskv low = simd::to_int((12.92f * c) * 255.0f + 0.5f);  // to_byte's steps exactly
+
+        const maskv b = simd::bits(c);
+        const maskv e = (b >> 23) - 127;
+        const floatv t = simd::from_bits((b & 0x007fffff) | 0x3f800000) - 1.5f;  // m - 1.5, exact
+        const floatv m_5_12 = (((((0.00514348829f * t - 0.0106514301f) * t + 0.0224526934f) * t -
+                                 0.0638610572f) * t + 0.32890445f) * t + 1.18405235f);
+        const floatv scale = simd::lookup16(two_to_5e_12_, simd::select(linear, simd::splat_mask(9), e + 9));
+        const floatv level = (1.055f * (scale * m_5_12) - 0.055f) * 255.0f + 0.5f;
+        maskv high = simd::to_int(level);
+        const maskv unsure = ~linear & (simd::to_int(level - kMargin) != simd::to_int(level + kMargin));
+        for (std::uint32_t m = simd::movemask(unsure); m != 0; m &= m - 1) {
+            const int l = std::countr_zero(m);
+            high[l] = srgb_.byte(c[l]);
+        }
+        return simd::select(linear, low, high);
     }
+    //! endregion
+
+private:
+    // How far the level may be from to_byte's: the polynomial's 2e-6 of 255 levels, and a few
+    // roundings, with room to spare (a test compares every float in [0, 1] with the table).
+    static constexpr float kMargin = 2e-3f;
 
     bool packed_;
     SrgbTable srgb_;
+    alignas(64) float two_to_5e_12_[16] = {};  // 2^(5e/12) at e + 9, for e = -9 .. 0
 };
 
 }  // namespace raystep::fast

@@ -1,7 +1,7 @@
-// Chapter 08's pieces against the scalar code they stand for: the sRGB byte table, the SIMD
-// sphere tests (exact and with one division per ray), the shadow test without t, the float
-// step off a surface, the checker pattern and the whole-power test. Built with chapter 08's
-// own flags (-march=native), so it tests the code 08_fast runs.
+// Chapter 08's pieces against the scalar code they stand for: the sRGB byte table and the
+// packet's sRGB bytes, the SIMD sphere tests (exact and with one division per ray), the shadow
+// test without t, the float step off a surface, the checker pattern and the whole-power test.
+// Built with chapter 08's own flags (-march=native), so it tests the code 08_fast runs.
 #include <doctest/doctest.h>
 
 #include <bit>
@@ -12,6 +12,7 @@
 #include <random>
 
 #include "chapters/08_fast/packet.hpp"
+#include "chapters/08_fast/pixels.hpp"
 #include "chapters/08_fast/shade.hpp"
 #include "common/shading/ray_offset.hpp"
 #include "common/shapes/sphere_robust.hpp"
@@ -42,6 +43,38 @@ TEST_CASE("the sRGB byte table gives encode_srgb's byte at every step and across
     CHECK(table.byte(-3.0f) == 0);
     CHECK(table.byte(7.0f) == 255);
     CHECK(std::isnan(table.display(vec3(NAN, 0.5f, 0.5f)).r));
+}
+
+TEST_CASE("the packet's sRGB bytes, worked out without the table, are the table's: every 31st float of [0, 1], every step, and outside")
+{
+    const fast::PixelWriter writer(true);
+    const SrgbTable table;
+    std::size_t wrong = 0, checked = 0;
+    floatv v{};
+    int filled = 0;
+    auto check = [&](float value) {  // packets of kLanes values, each byte against the table's
+        v[filled++] = value;
+        if (filled < simd::kLanes) return;
+        const maskv k = writer.bytes(v);
+        for (int l = 0; l < simd::kLanes; ++l) wrong += k[l] != table.byte(v[l]);
+        checked += static_cast<std::size_t>(simd::kLanes);
+        filled = 0;
+    };
+    for (std::uint32_t b = 0; b <= std::bit_cast<std::uint32_t>(1.0f); b += 31) check(std::bit_cast<float>(b));
+    for (int k = 1; k < 256; ++k) {  // every step, and eight floats either side of it
+        float below = table.step(k), above = table.step(k);
+        check(above);
+        for (int i = 0; i < 8; ++i) {
+            check(below = std::nextafter(below, -1.0f));
+            check(above = std::nextafter(above, 2.0f));
+        }
+    }
+    for (float value : {-0.0f, -1e-30f, -5.0f, 0.0031308f, 0.00313081f, 1.0f, 1.0000001f, 3e38f, INFINITY, -INFINITY})
+        check(value);
+    while (filled != 0) check(1.0f);
+    INFO(checked << " values");
+    CHECK(wrong == 0);
+    CHECK(checked > 34000000);
 }
 
 namespace {
