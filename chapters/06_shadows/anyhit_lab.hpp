@@ -39,7 +39,7 @@ inline std::vector<ShadowRay> frame_shadow_rays(const Scene& scene, const Camera
     std::vector<ShadowRay> rays;
     for_each_primary_surface(scene, camera, table, [&](const Surface& s) {
         for (const PointLight& l : scene.lights)
-            if (const std::optional<ShadowRay> shadow = shadow_ray_toward(s, l)) rays.push_back(*shadow);
+            if (ShadowRay shadow; shadow_ray_toward(s, l, shadow)) rays.push_back(shadow);
     });
     return rays;
 }

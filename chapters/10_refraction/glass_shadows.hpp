@@ -79,12 +79,12 @@ inline vec3 direct_light_through_glass(const Scene& scene, const Surface& s, Cou
 {
     vec3 light = ambient_term(s.material);
     for (const PointLight& l : scene.lights) {
-        const std::optional<ShadowRay> shadow = shadow_ray_toward(s, l);
-        if (!shadow) continue;
+        ShadowRay shadow;
+        if (!shadow_ray_toward(s, l, shadow)) continue;
         ++counters.shadow_rays;
-        const vec3 through = transmittance(shadow->ray, shadow->distance, scene, counters);
+        const vec3 through = transmittance(shadow.ray, shadow.distance, scene, counters);
         if (through == vec3(0.0f)) continue;
-        light += through * diffuse_and_specular(s.material, l.intensity, shadow->ray.direction,
+        light += through * diffuse_and_specular(s.material, l.intensity, shadow.ray.direction,
                                                 s.normal, s.to_eye);
     }
     return light;

@@ -20,7 +20,11 @@ namespace raystep {
 inline std::optional<Hit> closest_hit(const Ray& ray, const Scene& scene, Counters& counters,
                                       float tmin = 0.0f)
 {
-    std::optional<Hit> closest;
+    // The best hit so far as two plain numbers (object -1: none), made an optional once at the
+    // end: GCC keeps an optional's flag in memory, and each read of it after a write stalled
+    // the loop (chapter 07's page measures it).
+    float closest_t = 0.0f;
+    int closest = -1;
     int object = 0;
     const float a = glm::dot(ray.direction, ray.direction);
     for (const Sphere& s : scene.spheres) {
@@ -30,18 +34,25 @@ inline std::optional<Hit> closest_hit(const Ray& ray, const Scene& scene, Counte
         }
         const std::optional<float> t =
             intersect_robust(ray.origin, ray.direction, s.centre, s.radius, tmin);
-        if (t && (!closest || *t < closest->t)) closest = Hit{*t, object};
+        if (t && (closest < 0 || *t < closest_t)) {
+            closest_t = *t;
+            closest = object;
+        }
         ++object;
     }
     for (const Plane& p : scene.planes) {
         const std::optional<float> t =
             intersect_plane(ray.origin, ray.direction, p.point, p.normal, tmin);
-        if (t && (!closest || *t < closest->t)) closest = Hit{*t, object};
+        if (t && (closest < 0 || *t < closest_t)) {
+            closest_t = *t;
+            closest = object;
+        }
         ++object;
     }
     counters.intersection_tests += static_cast<std::uint64_t>(object);
-    if (closest) ++counters.hits;
-    return closest;
+    if (closest < 0) return std::nullopt;
+    ++counters.hits;
+    return Hit{closest_t, closest};
 }
 //! endregion
 

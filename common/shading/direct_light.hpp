@@ -4,7 +4,6 @@
 // Introduced in chapter 06.
 #pragma once
 
-#include <optional>
 
 #include "common/scene/counters.hpp"
 #include "common/shading/phong.hpp"
@@ -23,15 +22,19 @@ struct ShadowRay {
 
 //! region shadow_ray_toward
 // The shadow ray from surface s toward light l, started just off the surface
-// (common/shading/ray_offset.hpp), or none: a light behind the surface adds no light, and
-// needs no ray to find that out.
-inline std::optional<ShadowRay> shadow_ray_toward(const Surface& s, const PointLight& l)
+// (common/shading/ray_offset.hpp), into `shadow`; or false, and no ray: a light behind the
+// surface adds no light, and needs no ray to find that out. (An out-parameter rather than a
+// std::optional: GCC builds an optional's copy through memory in pieces and reads it back
+// whole, a stall that cost chapter 07 about a sixth of its frame.)
+inline bool shadow_ray_toward(const Surface& s, const PointLight& l, ShadowRay& shadow)
 {
     const vec3 to_light = l.position - s.point;
     const float distance = glm::length(to_light);
     const vec3 dir = to_light / distance;
-    if (!(glm::dot(dir, s.normal) > 0.0f)) return std::nullopt;
-    return ShadowRay{{offset_ray_origin(s.point, s.error, s.normal, dir), dir}, distance};
+    if (!(glm::dot(dir, s.normal) > 0.0f)) return false;
+    shadow.ray = {offset_ray_origin(s.point, s.error, s.normal, dir), dir};
+    shadow.distance = distance;
+    return true;
 }
 //! endregion
 
@@ -40,11 +43,11 @@ inline vec3 direct_light(const Scene& scene, const Surface& s, Counters& counter
 {
     vec3 light = ambient_term(s.material);
     for (const PointLight& l : scene.lights) {
-        const std::optional<ShadowRay> shadow = shadow_ray_toward(s, l);
-        if (!shadow) continue;  // behind the surface: no light, no shadow ray
+        ShadowRay shadow;
+        if (!shadow_ray_toward(s, l, shadow)) continue;  // behind the surface: no light, no shadow ray
         ++counters.shadow_rays;
-        if (occluded(shadow->ray, shadow->distance, scene, counters)) continue;
-        light += diffuse_and_specular(s.material, l.intensity, shadow->ray.direction, s.normal,
+        if (occluded(shadow.ray, shadow.distance, scene, counters)) continue;
+        light += diffuse_and_specular(s.material, l.intensity, shadow.ray.direction, s.normal,
                                       s.to_eye);
     }
     return light;

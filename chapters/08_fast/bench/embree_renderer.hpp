@@ -112,17 +112,17 @@ private:
         const Surface s = surface(ray, rh.ray.tfar, rh.hit.primID);
         vec3 local = ambient_term(s.material);
         for (const PointLight& light : scene_.lights) {
-            const std::optional<ShadowRay> shadow_r = shadow_ray_toward(s, light);
-            if (!shadow_r) continue;
+            ShadowRay shadow_r;
+            if (!shadow_ray_toward(s, light, shadow_r)) continue;
             ++c.shadow_rays;
             RTCRay shadow{};
-            set_ray(shadow, shadow_r->ray, shadow_r->distance);
+            set_ray(shadow, shadow_r.ray, shadow_r.distance);
             rtcOccluded1(embree_.get(), &context, &shadow);
             if (shadow.tfar < 0.0f) {  // -inf: occluded
                 ++c.hits;
                 continue;
             }
-            local += diffuse_and_specular(s.material, light.intensity, shadow_r->ray.direction, s.normal, s.to_eye);
+            local += diffuse_and_specular(s.material, light.intensity, shadow_r.ray.direction, s.normal, s.to_eye);
         }
         const float k = s.material.reflectivity;
         if (!reflects(k, weight, depth)) return kept(local, k);
@@ -196,13 +196,13 @@ inline void EmbreeRenderer::trace16(int x0, int y, Image& image, Counters& c) co
             for (int l = 0; l < 16; ++l) {
                 valid[l] = 0;
                 if (!hit[l]) continue;
-                const std::optional<ShadowRay> r = shadow_ray_toward(s[l], light);
-                if (!r) continue;
+                ShadowRay r;
+                if (!shadow_ray_toward(s[l], light, r)) continue;
                 valid[l] = -1;
                 any_lit = true;
                 ++c.shadow_rays;
-                to_light[l] = r->ray.direction;
-                set_lane(shadow, l, r->ray, r->distance);
+                to_light[l] = r.ray.direction;
+                set_lane(shadow, l, r.ray, r.distance);
             }
             if (!any_lit) continue;
             rtcOccluded16(valid, embree_.get(), &context, &shadow);
