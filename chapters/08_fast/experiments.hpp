@@ -100,7 +100,7 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
     s.threads = 1;
     s.shading.whole_power = false;
     s.accel = fast::Accel::brute;
-    s.skip_sqrt = s.direction_table = s.eye_terms = s.packed_pixels = false;
+    s.skip_sqrt = s.direction_table = s.eye_terms = s.cones = s.packed_pixels = false;
     add("+ " + lanes + " rays a packet, SoA spheres, SIMD hits and shading", s);
     s.skip_sqrt = true;
     add("+ no sqrt or division where no lane can hit", s);
@@ -108,6 +108,8 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
     add("+ primary directions from the table", s);
     s.eye_terms = true;
     add("+ eye - centre terms once per sphere", s);
+    s.cones = true;
+    add("+ no test of a sphere outside a packet's cone", s);
     s.packed_pixels = true;
     add("+ " + lanes + " pixels' bytes written at once", s);
     s.divide_once = true;

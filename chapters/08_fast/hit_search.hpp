@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "chapters/08_fast/bvh.hpp"
+#include "chapters/08_fast/cones.hpp"
 #include "chapters/08_fast/packet.hpp"
 #include "common/scene/counters.hpp"
 #include "common/scene/scene.hpp"
@@ -23,6 +24,7 @@ inline std::uint64_t lanes_in(maskv m) { return static_cast<std::uint64_t>(std::
 struct SphereSoA {
     std::vector<float> cx, cy, cz, r2;  // centre and squared radius
     std::vector<float> ex, ey, ez, eff; // the eye minus the centre, and its squared length
+    std::vector<SphereSeen> seen;       // the sphere as the eye sees it (cones.hpp)
     std::vector<int> index;             // which scene sphere (a BVH stores them in leaf order)
 
     void push(const Sphere& s, int i, const vec3& eye)
@@ -36,6 +38,7 @@ struct SphereSoA {
         ey.push_back(f.y);
         ez.push_back(f.z);
         eff.push_back((f.x * f.x + f.y * f.y) + f.z * f.z);
+        seen.push_back(seen_from(eye, s.centre, s.radius));
         index.push_back(i);
     }
     int size() const { return static_cast<int>(cx.size()); }
@@ -74,11 +77,12 @@ public:
     }
 
     // The closest hit of each live lane: t and the object (chapter 07's numbering: spheres,
-    // then planes; -1: none).
+    // then planes; -1: none). Given the cone round a packet of primary rays, spheres outside
+    // it are skipped untested (still counted, as chapter 07 counts every sphere it looks at).
     //! region closest_lanes
     template <bool kBvh, bool kSkip, bool kDivideOnce>
     void closest(const Packet& p, maskv live, bool from_eye, floatv& best_t, maskv& best_i,
-                 Counters& c) const
+                 Counters& c, const Cone* cone = nullptr) const
     {
         best_t = simd::splat(INFINITY);
         best_i = simd::splat_mask(-1);
@@ -86,6 +90,7 @@ public:
             c.intersection_tests += lanes_in(live) * static_cast<std::uint64_t>(soa_.size());
             for (int i = 0; i < soa_.size(); ++i) {
                 const std::size_t k = static_cast<std::size_t>(i);
+                if (cone != nullptr && !may_hit(*cone, soa_.seen[k])) continue;
                 const LaneHits h = intersect_lanes<kSkip, kDivideOnce>(p, offset(p, k, from_eye), soa_.r2[k], live);
                 const maskv better = h.hit & (h.t < best_t);  // the first of equal hits stays
                 best_t = simd::select(better, h.t, best_t);

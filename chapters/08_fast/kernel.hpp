@@ -24,6 +24,7 @@ struct Settings {
     bool skip_sqrt = true;        // no square root or division for a sphere no lane can hit
     bool direction_table = true;  // primary directions read, not computed
     bool eye_terms = true;        // primary rays: each sphere's eye - centre terms computed once
+    bool cones = true;            // primary rays: spheres outside a packet's cone not tested (cones.hpp)
     bool packed_pixels = true;    // 16 pixels' bytes written at once, not one Image::set each
     // Shortcuts: a pixel here and there may differ from chapter 07's by a level.
     bool divide_once = true;      // multiply by 1/(d.d) per ray rather than divide per sphere

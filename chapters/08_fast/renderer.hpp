@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "chapters/07_reflections/reflections.hpp"
+#include "chapters/08_fast/directions.hpp"
 #include "chapters/08_fast/hit_search.hpp"
 #include "chapters/08_fast/kernel.hpp"
 #include "chapters/08_fast/pixels.hpp"
@@ -22,49 +23,6 @@
 #include "common/image/image.hpp"
 
 namespace raystep::fast {
-
-// The direction table (common/camera/direction_table.hpp) as structure of arrays, each row padded to
-// a whole number of packets: three loads give a packet its directions.
-struct DirectionTableSoA {
-    int stride = 0;
-    std::vector<float> x, y, z;
-
-    DirectionTableSoA() = default;
-
-    explicit DirectionTableSoA(const Camera& camera) : stride((camera.width + kLanes - 1) / kLanes * kLanes)
-    {
-        const std::size_t n = static_cast<std::size_t>(stride) * static_cast<std::size_t>(camera.height);
-        x.assign(n, 0.0f);
-        y.assign(n, 0.0f);
-        z.assign(n, 1.0f);
-        for (int j = 0; j < camera.height; ++j)
-            for (int i = 0; i < camera.width; ++i) {
-                const vec3 d = camera.direction(i, j);
-                const std::size_t k = static_cast<std::size_t>(j * stride + i);
-                x[k] = d.x;
-                y[k] = d.y;
-                z[k] = d.z;
-            }
-    }
-};
-
-// A camera that has turned: every direction of the camera-space table `from` times `turn`
-// (whose columns are the camera's right, down and forward axes in the world), written into
-// `to`. A rotation keeps lengths, so unit directions stay unit: nine products and six sums
-// per direction, no square root. Entries first .. last-1 only, when given (a share of the
-// work for one thread).
-//! region turn_table
-inline void turn_table(const DirectionTableSoA& from, const glm::mat3& turn, DirectionTableSoA& to,
-                       std::size_t first = 0, std::size_t last = SIZE_MAX)
-{
-    for (std::size_t k = first; k < std::min(last, from.x.size()); ++k) {
-        const vec3 d = turn * vec3(from.x[k], from.y[k], from.z[k]);
-        to.x[k] = d.x;
-        to.y[k] = d.y;
-        to.z[k] = d.z;
-    }
-}
-//! endregion
 
 // Calls f(std::true_type{}) or f(std::false_type{}): a run-time flag made a template argument.
 template <typename F>
@@ -78,7 +36,7 @@ class Renderer {
 public:
     Renderer(const Scene& scene, const Camera& camera, Settings settings = {})
         : scene_(scene), camera_(camera), settings_(settings), kernel_(choose_kernel(scene, settings)),
-          camera_table_(camera), eye_(camera.eye),
+          camera_table_(camera), cones_(packet_cones(camera_table_, camera.width, camera.height)), eye_(camera.eye),
           search_(scene_, camera.eye, kernel_.bvh), shader_(scene_, settings.shading),
           pixels_(settings.packed_pixels), workers_(settings.threads > 0 ? settings.threads : default_threads(), settings.pin)
     {
@@ -110,6 +68,7 @@ public:
     void set_camera_table(DirectionTableSoA table)
     {
         camera_table_ = std::move(table);
+        cones_ = packet_cones(camera_table_, camera_.width, camera_.height);
         turn_all();
     }
 
@@ -140,8 +99,10 @@ public:
                 p.template finish<decltype(bvh)::value>();
                 floatv t;
                 maskv object;
+                const Cone cone = primary_cone(x0, y);
                 search_.closest<decltype(bvh)::value, true, true>(p, simd::from_bitmask((1u << lanes) - 1u),
-                                                                   settings_.eye_terms, t, object, c);
+                                                                   settings_.eye_terms, t, object, c,
+                                                                   settings_.cones ? &cone : nullptr);
             });
         });
     }
@@ -190,6 +151,15 @@ private:
         for (const Counters& c : per_thread) counters += c;
     }
 
+    // Packet (x0, y)'s cone in the world: turned with the camera (a turn keeps every angle).
+    Cone primary_cone(int x0, int y) const
+    {
+        if (!settings_.cones || !settings_.direction_table) return {};
+        Cone c = cones_[static_cast<std::size_t>(y * ((camera_.width + kLanes - 1) / kLanes) + x0 / kLanes)];
+        c.axis = turn_ * c.axis;
+        return c;
+    }
+
     Packet primary_packet(int x0, int y) const
     {
         Packet p{};
@@ -226,6 +196,7 @@ private:
         std::uint32_t going = lanes == kLanes ? simd::kAllLanes : (1u << lanes) - 1u;  // lanes still traced
         c.primary_rays += static_cast<std::uint64_t>(lanes);
         Packet p = primary_packet(x0, y);
+        const Cone cone = primary_cone(x0, y);
         V3 kept[kLevels];       // what each level keeps of its own light
         floatv mirror[kLevels]; // k where a reflection ray was traced, else 0
         maskv last_level = simd::splat_mask(0);
@@ -237,7 +208,8 @@ private:
             const maskv live = simd::from_bitmask(going);
             floatv t;
             maskv object;
-            search_.closest<kBvh, kSkip, kOnce>(p, live, depth == 0 && settings_.eye_terms, t, object, c);
+            search_.closest<kBvh, kSkip, kOnce>(p, live, depth == 0 && settings_.eye_terms, t, object, c,
+                                                depth == 0 && settings_.cones ? &cone : nullptr);
             const maskv hit = live & (object >= 0);
             last_level = simd::select(live, simd::splat_mask(depth), last_level);
             mirror[depth] = simd::splat(0.0f);
@@ -281,6 +253,7 @@ private:
     TraceSettings trace_;  // chapter 07's depth and path-weight limits
     DirectionTableSoA camera_table_;  // the directions in camera space
     DirectionTableSoA table_;         // ... turned into the world, when turned (else empty)
+    std::vector<Cone> cones_;         // round each packet's camera-space directions
     glm::mat3 turn_{1.0f};            // camera space to world (identity: the constructor's camera)
     vec3 eye_;
     HitSearch search_;

@@ -131,6 +131,9 @@ TEST_CASE("each exact trick leaves the image as it was, bit for bit")
     s = {};
     s.packed_pixels = false;
     CHECK(base.bytes() == render_fast(scene, camera, s, c).bytes());
+    s = {};
+    s.cones = false;
+    CHECK(base.bytes() == render_fast(scene, camera, s, c).bytes());
 }
 
 TEST_CASE("08_fast's image and counters do not depend on the number of threads")
