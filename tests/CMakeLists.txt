@@ -145,8 +145,8 @@ raystep_progress_test(steps 08_fast "--steps --scene bench --frames 20"
 raystep_progress_test(crossover 08_fast "--crossover --frames 12"
                       "timing brute force against the BVH, frame pair [0-9]+ of")
 if(TARGET 11_live)
-  raystep_progress_test(orbit 11_live "--size 320x240 --path orbit --frames 400 --out p.png"
-                        "flying the orbit path, frame [0-9]+ of 400")
+  raystep_progress_test(orbit 11_live "--size 320x240 --path orbit --frames 1200 --out p.png"
+                        "flying the orbit path, frame [0-9]+ of 1200")
 endif()
 raystep_progress_test(reference 09_antialiasing "--size 320x240 --reference-cache cache --out p.png"
                       "reference row [0-9]+ of 240")

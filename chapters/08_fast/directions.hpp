@@ -1,6 +1,7 @@
 // The primary rays' directions for chapter 08's packets: the direction table
-// (common/camera/direction_table.hpp) as structure of arrays, the same table turned with a
-// camera that has turned (chapter 11), and the cone round each packet's directions (cones.hpp).
+// (common/camera/direction_table.hpp) as structure of arrays, a packet's directions turned with
+// a camera that has turned (chapter 11), and the cone round each packet's directions
+// (cones.hpp).
 #pragma once
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 
 namespace raystep::fast {
 
+using simd::floatv;
 using simd::kLanes;
 
 // The direction table (common/camera/direction_table.hpp) as structure of arrays, each row padded to
@@ -40,7 +42,21 @@ struct DirectionTableSoA {
     }
 };
 
-// A camera that has turned: every direction of the camera-space table `from` times `turn`
+// A camera that has turned: the kLanes directions a packet has just loaded from the camera-space
+// table, each times `turn` (whose columns are the camera's right, down and forward axes in the
+// world), in registers. GLM's order of operations, so each lane has the bits glm's turn * d
+// gives. A rotation keeps lengths: unit directions stay unit, with no square root.
+//! region turn_lanes
+inline void turn_lanes(const glm::mat3& turn, floatv& x, floatv& y, floatv& z)
+{
+    const floatv dx = x, dy = y, dz = z;
+    x = turn[0][0] * dx + turn[1][0] * dy + turn[2][0] * dz;
+    y = turn[0][1] * dx + turn[1][1] * dy + turn[2][1] * dz;
+    z = turn[0][2] * dx + turn[1][2] * dy + turn[2][2] * dz;
+}
+//! endregion
+
+// The other way (chapter 11's lab times it): every direction of the camera-space table `from` times `turn`
 // (whose columns are the camera's right, down and forward axes in the world), written into
 // `to`. A rotation keeps lengths, so unit directions stay unit: nine products and six sums
 // per direction, no square root. Entries first .. last-1 only, when given (a share of the

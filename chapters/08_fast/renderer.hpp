@@ -48,15 +48,14 @@ public:
     const Kernel& kernel() const { return kernel_; }
 
     // A moving camera (chapter 11): the eye and the turn from camera space (the constructor's
-    // camera looks along +z) to the world. The table is turned only when the turn changed,
-    // the spheres' eye terms refreshed only when the eye moved; the BVH, built over the
-    // spheres alone, stays as it is.
+    // camera looks along +z) to the world. The table stays in camera space: a packet turns its
+    // directions as it loads them, if the camera has turned at all (turn_lanes). The spheres'
+    // eye terms are refreshed only when the eye moved; the BVH, built over the spheres alone,
+    // stays as it is.
     void set_view(const vec3& eye, const glm::mat3& turn)
     {
-        if (turn != turn_) {
-            turn_ = turn;
-            turn_all();
-        }
+        turn_ = turn;
+        turned_ = turn != glm::mat3(1.0f);
         if (eye != eye_) {
             eye_ = eye;
             search_.set_eye(scene_, eye_);
@@ -64,12 +63,11 @@ public:
     }
 
     // New camera-space directions (a jittered table: chapter 11's progressive refinement),
-    // turned by the current turn.
+    // and the cones round its packets.
     void set_camera_table(DirectionTableSoA table)
     {
         camera_table_ = std::move(table);
         cones_ = packet_cones(camera_table_, camera_.width, camera_.height);
-        turn_all();
     }
 
     static int default_threads() { return Workers::cpus(); }
@@ -108,22 +106,6 @@ public:
     }
 
 private:
-    // The whole table turned, each worker a share of its entries. Unturned, primary rays read
-    // the camera-space table itself, and the turned copy (3.7 MB at 640x480) is not kept.
-    void turn_all()
-    {
-        if (turn_ == glm::mat3(1.0f)) {
-            table_ = DirectionTableSoA();
-            return;
-        }
-        if (table_.x.size() != camera_table_.x.size()) table_ = camera_table_;
-        const std::size_t size = camera_table_.x.size(), workers = static_cast<std::size_t>(workers_.count());
-        workers_.run([&](int id) {
-            const std::size_t share = static_cast<std::size_t>(id);
-            turn_table(camera_table_, turn_, table_, size * share / workers, size * (share + 1) / workers);
-        });
-    }
-
     static constexpr int kLevels = kMaxDepthLimit + 1;  // the primary ray and every reflection
 
     template <bool kBvh, bool kSkip, bool kOnce>
@@ -164,11 +146,11 @@ private:
     {
         Packet p{};
         if (settings_.direction_table) {
-            const DirectionTableSoA& table = table_.x.empty() ? camera_table_ : table_;
-            const std::size_t at = static_cast<std::size_t>(y * table.stride + x0);
-            std::memcpy(&p.dx, &table.x[at], sizeof p.dx);  // padded rows: always kLanes entries
-            std::memcpy(&p.dy, &table.y[at], sizeof p.dy);
-            std::memcpy(&p.dz, &table.z[at], sizeof p.dz);
+            const std::size_t at = static_cast<std::size_t>(y * camera_table_.stride + x0);
+            std::memcpy(&p.dx, &camera_table_.x[at], sizeof p.dx);  // padded rows: always kLanes entries
+            std::memcpy(&p.dy, &camera_table_.y[at], sizeof p.dy);
+            std::memcpy(&p.dz, &camera_table_.z[at], sizeof p.dz);
+            if (turned_) turn_lanes(turn_, p.dx, p.dy, p.dz);  // in registers, as they are loaded
         } else {
             for (int l = 0; l < kLanes; ++l) {
                 // turn_ * v is v itself, bit for bit, while the camera has not turned.
@@ -252,9 +234,9 @@ private:
     const Kernel kernel_;
     TraceSettings trace_;  // chapter 07's depth and path-weight limits
     DirectionTableSoA camera_table_;  // the directions in camera space
-    DirectionTableSoA table_;         // ... turned into the world, when turned (else empty)
     std::vector<Cone> cones_;         // round each packet's camera-space directions
     glm::mat3 turn_{1.0f};            // camera space to world (identity: the constructor's camera)
+    bool turned_ = false;             // turn_ is not the identity
     vec3 eye_;
     HitSearch search_;
     const Shader shader_;

@@ -1,5 +1,5 @@
-// What chapter 11 measures besides frame rates (--lab): three ways to give a turning camera
-// its primary directions, and how far averaging sRGB bytes is from averaging light.
+// What chapter 11 measures besides frame rates (--lab): the ways to give a turning camera its
+// primary directions, and how far averaging sRGB bytes is from averaging light.
 #pragma once
 
 #include <algorithm>
@@ -32,8 +32,8 @@ inline void recompute_table(int width, int height, float focal, const glm::mat3&
 //! endregion
 
 struct TableTimes {
-    double turn_ms = 0, recompute_ms = 0;       // the table alone, one thread
-    double frame_table_ms = 0, frame_again_ms = 0, frame_no_table_ms = 0, frame_08_ms = 0;  // whole frames
+    double turn_ms = 0, recompute_ms = 0;  // the whole table alone, one thread
+    double frame_turned_ms = 0, frame_no_table_ms = 0, frame_08_ms = 0;  // whole frames
 };
 
 // `rounds` frames of the orbit, each way in turn, medians.
@@ -47,7 +47,7 @@ inline TableTimes time_tables(const Scene& scene, int width, int height, fast::S
     fast::Renderer with(scene, camera, settings), without(scene, camera, no_table);
     const fast::Renderer fixed(scene, camera, settings);
     Image image(width, height);
-    std::vector<double> turn, recompute, frame_with, frame_again, frame_without, frame_08;
+    std::vector<double> turn, recompute, frame_with, frame_without, frame_08;
     for (int r = 0; r <= rounds; ++r) {  // round 0 warms up
         const LookCamera c = orbit_camera(r);
         const glm::mat3 m = turn_of(c);
@@ -62,10 +62,6 @@ inline TableTimes time_tables(const Scene& scene, int width, int height, fast::S
         with.set_view(c.position, m);
         with.render(image, counters);
         const double t_with = e.elapsed_ms();
-        Stopwatch f;
-        with.set_view(c.position, m);  // nothing changed: nothing turned, nothing refreshed
-        with.render(image, counters);
-        const double t_again = f.elapsed_ms();
         Stopwatch g;
         without.set_view(c.position, m);
         without.render(image, counters);
@@ -77,12 +73,10 @@ inline TableTimes time_tables(const Scene& scene, int width, int height, fast::S
         turn.push_back(t_turn);
         recompute.push_back(t_recompute);
         frame_with.push_back(t_with);
-        frame_again.push_back(t_again);
         frame_without.push_back(t_without);
         frame_08.push_back(t_08);
     }
-    return {median(turn), median(recompute), median(frame_with), median(frame_again), median(frame_without),
-            median(frame_08)};
+    return {median(turn), median(recompute), median(frame_with), median(frame_without), median(frame_08)};
 }
 
 // What the window could do instead of averaging light: average the bytes.

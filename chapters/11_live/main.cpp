@@ -115,10 +115,9 @@ int run_lab(const Options& options, const Choices& c, const Scene& scene)
     report.heading(std::string(RAYSTEP_CHAPTER) + ": primary directions for a turning camera, scene " + c.scene +
                    ", " + size_text(options.width, options.height) + ", " + std::to_string(options.frames) +
                    " orbit frames, " + thread_text(c.threads));
-    report.measured("turn_ms", "turning the table (one thread)", t.turn_ms, "ms");
+    report.measured("turn_ms", "turning the whole table (one thread)", t.turn_ms, "ms");
     report.measured("recompute_ms", "recomputing and normalising it (one thread)", t.recompute_ms, "ms");
-    report.measured("frame_table_ms", "frame, table turned and eye moved", t.frame_table_ms, "ms");
-    report.measured("frame_again_ms", "the same frame again, nothing to change", t.frame_again_ms, "ms");
+    report.measured("frame_turned_ms", "frame, each packet turned as it loads", t.frame_turned_ms, "ms");
     report.measured("frame_no_table_ms", "frame, no table (normalised per ray)", t.frame_no_table_ms, "ms");
     report.measured("frame_08_ms", "frame, chapter 08's fixed camera", t.frame_08_ms, "ms");
     const live::AverageGap gap = live::averaging_gap(scene, options.width, options.height, settings, c.passes);

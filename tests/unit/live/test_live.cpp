@@ -3,8 +3,10 @@
 // 08's flags (tests/CMakeLists.txt), since it draws with chapter 08's renderer.
 #include <doctest/doctest.h>
 
+#include <bit>
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <sstream>
 
@@ -93,6 +95,31 @@ TEST_CASE("the turned table equals the table recomputed and normalised, within 4
     }
     MESSAGE("largest difference: " << worst / FLT_EPSILON << " ulp of 1");
     CHECK(worst <= 4 * FLT_EPSILON);
+}
+
+TEST_CASE("a packet's directions turned in registers have glm's bits, the whole table's")
+{
+    const int w = 96, h = 64;
+    const fast::DirectionTableSoA seed(Camera{.width = w, .height = h});
+    fast::DirectionTableSoA turned = seed;
+    int wrong = 0;
+    for (const LookCamera& c : some_cameras()) {
+        fast::turn_table(seed, turn_of(c), turned);
+        for (std::size_t at = 0; at + simd::kLanes <= seed.x.size(); at += simd::kLanes) {
+            simd::floatv x, y, z;
+            std::memcpy(&x, &seed.x[at], sizeof x);
+            std::memcpy(&y, &seed.y[at], sizeof y);
+            std::memcpy(&z, &seed.z[at], sizeof z);
+            fast::turn_lanes(turn_of(c), x, y, z);
+            for (int l = 0; l < simd::kLanes; ++l) {
+                const std::size_t k = at + static_cast<std::size_t>(l);
+                wrong += std::bit_cast<std::uint32_t>(x[l]) != std::bit_cast<std::uint32_t>(turned.x[k]) ||
+                         std::bit_cast<std::uint32_t>(y[l]) != std::bit_cast<std::uint32_t>(turned.y[k]) ||
+                         std::bit_cast<std::uint32_t>(z[l]) != std::bit_cast<std::uint32_t>(turned.z[k]);
+            }
+        }
+    }
+    CHECK(wrong == 0);
 }
 
 TEST_CASE("the camera-space table through the corners is chapter 08's table, bit for bit")
