@@ -213,7 +213,10 @@ private:
             mirror[depth] = simd::select(go, k, mirror[depth]);
             weight = simd::select(go, weight * k, weight);
             const V3 r = reflect(d, s.normal);
-            const V3 origin = offset_origin(s.point, s.error, s.normal, r);
+            // A grazing ray's reflection can round to the far side of the surface: only then
+            // is its origin pushed the other way.
+            const bool grazing = simd::any(go & (dot(r, s.normal) < 0.0f));
+            const V3 origin = grazing ? offset_origin(s.point, s.error, s.normal, r) : s.above;
             p.ox = origin.x, p.oy = origin.y, p.oz = origin.z;
             p.dx = r.x, p.dy = r.y, p.dz = r.z;
             c.reflection_rays += lanes_in(go);

@@ -38,6 +38,7 @@ inline maskv squares_to(floatv n)
 // and the material there (lanes that missed hold object 0's values, and are masked out).
 struct Surface {
     V3 point, error, normal, colour;
+    V3 above;  // the point pushed off the surface on the normal's side (offset_origin)
     floatv ambient, diffuse, specular, shininess, reflectivity;
 };
 
@@ -84,7 +85,7 @@ public:
             const maskv lit = hit & (l_dot_n > 0.0f);  // behind the surface: no light, no shadow ray
             if (!simd::any(lit)) continue;
             c.shadow_rays += lanes_in(lit);
-            const V3 origin = offset_origin(s.point, s.error, s.normal, to_light);
+            const V3 origin = s.above;  // lit: to_light leaves on the normal's side
             Packet shadow;
             shadow.ox = origin.x, shadow.oy = origin.y, shadow.oz = origin.z;
             shadow.dx = to_light.x, shadow.dy = to_light.y, shadow.dz = to_light.z;
@@ -236,6 +237,10 @@ RAYSTEP_HOT Surface Shader::surface_at(const Packet& p, maskv hit, floatv t, mas
         if (simd::any(plane_lanes)) on_planes(rough, plane_lanes, object, s);
     }
     s.normal = select(dot(s.normal, d) > 0.0f, -s.normal, s.normal);  // facing the ray
+    // Every shadow ray and nearly every reflection leaves on the normal's side, so the origin
+    // they share is worked out once: offset_origin with w = n has the bits it has for any w
+    // on that side.
+    s.above = offset_origin(s.point, s.error, s.normal, s.normal);
     return s;
 }
 
