@@ -305,7 +305,8 @@ endif()
 # ---- Chapter 08's unit tests, compiled with chapter 08's flags (-march=native,
 # -ffp-contract=off) so they test the SIMD code 08_fast runs.
 if(TARGET raystep_fast_flags)
-  add_executable(raystep_fast_tests unit/main.cpp unit/fast/test_fast.cpp unit/fast/test_lanes.cpp)
+  add_executable(raystep_fast_tests unit/main.cpp unit/fast/test_fast.cpp unit/fast/test_lanes.cpp
+                 unit/fast/test_glass.cpp)
   target_link_libraries(raystep_fast_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
   doctest_discover_tests(raystep_fast_tests TEST_PREFIX "fast: " ADD_LABELS 1)
 endif()
@@ -323,7 +324,8 @@ if(TARGET raystep_fast_flags AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     endif()
   endif()
   foreach(name march IN ZIP_LISTS fast_names fast_march)
-    add_executable(raystep_fast_tests_${name} unit/main.cpp unit/fast/test_fast.cpp unit/fast/test_lanes.cpp)
+    add_executable(raystep_fast_tests_${name} unit/main.cpp unit/fast/test_fast.cpp unit/fast/test_lanes.cpp
+                 unit/fast/test_glass.cpp)
     target_link_libraries(raystep_fast_tests_${name} PRIVATE raystep_common doctest::doctest Threads::Threads)
     target_compile_options(raystep_fast_tests_${name} PRIVATE -ffp-contract=off -Wno-psabi -march=${march})
     doctest_discover_tests(raystep_fast_tests_${name} TEST_PREFIX "fast ${name}: " ADD_LABELS 1)

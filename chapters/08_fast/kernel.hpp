@@ -5,6 +5,7 @@
 #include <string>
 
 #include "chapters/08_fast/shade.hpp"
+#include "chapters/10_refraction/glass_shadows.hpp"
 #include "common/scene/scene.hpp"
 
 namespace raystep::fast {
@@ -40,11 +41,12 @@ struct Settings {
 };
 
 // The choices that change the kernel's code: each is a template parameter of the renderer, so
-// the inner loops test none of them.
+// the inner loops test none of them; except `glass`, a flag tested once per packet and level.
 struct Kernel {
     bool bvh = false;
     bool skip_sqrt = true;
     bool divide_once = true;
+    bool glass = false;  // transparent objects: their lanes finished by chapter 10's code
 };
 
 //! region choose_kernel
@@ -55,6 +57,7 @@ inline Kernel choose_kernel(const Scene& scene, const Settings& settings)
             (settings.accel == Accel::automatic && static_cast<int>(scene.spheres.size()) > kBvhCrossover);
     k.skip_sqrt = settings.skip_sqrt;
     k.divide_once = settings.divide_once;
+    k.glass = has_transparent_objects(scene);
     return k;
 }
 //! endregion
@@ -64,6 +67,7 @@ inline std::string describe(const Kernel& k)
     std::string s = k.bvh ? "BVH" : "brute force";
     if (!k.skip_sqrt) s += ", sqrt always";
     if (!k.divide_once) s += ", exact divisions";
+    if (k.glass) s += ", glass lanes scalar";
     return s;
 }
 

@@ -1,9 +1,12 @@
 // Chapter 08: the fast renderer. Spheres, planes, point lights and mirrors, 16 rays at a time
-// in SIMD over every core, with the kernel chosen from the scene and settings;
-// `--renderer scalar` runs chapter 07's renderer instead, `--exact` drops every shortcut.
+// in SIMD over every core, and glass by chapter 10's code, with the kernel chosen from the scene
+// and settings; `--renderer scalar` runs chapter 07's renderer instead (chapter 10's for glass),
+// `--compare` runs both, `--exact` drops every shortcut.
 #include <sys/resource.h>
 
 #include "chapters/08_fast/experiments.hpp"
+#include "chapters/09_antialiasing/image_error.hpp"
+#include "chapters/10_refraction/render.hpp"
 #include "chapters/08_fast/renderer.hpp"
 #include "chapters/08_fast/scenes.hpp"
 #include "common/shell/cli.hpp"
@@ -32,6 +35,35 @@ double peak_rss_mb()
     return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
 }
 
+// The frame by the scalar renderer, one ray at a time on one thread: chapter 10's when the
+// scene has glass, else chapter 07's. Returns which it was.
+std::string draw_scalar(const Scene& scene, const Camera& camera, int max_depth, Image& image, Counters& counters)
+{
+    const DirectionTable table(camera);
+    if (has_transparent_objects(scene)) {
+        counters = render_glass(scene, camera, table, glass_settings_for(scene, max_depth), 1, image, [] {}).counters;
+        return "chapter 10's renderer, 1 thread";
+    }
+    counters = Counters{};
+    render_frame(scene, camera, table, trace_settings_for(scene, max_depth), image, counters);
+    return "chapter 07's renderer, 1 thread";
+}
+
+// How many pixels of b differ from a, and by how many levels at most.
+void report_difference(Report& report, const Image& a, const Image& b)
+{
+    std::uint64_t differing = 0;
+    int largest = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const int d = pixel_difference(a.pixel(x, y), b.pixel(x, y));
+            differing += d > 0 ? 1 : 0;
+            largest = std::max(largest, d);
+        }
+    report.count("pixels_differing", "pixels differing from the scalar renderer's", differing);
+    report.count("largest_difference", "largest difference, sRGB levels", static_cast<std::uint64_t>(largest));
+}
+
 int run(int argc, char** argv)
 {
     CommandLine cli(RAYSTEP_CHAPTER,
@@ -46,7 +78,10 @@ int run(int argc, char** argv)
     bool exact = false;
     bool steps = false;
     bool crossover = false;
-    cli.add_string("--scene", &scene_name, "NAME", "chapter07 (default: 07_reflections' gallery), bench, random50, random500, random5000",
+    bool compare = false;
+    cli.add_string("--scene", &scene_name, "NAME",
+                   "chapter07 (default: 07_reflections' gallery), bench, random50, random500, random5000, "
+                   "glass (10_refraction's gallery with glass spheres)",
                    scene_names());
     cli.add_int("--threads", &threads, 0, 256, "render threads (default 0: every core)");
     cli.add_string("--accel", &accel, "KIND",
@@ -54,18 +89,22 @@ int run(int argc, char** argv)
                        " spheres), brute or bvh",
                    {"auto", "brute", "bvh"});
     cli.add_string("--renderer", &renderer, "KIND",
-                   "fast (default) or scalar (chapter 07's renderer, one ray at a time)", {"fast", "scalar"});
+                   "fast (default) or scalar (chapter 07's renderer, chapter 10's for glass, one ray at a time)",
+                   {"fast", "scalar"});
     cli.add_switch("--sqrt-always", &sqrt_always, "do not skip the square root when no lane hits");
     cli.add_switch("--no-table", &no_table, "normalize each primary direction instead of the table");
-    cli.add_switch("--exact", &exact, "no shortcuts: chapter 07's image, bit for bit");
+    cli.add_switch("--exact", &exact, "no shortcuts: the scalar renderer's image, bit for bit");
+    cli.add_switch("--compare", &compare,
+                   "also time the scalar renderer on the same frame (--frames runs) and count the pixels that differ");
     cli.add_switch("--steps", &steps,
                    "time each optimisation step (--frames rounds) and print the table; no image");
     cli.add_switch("--crossover", &crossover,
                    "time brute force against the BVH on random scenes (--frames rounds); no image");
     if (!cli.parse(argc, argv, options)) return 0;
+    if (compare && renderer == "scalar") throw UsageError("--compare: compares the fast renderer, not with --renderer scalar");
     // The timing modes write no files and build their own renderers: refuse what they ignore.
     const std::vector<std::string> render_flags{"--out", "--json", "--quiet", "--threads", "--accel",
-                                                "--renderer", "--sqrt-always", "--no-table", "--exact"};
+                                                "--renderer", "--sqrt-always", "--no-table", "--exact", "--compare"};
     if (steps) {
         cli.refuse_in_mode("--steps", {"--crossover"});
         cli.refuse_in_mode("--steps", render_flags);
@@ -80,7 +119,7 @@ int run(int argc, char** argv)
     const Camera camera{.width = options.width, .height = options.height};
 
     fast::Settings settings = exact ? fast::Settings::exact() : fast::Settings{};
-    settings.max_depth = kBenchMaxDepth;
+    settings.max_depth = max_depth_for(scene_name);
     settings.threads = threads;
     settings.accel = accel == "bvh" ? fast::Accel::bvh
                                     : (accel == "brute" ? fast::Accel::brute : fast::Accel::automatic);
@@ -113,30 +152,34 @@ int run(int argc, char** argv)
 
     Image image(camera.width, camera.height);
     Counters counters;
+    fast::GlassTally glass;
     std::string what;
     Timing timing;
     double cpu_before = 0.0;
+    bool glass_kernel = false;
     if (renderer == "scalar") {
-        const DirectionTable table(camera);
-        const TraceSettings limits = trace_settings_for(scene, settings.max_depth);
-        what = "chapter 07's renderer, 1 thread";
         cpu_before = cpu_ms();
-        timing = time_runs(options.frames, [&] {
-            counters = Counters{};
-            render_frame(scene, camera, table, limits, image, counters);
-        });
+        timing = time_runs(options.frames, [&] { what = draw_scalar(scene, camera, settings.max_depth, image, counters); });
     } else {
         const fast::Renderer fast_renderer(scene, camera, settings);
         what = describe(fast_renderer.kernel()) + (exact ? ", exact" : "") + ", " +
                std::to_string(threads > 0 ? threads : fast::Renderer::default_threads()) + " thread(s)";
         cpu_before = cpu_ms();
+        glass_kernel = fast_renderer.kernel().glass;
         timing = time_runs(options.frames, [&] {
             counters = Counters{};
-            fast_renderer.render(image, counters);
+            glass = {};
+            fast_renderer.render(image, counters, glass);
         });
     }
-
     const double cpu_per_frame = (cpu_ms() - cpu_before) / options.frames;
+    Image scalar_image(camera.width, camera.height);
+    Counters scalar_counters;
+    std::string scalar_what;
+    const Timing scalar_timing = compare ? time_runs(options.frames, [&] {
+        scalar_what = draw_scalar(scene, camera, settings.max_depth, scalar_image, scalar_counters);
+    }) : Timing{};
+
     Report report = start_report(RAYSTEP_CHAPTER,
                                  "scene " + scene_name + ", " + std::to_string(scene.spheres.size()) +
                                      " spheres, " + std::to_string(scene.lights.size()) + " lights",
@@ -151,6 +194,18 @@ int run(int argc, char** argv)
     report.measured("mrays_per_s", "rays per second", rays / (timing.median_ms * 1e3), "M");
     report.measured("ns_per_test", "time per ray-sphere test",
                     timing.median_ms * 1e6 / static_cast<double>(counters.intersection_tests), "ns");
+    if (glass_kernel) {
+        report.count("glass_lanes", "glass lanes finished by chapter 10's code", glass.glass_lanes);
+        report.count("glass_shadow_lanes", "lanes relit through glass", glass.glass_shadow_lanes);
+        report.count("fresnel_terms", "transparent surfaces shaded (Fresnel terms)", glass.fresnel_terms);
+        report.count("refraction_rays", "refraction rays", glass.refraction_rays);
+    }
+    if (compare) {
+        report.text("scalar_renderer", "scalar renderer", scalar_what);
+        report.measured("scalar_ms", "scalar renderer's time, median", scalar_timing.median_ms, "ms");
+        report.measured("speedup", "scalar time / this renderer's", scalar_timing.median_ms / timing.median_ms, "");
+        report_difference(report, scalar_image, image);
+    }
     report.measured("peak_rss_mb", "peak resident memory", peak_rss_mb(), "MB");
     publish(options, image, report);
     return 0;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "chapters/07_reflections/reflections.hpp"
+#include "chapters/08_fast/glass_lanes.hpp"
 #include "chapters/08_fast/hit_search.hpp"
 #include "chapters/08_fast/kernel.hpp"
 #include "chapters/08_fast/pixels.hpp"
@@ -78,6 +79,7 @@ public:
         : scene_(scene), camera_(camera), settings_(settings), kernel_(choose_kernel(scene, settings)),
           camera_table_(camera), table_(camera_table_), eye_(camera.eye),
           search_(scene_, camera.eye, kernel_.bvh), shader_(scene_, settings.shading),
+          glass_(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit)),
           pixels_(settings.packed_pixels), workers_(settings.threads > 0 ? settings.threads : default_threads(), settings.pin)
     {
         trace_ = trace_settings_for(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit));
@@ -114,24 +116,27 @@ public:
     static int default_threads() { return Workers::cpus(); }
 
     //! region dispatch
-    void render(Image& image, Counters& counters) const
+    void render(Image& image, Counters& counters, GlassTally& glass) const
     {
         with_flag(kernel_.bvh, [&](auto bvh) {
             with_flag(kernel_.skip_sqrt, [&](auto skip) {
                 with_flag(kernel_.divide_once, [&](auto once) {
-                    run<decltype(bvh)::value, decltype(skip)::value, decltype(once)::value>(image, counters);
+                    run<decltype(bvh)::value, decltype(skip)::value, decltype(once)::value>(image, counters, glass);
                 });
             });
         });
     }
     //! endregion
 
+    void render(Image& image, Counters& counters) const { GlassTally unused; render(image, counters, unused); }
+
     // The primary rays' closest hits and nothing else (no shading, no pixels): the kernel's
     // share of a frame, for the bench's intersection-only rows.
     void render_hits(Counters& counters) const
     {
+        GlassTally none;
         with_flag(kernel_.bvh, [&](auto bvh) {
-            over_packets(counters, [&](int x0, int y, Counters& c) {
+            over_packets(counters, none, [&](int x0, int y, Counters& c, GlassTally&) {
                 const int lanes = std::min(kLanes, camera_.width - x0);
                 c.primary_rays += static_cast<std::uint64_t>(lanes);
                 Packet p = primary_packet(x0, y);
@@ -158,28 +163,34 @@ private:
     static constexpr int kLevels = kMaxDepthLimit + 1;  // the primary ray and every reflection
 
     template <bool kBvh, bool kSkip, bool kOnce>
-    void run(Image& image, Counters& counters) const
+    void run(Image& image, Counters& counters, GlassTally& glass) const
     {
-        over_packets(counters, [&](int x0, int y, Counters& c) { trace_packet<kBvh, kSkip, kOnce>(x0, y, image, c); });
+        over_packets(counters, glass, [&](int x0, int y, Counters& c, GlassTally& g) {
+            trace_packet<kBvh, kSkip, kOnce>(x0, y, image, c, g);
+        });
     }
 
-    // packet(x0, y, counters) for every packet of the frame, rows handed out one at a time to
+    // packet(x0, y, counters, glass) for every packet of the frame, rows handed out one at a time to
     // the workers; a pixel's colour depends only on its ray, so the image is the same whichever
     // thread draws which row.
     template <typename Packet16>
-    void over_packets(Counters& counters, Packet16&& packet) const
+    void over_packets(Counters& counters, GlassTally& glass, Packet16&& packet) const
     {
         std::atomic<int> next_row{0};
         std::vector<Counters> per_thread(static_cast<std::size_t>(workers_.count()));
+        std::vector<GlassTally> glass_per_thread(per_thread.size());
         //! region rows
         workers_.run([&](int id) {
             Counters c;  // on this thread's stack: threads never write to one cache line
+            GlassTally g;
             for (int y = next_row.fetch_add(1); y < camera_.height; y = next_row.fetch_add(1))
-                for (int x0 = 0; x0 < camera_.width; x0 += kLanes) packet(x0, y, c);
+                for (int x0 = 0; x0 < camera_.width; x0 += kLanes) packet(x0, y, c, g);
             per_thread[static_cast<std::size_t>(id)] = c;
+            glass_per_thread[static_cast<std::size_t>(id)] = g;
         });
         //! endregion
         for (const Counters& c : per_thread) counters += c;
+        for (const GlassTally& g : glass_per_thread) glass += g;
     }
 
     Packet primary_packet(int x0, int y) const
@@ -211,7 +222,7 @@ private:
     // up, as chapter 07's recursion combines them.
     //! region trace_packet
     template <bool kBvh, bool kSkip, bool kOnce>
-    void trace_packet(int x0, int y, Image& image, Counters& c) const
+    void trace_packet(int x0, int y, Image& image, Counters& c, GlassTally& g) const
     {
         const int lanes = std::min(kLanes, camera_.width - x0);
         std::uint32_t going = lanes == kLanes ? simd::kAllLanes : (1u << lanes) - 1u;  // lanes still traced
@@ -235,15 +246,23 @@ private:
             kept[depth] = background;
             going = 0;
             if (!simd::any(hit)) continue;
+            // Glass lanes: their whole colour here, by chapter 10's code (glass_lanes.hpp).
+            const maskv glass = kernel_.glass ? glass_.transparent(hit, object) : simd::splat_mask(0);
+            if (simd::any(glass)) glass_.finish(p, glass, depth, weight, kept[depth], c, g);
+            const maskv opaque = hit & ~glass;
+            if (!simd::any(opaque)) continue;
 
-            const Surface s = shader_.surface_at(p, hit, t, object);
+            const Surface s = shader_.surface_at(p, opaque, t, object);
             const V3 d{p.dx, p.dy, p.dz};
-            const V3 light = shader_.direct_light<kBvh, kSkip, kOnce>(s, -d, hit, search_, c);
+            maskv shadowed = simd::splat_mask(0);
+            V3 light = shader_.direct_light<kBvh, kSkip, kOnce>(s, -d, opaque, search_, c,
+                                                                kernel_.glass ? &shadowed : nullptr);
+            if (simd::any(shadowed)) glass_.relight(p, shadowed, t, object, light, c, g);
             const floatv k = s.reflectivity;  // a mirror keeps (1 - k) of its own light
-            kept[depth] = select(hit, select(k == 0.0f, light, (1.0f - k) * light), background);
+            kept[depth] = select(opaque, select(k == 0.0f, light, (1.0f - k) * light), kept[depth]);
 
             // Chapter 07's rule: a reflection ray while the depth and the path weight allow.
-            const maskv more = hit & (k > 0.0f) & ((weight * k) >= trace_.min_weight);
+            const maskv more = opaque & (k > 0.0f) & ((weight * k) >= trace_.min_weight);
             going = depth < trace_.max_depth ? simd::movemask(more) : 0u;
             if (going == 0) continue;
             const maskv go = simd::from_bitmask(going);
@@ -276,6 +295,7 @@ private:
     vec3 eye_;
     HitSearch search_;
     const Shader shader_;
+    const GlassLanes glass_;
     const PixelWriter pixels_;
     mutable Workers workers_;  // started with the renderer, kept for every frame
 };

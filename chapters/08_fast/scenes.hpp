@@ -1,5 +1,6 @@
-// The scenes chapter 08 renders: chapter 07's gallery, the bench scene (common/scene/bench_scene.hpp)
-// and the scaling scenes, N seeded random spheres standing on the bench scene's ground.
+// The scenes chapter 08 renders: chapter 07's gallery, chapter 10's gallery with glass, the bench
+// scene (common/scene/bench_scene.hpp) and the scaling scenes, N seeded random spheres standing on
+// the bench scene's ground.
 #pragma once
 
 #include <cmath>
@@ -7,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
+#include "chapters/10_refraction/scenes.hpp"
 #include "common/scene/bench_scene.hpp"
 #include "common/shell/errors.hpp"
 #include "common/scene/placement.hpp"
@@ -45,19 +48,26 @@ inline Scene random_scene(int count, std::uint64_t seed = 2001)
 inline const std::vector<std::string>& scene_names()
 {
     static const std::vector<std::string> names{"chapter07", "bench", "random50", "random500",
-                                                "random5000"};
+                                                "random5000", "glass"};
     return names;
 }
 
-// Every scene is drawn with reflections to depth 4 (kBenchMaxDepth, chapter 07's default).
 inline Scene scene_by_name(const std::string& name)
 {
     if (name == "chapter07") return gallery_scene();  // 07_reflections' default
+    if (name == "glass") return glass_gallery_scene();  // 10_refraction's default
     if (name == "bench") return bench_scene();
     if (name == "random50") return random_scene(50);
     if (name == "random500") return random_scene(500);
     if (name == "random5000") return random_scene(5000);
     throw UsageError("--scene: unknown scene '" + name + "'");
+}
+
+// The depth a scene is drawn to: chapter 07's default, 4 (kBenchMaxDepth), and for the glass
+// scene chapter 10's, the most there is: its weight cut-off ends nearly every glass path sooner.
+inline int max_depth_for(const std::string& name)
+{
+    return name == "glass" ? kMaxDepthLimit : kBenchMaxDepth;
 }
 
 }  // namespace raystep

@@ -54,9 +54,11 @@ public:
 
     inline Surface surface_at(const Packet& p, maskv hit, floatv t, maskv object) const;
 
-    // The light of each `hit` lane from the ambient term and every light that reaches it.
+    // The light of each `hit` lane from the ambient term and every light that reaches it; the
+    // lanes with a blocked shadow ray are added to *shadowed, when given (glass_lanes.hpp).
     template <bool kBvh, bool kSkip, bool kDivideOnce>
-    RAYSTEP_HOT V3 direct_light(const Surface& s, const V3& to_eye, maskv hit, const HitSearch& search, Counters& c) const
+    RAYSTEP_HOT V3 direct_light(const Surface& s, const V3& to_eye, maskv hit, const HitSearch& search, Counters& c,
+                                maskv* shadowed = nullptr) const
     {
         V3 sum = s.colour * s.ambient;
         for (const PointLight& light : scene_.lights) {
@@ -82,6 +84,7 @@ public:
             shadow.dx = to_light.x, shadow.dy = to_light.y, shadow.dz = to_light.z;
             shadow.template finish<kBvh>();
             const maskv open = lit & ~search.occluded<kBvh, kSkip, kDivideOnce>(shadow, lit, distance, c);
+            if (shadowed != nullptr) *shadowed |= lit & ~open;
             if (!simd::any(open)) continue;
             sum = select(open, sum + diffuse_and_specular(s, light, to_light, l_dot_n, to_eye, open), sum);
         }

@@ -1,0 +1,206 @@
+// Chapter 08 with chapter 10's glass: the fast renderer against chapter 10's renderer on the
+// glass scene (images and counts), the glass path left out where there is no glass, and the two
+// stiff packets: every lane on glass, no lane on glass.
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+
+#include "chapters/08_fast/renderer.hpp"
+#include "chapters/08_fast/scenes.hpp"
+#include "chapters/10_refraction/render.hpp"
+
+using namespace raystep;
+
+namespace {
+
+Camera camera_of(int width, int height)
+{
+    Camera c;
+    c.width = width;
+    c.height = height;
+    return c;
+}
+
+struct Diff {
+    int worst = 0;        // largest difference in any channel
+    std::size_t off = 0;  // pixels with any channel different
+};
+
+Diff compare(const Image& a, const Image& b)
+{
+    Diff d;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            int worst = 0;
+            for (int k = 0; k < 3; ++k)
+                worst = std::max(worst, std::abs(int(a.pixel(x, y)[k]) - int(b.pixel(x, y)[k])));
+            d.worst = std::max(d.worst, worst);
+            d.off += worst > 0 ? 1 : 0;
+        }
+    return d;
+}
+
+// The contract chapter 08 keeps with the scalar renderers: at most one level, on at most 0.05 %
+// of pixels.
+void check_within_contract(const Image& reference, const Image& image)
+{
+    const Diff d = compare(reference, image);
+    INFO("pixels that differ: " << d.off << ", largest difference " << d.worst);
+    CHECK(d.worst <= 1);
+    CHECK(static_cast<double>(d.off) <= 0.0005 * reference.width() * reference.height());
+}
+
+struct FastFrame {
+    Image image;
+    Counters counters;
+    fast::GlassTally glass;
+};
+
+FastFrame render_fast(const Scene& scene, const Camera& camera, fast::Settings settings, int max_depth)
+{
+    settings.max_depth = max_depth;
+    FastFrame f{Image(camera.width, camera.height), {}, {}};
+    const fast::Renderer renderer(scene, camera, settings);
+    renderer.render(f.image, f.counters, f.glass);
+    return f;
+}
+
+struct GlassFrame {
+    Image image;
+    Tally tally;
+};
+
+GlassFrame render_10(const Scene& scene, const Camera& camera, int max_depth)
+{
+    GlassFrame f{Image(camera.width, camera.height), {}};
+    f.tally = render_glass(scene, camera, DirectionTable(camera), glass_settings_for(scene, max_depth), 1, f.image, [] {});
+    return f;
+}
+
+std::uint64_t refraction_rays(const Tally& t)
+{
+    std::uint64_t n = 0;
+    for (std::uint64_t r : t.glass.refraction_rays) n += r;
+    return n;
+}
+
+// The rays chapter 10 traced, counted alike: its own scalar code traced every glass lane's subtree.
+void check_counts_of_10(const FastFrame& f, const Tally& t)
+{
+    CHECK(f.counters.primary_rays == t.counters.primary_rays);
+    CHECK(f.counters.shadow_rays == t.counters.shadow_rays);
+    CHECK(f.counters.reflection_rays == t.counters.reflection_rays);
+    CHECK(f.counters.hits == t.counters.hits);
+    CHECK(f.glass.fresnel_terms == t.glass.fresnel_terms);
+    CHECK(f.glass.total_internal_reflections == t.glass.total_internal_reflections);
+    CHECK(f.glass.refraction_rays == refraction_rays(t));
+}
+
+}  // namespace
+
+TEST_CASE("08_fast draws chapter 10's glass scene: exactly without shortcuts, within the contract with them")
+{
+    const Scene scene = scene_by_name("glass");
+    const int depth = max_depth_for("glass");
+    REQUIRE(depth == kMaxDepthLimit);  // as chapter 10 draws it
+    const Camera camera = camera_of(320, 240);
+    const GlassFrame reference = render_10(scene, camera, depth);
+    for (fast::Accel accel : {fast::Accel::brute, fast::Accel::bvh})
+        for (int threads : {1, 2})
+            for (bool exact : {true, false}) {
+                fast::Settings s = exact ? fast::Settings::exact() : fast::Settings{};
+                s.accel = accel;
+                s.threads = threads;
+                const FastFrame f = render_fast(scene, camera, s, depth);
+                const Diff d = compare(reference.image, f.image);
+                INFO("BVH " << (accel == fast::Accel::bvh) << ", threads " << threads << ", exact " << exact
+                            << ": pixels that differ " << d.off << ", largest difference " << d.worst);
+                MESSAGE("BVH " << (accel == fast::Accel::bvh) << ", threads " << threads << ", exact " << exact
+                               << ": pixels that differ " << d.off << ", largest difference " << d.worst);
+                CHECK(f.counters.primary_rays == reference.tally.counters.primary_rays);
+                CHECK(f.glass.glass_lanes > 0);
+                CHECK(f.glass.glass_shadow_lanes > 0);
+                if (exact) {
+                    CHECK(f.image.bytes() == reference.image.bytes());
+                    check_counts_of_10(f, reference.tally);
+                }
+                check_within_contract(reference.image, f.image);
+            }
+}
+
+TEST_CASE("the glass scene's image and glass counts do not depend on the number of threads")
+{
+    const Scene scene = scene_by_name("glass");
+    const Camera camera = camera_of(203, 97);  // partial packets at the end of each row
+    fast::Settings s;
+    s.threads = 1;
+    const FastFrame one = render_fast(scene, camera, s, max_depth_for("glass"));
+    s.threads = 2;
+    const FastFrame two = render_fast(scene, camera, s, max_depth_for("glass"));
+    CHECK(one.image.bytes() == two.image.bytes());
+    CHECK(one.glass.glass_lanes == two.glass.glass_lanes);
+    CHECK(one.glass.glass_shadow_lanes == two.glass.glass_shadow_lanes);
+    CHECK(one.glass.fresnel_terms == two.glass.fresnel_terms);
+    CHECK(one.counters.shadow_rays == two.counters.shadow_rays);
+}
+
+TEST_CASE("scenes without glass take none of the glass path: chapter 07's image, and no glass work")
+{
+    const Camera camera = camera_of(320, 240);
+    for (const char* name : {"chapter07", "bench"}) {
+        const Scene scene = scene_by_name(name);
+        INFO("scene " << name);
+        CHECK_FALSE(fast::choose_kernel(scene, {}).glass);
+        CHECK(describe(fast::choose_kernel(scene, {})).find("glass") == std::string::npos);
+        Image reference(camera.width, camera.height);
+        Counters expected;
+        render_frame(scene, camera, DirectionTable(camera), trace_settings_for(scene, kBenchMaxDepth), reference,
+                     expected);
+        for (bool exact : {true, false}) {
+            const FastFrame f =
+                render_fast(scene, camera, exact ? fast::Settings::exact() : fast::Settings{}, max_depth_for(name));
+            if (exact) CHECK(f.image.bytes() == reference.bytes());
+            check_within_contract(reference, f.image);
+            CHECK(f.glass.glass_lanes == 0);
+            CHECK(f.glass.glass_shadow_lanes == 0);
+            CHECK(f.glass.fresnel_terms == 0);
+            CHECK(f.glass.refraction_rays == 0);
+        }
+    }
+    CHECK(fast::choose_kernel(scene_by_name("glass"), {}).glass);
+}
+
+TEST_CASE("a packet where every lane hits glass, and one where none does")
+{
+    const Camera camera = camera_of(67, 33);  // 67: the last packet of a row is partial
+    const int depth = max_depth_for("glass");
+    // Every lane: a glass sphere 10 units in front of the eye, wider than the view, around the
+    // whole gallery. Every primary lane goes to chapter 10's code, so even the shortcuts leave
+    // the image chapter 10's, bit for bit.
+    Scene every = scene_by_name("chapter07");
+    every.add_sphere({camera.eye + vec3(0.0f, 0.0f, 1010.0f), 1000.0f}, glass(1.5f));
+    const GlassFrame every_10 = render_10(every, camera, depth);
+    for (bool exact : {true, false}) {
+        const FastFrame f = render_fast(every, camera, exact ? fast::Settings::exact() : fast::Settings{}, depth);
+        CHECK(f.glass.glass_lanes == static_cast<std::uint64_t>(camera.width * camera.height));
+        CHECK(f.counters.reflection_rays == every_10.tally.counters.reflection_rays);
+        CHECK(f.image.bytes() == every_10.image.bytes());
+    }
+    // No lane: a glass sphere behind the eye, which no ray of the frame meets. The glass path is
+    // on, yet every lane stays SIMD: chapter 07's image, which chapter 10 draws too.
+    Scene none = scene_by_name("chapter07");
+    none.add_sphere({camera.eye - vec3(0.0f, 0.0f, 3000.0f), 50.0f}, glass(1.5f));
+    const GlassFrame none_10 = render_10(none, camera, kBenchMaxDepth);
+    Image reference_07(camera.width, camera.height);
+    Counters c07;
+    render_frame(none, camera, DirectionTable(camera), trace_settings_for(none, kBenchMaxDepth), reference_07, c07);
+    CHECK(none_10.image.bytes() == reference_07.bytes());
+    for (bool exact : {true, false}) {
+        const FastFrame f = render_fast(none, camera, exact ? fast::Settings::exact() : fast::Settings{}, kBenchMaxDepth);
+        CHECK(fast::choose_kernel(none, {}).glass);
+        CHECK(f.glass.glass_lanes == 0);
+        CHECK(f.glass.fresnel_terms == 0);
+        if (exact) CHECK(f.image.bytes() == none_10.image.bytes());
+        check_within_contract(none_10.image, f.image);
+    }
+}
