@@ -176,7 +176,7 @@ if(TARGET 11_live)
   set(ch11 $<TARGET_FILE:11_live>)
   set(ch11_bad
       "path_unknown|--path spiral|--path: 'spiral' is not one of still, orbit"
-      "scene_unknown|--scene nowhere|--scene: 'nowhere' is not one of chapter07, bench, random50, random500, random5000"
+      "scene_unknown|--scene nowhere|--scene: 'nowhere' is not one of chapter07, bench, random50, random500, random5000, glass"
       "threads_negative|--threads -1|--threads: -1 is out of range \\(0 to 256\\)"
       "passes_zero|--passes 0|--passes: 0 is out of range \\(1 to 256\\)"
       "passes_word|--passes many|--passes: expected a whole number, got 'many'"
@@ -364,6 +364,27 @@ if(TARGET 08_fast)
                      -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.exact07
                      -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench --exact" "-D B=--scene bench"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
+    if(TARGET 10_refraction)
+      # Chapter 10's glass scene: with --exact, chapter 10's own bytes (every glass lane is drawn
+      # by its code, every other lane by chapter 07's arithmetic in SIMD).
+      add_test(NAME 08_fast.glass_exact_same_image_as_10
+               COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
+                       -D PROGRAM_B=$<TARGET_FILE:10_refraction> -D DIR=${scratch}/08_fast.exact10
+                       -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene glass --exact --size 160x120"
+                       "-D B=--scene glass --size 160x120" -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
+      # With the shortcuts, the contract: no pixel more than one level off, at most 0.05 % off.
+      foreach(rule levels:1:0 share:0:0.0005)
+        string(REPLACE ":" ";" parts ${rule})
+        list(GET parts 0 rule_name)
+        list(GET parts 1 levels)
+        list(GET parts 2 share)
+        add_test(NAME 08_fast.glass_within_contract_of_10.${rule_name}
+                 COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
+                         -D PROGRAM_B=$<TARGET_FILE:10_refraction> -D DIR=${scratch}/08_fast.contract10.${rule_name}
+                         -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene glass" "-D B=--scene glass"
+                         -D LEVELS=${levels} -D SHARE=${share} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
+      endforeach()
+    endif()
     foreach(scene bench:bench chapter07:gallery)
       string(REPLACE ":" ";" names ${scene})
       list(GET names 0 scene_08)

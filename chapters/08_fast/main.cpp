@@ -101,7 +101,7 @@ int run(int argc, char** argv)
     cli.add_switch("--crossover", &crossover,
                    "time brute force against the BVH on random scenes (--frames rounds); no image");
     if (!cli.parse(argc, argv, options)) return 0;
-    if (compare && renderer == "scalar") throw UsageError("--compare: compares the fast renderer, not with --renderer scalar");
+    if (compare && renderer == "scalar") throw UsageError("--compare: needs the fast renderer, not --renderer scalar");
     // The timing modes write no files and build their own renderers: refuse what they ignore.
     const std::vector<std::string> render_flags{"--out", "--json", "--quiet", "--threads", "--accel",
                                                 "--renderer", "--sqrt-always", "--no-table", "--exact", "--compare"};

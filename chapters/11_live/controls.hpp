@@ -21,11 +21,11 @@ inline constexpr float kMinFocal = 60.0f, kMaxFocal = 2000.0f;  // 158 to 18 deg
 inline constexpr const char* kKeyHelp =
     "keys: W/S or Up/Down move ahead/back, A/D or Left/Right move sideways, E/Q up/down,\n"
     "      drag with the mouse to turn, +/- field of view, R the seed's camera again,\n"
-    "      P screenshot, 1-5 scene, H help line on/off, Esc quit";
+    "      P screenshot, 1-6 scene, H help line on/off, Esc quit";
 
 struct Control {
     Action action;
-    int scene = 0;  // for Action::scene: 0 to 4
+    int scene = 0;  // for Action::scene: 0 to 5
 };
 
 // The key names of the event scripts and of the window, lower case: w, up, plus, 1, escape...
@@ -43,7 +43,7 @@ inline std::optional<Control> control_for_key(std::string_view key)
     if (key == "p") return Control{Action::screenshot};
     if (key == "h") return Control{Action::help};
     if (key == "escape") return Control{Action::quit};
-    if (key.size() == 1 && key[0] >= '1' && key[0] <= '5') return Control{Action::scene, key[0] - '1'};
+    if (key.size() == 1 && key[0] >= '1' && key[0] <= '6') return Control{Action::scene, key[0] - '1'};
     return std::nullopt;
 }
 

@@ -2,7 +2,7 @@
 // script from the seed's camera) for --frames frames with no window and no display, and the
 // report says how fast: the benchmark. Each live frame is followed by one frame of chapter
 // 08's renderer on the seed's camera, so the two are timed under the same load and their
-// ratio survives a change of machine. The scene stays --scene (keys 1-5 change the window's).
+// ratio survives a change of machine. The scene stays --scene (keys 1-6 change the window's).
 #pragma once
 
 #include <string>

@@ -137,7 +137,7 @@ int run(int argc, char** argv)
     Options options;
     Choices c;
     cli.add_switch("--window", &c.window, "open the window (else: draw --frames frames headless, no display needed)");
-    cli.add_string("--scene", &c.scene, "NAME", "chapter07 (default), bench, random50, random500, random5000 (keys 1-5)",
+    cli.add_string("--scene", &c.scene, "NAME", "chapter07 (default), bench, random50, random500, random5000, glass (keys 1-6)",
                    scene_names());
     cli.add_string("--path", &c.path, "NAME", "headless camera path: still (default: the seed's camera) or orbit",
                    live::path_names());

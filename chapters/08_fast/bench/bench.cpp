@@ -1,7 +1,9 @@
 // bench: every chapter-08 scene rendered by chapter 07's renderer, 08_fast at 1 and 2 threads,
 // and Embree 3 (rtcIntersect1 and rtcIntersect16, rtcOccluded for shadows) at 1 and 2 threads,
 // with the same shading; then the primary rays' closest hits alone ("hits only": no shading,
-// no pixels) for 08_fast and both Embree modes, so the kernels compare apart from shading. Protocol: one warm-up frame each, then --rounds rounds in which every
+// no pixels) for 08_fast and both Embree modes, so the kernels compare apart from shading.
+// The glass scene (spheres, glass and a floor plane) has chapter 10's renderer for its scalar
+// row and no Embree rows: the bench's Embree renderer draws opaque spheres only. Protocol: one warm-up frame each, then --rounds rounds in which every
 // renderer draws one frame in turn (interleaved, so a slow spell on this shared machine hits
 // them all); threads pinned to CPUs. Prints median and best time, fps, Mrays/s, ns per
 // ray-sphere pair, the ratio to Embree at the same thread count, the share of the FLOP limit
@@ -20,6 +22,7 @@
 #include "chapters/08_fast/bench/machine.hpp"
 #include "chapters/08_fast/renderer.hpp"
 #include "chapters/08_fast/scenes.hpp"
+#include "chapters/10_refraction/render.hpp"
 #include "common/shell/atomic_file.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
@@ -59,6 +62,14 @@ std::string fixed(double v, int decimals)
     return buffer;
 }
 
+// A timing as printed: "~" before it. (Appended, not "~" + fixed(...): g++ 12 warns wrongly
+// about an overlapping copy when that concatenation is inlined here.)
+std::string approx(double v, int decimals)
+{
+    std::string s(1, '~');
+    return s.append(fixed(v, decimals));
+}
+
 std::string pad(const std::string& s, std::size_t width, bool left = false)
 {
     if (s.size() >= width) return s;
@@ -70,11 +81,11 @@ int run(int argc, char** argv)
     CommandLine cli("bench",
                     "Times chapter 07's renderer, 08_fast and Embree 3 on the chapter-08 scenes.");
     Options options;
-    std::string scenes = "bench,random50,random500,random5000";
+    std::string scenes = "bench,random50,random500,random5000,glass";
     int rounds = 7;
     int scalar_limit = 600;
     bool quick = false;
-    cli.add_string("--scenes", &scenes, "LIST", "comma-separated scenes (default: all four)");
+    cli.add_string("--scenes", &scenes, "LIST", "comma-separated scenes (default: bench, the three random ones and glass)");
     cli.add_int("--rounds", &rounds, 1, 1000, "timed rounds after the warm-up (default 7)");
     cli.add_int("--scalar-limit", &scalar_limit, 0, 1000000,
                 "skip chapter 07's renderer above this many spheres (default 600)");
@@ -135,15 +146,22 @@ int run(int argc, char** argv)
         };
 
         const DirectionTable table(camera);
-        const TraceSettings limits = trace_settings_for(scene, kBenchMaxDepth);
-        if (static_cast<int>(scene.spheres.size()) <= scalar_limit)
+        const int depth = max_depth_for(name);
+        const bool glass = has_transparent_objects(scene);
+        const TraceSettings limits = trace_settings_for(scene, depth);
+        const GlassSettings glass_limits = glass_settings_for(scene, depth);
+        if (glass)
+            add("chapter 10 (scalar, recursive)", "scalar", 1, [&](Image& im, Counters& c) {
+                c += render_glass(scene, camera, table, glass_limits, 1, im, [] {}).counters;
+            });
+        else if (static_cast<int>(scene.spheres.size()) <= scalar_limit)
             add("chapter 07 (scalar, recursive)", "scalar", 1, [&](Image& im, Counters& c) {
                 render_frame(scene, camera, table, limits, im, c);
             });
         std::vector<std::unique_ptr<fast::Renderer>> fast_renderers;
         for (int t = 1; t <= max_threads; ++t) {
             fast::Settings s;
-            s.max_depth = kBenchMaxDepth;
+            s.max_depth = depth;
             s.threads = t;
             s.pin = true;
             fast_renderers.push_back(std::make_unique<fast::Renderer>(scene, camera, s));
@@ -152,21 +170,30 @@ int run(int argc, char** argv)
         for (int t = 1; t <= max_threads; ++t)
             add("08_fast (" + describe(fast_at(t)->kernel()) + ")", "fast", t,
                 [r = fast_at(t)](Image& im, Counters& c) { r->render(im, c); });
-        const auto embree = std::make_unique<EmbreeRenderer>(scene, camera, kBenchMaxDepth);
-        for (int t = 1; t <= max_threads; ++t)
+        const auto embree = glass ? nullptr : std::make_unique<EmbreeRenderer>(scene, camera, depth);
+        for (int t = 1; embree && t <= max_threads; ++t)
             add("Embree rtcIntersect1", "embree1", t,
                 [&, t](Image& im, Counters& c) { embree->render1(im, c, t, true); });
-        for (int t = 1; t <= max_threads; ++t)
+        for (int t = 1; embree && t <= max_threads; ++t)
             add("Embree rtcIntersect16", "embree16", t,
                 [&, t](Image& im, Counters& c) { embree->render16(im, c, t, true); });
         for (int t = 1; t <= max_threads; ++t)
             add("hits only: 08_fast", "fast-hits", t, [r = fast_at(t)](Image&, Counters& c) { r->render_hits(c); });
-        for (int t = 1; t <= max_threads; ++t)
+        for (int t = 1; embree && t <= max_threads; ++t)
             add("hits only: Embree rtcIntersect1", "embree1-hits", t,
                 [&, t](Image&, Counters& c) { embree->primary_hits(c, t, true, false); });
-        for (int t = 1; t <= max_threads; ++t)
+        for (int t = 1; embree && t <= max_threads; ++t)
             add("hits only: Embree rtcIntersect16", "embree16-hits", t,
                 [&, t](Image&, Counters& c) { embree->primary_hits(c, t, true, true); });
+        // Refraction rays are chapter 10's count, not a Counters field: one frame's, untimed.
+        std::uint64_t refraction_rays = 0;
+        if (glass) {
+            Image im(camera.width, camera.height);
+            Counters c;
+            fast::GlassTally g;
+            fast_at(1)->render(im, c, g);
+            refraction_rays = g.refraction_rays;
+        }
 
         Progress progress("bench: scene " + name, "frame",
                           entries.size() * static_cast<std::uint64_t>(rounds + (quick ? 0 : 1)), options.quiet);
@@ -213,13 +240,14 @@ int run(int argc, char** argv)
 
         const Counters& fc = entries[fast_index]->counters;
         const double rays =
-            static_cast<double>(fc.primary_rays + fc.shadow_rays + fc.reflection_rays);
+            static_cast<double>(fc.primary_rays + fc.shadow_rays + fc.reflection_rays + refraction_rays);
         const double pairs = rays * static_cast<double>(scene.spheres.size());
         std::cout << "\nscene " << name << ": " << scene.spheres.size() << " spheres, "
                   << scene.lights.size() << " lights, " << Report::grouped(static_cast<std::uint64_t>(rays))
                   << " rays a frame (" << Report::grouped(fc.primary_rays) << " primary, "
                   << Report::grouped(fc.shadow_rays) << " shadow, "
-                  << Report::grouped(fc.reflection_rays) << " reflection)\n";
+                  << Report::grouped(fc.reflection_rays) << " reflection"
+                  << (glass ? ", " + Report::grouped(refraction_rays) + " refraction" : std::string()) << ")\n";
         std::cout << "  " << pad("renderer", 52, true) << pad("thr", 4) << pad("median ms", 11)
                   << pad("best ms", 10) << pad("fps", 9) << pad("Mrays/s", 10)
                   << pad("ns/pair", 10) << pad("x rtc1", 9) << pad("x rtc16", 9)
@@ -228,6 +256,9 @@ int run(int argc, char** argv)
         first_scene = false;
         json << "\n    {\"scene\": \"" << name << "\", \"spheres\": " << scene.spheres.size()
              << ", \"rays\": " << static_cast<std::uint64_t>(rays) << ", \"renderers\": [";
+        // No Embree rows (the glass scene): no ratio to them, null in the JSON.
+        auto ratio = [&](double x) { return embree ? fixed(x, 6) : std::string("null"); };
+        auto versus = [&](double x) { return embree ? approx(x, 2) : std::string("-"); };
         for (std::size_t i = 0; i < entries.size(); ++i) {
             const Entry& e = *entries[i];
             const double med = median(e.times);
@@ -244,16 +275,16 @@ int run(int argc, char** argv)
             const double limit_ms = row_pairs * kFlopsPerTest / (peak(e.threads) * 1e9) * 1e3;
             const double share = limit_ms / med;
             std::cout << "  " << pad(e.name, 52, true) << pad(std::to_string(e.threads), 4)
-                      << pad("~" + fixed(med, 2), 11) << pad("~" + fixed(best, 2), 10)
-                      << pad("~" + fixed(fps, 1), 9) << pad("~" + fixed(mrays, 1), 10)
-                      << pad("~" + fixed(ns_pair, 3), 10) << pad("~" + fixed(x1, 2), 9)
-                      << pad("~" + fixed(x16, 2), 9) << pad("~" + fixed(100.0 * share, 1) + "%", 10)
+                      << pad(approx(med, 2), 11) << pad(approx(best, 2), 10)
+                      << pad(approx(fps, 1), 9) << pad(approx(mrays, 1), 10)
+                      << pad(approx(ns_pair, 3), 10) << pad(versus(x1), 9)
+                      << pad(versus(x16), 9) << pad(approx(100.0 * share, 1).append("%"), 10)
                       << pad(hits_only ? "-" : std::to_string(e.differs), 12) << "\n";
             json << (i ? "," : "") << "\n      {\"renderer\": \"" << e.name << "\", \"family\": \""
                  << e.family << "\", \"threads\": " << e.threads << ", \"median_ms\": " << med
                  << ", \"min_ms\": " << best << ", \"fps\": " << fps << ", \"mrays_per_s\": " << mrays
-                 << ", \"ns_per_pair\": " << ns_pair << ", \"ratio_to_rtcIntersect1\": " << x1
-                 << ", \"ratio_to_rtcIntersect16\": " << x16 << ", \"flop_limit_ms\": " << limit_ms
+                 << ", \"ns_per_pair\": " << ns_pair << ", \"ratio_to_rtcIntersect1\": " << ratio(x1)
+                 << ", \"ratio_to_rtcIntersect16\": " << ratio(x16) << ", \"flop_limit_ms\": " << limit_ms
                  << ", \"flop_limit_share\": " << share << ", \"setup_mb\": " << e.setup_mb
                  << ", \"pixels_differing_from_fast\": " << e.differs
                  << ", \"largest_difference\": " << e.worst << ", \"times_ms\": [";

@@ -135,6 +135,9 @@ TEST_CASE("keys: each moves the camera its way, R resets, the field of view stay
     CHECK(s.camera == LookCamera{});
     press(s, *control_for_key("4"));
     CHECK(s.scene == 3);
+    press(s, *control_for_key("6"));  // the last scene: chapter 10's glass
+    CHECK(s.scene == 5);
+    CHECK(scene_names().size() == 6);
     press(s, *control_for_key("h"));
     CHECK_FALSE(s.help);
     press(s, *control_for_key("p"));
@@ -142,7 +145,7 @@ TEST_CASE("keys: each moves the camera its way, R resets, the field of view stay
     press(s, *control_for_key("escape"));
     CHECK(s.quit);
     CHECK_FALSE(control_for_key("x"));
-    CHECK_FALSE(control_for_key("6"));
+    CHECK_FALSE(control_for_key("7"));
 }
 
 TEST_CASE("event scripts: keys, drags and quit by frame, and a bad line names the file and the line")
