@@ -58,6 +58,7 @@ public:
         return hit & (tau > 0.0f);
     }
 
+    //! region finish
     // The colour of every `glass` lane at this level, chapter 10's trace_glass from air, into
     // `colour`; the lane's whole subtree is traced here, so it takes no further SIMD level.
     void finish(const Packet& p, maskv glass, int depth, floatv weight, V3& colour, Counters& c, GlassTally& g) const
@@ -79,6 +80,7 @@ public:
         g.total_internal_reflections += tally.glass.total_internal_reflections;
         for (std::uint64_t n : tally.glass.refraction_rays) g.refraction_rays += n;
     }
+    //! endregion
 
     // The direct light of every `shadowed` lane (an opaque surface with at least one blocked
     // shadow ray) worked out again by chapter 10, whose shadow rays pass through glass, into
