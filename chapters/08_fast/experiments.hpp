@@ -89,7 +89,7 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
                              render_frame(scene, camera, table, limits, im, c);
                          }, {}, 0, 0});
     }
-    auto add = [&](std::string what, const fast::Settings& s) {
+    auto add_step = [&](std::string what, const fast::Settings& s) {
         keep.push_back(std::make_unique<fast::Renderer>(scene, camera, s));
         const fast::Renderer* r = keep.back().get();
         steps.push_back({std::move(what), [r](Image& im, Counters& c) { r->render(im, c); }, {}, 0, 0});
@@ -101,27 +101,27 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
     s.shading.whole_power = false;
     s.accel = fast::Accel::brute;
     s.skip_sqrt = s.direction_table = s.eye_terms = s.packed_pixels = false;
-    add("+ " + lanes + " rays a packet, SoA spheres, SIMD hits and shading", s);
+    add_step("+ " + lanes + " rays a packet, SoA spheres, SIMD hits and shading", s);
     s.skip_sqrt = true;
-    add("+ no sqrt or division where no lane can hit", s);
+    add_step("+ no sqrt or division where no lane can hit", s);
     s.direction_table = true;
-    add("+ primary directions from the table", s);
+    add_step("+ primary directions from the table", s);
     s.eye_terms = true;
-    add("+ eye - centre terms once per sphere", s);
+    add_step("+ eye - centre terms once per sphere", s);
     s.packed_pixels = true;
-    add("+ " + lanes + " pixels' bytes written at once", s);
+    add_step("+ " + lanes + " pixels' bytes written at once", s);
     s.divide_once = true;
-    add("+ 1/(d.d) once per ray, not divisions per sphere", s);
+    add_step("+ 1/(d.d) once per ray, not divisions per sphere", s);
     s.shading.whole_power = true;
-    add("+ x^shininess for " + lanes + " lanes at once, not lane by lane", s);
+    add_step("+ x^shininess for " + lanes + " lanes at once, not lane by lane", s);
     s.shading.rsqrt = true;
-    add("+ rsqrt and a Newton step, not sqrt and divisions", s);
+    add_step("+ rsqrt and a Newton step, not sqrt and divisions", s);
     if (fast::choose_kernel(scene, fast::Settings{}).bvh) {
         s.accel = fast::Accel::automatic;
-        add("+ BVH (more than " + std::to_string(fast::kBvhCrossover) + " spheres)", s);
+        add_step("+ BVH (more than " + std::to_string(fast::kBvhCrossover) + " spheres)", s);
     }
     s.threads = 2;
-    add("+ 2 threads", s);
+    add_step("+ 2 threads", s);
     return steps;
 }
 //! endregion

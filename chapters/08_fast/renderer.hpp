@@ -247,9 +247,9 @@ private:
             going = 0;
             if (!simd::any(hit)) continue;
             // Glass lanes: their whole colour here, by chapter 10's code (glass_lanes.hpp).
-            const maskv glass = kernel_.glass ? glass_.transparent(hit, object) : simd::splat_mask(0);
-            if (simd::any(glass)) glass_.finish(p, glass, depth, weight, kept[depth], c, g);
-            const maskv opaque = hit & ~glass;
+            const maskv on_glass = kernel_.glass ? glass_.transparent(hit, object) : simd::splat_mask(0);
+            if (simd::any(on_glass)) glass_.finish(p, on_glass, depth, weight, kept[depth], c, g);
+            const maskv opaque = hit & ~on_glass;
             if (!simd::any(opaque)) continue;
 
             const Surface s = shader_.surface_at(p, opaque, t, object);
