@@ -5,10 +5,10 @@
 #include <sys/resource.h>
 
 #include "chapters/08_fast/experiments.hpp"
-#include "chapters/09_antialiasing/image_error.hpp"
-#include "chapters/10_refraction/render.hpp"
 #include "chapters/08_fast/renderer.hpp"
 #include "chapters/08_fast/scenes.hpp"
+#include "chapters/09_antialiasing/image_error.hpp"
+#include "chapters/10_refraction/render.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
