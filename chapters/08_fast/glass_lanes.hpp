@@ -10,8 +10,8 @@
 #pragma once
 
 #include <bit>
-#include <optional>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "chapters/08_fast/hit_search.hpp"
@@ -54,14 +54,16 @@ public:
     // Which of the `hit` lanes hit a transparent object.
     maskv transparent(maskv hit, maskv object) const
     {
-        const floatv tau = simd::gather(transparency_.data(), simd::select(hit, object, simd::splat_mask(0)));
+        const floatv tau =
+            simd::gather(transparency_.data(), simd::select(hit, object, simd::splat_mask(0)));
         return hit & (tau > 0.0f);
     }
 
     //! region finish
     // The colour of every `glass` lane at this level, chapter 10's trace_glass from air, into
     // `colour`; the lane's whole subtree is traced here, so it takes no further SIMD level.
-    void finish(const Packet& p, maskv glass, int depth, floatv weight, V3& colour, Counters& c, GlassTally& g) const
+    void finish(const Packet& p, maskv glass, int depth, floatv weight, V3& colour, Counters& c,
+                GlassTally& g) const
     {
         Tally tally;
         Counters again;
@@ -71,7 +73,8 @@ public:
             // The hit once more, by chapter 10's search: a t one rounding off (a shortcut's)
             // is amplified by refraction, near the critical angle, into a different path.
             const std::optional<Hit> hit = closest_hit(ray, scene_, again);
-            set_lane(colour, l, hit ? shade_at(ray, *hit, depth, weight[l], tally) : scene_.background);
+            set_lane(colour, l,
+                     hit ? shade_at(ray, *hit, depth, weight[l], tally) : scene_.background);
             ++g.glass_lanes;
         }
         c += tally.counters;
@@ -107,10 +110,14 @@ private:
         const raystep::Surface s = raystep::surface_at(scene_, ray, hit);
         return s.material.transparency == 0.0f
                    ? shade_opaque(scene_, ray, s, Media{}, depth, weight, settings_, tally)
-                   : shade_glass(scene_, ray, s, hit.object, Media{}, depth, weight, settings_, tally);
+                   : shade_glass(scene_, ray, s, hit.object, Media{}, depth, weight, settings_,
+                                 tally);
     }
 
-    static Ray lane_ray(const Packet& p, int l) { return {{p.ox[l], p.oy[l], p.oz[l]}, {p.dx[l], p.dy[l], p.dz[l]}}; }
+    static Ray lane_ray(const Packet& p, int l)
+    {
+        return {{p.ox[l], p.oy[l], p.oz[l]}, {p.dx[l], p.dy[l], p.dz[l]}};
+    }
 
     static void set_lane(V3& v, int l, const vec3& value)
     {
@@ -120,7 +127,7 @@ private:
     }
 
     const Scene& scene_;
-    GlassSettings settings_;            // chapter 10's: the same limits as the SIMD levels, exact Fresnel
+    GlassSettings settings_;  // chapter 10's: the same limits as the SIMD levels, exact Fresnel
     std::vector<float> transparency_;  // per object, spheres then planes
 };
 
