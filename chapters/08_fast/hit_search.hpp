@@ -125,11 +125,14 @@ public:
     {
         maskv blocked = simd::splat_mask(0);
         const floatv a_distance = p.a * distance;
+        // Counted in a register and added once: an add to memory per sphere would chain every
+        // test to the one before it.
+        std::uint64_t tests = 0;
         if constexpr (!kBvh) {
             for (int i = 0; i < soa_.size(); ++i) {
                 const maskv open = live & ~blocked;
                 if (!simd::any(open)) break;
-                c.intersection_tests += lanes_in(open);
+                tests += lanes_in(open);
                 const std::size_t k = static_cast<std::size_t>(i);
                 blocked |= blocks<kDivideOnce, kSkip>(p, k, a_distance, distance, open);
             }
@@ -144,10 +147,11 @@ public:
         for (const Plane& plane : planes_) {
             const maskv open = live & ~blocked;
             if (!simd::any(open)) break;
-            c.intersection_tests += lanes_in(open);
+            tests += lanes_in(open);
             const LaneHits h = intersect_plane_lanes(p, plane, open);
             blocked |= h.hit & (h.t < distance);
         }
+        c.intersection_tests += tests;
         blocked &= live;
         c.hits += lanes_in(blocked);
         return blocked;

@@ -153,7 +153,7 @@ private:
         return c;
     }
 
-    Packet primary_packet(int x0, int y) const
+    RAYSTEP_HOT Packet primary_packet(int x0, int y) const
     {
         Packet p{};
         if (settings_.direction_table) {
