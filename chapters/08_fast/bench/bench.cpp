@@ -3,11 +3,12 @@
 // with the same shading; then the primary rays' closest hits alone ("hits only": no shading,
 // no pixels) for 08_fast and both Embree modes, so the kernels compare apart from shading.
 // The glass scene (spheres, glass and a floor plane) has chapter 10's renderer for its scalar
-// row and no Embree rows: the bench's Embree renderer draws opaque spheres only. Protocol: one warm-up frame each, then --rounds rounds in which every
-// renderer draws one frame in turn (interleaved, so a slow spell on this shared machine hits
-// them all); threads pinned to CPUs. Prints median and best time, fps, Mrays/s, ns per
-// ray-sphere pair, the ratio to Embree at the same thread count, the share of the FLOP limit
-// and the peak memory; --json PATH writes the same. docs/performance.md holds its latest table.
+// row and no Embree rows: the bench's Embree renderer draws opaque spheres only. Protocol: one
+// warm-up frame each, then --rounds rounds in which every renderer draws one frame in turn
+// (interleaved, so a slow spell on this shared machine hits them all); threads pinned to CPUs.
+// Prints median and best time, fps, Mrays/s, ns per ray-sphere pair, the ratio to Embree at
+// the same thread count, the share of the FLOP limit and the peak memory; --json PATH writes
+// the same. docs/performance.md holds its latest table.
 #include <algorithm>
 #include <cstdio>
 #include <functional>
@@ -19,6 +20,7 @@
 
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/08_fast/bench/embree_renderer.hpp"
+#include "chapters/08_fast/bench/table_text.hpp"
 #include "chapters/08_fast/bench/machine.hpp"
 #include "chapters/08_fast/renderer.hpp"
 #include "chapters/08_fast/scenes.hpp"
@@ -46,35 +48,6 @@ struct Entry {
     std::size_t differs = 0;  // pixels that differ from 08_fast's image
     int worst = 0;
 };
-
-std::vector<std::string> split(const std::string& list)
-{
-    std::vector<std::string> out;
-    std::stringstream ss(list);
-    for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
-    return out;
-}
-
-std::string fixed(double v, int decimals)
-{
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-    return buffer;
-}
-
-// A timing as printed: "~" before it. (Appended, not "~" + fixed(...): g++ 12 warns wrongly
-// about an overlapping copy when that concatenation is inlined here.)
-std::string approx(double v, int decimals)
-{
-    std::string s(1, '~');
-    return s.append(fixed(v, decimals));
-}
-
-std::string pad(const std::string& s, std::size_t width, bool left = false)
-{
-    if (s.size() >= width) return s;
-    return left ? s + std::string(width - s.size(), ' ') : std::string(width - s.size(), ' ') + s;
-}
 
 int run(int argc, char** argv)
 {
