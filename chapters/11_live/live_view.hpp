@@ -15,7 +15,7 @@ namespace raystep::live {
 class LiveView {
 public:
     // `passes`: how many frames a still view averages (1: no refinement).
-    LiveView(const Scene& scene, int width, int height, fast::Settings settings, int passes)
+    LiveView(const Scene& scene, int width, int height, const fast::Settings& settings, int passes)
         : width_(width), height_(height), settings_(settings), passes_(passes), frame_(width, height),
           sum_(width, height)
     {
