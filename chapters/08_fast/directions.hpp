@@ -23,8 +23,6 @@ struct DirectionTableSoA {
     int stride = 0;
     std::vector<float> x, y, z;
 
-    DirectionTableSoA() = default;
-
     explicit DirectionTableSoA(const Camera& camera) : stride((camera.width + kLanes - 1) / kLanes * kLanes)
     {
         const std::size_t n = static_cast<std::size_t>(stride) * static_cast<std::size_t>(camera.height);

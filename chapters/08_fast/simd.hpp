@@ -130,21 +130,6 @@ inline floatv gather(const float* base, maskv index)
 #endif
 }
 
-inline maskv gather(const std::int32_t* base, maskv index)
-{
-#if defined(__AVX512F__)
-    return reinterpret_cast<maskv>(_mm512_mask_i32gather_epi32(
-        _mm512_setzero_si512(), 0xFFFF, reinterpret_cast<__m512i>(index), base, 4));
-#elif defined(__AVX2__)
-    return reinterpret_cast<maskv>(
-        _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), reinterpret_cast<__m256i>(index), 4));
-#else
-    maskv r{};
-    for (int i = 0; i < kLanes; ++i) r[i] = base[index[i]];
-    return r;
-#endif
-}
-
 // Truncation toward zero, lane by lane (static_cast<int>).
 inline maskv to_int(floatv v) { return __builtin_convertvector(v, maskv); }
 

@@ -4,8 +4,9 @@
 // least k, found once by bisection over the float bit patterns of [0, 1] with the very
 // functions every chapter uses, so its bytes are exactly theirs (it only assumes that the
 // curve never decreases). A channel's byte is then read from a bucket of [0, 1] and at most
-// one comparison. Chapter 07 uses it one pixel at a time, chapter 08 for 16 lanes at once;
-// tests/unit/test_reflections.cpp and tests/unit/fast/test_fast.cpp check it around every step.
+// one comparison. Chapter 07 uses it one pixel at a time; chapter 08 for the few lanes its
+// arithmetic cannot be sure of (chapters/08_fast/pixels.hpp);
+// tests/unit/test_reflections.cpp and tests/unit/fast/test_lanes.cpp check it around every step.
 #pragma once
 
 #include <algorithm>
@@ -39,7 +40,6 @@ public:
         // The curve is steepest at the knee (c = 0.0031308), ~3300 bytes per unit there: a
         // bucket of 1/4096 spans at most one step, so one comparison finishes the lookup.
         for (int b = 0; b < kBuckets; ++b) max_span_ = std::max(max_span_, first_[b + 1] - first_[b]);
-        for (int b = 0; b <= kBuckets; ++b) first32_[b] = first_[b];
         for (int k = 0; k < 256; ++k) display_[k] = display_of(k);
     }
 
@@ -73,10 +73,7 @@ public:
     static float display_of(int k) { return static_cast<float>(k) / 255.0f; }
     float display_of_byte(int k) const { return display_[k]; }  // the same, from a table
 
-    // For 16 lanes at once (chapters/08_fast/pixels.hpp): the tables and the bucket count.
     static constexpr int kBuckets = 4096;
-    const std::int32_t* first_table() const { return first32_; }
-    const float* step_table() const { return step_; }
 
     // Image::set's input for a linear colour; NaN stays NaN so Image::set still refuses it.
     vec3 display(const vec3& linear) const
@@ -96,7 +93,6 @@ public:
 
 private:
     float step_[257];
-    std::int32_t first32_[kBuckets + 1];
     float display_[256];
     std::uint8_t first_[kBuckets + 1];
     int max_span_ = 0;
