@@ -72,4 +72,9 @@ inline std::string describe(const Kernel& k)
     return s;
 }
 
+// How many rays a packet holds in this build: 16 with AVX-512, 8 with AVX2, 4 below. The reports
+// say it because some of their counts depend on it (the tests a packet's cone leaves out, the
+// pixels rsqrt moves), so the same command prints other counts on another machine.
+inline std::string lanes_text() { return std::to_string(simd::kLanes) + " lanes"; }
+
 }  // namespace raystep::fast

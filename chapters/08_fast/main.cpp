@@ -1,5 +1,5 @@
-// Chapter 08: the fast renderer. Spheres, planes, point lights and mirrors, 16 rays at a time
-// in SIMD over every core, and glass by chapter 10's code, with the kernel chosen from the scene
+// Chapter 08: the fast renderer. Spheres, planes, point lights and mirrors, one SIMD register of
+// rays at a time (16 with AVX-512, 8 with AVX2) over every core, and glass by chapter 10's code, with the kernel chosen from the scene
 // and settings; `--renderer scalar` runs chapter 07's renderer instead (chapter 10's for glass),
 // `--compare` runs both, `--exact` drops every shortcut.
 #include <sys/resource.h>
@@ -66,8 +66,8 @@ void report_difference(Report& report, const Image& a, const Image& b)
 
 int run(int argc, char** argv)
 {
-    CommandLine cli(RAYSTEP_CHAPTER,
-                    "Renders spheres with shadows and reflections, 16 rays at a time on every core.");
+    CommandLine cli(RAYSTEP_CHAPTER, "Renders spheres with shadows and reflections, " +
+                                         std::to_string(simd::kLanes) + " rays at a time on every core.");
     Options options;
     std::string scene_name = "chapter07";
     std::string renderer = "fast";
@@ -128,7 +128,7 @@ int run(int argc, char** argv)
 
     if (steps || crossover) {
         std::cout << RAYSTEP_CHAPTER << ": " << (steps ? "steps, scene " + scene_name : std::string("crossover"))
-                  << ", " << size_text(camera.width, camera.height) << ", " << options.frames
+                  << ", " << size_text(camera.width, camera.height) << ", " << fast::lanes_text() << ", " << options.frames
                   << " interleaved rounds after a warm-up\n";
         if (steps) {
             const DirectionTable table(camera);
@@ -162,7 +162,7 @@ int run(int argc, char** argv)
         timing = time_runs(options.frames, [&] { what = draw_scalar(scene, camera, settings.max_depth, image, counters); });
     } else {
         const fast::Renderer fast_renderer(scene, camera, settings);
-        what = describe(fast_renderer.kernel()) + (exact ? ", exact" : "") + ", " +
+        what = describe(fast_renderer.kernel()) + (exact ? ", exact" : "") + ", " + fast::lanes_text() + ", " +
                std::to_string(threads > 0 ? threads : fast::Renderer::default_threads()) + " thread(s)";
         cpu_before = cpu_ms();
         glass_kernel = fast_renderer.kernel().glass;

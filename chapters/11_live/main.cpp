@@ -36,7 +36,8 @@ fast::Settings settings_for(const Choices& c)
 
 std::string thread_text(int threads)
 {
-    return std::to_string(threads > 0 ? threads : fast::Renderer::default_threads()) + " thread(s)";
+    return fast::lanes_text() + ", " + std::to_string(threads > 0 ? threads : fast::Renderer::default_threads()) +
+           " thread(s)";
 }
 
 int scene_index(const std::string& name)

@@ -136,6 +136,32 @@ bool same_output(const std::vector<std::string>& a, const std::vector<std::strin
     return true;
 }
 
+// The packet width a report names ("16 lanes": chapters 08 and 11), or "" if it names none.
+std::string lanes_named(const std::vector<std::string>& lines)
+{
+    static const std::regex lanes(R"(\b(\d+) lanes\b)");
+    std::smatch m;
+    for (const std::string& line : lines)
+        if (std::regex_search(line, m, lanes)) return m[1].str();
+    return "";
+}
+
+// The same lines with every number masked, measured or not, and the spaces that align columns
+// of other widths. A report taken with another packet width (a page made on an AVX-512 machine,
+// checked on an AVX2 one) has other counts, but must still have the same lines and labels.
+bool same_shape(const std::vector<std::string>& a, const std::vector<std::string>& b)
+{
+    if (a.size() != b.size()) return false;
+    static const std::regex number(R"(\d[\d,.]*([eE][-+]?\d+)?)");
+    static const std::regex spaces(R"( +)");
+    const auto shape = [](const std::string& line) {
+        return std::regex_replace(std::regex_replace(line, number, "N"), spaces, " ");
+    };
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (shape(a[i]) != shape(b[i])) return false;
+    return true;
+}
+
 // The Markdown table of tests/programs/bad_inputs.txt (its format is described in that file), with
 // PROGRAM replaced by `program`.
 // With `own_rows_only`, just the rows about that program (setup "only:PROGRAM").
@@ -229,7 +255,23 @@ int process(const Settings& s, const fs::path& md)
             throw std::runtime_error(where + ":" + std::to_string(i + 2) + ": unclosed ``` block");
         const std::vector<std::string> present(lines.begin() + static_cast<long>(i) + 2,
                                                lines.begin() + static_cast<long>(end));
-        const bool same = what.rfind("output", 0) == 0 ? same_output(present, wanted) : present == wanted;
+        const bool output = what.rfind("output", 0) == 0;
+        const std::string recorded_lanes = output ? lanes_named(present) : "";
+        if (!recorded_lanes.empty() && recorded_lanes != lanes_named(wanted)) {
+            // Recorded with another packet width: only the shape can be checked, and an update
+            // keeps the page's figures, which the page says were taken on its own machine.
+            std::cout << where << ":" << i + 1 << ": " << what << " was recorded with " << recorded_lanes
+                      << " lanes, this build has " << lanes_named(wanted)
+                      << ": its lines and labels are checked, not its counts\n";
+            if (!same_shape(present, wanted)) {
+                std::cerr << where << ":" << i + 1 << ": " << what << " does not have the recorded lines and labels\n";
+                ++problems;
+            }
+            for (std::size_t k = i + 1; k <= end; ++k) result.push_back(lines[k]);
+            i = end;
+            continue;
+        }
+        const bool same = output ? same_output(present, wanted) : present == wanted;
         if (!same && !s.update) {
             std::cerr << where << ":" << i + 1 << ": " << what << " is out of date "
                       << "(run: cmake --build --preset release --target docs)\n";

@@ -165,7 +165,10 @@ inline void EmbreeRenderer::trace16(int x0, int y, Image& image, Counters& c) co
         for (int l = 0; l < 16; ++l) {
             valid[l] = going[l] ? -1 : 0;
             any |= going[l];
-            if (going[l]) set_lane(rh.ray, l, rays[l], INFINITY);
+            if (going[l])
+                set_lane(rh.ray, l, rays[l], INFINITY);
+            else
+                set_idle_lane(rh.ray, l);
             rh.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
         }
         if (!any) break;
@@ -195,6 +198,7 @@ inline void EmbreeRenderer::trace16(int x0, int y, Image& image, Counters& c) co
             bool any_lit = false;
             for (int l = 0; l < 16; ++l) {
                 valid[l] = 0;
+                set_idle_lane(shadow, l);
                 if (!hit[l]) continue;
                 ShadowRay r;
                 if (!shadow_ray_toward(s[l], light, r)) continue;

@@ -95,6 +95,15 @@ void set_lane(Ray16& r, int l, const Ray& ray, float tfar)
     r.flags[l] = 0;
 }
 
+// A lane the valid mask leaves out still holds a well-formed ray (one unit long, from the
+// origin): Debian's Embree keeps its assertions, and on a CPU without AVX-512 it traces 16
+// lanes as two halves of 8 and checks every ray, masked or not, so garbage there aborts.
+template <typename Ray16>
+void set_idle_lane(Ray16& r, int l)
+{
+    set_lane(r, l, Ray{vec3(0.0f), vec3(0.0f, 0.0f, 1.0f)}, 1.0f);
+}
+
 // The kept render threads for a thread count and pinning (chapters/08_fast/workers.hpp), made
 // on first use and kept to the program's end: the Embree rows start no threads per frame,
 // just as 08_fast's renderer does not.
