@@ -8,7 +8,6 @@
 //      by, just far enough that no point within the bound lies on that side of the surface.
 // The offset scales with the size of the coordinates, so it works for a marble and a planet
 // alike, where a fixed epsilon fails one or the other. docs/06-shadows.md derives the bounds.
-// Introduced in chapter 06.
 // Introduced in chapter 05.
 #pragma once
 
