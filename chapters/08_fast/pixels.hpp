@@ -47,7 +47,7 @@ public:
         std::uint8_t packed[4 * kLanes];
         for (int l = 0; l < kLanes; ++l) {
             const std::int32_t word = rgb[l];  // (a vector lane has no address of its own)
-            std::memcpy(packed + 3 * l, &word, 4);
+            std::memcpy(packed + 3 * static_cast<std::ptrdiff_t>(l), &word, 4);
         }
         std::memcpy(row, packed, static_cast<std::size_t>(3 * lanes));
 #endif
