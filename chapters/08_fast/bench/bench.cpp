@@ -93,8 +93,12 @@ int run(int argc, char** argv)
               << " interleaved rounds after a warm-up, threads pinned\n";
     std::cout << "FLOP limit: " << kFlopsPerTest
               << " FLOPs per ray-sphere pair (brute force), at a peak of ~ " << fixed(peak(1), 1)
-              << " GFLOP/s a thread (" << (peak1 > 0.0 ? "measured with FMA chains" : "nominal")
-              << "; " << max_threads << " threads measured together: ~ " << fixed(peak2, 1) << ")"
+              << " GFLOP/s a thread ("
+              << (peak1 > 0.0 ? "measured with FMA chains; " + std::to_string(max_threads) +
+                                    " threads measured together: ~ " + fixed(peak2, 1)
+                              : std::string(quick ? "nominal: not measured in a quick run"
+                                                  : "nominal: no FMA registers to measure with"))
+              << ")"
               << "; nominal ~ "
               << fixed(nominal1, 1) << " GFLOP/s per thread at ~ " << fixed(cpu_mhz(), 0)
               << " MHz\n";

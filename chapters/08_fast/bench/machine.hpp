@@ -4,12 +4,14 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
 
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) || defined(__AVX2__)
 #include <immintrin.h>
 #endif
 
@@ -46,25 +48,40 @@ inline double cpu_mhz()
     return 0.0;
 }
 
-// Peak single-precision rate with `threads` threads, measured: 12 independent chains of
-// 512-bit FMAs per thread (2 FLOPs per lane each), best of 3. Without AVX-512 at compile time,
-// the nominal figure is used instead (see nominal_peak).
+// One register of floats and its fused multiply-add, for the peak measurement below: 512 bits
+// with AVX-512, 256 with AVX2 and FMA; none below, where only the nominal figure is given.
+#if defined(__AVX512F__)
+#define RAYSTEP_PEAK_FMA 1
+using PeakRegister = __m512;
+inline PeakRegister peak_splat(float v) { return _mm512_set1_ps(v); }
+inline PeakRegister peak_fma(PeakRegister a, PeakRegister b, PeakRegister c) { return _mm512_fmadd_ps(a, b, c); }
+#elif defined(__AVX2__) && defined(__FMA__)
+#define RAYSTEP_PEAK_FMA 1
+using PeakRegister = __m256;
+inline PeakRegister peak_splat(float v) { return _mm256_set1_ps(v); }
+inline PeakRegister peak_fma(PeakRegister a, PeakRegister b, PeakRegister c) { return _mm256_fmadd_ps(a, b, c); }
+#endif
+
+// Peak single-precision rate with `threads` threads, measured: 12 independent chains of FMAs on
+// whole registers per thread (2 FLOPs per lane each), best of 3. Without AVX2 and FMA at compile
+// time it returns 0, and the nominal figure is used instead (see nominal_peak).
 inline double measured_peak_gflops(int threads)
 {
-#if defined(__AVX512F__)
+#if defined(RAYSTEP_PEAK_FMA)
     constexpr long kIterations = 4'000'000;
+    constexpr int kRegisterLanes = static_cast<int>(sizeof(PeakRegister) / sizeof(float));
     auto kernel = [](float seed) {
-        __m512 acc[12];
-        for (int i = 0; i < 12; ++i) acc[i] = _mm512_set1_ps(seed + static_cast<float>(i));
-        const __m512 m = _mm512_set1_ps(0.999999f), a = _mm512_set1_ps(1e-7f);
+        PeakRegister acc[12];
+        for (int i = 0; i < 12; ++i) acc[i] = peak_splat(seed + static_cast<float>(i));
+        const PeakRegister m = peak_splat(0.999999f), a = peak_splat(1e-7f);
         for (long k = 0; k < kIterations; ++k)
-            for (int i = 0; i < 12; ++i) acc[i] = _mm512_fmadd_ps(acc[i], m, a);
-        __m512 sum = acc[0];
-        for (int i = 1; i < 12; ++i) sum = _mm512_add_ps(sum, acc[i]);
-        alignas(64) float lanes[16];
-        _mm512_store_ps(lanes, sum);
+            for (int i = 0; i < 12; ++i) acc[i] = peak_fma(acc[i], m, a);
         float total = 0.0f;
-        for (float v : lanes) total += v;
+        for (const PeakRegister& r : acc) {
+            float lanes[kRegisterLanes];
+            std::memcpy(lanes, &r, sizeof lanes);
+            for (float v : lanes) total += v;
+        }
         return total;
     };
     double best = 0.0;
@@ -76,7 +93,7 @@ inline double measured_peak_gflops(int threads)
             pool.emplace_back([&, t] { sink[static_cast<std::size_t>(t)] = kernel(static_cast<float>(t)); });
         for (auto& th : pool) th.join();
         const double seconds = watch.elapsed_ms() / 1000.0;
-        const double flops = static_cast<double>(threads) * kIterations * 12.0 * 16.0 * 2.0;
+        const double flops = static_cast<double>(threads) * kIterations * 12.0 * kRegisterLanes * 2.0;
         if (sink[0] != 12345.0f) best = std::max(best, flops / seconds / 1e9);
     }
     return best;
