@@ -1,7 +1,7 @@
 // Chapter 08: the fast renderer. Spheres, planes, point lights and mirrors, one SIMD register of
-// rays at a time (16 with AVX-512, 8 with AVX2) over every core, and glass by chapter 10's code, with the kernel chosen from the scene
-// and settings; `--renderer scalar` runs chapter 07's renderer instead (chapter 10's for glass),
-// `--compare` runs both, `--exact` drops every shortcut.
+// rays at a time (16 with AVX-512, 8 with AVX2) over every core, and glass by chapter 10's code,
+// with the kernel chosen from the scene and settings; `--renderer scalar` runs chapter 07's
+// renderer instead (chapter 10's for glass), `--compare` runs both, `--exact` drops every shortcut.
 #include <sys/resource.h>
 
 #include "chapters/08_fast/experiments.hpp"
@@ -128,8 +128,8 @@ int run(int argc, char** argv)
 
     if (steps || crossover) {
         std::cout << RAYSTEP_CHAPTER << ": " << (steps ? "steps, scene " + scene_name : std::string("crossover"))
-                  << ", " << size_text(camera.width, camera.height) << ", " << fast::lanes_text() << ", " << options.frames
-                  << " interleaved rounds after a warm-up\n";
+                  << ", " << size_text(camera.width, camera.height) << ", " << fast::lanes_text() << ", "
+                  << options.frames << " interleaved rounds after a warm-up\n";
         if (steps) {
             const DirectionTable table(camera);
             std::vector<std::unique_ptr<fast::Renderer>> keep;
