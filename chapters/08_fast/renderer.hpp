@@ -155,7 +155,7 @@ private:
 
     RAYSTEP_HOT Packet primary_packet(int x0, int y) const
     {
-        Packet p{};
+        Packet p;  // not zeroed first: a call to memset per packet took 3 % of a frame
         if (settings_.direction_table) {
             const std::size_t at = static_cast<std::size_t>(y * camera_table_.stride + x0);
             std::memcpy(&p.dx, &camera_table_.x[at], sizeof p.dx);  // padded rows: always kLanes entries
