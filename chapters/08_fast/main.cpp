@@ -162,8 +162,7 @@ int run(int argc, char** argv)
         timing = time_runs(options.frames, [&] { what = draw_scalar(scene, camera, settings.max_depth, image, counters); });
     } else {
         const fast::Renderer fast_renderer(scene, camera, settings);
-        what = describe(fast_renderer.kernel()) + (exact ? ", exact" : "") + ", " + fast::lanes_text() + ", " +
-               std::to_string(threads > 0 ? threads : fast::Renderer::default_threads()) + " thread(s)";
+        what = describe(fast_renderer.kernel()) + (exact ? ", exact" : "") + ", " + fast::lanes_and_threads_text(threads);
         cpu_before = cpu_ms();
         glass_kernel = fast_renderer.kernel().glass;
         timing = time_runs(options.frames, [&] {

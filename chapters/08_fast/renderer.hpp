@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -266,5 +267,12 @@ private:
     const PixelWriter pixels_;
     mutable Workers workers_;  // started with the renderer, kept for every frame
 };
+
+// "16 lanes, 2 thread(s)": the packet width and the render threads (0: every core), as the
+// reports of chapters 08 and 11 name them.
+inline std::string lanes_and_threads_text(int threads)
+{
+    return lanes_text() + ", " + std::to_string(threads > 0 ? threads : Renderer::default_threads()) + " thread(s)";
+}
 
 }  // namespace raystep::fast

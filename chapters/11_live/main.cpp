@@ -34,13 +34,6 @@ fast::Settings settings_for(const Choices& c)
     return s;
 }
 
-// "16 lanes, 2 thread(s)": the packet width and the render threads, for the reports.
-std::string lanes_and_threads_text(int threads)
-{
-    return fast::lanes_text() + ", " + std::to_string(threads > 0 ? threads : fast::Renderer::default_threads()) +
-           " thread(s)";
-}
-
 int scene_index(const std::string& name)
 {
     const std::vector<std::string>& names = scene_names();
@@ -71,7 +64,7 @@ int run_headless(const Options& options, const Choices& c, const Scene& scene)
                                  "scene " + c.scene + ", " + std::to_string(scene.spheres.size()) + " spheres, path " +
                                      c.path + (c.events.empty() ? "" : " with events"),
                                  options);
-    report.text("renderer", "renderer", "chapter 08's, " + lanes_and_threads_text(c.threads));
+    report.text("renderer", "renderer", "chapter 08's, " + fast::lanes_and_threads_text(c.threads));
     r.last.add_to(report);
     const Timing timing = r.live.timing();
     add_rates(report, timing, live::rays_of(r.last));
@@ -99,7 +92,7 @@ int run_window(const Options& options, const Choices& c)
     const live::WindowResult r = live::run_window(setup);
 
     Report report = start_report(RAYSTEP_CHAPTER, "the window, scene " + c.scene + " first", options);
-    report.text("renderer", "renderer", "chapter 08's, " + lanes_and_threads_text(c.threads));
+    report.text("renderer", "renderer", "chapter 08's, " + fast::lanes_and_threads_text(c.threads));
     r.last.add_to(report);
     add_rates(report, r.timing, live::rays_of(r.last));
     report.count("input_frames", "frames from input to picture, most", static_cast<std::uint64_t>(r.worst_input_frames));
@@ -116,7 +109,7 @@ int run_lab(const Options& options, const Choices& c, const Scene& scene)
     Report report(RAYSTEP_CHAPTER);
     report.heading(std::string(RAYSTEP_CHAPTER) + ": primary directions for a turning camera, scene " + c.scene +
                    ", " + size_text(options.width, options.height) + ", " + std::to_string(options.frames) +
-                   " orbit frames, " + lanes_and_threads_text(c.threads));
+                   " orbit frames, " + fast::lanes_and_threads_text(c.threads));
     report.measured("turn_ms", "turning the whole table (one thread)", t.turn_ms, "ms");
     report.measured("recompute_ms", "recomputing and normalising it (one thread)", t.recompute_ms, "ms");
     report.measured("frame_turned_ms", "frame, each packet turned as it loads", t.frame_turned_ms, "ms");
