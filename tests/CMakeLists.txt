@@ -250,6 +250,10 @@ endif()
 add_test(NAME docs.quotes_match_source
          COMMAND docsync --check --root ${PROJECT_SOURCE_DIR} --bin $<TARGET_FILE_DIR:01_direction_table>
                  --work ${scratch}/docsync ${docsync_skips})
+# A report recorded with another packet width is checked by its lines and labels only.
+add_test(NAME docs.other_lane_width_checks_lines_and_labels
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/docsync_lanes.sh $<TARGET_FILE:docsync>
+                 ${scratch}/docsync_lanes)
 # ---- The shape of common/: no tracer header reaches the program shell, every header's first
 # comment names the chapter that introduces it, and docs/00's table of headers is current. The
 # second test runs the check on a small tree that breaks each rule: it must fail.
