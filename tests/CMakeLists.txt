@@ -125,8 +125,15 @@ endif()
 
 # ---- Progress: a long run shows a progress line on a terminal and none in a pipe
 # (programs/progress.cmake). One test per long mode: ARGS make a run of a few seconds, LINE
-# is what the line says after the program's name.
+# is what the line says after the program's name. Under the sanitizers a run is ten to thirty
+# times slower, and a run that long spent minutes of the suite on one line: there a test takes
+# SMALL, a smaller run of the same mode (a few seconds there too), and SMALL_LINE, its line.
 function(raystep_progress_test name chapter args line)
+  cmake_parse_arguments(PARSE_ARGV 4 progress "" "SMALL;SMALL_LINE" "")
+  if(CMAKE_CXX_FLAGS MATCHES "sanitize=" AND progress_SMALL)
+    set(args ${progress_SMALL})
+    set(line ${progress_SMALL_LINE})
+  endif()
   add_test(NAME ${chapter}.progress.${name}
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:${chapter}> -D NAME=${chapter}
                    -D DIR=${scratch}/${chapter}.progress.${name} "-D ARGS=${args}" "-D LINE=${line}"
@@ -135,23 +142,36 @@ function(raystep_progress_test name chapter args line)
                        SKIP_REGULAR_EXPRESSION "SKIP: ")
 endfunction()
 raystep_progress_test(frames 01_direction_table "--size 640x480 --frames 1000 --out p.png"
-                      "comparison frame [0-9]+ of 1000")
+                      "comparison frame [0-9]+ of 1000"
+                      SMALL "--size 640x480 --frames 200 --out p.png"
+                      SMALL_LINE "comparison frame [0-9]+ of 200")
 raystep_progress_test(frames 02_closest_hit "--size 640x480 --frames 400 --out p.png"
-                      "frame [0-9]+ of 400")
+                      "frame [0-9]+ of 400"
+                      SMALL "--size 640x480 --frames 80 --out p.png" SMALL_LINE "frame [0-9]+ of 80")
 raystep_progress_test(lab 03_algebraic_vs_geometric "--size 1280x960 --out p.png"
-                      "picture [0-9]+ of 14")
+                      "picture [0-9]+ of 14"
+                      SMALL "--size 640x480 --out p.png" SMALL_LINE "picture [0-9]+ of 14")
 raystep_progress_test(steps 08_fast "--steps --scene bench --frames 20"
-                      "timing the steps, frame [0-9]+ of")
+                      "timing the steps, frame [0-9]+ of"
+                      SMALL "--steps --scene bench --frames 4" SMALL_LINE "timing the steps, frame [0-9]+ of")
 raystep_progress_test(crossover 08_fast "--crossover --frames 12"
-                      "timing brute force against the BVH, frame pair [0-9]+ of")
+                      "timing brute force against the BVH, frame pair [0-9]+ of"
+                      SMALL "--crossover --frames 4"
+                      SMALL_LINE "timing brute force against the BVH, frame pair [0-9]+ of")
 if(TARGET 11_live)
   raystep_progress_test(orbit 11_live "--size 320x240 --path orbit --frames 1200 --out p.png"
-                        "flying the orbit path, frame [0-9]+ of 1200")
+                        "flying the orbit path, frame [0-9]+ of 1200"
+                        SMALL "--size 320x240 --path orbit --frames 480 --out p.png"
+                        SMALL_LINE "flying the orbit path, frame [0-9]+ of 480")
 endif()
 raystep_progress_test(reference 09_antialiasing "--size 320x240 --reference-cache cache --out p.png"
-                      "reference row [0-9]+ of 240")
+                      "reference row [0-9]+ of 240"
+                      SMALL "--size 240x180 --reference-cache cache --out p.png"
+                      SMALL_LINE "reference row [0-9]+ of 180")
 raystep_progress_test(image 10_refraction "--size 1280x960 --frames 2 --threads 1 --out p.png"
-                      "the image: row [0-9]+ of 1920")
+                      "the image: row [0-9]+ of 1920"
+                      SMALL "--size 640x480 --frames 2 --threads 1 --out p.png"
+                      SMALL_LINE "the image: row [0-9]+ of 960")
 
 # A chapter's own flags, each refused with one line on stderr and exit 2, and no image left:
 # rows "NAME|ARGS|MESSAGE" (MESSAGE a regular expression after "CHAPTER: error: ").
