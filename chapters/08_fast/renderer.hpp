@@ -150,7 +150,7 @@ private:
     {
         if (!settings_.cones || !settings_.direction_table) return {};
         Cone c = cones_[static_cast<std::size_t>(y * ((camera_.width + kLanes - 1) / kLanes) + x0 / kLanes)];
-        c.axis = turn_ * c.axis;
+        if (turned_) c.axis = turn_ * c.axis;
         return c;
     }
 
