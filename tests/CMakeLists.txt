@@ -378,6 +378,11 @@ if(TARGET 08_fast)
              COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast> -D DIR=${scratch}/08_fast.memory
                      "-D ARGS=--scene bench --frames 2" -D KEY=peak_rss_mb -D LIMIT=10
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/json_at_most.cmake)
+    # The same, started by a shell that holds 40 MB: the peak reported is the program's own.
+    add_test(NAME 08_fast.peak_memory_is_its_own_not_its_parents
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast> -D DIR=${scratch}/08_fast.memory_parent
+                     "-D ARGS=--scene bench --frames 2" -D KEY=peak_rss_mb -D LIMIT=10 -D PARENT_MB=40
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/json_at_most.cmake)
   endif()
   if(TARGET 07_reflections)
     # The contract between the two: at most one level on at most 0.05 % of pixels; with

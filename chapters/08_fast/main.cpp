@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 
 #include "chapters/08_fast/experiments.hpp"
+#include "chapters/08_fast/memory.hpp"
 #include "chapters/08_fast/renderer.hpp"
 #include "chapters/08_fast/scenes.hpp"
 #include "chapters/09_antialiasing/image_error.hpp"
@@ -26,13 +27,6 @@ double cpu_ms()
     getrusage(RUSAGE_SELF, &usage);
     return (static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1e3 +
             static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e3);
-}
-
-double peak_rss_mb()
-{
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
 }
 
 // The frame by the scalar renderer, one ray at a time on one thread: chapter 10's when the
@@ -205,7 +199,7 @@ int run(int argc, char** argv)
         report.measured("speedup", "scalar time / this renderer's", scalar_timing.median_ms / timing.median_ms, "");
         report_difference(report, scalar_image, image);
     }
-    report.measured("peak_rss_mb", "peak resident memory", peak_rss_mb(), "MB");
+    report.measured("peak_rss_mb", "peak resident memory", fast::peak_rss_mb(), "MB");
     publish(options, image, report);
     return 0;
 }

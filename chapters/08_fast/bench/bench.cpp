@@ -21,6 +21,7 @@
 #include "chapters/08_fast/bench/rows.hpp"
 #include "chapters/08_fast/bench/table_text.hpp"
 #include "chapters/08_fast/bench/machine.hpp"
+#include "chapters/08_fast/memory.hpp"
 #include "common/shell/atomic_file.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
@@ -173,7 +174,7 @@ int run(int argc, char** argv)
         print_scene(b, peaks, max_threads, first, json);
         first = false;
     }
-    const double peak_mb = peak_rss_mb();
+    const double peak_mb = fast::peak_rss_mb();
     std::cout << "\npeak resident memory of the whole run: ~ " << fixed(peak_mb, 1) << " MB\n";
     json << "\n  ],\n  \"peak_rss_mb\": " << peak_mb << "\n}\n";
     if (!o.options.json.empty()) write_file_atomically(o.options.json, json.str());

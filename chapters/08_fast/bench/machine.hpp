@@ -2,8 +2,6 @@
 // FLOP rate (measured with chains of FMAs, or nominal), the clock, and memory in use.
 #pragma once
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cstring>
 #include <fstream>
@@ -30,13 +28,6 @@ inline double resident_mb()
     long pages = 0, resident = 0;
     statm >> pages >> resident;
     return static_cast<double>(resident) * 4096.0 / (1024.0 * 1024.0);
-}
-
-inline double peak_rss_mb()
-{
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
 inline double cpu_mhz()
