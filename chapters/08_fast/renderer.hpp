@@ -176,6 +176,9 @@ private:
         p.ox = simd::splat(eye_.x);
         p.oy = simd::splat(eye_.y);
         p.oz = simd::splat(eye_.z);
+        // a, inv_a, valid and the inverse directions are left for finish(), which every level calls.
+        // cppcheck-suppress uninitvar
+        // cppcheck-suppress uninitStructMember
         return p;
     }
 
