@@ -10,13 +10,9 @@
 // the same thread count, the share of the FLOP limit and the peak memory; --json PATH writes
 // the same. docs/performance.md holds its latest table.
 #include <algorithm>
-#include <cstdio>
-#include <functional>
 #include <iostream>
-#include <memory>
 #include <sstream>
 #include <string>
-#include <vector>
 
 #include "chapters/08_fast/bench/rows.hpp"
 #include "chapters/08_fast/bench/table_text.hpp"
@@ -25,7 +21,6 @@
 #include "common/shell/atomic_file.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
-#include "common/shell/progress.hpp"
 #include "common/shell/report.hpp"
 #include "common/shell/timing.hpp"
 
