@@ -17,6 +17,7 @@
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/08_fast/renderer.hpp"
 #include "chapters/08_fast/scenes.hpp"
+#include "common/image/compare.hpp"
 #include "common/shell/progress.hpp"
 #include "common/shell/report.hpp"
 #include "common/shell/timing.hpp"
@@ -44,18 +45,12 @@ inline std::string fixed(double v, int decimals)
     return buffer;
 }
 
-inline void compare_images(const Image& a, const Image& b, std::size_t& differs, int& worst)
+// Step i's pixels against the reference's: how many differ, and by how much at most.
+inline void compare_images(const Image& reference, const Image& image, std::size_t& differs, int& worst)
 {
-    differs = 0;
-    worst = 0;
-    const auto& x = a.bytes();
-    const auto& y = b.bytes();
-    for (std::size_t p = 0; p < x.size(); p += 3) {
-        int w = 0;
-        for (std::size_t k = 0; k < 3; ++k) w = std::max(w, std::abs(int(x[p + k]) - int(y[p + k])));
-        differs += w > 0 ? 1 : 0;
-        worst = std::max(worst, w);
-    }
+    const PixelDifferences d = compare_pixels(reference, image);
+    differs = static_cast<std::size_t>(d.differing);
+    worst = d.largest;
 }
 
 // Renders every step once (warm-up), then `rounds` rounds of one frame per step.

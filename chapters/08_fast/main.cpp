@@ -8,8 +8,8 @@
 #include "chapters/08_fast/memory.hpp"
 #include "chapters/08_fast/renderer.hpp"
 #include "chapters/08_fast/scenes.hpp"
-#include "chapters/09_antialiasing/image_error.hpp"
 #include "chapters/10_refraction/render.hpp"
+#include "common/image/compare.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
@@ -46,16 +46,9 @@ std::string draw_scalar(const Scene& scene, const Camera& camera, int max_depth,
 // How many pixels of b differ from a, and by how many levels at most.
 void report_difference(Report& report, const Image& a, const Image& b)
 {
-    std::uint64_t differing = 0;
-    int largest = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const int d = pixel_difference(a.pixel(x, y), b.pixel(x, y));
-            differing += d > 0 ? 1 : 0;
-            largest = std::max(largest, d);
-        }
-    report.count("pixels_differing", "pixels differing from the scalar renderer's", differing);
-    report.count("largest_difference", "largest difference, sRGB levels", static_cast<std::uint64_t>(largest));
+    const PixelDifferences d = compare_pixels(a, b);
+    report.count("pixels_differing", "pixels differing from the scalar renderer's", d.differing);
+    report.count("largest_difference", "largest difference, sRGB levels", static_cast<std::uint64_t>(d.largest));
 }
 
 int run(int argc, char** argv)

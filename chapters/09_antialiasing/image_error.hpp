@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/image/compare.hpp"
 #include "common/image/image.hpp"
 
 namespace raystep {
@@ -32,14 +33,6 @@ struct ImageError {
     ErrorFigures all;
     ErrorFigures edges;
 };
-
-// The largest difference between one channel of two pixels.
-inline int pixel_difference(const std::uint8_t* a, const std::uint8_t* b)
-{
-    int d = 0;
-    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int{a[c]} - int{b[c]}));
-    return d;
-}
 
 //! region edge_mask
 inline std::vector<bool> edge_mask(const Image& reference)

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "chapters/09_antialiasing/image_error.hpp"
+#include "common/image/compare.hpp"
 #include "common/image/image.hpp"
 
 namespace raystep {

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "chapters/09_antialiasing/image_error.hpp"
 #include "chapters/10_refraction/precision_lab.hpp"
 #include "chapters/10_refraction/refraction.hpp"
 #include "chapters/10_refraction/spawn_lab.hpp"
+#include "common/image/compare.hpp"
 #include "common/image/image.hpp"
 #include "common/shell/report.hpp"
 #include "common/shell/timing.hpp"
@@ -75,14 +75,9 @@ inline void report_fresnel_comparison(Report& report, const std::string& drawn_m
                                       const Timing& drawn_time, const Image& other, const Timing& other_time,
                                       std::uint64_t fresnel_terms, const FresnelTimes& cost)
 {
-    std::uint64_t differing = 0;
-    int largest = 0;
-    for (int y = 0; y < drawn.height(); ++y)
-        for (int x = 0; x < drawn.width(); ++x) {
-            const int d = pixel_difference(drawn.pixel(x, y), other.pixel(x, y));
-            differing += d > 0;
-            largest = std::max(largest, d);
-        }
+    const PixelDifferences d = compare_pixels(drawn, other);
+    const std::uint64_t differing = d.differing;
+    const int largest = d.largest;
     const bool exact_drawn = drawn_model == "exact";
     const Timing& exact = exact_drawn ? drawn_time : other_time;
     const Timing& schlick = exact_drawn ? other_time : drawn_time;
