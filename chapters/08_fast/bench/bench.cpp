@@ -55,13 +55,16 @@ bool parse(int argc, char** argv, BenchOptions& o)
     return true;
 }
 
-// The machine's peak FLOP rate: measured with FMA chains (not in a quick run), and nominal.
+// The machine's peak FLOP rate: measured with FMA chains (not in a quick run), and nominal, at
+// the clock measured (not in a quick run either) or else the one /proc/cpuinfo reports.
 struct Peaks {
     double measured1 = 0.0, measured_together = 0.0, nominal1 = 0.0;
+    double clock_mhz = 0.0;
+    bool clock_measured = false;
 
     // The limit is the hardware's: threads x the one-thread peak (the measurement of all threads
     // together is printed too, but another program on the second core lowers it).
-    double at(int threads) const { return measured1 > 0.0 ? threads * measured1 : nominal_peak_gflops(threads); }
+    double at(int threads) const { return measured1 > 0.0 ? threads * measured1 : threads * nominal1; }
 };
 
 Peaks measure_peaks(bool quick, int max_threads)
@@ -69,7 +72,10 @@ Peaks measure_peaks(bool quick, int max_threads)
     Peaks p;
     p.measured1 = quick ? 0.0 : measured_peak_gflops(1);
     p.measured_together = quick ? 0.0 : measured_peak_gflops(max_threads);
-    p.nominal1 = nominal_peak_gflops(1);
+    const double measured_clock = quick ? 0.0 : measured_clock_mhz();
+    p.clock_measured = measured_clock > 0.0;
+    p.clock_mhz = p.clock_measured ? measured_clock : cpu_mhz();
+    p.nominal1 = nominal_peak_gflops(1, p.clock_mhz);
     return p;
 }
 
@@ -79,6 +85,7 @@ void print_header(const Camera& camera, const BenchOptions& o, const Peaks& peak
     json << "{\n  \"program\": \"bench\",\n  \"width\": " << camera.width
          << ",\n  \"height\": " << camera.height << ",\n  \"rounds\": " << o.rounds
          << ",\n  \"flops_per_test\": " << kFlopsPerTest << ",\n  \"cpu_mhz\": " << cpu_mhz()
+         << ",\n  \"clock_mhz_measured\": " << (peaks.clock_measured ? peaks.clock_mhz : 0.0)
          << ",\n  \"peak_gflops_nominal_1_thread\": " << peaks.nominal1
          << ",\n  \"peak_gflops_measured_1_thread\": " << peaks.measured1
          << ",\n  \"peak_gflops_measured_2_threads\": " << peaks.measured_together << ",\n  \"scenes\": [";
@@ -91,7 +98,10 @@ void print_header(const Camera& camera, const BenchOptions& o, const Peaks& peak
               << " interleaved rounds after a warm-up, threads pinned\n";
     std::cout << "FLOP limit: " << kFlopsPerTest << " FLOPs per ray-sphere pair (brute force), at a peak of ~ "
               << fixed(peaks.at(1), 1) << " GFLOP/s a thread (" << how << "); nominal ~ "
-              << fixed(peaks.nominal1, 1) << " GFLOP/s per thread at ~ " << fixed(cpu_mhz(), 0) << " MHz\n";
+              << fixed(peaks.nominal1, 1) << " GFLOP/s per thread at ~ " << fixed(peaks.clock_mhz, 0) << " MHz"
+              << (peaks.clock_measured ? " (measured; /proc/cpuinfo says ~ " + fixed(cpu_mhz(), 0) + ")"
+                                       : std::string(" (/proc/cpuinfo's)"))
+              << "\n";
 }
 
 // The scene's table on stdout and its object in the JSON.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -30,6 +31,8 @@ inline double resident_mb()
     return static_cast<double>(resident) * 4096.0 / (1024.0 * 1024.0);
 }
 
+// The clock /proc/cpuinfo reports. In a virtual machine this is often the base clock, well
+// below what a busy core runs at (measured_clock_mhz).
 inline double cpu_mhz()
 {
     std::ifstream info("/proc/cpuinfo");
@@ -37,6 +40,31 @@ inline double cpu_mhz()
     while (std::getline(info, line))
         if (line.rfind("cpu MHz", 0) == 0) return std::stod(line.substr(line.find(':') + 1));
     return 0.0;
+}
+
+// The clock a busy core runs at, measured: a chain of dependent integer adds, one a cycle on
+// every x86-64 core (each waits for the one before, so no core can go faster), timed over a
+// few tens of milliseconds, best of 3. 0 on other machines.
+inline double measured_clock_mhz()
+{
+#if defined(__x86_64__)
+    constexpr long kIterations = 5'000'000;  // 8 adds each: 40 million cycles
+    double best = 0.0;
+    for (int round = 0; round < 3; ++round) {
+        std::uint64_t x = 0;
+        Stopwatch watch;
+        for (long i = 0; i < kIterations; ++i)
+            asm volatile("add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\t"
+                         "add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0"
+                         : "+r"(x));
+        const double seconds = watch.elapsed_ms() / 1000.0;
+        if (x == 8 * static_cast<std::uint64_t>(kIterations) && seconds > 0.0)
+            best = std::max(best, 8.0 * kIterations / seconds / 1e6);
+    }
+    return best;
+#else
+    return 0.0;
+#endif
 }
 
 // One register of floats and its fused multiply-add, for the peak measurement below: 512 bits
@@ -95,8 +123,11 @@ inline double measured_peak_gflops(int threads)
 }
 
 // What the CPU could do on paper: clock x 16 lanes (AVX-512) or 8 (AVX2) x 2 (an FMA is two
-// FLOPs) x 2 FMA units (assumed: Intel server cores since Skylake-SP have two).
-inline double nominal_peak_gflops(int threads)
+// FLOPs) x 2 FMA units of a whole register each. That holds for Intel server cores since
+// Skylake-SP and for AMD's Zen 5; Zen 4 does a 512-bit FMA in two halves, so there the figure
+// is twice what the core can do, and the measured peak is the one to trust. `mhz` is the
+// measured clock, or /proc/cpuinfo's where none was measured.
+inline double nominal_peak_gflops(int threads, double mhz)
 {
 #if defined(__AVX512F__)
     const double lanes = 16.0;
@@ -105,7 +136,7 @@ inline double nominal_peak_gflops(int threads)
 #else
     const double lanes = 4.0;
 #endif
-    return threads * cpu_mhz() / 1000.0 * lanes * 2.0 * 2.0;
+    return threads * mhz / 1000.0 * lanes * 2.0 * 2.0;
 }
 
 }  // namespace raystep::bench
