@@ -118,7 +118,10 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
         add_step("+ BVH (more than " + std::to_string(fast::kBvhCrossover) + " spheres)", s);
     }
     s.threads = 2;
-    add_step("+ 2 threads", s);
+    s.rows_per_task = 1;
+    add_step("+ 2 threads, taking rows one at a time", s);
+    s.rows_per_task = fast::Settings{}.rows_per_task;
+    add_step("+ " + std::to_string(s.rows_per_task) + " rows at a time: the table read in order", s);
     return steps;
 }
 //! endregion

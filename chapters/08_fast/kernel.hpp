@@ -20,6 +20,10 @@ struct Settings {
     int max_depth = 4;            // reflection rays after the primary ray, at most
     int threads = 0;              // 0: every core
     bool pin = false;             // pin thread i to CPU i (the bench does)
+    // Rows a thread takes at a time. Consecutive rows read the direction table in order, which
+    // the hardware prefetches; rows one at a time break its stream at every row (measured in
+    // docs/08-fast.md, "Threads").
+    int rows_per_task = 8;
     Accel accel = Accel::automatic;
     // Exact tricks: the image stays chapter 07's, bit for bit.
     bool skip_sqrt = true;        // no square root or division for a sphere no lane can hit

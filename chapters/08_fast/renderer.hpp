@@ -122,21 +122,23 @@ private:
         });
     }
 
-    // packet(x0, y, counters, glass) for every packet of the frame, rows handed out one at a time to
-    // the workers; a pixel's colour depends only on its ray, so the image is the same whichever
-    // thread draws which row.
+    // packet(x0, y, counters, glass) for every packet of the frame, rows handed out to the workers
+    // a block of settings_.rows_per_task at a time; a pixel's colour depends only on its ray, so
+    // the image is the same whichever thread draws which row.
     template <typename Packet16>
     void over_packets(Counters& counters, GlassTally& glass, Packet16&& packet) const
     {
         std::atomic<int> next_row{0};
         std::vector<Counters> per_thread(static_cast<std::size_t>(workers_.count()));
         std::vector<GlassTally> glass_per_thread(per_thread.size());
+        const int block = std::max(1, settings_.rows_per_task);
         //! region rows
         workers_.run([&](int id) {
             Counters c;  // on this thread's stack: threads never write to one cache line
             GlassTally g;
-            for (int y = next_row.fetch_add(1); y < camera_.height; y = next_row.fetch_add(1))
-                for (int x0 = 0; x0 < camera_.width; x0 += kLanes) packet(x0, y, c, g);
+            for (int first = next_row.fetch_add(block); first < camera_.height; first = next_row.fetch_add(block))
+                for (int y = first; y < std::min(first + block, camera_.height); ++y)
+                    for (int x0 = 0; x0 < camera_.width; x0 += kLanes) packet(x0, y, c, g);
             per_thread[static_cast<std::size_t>(id)] = c;
             glass_per_thread[static_cast<std::size_t>(id)] = g;
         });

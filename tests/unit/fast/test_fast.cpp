@@ -120,6 +120,27 @@ TEST_CASE("08_fast's image and counters do not depend on the number of threads")
     check_same_counts(one, three);
 }
 
+TEST_CASE("08_fast's rows handed out in blocks draw every row once, whatever the block's size")
+{
+    // 97 rows: no block size below divides it evenly, so the last block is always short.
+    const Scene scene = random_scene(50);
+    const Camera camera = camera_of(203, 97);
+    Counters reference_counts;
+    fast::Settings s;
+    s.threads = 1;
+    s.rows_per_task = 1;
+    const Image reference = render_fast(scene, camera, s, reference_counts);
+    CHECK(reference_counts.primary_rays == 203u * 97u);
+    for (int block : {0, 2, 8, 96, 200}) {  // 0: taken as 1; 200: the whole image in one block
+        CAPTURE(block);
+        Counters c;
+        s.threads = 3;
+        s.rows_per_task = block;
+        CHECK(render_fast(scene, camera, s, c).bytes() == reference.bytes());
+        check_same_counts(reference_counts, c);
+    }
+}
+
 TEST_CASE("the kept workers run every id once per job, frame after frame, and one renderer draws many frames alike")
 {
     for (int count : {1, 2, 3}) {
