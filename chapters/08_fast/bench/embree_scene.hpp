@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "chapters/08_fast/hit_search.hpp"
+#include "chapters/08_fast/kernel.hpp"
 #include "chapters/08_fast/workers.hpp"
 #include "common/scene/counters.hpp"
 #include "common/shell/errors.hpp"
@@ -115,16 +116,19 @@ inline fast::Workers& workers_for(int threads, bool pin)
     return *w;
 }
 
-// Rows handed out one at a time to `threads` threads (pinned to CPU i when `pin`), each with
-// its own counters, summed at the end.
+// Rows handed out to `threads` threads (pinned to CPU i when `pin`) in blocks of consecutive
+// rows, as 08_fast's renderer hands them out (Settings::rows_per_task), each thread with its own
+// counters, summed at the end.
 template <typename Row>
 void parallel_rows(int height, int threads, bool pin, Counters& counters, Row&& row)
 {
+    const int block = std::max(1, fast::Settings{}.rows_per_task);
     std::atomic<int> next{0};
     std::vector<Counters> per(static_cast<std::size_t>(threads));
     workers_for(threads, pin).run([&](int id) {
         Counters c;  // on this thread's stack: no false sharing between threads
-        for (int y = next.fetch_add(1); y < height; y = next.fetch_add(1)) row(y, c);
+        for (int first = next.fetch_add(block); first < height; first = next.fetch_add(block))
+            for (int y = first; y < std::min(first + block, height); ++y) row(y, c);
         per[static_cast<std::size_t>(id)] = c;
     });
     for (const Counters& c : per) counters += c;
