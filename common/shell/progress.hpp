@@ -5,7 +5,9 @@
 // The line is rewritten in place (\r) and erased when the work ends, fails (the destructor
 // runs before common/shell/program.hpp prints the error, so the message starts on a clean
 // line) or is interrupted (common/shell/signal_cleanup.hpp). advance() may be called from
-// several threads; phase() from one.
+// several threads; phase() from one. The tests that run a program under a terminal shorten
+// the second with RAYSTEP_PROGRESS_AFTER_MS (progress_delay_ms), so that the line shows on
+// any machine, however fast.
 // Introduced in chapter 01.
 #pragma once
 
@@ -13,8 +15,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <mutex>
 #include <ostream>
@@ -25,12 +29,25 @@
 
 namespace raystep {
 
+// How long work runs before its line first shows: a second, or the whole number of
+// milliseconds (0 to 60000) in RAYSTEP_PROGRESS_AFTER_MS. A test of the line on a terminal
+// must see it whatever the machine's speed, and machines differ several times over; anything
+// else in the variable is not a delay, and the second stands.
+inline double progress_delay_ms(const char* setting)
+{
+    if (setting == nullptr || std::isdigit(static_cast<unsigned char>(*setting)) == 0) return 1000.0;
+    char* end = nullptr;
+    const long ms = std::strtol(setting, &end, 10);  // a number too large for a long: LONG_MAX
+    return *end == '\0' && ms <= 60000 ? static_cast<double>(ms) : 1000.0;
+}
+
 class Progress {
 public:
     // `what` names one unit of work ("frame", "row"); `total` is how many there are.
     Progress(std::string label, std::string what, std::uint64_t total, bool quiet)
         : Progress(std::move(label), std::move(what), total,
-                   !quiet && ::isatty(STDERR_FILENO) ? &std::cerr : nullptr)
+                   !quiet && ::isatty(STDERR_FILENO) ? &std::cerr : nullptr,
+                   progress_delay_ms(std::getenv("RAYSTEP_PROGRESS_AFTER_MS")))
     {
     }
 

@@ -1,8 +1,10 @@
 # A long run shows its progress line on a terminal, and nothing of it elsewhere:
 #   cmake -D PROGRAM=... -D NAME=... -D DIR=... "-D ARGS=--frames 400" "-D LINE=frame [0-9]+ of 400"
 #         -P progress.cmake
-# ARGS must make a run of a few seconds (the line appears after one); LINE is a regular
-# expression for the line's text after the program's name. The run under a pseudo-terminal
+# ARGS must make a run of a good fraction of a second: the runs here set
+# RAYSTEP_PROGRESS_AFTER_MS=100, so the line appears after a tenth of a second rather than a
+# whole one, and a fast machine still shows it. LINE is a regular expression for the line's
+# text after the program's name. The run under a pseudo-terminal
 # (script(1), bsdutils) must show "\rNAME: LINE" and end with the line erased; the same run
 # with stderr a pipe must print nothing to stderr. The image and the report are the same in
 # both (the line is never on stdout).
@@ -24,7 +26,8 @@ foreach(arg IN LISTS args)
 endforeach()
 # The report goes to a file, stderr stays on the terminal: the typescript is stderr alone.
 string(APPEND command " >tty.out")
-execute_process(COMMAND ${SCRIPT} -q -e -c "${command}" typescript WORKING_DIRECTORY ${DIR}
+execute_process(COMMAND ${CMAKE_COMMAND} -E env RAYSTEP_PROGRESS_AFTER_MS=100
+                        ${SCRIPT} -q -e -c "${command}" typescript WORKING_DIRECTORY ${DIR}
                 TIMEOUT 900 RESULT_VARIABLE code OUTPUT_QUIET ERROR_QUIET)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "${NAME} ${ARGS} under a terminal exited ${code}")
@@ -45,7 +48,8 @@ if(NOT shown MATCHES "<CR> +(<CR>|\n)$")
 endif()
 
 # Without a terminal: nothing on stderr.
-execute_process(COMMAND ${PROGRAM} ${args} WORKING_DIRECTORY ${DIR} TIMEOUT 900
+execute_process(COMMAND ${CMAKE_COMMAND} -E env RAYSTEP_PROGRESS_AFTER_MS=100
+                        ${PROGRAM} ${args} WORKING_DIRECTORY ${DIR} TIMEOUT 900
                 RESULT_VARIABLE code OUTPUT_FILE ${DIR}/pipe.out ERROR_VARIABLE err)
 if(NOT code EQUAL 0 OR NOT err STREQUAL "")
   message(FATAL_ERROR "${NAME} ${ARGS} with stderr a pipe: exit ${code}, stderr:\n${err}")

@@ -17,6 +17,19 @@ TEST_CASE("the progress line: counts, percentage and the time left from the rate
     CHECK(p.line(12, 1000.0) == "02_closest_hit: frame 10 of 10 (100%), 1.0 s so far, about 0.0 s left");
 }
 
+TEST_CASE("the delay before the first line: a second, or the milliseconds the tests set")
+{
+    CHECK(progress_delay_ms(nullptr) == 1000.0);
+    CHECK(progress_delay_ms("") == 1000.0);
+    CHECK(progress_delay_ms("100") == 100.0);
+    CHECK(progress_delay_ms("0") == 0.0);
+    CHECK(progress_delay_ms("60000") == 60000.0);
+    for (const char* not_a_delay : {"60001", "-5", "+5", " 5", "5 ", "5ms", "1e3", "0x10", "abc"}) {
+        CAPTURE(not_a_delay);
+        CHECK(progress_delay_ms(not_a_delay) == 1000.0);
+    }
+}
+
 TEST_CASE("nothing is printed before the delay, something after it, and it is erased at the end")
 {
     std::ostringstream quiet_out;
