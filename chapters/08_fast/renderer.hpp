@@ -103,10 +103,10 @@ public:
                 p.template finish<decltype(bvh)::value>();
                 floatv t;
                 maskv object;
-                const Cone cone = primary_cone(x0, y);
+                Cone turned;
                 search_.closest<decltype(bvh)::value, true, true>(p, simd::from_bitmask((1u << lanes) - 1u),
                                                                    settings_.eye_terms, t, object, c,
-                                                                   settings_.cones ? &cone : nullptr);
+                                                                   primary_cone(x0, y, turned));
             });
         });
     }
@@ -147,13 +147,17 @@ private:
         for (const GlassTally& g : glass_per_thread) glass += g;
     }
 
-    // Packet (x0, y)'s cone in the world: turned with the camera (a turn keeps every angle).
-    Cone primary_cone(int x0, int y) const
+    // Packet (x0, y)'s cone in the world, or none: the table's own while the camera has not
+    // turned, else turned with the camera into `turned` (a turn keeps every angle). A pointer
+    // rather than a copy: a copy per packet, read straight back, cost about 2 % of a frame.
+    const Cone* primary_cone(int x0, int y, Cone& turned) const
     {
-        if (!settings_.cones || !settings_.direction_table) return {};
-        Cone c = cones_[static_cast<std::size_t>(y * ((camera_.width + kLanes - 1) / kLanes) + x0 / kLanes)];
-        if (turned_) c.axis = turn_ * c.axis;
-        return c;
+        if (!settings_.cones || !settings_.direction_table) return nullptr;
+        const Cone& c = cones_[static_cast<std::size_t>(y * ((camera_.width + kLanes - 1) / kLanes) + x0 / kLanes)];
+        if (!turned_) return &c;
+        turned = c;
+        turned.axis = turn_ * c.axis;
+        return &turned;
     }
 
     RAYSTEP_HOT Packet primary_packet(int x0, int y) const
@@ -195,7 +199,8 @@ private:
         std::uint32_t going = lanes == kLanes ? simd::kAllLanes : (1u << lanes) - 1u;  // lanes still traced
         c.primary_rays += static_cast<std::uint64_t>(lanes);
         Packet p = primary_packet(x0, y);
-        const Cone cone = primary_cone(x0, y);
+        Cone turned;
+        const Cone* cone = primary_cone(x0, y, turned);
         V3 kept[kLevels];       // what each level keeps of its own light
         floatv mirror[kLevels]; // k where a reflection ray was traced, else 0
         maskv last_level = simd::splat_mask(0);
@@ -208,7 +213,7 @@ private:
             floatv t;
             maskv object;
             search_.closest<kBvh, kSkip, kOnce>(p, live, depth == 0 && settings_.eye_terms, t, object, c,
-                                                depth == 0 && settings_.cones ? &cone : nullptr);
+                                                depth == 0 ? cone : nullptr);
             const maskv hit = live & (object >= 0);
             last_level = simd::select(live, simd::splat_mask(depth), last_level);
             mirror[depth] = simd::splat(0.0f);
