@@ -70,10 +70,13 @@ public:
         const maskv b = simd::bits(c);
         const maskv e = (b >> 23) - 127;
         const floatv t = simd::from_bits((b & 0x007fffff) | 0x3f800000) - 1.5f;  // m - 1.5, exact
-        const floatv m_5_12 = (((((0.00514348829f * t - 0.0106514301f) * t + 0.0224526934f) * t -
-                                 0.0638610572f) * t + 0.32890445f) * t + 1.18405235f);
+        using simd::fma;
+        const floatv t2 = t * t;
+        const floatv m_5_12 = fma(fma(fma(simd::splat(0.00514348829f), t, simd::splat(-0.0106514301f)), t2,
+                                      fma(simd::splat(0.0224526934f), t, simd::splat(-0.0638610572f))),
+                                  t2, fma(simd::splat(0.32890445f), t, simd::splat(1.18405235f)));
         const floatv scale = simd::lookup16(two_to_5e_12_, simd::select(linear, simd::splat_mask(9), e + 9));
-        const floatv level = (1.055f * (scale * m_5_12) - 0.055f) * 255.0f + 0.5f;
+        const floatv level = fma(scale * m_5_12, simd::splat(1.055f * 255.0f), simd::splat(0.5f - 0.055f * 255.0f));
         maskv high = simd::to_int(level);
         const maskv unsure = ~linear & (simd::to_int(level - kMargin) != simd::to_int(level + kMargin));
         for (std::uint32_t m = simd::movemask(unsure); m != 0; m &= m - 1) {

@@ -132,6 +132,19 @@ inline floatv gather(const float* base, maskv index)
 #endif
 }
 
+// a * b + c with one rounding where the target has fused multiply-adds (the compiler fuses
+// nothing by itself here: -ffp-contract=off), else two.
+inline floatv fma(floatv a, floatv b, floatv c)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<floatv>(_mm512_fmadd_ps(reinterpret_cast<__m512>(a), reinterpret_cast<__m512>(b), reinterpret_cast<__m512>(c)));
+#elif defined(__AVX2__) && defined(__FMA__)
+    return reinterpret_cast<floatv>(_mm256_fmadd_ps(reinterpret_cast<__m256>(a), reinterpret_cast<__m256>(b), reinterpret_cast<__m256>(c)));
+#else
+    return a * b + c;
+#endif
+}
+
 // Truncation toward zero, lane by lane (static_cast<int>).
 inline maskv to_int(floatv v) { return __builtin_convertvector(v, maskv); }
 
