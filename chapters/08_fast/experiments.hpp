@@ -95,7 +95,7 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
     s.threads = 1;
     s.shading.whole_power = false;
     s.accel = fast::Accel::brute;
-    s.skip_sqrt = s.direction_table = s.eye_terms = s.cones = s.packed_pixels = false;
+    s.skip_sqrt = s.direction_table = s.eye_terms = s.cones = s.packed_pixels = s.sky_bytes = false;
     add_step("+ " + lanes + " rays a packet, SoA spheres, SIMD hits and shading", s);
     s.skip_sqrt = true;
     add_step("+ no sqrt or division where no lane can hit", s);
@@ -107,6 +107,8 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
     add_step("+ no test of a sphere outside a packet's cone", s);
     s.packed_pixels = true;
     add_step("+ " + lanes + " pixels' bytes written at once", s);
+    s.sky_bytes = true;
+    add_step("+ a packet that sees only the sky: its bytes copied", s);
     s.divide_once = true;
     add_step("+ 1/(d.d) once per ray, not divisions per sphere", s);
     s.shading.whole_power = true;

@@ -31,6 +31,7 @@ struct Settings {
     bool eye_terms = true;        // primary rays: each sphere's eye - centre terms computed once
     bool cones = true;            // primary rays: spheres outside a packet's cone not tested (cones.hpp)
     bool packed_pixels = true;    // 16 pixels' bytes written at once, not one Image::set each
+    bool sky_bytes = true;        // a packet that sees only the background: bytes worked out once
     // Shortcuts: a pixel here and there may differ from chapter 07's by a level.
     bool divide_once = true;      // multiply by 1/(d.d) per ray rather than divide per sphere
     ShadingShortcuts shading;

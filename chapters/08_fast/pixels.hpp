@@ -53,6 +53,28 @@ public:
 #endif
     }
 
+    // A packet whose every lane is one colour, as write() writes it, worked out once: a packet
+    // that sees nothing but the background is then a copy of these bytes (write_uniform).
+    // Not usable for a NaN colour, which write() refuses, or without packed writes.
+    struct Uniform {
+        std::uint8_t bytes[3 * kLanes] = {};
+        bool usable = false;
+    };
+    Uniform uniform(const vec3& colour) const
+    {
+        Uniform u;
+        if (!packed_ || std::isnan(colour.r) || std::isnan(colour.g) || std::isnan(colour.b)) return u;
+        Image scratch(kLanes, 1);
+        write(0, 0, kLanes, splat(colour), scratch);
+        std::memcpy(u.bytes, scratch.row(0), sizeof u.bytes);
+        u.usable = true;
+        return u;
+    }
+    void write_uniform(int x0, int y, int lanes, const Uniform& u, Image& image) const
+    {
+        std::memcpy(image.row(y) + 3 * static_cast<std::ptrdiff_t>(x0), u.bytes, static_cast<std::size_t>(3 * lanes));
+    }
+
     // to_byte(encode_srgb(v)) for 16 lanes, without a table lookup per lane (two gathers per
     // channel took a sixth of a frame). Below the knee, encode_srgb's own operations: exact.
     // Above it, c = 2^e m with m in [1, 2), so c^(1/2.4) = 2^(5e/12) m^(5/12): the first factor

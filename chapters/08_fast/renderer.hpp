@@ -44,6 +44,7 @@ public:
           pixels_(settings.packed_pixels), workers_(settings.threads > 0 ? settings.threads : default_threads(), settings.pin)
     {
         trace_ = trace_settings_for(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit));
+        if (settings.sky_bytes) sky_ = pixels_.uniform(scene_.background);
     }
     Renderer(const Renderer&) = delete;  // the parts below hold references to scene_
     Renderer& operator=(const Renderer&) = delete;
@@ -219,7 +220,13 @@ private:
             mirror[depth] = simd::splat(0.0f);
             kept[depth] = background;
             going = 0;
-            if (!simd::any(hit)) continue;
+            if (!simd::any(hit)) {
+                if (depth == 0 && sky_.usable) {  // nothing but the background: its bytes, copied
+                    pixels_.write_uniform(x0, y, lanes, sky_, image);
+                    return;
+                }
+                continue;
+            }
             // Glass lanes: their whole colour here, by chapter 10's code (glass_lanes.hpp).
             const maskv on_glass = kernel_.glass ? glass_.transparent(hit, object) : simd::splat_mask(0);
             if (simd::any(on_glass)) glass_.finish(p, on_glass, depth, weight, kept[depth], c, g);
@@ -275,6 +282,7 @@ private:
     const Shader shader_;
     const GlassLanes glass_;
     const PixelWriter pixels_;
+    PixelWriter::Uniform sky_;  // the bytes of a packet that sees only the background
     mutable Workers workers_;  // started with the renderer, kept for every frame
 };
 

@@ -98,6 +98,9 @@ TEST_CASE("each exact trick leaves the image as it was, bit for bit")
     s.packed_pixels = false;
     CHECK(base.bytes() == render_fast(scene, camera, s, c).bytes());
     s = {};
+    s.sky_bytes = false;
+    CHECK(base.bytes() == render_fast(scene, camera, s, c).bytes());
+    s = {};
     s.cones = false;
     CHECK(base.bytes() == render_fast(scene, camera, s, c).bytes());
 }
