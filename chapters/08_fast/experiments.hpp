@@ -28,8 +28,7 @@ struct Step {
     std::string what;
     std::function<void(Image&, Counters&)> render;
     std::vector<double> times;
-    std::size_t differs = 0;  // pixels that differ from the first row's image
-    int worst = 0;            // the largest difference there, in levels
+    PixelDifferences against_first;  // its image against the first row's
 };
 
 inline std::string cell(const std::string& s, std::size_t width, bool left = false)
@@ -45,14 +44,6 @@ inline std::string fixed(double v, int decimals)
     return buffer;
 }
 
-// Step i's pixels against the reference's: how many differ, and by how much at most.
-inline void compare_images(const Image& reference, const Image& image, std::size_t& differs, int& worst)
-{
-    const PixelDifferences d = compare_pixels(reference, image);
-    differs = static_cast<std::size_t>(d.differing);
-    worst = d.largest;
-}
-
 // Renders every step once (warm-up), then `rounds` rounds of one frame per step.
 inline void time_steps(std::vector<Step>& steps, int width, int height, int rounds, Progress& progress)
 {
@@ -66,7 +57,7 @@ inline void time_steps(std::vector<Step>& steps, int width, int height, int roun
             progress.advance();
         }
     for (std::size_t i = 0; i < steps.size(); ++i)
-        compare_images(images[0], images[i], steps[i].differs, steps[i].worst);
+        steps[i].against_first = compare_pixels(images[0], images[i]);
 }
 
 //! region steps
@@ -82,12 +73,12 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
         steps.push_back({"chapter 07's renderer: one ray at a time",
                          [&scene, &camera, &table, limits](Image& im, Counters& c) {
                              render_frame(scene, camera, table, limits, im, c);
-                         }, {}, 0, 0});
+                         }, {}, {}});
     }
     auto add_step = [&](std::string what, const fast::Settings& s) {
         keep.push_back(std::make_unique<fast::Renderer>(scene, camera, s));
         const fast::Renderer* r = keep.back().get();
-        steps.push_back({std::move(what), [r](Image& im, Counters& c) { r->render(im, c); }, {}, 0, 0});
+        steps.push_back({std::move(what), [r](Image& im, Counters& c) { r->render(im, c); }, {}, {}});
     };
     const std::string lanes = std::to_string(simd::kLanes);  // 16 with AVX-512, 8 with AVX2
     fast::Settings s = fast::Settings::exact();
@@ -139,8 +130,8 @@ inline void print_steps(const std::vector<Step>& steps, std::ostream& out)
         const double med = median(steps[i].times);
         const double best = *std::min_element(steps[i].times.begin(), steps[i].times.end());
         if (i == 0) first = previous = med;
-        out << cell(steps[i].what, 56, true) << cell(std::to_string(steps[i].differs), 12)
-            << cell(std::to_string(steps[i].worst), 7) << "   ~" << fixed(med, 2) << " ms, ~"
+        out << cell(steps[i].what, 56, true) << cell(std::to_string(steps[i].against_first.differing), 12)
+            << cell(std::to_string(steps[i].against_first.largest), 7) << "   ~" << fixed(med, 2) << " ms, ~"
             << fixed(best, 2) << " ms, x ~" << fixed(previous / med, 2) << ", x ~"
             << fixed(first / med, 2) << "\n";
         previous = med;

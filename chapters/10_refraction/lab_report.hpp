@@ -76,15 +76,13 @@ inline void report_fresnel_comparison(Report& report, const std::string& drawn_m
                                       std::uint64_t fresnel_terms, const FresnelTimes& cost)
 {
     const PixelDifferences d = compare_pixels(drawn, other);
-    const std::uint64_t differing = d.differing;
-    const int largest = d.largest;
     const bool exact_drawn = drawn_model == "exact";
     const Timing& exact = exact_drawn ? drawn_time : other_time;
     const Timing& schlick = exact_drawn ? other_time : drawn_time;
     report.heading("the image with Fresnel exact against Schlick");
     report.text("fresnel_pixels_differing", "pixels differing",
-                percent(differing, std::uint64_t(drawn.width()) * std::uint64_t(drawn.height())));
-    report.count("fresnel_largest_difference", "largest difference, sRGB levels", std::uint64_t(largest));
+                percent(d.differing, std::uint64_t(drawn.width()) * std::uint64_t(drawn.height())));
+    report.count("fresnel_largest_difference", "largest difference, sRGB levels", std::uint64_t(d.largest));
     report.measured("fresnel_exact_ms", "render time, exact", exact.median_ms, "ms");
     report.measured("fresnel_schlick_ms", "render time, Schlick", schlick.median_ms, "ms");
     report.measured("fresnel_exact_ns", "one Fresnel term, exact", cost.exact_ns, "ns");

@@ -141,14 +141,14 @@ void print_scene(const SceneBench& b, const Peaks& peaks, int max_threads, bool 
                   << pad(approx(best, 2), 10) << pad(approx(fps, 1), 9) << pad(approx(mrays, 1), 10)
                   << pad(approx(ns_pair, 3), 10) << pad(versus(x1), 9) << pad(versus(x16), 9)
                   << pad(approx(100.0 * share, 1).append("%"), 10)
-                  << pad(e.hits_only() ? "-" : std::to_string(e.differs), 12) << "\n";
+                  << pad(e.hits_only() ? "-" : std::to_string(e.against_fast.differing), 12) << "\n";
         json << (i ? "," : "") << "\n      {\"renderer\": \"" << e.name << "\", \"family\": \"" << e.family
              << "\", \"threads\": " << e.threads << ", \"median_ms\": " << med << ", \"min_ms\": " << best
              << ", \"fps\": " << fps << ", \"mrays_per_s\": " << mrays << ", \"ns_per_pair\": " << ns_pair
              << ", \"ratio_to_rtcIntersect1\": " << ratio(x1) << ", \"ratio_to_rtcIntersect16\": " << ratio(x16)
              << ", \"flop_limit_ms\": " << limit_ms << ", \"flop_limit_share\": " << share
-             << ", \"setup_mb\": " << e.setup_mb << ", \"pixels_differing_from_fast\": " << e.differs
-             << ", \"largest_difference\": " << e.worst << ", \"times_ms\": [";
+             << ", \"setup_mb\": " << e.setup_mb << ", \"pixels_differing_from_fast\": " << e.against_fast.differing
+             << ", \"largest_difference\": " << e.against_fast.largest << ", \"times_ms\": [";
         for (std::size_t k = 0; k < e.times.size(); ++k) json << (k ? ", " : "") << e.times[k];
         json << "]}";
     }

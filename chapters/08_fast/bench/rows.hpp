@@ -16,6 +16,7 @@
 #include "chapters/08_fast/renderer.hpp"
 #include "chapters/08_fast/scenes.hpp"
 #include "chapters/10_refraction/render.hpp"
+#include "common/image/compare.hpp"
 #include "common/shell/progress.hpp"
 #include "common/shell/timing.hpp"
 
@@ -29,8 +30,7 @@ struct Entry {
     double setup_mb = 0.0;  // resident memory the renderer added when built
     std::vector<double> times;
     Counters counters;
-    std::size_t differs = 0;  // pixels that differ from 08_fast's image
-    int worst = 0;
+    PixelDifferences against_fast;  // its image against 08_fast's
 
     // Hits-only rows trace the primary rays alone, and compare with hits-only rows.
     bool hits_only() const { return family.size() > 5 && family.substr(family.size() - 5) == "-hits"; }
@@ -164,7 +164,7 @@ void time_rows(SceneBench& b, int rounds, bool quick, bool quiet)
         }
     progress.clear();
     for (std::size_t i = 0; i < entries.size(); ++i)
-        experiments::compare_images(images[b.fast_index], images[i], entries[i]->differs, entries[i]->worst);
+        entries[i]->against_fast = compare_pixels(images[b.fast_index], images[i]);
 }
 
 }  // namespace raystep::bench
