@@ -52,11 +52,11 @@ public:
     }
 
     // Which of the `hit` lanes hit a transparent object.
-    maskv transparent(maskv hit, maskv object) const
+    maskv transparent(maskv hit, intv object) const
     {
         const floatv tau =
-            simd::gather(transparency_.data(), simd::select(hit, object, simd::splat_mask(0)));
-        return hit & (tau > 0.0f);
+            simd::gather(transparency_.data(), simd::select(hit, object, simd::splat_int(0)));
+        return hit & simd::gt(tau, 0.0f);
     }
 
     //! region finish
@@ -89,7 +89,7 @@ public:
     // shadow ray) worked out again by chapter 10, whose shadow rays pass through glass, into
     // `light`. Its rays were counted already by the SIMD pass, once each as chapter 10 counts
     // them; only its intersection tests are added, work done a second time.
-    void relight(const Packet& p, maskv shadowed, floatv t, maskv object, V3& light, Counters& c,
+    void relight(const Packet& p, maskv shadowed, floatv t, intv object, V3& light, Counters& c,
                  GlassTally& g) const
     {
         Counters again;

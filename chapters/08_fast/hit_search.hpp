@@ -81,28 +81,29 @@ public:
     // it are skipped untested (still counted, as chapter 07 counts every sphere it looks at).
     //! region closest_lanes
     template <bool kBvh, bool kSkip, bool kDivideOnce>
-    void closest(const Packet& p, maskv live, bool from_eye, floatv& best_t, maskv& best_i,
+    void closest(const Packet& p, maskv live, bool from_eye, floatv& best_t, intv& best_i,
                  Counters& c, const Cone* cone = nullptr) const
     {
         best_t = simd::splat(INFINITY);
-        best_i = simd::splat_mask(-1);
+        best_i = simd::splat_int(-1);
         if constexpr (!kBvh) {
             c.intersection_tests += lanes_in(live) * static_cast<std::uint64_t>(soa_.size());
             for (int i = 0; i < soa_.size(); ++i) {
                 const std::size_t k = static_cast<std::size_t>(i);
                 if (cone != nullptr && !may_hit(*cone, soa_.seen[k])) continue;
                 const LaneHits h = intersect_lanes<kSkip, kDivideOnce>(p, offset(p, k, from_eye), soa_.r2[k], live);
-                const maskv better = h.hit & (h.t < best_t);  // the first of equal hits stays
+                const maskv better = h.hit & simd::lt(h.t, best_t);  // the first of equal hits stays
                 best_t = simd::select(better, h.t, best_t);
-                best_i = simd::select(better, simd::splat_mask(i), best_i);
+                best_i = simd::select(better, simd::splat_int(i), best_i);
             }
         } else {
             traverse(p, live, best_t, c, [&](std::size_t k, maskv in) {
                 const LaneHits h = intersect_lanes<true, kDivideOnce>(p, offset(p, k, from_eye), soa_.r2[k], in);
                 // The lowest scene index wins a tie, as in index order: the BVH's image is the
                 // brute force's, bit for bit.
-                const maskv idx = simd::splat_mask(soa_.index[k]);
-                const maskv better = h.hit & ((h.t < best_t) | ((h.t == best_t) & (idx < best_i)));
+                const intv idx = simd::splat_int(soa_.index[k]);
+                const maskv better =
+                    h.hit & (simd::lt(h.t, best_t) | (simd::eq(h.t, best_t) & simd::lt(idx, best_i)));
                 best_t = simd::select(better, h.t, best_t);
                 best_i = simd::select(better, idx, best_i);
                 return true;
@@ -111,11 +112,11 @@ public:
         for (std::size_t j = 0; j < planes_.size(); ++j) {
             c.intersection_tests += lanes_in(live);
             const LaneHits h = intersect_plane_lanes(p, planes_[j], live);
-            const maskv better = h.hit & (h.t < best_t);  // a tie keeps the sphere
+            const maskv better = h.hit & simd::lt(h.t, best_t);  // a tie keeps the sphere
             best_t = simd::select(better, h.t, best_t);
-            best_i = simd::select(better, simd::splat_mask(first_plane_ + static_cast<std::int32_t>(j)), best_i);
+            best_i = simd::select(better, simd::splat_int(first_plane_ + static_cast<std::int32_t>(j)), best_i);
         }
-        c.hits += lanes_in(live & (best_i >= 0));
+        c.hits += lanes_in(live & simd::ge(best_i, 0));
     }
     //! endregion
 
@@ -123,7 +124,7 @@ public:
     template <bool kBvh, bool kSkip, bool kDivideOnce>
     maskv occluded(const Packet& p, maskv live, floatv distance, Counters& c) const
     {
-        maskv blocked = simd::splat_mask(0);
+        maskv blocked = simd::no_lanes();
         const floatv a_distance = p.a * distance;
         // Counted in a register and added once: an add to memory per sphere would chain every
         // test to the one before it.
@@ -149,7 +150,7 @@ public:
             if (!simd::any(open)) break;
             tests += lanes_in(open);
             const LaneHits h = intersect_plane_lanes(p, plane, open);
-            blocked |= h.hit & (h.t < distance);
+            blocked |= h.hit & simd::lt(h.t, distance);
         }
         c.intersection_tests += tests;
         blocked &= live;
@@ -164,7 +165,7 @@ private:
     {
         if constexpr (kDivideOnce) return blocks_lanes<kSkip>(p, offset(p, k, false), soa_.r2[k], a_distance, open);
         const LaneHits h = intersect_lanes<kSkip, false>(p, offset(p, k, false), soa_.r2[k], open);
-        return h.hit & (h.t < distance);
+        return h.hit & simd::lt(h.t, distance);
     }
 
     // Depth-first through the BVH, nearer child first (by the first live lane's direction),

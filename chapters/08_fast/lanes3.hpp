@@ -12,6 +12,7 @@
 namespace raystep::fast {
 
 using simd::floatv;
+using simd::intv;
 using simd::kLanes;
 using simd::maskv;
 
@@ -30,7 +31,7 @@ inline V3 select(maskv m, const V3& a, const V3& b)
 {
     return {simd::select(m, a.x, b.x), simd::select(m, a.y, b.y), simd::select(m, a.z, b.z)};
 }
-inline floatv abs(floatv v) { return simd::from_bits(simd::bits(v) & simd::splat_mask(0x7fffffff)); }
+inline floatv abs(floatv v) { return simd::from_bits(simd::bits(v) & simd::splat_int(0x7fffffff)); }
 inline V3 abs(const V3& v) { return {abs(v.x), abs(v.y), abs(v.z)}; }
 
 inline V3 normalize(const V3& v) { return v * (1.0f / simd::sqrt(dot(v, v))); }
@@ -42,13 +43,13 @@ inline V3 reflect(const V3& i, const V3& n) { return i - n * dot(n, i) * simd::s
 // to the smallest float of the offset's sign; +-infinity stays when the step would leave it.
 RAYSTEP_HOT floatv step_away(floatv coordinate, floatv offset)
 {
-    const maskv b = simd::bits(coordinate), o = simd::bits(offset);
-    const maskv same_sign = (b ^ o) >= 0;
-    const maskv stepped = simd::add_bits(b, simd::select(same_sign, simd::splat_mask(1), simd::splat_mask(-1)));
-    const maskv from_zero = (o & simd::splat_mask(static_cast<std::int32_t>(0x80000000u))) | 1;
-    maskv r = simd::select(coordinate == 0.0f, from_zero, stepped);
+    const intv b = simd::bits(coordinate), o = simd::bits(offset);
+    const maskv same_sign = simd::ge(b ^ o, 0);
+    const intv stepped = simd::add_bits(b, simd::select(same_sign, simd::splat_int(1), simd::splat_int(-1)));
+    const intv from_zero = (o & simd::splat_int(static_cast<std::int32_t>(0x80000000u))) | 1;
+    intv r = simd::select(simd::eq(coordinate, 0.0f), from_zero, stepped);
     r = simd::select(same_sign & ~simd::is_finite(coordinate), b, r);  // +inf up, -inf down
-    return simd::select((offset > 0.0f) | (offset < 0.0f), simd::from_bits(r), coordinate);
+    return simd::select(simd::gt(offset, 0.0f) | simd::lt(offset, 0.0f), simd::from_bits(r), coordinate);
 }
 
 // common/shading/ray_offset.hpp's offset_ray_origin for 16 lanes: the point p (within `error` of the
@@ -58,7 +59,7 @@ RAYSTEP_HOT V3 offset_origin(const V3& p, const V3& error, const V3& n, const V3
 {
     const floatv d = dot(abs(n), error);
     V3 offset = d * n;
-    offset = select(dot(w, n) < 0.0f, -offset, offset);
+    offset = select(simd::lt(dot(w, n), 0.0f), -offset, offset);
     const V3 o = p + offset;
     return {step_away(o.x, offset.x), step_away(o.y, offset.y), step_away(o.z, offset.z)};
 }

@@ -23,13 +23,13 @@ struct Packet {
     void finish()
     {
         a = (dx * dx + dy * dy) + dz * dz;  // glm::dot's order, so the bits match
-        valid = (a > 0.0f) & simd::is_finite(a);
+        valid = simd::gt(a, 0.0f) & simd::is_finite(a);
         inv_a = 1.0f / a;
         if constexpr (kBoxes) {
             const floatv tiny = simd::splat(1e-30f);
-            ix = 1.0f / simd::select(dx == 0.0f, tiny, dx);
-            iy = 1.0f / simd::select(dy == 0.0f, tiny, dy);
-            iz = 1.0f / simd::select(dz == 0.0f, tiny, dz);
+            ix = 1.0f / simd::select(simd::eq(dx, 0.0f), tiny, dx);
+            iy = 1.0f / simd::select(simd::eq(dy, 0.0f), tiny, dy);
+            iz = 1.0f / simd::select(simd::eq(dz, 0.0f), tiny, dz);
         }
     }
 };
@@ -66,15 +66,15 @@ RAYSTEP_HOT LaneHits intersect_lanes(const Packet& p, const Offset& f, float r2,
         // the centre, |f x d|^2 / a, against r^2 with a margin far above both forms' rounding.
         const floatv ux = f.y * p.dz - f.z * p.dy, uy = f.z * p.dx - f.x * p.dz, uz = f.x * p.dy - f.y * p.dx;
         const floatv reach = p.a * (r2 + 1e-5f * f.ff);
-        if (!simd::any(live & p.valid & (((ux * ux + uy * uy) + uz * uz) <= reach)))
-            return {simd::splat_mask(0), simd::splat(0.0f)};
+        if (!simd::any(live & p.valid & simd::le((ux * ux + uy * uy) + uz * uz, reach)))
+            return {simd::no_lanes(), simd::splat(0.0f)};
     }
     const floatv b_half = (f.x * p.dx + f.y * p.dy) + f.z * p.dz;
     const floatv s = kDivideOnce ? b_half * p.inv_a : b_half / p.a;
     const floatv px = f.x - s * p.dx, py = f.y - s * p.dy, pz = f.z - s * p.dz;
     const floatv half_chord2 = r2 - ((px * px + py * py) + pz * pz);
     const floatv discriminant = p.a * half_chord2;
-    const maskv can_hit = live & p.valid & (discriminant >= 0.0f);
+    const maskv can_hit = live & p.valid & simd::ge(discriminant, 0.0f);
     if (kSkip && !simd::any(can_hit)) return {can_hit, discriminant};  // no lane: no sqrt
 
     floatv root = simd::sqrt(discriminant);
@@ -85,12 +85,12 @@ RAYSTEP_HOT LaneHits intersect_lanes(const Packet& p, const Offset& f, float r2,
     const floatv t0 = (f.ff - r2) / q;
     const floatv t1 = kDivideOnce ? q * p.inv_a : q / p.a;
     // first_root_after's rules: roots in order, a NaN root a miss, the first finite one past 0.
-    const maskv ordered = t0 < t1;
+    const maskv ordered = simd::lt(t0, t1);
     const floatv t_near = simd::select(ordered, t0, t1), t_far = simd::select(ordered, t1, t0);
-    const maskv near_ok = (t_near > 0.0f) & simd::is_finite(t_near);
-    const maskv far_ok = (t_far > 0.0f) & simd::is_finite(t_far);
+    const maskv near_ok = simd::gt(t_near, 0.0f) & simd::is_finite(t_near);
+    const maskv far_ok = simd::gt(t_far, 0.0f) & simd::is_finite(t_far);
     const maskv no_nan = ~(simd::is_nan(t0) | simd::is_nan(t1));
-    return {can_hit & (q != 0.0f) & no_nan & (near_ok | far_ok), simd::select(near_ok, t_near, t_far)};
+    return {can_hit & simd::ne(q, 0.0f) & no_nan & (near_ok | far_ok), simd::select(near_ok, t_near, t_far)};
 }
 //! endregion
 
@@ -109,12 +109,13 @@ RAYSTEP_HOT maskv blocks_lanes(const Packet& p, const Offset& f, float r2, float
     const floatv s = b_half * p.inv_a;
     const floatv px = f.x - s * p.dx, py = f.y - s * p.dy, pz = f.z - s * p.dz;
     const floatv discriminant = p.a * (r2 - ((px * px + py * py) + pz * pz));
-    const maskv can_hit = live & p.valid & (discriminant >= 0.0f);
+    const maskv can_hit = live & p.valid & simd::ge(discriminant, 0.0f);
     if (kSkip && !simd::any(can_hit)) return can_hit;
     const floatv c = f.ff - r2;
     const floatv m = -b_half - a_distance, n = a_distance + b_half;
-    const maskv from_outside = (c > 0.0f) & (b_half < 0.0f) & ((m < 0.0f) | (m * m < discriminant));
-    const maskv from_inside = (c <= 0.0f) & (n > 0.0f) & (discriminant < n * n);
+    const maskv from_outside =
+        simd::gt(c, 0.0f) & simd::lt(b_half, 0.0f) & (simd::lt(m, 0.0f) | simd::lt(m * m, discriminant));
+    const maskv from_inside = simd::le(c, 0.0f) & simd::gt(n, 0.0f) & simd::lt(discriminant, n * n);
     return can_hit & (from_outside | from_inside);
 }
 //! endregion
@@ -125,7 +126,7 @@ inline LaneHits intersect_plane_lanes(const Packet& p, const Plane& plane, maskv
     const floatv denominator = (p.dx * plane.normal.x + p.dy * plane.normal.y) + p.dz * plane.normal.z;
     const floatv qx = plane.point.x - p.ox, qy = plane.point.y - p.oy, qz = plane.point.z - p.oz;
     const floatv t = ((qx * plane.normal.x + qy * plane.normal.y) + qz * plane.normal.z) / denominator;
-    return {live & (denominator != 0.0f) & (t > 0.0f) & simd::is_finite(t), t};
+    return {live & simd::ne(denominator, 0.0f) & simd::gt(t, 0.0f) & simd::is_finite(t), t};
 }
 
 // The slab test for a node's box: which live lanes enter it before `t_max`.
@@ -137,7 +138,7 @@ inline maskv enters_box(const Packet& p, const BvhNode& n, floatv t_max, maskv l
     using simd::std_max, simd::std_min;
     const floatv t_in = std_max(std_max(std_min(x0, x1), std_min(y0, y1)), std_min(z0, z1));
     const floatv t_out = std_min(std_min(std_max(x0, x1), std_max(y0, y1)), std_max(z0, z1));
-    return live & (t_in <= t_out) & (t_out >= 0.0f) & (t_in <= t_max);
+    return live & simd::le(t_in, t_out) & simd::ge(t_out, 0.0f) & simd::le(t_in, t_max);
 }
 
 }  // namespace raystep::fast

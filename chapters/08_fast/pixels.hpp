@@ -33,7 +33,7 @@ public:
         }
         // Each lane's three bytes in the low bytes of one word; the words' first three bytes
         // laid end to end are the row's RGB bytes.
-        const maskv rgb = bytes(colour.x) | (bytes(colour.y) << 8) | (bytes(colour.z) << 16);
+        const intv rgb = bytes(colour.x) | (bytes(colour.y) << 8) | (bytes(colour.z) << 16);
         std::uint8_t* row = image.row(y) + 3 * static_cast<std::ptrdiff_t>(x0);
 #if defined(__AVX512VBMI__)
         // One byte shuffle drops every fourth byte; one masked store writes 3 * lanes bytes.
@@ -83,24 +83,25 @@ public:
     // a step between two bytes takes the exact table instead (a band 0.004 of a level wide at
     // each step: a fraction of a percent of the channels).
     //! region srgb_bytes
-    RAYSTEP_HOT maskv bytes(floatv v) const
+    RAYSTEP_HOT intv bytes(floatv v) const
     {
-        const floatv c = simd::select(v < 0.0f, simd::splat(0.0f), simd::select(v > 1.0f, simd::splat(1.0f), v));
-        const maskv linear = c <= 0.0031308f;
-        const maskv low = simd::to_int((12.92f * c) * 255.0f + 0.5f);  // to_byte's steps exactly
+        const floatv c = simd::select(simd::lt(v, 0.0f), simd::splat(0.0f),
+                                      simd::select(simd::gt(v, 1.0f), simd::splat(1.0f), v));
+        const maskv linear = simd::le(c, 0.0031308f);
+        const intv low = simd::to_int((12.92f * c) * 255.0f + 0.5f);  // to_byte's steps exactly
 
-        const maskv b = simd::bits(c);
-        const maskv e = (b >> 23) - 127;
+        const intv b = simd::bits(c);
+        const intv e = (b >> 23) - 127;
         const floatv t = simd::from_bits((b & 0x007fffff) | 0x3f800000) - 1.5f;  // m - 1.5, exact
         using simd::fma;
         const floatv t2 = t * t;
         const floatv m_5_12 = fma(fma(fma(simd::splat(0.00514348829f), t, simd::splat(-0.0106514301f)), t2,
                                       fma(simd::splat(0.0224526934f), t, simd::splat(-0.0638610572f))),
                                   t2, fma(simd::splat(0.32890445f), t, simd::splat(1.18405235f)));
-        const floatv scale = simd::lookup16(two_to_5e_12_, simd::select(linear, simd::splat_mask(9), e + 9));
+        const floatv scale = simd::lookup16(two_to_5e_12_, simd::select(linear, simd::splat_int(9), e + 9));
         const floatv level = fma(scale * m_5_12, simd::splat(1.055f * 255.0f), simd::splat(0.5f - 0.055f * 255.0f));
-        maskv high = simd::to_int(level);
-        const maskv unsure = ~linear & (simd::to_int(level - kMargin) != simd::to_int(level + kMargin));
+        intv high = simd::to_int(level);
+        const maskv unsure = ~linear & simd::ne(simd::to_int(level - kMargin), simd::to_int(level + kMargin));
         for (std::uint32_t m = simd::movemask(unsure); m != 0; m &= m - 1) {
             const int l = std::countr_zero(m);
             high[l] = srgb_.byte(c[l]);

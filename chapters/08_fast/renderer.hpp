@@ -103,7 +103,7 @@ public:
                 Packet p = primary_packet(x0, y);
                 p.template finish<decltype(bvh)::value>();
                 floatv t;
-                maskv object;
+                intv object;
                 Cone turned;
                 search_.closest<decltype(bvh)::value, true, true>(p, simd::from_bitmask((1u << lanes) - 1u),
                                                                    settings_.eye_terms, t, object, c,
@@ -204,7 +204,7 @@ private:
         const Cone* cone = primary_cone(x0, y, turned);
         V3 kept[kLevels];       // what each level keeps of its own light
         floatv mirror[kLevels]; // k where a reflection ray was traced, else 0
-        maskv last_level = simd::splat_mask(0);
+        intv last_level = simd::splat_int(0);
         floatv weight = simd::splat(1.0f);
         const V3 background = splat(scene_.background);
         int depth = 0;
@@ -212,11 +212,11 @@ private:
             p.template finish<kBvh>();
             const maskv live = simd::from_bitmask(going);
             floatv t;
-            maskv object;
+            intv object;
             search_.closest<kBvh, kSkip, kOnce>(p, live, depth == 0 && settings_.eye_terms, t, object, c,
                                                 depth == 0 ? cone : nullptr);
-            const maskv hit = live & (object >= 0);
-            last_level = simd::select(live, simd::splat_mask(depth), last_level);
+            const maskv hit = live & simd::ge(object, 0);
+            last_level = simd::select(live, simd::splat_int(depth), last_level);
             mirror[depth] = simd::splat(0.0f);
             kept[depth] = background;
             going = 0;
@@ -228,22 +228,22 @@ private:
                 continue;
             }
             // Glass lanes: their whole colour here, by chapter 10's code (glass_lanes.hpp).
-            const maskv on_glass = kernel_.glass ? glass_.transparent(hit, object) : simd::splat_mask(0);
+            const maskv on_glass = kernel_.glass ? glass_.transparent(hit, object) : simd::no_lanes();
             if (simd::any(on_glass)) glass_.finish(p, on_glass, depth, weight, kept[depth], c, g);
             const maskv opaque = hit & ~on_glass;
             if (!simd::any(opaque)) continue;
 
             const Surface s = shader_.surface_at(p, opaque, t, object);
             const V3 d{p.dx, p.dy, p.dz};
-            maskv shadowed = simd::splat_mask(0);
+            maskv shadowed = simd::no_lanes();
             V3 light = shader_.direct_light<kBvh, kSkip, kOnce>(s, -d, opaque, search_, c,
                                                                 kernel_.glass ? &shadowed : nullptr);
             if (simd::any(shadowed)) glass_.relight(p, shadowed, t, object, light, c, g);
             const floatv k = s.reflectivity;  // a mirror keeps (1 - k) of its own light
-            kept[depth] = select(opaque, select(k == 0.0f, light, (1.0f - k) * light), kept[depth]);
+            kept[depth] = select(opaque, select(simd::eq(k, 0.0f), light, (1.0f - k) * light), kept[depth]);
 
             // Chapter 07's rule: a reflection ray while the depth and the path weight allow.
-            const maskv more = opaque & (k > 0.0f) & ((weight * k) >= trace_.min_weight);
+            const maskv more = opaque & simd::gt(k, 0.0f) & simd::ge(weight * k, trace_.min_weight);
             going = depth < trace_.max_depth ? simd::movemask(more) : 0u;
             if (going == 0) continue;
             const maskv go = simd::from_bitmask(going);
@@ -252,7 +252,7 @@ private:
             const V3 r = reflect(d, s.normal);
             // A grazing ray's reflection can round to the far side of the surface: only then
             // is its origin pushed the other way.
-            const bool grazing = simd::any(go & (dot(r, s.normal) < 0.0f));
+            const bool grazing = simd::any(go & simd::lt(dot(r, s.normal), 0.0f));
             const V3 origin = grazing ? offset_origin(s.point, s.error, s.normal, r) : s.above;
             p.ox = origin.x, p.oy = origin.y, p.oz = origin.z;
             p.dx = r.x, p.dy = r.y, p.dz = r.z;
@@ -263,7 +263,7 @@ private:
         // cppcheck-suppress uninitvar
         V3 colour = kept[depth - 1];
         for (int level = depth - 2; level >= 0; --level)
-            colour = select(last_level > level, kept[level] + mirror[level] * colour, kept[level]);
+            colour = select(simd::gt(last_level, level), kept[level] + mirror[level] * colour, kept[level]);
         pixels_.write(x0, y, lanes, colour, image);
     }
     //! endregion

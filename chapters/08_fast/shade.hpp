@@ -31,7 +31,7 @@ struct ShadingShortcuts {
 // whole shininess below 256) rather than calling std::pow.
 inline maskv squares_to(floatv n)
 {
-    return (n >= 0.0f) & (n < 256.0f) & (__builtin_convertvector(simd::to_int(n), floatv) == n);
+    return simd::ge(n, 0.0f) & simd::lt(n, 256.0f) & simd::eq(__builtin_convertvector(simd::to_int(n), floatv), n);
 }
 
 // A hit surface seen by 16 lanes: the point and its error bound, the normal facing the ray,
@@ -61,7 +61,7 @@ public:
 
     const Scene& scene() const { return scene_; }
 
-    inline Surface surface_at(const Packet& p, maskv hit, floatv t, maskv object) const;
+    inline Surface surface_at(const Packet& p, maskv hit, floatv t, intv object) const;
 
     // The light of each `hit` lane from the ambient term and every light that reaches it; the
     // lanes with a blocked shadow ray are added to *shadowed, when given (glass_lanes.hpp).
@@ -84,7 +84,7 @@ public:
                 to_light = {towards.x / distance, towards.y / distance, towards.z / distance};
             }
             const floatv l_dot_n = dot(to_light, s.normal);
-            const maskv lit = hit & (l_dot_n > 0.0f);  // behind the surface: no light, no shadow ray
+            const maskv lit = hit & simd::gt(l_dot_n, 0.0f);  // behind the surface: no light, no shadow ray
             if (!simd::any(lit)) continue;
             c.shadow_rays += lanes_in(lit);
             const V3 origin = s.above;  // lit: to_light leaves on the normal's side
@@ -108,7 +108,7 @@ private:
         const V3 intensity = splat(light.intensity);
         const V3 diffuse = (s.colour * intensity) * (s.diffuse * l_dot_n);
         const floatv r_dot_e = dot(reflect(-to_light, s.normal), to_eye);
-        const maskv shiny = open & (r_dot_e > 0.0f);
+        const maskv shiny = open & simd::gt(r_dot_e, 0.0f);
         if (!simd::any(shiny)) return diffuse;
         floatv highlight = simd::splat(0.0f);  // (r.e)^shininess
         maskv by_lane = shiny;                 // the lanes left to chapter 07's power(), one at a time
@@ -116,11 +116,11 @@ private:
             if (one_shininess_ >= 0) {
                 const floatv x = simd::select(shiny, r_dot_e, simd::splat(0.0f));
                 highlight = simd::pow_whole(x, static_cast<unsigned>(one_shininess_));
-                by_lane = simd::splat_mask(0);
+                by_lane = simd::no_lanes();
             } else {
                 const maskv whole = shiny & squares_to(s.shininess);
                 const floatv x = simd::select(whole, r_dot_e, simd::splat(0.0f));
-                highlight = simd::pow_whole(x, simd::select(whole, simd::to_int(s.shininess), simd::splat_mask(0)));
+                highlight = simd::pow_whole(x, simd::select(whole, simd::to_int(s.shininess), simd::splat_int(0)));
                 by_lane = shiny & ~whole;
             }
         }
@@ -136,15 +136,15 @@ private:
                        ambient, diffuse, specular, shininess, reflectivity, count };
 
     void build_fields();
-    RAYSTEP_HOT floatv field(Field f, maskv object) const
+    RAYSTEP_HOT floatv field(Field f, intv object) const
     {
         const float* table = &fields_[static_cast<std::size_t>(f) * stride_];
         // Up to 16 objects a field fits one register, and a permute fetches it (far cheaper
         // than a gather from memory).
         return stride_ == 16 ? simd::lookup16(table, object) : simd::gather(table, object);
     }
-    void on_spheres(const V3& rough, maskv object, Surface& s) const;
-    void on_planes(const V3& rough, maskv plane_lanes, maskv object, Surface& s) const;
+    void on_spheres(const V3& rough, intv object, Surface& s) const;
+    void on_planes(const V3& rough, maskv plane_lanes, intv object, Surface& s) const;
 
     const Scene& scene_;
     ShadingShortcuts shortcuts_;
@@ -173,7 +173,7 @@ inline void Shader::build_fields()
 
 // common/shading/ray_offset.hpp's on_sphere for 16 lanes: back onto the sphere, with the error
 // bound; then the unit outward normal there.
-RAYSTEP_HOT void Shader::on_spheres(const V3& rough, maskv object, Surface& s) const
+RAYSTEP_HOT void Shader::on_spheres(const V3& rough, intv object, Surface& s) const
 {
     const V3 centre{field(Field::cx, object), field(Field::cy, object), field(Field::cz, object)};
     const floatv radius = field(Field::radius, object);
@@ -200,12 +200,12 @@ inline void checker_lanes(const Plane& plane, const Checker& checker, const V3& 
     const floatv a = simd::floor(dot(local, splat(u)) / size);
     const floatv b = simd::floor(dot(local, splat(v)) / size);
     const floatv sum = a + b;
-    const maskv odd = (sum - 2.0f * simd::floor(sum * 0.5f)) != 0.0f;
+    const maskv odd = simd::ne(sum - 2.0f * simd::floor(sum * 0.5f), 0.0f);
     colour = select(on & odd, splat(checker.other_colour), colour);
 }
 
 // on_plane for the lanes that hit a plane, and the checker's colour there, plane by plane.
-inline void Shader::on_planes(const V3& rough, maskv plane_lanes, maskv object, Surface& s) const
+inline void Shader::on_planes(const V3& rough, maskv plane_lanes, intv object, Surface& s) const
 {
     const V3 n{field(Field::nx, object), field(Field::ny, object), field(Field::nz, object)};
     const V3 q{field(Field::px, object), field(Field::py, object), field(Field::pz, object)};
@@ -215,14 +215,14 @@ inline void Shader::on_planes(const V3& rough, maskv plane_lanes, maskv object, 
     s.normal = select(plane_lanes, n, s.normal);
     const std::int32_t first = static_cast<std::int32_t>(scene_.spheres.size());
     for (std::size_t j = 0; j < scene_.planes.size(); ++j) {
-        const maskv on = plane_lanes & (object == first + static_cast<std::int32_t>(j));
+        const maskv on = plane_lanes & simd::eq(object, first + static_cast<std::int32_t>(j));
         if (simd::any(on)) checker_lanes(scene_.planes[j], scene_.plane_checkers[j], s.point, on, s.colour);
     }
 }
 
-RAYSTEP_HOT Surface Shader::surface_at(const Packet& p, maskv hit, floatv t, maskv object_or_none) const
+RAYSTEP_HOT Surface Shader::surface_at(const Packet& p, maskv hit, floatv t, intv object_or_none) const
 {
-    const maskv object = simd::select(hit, object_or_none, simd::splat_mask(0));
+    const intv object = simd::select(hit, object_or_none, simd::splat_int(0));
     const V3 d{p.dx, p.dy, p.dz};
     const V3 rough = V3{p.ox, p.oy, p.oz} + d * t;
     Surface s;
@@ -236,10 +236,10 @@ RAYSTEP_HOT Surface Shader::surface_at(const Packet& p, maskv hit, floatv t, mas
     s.shininess = field(Field::shininess, object);
     s.reflectivity = field(Field::reflectivity, object);
     if (!scene_.planes.empty()) {
-        const maskv plane_lanes = hit & (object >= static_cast<std::int32_t>(scene_.spheres.size()));
+        const maskv plane_lanes = hit & simd::ge(object, static_cast<std::int32_t>(scene_.spheres.size()));
         if (simd::any(plane_lanes)) on_planes(rough, plane_lanes, object, s);
     }
-    s.normal = select(dot(s.normal, d) > 0.0f, -s.normal, s.normal);  // facing the ray
+    s.normal = select(simd::gt(dot(s.normal, d), 0.0f), -s.normal, s.normal);  // facing the ray
     // Every shadow ray and nearly every reflection leaves on the normal's side, so the origin
     // they share is worked out once: offset_origin with w = n has the bits it has for any w
     // on that side.

@@ -1,8 +1,9 @@
-// The small SIMD wrapper chapter 08 is written against: kLanes floats (or kLanes int32 masks)
-// in one value, with GCC/clang vector extensions. Why this pick (docs/08-fast.md, "Which
-// SIMD"): g++ 12 and clang++ 14 both compile the same source, arithmetic reads like scalar
+// The small SIMD wrapper chapter 08 is written against: kLanes floats (or int32s) in one
+// value, with GCC/clang vector extensions, and a mask of kLanes lanes. Why this pick
+// (docs/08-fast.md, "Which SIMD"): g++ 12 and clang++ 14 both compile the same source, arithmetic reads like scalar
 // code, nothing new to install. The few operations the extensions lack (square root, "any
-// lane set") use an intrinsic when the target has it.
+// lane set"), or give in a slow form (comparisons, with AVX-512), use an intrinsic when the
+// target has it.
 //
 // kLanes is one register's width: 16 with AVX-512, 8 with AVX2 (most laptops), 4 below. A
 // value twice a register wide would be split in two by the compiler, but the kernel keeps a
@@ -36,7 +37,20 @@ inline constexpr int kLanes = 4;  // SSE2 (every x86-64), or NEON on ARM
 #endif
 
 typedef float floatv __attribute__((vector_size(4 * kLanes)));
-typedef std::int32_t maskv __attribute__((vector_size(4 * kLanes)));  // lanes are 0 or -1
+typedef std::int32_t intv __attribute__((vector_size(4 * kLanes)));  // object numbers, bit patterns
+
+// Which lanes a test holds for. AVX-512 keeps that as one bit per lane in a mask register:
+// its comparisons write one, its blends and masked instructions read one. Elsewhere it is a
+// vector whose lanes are 0 or -1, the form SSE's and AVX's comparisons give.
+#if defined(__AVX512F__)
+struct maskv {
+    __mmask16 bits;
+};
+#else
+struct maskv {
+    intv lanes;
+};
+#endif
 //! endregion
 
 // Every lane's bit fits the 32-bit masks that movemask returns.
@@ -46,11 +60,11 @@ inline constexpr std::uint32_t kAllLanes = (1u << kLanes) - 1u;
 
 inline floatv splat(float v) { return floatv{} + v; }
 
-inline maskv splat_mask(std::int32_t v) { return maskv{} + v; }
+inline intv splat_int(std::int32_t v) { return intv{} + v; }
 
-inline maskv bits(floatv v)
+inline intv bits(floatv v)
 {
-    maskv r{};
+    intv r{};
     std::memcpy(&r, &v, sizeof r);
     return r;
 }
@@ -58,29 +72,132 @@ inline maskv bits(floatv v)
 // Bit patterns plus k, lane by lane, wrapping like unsigned integers: one float step up or
 // down when k = +-1. (Signed lanes would overflow at -0.0f's pattern, 0x80000000: undefined.)
 typedef std::uint32_t bitsv __attribute__((vector_size(4 * kLanes)));
-inline maskv add_bits(maskv b, maskv k)
+inline intv add_bits(intv b, intv k)
 {
-    return std::bit_cast<maskv>(std::bit_cast<bitsv>(b) + std::bit_cast<bitsv>(k));
+    return std::bit_cast<intv>(std::bit_cast<bitsv>(b) + std::bit_cast<bitsv>(k));
 }
 
-inline floatv from_bits(maskv v)
+inline floatv from_bits(intv v)
 {
     floatv r{};  // (cppcheck cannot see the loop fill every lane)
     std::memcpy(&r, &v, sizeof r);
     return r;
 }
 
-// mask ? a : b, lane by lane. Written as the vectors' own ?: rather than as and/or on the
-// lanes' bits: with AVX-512 the compiler can then blend by a comparison's mask register
-// without first widening it into a vector (the kernel came out 90 instructions shorter).
+// ---- Masks. and, or and not, lane by lane; one bit per lane (bit i: lane i) and back; and the
+// masks with every lane or none.
+#if defined(__AVX512F__)
+inline maskv operator&(maskv a, maskv b) { return {static_cast<__mmask16>(a.bits & b.bits)}; }
+inline maskv operator|(maskv a, maskv b) { return {static_cast<__mmask16>(a.bits | b.bits)}; }
+inline maskv operator~(maskv a) { return {static_cast<__mmask16>(~a.bits)}; }
+inline std::uint32_t movemask(maskv m) { return m.bits; }
+inline maskv from_bitmask(std::uint32_t bits) { return {static_cast<__mmask16>(bits)}; }
+#else
+inline maskv operator&(maskv a, maskv b) { return {a.lanes & b.lanes}; }
+inline maskv operator|(maskv a, maskv b) { return {a.lanes | b.lanes}; }
+inline maskv operator~(maskv a) { return {~a.lanes}; }
+inline std::uint32_t movemask(maskv m)
+{
+#if defined(__AVX2__)
+    // A set lane is -1, so its sign bit is set: the sign bits, one instruction.
+    return static_cast<std::uint32_t>(_mm256_movemask_ps(reinterpret_cast<__m256>(m.lanes)));
+#elif defined(__SSE2__)
+    return static_cast<std::uint32_t>(_mm_movemask_ps(reinterpret_cast<__m128>(m.lanes)));
+#else
+    std::uint32_t r = 0;
+    for (int i = 0; i < kLanes; ++i) r |= (m.lanes[i] != 0 ? 1u : 0u) << i;
+    return r;
+#endif
+}
+inline maskv from_bitmask(std::uint32_t bits)
+{
+    intv lane_bit{};
+    for (int i = 0; i < kLanes; ++i) lane_bit[i] = 1 << i;  // folded to a constant
+    return {(splat_int(static_cast<std::int32_t>(bits)) & lane_bit) != 0};
+}
+#endif
+inline maskv& operator&=(maskv& a, maskv b) { return a = a & b; }
+inline maskv& operator|=(maskv& a, maskv b) { return a = a | b; }
+inline bool any(maskv m) { return movemask(m) != 0; }
+inline bool lane_set(maskv m, int lane) { return ((movemask(m) >> lane) & 1u) != 0; }
+inline maskv no_lanes() { return from_bitmask(0); }
+inline maskv all_lanes() { return from_bitmask(kAllLanes); }
+
+// ---- Comparisons, lane by lane: lt(a, b) is a < b in every lane, and so on (a comparison
+// with a NaN holds only for ne). Named functions rather than the vectors' own < and ==: those
+// give a vector of 0 and -1, and with AVX-512 GCC then moves every result from a mask register
+// into a vector and back (docs/08-fast.md, "Masks").
+#if defined(__AVX512F__)
+#define RAYSTEP_COMPARE_FLOATS(name, predicate)                                                         \
+    inline maskv name(floatv a, floatv b)                                                               \
+    {                                                                                                   \
+        return {_mm512_cmp_ps_mask(reinterpret_cast<__m512>(a), reinterpret_cast<__m512>(b), predicate)}; \
+    }
+RAYSTEP_COMPARE_FLOATS(lt, _CMP_LT_OQ)
+RAYSTEP_COMPARE_FLOATS(le, _CMP_LE_OQ)
+RAYSTEP_COMPARE_FLOATS(gt, _CMP_GT_OQ)
+RAYSTEP_COMPARE_FLOATS(ge, _CMP_GE_OQ)
+RAYSTEP_COMPARE_FLOATS(eq, _CMP_EQ_OQ)
+RAYSTEP_COMPARE_FLOATS(ne, _CMP_NEQ_UQ)
+#undef RAYSTEP_COMPARE_FLOATS
+#define RAYSTEP_COMPARE_INTS(name, predicate)                                                              \
+    inline maskv name(intv a, intv b)                                                                      \
+    {                                                                                                      \
+        return {_mm512_cmp_epi32_mask(reinterpret_cast<__m512i>(a), reinterpret_cast<__m512i>(b), predicate)}; \
+    }
+RAYSTEP_COMPARE_INTS(lt, _MM_CMPINT_LT)
+RAYSTEP_COMPARE_INTS(le, _MM_CMPINT_LE)
+RAYSTEP_COMPARE_INTS(gt, _MM_CMPINT_NLE)
+RAYSTEP_COMPARE_INTS(ge, _MM_CMPINT_NLT)
+RAYSTEP_COMPARE_INTS(eq, _MM_CMPINT_EQ)
+RAYSTEP_COMPARE_INTS(ne, _MM_CMPINT_NE)
+#undef RAYSTEP_COMPARE_INTS
+#else
+inline maskv lt(floatv a, floatv b) { return {a < b}; }
+inline maskv le(floatv a, floatv b) { return {a <= b}; }
+inline maskv gt(floatv a, floatv b) { return {a > b}; }
+inline maskv ge(floatv a, floatv b) { return {a >= b}; }
+inline maskv eq(floatv a, floatv b) { return {a == b}; }
+inline maskv ne(floatv a, floatv b) { return {a != b}; }
+inline maskv lt(intv a, intv b) { return {a < b}; }
+inline maskv le(intv a, intv b) { return {a <= b}; }
+inline maskv gt(intv a, intv b) { return {a > b}; }
+inline maskv ge(intv a, intv b) { return {a >= b}; }
+inline maskv eq(intv a, intv b) { return {a == b}; }
+inline maskv ne(intv a, intv b) { return {a != b}; }
+#endif
+// The same against one number in every lane: lt(t, 0.0f).
+inline maskv lt(floatv a, float b) { return lt(a, splat(b)); }
+inline maskv le(floatv a, float b) { return le(a, splat(b)); }
+inline maskv gt(floatv a, float b) { return gt(a, splat(b)); }
+inline maskv ge(floatv a, float b) { return ge(a, splat(b)); }
+inline maskv eq(floatv a, float b) { return eq(a, splat(b)); }
+inline maskv ne(floatv a, float b) { return ne(a, splat(b)); }
+inline maskv lt(intv a, std::int32_t b) { return lt(a, splat_int(b)); }
+inline maskv gt(intv a, std::int32_t b) { return gt(a, splat_int(b)); }
+inline maskv ge(intv a, std::int32_t b) { return ge(a, splat_int(b)); }
+inline maskv eq(intv a, std::int32_t b) { return eq(a, splat_int(b)); }
+inline maskv ne(intv a, std::int32_t b) { return ne(a, splat_int(b)); }
+
+// mask ? a : b, lane by lane: one blend.
 inline floatv select(maskv mask, floatv a, floatv b)
 {
-    return mask != 0 ? a : b;
+#if defined(__AVX512F__)
+    return reinterpret_cast<floatv>(
+        _mm512_mask_blend_ps(mask.bits, reinterpret_cast<__m512>(b), reinterpret_cast<__m512>(a)));
+#else
+    return mask.lanes != 0 ? a : b;
+#endif
 }
 
-inline maskv select(maskv mask, maskv a, maskv b)
+inline intv select(maskv mask, intv a, intv b)
 {
-    return mask != 0 ? a : b;
+#if defined(__AVX512F__)
+    return reinterpret_cast<intv>(
+        _mm512_mask_blend_epi32(mask.bits, reinterpret_cast<__m512i>(b), reinterpret_cast<__m512i>(a)));
+#else
+    return mask.lanes != 0 ? a : b;
+#endif
 }
 
 inline floatv sqrt(floatv v)
@@ -99,26 +216,8 @@ inline floatv sqrt(floatv v)
 #endif
 }
 
-// One bit per lane: bit i is set when lane i is set.
-inline std::uint32_t movemask(maskv m)
-{
-#if defined(__AVX512F__)
-    const __m512i v = reinterpret_cast<__m512i>(m);
-    return static_cast<std::uint32_t>(_mm512_test_epi32_mask(v, v));
-#elif defined(__AVX2__)
-    // A set lane is -1, so its sign bit is set: the sign bits, one instruction.
-    return static_cast<std::uint32_t>(_mm256_movemask_ps(reinterpret_cast<__m256>(m)));
-#elif defined(__SSE2__)
-    return static_cast<std::uint32_t>(_mm_movemask_ps(reinterpret_cast<__m128>(m)));
-#else
-    std::uint32_t r = 0;
-    for (int i = 0; i < kLanes; ++i) r |= (m[i] != 0 ? 1u : 0u) << i;
-    return r;
-#endif
-}
-
 // base[index[i]] in lane i; every index must be valid.
-inline floatv gather(const float* base, maskv index)
+inline floatv gather(const float* base, intv index)
 {
 #if defined(__AVX512F__)
     return reinterpret_cast<floatv>(
@@ -146,11 +245,11 @@ inline floatv fma(floatv a, floatv b, floatv c)
 }
 
 // Truncation toward zero, lane by lane (static_cast<int>).
-inline maskv to_int(floatv v) { return __builtin_convertvector(v, maskv); }
+inline intv to_int(floatv v) { return __builtin_convertvector(v, intv); }
 
 // table[index[i]] in lane i, for a table of at most 16 entries held in one register (a
 // permute: far cheaper than a gather from memory). Indices must be in 0..15.
-inline floatv lookup16(const float* table, maskv index)
+inline floatv lookup16(const float* table, intv index)
 {
 #if defined(__AVX512F__)
     return reinterpret_cast<floatv>(
@@ -168,33 +267,23 @@ inline floatv lookup16(const float* table, maskv index)
 #endif
 }
 
-// The mask whose lane i is set when bit i of `bits` is.
-inline maskv from_bitmask(std::uint32_t bits)
-{
-    maskv lane_bit{};
-    for (int i = 0; i < kLanes; ++i) lane_bit[i] = 1 << i;  // folded to a constant
-    return (splat_mask(static_cast<std::int32_t>(bits)) & lane_bit) != 0;
-}
-
-inline bool any(maskv m) { return movemask(m) != 0; }
-
 // copysign(magnitude, sign): the bits of |magnitude| with the sign bit of `sign`.
 inline floatv copysign(floatv magnitude, floatv sign)
 {
-    const maskv sign_bit = splat_mask(static_cast<std::int32_t>(0x80000000u));
+    const intv sign_bit = splat_int(static_cast<std::int32_t>(0x80000000u));
     return from_bits((bits(magnitude) & ~sign_bit) | (bits(sign) & sign_bit));
 }
 
 // Lanes holding NaN, the one value that is not equal to itself.
 inline maskv is_nan(floatv v)
 {
-    return v != v;  // NOLINT(misc-redundant-expression): the comparison is the test
+    return ne(v, v);
 }
 
 inline maskv is_finite(floatv v)
 {
-    const maskv exponent = splat_mask(0x7f800000);
-    return (bits(v) & exponent) != exponent;
+    const intv exponent = splat_int(0x7f800000);
+    return ne(bits(v) & exponent, exponent);
 }
 
 // 1 / sqrt(v) to about float precision without a division or a square root: the hardware's
@@ -222,11 +311,11 @@ inline floatv rsqrt(floatv v)
 // x^n for a whole number n >= 0 per lane, by squaring: x^32 is five multiplies where std::pow
 // works through a logarithm and an exponential. Its rounding differs from std::pow's by a few
 // units in the last place.
-inline floatv pow_whole(floatv x, maskv n)
+inline floatv pow_whole(floatv x, intv n)
 {
     floatv result = splat(1.0f);
-    while (any(n != 0)) {
-        result = select((n & 1) != 0, result * x, result);
+    while (any(ne(n, 0))) {
+        result = select(ne(n & 1, 0), result * x, result);
         x = x * x;
         n = n >> 1;
     }
@@ -260,8 +349,9 @@ inline floatv floor(floatv v)
 #endif
 }
 
-// std::min / std::max exactly: min(a, b) = b < a ? b : a, max(a, b) = a < b ? b : a.
-inline floatv std_min(floatv a, floatv b) { return select(b < a, b, a); }
-inline floatv std_max(floatv a, floatv b) { return select(a < b, b, a); }
+// std::min / std::max exactly: min(a, b) = b < a ? b : a, max(a, b) = a < b ? b : a. (Written
+// with the vectors' own < and ?:, which the compiler turns into x86's min and max.)
+inline floatv std_min(floatv a, floatv b) { return b < a ? b : a; }
+inline floatv std_max(floatv a, floatv b) { return a < b ? b : a; }
 
 }  // namespace raystep::simd

@@ -56,7 +56,7 @@ TEST_CASE("the packet's sRGB bytes, worked out without the table, are the table'
     auto check = [&](float value) {  // packets of kLanes values, each byte against the table's
         v[filled++] = value;
         if (filled < simd::kLanes) return;
-        const maskv k = writer.bytes(v);
+        const simd::intv k = writer.bytes(v);
         for (int l = 0; l < simd::kLanes; ++l) wrong += k[l] != table.byte(v[l]);
         checked += static_cast<std::size_t>(simd::kLanes);
         filled = 0;
@@ -118,17 +118,17 @@ TEST_CASE("the exact SIMD intersection gives the scalar robust intersection's bi
     int compared = 0, hits = 0, close = 0;
     for (int round = 0; round < kRounds; ++round) {
         const RimRays r(gen);
-        const maskv all = simd::splat_mask(-1);
+        const maskv all = simd::all_lanes();
         const fast::LaneHits exact = fast::intersect_lanes<true, false>(r.p, r.offset(), r.radius * r.radius, all);
         const fast::LaneHits once = fast::intersect_lanes<true, true>(r.p, r.offset(), r.radius * r.radius, all);
         for (int l = 0; l < simd::kLanes; ++l) {
             const std::optional<float> t = intersect_robust(r.o[l], r.d[l], r.centre, r.radius);
             ++compared;
-            REQUIRE(bool(t) == (exact.hit[l] != 0));
+            REQUIRE(bool(t) == simd::lane_set(exact.hit, l));
             if (!t) continue;
             ++hits;
             CHECK(std::bit_cast<std::uint32_t>(*t) == std::bit_cast<std::uint32_t>(exact.t[l]));
-            close += once.hit[l] != 0 && std::abs(once.t[l] - *t) <= 8e-7f * *t;
+            close += simd::lane_set(once.hit, l) && std::abs(once.t[l] - *t) <= 8e-7f * *t;
         }
     }
     CHECK(compared == 6400);
@@ -147,13 +147,13 @@ TEST_CASE("the shadow test without t agrees with t < distance but for a few rays
         floatv distance;
         for (int l = 0; l < simd::kLanes; ++l) distance[l] = share(gen) * glm::length(r.centre - r.o[l]);
         const maskv b = fast::blocks_lanes<true>(r.p, r.offset(), r.radius * r.radius, r.p.a * distance,
-                                                 simd::splat_mask(-1));
+                                                 simd::all_lanes());
         for (int l = 0; l < simd::kLanes; ++l) {
             const std::optional<float> t = intersect_robust(r.o[l], r.d[l], r.centre, r.radius);
             const bool expected = t && *t < distance[l];
             ++compared;
             blocked += expected;
-            disagree += expected != (b[l] != 0);
+            disagree += expected != simd::lane_set(b, l);
         }
     }
     CHECK(compared == 6400);
@@ -194,11 +194,11 @@ TEST_CASE("the exact SIMD intersection follows the scalar one where a times the 
     p.finish<false>();
     const float radius = 1e10f;
     const fast::LaneHits h = fast::intersect_lanes<true, false>(p, fast::offset_from(p, 0.0f, 0.0f, 0.0f),
-                                                                radius * radius, simd::splat_mask(-1));
+                                                                radius * radius, simd::all_lanes());
     for (int l = 0; l < simd::kLanes; ++l) {
         const std::optional<float> t = intersect_robust(o, vec3(p.dx[l], p.dy[l], p.dz[l]), centre, radius);
         REQUIRE(t);
-        CHECK(h.hit[l] != 0);
+        CHECK(simd::lane_set(h.hit, l));
         CHECK(std::bit_cast<std::uint32_t>(*t) == std::bit_cast<std::uint32_t>(h.t[l]));
     }
 }
@@ -218,7 +218,7 @@ TEST_CASE("the checker pattern and the whole-power test, a packet at once, give 
 
     // Whole shininess below 256 squares; everything else goes to std::pow.
     const float shininess[] = {0.0f, 1.0f, 32.0f, 255.0f, 255.5f, 256.0f, 300.0f, -1.0f, 0.25f, 1e10f, NAN, INFINITY};
-    for (float n : shininess) CHECK(fast::squares_to(simd::splat(n))[0] == (raystep::squares_to(n) ? -1 : 0));
+    for (float n : shininess) CHECK(simd::lane_set(fast::squares_to(simd::splat(n)), 0) == raystep::squares_to(n));
 
     // The checker on a tilted plane and on the floor, with points on square edges, at -0, far
     // out (where every whole float is even) and at infinity.
