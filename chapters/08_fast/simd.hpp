@@ -322,13 +322,17 @@ inline floatv pow_whole(floatv x, intv n)
     return result;
 }
 
-// The same when every lane has the same n: no per-lane choice at all (the bits are the same).
+// The same when every lane has the same n, below 256: no per-lane choice at all (the bits are
+// the same). Unrolled into one step per bit of n: n is the same for every packet, so each
+// step's branches go the same way every time, where a loop would count and exit per call
+// (3 % of the bench frame).
 RAYSTEP_HOT floatv pow_whole(floatv x, unsigned n)
 {
     floatv result = splat(1.0f);
-    for (; n != 0; n >>= 1) {
-        if (n & 1u) result = result * x;
-        x = x * x;
+#pragma GCC unroll 8
+    for (int bit = 0; bit < 8; ++bit) {
+        if ((n >> bit) & 1u) result = result * x;
+        if ((n >> bit) > 1u) x = x * x;  // squared only while a higher bit is left
     }
     return result;
 }

@@ -1,6 +1,7 @@
 // Chapter 08's pieces against the scalar code they stand for: the sRGB byte table and the
 // packet's sRGB bytes, the SIMD sphere tests (exact and with one division per ray), the shadow
-// test without t, the float step off a surface, the checker pattern and the whole-power test.
+// test without t, the float step off a surface, the checker pattern, the whole-power test and
+// the whole powers themselves.
 // Built with chapter 08's own flags (-march=native), so it tests the code 08_fast runs.
 #include <doctest/doctest.h>
 
@@ -294,4 +295,28 @@ TEST_CASE("a packet's cone skips a sphere only when no ray of the packet hits it
     const float x[2] = {1.0f, -1.0f}, y[2] = {0.0f, 0.0f}, z[2] = {0.0f, 0.0f};
     CHECK(fast::may_hit(fast::cone_round(x, y, z, 2), fast::seen_from(eye, vec3(0.0f, 0.0f, 5000.0f), 1.0f)));
     CHECK(fast::seen_from(eye, eye + vec3(0.0f, 0.0f, 1.0f), 2.0f).surrounds);
+}
+
+TEST_CASE("both whole powers of a packet give chapter 07's power() bits for every whole n below 256")
+{
+    // Values of r.e a highlight meets: near 1 (the highlight's centre), small, tiny (where the
+    // powers underflow through subnormals to 0), exact ones and -0.
+    const float xs[] = {0.999f, 0.9999999f, 0.7071f, 0.5f, 0.1f, 1e-3f, 1e-20f, 1.0f, 0.0f, -0.0f, 0.123456f,
+                        0.99f, 0.3f, 0.05f, 1e-7f, 0.875f};
+    floatv x{};
+    for (int l = 0; l < simd::kLanes; ++l) x[l] = xs[static_cast<std::size_t>(l) % std::size(xs)];
+    int wrong_uniform = 0, wrong_per_lane = 0;
+    for (unsigned n = 0; n < 256; ++n) {
+        const floatv uniform = simd::pow_whole(x, n);
+        simd::intv per_lane_n{};
+        for (int l = 0; l < simd::kLanes; ++l) per_lane_n[l] = static_cast<std::int32_t>((n + 37u * static_cast<unsigned>(l)) % 256u);
+        const floatv per_lane = simd::pow_whole(x, per_lane_n);
+        for (int l = 0; l < simd::kLanes; ++l) {
+            const auto bits = [](float v) { return std::bit_cast<std::uint32_t>(v); };
+            wrong_uniform += bits(uniform[l]) != bits(raystep::power(x[l], static_cast<float>(n)));
+            wrong_per_lane += bits(per_lane[l]) != bits(raystep::power(x[l], static_cast<float>(per_lane_n[l])));
+        }
+    }
+    CHECK(wrong_uniform == 0);
+    CHECK(wrong_per_lane == 0);
 }
