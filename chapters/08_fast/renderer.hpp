@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
-#include <cstring>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -18,6 +17,7 @@
 #include "chapters/08_fast/hit_search.hpp"
 #include "chapters/08_fast/kernel.hpp"
 #include "chapters/08_fast/pixels.hpp"
+#include "chapters/08_fast/primary_rays.hpp"
 #include "chapters/08_fast/shade.hpp"
 #include "chapters/08_fast/workers.hpp"
 #include "common/camera/camera.hpp"
@@ -38,7 +38,7 @@ class Renderer {
 public:
     Renderer(const Scene& scene, const Camera& camera, Settings settings = {})
         : scene_(scene), camera_(camera), settings_(settings), kernel_(choose_kernel(scene, settings)),
-          camera_table_(camera), cones_(packet_cones(camera_table_, camera.width, camera.height)), eye_(camera.eye),
+          primary_(camera, settings.direction_table, settings.cones),
           search_(scene_, camera.eye, kernel_.bvh), shader_(scene_, settings.shading),
           glass_(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit)),
           pixels_(settings.packed_pixels), workers_(settings.threads > 0 ? settings.threads : default_threads(), settings.pin)
@@ -51,28 +51,16 @@ public:
 
     const Kernel& kernel() const { return kernel_; }
 
-    // A moving camera (chapter 11): the eye and the turn from camera space (the constructor's
-    // camera looks along +z) to the world. The table stays in camera space: a packet turns its
-    // directions as it loads them, if the camera has turned at all (turn_lanes). The spheres'
-    // eye terms are refreshed only when the eye moved; the BVH, built over the spheres alone,
-    // stays as it is.
+    // A moving camera (chapter 11): the eye and the turn from camera space to the world
+    // (primary_rays.hpp). The spheres' eye terms are refreshed only when the eye moved; the
+    // BVH, built over the spheres alone, stays as it is.
     void set_view(const vec3& eye, const glm::mat3& turn)
     {
-        turn_ = turn;
-        turned_ = turn != glm::mat3(1.0f);
-        if (eye != eye_) {
-            eye_ = eye;
-            search_.set_eye(scene_, eye_);
-        }
+        if (primary_.set_view(eye, turn)) search_.set_eye(scene_, eye);
     }
 
-    // New camera-space directions (a jittered table: chapter 11's progressive refinement),
-    // and the cones round its packets.
-    void set_camera_table(DirectionTableSoA table)
-    {
-        camera_table_ = std::move(table);
-        cones_ = packet_cones(camera_table_, camera_.width, camera_.height);
-    }
+    // New camera-space directions (a jittered table: chapter 11's progressive refinement).
+    void set_camera_table(DirectionTableSoA table) { primary_.set_table(std::move(table)); }
 
     static int default_threads() { return Workers::cpus(); }
 
@@ -100,14 +88,14 @@ public:
             over_packets(counters, none, [&](int x0, int y, Counters& c, GlassTally&) {
                 const int lanes = std::min(kLanes, camera_.width - x0);
                 c.primary_rays += static_cast<std::uint64_t>(lanes);
-                Packet p = primary_packet(x0, y);
+                Packet p = primary_.packet(x0, y);
                 p.template finish<decltype(bvh)::value>();
                 floatv t;
                 intv object;
                 Cone turned;
                 search_.closest<decltype(bvh)::value, true, true>(p, simd::from_bitmask((1u << lanes) - 1u),
                                                                    settings_.eye_terms, t, object, c,
-                                                                   primary_cone(x0, y, turned));
+                                                                   primary_.cone(x0, y, turned));
             });
         });
     }
@@ -148,47 +136,6 @@ private:
         for (const GlassTally& g : glass_per_thread) glass += g;
     }
 
-    // Packet (x0, y)'s cone in the world, or none: the table's own while the camera has not
-    // turned, else turned with the camera into `turned` (a turn keeps every angle). A pointer
-    // rather than a copy: a copy per packet, read straight back, cost about 2 % of a frame.
-    const Cone* primary_cone(int x0, int y, Cone& turned) const
-    {
-        if (!settings_.cones || !settings_.direction_table) return nullptr;
-        const Cone& c = cones_[static_cast<std::size_t>(y * ((camera_.width + kLanes - 1) / kLanes) + x0 / kLanes)];
-        if (!turned_) return &c;
-        turned = c;
-        turned.axis = turn_ * c.axis;
-        return &turned;
-    }
-
-    RAYSTEP_HOT Packet primary_packet(int x0, int y) const
-    {
-        Packet p;  // not zeroed first: a call to memset per packet took 3 % of a frame
-        if (settings_.direction_table) {
-            const std::size_t at = static_cast<std::size_t>(y * camera_table_.stride + x0);
-            std::memcpy(&p.dx, &camera_table_.x[at], sizeof p.dx);  // padded rows: always kLanes entries
-            std::memcpy(&p.dy, &camera_table_.y[at], sizeof p.dy);
-            std::memcpy(&p.dz, &camera_table_.z[at], sizeof p.dz);
-            if (turned_) turn_lanes(turn_, p.dx, p.dy, p.dz);  // in registers, as they are loaded
-        } else {
-            for (int l = 0; l < kLanes; ++l) {
-                // turn_ * v is v itself, bit for bit, while the camera has not turned.
-                const vec3 d = x0 + l < camera_.width ? glm::normalize(turn_ * camera_.through_pixel(x0 + l, y))
-                                                      : vec3(0, 0, 1);
-                p.dx[l] = d.x;
-                p.dy[l] = d.y;
-                p.dz[l] = d.z;
-            }
-        }
-        p.ox = simd::splat(eye_.x);
-        p.oy = simd::splat(eye_.y);
-        p.oz = simd::splat(eye_.z);
-        // a, inv_a, valid and the inverse directions are left for finish(), which every level calls.
-        // cppcheck-suppress uninitvar
-        // cppcheck-suppress uninitStructMember
-        return p;
-    }
-
     // ---- kLanes pixels of row y from x0: per level the closest hits, their direct light and the
     // reflection rays of the lanes that go on; then the colours combined from the deepest level
     // up, as chapter 07's recursion combines them.
@@ -199,9 +146,9 @@ private:
         const int lanes = std::min(kLanes, camera_.width - x0);
         std::uint32_t going = lanes == kLanes ? simd::kAllLanes : (1u << lanes) - 1u;  // lanes still traced
         c.primary_rays += static_cast<std::uint64_t>(lanes);
-        Packet p = primary_packet(x0, y);
+        Packet p = primary_.packet(x0, y);
         Cone turned;
-        const Cone* cone = primary_cone(x0, y, turned);
+        const Cone* cone = primary_.cone(x0, y, turned);
         V3 kept[kLevels];       // what each level keeps of its own light
         floatv mirror[kLevels]; // k where a reflection ray was traced, else 0
         intv last_level = simd::splat_int(0);
@@ -273,11 +220,7 @@ private:
     const Settings settings_;
     const Kernel kernel_;
     TraceSettings trace_;  // chapter 07's depth and path-weight limits
-    DirectionTableSoA camera_table_;  // the directions in camera space
-    std::vector<Cone> cones_;         // round each packet's camera-space directions
-    glm::mat3 turn_{1.0f};            // camera space to world (identity: the constructor's camera)
-    bool turned_ = false;             // turn_ is not the identity
-    vec3 eye_;
+    PrimaryRays primary_;  // the eye, the camera-space directions, the turn and the cones
     HitSearch search_;
     const Shader shader_;
     const GlassLanes glass_;
