@@ -58,7 +58,10 @@ static_assert(kLanes == 4 || kLanes == 8 || kLanes == 16, "one SSE, AVX or AVX-5
 
 inline constexpr std::uint32_t kAllLanes = (1u << kLanes) - 1u;
 
-inline floatv splat(float v) { return floatv{} + v; }
+// v in every lane. Written v - 0, which is v itself for every v: then the compiler broadcasts
+// v straight from memory. (0 + v would not do: 0 + -0 is +0, so that addition has to be done
+// before the broadcast.)
+inline floatv splat(float v) { return v - floatv{}; }
 
 inline intv splat_int(std::int32_t v) { return intv{} + v; }
 

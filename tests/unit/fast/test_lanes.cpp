@@ -320,3 +320,13 @@ TEST_CASE("both whole powers of a packet give chapter 07's power() bits for ever
     CHECK(wrong_uniform == 0);
     CHECK(wrong_per_lane == 0);
 }
+
+TEST_CASE("splat puts the value itself in every lane, -0 and infinities included")
+{
+    const float values[] = {-0.0f, 0.0f, 1.5f, -3e38f, 1e-45f, INFINITY, -INFINITY};
+    for (float v : values) {
+        const floatv s = simd::splat(v);
+        for (int l = 0; l < simd::kLanes; ++l) CHECK(std::bit_cast<std::uint32_t>(s[l]) == std::bit_cast<std::uint32_t>(v));
+    }
+    CHECK(std::isnan(simd::splat(NAN)[simd::kLanes - 1]));
+}
