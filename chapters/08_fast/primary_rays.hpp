@@ -47,7 +47,7 @@ public:
     // Packet (x0, y)'s cone in the world, or none: the table's own while the camera has not
     // turned, else turned with the camera into `turned` (a turn keeps every angle). A pointer
     // rather than a copy: a copy per packet, read straight back, cost about 2 % of a frame.
-    const Cone* cone(int x0, int y, Cone& turned) const
+    RAYSTEP_HOT const Cone* cone(int x0, int y, Cone& turned) const
     {
         if (!use_cones_) return nullptr;
         const Cone& c = cones_[static_cast<std::size_t>(y * ((camera_.width + kLanes - 1) / kLanes) + x0 / kLanes)];
