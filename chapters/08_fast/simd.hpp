@@ -129,58 +129,38 @@ inline maskv all_lanes() { return from_bitmask(kAllLanes); }
 // ---- Comparisons, lane by lane: lt(a, b) is a < b in every lane, and so on (a comparison
 // with a NaN holds only for ne). Named functions rather than the vectors' own < and ==: those
 // give a vector of 0 and -1, and with AVX-512 GCC then moves every result from a mask register
-// into a vector and back (docs/08-fast.md, "Masks").
+// into a vector and back (docs/08-fast.md, "Masks"). Each name is defined for floats and for
+// whole numbers, and against one number in every lane (lt(t, 0.0f)), from the operator it
+// stands for and AVX-512's predicates for that operator.
 #if defined(__AVX512F__)
-#define RAYSTEP_COMPARE_FLOATS(name, predicate)                                                         \
-    inline maskv name(floatv a, floatv b)                                                               \
-    {                                                                                                   \
-        return {_mm512_cmp_ps_mask(reinterpret_cast<__m512>(a), reinterpret_cast<__m512>(b), predicate)}; \
+#define RAYSTEP_COMPARE_LANES(name, op, float_predicate, int_predicate)                        \
+    inline maskv name(floatv a, floatv b)                                                      \
+    {                                                                                          \
+        return {_mm512_cmp_ps_mask(reinterpret_cast<__m512>(a), reinterpret_cast<__m512>(b),  \
+                                   float_predicate)};                                          \
+    }                                                                                          \
+    inline maskv name(intv a, intv b)                                                          \
+    {                                                                                          \
+        return {_mm512_cmp_epi32_mask(reinterpret_cast<__m512i>(a), reinterpret_cast<__m512i>(b), \
+                                      int_predicate)};                                         \
     }
-RAYSTEP_COMPARE_FLOATS(lt, _CMP_LT_OQ)
-RAYSTEP_COMPARE_FLOATS(le, _CMP_LE_OQ)
-RAYSTEP_COMPARE_FLOATS(gt, _CMP_GT_OQ)
-RAYSTEP_COMPARE_FLOATS(ge, _CMP_GE_OQ)
-RAYSTEP_COMPARE_FLOATS(eq, _CMP_EQ_OQ)
-RAYSTEP_COMPARE_FLOATS(ne, _CMP_NEQ_UQ)
-#undef RAYSTEP_COMPARE_FLOATS
-#define RAYSTEP_COMPARE_INTS(name, predicate)                                                              \
-    inline maskv name(intv a, intv b)                                                                      \
-    {                                                                                                      \
-        return {_mm512_cmp_epi32_mask(reinterpret_cast<__m512i>(a), reinterpret_cast<__m512i>(b), predicate)}; \
-    }
-RAYSTEP_COMPARE_INTS(lt, _MM_CMPINT_LT)
-RAYSTEP_COMPARE_INTS(le, _MM_CMPINT_LE)
-RAYSTEP_COMPARE_INTS(gt, _MM_CMPINT_NLE)
-RAYSTEP_COMPARE_INTS(ge, _MM_CMPINT_NLT)
-RAYSTEP_COMPARE_INTS(eq, _MM_CMPINT_EQ)
-RAYSTEP_COMPARE_INTS(ne, _MM_CMPINT_NE)
-#undef RAYSTEP_COMPARE_INTS
 #else
-inline maskv lt(floatv a, floatv b) { return {a < b}; }
-inline maskv le(floatv a, floatv b) { return {a <= b}; }
-inline maskv gt(floatv a, floatv b) { return {a > b}; }
-inline maskv ge(floatv a, floatv b) { return {a >= b}; }
-inline maskv eq(floatv a, floatv b) { return {a == b}; }
-inline maskv ne(floatv a, floatv b) { return {a != b}; }
-inline maskv lt(intv a, intv b) { return {a < b}; }
-inline maskv le(intv a, intv b) { return {a <= b}; }
-inline maskv gt(intv a, intv b) { return {a > b}; }
-inline maskv ge(intv a, intv b) { return {a >= b}; }
-inline maskv eq(intv a, intv b) { return {a == b}; }
-inline maskv ne(intv a, intv b) { return {a != b}; }
+#define RAYSTEP_COMPARE_LANES(name, op, float_predicate, int_predicate) \
+    inline maskv name(floatv a, floatv b) { return {a op b}; }          \
+    inline maskv name(intv a, intv b) { return {a op b}; }
 #endif
-// The same against one number in every lane: lt(t, 0.0f).
-inline maskv lt(floatv a, float b) { return lt(a, splat(b)); }
-inline maskv le(floatv a, float b) { return le(a, splat(b)); }
-inline maskv gt(floatv a, float b) { return gt(a, splat(b)); }
-inline maskv ge(floatv a, float b) { return ge(a, splat(b)); }
-inline maskv eq(floatv a, float b) { return eq(a, splat(b)); }
-inline maskv ne(floatv a, float b) { return ne(a, splat(b)); }
-inline maskv lt(intv a, std::int32_t b) { return lt(a, splat_int(b)); }
-inline maskv gt(intv a, std::int32_t b) { return gt(a, splat_int(b)); }
-inline maskv ge(intv a, std::int32_t b) { return ge(a, splat_int(b)); }
-inline maskv eq(intv a, std::int32_t b) { return eq(a, splat_int(b)); }
-inline maskv ne(intv a, std::int32_t b) { return ne(a, splat_int(b)); }
+#define RAYSTEP_COMPARISON(name, op, float_predicate, int_predicate)                      \
+    RAYSTEP_COMPARE_LANES(name, op, float_predicate, int_predicate)                        \
+    inline maskv name(floatv a, float b) { return name(a, splat(b)); }                     \
+    inline maskv name(intv a, std::int32_t b) { return name(a, splat_int(b)); }
+RAYSTEP_COMPARISON(lt, <, _CMP_LT_OQ, _MM_CMPINT_LT)
+RAYSTEP_COMPARISON(le, <=, _CMP_LE_OQ, _MM_CMPINT_LE)
+RAYSTEP_COMPARISON(gt, >, _CMP_GT_OQ, _MM_CMPINT_NLE)
+RAYSTEP_COMPARISON(ge, >=, _CMP_GE_OQ, _MM_CMPINT_NLT)
+RAYSTEP_COMPARISON(eq, ==, _CMP_EQ_OQ, _MM_CMPINT_EQ)
+RAYSTEP_COMPARISON(ne, !=, _CMP_NEQ_UQ, _MM_CMPINT_NE)
+#undef RAYSTEP_COMPARISON
+#undef RAYSTEP_COMPARE_LANES
 
 // mask ? a : b, lane by lane: one blend.
 inline floatv select(maskv mask, floatv a, floatv b)
@@ -193,15 +173,8 @@ inline floatv select(maskv mask, floatv a, floatv b)
 #endif
 }
 
-inline intv select(maskv mask, intv a, intv b)
-{
-#if defined(__AVX512F__)
-    return reinterpret_cast<intv>(
-        _mm512_mask_blend_epi32(mask.bits, reinterpret_cast<__m512i>(b), reinterpret_cast<__m512i>(a)));
-#else
-    return mask.lanes != 0 ? a : b;
-#endif
-}
+// The same for whole numbers: a blend moves bits, whatever they stand for.
+inline intv select(maskv mask, intv a, intv b) { return bits(select(mask, from_bits(a), from_bits(b))); }
 
 inline floatv sqrt(floatv v)
 {
