@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "chapters/08_fast/simd.hpp"
+#include "chapters/08_fast/simd_maths.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep::fast {
