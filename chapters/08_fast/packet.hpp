@@ -74,7 +74,12 @@ RAYSTEP_HOT LaneHits intersect_lanes(const Packet& p, const Offset& f, float r2,
     const floatv px = f.x - s * p.dx, py = f.y - s * p.dy, pz = f.z - s * p.dz;
     const floatv half_chord2 = r2 - ((px * px + py * py) + pz * pz);
     const floatv discriminant = p.a * half_chord2;
-    const maskv can_hit = live & p.valid & simd::ge(discriminant, 0.0f);
+    const floatv c = f.ff - r2;
+    // A ray from outside (c > 0) that is not moving toward the centre (b' >= 0) has both roots
+    // at or behind its origin, and the rules below would find no hit: a reflection ray leaving
+    // its own sphere, for one. Left out here, it costs no square root or division.
+    const maskv toward = simd::le(c, 0.0f) | simd::lt(b_half, 0.0f);
+    const maskv can_hit = live & p.valid & simd::ge(discriminant, 0.0f) & toward;
     if (kSkip && !simd::any(can_hit)) return {can_hit, discriminant};  // no lane: no sqrt
 
     floatv root = simd::sqrt(discriminant);
@@ -82,7 +87,7 @@ RAYSTEP_HOT LaneHits intersect_lanes(const Packet& p, const Offset& f, float r2,
     if (simd::any(overflow))  // a times the half chord^2 beyond float: factor by factor
         root = simd::select(overflow, simd::sqrt(p.a) * simd::sqrt(half_chord2), root);
     const floatv q = -(b_half + simd::copysign(root, b_half));
-    const floatv t0 = (f.ff - r2) / q;
+    const floatv t0 = c / q;
     const floatv t1 = kDivideOnce ? q * p.inv_a : q / p.a;
     // first_root_after's rules: roots in order, a NaN root a miss, the first finite one past 0.
     const maskv ordered = simd::lt(t0, t1);

@@ -5,6 +5,7 @@
 // Built with chapter 08's own flags (-march=native), so it tests the code 08_fast runs.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <bit>
 #include <cfloat>
 #include <cmath>
@@ -329,4 +330,55 @@ TEST_CASE("splat puts the value itself in every lane, -0 and infinities included
         for (int l = 0; l < simd::kLanes; ++l) CHECK(std::bit_cast<std::uint32_t>(s[l]) == std::bit_cast<std::uint32_t>(v));
     }
     CHECK(std::isnan(simd::splat(NAN)[simd::kLanes - 1]));
+}
+
+TEST_CASE("rays leaving a sphere, moving away from it or passing it side on get the scalar robust test's answer")
+{
+    // The SIMD test leaves out, before its square root, every ray from outside that is not
+    // moving toward the centre. These rays are the ones that rule touches: reflection rays
+    // leaving the surface (just outside it or, rounded, just inside), rays from outside
+    // pointing away, rays from inside pointing out, and rays at right angles to the
+    // centre's direction (b' = 0 exactly).
+    std::mt19937 gen(21);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    int compared = 0, hits = 0, misses = 0;
+    for (int round = 0; round < kRounds; ++round) {
+        const vec3 centre = std::pow(10.0f, 3.0f * u(gen)) * vec3(u(gen), u(gen), u(gen));
+        const float radius = std::pow(10.0f, 3.0f * u(gen));
+        vec3 o[simd::kLanes], d[simd::kLanes];
+        fast::Packet p;
+        for (int l = 0; l < simd::kLanes; ++l) {
+            const vec3 n = glm::normalize(vec3(u(gen), u(gen), u(gen)));
+            const float at = std::array<float, 4>{1.0f + 1e-6f * u(gen), 2.0f, 0.5f, 1.0f}[static_cast<std::size_t>(l % 4)];
+            o[l] = centre + radius * at * n;
+            const vec3 out = glm::normalize(n + 0.9f * vec3(u(gen), u(gen), u(gen)));
+            d[l] = l % 8 == 3 ? glm::normalize(glm::cross(n, vec3(u(gen), u(gen), u(gen))))  // side on
+                              : (glm::dot(out, n) > 0.0f ? out : -out);                        // outward
+            if (l % 8 == 3) {  // b' = 0 exactly: the origin on an axis through the centre
+                o[l] = centre + vec3(radius * at, 0.0f, 0.0f);
+                d[l] = vec3(0.0f, 1.0f, 0.0f);
+            }
+            p.ox[l] = o[l].x, p.oy[l] = o[l].y, p.oz[l] = o[l].z;
+            p.dx[l] = d[l].x, p.dy[l] = d[l].y, p.dz[l] = d[l].z;
+        }
+        p.finish<false>();
+        const fast::Offset f = fast::offset_from(p, centre.x, centre.y, centre.z);
+        const fast::LaneHits exact = fast::intersect_lanes<true, false>(p, f, radius * radius, simd::all_lanes());
+        const fast::LaneHits once = fast::intersect_lanes<true, true>(p, f, radius * radius, simd::all_lanes());
+        for (int l = 0; l < simd::kLanes; ++l) {
+            const std::optional<float> t = intersect_robust(o[l], d[l], centre, radius);
+            ++compared;
+            REQUIRE(bool(t) == simd::lane_set(exact.hit, l));
+            if (t) {
+                ++hits;
+                CHECK(std::bit_cast<std::uint32_t>(*t) == std::bit_cast<std::uint32_t>(exact.t[l]));
+            } else {
+                ++misses;
+                CHECK(!simd::lane_set(once.hit, l));
+            }
+        }
+    }
+    CHECK(compared == 6400);
+    CHECK(hits > 1000);    // from inside, every ray hits the far side
+    CHECK(misses > 2000);  // from outside, moving away
 }
