@@ -120,10 +120,10 @@ inline floatv pow_whole(floatv x, intv n)
     return result;
 }
 
-// The same when every lane has the same n, below 256: no per-lane choice at all (the bits are
-// the same). Unrolled into one step per bit of n: n is the same for every packet, so each
-// step's branches go the same way every time, where a loop would count and exit per call
-// (3 % of the bench frame).
+// The same when every lane has the same n: no per-lane choice at all (the bits are the same).
+// The first eight bits are unrolled into one step each: n is the same for every packet, so
+// each step's branches go the same way every time, where a loop would count and exit per
+// call (3 % of the bench frame). Bits above those (no material here has one) take a loop.
 RAYSTEP_HOT floatv pow_whole(floatv x, unsigned n)
 {
     floatv result = splat(1.0f);
@@ -131,6 +131,10 @@ RAYSTEP_HOT floatv pow_whole(floatv x, unsigned n)
     for (int bit = 0; bit < 8; ++bit) {
         if ((n >> bit) & 1u) result = result * x;
         if ((n >> bit) > 1u) x = x * x;  // squared only while a higher bit is left
+    }
+    for (unsigned rest = n >> 8; rest != 0; rest >>= 1) {
+        if (rest & 1u) result = result * x;
+        if (rest > 1u) x = x * x;
     }
     return result;
 }

@@ -298,7 +298,7 @@ TEST_CASE("a packet's cone skips a sphere only when no ray of the packet hits it
     CHECK(fast::seen_from(eye, eye + vec3(0.0f, 0.0f, 1.0f), 2.0f).surrounds);
 }
 
-TEST_CASE("both whole powers of a packet give chapter 07's power() bits for every whole n below 256")
+TEST_CASE("both whole powers of a packet give chapter 07's power() bits for every whole n below 256, and agree above it")
 {
     // Values of r.e a highlight meets: near 1 (the highlight's centre), small, tiny (where the
     // powers underflow through subnormals to 0), exact ones and -0.
@@ -320,6 +320,18 @@ TEST_CASE("both whole powers of a packet give chapter 07's power() bits for ever
     }
     CHECK(wrong_uniform == 0);
     CHECK(wrong_per_lane == 0);
+
+    // Above 255 power() calls std::pow, so the one-exponent form is held to the per-lane one:
+    // the same squarings, whatever the exponent's width.
+    int wrong_wide = 0;
+    const unsigned wide[] = {256u, 300u, 511u, 1000u, 65535u, 1u << 20};
+    for (unsigned n : wide) {
+        const floatv uniform = simd::pow_whole(x, n);
+        const floatv per_lane = simd::pow_whole(x, simd::splat_int(static_cast<std::int32_t>(n)));
+        for (int l = 0; l < simd::kLanes; ++l)
+            wrong_wide += std::bit_cast<std::uint32_t>(uniform[l]) != std::bit_cast<std::uint32_t>(per_lane[l]);
+    }
+    CHECK(wrong_wide == 0);
 }
 
 TEST_CASE("splat puts the value itself in every lane, -0 and infinities included")
