@@ -52,6 +52,20 @@ inline Offset offset_from(const Packet& p, float cx, float cy, float cz)
     return {x, y, z, (x * x + y * y) + z * z};
 }
 
+// A cheap conservative look before the robust discriminant (and, in the exact test, before its
+// division): whether no live lane can hit. It is chapter 03's algebraic discriminant b'^2 - ac,
+// too inexact to decide a hit near the rim, with c lowered by a margin of 1e-5 (|f|^2 + r^2),
+// far above the rounding of either form (a few float steps of that size). So a lane it counts
+// out is one the robust form misses too, and what the look decides is only whether to run it.
+// A NaN counts nothing out (the comparison fails).
+//! region surely_missed
+RAYSTEP_HOT bool surely_missed(const Packet& p, const Offset& f, float r2, floatv b_half, maskv live)
+{
+    const floatv lowered_c = f.ff * (1.0f - 1e-5f) - r2 * (1.0f + 1e-5f);
+    return !simd::any(live & ~simd::lt(b_half * b_half, p.a * lowered_c));
+}
+//! endregion
+
 // The robust intersection (common/shapes/sphere_robust.hpp) for 16 rays and one sphere of squared
 // radius r2. Exact (kDivideOnce false): the same operations in the same order, so each lane's
 // t has the scalar function's bits. kDivideOnce multiplies by the packet's 1/a instead of
@@ -61,15 +75,9 @@ inline Offset offset_from(const Packet& p, float cx, float cy, float cz)
 template <bool kSkip, bool kDivideOnce>
 RAYSTEP_HOT LaneHits intersect_lanes(const Packet& p, const Offset& f, float r2, maskv live)
 {
-    if constexpr (kSkip && !kDivideOnce) {
-        // Before the division b/a, a cheap conservative look: the ray's squared distance from
-        // the centre, |f x d|^2 / a, against r^2 with a margin far above both forms' rounding.
-        const floatv ux = f.y * p.dz - f.z * p.dy, uy = f.z * p.dx - f.x * p.dz, uz = f.x * p.dy - f.y * p.dx;
-        const floatv reach = p.a * (r2 + 1e-5f * f.ff);
-        if (!simd::any(live & p.valid & simd::le((ux * ux + uy * uy) + uz * uz, reach)))
-            return {simd::no_lanes(), simd::splat(0.0f)};
-    }
     const floatv b_half = (f.x * p.dx + f.y * p.dy) + f.z * p.dz;
+    if constexpr (kSkip)
+        if (surely_missed(p, f, r2, b_half, live)) return {simd::no_lanes(), simd::splat(0.0f)};
     const floatv s = kDivideOnce ? b_half * p.inv_a : b_half / p.a;
     const floatv px = f.x - s * p.dx, py = f.y - s * p.dy, pz = f.z - s * p.dz;
     const floatv half_chord2 = r2 - ((px * px + py * py) + pz * pz);
@@ -111,6 +119,8 @@ template <bool kSkip>
 RAYSTEP_HOT maskv blocks_lanes(const Packet& p, const Offset& f, float r2, floatv a_distance, maskv live)
 {
     const floatv b_half = (f.x * p.dx + f.y * p.dy) + f.z * p.dz;
+    if constexpr (kSkip)
+        if (surely_missed(p, f, r2, b_half, live)) return simd::no_lanes();
     const floatv s = b_half * p.inv_a;
     const floatv px = f.x - s * p.dx, py = f.y - s * p.dy, pz = f.z - s * p.dz;
     const floatv discriminant = p.a * (r2 - ((px * px + py * py) + pz * pz));

@@ -394,3 +394,42 @@ TEST_CASE("rays leaving a sphere, moving away from it or passing it side on get 
     CHECK(hits > 1000);    // from inside, every ray hits the far side
     CHECK(misses > 2000);  // from outside, moving away
 }
+
+TEST_CASE("the cheap look before the robust discriminant never counts out a ray the robust test hits")
+{
+    // The look (surely_missed) decides for a whole packet; given one lane at a time, it decides
+    // for that ray alone. With the look (kSkip) and without it, every answer must be the same,
+    // bits of t included, on the stiff rim cases, where the algebraic discriminant it uses is
+    // far from the robust one.
+    std::mt19937 gen(23);
+    std::uniform_real_distribution<float> share(0.0f, 2.0f);
+    int compared = 0, hits = 0, blocked = 0;
+    for (int round = 0; round < kRounds; ++round) {
+        const RimRays r(gen);
+        const float r2 = r.radius * r.radius;
+        floatv distance;
+        for (int l = 0; l < simd::kLanes; ++l) distance[l] = share(gen) * glm::length(r.centre - r.o[l]);
+        for (int l = 0; l < simd::kLanes; ++l) {
+            const maskv one = simd::from_bitmask(1u << l);
+            const fast::LaneHits exact = fast::intersect_lanes<true, false>(r.p, r.offset(), r2, one);
+            const fast::LaneHits exact_all = fast::intersect_lanes<false, false>(r.p, r.offset(), r2, one);
+            const fast::LaneHits once = fast::intersect_lanes<true, true>(r.p, r.offset(), r2, one);
+            const fast::LaneHits once_all = fast::intersect_lanes<false, true>(r.p, r.offset(), r2, one);
+            const bool hit = simd::lane_set(exact_all.hit, l);
+            ++compared;
+            hits += hit;
+            REQUIRE(simd::lane_set(exact.hit, l) == hit);
+            REQUIRE(simd::lane_set(once.hit, l) == simd::lane_set(once_all.hit, l));
+            if (hit) CHECK(std::bit_cast<std::uint32_t>(exact.t[l]) == std::bit_cast<std::uint32_t>(exact_all.t[l]));
+            if (simd::lane_set(once.hit, l))
+                CHECK(std::bit_cast<std::uint32_t>(once.t[l]) == std::bit_cast<std::uint32_t>(once_all.t[l]));
+            const maskv b = fast::blocks_lanes<true>(r.p, r.offset(), r2, r.p.a * distance, one);
+            const maskv b_all = fast::blocks_lanes<false>(r.p, r.offset(), r2, r.p.a * distance, one);
+            blocked += simd::lane_set(b_all, l);
+            REQUIRE(simd::lane_set(b, l) == simd::lane_set(b_all, l));
+        }
+    }
+    CHECK(compared == 6400);
+    CHECK(hits > 1000);
+    CHECK(blocked > 500);
+}
