@@ -52,17 +52,23 @@ inline Offset offset_from(const Packet& p, float cx, float cy, float cz)
     return {x, y, z, (x * x + y * y) + z * z};
 }
 
-// A cheap conservative look before the robust discriminant (and, in the exact test, before its
-// division): whether no live lane can hit. It is chapter 03's algebraic discriminant b'^2 - ac,
-// too inexact to decide a hit near the rim, with c lowered by a margin of 1e-5 (|f|^2 + r^2),
-// far above the rounding of either form (a few float steps of that size). So a lane it counts
-// out is one the robust form misses too, and what the look decides is only whether to run it.
-// A NaN counts nothing out (the comparison fails).
+// A cheap look before the robust discriminant (and before the exact test's division): whether
+// every live lane surely misses, for one of two reasons.
+// - From outside (c > 0), a ray not moving toward the centre (b' >= 0) has both roots at or
+//   behind its origin: a reflection or shadow ray leaving its own sphere, for one. Exact: the
+//   robust rules would find no hit from these same c and b'.
+// - Chapter 03's algebraic discriminant b'^2 - ac is negative, with c lowered by a margin of
+//   1e-5 (|f|^2 + r^2). That discriminant is too inexact to decide a hit near the rim, but it
+//   is wrong by a few float steps of that size at most, and the margin is far wider: a lane it
+//   counts out is one the robust form misses too. A NaN counts nothing out.
+// So what the look decides is only whether to run the robust test.
 //! region surely_missed
 RAYSTEP_HOT bool surely_missed(const Packet& p, const Offset& f, float r2, floatv b_half, maskv live)
 {
+    const maskv moving_away = simd::gt(f.ff - r2, 0.0f) & simd::ge(b_half, 0.0f);
     const floatv lowered_c = f.ff * (1.0f - 1e-5f) - r2 * (1.0f + 1e-5f);
-    return !simd::any(live & ~simd::lt(b_half * b_half, p.a * lowered_c));
+    const maskv passes_wide = simd::lt(b_half * b_half, p.a * lowered_c);
+    return !simd::any(live & ~(moving_away | passes_wide));
 }
 //! endregion
 
@@ -83,11 +89,7 @@ RAYSTEP_HOT LaneHits intersect_lanes(const Packet& p, const Offset& f, float r2,
     const floatv half_chord2 = r2 - ((px * px + py * py) + pz * pz);
     const floatv discriminant = p.a * half_chord2;
     const floatv c = f.ff - r2;
-    // A ray from outside (c > 0) that is not moving toward the centre (b' >= 0) has both roots
-    // at or behind its origin, and the rules below would find no hit: a reflection ray leaving
-    // its own sphere, for one. Left out here, it costs no square root or division.
-    const maskv toward = simd::le(c, 0.0f) | simd::lt(b_half, 0.0f);
-    const maskv can_hit = live & p.valid & simd::ge(discriminant, 0.0f) & toward;
+    const maskv can_hit = live & p.valid & simd::ge(discriminant, 0.0f);
     if (kSkip && !simd::any(can_hit)) return {can_hit, discriminant};  // no lane: no sqrt
 
     floatv root = simd::sqrt(discriminant);
