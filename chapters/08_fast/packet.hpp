@@ -60,14 +60,18 @@ inline Offset offset_from(const Packet& p, float cx, float cy, float cz)
 // - Chapter 03's algebraic discriminant b'^2 - ac is negative, with c lowered by a margin of
 //   1e-5 (|f|^2 + r^2). That discriminant is too inexact to decide a hit near the rim, but it
 //   is wrong by a few float steps of that size at most, and the margin is far wider: a lane it
-//   counts out is one the robust form misses too. A NaN counts nothing out.
-// So what the look decides is only whether to run the robust test.
+//   counts out is one the robust form misses too. That holds while the products are ordinary
+//   floats, so at the ends of float's range the look counts nothing out: |f|^2 = inf makes
+//   the lowered c inf - inf, a NaN (which every comparison rejects), and the 1e-30 on each
+//   side keeps out products too small to carry their digits.
+// So what the look decides is only whether to run the robust test. (The fused multiply-adds
+// here are one instruction each where two were; the look needs no particular rounding.)
 //! region surely_missed
 RAYSTEP_HOT bool surely_missed(const Packet& p, const Offset& f, float r2, floatv b_half, maskv live)
 {
     const maskv moving_away = simd::gt(f.ff - r2, 0.0f) & simd::ge(b_half, 0.0f);
-    const floatv lowered_c = f.ff * (1.0f - 1e-5f) - r2 * (1.0f + 1e-5f);
-    const maskv passes_wide = simd::lt(b_half * b_half, p.a * lowered_c);
+    const floatv lowered_c = simd::fma(f.ff, simd::splat(-1e-5f), f.ff) - (r2 * (1.0f + 1e-5f) + 1e-30f);
+    const maskv passes_wide = simd::lt(simd::fma(b_half, b_half, simd::splat(1e-30f)), p.a * lowered_c);
     return !simd::any(live & ~(moving_away | passes_wide));
 }
 //! endregion

@@ -395,41 +395,85 @@ TEST_CASE("rays leaving a sphere, moving away from it or passing it side on get 
     CHECK(misses > 2000);  // from outside, moving away
 }
 
+namespace {
+
+// With the look (kSkip) and without it, one lane at a time: the same hits, the same bits of t,
+// the same shadow answers. Returns how many of the packet's lanes disagree.
+int look_disagreements(const fast::Packet& p, const fast::Offset& f, float r2, floatv distance, int& hits, int& blocked)
+{
+    int wrong = 0;
+    for (int l = 0; l < simd::kLanes; ++l) {
+        const maskv one = simd::from_bitmask(1u << l);
+        const fast::LaneHits exact = fast::intersect_lanes<true, false>(p, f, r2, one);
+        const fast::LaneHits exact_all = fast::intersect_lanes<false, false>(p, f, r2, one);
+        const fast::LaneHits once = fast::intersect_lanes<true, true>(p, f, r2, one);
+        const fast::LaneHits once_all = fast::intersect_lanes<false, true>(p, f, r2, one);
+        const bool hit = simd::lane_set(exact_all.hit, l), hit_once = simd::lane_set(once_all.hit, l);
+        hits += hit;
+        wrong += simd::lane_set(exact.hit, l) != hit || simd::lane_set(once.hit, l) != hit_once ||
+                 (hit && std::bit_cast<std::uint32_t>(exact.t[l]) != std::bit_cast<std::uint32_t>(exact_all.t[l])) ||
+                 (hit_once && std::bit_cast<std::uint32_t>(once.t[l]) != std::bit_cast<std::uint32_t>(once_all.t[l]));
+        const bool b = simd::lane_set(fast::blocks_lanes<true>(p, f, r2, p.a * distance, one), l);
+        const bool b_all = simd::lane_set(fast::blocks_lanes<false>(p, f, r2, p.a * distance, one), l);
+        blocked += b_all;
+        wrong += b != b_all;
+    }
+    return wrong;
+}
+
+}  // namespace
+
 TEST_CASE("the cheap look before the robust discriminant never counts out a ray the robust test hits")
 {
     // The look (surely_missed) decides for a whole packet; given one lane at a time, it decides
-    // for that ray alone. With the look (kSkip) and without it, every answer must be the same,
-    // bits of t included, on the stiff rim cases, where the algebraic discriminant it uses is
-    // far from the robust one.
+    // for that ray alone. First chapter 03's stiff rim cases, where the algebraic discriminant
+    // it uses is far from the robust one.
     std::mt19937 gen(23);
     std::uniform_real_distribution<float> share(0.0f, 2.0f);
-    int compared = 0, hits = 0, blocked = 0;
+    int wrong = 0, hits = 0, blocked = 0;
     for (int round = 0; round < kRounds; ++round) {
         const RimRays r(gen);
-        const float r2 = r.radius * r.radius;
         floatv distance;
         for (int l = 0; l < simd::kLanes; ++l) distance[l] = share(gen) * glm::length(r.centre - r.o[l]);
-        for (int l = 0; l < simd::kLanes; ++l) {
-            const maskv one = simd::from_bitmask(1u << l);
-            const fast::LaneHits exact = fast::intersect_lanes<true, false>(r.p, r.offset(), r2, one);
-            const fast::LaneHits exact_all = fast::intersect_lanes<false, false>(r.p, r.offset(), r2, one);
-            const fast::LaneHits once = fast::intersect_lanes<true, true>(r.p, r.offset(), r2, one);
-            const fast::LaneHits once_all = fast::intersect_lanes<false, true>(r.p, r.offset(), r2, one);
-            const bool hit = simd::lane_set(exact_all.hit, l);
-            ++compared;
-            hits += hit;
-            REQUIRE(simd::lane_set(exact.hit, l) == hit);
-            REQUIRE(simd::lane_set(once.hit, l) == simd::lane_set(once_all.hit, l));
-            if (hit) CHECK(std::bit_cast<std::uint32_t>(exact.t[l]) == std::bit_cast<std::uint32_t>(exact_all.t[l]));
-            if (simd::lane_set(once.hit, l))
-                CHECK(std::bit_cast<std::uint32_t>(once.t[l]) == std::bit_cast<std::uint32_t>(once_all.t[l]));
-            const maskv b = fast::blocks_lanes<true>(r.p, r.offset(), r2, r.p.a * distance, one);
-            const maskv b_all = fast::blocks_lanes<false>(r.p, r.offset(), r2, r.p.a * distance, one);
-            blocked += simd::lane_set(b_all, l);
-            REQUIRE(simd::lane_set(b, l) == simd::lane_set(b_all, l));
-        }
+        wrong += look_disagreements(r.p, r.offset(), r.radius * r.radius, distance, hits, blocked);
     }
-    CHECK(compared == 6400);
+    CHECK(wrong == 0);
     CHECK(hits > 1000);
     CHECK(blocked > 500);
+
+    // Then the ends of float's range: scenes from 1e-30 to 1e25 across, directions from 1e-18
+    // to 1e18 long, origins anywhere or just off the surface, aimed within 1e-3 or 1e-6 of the
+    // rim. Here |f|^2 overflows or underflows, and so do b'^2 and a c: the look must then count
+    // nothing out rather than trust them. 1,280,000 rays, whatever the packet width.
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    auto unit = [&] {
+        const vec3 v(u(gen), u(gen), u(gen));
+        return v / (glm::length(v) + 1e-30f);
+    };
+    wrong = hits = blocked = 0;
+    for (int round = 0; round < 1280000 / simd::kLanes; ++round) {
+        const float scale = std::pow(10.0f, 27.5f * u(gen) - 2.5f);
+        const float radius = scale * std::pow(10.0f, 3.0f * u(gen));
+        const vec3 centre = 10.0f * scale * vec3(u(gen), u(gen), u(gen));
+        fast::Packet p;
+        floatv distance;
+        for (int l = 0; l < simd::kLanes; ++l) {
+            const int ray = round * simd::kLanes + l;  // the kinds of ray below take turns by ray, not lane
+            const vec3 o = ray % 4 == 1 ? centre + radius * (1.0f + 1e-6f * u(gen)) * unit()
+                                        : 20.0f * scale * vec3(u(gen), u(gen), u(gen));
+            const vec3 rim = centre + radius * (1.0f + (ray % 2 == 1 ? 1e-3f : 1e-6f) * u(gen)) * unit();
+            const vec3 aim = ray % 8 == 7 ? unit() : rim - o;
+            const float length = glm::length(aim);
+            const vec3 d = (length > 0.0f && std::isfinite(length) ? aim / length : unit()) * std::pow(10.0f, 18.0f * u(gen));
+            p.ox[l] = o.x, p.oy[l] = o.y, p.oz[l] = o.z;
+            p.dx[l] = d.x, p.dy[l] = d.y, p.dz[l] = d.z;
+            distance[l] = 60.0f * scale * std::abs(u(gen) * u(gen));
+        }
+        p.finish<false>();
+        wrong += look_disagreements(p, fast::offset_from(p, centre.x, centre.y, centre.z), radius * radius, distance,
+                                    hits, blocked);
+    }
+    CHECK(wrong == 0);
+    CHECK(hits > 50000);
+    CHECK(blocked > 10000);
 }
