@@ -23,9 +23,11 @@ inline bool surely_misses(const vec3& origin, const vec3& direction, float a, co
     // very values intersect_robust computes, and with them both its roots come out negative.
     if (f2 > r2 && b_half > 0.0f) return true;
     // To one side: b'^2 - a c < 0, with c = f.f - r^2, by a margin of 1e-4 of the terms, far
-    // above the few roundings by which either way of computing it can be off. A NaN or an
+    // above the few roundings by which either way of computing it can be off. The 1e-26 keeps
+    // products too small to carry their digits (scenes 1e-15 across and less) from saying
+    // anything, for directions from 1e-5 to 1e5 long (every chapter's are unit). A NaN or an
     // infinity compares false: then intersect_robust decides.
-    return a * (f2 - r2) - b_half * b_half > 1e-4f * a * (f2 + r2);
+    return a * (f2 - r2) - b_half * b_half > 1e-4f * a * (f2 + r2 + 1e-26f);
 }
 //! endregion
 
