@@ -38,8 +38,9 @@ inline std::vector<ShadowRay> frame_shadow_rays(const Scene& scene, const Camera
 {
     std::vector<ShadowRay> rays;
     for_each_primary_surface(scene, camera, table, [&](const Surface& s) {
+        const vec3 origin = shadow_origin(s);
         for (const PointLight& l : scene.lights)
-            if (ShadowRay shadow; shadow_ray_toward(s, l, shadow)) rays.push_back(shadow);
+            if (ShadowRay shadow; shadow_ray_toward(s, origin, l, shadow)) rays.push_back(shadow);
     });
     return rays;
 }

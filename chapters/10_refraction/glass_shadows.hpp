@@ -78,9 +78,10 @@ inline vec3 transmittance(const Ray& ray, float distance, const Scene& scene, Co
 inline vec3 direct_light_through_glass(const Scene& scene, const Surface& s, Counters& counters)
 {
     vec3 light = ambient_term(s.material);
+    const vec3 origin = shadow_origin(s);
     for (const PointLight& l : scene.lights) {
         ShadowRay shadow;
-        if (!shadow_ray_toward(s, l, shadow)) continue;
+        if (!shadow_ray_toward(s, origin, l, shadow)) continue;
         ++counters.shadow_rays;
         const vec3 through = transmittance(shadow.ray, shadow.distance, scene, counters);
         if (through == vec3(0.0f)) continue;

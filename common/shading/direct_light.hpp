@@ -21,18 +21,24 @@ struct ShadowRay {
 };
 
 //! region shadow_ray_toward
-// The shadow ray from surface s toward light l, started just off the surface
-// (common/shading/ray_offset.hpp), into `shadow`; or false, and no ray: a light behind the
-// surface adds no light, and needs no ray to find that out. (An out-parameter rather than a
-// std::optional: GCC builds an optional's copy through memory in pieces and reads it back
-// whole, a stall that cost chapter 07 about a sixth of its frame.)
-inline bool shadow_ray_toward(const Surface& s, const PointLight& l, ShadowRay& shadow)
+// Where every shadow ray of surface s starts: just off the surface, on the normal's side
+// (common/shading/ray_offset.hpp). offset_ray_origin asks of a direction only which side of
+// the surface it leaves by, and a shadow ray always leaves by the normal's side (a light
+// behind the surface gets none), so one origin serves every light.
+inline vec3 shadow_origin(const Surface& s) { return offset_ray_origin(s.point, s.error, s.normal, s.normal); }
+
+// The shadow ray from surface s toward light l, from `origin` (shadow_origin(s)), into
+// `shadow`; or false, and no ray: a light behind the surface adds no light, and needs no ray
+// to find that out. (An out-parameter rather than a std::optional: GCC builds an optional's
+// copy through memory in pieces and reads it back whole, a stall that cost chapter 07 about a
+// sixth of its frame.)
+inline bool shadow_ray_toward(const Surface& s, const vec3& origin, const PointLight& l, ShadowRay& shadow)
 {
     const vec3 to_light = l.position - s.point;
     const float distance = glm::length(to_light);
     const vec3 dir = to_light / distance;
     if (!(glm::dot(dir, s.normal) > 0.0f)) return false;
-    shadow.ray = {offset_ray_origin(s.point, s.error, s.normal, dir), dir};
+    shadow.ray = {origin, dir};
     shadow.distance = distance;
     return true;
 }
@@ -42,9 +48,10 @@ inline bool shadow_ray_toward(const Surface& s, const PointLight& l, ShadowRay& 
 inline vec3 direct_light(const Scene& scene, const Surface& s, Counters& counters)
 {
     vec3 light = ambient_term(s.material);
+    const vec3 origin = shadow_origin(s);  // once for every light
     for (const PointLight& l : scene.lights) {
         ShadowRay shadow;
-        if (!shadow_ray_toward(s, l, shadow)) continue;  // behind the surface: no light, no shadow ray
+        if (!shadow_ray_toward(s, origin, l, shadow)) continue;  // behind the surface: no light, no shadow ray
         ++counters.shadow_rays;
         if (occluded(shadow.ray, shadow.distance, scene, counters)) continue;
         light += diffuse_and_specular(s.material, l.intensity, shadow.ray.direction, s.normal,

@@ -111,9 +111,10 @@ private:
         ++c.hits;
         const Surface s = surface(ray, rh.ray.tfar, rh.hit.primID);
         vec3 local = ambient_term(s.material);
+        const vec3 origin = shadow_origin(s);
         for (const PointLight& light : scene_.lights) {
             ShadowRay shadow_r;
-            if (!shadow_ray_toward(s, light, shadow_r)) continue;
+            if (!shadow_ray_toward(s, origin, light, shadow_r)) continue;
             ++c.shadow_rays;
             RTCRay shadow{};
             set_ray(shadow, shadow_r.ray, shadow_r.distance);
@@ -201,7 +202,7 @@ inline void EmbreeRenderer::trace16(int x0, int y, Image& image, Counters& c) co
                 set_idle_lane(shadow, l);
                 if (!hit[l]) continue;
                 ShadowRay r;
-                if (!shadow_ray_toward(s[l], light, r)) continue;
+                if (!shadow_ray_toward(s[l], shadow_origin(s[l]), light, r)) continue;
                 valid[l] = -1;
                 any_lit = true;
                 ++c.shadow_rays;
