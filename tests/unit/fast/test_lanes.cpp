@@ -20,6 +20,7 @@
 #include "common/shading/ray_offset.hpp"
 #include "common/shapes/sphere_robust.hpp"
 #include "common/image/srgb_table.hpp"
+#include "tests/unit/extreme_rays.hpp"
 
 using namespace raystep;
 using simd::floatv;
@@ -107,6 +108,16 @@ struct RimRays {
         p.finish<false>();
     }
     fast::Offset offset() const { return fast::offset_from(p, centre.x, centre.y, centre.z); }
+
+    // A light's distance for each lane: up to twice the distance to the centre, so that the
+    // sphere is before the light for some lanes and beyond it for others.
+    floatv light_distances(std::mt19937& gen) const
+    {
+        std::uniform_real_distribution<float> share(0.0f, 2.0f);
+        floatv distance;
+        for (int l = 0; l < simd::kLanes; ++l) distance[l] = share(gen) * glm::length(centre - o[l]);
+        return distance;
+    }
 };
 
 // 6400 rays in all, whatever the packet width.
@@ -142,12 +153,10 @@ TEST_CASE("the exact SIMD intersection gives the scalar robust intersection's bi
 TEST_CASE("the shadow test without t agrees with t < distance but for a few rays grazing the rim")
 {
     std::mt19937 gen(9);
-    std::uniform_real_distribution<float> share(0.0f, 2.0f);
     int compared = 0, blocked = 0, disagree = 0;
     for (int round = 0; round < kRounds; ++round) {
         const RimRays r(gen);
-        floatv distance;
-        for (int l = 0; l < simd::kLanes; ++l) distance[l] = share(gen) * glm::length(r.centre - r.o[l]);
+        const floatv distance = r.light_distances(gen);
         const maskv b = fast::blocks_lanes<true>(r.p, r.offset(), r.radius * r.radius, r.p.a * distance,
                                                  simd::all_lanes());
         for (int l = 0; l < simd::kLanes; ++l) {
@@ -429,51 +438,35 @@ TEST_CASE("the cheap look before the robust discriminant never counts out a ray 
     // for that ray alone. First chapter 03's stiff rim cases, where the algebraic discriminant
     // it uses is far from the robust one.
     std::mt19937 gen(23);
-    std::uniform_real_distribution<float> share(0.0f, 2.0f);
     int wrong = 0, hits = 0, blocked = 0;
     for (int round = 0; round < kRounds; ++round) {
         const RimRays r(gen);
-        floatv distance;
-        for (int l = 0; l < simd::kLanes; ++l) distance[l] = share(gen) * glm::length(r.centre - r.o[l]);
-        wrong += look_disagreements(r.p, r.offset(), r.radius * r.radius, distance, hits, blocked);
+        wrong += look_disagreements(r.p, r.offset(), r.radius * r.radius, r.light_distances(gen), hits, blocked);
     }
     CHECK(wrong == 0);
     CHECK(hits > 1000);
     CHECK(blocked > 500);
 
-    // Then the ends of float's range: scenes from 1e-30 to 1e25 across, directions from 1e-18
-    // to 1e18 long, origins anywhere or just off the surface, aimed within 1e-3 or 1e-6 of the
-    // rim. Here |f|^2 overflows or underflows, and so do b'^2 and a c: the look must then count
-    // nothing out rather than trust them. 1,280,000 rays, whatever the packet width.
-    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    auto unit = [&] {
-        const vec3 v(u(gen), u(gen), u(gen));
-        return v / (glm::length(v) + 1e-30f);
-    };
+    // Then the ends of float's range (tests/unit/extreme_rays.hpp), with directions from 1e-18
+    // to 1e18 long: the look must then count nothing out rather than trust its products.
+    // 1,280,000 rays, whatever the packet width.
+    extreme::Rays rays(29);
     wrong = hits = blocked = 0;
     for (int round = 0; round < 1280000 / simd::kLanes; ++round) {
-        const float scale = std::pow(10.0f, 27.5f * u(gen) - 2.5f);
-        const float radius = scale * std::pow(10.0f, 3.0f * u(gen));
-        const vec3 centre = 10.0f * scale * vec3(u(gen), u(gen), u(gen));
+        const extreme::Sphere s = rays.sphere();
         fast::Packet p;
         floatv distance;
         for (int l = 0; l < simd::kLanes; ++l) {
-            const int ray = round * simd::kLanes + l;  // the kinds of ray below take turns by ray, not lane
-            const vec3 o = ray % 4 == 1 ? centre + radius * (1.0f + 1e-6f * u(gen)) * unit()
-                                        : 20.0f * scale * vec3(u(gen), u(gen), u(gen));
-            const vec3 rim = centre + radius * (1.0f + (ray % 2 == 1 ? 1e-3f : 1e-6f) * u(gen)) * unit();
-            const vec3 aim = ray % 8 == 7 ? unit() : rim - o;
-            const float length = glm::length(aim);
-            const vec3 d = (length > 0.0f && std::isfinite(length) ? aim / length : unit()) * std::pow(10.0f, 18.0f * u(gen));
-            p.ox[l] = o.x, p.oy[l] = o.y, p.oz[l] = o.z;
-            p.dx[l] = d.x, p.dy[l] = d.y, p.dz[l] = d.z;
-            distance[l] = 60.0f * scale * std::abs(u(gen) * u(gen));
+            const extreme::Ray r = rays.ray(s, round * simd::kLanes + l, 18.0f);
+            p.ox[l] = r.origin.x, p.oy[l] = r.origin.y, p.oz[l] = r.origin.z;
+            p.dx[l] = r.direction.x, p.dy[l] = r.direction.y, p.dz[l] = r.direction.z;
+            distance[l] = 60.0f * s.scale * std::abs(rays.uniform() * rays.uniform());
         }
         p.finish<false>();
-        wrong += look_disagreements(p, fast::offset_from(p, centre.x, centre.y, centre.z), radius * radius, distance,
-                                    hits, blocked);
+        wrong += look_disagreements(p, fast::offset_from(p, s.centre.x, s.centre.y, s.centre.z), s.radius * s.radius,
+                                    distance, hits, blocked);
     }
     CHECK(wrong == 0);
-    CHECK(hits > 50000);
-    CHECK(blocked > 10000);
+    CHECK(hits > 500000);
+    CHECK(blocked > 200000);
 }
