@@ -355,8 +355,9 @@ TEST_CASE("splat puts the value itself in every lane, -0 and infinities included
 
 TEST_CASE("rays leaving a sphere, moving away from it or passing it side on get the scalar robust test's answer")
 {
-    // The SIMD test leaves out, before its square root, every ray from outside that is not
-    // moving toward the centre. These rays are the ones that rule touches: reflection rays
+    // The SIMD test's cheap look counts out, before any square root, every ray from outside
+    // that is not moving toward the centre (surely_missed). These rays are the ones that rule
+    // touches, in packets that it stops and in packets that go on: reflection rays
     // leaving the surface (just outside it or, rounded, just inside), rays from outside
     // pointing away, rays from inside pointing out, and rays at right angles to the
     // centre's direction (b' = 0 exactly).
