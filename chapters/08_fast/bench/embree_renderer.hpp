@@ -179,6 +179,7 @@ inline void EmbreeRenderer::trace16(int x0, int y, Image& image, Counters& c) co
         rtcInitIntersectContext(&context);
 
         Surface s[16];
+        vec3 origin[16];  // each lane's shadow origin, one for every light
         bool hit[16] = {};
         for (int l = 0; l < 16; ++l) {
             if (!going[l]) continue;
@@ -191,6 +192,7 @@ inline void EmbreeRenderer::trace16(int x0, int y, Image& image, Counters& c) co
             hit[l] = true;
             ++c.hits;
             s[l] = surface(rays[l], rh.ray.tfar[l], rh.hit.primID[l]);
+            origin[l] = shadow_origin(s[l]);
             local[depth][l] = ambient_term(s[l].material);
         }
         for (const PointLight& light : scene_.lights) {
@@ -202,7 +204,7 @@ inline void EmbreeRenderer::trace16(int x0, int y, Image& image, Counters& c) co
                 set_idle_lane(shadow, l);
                 if (!hit[l]) continue;
                 ShadowRay r;
-                if (!shadow_ray_toward(s[l], shadow_origin(s[l]), light, r)) continue;
+                if (!shadow_ray_toward(s[l], origin[l], light, r)) continue;
                 valid[l] = -1;
                 any_lit = true;
                 ++c.shadow_rays;
