@@ -151,10 +151,10 @@ raystep_progress_test(frames 02_closest_hit "--size 640x480 --frames 400 --out p
 raystep_progress_test(lab 03_algebraic_vs_geometric "--size 1280x960 --out p.png"
                       "picture [0-9]+ of 14"
                       SMALL "--size 640x480 --out p.png" SMALL_LINE "picture [0-9]+ of 14")
-raystep_progress_test(steps 08_fast "--steps --scene bench --frames 20"
+raystep_progress_test(steps 10_fast "--steps --scene bench --frames 20"
                       "timing the steps, frame [0-9]+ of"
                       SMALL "--steps --scene bench --frames 4" SMALL_LINE "timing the steps, frame [0-9]+ of")
-raystep_progress_test(crossover 08_fast "--crossover --frames 12"
+raystep_progress_test(crossover 10_fast "--crossover --frames 12"
                       "timing brute force against the BVH, frame pair [0-9]+ of"
                       SMALL "--crossover --frames 4"
                       SMALL_LINE "timing brute force against the BVH, frame pair [0-9]+ of")
@@ -164,11 +164,11 @@ if(TARGET 11_live)
                         SMALL "--size 320x240 --path orbit --frames 480 --out p.png"
                         SMALL_LINE "flying the orbit path, frame [0-9]+ of 480")
 endif()
-raystep_progress_test(reference 09_antialiasing "--size 320x240 --reference-cache cache --out p.png"
+raystep_progress_test(reference 08_antialiasing "--size 320x240 --reference-cache cache --out p.png"
                       "reference row [0-9]+ of 240"
                       SMALL "--size 240x180 --reference-cache cache --out p.png"
                       SMALL_LINE "reference row [0-9]+ of 180")
-raystep_progress_test(image 10_refraction "--size 1280x960 --frames 2 --threads 1 --out p.png"
+raystep_progress_test(image 09_refraction "--size 1280x960 --frames 2 --threads 1 --out p.png"
                       "the image: row [0-9]+ of 1920"
                       SMALL "--size 640x480 --frames 2 --threads 1 --out p.png"
                       SMALL_LINE "the image: row [0-9]+ of 960")
@@ -191,7 +191,7 @@ function(raystep_bad_flags chapter program rows)
 endfunction()
 
 # ---- Chapter 11: its own flags refused with one line and exit 2; the seed's fixed view draws
-# chapter 08's bytes; and, under Xvfb, the real window driven by pushed events.
+# chapter 10's bytes; and, under Xvfb, the real window driven by pushed events.
 if(TARGET 11_live)
   set(ch11 $<TARGET_FILE:11_live>)
   set(ch11_bad
@@ -214,9 +214,9 @@ if(TARGET 11_live)
                    "-D STDERR=^11_live: error: --events .*ch11-bad-events.txt line 2: expected 'key NAME', 'drag DX DY' or 'quit', got '3 jump'"
                    -D ABSENT=${scratch}/ch11-bad.png -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
                    ${ch11} --size 16x12 --out ${scratch}/ch11-bad.png --events ${scratch}/ch11-bad-events.txt)
-  if(TARGET 08_fast)
+  if(TARGET 10_fast)
     add_test(NAME 11_live.seed_view_is_08_image
-             COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch11} -D PROGRAM_B=$<TARGET_FILE:08_fast>
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch11} -D PROGRAM_B=$<TARGET_FILE:10_fast>
                      -D DIR=${scratch}/11_live.vs08 -D PNG_TOOL=$<TARGET_FILE:png_tool>
                      "-D A=--scene bench --frames 1 --path still" "-D B=--scene bench"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
@@ -326,8 +326,8 @@ if(RAYSTEP_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-# ---- Chapter 08's unit tests, compiled with chapter 08's flags (-march=native,
-# -ffp-contract=off) so they test the SIMD code 08_fast runs.
+# ---- Chapter 10's unit tests, compiled with chapter 10's flags (-march=native,
+# -ffp-contract=off) so they test the SIMD code 10_fast runs.
 if(TARGET raystep_fast_flags)
   add_executable(raystep_fast_tests unit/main.cpp unit/fast/test_fast.cpp unit/fast/test_lanes.cpp
                  unit/fast/test_glass.cpp)
@@ -356,17 +356,17 @@ if(TARGET raystep_fast_flags AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   endforeach()
 endif()
 # ---- Chapter 11's unit tests (its camera, table, keys, scripts and refinement: no window),
-# with chapter 08's flags like chapter 08's own.
+# with chapter 10's flags like chapter 10's own.
 if(TARGET raystep_fast_flags)
   add_executable(raystep_live_tests unit/main.cpp unit/live/test_live.cpp)
   target_link_libraries(raystep_live_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
   target_compile_definitions(raystep_live_tests PRIVATE RAYSTEP_CHAPTER="11_live")
   doctest_discover_tests(raystep_live_tests TEST_PREFIX "live: " ADD_LABELS 1)
 endif()
-if(TARGET 08_fast)
-  # The same image from 1 and 2 threads, and from 08_fast and 07_reflections on the bench.
-  add_test(NAME 08_fast.threads_same_image
-           COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast> -D DIR=${scratch}/08_fast.threads
+if(TARGET 10_fast)
+  # The same image from 1 and 2 threads, and from 10_fast and 07_reflections on the bench.
+  add_test(NAME 10_fast.threads_same_image
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast> -D DIR=${scratch}/10_fast.threads
                    -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene random50 --size 203x97 --threads 1"
                    "-D B=--scene random50 --size 203x97 --threads 2"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
@@ -374,40 +374,40 @@ if(TARGET 08_fast)
   # the scene, and no second copy of the table while the camera has not turned. (The
   # sanitizers' shadow memory would count too: not under them.)
   if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize=")
-    add_test(NAME 08_fast.bench_frame_under_10_mb
-             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast> -D DIR=${scratch}/08_fast.memory
+    add_test(NAME 10_fast.bench_frame_under_10_mb
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast> -D DIR=${scratch}/10_fast.memory
                      "-D ARGS=--scene bench --frames 2" -D KEY=peak_rss_mb -D LIMIT=10
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/json_at_most.cmake)
     # The same, started by a shell that holds 40 MB: the peak reported is the program's own.
-    add_test(NAME 08_fast.peak_memory_is_its_own_not_its_parents
-             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast> -D DIR=${scratch}/08_fast.memory_parent
+    add_test(NAME 10_fast.peak_memory_is_its_own_not_its_parents
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast> -D DIR=${scratch}/10_fast.memory_parent
                      "-D ARGS=--scene bench --frames 2" -D KEY=peak_rss_mb -D LIMIT=10 -D PARENT_MB=40
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/json_at_most.cmake)
   endif()
   if(TARGET 07_reflections)
     # The contract between the two: at most one level on at most 0.05 % of pixels; with
     # --exact, the same bytes; and the same counts on the bench scene and the gallery.
-    add_test(NAME 08_fast.bench_same_image_as_07
-             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
-                     -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.vs07
+    add_test(NAME 10_fast.bench_same_image_as_07
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast>
+                     -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/10_fast.vs07
                      -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench" "-D B=--scene bench"
                      -D LEVELS=1 -D SHARE=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
-    add_test(NAME 08_fast.bench_within_contract_of_07
-             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
-                     -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.contract07
+    add_test(NAME 10_fast.bench_within_contract_of_07
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast>
+                     -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/10_fast.contract07
                      -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench" "-D B=--scene bench"
                      -D LEVELS=0 -D SHARE=0.0005 -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
-    add_test(NAME 08_fast.exact_same_image_as_07
-             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
-                     -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.exact07
+    add_test(NAME 10_fast.exact_same_image_as_07
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast>
+                     -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/10_fast.exact07
                      -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench --exact" "-D B=--scene bench"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
-    if(TARGET 10_refraction)
-      # Chapter 10's glass scene: with --exact, chapter 10's own bytes (every glass lane is drawn
+    if(TARGET 09_refraction)
+      # Chapter 09's glass scene: with --exact, chapter 09's own bytes (every glass lane is drawn
       # by its code, every other lane by chapter 07's arithmetic in SIMD).
-      add_test(NAME 08_fast.glass_exact_same_image_as_10
-               COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
-                       -D PROGRAM_B=$<TARGET_FILE:10_refraction> -D DIR=${scratch}/08_fast.exact10
+      add_test(NAME 10_fast.glass_exact_same_image_as_10
+               COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast>
+                       -D PROGRAM_B=$<TARGET_FILE:09_refraction> -D DIR=${scratch}/10_fast.exact10
                        -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene glass --exact --size 160x120"
                        "-D B=--scene glass --size 160x120" -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
       # With the shortcuts, the contract: no pixel more than one level off, at most 0.05 % off.
@@ -416,9 +416,9 @@ if(TARGET 08_fast)
         list(GET parts 0 rule_name)
         list(GET parts 1 levels)
         list(GET parts 2 share)
-        add_test(NAME 08_fast.glass_within_contract_of_10.${rule_name}
-                 COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
-                         -D PROGRAM_B=$<TARGET_FILE:10_refraction> -D DIR=${scratch}/08_fast.contract10.${rule_name}
+        add_test(NAME 10_fast.glass_within_contract_of_10.${rule_name}
+                 COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast>
+                         -D PROGRAM_B=$<TARGET_FILE:09_refraction> -D DIR=${scratch}/10_fast.contract10.${rule_name}
                          -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene glass" "-D B=--scene glass"
                          -D LEVELS=${levels} -D SHARE=${share} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
       endforeach()
@@ -427,9 +427,9 @@ if(TARGET 08_fast)
       string(REPLACE ":" ";" names ${scene})
       list(GET names 0 scene_08)
       list(GET names 1 scene_07)
-      add_test(NAME 08_fast.${scene_08}_same_counts_as_07
-               COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:08_fast>
-                       -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/08_fast.counts.${scene_08}
+      add_test(NAME 10_fast.${scene_08}_same_counts_as_07
+               COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast>
+                       -D PROGRAM_B=$<TARGET_FILE:07_reflections> -D DIR=${scratch}/10_fast.counts.${scene_08}
                        "-D A=--scene ${scene_08} --size 160x120 --exact --accel brute"
                        "-D B=--scene ${scene_07} --size 160x120"
                        -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_counts.cmake)
@@ -437,10 +437,10 @@ if(TARGET 08_fast)
   endif()
 endif()
 
-# ---- Chapter 09: its own flags refused with one line and exit 2; the reference cache read
+# ---- Chapter 08: its own flags refused with one line and exit 2; the reference cache read
 # back on a second run, and recomputed when the cached file is broken.
-if(TARGET 09_antialiasing)
-  set(ch09 $<TARGET_FILE:09_antialiasing>)
+if(TARGET 08_antialiasing)
+  set(ch09 $<TARGET_FILE:08_antialiasing>)
   set(ch09_bad
       "spp_zero|--spp 0|--spp: 0 is out of range \\(1 to 256\\)"
       "spp_too_many|--spp 257|--spp: 257 is out of range \\(1 to 256\\)"
@@ -457,21 +457,21 @@ if(TARGET 09_antialiasing)
       "reference_cache_empty|--reference-cache=|--reference-cache: empty value"
       "plot_without_table|--table none --plot x.svg|--plot: needs the table"
       "scene_unknown|--scene nowhere|--scene: 'nowhere' is not one of gallery, specks")
-  raystep_bad_flags(09_antialiasing ${ch09} "${ch09_bad}")
-  add_test(NAME 09_antialiasing.reference_cache
-           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch09} -D DIR=${scratch}/09_antialiasing.cache
+  raystep_bad_flags(08_antialiasing ${ch09} "${ch09_bad}")
+  add_test(NAME 08_antialiasing.reference_cache
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch09} -D DIR=${scratch}/08_antialiasing.cache
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/reference_cache.cmake)
-  add_test(NAME 09_antialiasing.specks_image_matches_docs
-           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch09} -D DIR=${scratch}/09_antialiasing.specks
+  add_test(NAME 08_antialiasing.specks_image_matches_docs
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch09} -D DIR=${scratch}/08_antialiasing.specks
                    -D DOCS_IMAGES=${PROJECT_SOURCE_DIR}/docs/images -D PNG_TOOL=$<TARGET_FILE:png_tool>
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/specks_matches_docs.cmake)
-  set_tests_properties(09_antialiasing.specks_image_matches_docs PROPERTIES LABELS images)
+  set_tests_properties(08_antialiasing.specks_image_matches_docs PROPERTIES LABELS images)
 endif()
 
-# ---- Chapter 10: its own flags refused with one line and exit 2; on chapter 07's gallery it
+# ---- Chapter 09: its own flags refused with one line and exit 2; on chapter 07's gallery it
 # draws chapter 07's bytes and counts chapter 07's rays; the same image from 1 and 2 threads.
-if(TARGET 10_refraction)
-  set(ch10 $<TARGET_FILE:10_refraction>)
+if(TARGET 09_refraction)
+  set(ch10 $<TARGET_FILE:09_refraction>)
   set(ch10_bad
       "scene_unknown|--scene water|--scene: 'water' is not one of glass, chapter07"
       "fresnel_unknown|--fresnel fast|--fresnel: 'fast' is not one of exact, schlick"
@@ -479,26 +479,26 @@ if(TARGET 10_refraction)
       "max_depth_word|--max-depth deep|--max-depth: expected a whole number, got 'deep'"
       "threads_negative|--threads -1|--threads: -1 is out of range \\(0 to 64\\)"
       "plot_empty|--plot=|--plot: empty value")
-  raystep_bad_flags(10_refraction ${ch10} "${ch10_bad}")
-  add_test(NAME 10_refraction.plot_matches_docs
-           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D DIR=${scratch}/10_refraction.plot
-                   "-D ARGS=--size 32x24 --plot ${scratch}/10_refraction.plot/figure.svg"
-                   -D FIGURE=${PROJECT_SOURCE_DIR}/docs/figures/10-cos-t-error.svg
+  raystep_bad_flags(09_refraction ${ch10} "${ch10_bad}")
+  add_test(NAME 09_refraction.plot_matches_docs
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D DIR=${scratch}/09_refraction.plot
+                   "-D ARGS=--size 32x24 --plot ${scratch}/09_refraction.plot/figure.svg"
+                   -D FIGURE=${PROJECT_SOURCE_DIR}/docs/figures/09-cos-t-error.svg
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/plot_matches_docs.cmake)
-  add_test(NAME 10_refraction.threads_same_image
-           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D DIR=${scratch}/10_refraction.threads
+  add_test(NAME 09_refraction.threads_same_image
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D DIR=${scratch}/09_refraction.threads
                    -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--size 203x97 --threads 1"
                    "-D B=--size 203x97 --threads 2"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
   if(TARGET 07_reflections)
-    add_test(NAME 10_refraction.chapter07_same_image_as_07
+    add_test(NAME 09_refraction.chapter07_same_image_as_07
              COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D PROGRAM_B=$<TARGET_FILE:07_reflections>
-                     -D DIR=${scratch}/10_refraction.vs07 -D PNG_TOOL=$<TARGET_FILE:png_tool>
+                     -D DIR=${scratch}/09_refraction.vs07 -D PNG_TOOL=$<TARGET_FILE:png_tool>
                      "-D A=--scene chapter07" "-D B=--scene gallery"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
-    add_test(NAME 10_refraction.chapter07_same_counts_as_07
+    add_test(NAME 09_refraction.chapter07_same_counts_as_07
              COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D PROGRAM_B=$<TARGET_FILE:07_reflections>
-                     -D DIR=${scratch}/10_refraction.counts07
+                     -D DIR=${scratch}/09_refraction.counts07
                      "-D A=--scene chapter07 --size 160x120" "-D B=--scene gallery --size 160x120"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_counts.cmake)
   endif()

@@ -1,5 +1,5 @@
 // Chapter 07: reflections. Chrome and coloured spheres on a reflective floor, two lights; or,
-// with --scene bench, the benchmark scene of chapter 08; or, with --scene mirrors, two mirrors
+// with --scene bench, the benchmark scene of chapter 10; or, with --scene mirrors, two mirrors
 // facing each other. Reports how many rays each depth traced.
 #include <string>
 
@@ -29,7 +29,7 @@ int run(int argc, char** argv)
     std::string scene_name = "gallery";
     int max_depth = -1;  // -1: the scene's own (4 for gallery and bench, 16 for mirrors)
     cli.add_string("--scene", &scene_name, "NAME",
-                   "gallery (default), bench (the chapter 08 benchmark) or mirrors (two facing mirrors)",
+                   "gallery (default), bench (the chapter 10 benchmark) or mirrors (two facing mirrors)",
                    {"gallery", "bench", "mirrors"});
     cli.add_int("--max-depth", &max_depth, 0, kMaxDepthLimit,
                 "reflection depth limit, 0 to " + std::to_string(kMaxDepthLimit) +

@@ -7,7 +7,7 @@
 // nothing: the pixel keeps (1 - reflectivity) * local. docs/07-reflections.md walks through
 // this file.
 //
-// render_frame() is also chapter 08's reference renderer (tools there call it on
+// render_frame() is also chapter 10's reference renderer (tools there call it on
 // common/scene/bench_scene.hpp), so it is plain scalar code: no virtual call, no allocation per ray.
 #pragma once
 
@@ -73,7 +73,7 @@ struct TraceSettings {
 //! endregion
 
 // The limits `scene` is traced with: depth up to max_depth, and the weight cut-off that holds
-// for this scene's lights. Chapter 08 and the bench trace with the same, so all count alike.
+// for this scene's lights. Chapter 10 and the bench trace with the same, so all count alike.
 inline TraceSettings trace_settings_for(const Scene& scene, int max_depth)
 {
     TraceSettings settings;
@@ -142,7 +142,7 @@ inline void render_frame(const Scene& scene, const Camera& camera, const Directi
 //! endregion
 
 // The same frame without the per-depth counts (for callers that only want the image and the
-// counters, such as chapter 08's comparison).
+// counters, such as chapter 10's comparison).
 inline void render_frame(const Scene& scene, const Camera& camera, const DirectionTable& table,
                          const TraceSettings& settings, Image& image, Counters& counters)
 {

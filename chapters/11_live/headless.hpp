@@ -1,14 +1,14 @@
 // The headless run: the camera flies a scripted path (chapters/11_live/paths.hpp, or an event
 // script from the seed's camera) for --frames frames with no window and no display, and the
 // report says how fast: the benchmark. Each live frame is followed by one frame of chapter
-// 08's renderer on the seed's camera, so the two are timed under the same load and their
+// 10's renderer on the seed's camera, so the two are timed under the same load and their
 // ratio survives a change of machine. The scene stays --scene (keys 1-6 change the window's).
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "chapters/08_fast/renderer.hpp"
+#include "chapters/10_fast/renderer.hpp"
 #include "chapters/11_live/events.hpp"
 #include "chapters/11_live/frame_clock.hpp"
 #include "chapters/11_live/live_view.hpp"
@@ -22,7 +22,7 @@ struct Flight {
     std::string path = "still";
     std::vector<ScriptEvent> events;  // applied from the seed's camera (path still only)
     int passes = 64;
-    bool compare = true;  // time chapter 08's frames too
+    bool compare = true;  // time chapter 10's frames too
 };
 
 struct FlightResult {

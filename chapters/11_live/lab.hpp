@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "chapters/08_fast/renderer.hpp"
+#include "chapters/10_fast/renderer.hpp"
 #include "chapters/11_live/live_view.hpp"
 #include "chapters/11_live/paths.hpp"
 #include "chapters/11_live/refine.hpp"

@@ -1,4 +1,4 @@
-// One live frame: chapter 08's renderer pointed along the camera, and while the camera rests,
+// One live frame: chapter 10's renderer pointed along the camera, and while the camera rests,
 // the frames averaged (chapters/11_live/refine.hpp). The window's render thread and the
 // headless run both draw through this class.
 #pragma once
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "chapters/08_fast/renderer.hpp"
+#include "chapters/10_fast/renderer.hpp"
 #include "chapters/11_live/look_camera.hpp"
 #include "chapters/11_live/refine.hpp"
 

@@ -1,9 +1,9 @@
-// Chapter 11: live. Chapter 08's renderer in a window, with a camera the keys and the mouse
+// Chapter 11: live. Chapter 10's renderer in a window, with a camera the keys and the mouse
 // fly, the frame rate on screen, and a still view that refines itself (--window); without
 // --window, the same frames drawn headless along a scripted path: the benchmark.
 #include <iostream>
 
-#include "chapters/08_fast/scenes.hpp"
+#include "chapters/10_fast/scenes.hpp"
 #include "chapters/11_live/headless.hpp"
 #include "chapters/11_live/lab.hpp"
 #include "chapters/11_live/window.hpp"
@@ -64,12 +64,12 @@ int run_headless(const Options& options, const Choices& c, const Scene& scene)
                                  "scene " + c.scene + ", " + std::to_string(scene.spheres.size()) + " spheres, path " +
                                      c.path + (c.events.empty() ? "" : " with events"),
                                  options);
-    report.text("renderer", "renderer", "chapter 08's, " + fast::lanes_and_threads_text(c.threads));
+    report.text("renderer", "renderer", "chapter 10's, " + fast::lanes_and_threads_text(c.threads));
     r.last.add_to(report);
     const Timing timing = r.live.timing();
     add_rates(report, timing, live::rays_of(r.last));
-    report.measured("chapter08_ms", "chapter 08's frame, seed's camera", r.chapter08.median_ms, "ms");
-    report.measured("ratio_to_08", "frame time / chapter 08's", timing.median_ms / r.chapter08.median_ms, "");
+    report.measured("chapter08_ms", "chapter 10's frame, seed's camera", r.chapter08.median_ms, "ms");
+    report.measured("ratio_to_08", "frame time / chapter 10's", timing.median_ms / r.chapter08.median_ms, "");
     report.count("passes", "frames averaged in the image", static_cast<std::uint64_t>(r.passes));
     if (!c.events.empty())
         report.count("input_frames", "frames from input to picture, most",
@@ -92,7 +92,7 @@ int run_window(const Options& options, const Choices& c)
     const live::WindowResult r = live::run_window(setup);
 
     Report report = start_report(RAYSTEP_CHAPTER, "the window, scene " + c.scene + " first", options);
-    report.text("renderer", "renderer", "chapter 08's, " + fast::lanes_and_threads_text(c.threads));
+    report.text("renderer", "renderer", "chapter 10's, " + fast::lanes_and_threads_text(c.threads));
     r.last.add_to(report);
     add_rates(report, r.timing, live::rays_of(r.last));
     report.count("input_frames", "frames from input to picture, most", static_cast<std::uint64_t>(r.worst_input_frames));
@@ -114,7 +114,7 @@ int run_lab(const Options& options, const Choices& c, const Scene& scene)
     report.measured("recompute_ms", "recomputing and normalising it (one thread)", t.recompute_ms, "ms");
     report.measured("frame_turned_ms", "frame, each packet turned as it loads", t.frame_turned_ms, "ms");
     report.measured("frame_no_table_ms", "frame, no table (normalised per ray)", t.frame_no_table_ms, "ms");
-    report.measured("frame_08_ms", "frame, chapter 08's fixed camera", t.frame_08_ms, "ms");
+    report.measured("frame_08_ms", "frame, chapter 10's fixed camera", t.frame_08_ms, "ms");
     const live::AverageGap gap = live::averaging_gap(scene, options.width, options.height, settings, c.passes);
     report.heading("averaging " + std::to_string(c.passes) +
                    " frames of the still view in linear light (what the window does), against averaging the bytes:");
@@ -126,7 +126,7 @@ int run_lab(const Options& options, const Choices& c, const Scene& scene)
 
 int run(int argc, char** argv)
 {
-    CommandLine cli(RAYSTEP_CHAPTER, std::string("Renders chapter 08's scenes live in a window (--window), or "
+    CommandLine cli(RAYSTEP_CHAPTER, std::string("Renders chapter 10's scenes live in a window (--window), or "
                                                  "headless along a camera path.\n") + live::kKeyHelp);
     Options options;
     Choices c;

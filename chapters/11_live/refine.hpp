@@ -1,12 +1,12 @@
 // Progressive refinement: while the camera rests, frame k is drawn through a different point
 // of every pixel and the frames are averaged, so a still view converges to the anti-aliased
-// picture of chapter 09 and any motion starts again from one sample.
+// picture of chapter 08 and any motion starts again from one sample.
 //
-// The points are chapter 09's stratified pattern (chapters/09_antialiasing/patterns.hpp) of
+// The points are chapter 08's stratified pattern (chapters/08_antialiasing/patterns.hpp) of
 // 4 x 4 cells, one offset per frame for the whole picture; its cells are visited in the order
 // of Bayer's 4 x 4 dither matrix (B. E. Bayer, "An optimum method for two-level rendition of
 // continuous-tone pictures", 1973), so that every prefix of a cycle is spread over the pixel.
-// Frame 0 takes the pixel's corner, chapter 08's ray, and draws chapter 08's image.
+// Frame 0 takes the pixel's corner, chapter 10's ray, and draws chapter 10's image.
 #pragma once
 
 #include <array>
@@ -14,8 +14,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "chapters/08_fast/renderer.hpp"
-#include "chapters/09_antialiasing/patterns.hpp"
+#include "chapters/10_fast/renderer.hpp"
+#include "chapters/08_antialiasing/patterns.hpp"
 #include "chapters/11_live/look_camera.hpp"
 #include "common/image/image.hpp"
 #include "common/image/srgb_table.hpp"
@@ -47,7 +47,7 @@ inline float focal_pixels(float focal, int width) { return focal * static_cast<f
 //! region camera_table
 // The camera-space table for rays through `offset` of every pixel, normalised once here: a
 // unit direction plus an offset is no longer unit length. At offset (0, 0) and the seed's
-// focal length it is chapter 08's table, bit for bit.
+// focal length it is chapter 10's table, bit for bit.
 inline fast::DirectionTableSoA camera_table(int width, int height, float focal, Offset offset)
 {
     fast::DirectionTableSoA table(Camera{.width = 1, .height = 1});  // one entry, refilled below

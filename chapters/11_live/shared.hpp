@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "chapters/08_fast/scenes.hpp"
+#include "chapters/10_fast/scenes.hpp"
 #include "chapters/11_live/controls.hpp"
 #include "chapters/11_live/events.hpp"
 #include "chapters/11_live/frame_clock.hpp"

@@ -1,5 +1,5 @@
 // The window: SDL2 (Debian's libsdl2-dev), a streaming texture, and two threads. The render
-// thread draws frame after frame into a back buffer with chapter 08's renderer (and its own
+// thread draws frame after frame into a back buffer with chapter 10's renderer (and its own
 // threads) and swaps it with the front buffer under the mutex; the main thread handles the
 // events, shows the newest front buffer with the overlay drawn into its pixels, and never
 // waits for a frame. docs/11-live.md draws the picture of the two threads.

@@ -60,7 +60,7 @@ public:
     int height() const { return height_; }
     const std::vector<std::uint8_t>& bytes() const { return rgb_; }
     // Row y's bytes, RGB RGB ..., for a renderer that writes whole runs of pixels at once
-    // (chapter 08): the caller keeps within the row and writes only bytes, so no NaN can land.
+    // (chapter 10): the caller keeps within the row and writes only bytes, so no NaN can land.
     std::uint8_t* row(int y) { return &rgb_[offset(0, y)]; }
 
 private:

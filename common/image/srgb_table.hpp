@@ -4,8 +4,8 @@
 // least k, found once by bisection over the float bit patterns of [0, 1] with the very
 // functions every chapter uses, so its bytes are exactly theirs (it only assumes that the
 // curve never decreases). A channel's byte is then read from a bucket of [0, 1] and at most
-// one comparison. Chapter 07 uses it one pixel at a time; chapter 08 for the few lanes its
-// arithmetic cannot be sure of (chapters/08_fast/pixels.hpp);
+// one comparison. Chapter 07 uses it one pixel at a time; chapter 10 for the few lanes its
+// arithmetic cannot be sure of (chapters/10_fast/pixels.hpp);
 // tests/unit/test_reflections.cpp and tests/unit/fast/test_lanes.cpp check it around every step.
 #pragma once
 

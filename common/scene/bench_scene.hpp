@@ -1,5 +1,5 @@
 // The benchmark scene, shared by chapter 07 (which renders it with --scene bench)
-// and chapter 08 (which renders it fast and compares with chapter 07). Five spheres on a huge
+// and chapter 10 (which renders it fast and compares with chapter 07). Five spheres on a huge
 // ground sphere (four resting on it, one floating), two lights, reflections to depth 4, the
 // seed's camera at 640x480.
 // Every value here is part of the benchmark's definition: change none of them.

@@ -1,5 +1,5 @@
 // A surface's material: its colour and the weights of the Phong terms (common/shading/phong.hpp),
-// how much of a mirror it is (chapter 07), and how much of it is clear glass (chapter 10).
+// how much of a mirror it is (chapter 07), and how much of it is clear glass (chapter 09).
 // Colours are linear RGB.
 // Introduced in chapter 04.
 #pragma once
@@ -18,7 +18,7 @@ struct Material {
     float specular = 0.9f;
     float shininess = 200.0f;
     float reflectivity = 0.0f;  // 0: no mirror at all, 1: a perfect mirror
-    // Chapter 10. The defaults are no glass at all: nothing changes for an opaque material.
+    // Chapter 09. The defaults are no glass at all: nothing changes for an opaque material.
     float transparency = 0.0f;      // 0: opaque, 1: all of its light is Fresnel's mix of the
                                     // reflected and the transmitted ray
     float refractive_index = 1.0f;  // of what is inside: 1 air, about 1.5 glass

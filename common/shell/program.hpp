@@ -18,7 +18,7 @@
 
 namespace raystep {
 
-// The report (and chapter 03's table, chapter 08's timings) is written to stdout, and a
+// The report (and chapter 03's table, chapter 10's timings) is written to stdout, and a
 // write there can fail as any other: a full disk behind `> file`, a closed stdout (`>&-`).
 // A pipe whose reader has gone (`| head -1`) ends the program quietly by SIGPIPE, as for any
 // Unix tool, unless SIGPIPE is ignored: then the write fails with EPIPE and is reported like

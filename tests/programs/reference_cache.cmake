@@ -1,4 +1,4 @@
-# Chapter 09's reference cache: a first run in an empty cache folder computes the reference
+# Chapter 08's reference cache: a first run in an empty cache folder computes the reference
 # (its render time is not 0) and caches it; a second reads it back (time 0) and prints the
 # same table; a cached file emptied is recomputed, not trusted. -D PROGRAM=... -D DIR=...
 file(REMOVE_RECURSE ${DIR})

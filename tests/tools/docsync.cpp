@@ -136,7 +136,7 @@ bool same_output(const std::vector<std::string>& a, const std::vector<std::strin
     return true;
 }
 
-// The packet width a report names ("16 lanes": chapters 08 and 11), or "" if it names none.
+// The packet width a report names ("16 lanes": chapters 10 and 11), or "" if it names none.
 std::string lanes_named(const std::vector<std::string>& lines)
 {
     static const std::regex lanes(R"(\b(\d+) lanes\b)");

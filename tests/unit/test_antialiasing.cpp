@@ -1,4 +1,4 @@
-// Chapter 09: the error metric on images with known answers, the sample patterns, and the
+// Chapter 08: the error metric on images with known answers, the sample patterns, and the
 // same image from any number of threads.
 #include <doctest/doctest.h>
 
@@ -11,14 +11,14 @@
 #include <fstream>
 #include <string>
 
-#include "chapters/09_antialiasing/adaptive.hpp"
-#include "chapters/09_antialiasing/checker_filter.hpp"
-#include "chapters/09_antialiasing/image_error.hpp"
-#include "chapters/09_antialiasing/methods.hpp"
-#include "chapters/09_antialiasing/patterns.hpp"
-#include "chapters/09_antialiasing/reference.hpp"
-#include "chapters/09_antialiasing/table.hpp"
-#include "chapters/09_antialiasing/uniform.hpp"
+#include "chapters/08_antialiasing/adaptive.hpp"
+#include "chapters/08_antialiasing/checker_filter.hpp"
+#include "chapters/08_antialiasing/image_error.hpp"
+#include "chapters/08_antialiasing/methods.hpp"
+#include "chapters/08_antialiasing/patterns.hpp"
+#include "chapters/08_antialiasing/reference.hpp"
+#include "chapters/08_antialiasing/table.hpp"
+#include "chapters/08_antialiasing/uniform.hpp"
 
 using namespace raystep;
 

@@ -1,4 +1,4 @@
-// Chapter 10: Snell's law and cos(theta_t) against a binary128 reference on stiff cases,
+// Chapter 09: Snell's law and cos(theta_t) against a binary128 reference on stiff cases,
 // Fresnel's two forms, the media a ray is in, absorption, transmitted-ray offsets, The Ray
 // Tracer Challenge's refraction scenarios through our functions, and the renderer drawing
 // chapter 07's image where there is no glass.
@@ -11,10 +11,10 @@
 
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
-#include "chapters/10_refraction/precision_lab.hpp"
-#include "chapters/10_refraction/render.hpp"
-#include "chapters/10_refraction/scenes.hpp"
-#include "chapters/10_refraction/spawn_lab.hpp"
+#include "chapters/09_refraction/precision_lab.hpp"
+#include "chapters/09_refraction/render.hpp"
+#include "chapters/09_refraction/scenes.hpp"
+#include "chapters/09_refraction/spawn_lab.hpp"
 
 // libquadmath's correctly rounded square root, declared as chapter 03 declares it: <quadmath.h>
 // lives in GCC's private include folder, where clang++ does not look.
@@ -435,7 +435,7 @@ TEST_CASE("no transmitted ray finds its own surface: radius 1e-4 to 1e6, centres
     CHECK(refract_spawn_trials(6, 20, 1.0, 1.0, 100.0, 100.0, 50, 1.5f).epsilon_failures == 0);
 }
 
-TEST_CASE("on chapter 07's gallery chapter 10 draws chapter 07's bytes, with no refraction work")
+TEST_CASE("on chapter 07's gallery chapter 09 draws chapter 07's bytes, with no refraction work")
 {
     const Scene scene = gallery_scene();
     Camera camera;

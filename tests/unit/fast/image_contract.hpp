@@ -1,6 +1,6 @@
-// What chapter 08's tests compare images with: a camera of a given size, the pixels where two
-// images differ and by how much, and the contract chapter 08 keeps with the scalar renderers
-// (chapters 07 and 10): at most one level, on at most 0.05 % of pixels.
+// What chapter 10's tests compare images with: a camera of a given size, the pixels where two
+// images differ and by how much, and the contract chapter 10 keeps with the scalar renderers
+// (chapters 07 and 09): at most one level, on at most 0.05 % of pixels.
 #pragma once
 
 #include <doctest/doctest.h>

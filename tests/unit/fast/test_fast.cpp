@@ -1,7 +1,7 @@
-// Chapter 08: the SIMD renderer against chapter 07's renderer (images and counts), each exact
+// Chapter 10: the SIMD renderer against chapter 07's renderer (images and counts), each exact
 // trick, the shortcuts' tolerance, threads, the BVH and the kernel a scene selects
-// (tests/fast/test_lanes.cpp tests the pieces). Built with chapter 08's own flags
-// (-march=native), so it tests the code 08_fast runs.
+// (tests/fast/test_lanes.cpp tests the pieces). Built with chapter 10's own flags
+// (-march=native), so it tests the code 10_fast runs.
 #include <doctest/doctest.h>
 
 #include <atomic>
@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "chapters/07_reflections/reflections.hpp"
-#include "chapters/08_fast/renderer.hpp"
-#include "chapters/08_fast/scenes.hpp"
+#include "chapters/10_fast/renderer.hpp"
+#include "chapters/10_fast/scenes.hpp"
 #include "tests/unit/fast/image_contract.hpp"
 
 using namespace raystep;
@@ -44,7 +44,7 @@ void check_same_counts(const Counters& a, const Counters& b)
 
 }  // namespace
 
-TEST_CASE("08_fast draws chapter 07's image of the bench scene: exactly without shortcuts, within the contract with them")
+TEST_CASE("10_fast draws chapter 07's image of the bench scene: exactly without shortcuts, within the contract with them")
 {
     const Scene scene = bench_scene();
     const Camera camera = camera_of(640, 480);
@@ -57,7 +57,7 @@ TEST_CASE("08_fast draws chapter 07's image of the bench scene: exactly without 
     CHECK(fast_c.primary_rays + fast_c.shadow_rays + fast_c.reflection_rays > 800000);  // ~830k
 }
 
-TEST_CASE("08_fast draws chapter 07's gallery (spheres and a checkered floor plane), with and without a BVH")
+TEST_CASE("10_fast draws chapter 07's gallery (spheres and a checkered floor plane), with and without a BVH")
 {
     const Scene scene = scene_by_name("chapter07");
     REQUIRE(scene.planes.size() == 1);
@@ -105,7 +105,7 @@ TEST_CASE("each exact trick leaves the image as it was, bit for bit")
     CHECK(base.bytes() == render_fast(scene, camera, s, c).bytes());
 }
 
-TEST_CASE("08_fast's image and counters do not depend on the number of threads")
+TEST_CASE("10_fast's image and counters do not depend on the number of threads")
 {
     const Scene scene = random_scene(50);
     const Camera camera = camera_of(203, 97);
@@ -123,7 +123,7 @@ TEST_CASE("08_fast's image and counters do not depend on the number of threads")
     check_same_counts(one, three);
 }
 
-TEST_CASE("08_fast's rows handed out in blocks draw every row once, whatever the block's size")
+TEST_CASE("10_fast's rows handed out in blocks draw every row once, whatever the block's size")
 {
     // 97 rows: no block size below divides it evenly, so the last block is always short.
     const Scene scene = random_scene(50);

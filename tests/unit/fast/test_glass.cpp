@@ -1,13 +1,13 @@
-// Chapter 08 with chapter 10's glass: the fast renderer against chapter 10's renderer on the
+// Chapter 10 with chapter 09's glass: the fast renderer against chapter 09's renderer on the
 // glass scene (images and counts), the glass path left out where there is no glass, and the two
 // stiff packets: every lane on glass, no lane on glass.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
 
-#include "chapters/08_fast/renderer.hpp"
-#include "chapters/08_fast/scenes.hpp"
-#include "chapters/10_refraction/render.hpp"
+#include "chapters/10_fast/renderer.hpp"
+#include "chapters/10_fast/scenes.hpp"
+#include "chapters/09_refraction/render.hpp"
 #include "tests/unit/fast/image_contract.hpp"
 
 using namespace raystep;
@@ -49,7 +49,7 @@ std::uint64_t refraction_rays(const Tally& t)
     return n;
 }
 
-// The rays chapter 10 traced, counted alike: its own scalar code traced every glass lane's subtree.
+// The rays chapter 09 traced, counted alike: its own scalar code traced every glass lane's subtree.
 void check_counts_of_10(const FastFrame& f, const Tally& t)
 {
     CHECK(f.counters.primary_rays == t.counters.primary_rays);
@@ -63,11 +63,11 @@ void check_counts_of_10(const FastFrame& f, const Tally& t)
 
 }  // namespace
 
-TEST_CASE("08_fast draws chapter 10's glass scene: exactly without shortcuts, within the contract with them")
+TEST_CASE("10_fast draws chapter 09's glass scene: exactly without shortcuts, within the contract with them")
 {
     const Scene scene = scene_by_name("glass");
     const int depth = max_depth_for("glass");
-    REQUIRE(depth == kMaxDepthLimit);  // as chapter 10 draws it
+    REQUIRE(depth == kMaxDepthLimit);  // as chapter 09 draws it
     const Camera camera = camera_of(320, 240);
     const GlassFrame reference = render_10(scene, camera, depth);
     for (fast::Accel accel : {fast::Accel::brute, fast::Accel::bvh})
@@ -140,8 +140,8 @@ TEST_CASE("a packet where every lane hits glass, and one where none does")
     const Camera camera = camera_of(67, 33);  // 67: the last packet of a row is partial
     const int depth = max_depth_for("glass");
     // Every lane: a glass sphere 10 units in front of the eye, wider than the view, around the
-    // whole gallery. Every primary lane goes to chapter 10's code, so even the shortcuts leave
-    // the image chapter 10's, bit for bit.
+    // whole gallery. Every primary lane goes to chapter 09's code, so even the shortcuts leave
+    // the image chapter 09's, bit for bit.
     Scene every = scene_by_name("chapter07");
     every.add_sphere({camera.eye + vec3(0.0f, 0.0f, 1010.0f), 1000.0f}, glass(1.5f));
     const GlassFrame every_10 = render_10(every, camera, depth);
@@ -152,7 +152,7 @@ TEST_CASE("a packet where every lane hits glass, and one where none does")
         CHECK(f.image.bytes() == every_10.image.bytes());
     }
     // No lane: a glass sphere behind the eye, which no ray of the frame meets. The glass path is
-    // on, yet every lane stays SIMD: chapter 07's image, which chapter 10 draws too.
+    // on, yet every lane stays SIMD: chapter 07's image, which chapter 09 draws too.
     Scene none = scene_by_name("chapter07");
     none.add_sphere({camera.eye - vec3(0.0f, 0.0f, 3000.0f), 50.0f}, glass(1.5f));
     const GlassFrame none_10 = render_10(none, camera, kBenchMaxDepth);

@@ -1,8 +1,8 @@
-// Chapter 08's pieces against the scalar code they stand for: the sRGB byte table and the
+// Chapter 10's pieces against the scalar code they stand for: the sRGB byte table and the
 // packet's sRGB bytes, the SIMD sphere tests (exact and with one division per ray), the shadow
 // test without t, the float step off a surface, the checker pattern, the whole-power test and
 // the whole powers themselves.
-// Built with chapter 08's own flags (-march=native), so it tests the code 08_fast runs.
+// Built with chapter 10's own flags (-march=native), so it tests the code 10_fast runs.
 #include <doctest/doctest.h>
 
 #include <array>
@@ -13,10 +13,10 @@
 #include <optional>
 #include <random>
 
-#include "chapters/08_fast/cones.hpp"
-#include "chapters/08_fast/packet.hpp"
-#include "chapters/08_fast/pixels.hpp"
-#include "chapters/08_fast/shade.hpp"
+#include "chapters/10_fast/cones.hpp"
+#include "chapters/10_fast/packet.hpp"
+#include "chapters/10_fast/pixels.hpp"
+#include "chapters/10_fast/shade.hpp"
 #include "common/shading/ray_offset.hpp"
 #include "common/shapes/sphere_robust.hpp"
 #include "common/image/srgb_table.hpp"

@@ -1,6 +1,6 @@
 // Chapter 11 without a window: the camera's maths, the turned table, the scripted path, the
 // keys and event scripts, progressive refinement and the frame clock. Compiled with chapter
-// 08's flags (tests/CMakeLists.txt), since it draws with chapter 08's renderer.
+// 10's flags (tests/CMakeLists.txt), since it draws with chapter 10's renderer.
 #include <doctest/doctest.h>
 
 #include <bit>
@@ -10,9 +10,9 @@
 #include <set>
 #include <sstream>
 
-#include "chapters/08_fast/scenes.hpp"
-#include "chapters/09_antialiasing/image_error.hpp"
-#include "chapters/09_antialiasing/uniform.hpp"
+#include "chapters/10_fast/scenes.hpp"
+#include "chapters/08_antialiasing/image_error.hpp"
+#include "chapters/08_antialiasing/uniform.hpp"
 #include "chapters/11_live/events.hpp"
 #include "chapters/11_live/frame_clock.hpp"
 #include "chapters/11_live/headless.hpp"
@@ -49,7 +49,7 @@ fast::Settings test_settings()
 
 TEST_CASE("the look-at camera: the seed's camera at yaw 0 and pitch 0, an orthonormal right-handed basis at any angle")
 {
-    CHECK(turn_of(LookCamera{}) == glm::mat3(1.0f));  // exactly: chapter 08's table is not touched
+    CHECK(turn_of(LookCamera{}) == glm::mat3(1.0f));  // exactly: chapter 10's table is not touched
     for (const LookCamera& c : some_cameras()) {
         const glm::mat3 m = turn_of(c);
         for (int i = 0; i < 3; ++i) {
@@ -122,7 +122,7 @@ TEST_CASE("a packet's directions turned in registers have glm's bits, the whole 
     CHECK(wrong == 0);
 }
 
-TEST_CASE("the camera-space table through the corners is chapter 08's table, bit for bit")
+TEST_CASE("the camera-space table through the corners is chapter 10's table, bit for bit")
 {
     const fast::DirectionTableSoA seed(Camera{.width = 50, .height = 30});
     const fast::DirectionTableSoA ours = camera_table(50, 30, kSeedFocal, Offset{0.0f, 0.0f});
@@ -162,7 +162,7 @@ TEST_CASE("keys: each moves the camera its way, R resets, the field of view stay
     CHECK(s.camera == LookCamera{});
     press(s, *control_for_key("4"));
     CHECK(s.scene == 3);
-    press(s, *control_for_key("6"));  // the last scene: chapter 10's glass
+    press(s, *control_for_key("6"));  // the last scene: chapter 09's glass
     CHECK(s.scene == 5);
     CHECK(scene_names().size() == 6);
     press(s, *control_for_key("h"));
@@ -256,12 +256,12 @@ TEST_CASE("the accumulator averages light, not bytes: every byte comes back, bla
     CHECK(grey.bytes() == black.bytes());
 }
 
-TEST_CASE("a still view after 16 frames is closer to chapter 09's reference than its first frame, and motion starts again")
+TEST_CASE("a still view after 16 frames is closer to chapter 08's reference than its first frame, and motion starts again")
 {
     const Scene scene = scene_by_name("chapter07");
     const int w = 96, h = 72;
     const Camera camera{.width = w, .height = h};
-    // Chapter 09's reference: 64 stratified samples a pixel, the checker point-sampled as here.
+    // Chapter 08's reference: 64 stratified samples a pixel, the checker point-sampled as here.
     const View reference_view{scene, camera, trace_settings_for(scene, kBenchMaxDepth), false};
     Film film(w, h);
     RayTally tally;

@@ -1,0 +1,94 @@
+// Chapter 09: shadows through glass. A shadow ray does not stop at a transparent object: it
+// goes on, keeping at each of its surfaces the object's transparency, and inside it what
+// Beer-Lambert absorption lets through over the length it travels there. An opaque object
+// still stops it. The light is not bent on its way (no caustics: a shadow ray goes straight to
+// its point light, and a bent one would miss it), so a glass sphere casts a pale, tinted
+// shadow where real glass would focus the light into a bright spot.
+// A scene without transparent objects never gets here: it is lit by chapter 06's
+// direct_light, whose shadow rays stop at the first blocker.
+#pragma once
+
+#include <cmath>
+#include <optional>
+
+#include "common/scene/counters.hpp"
+#include "common/scene/scene.hpp"
+#include "common/shading/direct_light.hpp"
+#include "common/shapes/plane_intersect.hpp"
+#include "common/shapes/sphere_robust.hpp"
+
+namespace raystep {
+
+inline bool has_transparent_objects(const Scene& scene)
+{
+    for (const Material& m : scene.sphere_materials)
+        if (m.transparency > 0.0f) return true;
+    for (const Material& m : scene.plane_materials)
+        if (m.transparency > 0.0f) return true;
+    return false;
+}
+
+// Beer-Lambert: the share of light left after `length` through a medium absorbing `absorption`
+// per unit length, per channel.
+inline vec3 beer_lambert(const vec3& absorption, float length)
+{
+    return glm::exp(-absorption * length);
+}
+
+//! region transmittance
+// What reaches the end of a shadow ray of length `distance` through the objects on its way:
+// 0 behind an opaque object, else the product of every crossed surface's transparency and of
+// the absorption inside. Both roots of a sphere in front of the origin: the ray crosses it
+// whole; one: the ray starts inside and crosses its surface once.
+inline vec3 transmittance(const Ray& ray, float distance, const Scene& scene, Counters& counters)
+{
+    vec3 through(1.0f);
+    std::uint64_t tests = 0;
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+        ++tests;
+        const Sphere& s = scene.spheres[i];
+        const std::optional<float> t_a = intersect_robust(ray.origin, ray.direction, s.centre, s.radius);
+        if (!t_a || *t_a >= distance) continue;
+        const Material& m = scene.sphere_materials[i];
+        if (m.transparency == 0.0f) {
+            through = vec3(0.0f);
+            break;
+        }
+        const std::optional<float> t_b =
+            intersect_robust(ray.origin, ray.direction, s.centre, s.radius, *t_a);
+        const float enter = t_b ? *t_a : 0.0f;
+        const float leave = std::min(t_b ? *t_b : *t_a, distance);
+        const int surfaces = (t_b ? 1 : 0) + (leave < distance ? 1 : 0);
+        through *= std::pow(m.transparency, static_cast<float>(surfaces)) *
+                   beer_lambert(m.absorption, leave - enter);
+    }
+    for (std::size_t i = 0; i < scene.planes.size() && through != vec3(0.0f); ++i) {
+        ++tests;
+        const Plane& p = scene.planes[i];
+        const std::optional<float> t = intersect_plane(ray.origin, ray.direction, p.point, p.normal);
+        if (t && *t < distance) through *= scene.plane_materials[i].transparency;
+    }
+    counters.intersection_tests += tests;
+    counters.hits += through != vec3(1.0f);
+    return through;
+}
+//! endregion
+
+// Chapter 06's direct_light, with shadow rays that pass through glass.
+inline vec3 direct_light_through_glass(const Scene& scene, const Surface& s, Counters& counters)
+{
+    vec3 light = ambient_term(s.material);
+    const vec3 origin = shadow_origin(s);
+    for (const PointLight& l : scene.lights) {
+        ShadowRay shadow;
+        if (!shadow_ray_toward(s, origin, l, shadow)) continue;
+        ++counters.shadow_rays;
+        const vec3 through = transmittance(shadow.ray, shadow.distance, scene, counters);
+        if (through == vec3(0.0f)) continue;
+        light += through * diffuse_and_specular(s.material, l.intensity, shadow.ray.direction,
+                                                s.normal, s.to_eye);
+    }
+    return light;
+}
+
+}  // namespace raystep

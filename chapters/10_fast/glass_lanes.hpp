@@ -1,0 +1,134 @@
+// Chapter 10 with chapter 09's glass: the lanes the SIMD kernel hands over to chapter 09's scalar
+// code, one lane at a time. Every ray a packet traces travels in air: primary rays start at the
+// eye, reflection rays leave opaque surfaces, and in chapter 09 neither changes the medium. So a
+// lane stays SIMD until its closest hit is a transparent object; there chapter 09's trace_glass
+// takes over with air as the medium, the lane's depth and path weight, and works out the whole
+// glass subtree (Fresnel, refraction, total internal reflection, absorption) with its own
+// arithmetic. The other job: with glass in the scene a blocked shadow ray may still let light
+// through (chapter 09's glass_shadows.hpp), so a lane whose SIMD shadow ray was blocked gets its
+// direct light from chapter 09's direct_light_through_glass instead. docs/10-fast.md, "Glass".
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "chapters/10_fast/hit_search.hpp"
+#include "chapters/09_refraction/refraction.hpp"
+#include "common/scene/scene_hit.hpp"
+#include "common/shading/surface.hpp"
+
+namespace raystep::fast {
+
+// What the glass lanes did, added up over a frame (all zero for a scene without glass).
+struct GlassTally {
+    std::uint64_t glass_lanes = 0;         // lanes finished by chapter 09's trace_glass
+    std::uint64_t glass_shadow_lanes = 0;  // lanes whose direct light was worked out again
+    std::uint64_t fresnel_terms = 0;       // chapter 09's counts, from the scalar code
+    std::uint64_t total_internal_reflections = 0;
+    std::uint64_t refraction_rays = 0;
+
+    GlassTally& operator+=(const GlassTally& part)
+    {
+        glass_lanes += part.glass_lanes;
+        glass_shadow_lanes += part.glass_shadow_lanes;
+        fresnel_terms += part.fresnel_terms;
+        total_internal_reflections += part.total_internal_reflections;
+        refraction_rays += part.refraction_rays;
+        return *this;
+    }
+};
+
+class GlassLanes {
+public:
+    GlassLanes(const Scene& scene, int max_depth)
+        : scene_(scene), settings_(glass_settings_for(scene, max_depth))
+    {
+        const std::size_t objects = scene.spheres.size() + scene.planes.size();
+        transparency_.resize(objects);
+        for (std::size_t i = 0; i < objects; ++i)
+            transparency_[i] = scene.material(static_cast<int>(i)).transparency;
+    }
+
+    // Which of the `hit` lanes hit a transparent object.
+    maskv transparent(maskv hit, intv object) const
+    {
+        const floatv tau =
+            simd::gather(transparency_.data(), simd::select(hit, object, simd::splat_int(0)));
+        return hit & simd::gt(tau, 0.0f);
+    }
+
+    //! region finish
+    // The colour of every `glass` lane at this level, chapter 09's trace_glass from air, into
+    // `colour`; the lane's whole subtree is traced here, so it takes no further SIMD level.
+    void finish(const Packet& p, maskv glass, int depth, floatv weight, V3& colour, Counters& c,
+                GlassTally& g) const
+    {
+        Tally tally;
+        Counters again;
+        for (std::uint32_t m = simd::movemask(glass); m != 0; m &= m - 1) {
+            const int l = std::countr_zero(m);
+            const Ray ray = lane_ray(p, l);
+            // The hit once more, by chapter 09's search: a t one rounding off (a shortcut's)
+            // is amplified by refraction, near the critical angle, into a different path.
+            const std::optional<Hit> hit = closest_hit(ray, scene_, again);
+            set_lane(colour, l,
+                     hit ? shade_at(ray, *hit, depth, weight[l], tally) : scene_.background);
+            ++g.glass_lanes;
+        }
+        c += tally.counters;
+        c.intersection_tests += again.intersection_tests;  // the search done twice: only its work
+        g.fresnel_terms += tally.glass.fresnel_terms;
+        g.total_internal_reflections += tally.glass.total_internal_reflections;
+        for (std::uint64_t n : tally.glass.refraction_rays) g.refraction_rays += n;
+    }
+    //! endregion
+
+    // The direct light of every `shadowed` lane (an opaque surface with at least one blocked
+    // shadow ray) worked out again by chapter 09, whose shadow rays pass through glass, into
+    // `light`. Its rays were counted already by the SIMD pass, once each as chapter 09 counts
+    // them; only its intersection tests are added, work done a second time.
+    void relight(const Packet& p, maskv shadowed, floatv t, intv object, V3& light, Counters& c,
+                 GlassTally& g) const
+    {
+        Counters again;
+        for (std::uint32_t m = simd::movemask(shadowed); m != 0; m &= m - 1) {
+            const int l = std::countr_zero(m);
+            const Ray ray = lane_ray(p, l);
+            const raystep::Surface s = raystep::surface_at(scene_, ray, Hit{t[l], object[l]});
+            set_lane(light, l, direct_light_through_glass(scene_, s, again));
+            ++g.glass_shadow_lanes;
+        }
+        c.intersection_tests += again.intersection_tests;
+    }
+
+private:
+    // Chapter 09's trace_glass from `hit` on, in air: no absorption on the way.
+    vec3 shade_at(const Ray& ray, const Hit& hit, int depth, float weight, Tally& tally) const
+    {
+        const raystep::Surface s = raystep::surface_at(scene_, ray, hit);
+        return s.material.transparency == 0.0f
+                   ? shade_opaque(scene_, ray, s, Media{}, depth, weight, settings_, tally)
+                   : shade_glass(scene_, ray, s, hit.object, Media{}, depth, weight, settings_,
+                                 tally);
+    }
+
+    static Ray lane_ray(const Packet& p, int l)
+    {
+        return {{p.ox[l], p.oy[l], p.oz[l]}, {p.dx[l], p.dy[l], p.dz[l]}};
+    }
+
+    static void set_lane(V3& v, int l, const vec3& value)
+    {
+        v.x[l] = value.x;
+        v.y[l] = value.y;
+        v.z[l] = value.z;
+    }
+
+    const Scene& scene_;
+    GlassSettings settings_;  // chapter 09's: the same limits as the SIMD levels, exact Fresnel
+    std::vector<float> transparency_;  // per object, spheres then planes
+};
+
+}  // namespace raystep::fast

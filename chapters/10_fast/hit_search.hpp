@@ -1,0 +1,212 @@
+// The hit search for packets: the closest hit of each ray, and whether anything blocks a
+// shadow ray, over the scene's spheres (structure of arrays: one array per coordinate, so a
+// sphere's fields are one broadcast each) and planes; by brute force or through a BVH.
+// Counted as chapter 07 counts: a closest-hit query tests every object (or every object in the
+// boxes it enters) and counts a hit when it finds one; a shadow query stops at its first
+// blocker, and a blocked shadow ray counts as a hit.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <vector>
+
+#include "chapters/10_fast/bvh.hpp"
+#include "chapters/10_fast/cones.hpp"
+#include "chapters/10_fast/packet.hpp"
+#include "common/scene/counters.hpp"
+#include "common/scene/scene.hpp"
+
+namespace raystep::fast {
+
+inline std::uint64_t lanes_in(maskv m) { return static_cast<std::uint64_t>(std::popcount(simd::movemask(m))); }
+
+//! region soa
+struct SphereSoA {
+    std::vector<float> cx, cy, cz, r2;  // centre and squared radius
+    std::vector<float> ex, ey, ez, eff; // the eye minus the centre, and its squared length
+    std::vector<SphereSeen> seen;       // the sphere as the eye sees it (cones.hpp)
+    std::vector<int> index;             // which scene sphere (a BVH stores them in leaf order)
+
+    void push(const Sphere& s, int i, const vec3& eye)
+    {
+        cx.push_back(s.centre.x);
+        cy.push_back(s.centre.y);
+        cz.push_back(s.centre.z);
+        r2.push_back(s.radius * s.radius);
+        const vec3 f = eye - s.centre;
+        ex.push_back(f.x);
+        ey.push_back(f.y);
+        ez.push_back(f.z);
+        eff.push_back((f.x * f.x + f.y * f.y) + f.z * f.z);
+        seen.push_back(seen_from(eye, s.centre, s.radius));
+        index.push_back(i);
+    }
+    int size() const { return static_cast<int>(cx.size()); }
+};
+//! endregion
+
+class HitSearch {
+public:
+    HitSearch(const Scene& scene, const vec3& eye, bool use_bvh) : planes_(scene.planes)
+    {
+        first_plane_ = static_cast<std::int32_t>(scene.spheres.size());
+        if (use_bvh) {
+            bvh_ = build_bvh(scene.spheres);
+            for (int i : bvh_.order) soa_.push(scene.spheres[static_cast<std::size_t>(i)], i, eye);
+        } else {
+            for (std::size_t i = 0; i < scene.spheres.size(); ++i)
+                soa_.push(scene.spheres[i], static_cast<int>(i), eye);
+        }
+    }
+
+    // A new eye for primary rays: every sphere's eye terms again, in the same order (the BVH
+    // does not depend on the eye).
+    void set_eye(const Scene& scene, const vec3& eye)
+    {
+        SphereSoA moved;
+        for (int i : soa_.index) moved.push(scene.spheres[static_cast<std::size_t>(i)], i, eye);
+        soa_ = std::move(moved);
+    }
+
+    // Where a test of sphere k starts: from the eye's terms (primary rays) or the rays' origins.
+    Offset offset(const Packet& p, std::size_t k, bool from_eye) const
+    {
+        if (from_eye)
+            return {simd::splat(soa_.ex[k]), simd::splat(soa_.ey[k]), simd::splat(soa_.ez[k]), simd::splat(soa_.eff[k])};
+        return offset_from(p, soa_.cx[k], soa_.cy[k], soa_.cz[k]);
+    }
+
+    // The closest hit of each live lane: t and the object (chapter 07's numbering: spheres,
+    // then planes; -1: none). Given the cone round a packet of primary rays, spheres outside
+    // it are skipped untested (still counted, as chapter 07 counts every sphere it looks at).
+    //! region closest_lanes
+    template <bool kBvh, bool kSkip, bool kDivideOnce>
+    void closest(const Packet& p, maskv live, bool from_eye, floatv& best_t, intv& best_i,
+                 Counters& c, const Cone* cone = nullptr) const
+    {
+        best_t = simd::splat(INFINITY);
+        best_i = simd::splat_int(-1);
+        if constexpr (!kBvh) {
+            c.intersection_tests += lanes_in(live) * static_cast<std::uint64_t>(soa_.size());
+            for (int i = 0; i < soa_.size(); ++i) {
+                const std::size_t k = static_cast<std::size_t>(i);
+                if (cone != nullptr && !may_hit(*cone, soa_.seen[k])) continue;
+                const LaneHits h = intersect_lanes<kSkip, kDivideOnce>(p, offset(p, k, from_eye), soa_.r2[k], live);
+                const maskv better = h.hit & simd::lt(h.t, best_t);  // the first of equal hits stays
+                best_t = simd::select(better, h.t, best_t);
+                best_i = simd::select(better, simd::splat_int(i), best_i);
+            }
+        } else {
+            traverse(p, live, best_t, c, [&](std::size_t k, maskv in) {
+                const LaneHits h = intersect_lanes<true, kDivideOnce>(p, offset(p, k, from_eye), soa_.r2[k], in);
+                // The lowest scene index wins a tie, as in index order: the BVH's image is the
+                // brute force's, bit for bit.
+                const intv idx = simd::splat_int(soa_.index[k]);
+                const maskv better =
+                    h.hit & (simd::lt(h.t, best_t) | (simd::eq(h.t, best_t) & simd::lt(idx, best_i)));
+                best_t = simd::select(better, h.t, best_t);
+                best_i = simd::select(better, idx, best_i);
+                return true;
+            });
+        }
+        for (std::size_t j = 0; j < planes_.size(); ++j) {
+            c.intersection_tests += lanes_in(live);
+            const LaneHits h = intersect_plane_lanes(p, planes_[j], live);
+            const maskv better = h.hit & simd::lt(h.t, best_t);  // a tie keeps the sphere
+            best_t = simd::select(better, h.t, best_t);
+            best_i = simd::select(better, simd::splat_int(first_plane_ + static_cast<std::int32_t>(j)), best_i);
+        }
+        c.hits += lanes_in(live & simd::ge(best_i, 0));
+    }
+    //! endregion
+
+    // Which live lanes have an object between their origin and `distance`.
+    template <bool kBvh, bool kSkip, bool kDivideOnce>
+    maskv occluded(const Packet& p, maskv live, floatv distance, Counters& c) const
+    {
+        maskv blocked = simd::no_lanes();
+        const floatv a_distance = p.a * distance;
+        // Counted in a register and added once: an add to memory per sphere would chain every
+        // test to the one before it.
+        std::uint64_t tests = 0;
+        if constexpr (!kBvh) {
+            for (int i = 0; i < soa_.size(); ++i) {
+                const maskv open = live & ~blocked;
+                if (!simd::any(open)) break;
+                tests += lanes_in(open);
+                const std::size_t k = static_cast<std::size_t>(i);
+                blocked |= blocks<kDivideOnce, kSkip>(p, k, a_distance, distance, open);
+            }
+        } else {
+            floatv t_max = distance;
+            traverse(p, live, t_max, c, [&](std::size_t k, maskv in) {
+                blocked |= blocks<kDivideOnce>(p, k, a_distance, distance, in);
+                t_max = simd::select(blocked, simd::splat(-1.0f), t_max);  // done lanes enter no box
+                return simd::any(live & ~blocked);
+            });
+        }
+        for (const Plane& plane : planes_) {
+            const maskv open = live & ~blocked;
+            if (!simd::any(open)) break;
+            tests += lanes_in(open);
+            const LaneHits h = intersect_plane_lanes(p, plane, open);
+            blocked |= h.hit & simd::lt(h.t, distance);
+        }
+        c.intersection_tests += tests;
+        blocked &= live;
+        c.hits += lanes_in(blocked);
+        return blocked;
+    }
+
+private:
+    // Which lanes sphere k blocks before `distance`: without t (blocks_lanes), or from t exactly.
+    template <bool kDivideOnce, bool kSkip = true>
+    RAYSTEP_HOT maskv blocks(const Packet& p, std::size_t k, floatv a_distance, floatv distance, maskv open) const
+    {
+        if constexpr (kDivideOnce) return blocks_lanes<kSkip>(p, offset(p, k, false), soa_.r2[k], a_distance, open);
+        const LaneHits h = intersect_lanes<kSkip, false>(p, offset(p, k, false), soa_.r2[k], open);
+        return h.hit & simd::lt(h.t, distance);
+    }
+
+    // Depth-first through the BVH, nearer child first (by the first live lane's direction),
+    // skipping every box no live lane enters before its current t_max. `leaf` gets each
+    // sphere of a leaf a lane enters, with those lanes, and returns false to stop.
+    template <typename Leaf>
+    void traverse(const Packet& p, maskv live, floatv& t_max, Counters& c, Leaf&& leaf) const
+    {
+        int stack[64];
+        int top = 0;
+        stack[top++] = 0;
+        const int lane = std::countr_zero(simd::movemask(live));
+        const float dir[3] = {p.dx[lane], p.dy[lane], p.dz[lane]};
+        while (top > 0) {
+            const BvhNode& n = bvh_.nodes[static_cast<std::size_t>(stack[--top])];
+            const maskv in = enters_box(p, n, t_max, live);
+            if (!simd::any(in)) continue;
+            if (n.count > 0) {
+                c.intersection_tests += lanes_in(in) * static_cast<std::uint64_t>(n.count);
+                for (int i = n.first; i < n.first + n.count; ++i) {
+                    const std::size_t k = static_cast<std::size_t>(i);
+                    if (!leaf(k, in)) return;
+                }
+                continue;
+            }
+            const int self = static_cast<int>(&n - bvh_.nodes.data());
+            const int left = self + 1, right = n.first;
+            if (dir[n.axis] >= 0.0f) {  // left holds the smaller coordinates: visit it first
+                stack[top++] = right;
+                stack[top++] = left;
+            } else {
+                stack[top++] = left;
+                stack[top++] = right;
+            }
+        }
+    }
+
+    SphereSoA soa_;
+    Bvh bvh_;
+    std::vector<Plane> planes_;
+    std::int32_t first_plane_ = 0;
+};
+
+}  // namespace raystep::fast

@@ -1,0 +1,205 @@
+// Chapter 10: the fast renderer. Spheres, planes, point lights and mirrors, one SIMD register of
+// rays at a time (16 with AVX-512, 8 with AVX2) over every core, and glass by chapter 09's code,
+// with the kernel chosen from the scene and settings; `--renderer scalar` runs chapter 07's
+// renderer instead (chapter 09's for glass), `--compare` runs both, `--exact` drops every shortcut.
+#include <sys/resource.h>
+
+#include "chapters/10_fast/experiments.hpp"
+#include "chapters/10_fast/memory.hpp"
+#include "chapters/10_fast/renderer.hpp"
+#include "chapters/10_fast/scenes.hpp"
+#include "chapters/09_refraction/render.hpp"
+#include "common/image/compare.hpp"
+#include "common/shell/cli.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/publish.hpp"
+#include "common/shell/timing.hpp"
+
+using namespace raystep;
+
+namespace {
+
+// User + system CPU time of the whole process so far: on a shared machine it counts only the
+// time this program ran, unlike the wall clock.
+double cpu_ms()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return (static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1e3 +
+            static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e3);
+}
+
+// The frame by the scalar renderer, one ray at a time on one thread: chapter 09's when the
+// scene has glass, else chapter 07's. Returns which it was.
+std::string draw_scalar(const Scene& scene, const Camera& camera, int max_depth, Image& image, Counters& counters)
+{
+    const DirectionTable table(camera);
+    if (has_transparent_objects(scene)) {
+        counters = render_glass(scene, camera, table, glass_settings_for(scene, max_depth), 1, image, [] {}).counters;
+        return "chapter 09's renderer, 1 thread";
+    }
+    counters = Counters{};
+    render_frame(scene, camera, table, trace_settings_for(scene, max_depth), image, counters);
+    return "chapter 07's renderer, 1 thread";
+}
+
+// How many pixels of b differ from a, and by how many levels at most.
+void report_difference(Report& report, const Image& a, const Image& b)
+{
+    const PixelDifferences d = compare_pixels(a, b);
+    report.count("pixels_differing", "pixels differing from the scalar renderer's", d.differing);
+    report.count("largest_difference", "largest difference, sRGB levels", static_cast<std::uint64_t>(d.largest));
+}
+
+int run(int argc, char** argv)
+{
+    CommandLine cli(RAYSTEP_CHAPTER, "Renders spheres with shadows and reflections, " +
+                                         std::to_string(simd::kLanes) + " rays at a time on every core.");
+    Options options;
+    std::string scene_name = "chapter07";
+    std::string renderer = "fast";
+    std::string accel = "auto";
+    int threads = 0;
+    bool sqrt_always = false;
+    bool no_table = false;
+    bool exact = false;
+    bool steps = false;
+    bool crossover = false;
+    bool compare = false;
+    cli.add_string("--scene", &scene_name, "NAME",
+                   "chapter07 (default: 07_reflections' gallery), bench, random50, random500, random5000, "
+                   "glass (09_refraction's gallery with glass spheres)",
+                   scene_names());
+    cli.add_int("--threads", &threads, 0, 256, "render threads (default 0: every core)");
+    cli.add_string("--accel", &accel, "KIND",
+                   "auto (default: BVH above " + std::to_string(fast::kBvhCrossover) +
+                       " spheres), brute or bvh",
+                   {"auto", "brute", "bvh"});
+    cli.add_string("--renderer", &renderer, "KIND",
+                   "fast (default) or scalar (chapter 07's renderer, chapter 09's for glass, one ray at a time)",
+                   {"fast", "scalar"});
+    cli.add_switch("--sqrt-always", &sqrt_always, "do not skip the square root when no lane hits");
+    cli.add_switch("--no-table", &no_table, "normalize each primary direction instead of the table");
+    cli.add_switch("--exact", &exact, "no shortcuts: the scalar renderer's image, bit for bit");
+    cli.add_switch("--compare", &compare,
+                   "also time the scalar renderer on the same frame (--frames runs) and count the pixels that differ");
+    cli.add_switch("--steps", &steps,
+                   "time each optimisation step (--frames rounds) and print the table; no image");
+    cli.add_switch("--crossover", &crossover,
+                   "time brute force against the BVH on random scenes (--frames rounds); no image");
+    if (!cli.parse(argc, argv, options)) return 0;
+    if (compare && renderer == "scalar") throw UsageError("--compare: needs the fast renderer, not --renderer scalar");
+    // The timing modes write no files and build their own renderers: refuse what they ignore.
+    const std::vector<std::string> render_flags{"--out", "--json", "--quiet", "--threads", "--accel",
+                                                "--renderer", "--sqrt-always", "--no-table", "--exact", "--compare"};
+    if (steps) {
+        cli.refuse_in_mode("--steps", {"--crossover"});
+        cli.refuse_in_mode("--steps", render_flags);
+    }
+    if (crossover) {
+        cli.refuse_in_mode("--crossover", {"--scene"});
+        cli.refuse_in_mode("--crossover", render_flags);
+    }
+
+    const Scene scene = scene_by_name(scene_name);
+    validate(scene);
+    const Camera camera{.width = options.width, .height = options.height};
+
+    fast::Settings settings = exact ? fast::Settings::exact() : fast::Settings{};
+    settings.max_depth = max_depth_for(scene_name);
+    settings.threads = threads;
+    settings.accel = accel == "bvh" ? fast::Accel::bvh
+                                    : (accel == "brute" ? fast::Accel::brute : fast::Accel::automatic);
+    settings.skip_sqrt = !sqrt_always;
+    settings.direction_table = !no_table;
+
+    if (steps || crossover) {
+        std::cout << RAYSTEP_CHAPTER << ": " << (steps ? "steps, scene " + scene_name : std::string("crossover"))
+                  << ", " << size_text(camera.width, camera.height) << ", " << fast::lanes_text() << ", "
+                  << options.frames << " interleaved rounds after a warm-up\n";
+        if (steps) {
+            const DirectionTable table(camera);
+            std::vector<std::unique_ptr<fast::Renderer>> keep;
+            std::vector<experiments::Step> list =
+                experiments::make_steps(scene, settings.max_depth, camera, table, keep);
+            const std::size_t frames = list.size() * static_cast<std::size_t>(options.frames + 1);
+            Progress progress(RAYSTEP_CHAPTER, "timing the steps, frame", frames, options.quiet);
+            experiments::time_steps(list, camera.width, camera.height, options.frames, progress);
+            progress.clear();
+            experiments::print_steps(list, std::cout);
+        } else {
+            const std::vector<int> counts{4, 8, 16, 24, 32, 48, 64, 96, 128};
+            const std::size_t pairs = counts.size() * static_cast<std::size_t>(options.frames);
+            Progress progress(RAYSTEP_CHAPTER, "timing brute force against the BVH, frame pair", pairs,
+                              options.quiet);
+            experiments::crossover(camera, counts, options.frames, progress, std::cout);
+        }
+        return 0;
+    }
+
+    Image image(camera.width, camera.height);
+    Counters counters;
+    fast::GlassTally glass;
+    std::string what;
+    Timing timing;
+    double cpu_before = 0.0;
+    bool glass_kernel = false;
+    if (renderer == "scalar") {
+        cpu_before = cpu_ms();
+        timing = time_runs(options.frames, [&] { what = draw_scalar(scene, camera, settings.max_depth, image, counters); });
+    } else {
+        const fast::Renderer fast_renderer(scene, camera, settings);
+        what = describe(fast_renderer.kernel()) + (exact ? ", exact" : "") + ", " + fast::lanes_and_threads_text(threads);
+        cpu_before = cpu_ms();
+        glass_kernel = fast_renderer.kernel().glass;
+        timing = time_runs(options.frames, [&] {
+            counters = Counters{};
+            glass = {};
+            fast_renderer.render(image, counters, glass);
+        });
+    }
+    const double cpu_per_frame = (cpu_ms() - cpu_before) / options.frames;
+    Image scalar_image(camera.width, camera.height);
+    Counters scalar_counters;
+    std::string scalar_what;
+    const Timing scalar_timing = compare ? time_runs(options.frames, [&] {
+        scalar_what = draw_scalar(scene, camera, settings.max_depth, scalar_image, scalar_counters);
+    }) : Timing{};
+
+    Report report = start_report(RAYSTEP_CHAPTER,
+                                 "scene " + scene_name + ", " + std::to_string(scene.spheres.size()) +
+                                     " spheres, " + std::to_string(scene.lights.size()) + " lights",
+                                 options);
+    report.text("renderer", "renderer", what);
+    counters.add_to(report);
+    report_render_time(report, timing);
+    const double rays = static_cast<double>(counters.primary_rays + counters.shadow_rays +
+                                            counters.reflection_rays);
+    report.measured("cpu_ms", "CPU time per frame, all threads", cpu_per_frame, "ms");
+    report.measured("fps", "frames per second", 1000.0 / timing.median_ms, "");
+    report.measured("mrays_per_s", "rays per second", rays / (timing.median_ms * 1e3), "M");
+    report.measured("ns_per_test", "time per ray-sphere test",
+                    timing.median_ms * 1e6 / static_cast<double>(counters.intersection_tests), "ns");
+    if (glass_kernel) {
+        report.count("glass_lanes", "glass lanes finished by chapter 09's code", glass.glass_lanes);
+        report.count("glass_shadow_lanes", "lanes relit through glass", glass.glass_shadow_lanes);
+        report.count("fresnel_terms", "transparent surfaces shaded (Fresnel terms)", glass.fresnel_terms);
+        report.count("refraction_rays", "refraction rays", glass.refraction_rays);
+    }
+    if (compare) {
+        report.text("scalar_renderer", "scalar renderer", scalar_what);
+        report.measured("scalar_ms", "scalar renderer's time, median", scalar_timing.median_ms, "ms");
+        report.measured("speedup", "scalar time / this renderer's", scalar_timing.median_ms / timing.median_ms, "");
+        report_difference(report, scalar_image, image);
+    }
+    report.measured("peak_rss_mb", "peak resident memory", fast::peak_rss_mb(), "MB");
+    publish(options, image, report);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    return run_program(RAYSTEP_CHAPTER, [&] { return run(argc, argv); });
+}

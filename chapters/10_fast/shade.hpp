@@ -1,0 +1,250 @@
+// Shading for 16 lanes at once, in the steps chapters 06 and 07 take for one ray
+// (common/shading/ray_offset.hpp, common/scene/normal.hpp, common/shading/direct_light.hpp, chapter 07's trace()):
+// the hit point moved back onto its surface with a bound on its rounding error (pbrt-v4,
+// section 6.8), the normal facing the ray, the ambient term, and for every light in front of
+// the surface a shadow ray started just outside that bound and, when it is open, the diffuse
+// and specular terms. With every approximation off, each lane gets chapter 07's bits.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "chapters/10_fast/hit_search.hpp"
+#include "common/shading/phong.hpp"
+#include "common/shading/ray_offset.hpp"
+#include "common/scene/scene.hpp"
+
+namespace raystep::fast {
+
+// Two choices in shading, each measured in docs/10-fast.md (pixels changed, time saved).
+struct ShadingShortcuts {
+    // Exact: x^shininess for 16 lanes at once, by the same squarings as chapter 07's power(),
+    // in every lane whose shininess is a whole number below 256 (the others lane by lane with
+    // std::pow, as chapter 07 does).
+    bool whole_power = true;
+    bool rsqrt = true;  // a shortcut: 1/sqrt by estimate and Newton step, not sqrt and divisions
+};
+
+// common/shading/phong.hpp's squares_to for 16 lanes: where chapter 07's power() squares (a
+// whole shininess below 256) rather than calling std::pow.
+inline maskv squares_to(floatv n)
+{
+    return simd::ge(n, 0.0f) & simd::lt(n, 256.0f) & simd::eq(__builtin_convertvector(simd::to_int(n), floatv), n);
+}
+
+// A hit surface seen by 16 lanes: the point and its error bound, the normal facing the ray,
+// and the material there (lanes that missed hold object 0's values, and are masked out).
+struct Surface {
+    V3 point, error, normal, colour;
+    V3 above;  // the point pushed off the surface on the normal's side (offset_origin)
+    floatv ambient, diffuse, specular, shininess, reflectivity;
+};
+
+class Shader {
+public:
+    Shader(const Scene& scene, ShadingShortcuts shortcuts) : scene_(scene), shortcuts_(shortcuts)
+    {
+        // Squarings only where chapter 07's power() squares too, so that the bits are its bits;
+        // when every material has one whole shininess, its squarings are known in advance.
+        auto whole = [](const Material& m) { return raystep::squares_to(m.shininess); };
+        const bool all_whole = std::all_of(scene.sphere_materials.begin(), scene.sphere_materials.end(), whole) &&
+                               std::all_of(scene.plane_materials.begin(), scene.plane_materials.end(), whole);
+        const auto& first = scene.sphere_materials.empty() ? scene.plane_materials : scene.sphere_materials;
+        auto same = [&](const Material& m) { return !first.empty() && m.shininess == first[0].shininess; };
+        if (shortcuts_.whole_power && all_whole && std::all_of(scene.sphere_materials.begin(), scene.sphere_materials.end(), same) &&
+            std::all_of(scene.plane_materials.begin(), scene.plane_materials.end(), same))
+            one_shininess_ = static_cast<int>(first[0].shininess);
+        build_fields();
+    }
+
+    const Scene& scene() const { return scene_; }
+
+    inline Surface surface_at(const Packet& p, maskv hit, floatv t, intv object) const;
+
+    // The light of each `hit` lane from the ambient term and every light that reaches it; the
+    // lanes with a blocked shadow ray are added to *shadowed, when given (glass_lanes.hpp).
+    template <bool kBvh, bool kSkip, bool kDivideOnce>
+    RAYSTEP_HOT V3 direct_light(const Surface& s, const V3& to_eye, maskv hit, const HitSearch& search, Counters& c,
+                                maskv* shadowed = nullptr) const
+    {
+        V3 sum = s.colour * s.ambient;
+        for (const PointLight& light : scene_.lights) {
+            const V3 towards = splat(light.position) - s.point;
+            const floatv dd = dot(towards, towards);
+            floatv distance;
+            V3 to_light;
+            if (shortcuts_.rsqrt) {
+                const floatv inverse = simd::rsqrt(dd);
+                distance = dd * inverse;
+                to_light = towards * inverse;
+            } else {
+                distance = simd::sqrt(dd);
+                to_light = {towards.x / distance, towards.y / distance, towards.z / distance};
+            }
+            const floatv l_dot_n = dot(to_light, s.normal);
+            const maskv lit = hit & simd::gt(l_dot_n, 0.0f);  // behind the surface: no light, no shadow ray
+            if (!simd::any(lit)) continue;
+            c.shadow_rays += lanes_in(lit);
+            const V3 origin = s.above;  // lit: to_light leaves on the normal's side
+            Packet shadow;
+            shadow.ox = origin.x, shadow.oy = origin.y, shadow.oz = origin.z;
+            shadow.dx = to_light.x, shadow.dy = to_light.y, shadow.dz = to_light.z;
+            shadow.template finish<kBvh>();
+            const maskv open = lit & ~search.occluded<kBvh, kSkip, kDivideOnce>(shadow, lit, distance, c);
+            if (shadowed != nullptr) *shadowed |= lit & ~open;
+            if (!simd::any(open)) continue;
+            sum = select(open, sum + diffuse_and_specular(s, light, to_light, l_dot_n, to_eye, open), sum);
+        }
+        return sum;
+    }
+
+private:
+    // common/shading/phong.hpp's diffuse_and_specular for 16 lanes.
+    RAYSTEP_HOT V3 diffuse_and_specular(const Surface& s, const PointLight& light, const V3& to_light,
+                            floatv l_dot_n, const V3& to_eye, maskv open) const
+    {
+        const V3 intensity = splat(light.intensity);
+        const V3 diffuse = (s.colour * intensity) * (s.diffuse * l_dot_n);
+        const floatv r_dot_e = dot(reflect(-to_light, s.normal), to_eye);
+        const maskv shiny = open & simd::gt(r_dot_e, 0.0f);
+        if (!simd::any(shiny)) return diffuse;
+        floatv highlight = simd::splat(0.0f);  // (r.e)^shininess
+        maskv by_lane = shiny;                 // the lanes left to chapter 07's power(), one at a time
+        if (shortcuts_.whole_power) {
+            if (one_shininess_ >= 0) {
+                const floatv x = simd::select(shiny, r_dot_e, simd::splat(0.0f));
+                highlight = simd::pow_whole(x, static_cast<unsigned>(one_shininess_));
+                by_lane = simd::no_lanes();
+            } else {
+                const maskv whole = shiny & squares_to(s.shininess);
+                const floatv x = simd::select(whole, r_dot_e, simd::splat(0.0f));
+                highlight = simd::pow_whole(x, simd::select(whole, simd::to_int(s.shininess), simd::splat_int(0)));
+                by_lane = shiny & ~whole;
+            }
+        }
+        for (std::uint32_t m = simd::movemask(by_lane); m != 0; m &= m - 1) {
+            const int l = std::countr_zero(m);
+            highlight[l] = raystep::power(r_dot_e[l], s.shininess[l]);  // chapter 07's, lane by lane
+        }
+        return select(shiny, diffuse + intensity * (s.specular * highlight), diffuse);
+    }
+
+    // What shading fetches per lane, one array per field, in object order (spheres, planes).
+    enum class Field { cx, cy, cz, radius, inverse_radius, nx, ny, nz, px, py, pz, r, g, b,
+                       ambient, diffuse, specular, shininess, reflectivity, count };
+
+    void build_fields();
+    RAYSTEP_HOT floatv field(Field f, intv object) const
+    {
+        const float* table = &fields_[static_cast<std::size_t>(f) * stride_];
+        // Up to 16 objects a field fits one register, and a permute fetches it (far cheaper
+        // than a gather from memory).
+        return stride_ == 16 ? simd::lookup16(table, object) : simd::gather(table, object);
+    }
+    void on_spheres(const V3& rough, intv object, Surface& s) const;
+    void on_planes(const V3& rough, maskv plane_lanes, intv object, Surface& s) const;
+
+    const Scene& scene_;
+    ShadingShortcuts shortcuts_;
+    std::vector<float> fields_;  // field f of object i at f * stride_ + i
+    std::size_t stride_ = 0;
+    int one_shininess_ = -1;  // the whole shininess every material shares, or -1
+};
+
+inline void Shader::build_fields()
+{
+    const std::size_t spheres = scene_.spheres.size(), objects = spheres + scene_.planes.size();
+    stride_ = std::max<std::size_t>(objects, 16);  // 16 entries: one lookup16 table
+    fields_.assign(static_cast<std::size_t>(Field::count) * stride_, 0.0f);
+    for (std::size_t i = 0; i < objects; ++i) {
+        const bool sphere = i < spheres;
+        const Sphere sp = sphere ? scene_.spheres[i] : Sphere{vec3(0.0f), 1.0f};
+        const Plane pl = sphere ? Plane{vec3(0.0f), vec3(0.0f, -1.0f, 0.0f)} : scene_.planes[i - spheres];
+        const Material& m = scene_.material(static_cast<int>(i));
+        const float values[] = {sp.centre.x, sp.centre.y, sp.centre.z, sp.radius, 1.0f / sp.radius,
+                                pl.normal.x, pl.normal.y, pl.normal.z, pl.point.x, pl.point.y, pl.point.z,
+                                m.colour.r, m.colour.g, m.colour.b, m.ambient, m.diffuse,
+                                m.specular, m.shininess, m.reflectivity};
+        for (std::size_t f = 0; f < std::size(values); ++f) fields_[f * stride_ + i] = values[f];
+    }
+}
+
+// common/shading/ray_offset.hpp's on_sphere for 16 lanes: back onto the sphere, with the error
+// bound; then the unit outward normal there.
+RAYSTEP_HOT void Shader::on_spheres(const V3& rough, intv object, Surface& s) const
+{
+    const V3 centre{field(Field::cx, object), field(Field::cy, object), field(Field::cz, object)};
+    const floatv radius = field(Field::radius, object);
+    V3 local = rough - centre;
+    const floatv squared = dot(local, local);
+    local = local * (shortcuts_.rsqrt ? radius * simd::rsqrt(squared) : radius / simd::sqrt(squared));
+    s.point = centre + local;
+    s.error = simd::splat(gamma(5)) * abs(local) + simd::splat(gamma(1)) * abs(s.point);
+    // |local| is the radius, so local / radius is the unit normal, without a square root.
+    s.normal = shortcuts_.rsqrt ? local * field(Field::inverse_radius, object) : normalize(s.point - centre);
+}
+
+// common/scene/checker.hpp's checker_colour for the lanes `on` a plane, in its order of
+// operations: the square's two indices, and the other colour where their sum is odd. (For a
+// whole number x, fmod(x, 2) != 0 is x - 2 floor(x / 2) != 0, every step exact; and both are
+// true for an infinite or NaN x.)
+inline void checker_lanes(const Plane& plane, const Checker& checker, const V3& point, maskv on, V3& colour)
+{
+    if (!(checker.size > 0.0f)) return;
+    vec3 u, v;
+    plane_axes(plane.normal, u, v);
+    const V3 local = point - splat(plane.point);
+    const floatv size = simd::splat(checker.size);
+    const floatv a = simd::floor(dot(local, splat(u)) / size);
+    const floatv b = simd::floor(dot(local, splat(v)) / size);
+    const floatv sum = a + b;
+    const maskv odd = simd::ne(sum - 2.0f * simd::floor(sum * 0.5f), 0.0f);
+    colour = select(on & odd, splat(checker.other_colour), colour);
+}
+
+// on_plane for the lanes that hit a plane, and the checker's colour there, plane by plane.
+inline void Shader::on_planes(const V3& rough, maskv plane_lanes, intv object, Surface& s) const
+{
+    const V3 n{field(Field::nx, object), field(Field::ny, object), field(Field::nz, object)};
+    const V3 q{field(Field::px, object), field(Field::py, object), field(Field::pz, object)};
+    const V3 flat = rough - dot(rough - q, n) * n;
+    s.point = select(plane_lanes, flat, s.point);
+    s.error = select(plane_lanes, simd::splat(gamma(7)) * ((abs(flat) + abs(rough)) + abs(q)), s.error);
+    s.normal = select(plane_lanes, n, s.normal);
+    const std::int32_t first = static_cast<std::int32_t>(scene_.spheres.size());
+    for (std::size_t j = 0; j < scene_.planes.size(); ++j) {
+        const maskv on = plane_lanes & simd::eq(object, first + static_cast<std::int32_t>(j));
+        if (simd::any(on)) checker_lanes(scene_.planes[j], scene_.plane_checkers[j], s.point, on, s.colour);
+    }
+}
+
+RAYSTEP_HOT Surface Shader::surface_at(const Packet& p, maskv hit, floatv t, intv object_or_none) const
+{
+    const intv object = simd::select(hit, object_or_none, simd::splat_int(0));
+    const V3 d{p.dx, p.dy, p.dz};
+    const V3 rough = V3{p.ox, p.oy, p.oz} + d * t;
+    Surface s;
+    // Lanes that missed get a harmless point one unit off object 0's centre.
+    const V3 centre{field(Field::cx, object), field(Field::cy, object), field(Field::cz, object)};
+    on_spheres(select(hit, rough, centre + V3{simd::splat(1.0f), {}, {}}), object, s);
+    s.colour = {field(Field::r, object), field(Field::g, object), field(Field::b, object)};
+    s.ambient = field(Field::ambient, object);
+    s.diffuse = field(Field::diffuse, object);
+    s.specular = field(Field::specular, object);
+    s.shininess = field(Field::shininess, object);
+    s.reflectivity = field(Field::reflectivity, object);
+    if (!scene_.planes.empty()) {
+        const maskv plane_lanes = hit & simd::ge(object, static_cast<std::int32_t>(scene_.spheres.size()));
+        if (simd::any(plane_lanes)) on_planes(rough, plane_lanes, object, s);
+    }
+    s.normal = select(simd::gt(dot(s.normal, d), 0.0f), -s.normal, s.normal);  // facing the ray
+    // Every shadow ray and nearly every reflection leaves on the normal's side, so the origin
+    // they share is worked out once: offset_origin with w = n has the bits it has for any w
+    // on that side.
+    s.above = offset_origin(s.point, s.error, s.normal, s.normal);
+    return s;
+}
+
+}  // namespace raystep::fast

@@ -1,0 +1,163 @@
+// The arithmetic on packets that chapter 10 needs and the vector extensions lack or do slowly
+// (simd.hpp has the types, the masks and the comparisons): square roots and the estimate of
+// 1/sqrt, gathers and permutes, fused multiply-adds, whole powers, rounding down, min and max,
+// each with an intrinsic where the target has one and a plain loop elsewhere.
+#pragma once
+
+#include <cstdint>
+
+#include "chapters/10_fast/simd.hpp"
+
+namespace raystep::simd {
+
+inline floatv sqrt(floatv v)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<floatv>(_mm512_maskz_sqrt_ps(0xFFFF, reinterpret_cast<__m512>(v)));
+#elif defined(__AVX2__)
+    return reinterpret_cast<floatv>(_mm256_sqrt_ps(reinterpret_cast<__m256>(v)));
+#elif defined(__SSE2__)
+    return reinterpret_cast<floatv>(_mm_sqrt_ps(reinterpret_cast<__m128>(v)));
+#else
+    floatv r{};  // (cppcheck cannot see the loop fill every lane)
+    // A negative lane (a ray that misses) is NaN without a call: sqrtf would set errno.
+    for (int i = 0; i < kLanes; ++i) r[i] = v[i] >= 0.0f ? __builtin_sqrtf(v[i]) : __builtin_nanf("");
+    return r;
+#endif
+}
+
+// base[index[i]] in lane i; every index must be valid.
+inline floatv gather(const float* base, intv index)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<floatv>(
+        _mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xFFFF, reinterpret_cast<__m512i>(index), base, 4));
+#elif defined(__AVX2__)
+    return reinterpret_cast<floatv>(_mm256_i32gather_ps(base, reinterpret_cast<__m256i>(index), 4));
+#else
+    floatv r{};  // (cppcheck cannot see the loop fill every lane)
+    for (int i = 0; i < kLanes; ++i) r[i] = base[index[i]];
+    return r;
+#endif
+}
+
+// a * b + c with one rounding where the target has fused multiply-adds (the compiler fuses
+// nothing by itself here: -ffp-contract=off), else two.
+inline floatv fma(floatv a, floatv b, floatv c)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<floatv>(_mm512_fmadd_ps(reinterpret_cast<__m512>(a), reinterpret_cast<__m512>(b), reinterpret_cast<__m512>(c)));
+#elif defined(__AVX2__) && defined(__FMA__)
+    return reinterpret_cast<floatv>(_mm256_fmadd_ps(reinterpret_cast<__m256>(a), reinterpret_cast<__m256>(b), reinterpret_cast<__m256>(c)));
+#else
+    return a * b + c;
+#endif
+}
+
+// Truncation toward zero, lane by lane (static_cast<int>).
+inline intv to_int(floatv v) { return __builtin_convertvector(v, intv); }
+
+// table[index[i]] in lane i, for a table of at most 16 entries held in one register (a
+// permute: far cheaper than a gather from memory). Indices must be in 0..15.
+inline floatv lookup16(const float* table, intv index)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<floatv>(
+        _mm512_maskz_permutexvar_ps(0xFFFF, reinterpret_cast<__m512i>(index), _mm512_loadu_ps(table)));
+#elif defined(__AVX2__)
+    // Two permutes of eight entries each, and per lane the one its index's bit 3 picks.
+    const __m256i i = reinterpret_cast<__m256i>(index);
+    const __m256 upper = _mm256_castsi256_ps(_mm256_slli_epi32(i, 28));  // bit 3 -> the sign bit
+    return reinterpret_cast<floatv>(_mm256_blendv_ps(_mm256_permutevar8x32_ps(_mm256_loadu_ps(table), i),
+                                                     _mm256_permutevar8x32_ps(_mm256_loadu_ps(table + 8), i), upper));
+#else
+    floatv r{};  // (cppcheck cannot see the loop fill every lane)
+    for (int i = 0; i < kLanes; ++i) r[i] = table[index[i] & 15];
+    return r;
+#endif
+}
+
+// copysign(magnitude, sign): the bits of |magnitude| with the sign bit of `sign`.
+inline floatv copysign(floatv magnitude, floatv sign)
+{
+    const intv sign_bit = splat_int(static_cast<std::int32_t>(0x80000000u));
+    return from_bits((bits(magnitude) & ~sign_bit) | (bits(sign) & sign_bit));
+}
+
+// 1 / sqrt(v) to about float precision without a division or a square root: the hardware's
+// estimate (relative error below 2^-14) and one Newton step y (3 - v y^2) / 2, which squares
+// the error. It is not the correctly rounded value, so an image using it may differ from
+// chapter 07's by a level here and there (docs/10-fast.md counts the pixels).
+inline floatv rsqrt(floatv v)
+{
+#if defined(__AVX512F__)
+    const floatv y = reinterpret_cast<floatv>(_mm512_maskz_rsqrt14_ps(0xFFFF, reinterpret_cast<__m512>(v)));
+    return y * (1.5f - (0.5f * v) * (y * y));
+#elif defined(__AVX2__)
+    // AVX's (and SSE's) estimate is coarser (relative error below 1.5 * 2^-12); one Newton
+    // step still takes it to within a few units in the last place.
+    const floatv y = reinterpret_cast<floatv>(_mm256_rsqrt_ps(reinterpret_cast<__m256>(v)));
+    return y * (1.5f - (0.5f * v) * (y * y));
+#elif defined(__SSE2__)
+    const floatv y = reinterpret_cast<floatv>(_mm_rsqrt_ps(reinterpret_cast<__m128>(v)));
+    return y * (1.5f - (0.5f * v) * (y * y));
+#else
+    return 1.0f / sqrt(v);
+#endif
+}
+
+// x^n for a whole number n >= 0 per lane, by squaring: x^32 is five multiplies where std::pow
+// works through a logarithm and an exponential. Its rounding differs from std::pow's by a few
+// units in the last place.
+inline floatv pow_whole(floatv x, intv n)
+{
+    floatv result = splat(1.0f);
+    while (any(ne(n, 0))) {
+        result = select(ne(n & 1, 0), result * x, result);
+        x = x * x;
+        n = n >> 1;
+    }
+    return result;
+}
+
+// The same when every lane has the same n: no per-lane choice at all (the bits are the same).
+// The first eight bits are unrolled into one step each: n is the same for every packet, so
+// each step's branches go the same way every time, where a loop would count and exit per
+// call (3 % of the bench frame). Bits above those (no material here has one) take a loop.
+RAYSTEP_HOT floatv pow_whole(floatv x, unsigned n)
+{
+    floatv result = splat(1.0f);
+#pragma GCC unroll 8
+    for (int bit = 0; bit < 8; ++bit) {
+        if ((n >> bit) & 1u) result = result * x;
+        if ((n >> bit) > 1u) x = x * x;  // squared only while a higher bit is left
+    }
+    for (unsigned rest = n >> 8; rest != 0; rest >>= 1) {
+        if (rest & 1u) result = result * x;
+        if (rest > 1u) x = x * x;
+    }
+    return result;
+}
+
+// Rounding down, lane by lane, with std::floor's bits (NaN and infinities stay as they are).
+// (The masked AVX-512 form: GCC 12 warns about the unmasked one's undefined source.)
+inline floatv floor(floatv v)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<floatv>(
+        _mm512_maskz_roundscale_ps(0xFFFF, reinterpret_cast<__m512>(v), _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
+#elif defined(__AVX2__)
+    return reinterpret_cast<floatv>(_mm256_floor_ps(reinterpret_cast<__m256>(v)));
+#else
+    floatv r{};  // (SSE2 has no rounding instruction; cppcheck cannot see the loop fill every lane)
+    for (int i = 0; i < kLanes; ++i) r[i] = __builtin_floorf(v[i]);
+    return r;
+#endif
+}
+
+// std::min / std::max exactly: min(a, b) = b < a ? b : a, max(a, b) = a < b ? b : a. (Written
+// with the vectors' own < and ?:, which the compiler turns into x86's min and max.)
+inline floatv std_min(floatv a, floatv b) { return b < a ? b : a; }
+inline floatv std_max(floatv a, floatv b) { return a < b ? b : a; }
+
+}  // namespace raystep::simd
