@@ -4,36 +4,28 @@
 #pragma once
 
 #include <optional>
-#include <span>
-#include <vector>
+#include <variant>
 
 #include "common/camera/camera.hpp"
 #include "common/scene/counters.hpp"
 #include "common/camera/direction_table.hpp"
-#include "common/scene/hit.hpp"
+#include "common/scene/scene.hpp"
 #include "common/image/image.hpp"
-#include "common/maths/ray.hpp"
 #include "common/shapes/sphere.hpp"
-#include "common/shapes/sphere_geometric.hpp"
 
 namespace raystep {
 
-struct FlatScene {
-    std::vector<Sphere> spheres;
-    std::vector<vec3> colours;  // colours[i] belongs to spheres[i]
-    vec3 background;
-};
-
 // Five spheres that overlap in depth, so the picture is only right if the nearest hit wins,
-// and a sixth behind the eye, which must not be drawn.
+// and a sixth behind the eye, which must not be drawn. Each is a colour and nothing more: the
+// scene's objects (common/scene/scene.hpp) have a material, and this chapter reads only its
+// colour.
 //! region scene
-inline FlatScene chapter02_scene()
+inline Scene chapter02_scene()
 {
-    FlatScene scene;
+    Scene scene;
     scene.background = vec3(0.10f, 0.14f, 0.28f);
     auto add = [&](vec3 centre, float radius, vec3 colour) {
-        scene.spheres.push_back({centre, radius});
-        scene.colours.push_back(colour);
+        scene.add(Sphere{centre, radius}, flat_colour(colour));
     };
     add({-300.0f, 70.0f, 260.0f}, 400.0f, {0.90f, 0.25f, 0.20f});   // red, middle left
     add({300.0f, -80.0f, 420.0f}, 520.0f, {0.20f, 0.55f, 0.90f});   // blue, large, behind
@@ -45,15 +37,15 @@ inline FlatScene chapter02_scene()
 }
 //! endregion
 
-// The seed's loop: every sphere is tested, the nearest hit so far is kept.
+// The seed's loop: every sphere is tested, the nearest hit so far is kept. This chapter's
+// scenes hold spheres only (validate_spheres_only says so before anything is drawn).
 //! region closest_hit
-inline std::optional<Hit> closest_hit(const Ray& ray, std::span<const Sphere> spheres,
-                                      Counters& counters)
+inline std::optional<Hit> closest_sphere_hit(const Ray& ray, const Scene& scene, Counters& counters)
 {
     std::optional<Hit> closest;
-    for (int i = 0; i < static_cast<int>(spheres.size()); ++i) {
+    for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
         ++counters.intersection_tests;
-        const Sphere& s = spheres[static_cast<std::size_t>(i)];
+        const Sphere& s = std::get<Sphere>(scene.objects[static_cast<std::size_t>(i)].shape);
         const std::optional<float> t =
             intersect_geometric(ray.origin, ray.direction, s.centre, s.radius);
         if (t && (!closest || *t < closest->t)) closest = Hit{*t, i};
@@ -62,17 +54,25 @@ inline std::optional<Hit> closest_hit(const Ray& ray, std::span<const Sphere> sp
 }
 //! endregion
 
+// Chapter 02 knows one shape: a scene with anything else is refused, in one line.
+inline void validate_spheres_only(const Scene& scene)
+{
+    validate(scene);
+    if (count_of<Sphere>(scene) != static_cast<int>(scene.objects.size()))
+        throw SceneError("chapter 02 draws spheres only");
+}
+
 //! region render
-inline void render(const FlatScene& scene, const Camera& camera, const DirectionTable& table,
+inline void render(const Scene& scene, const Camera& camera, const DirectionTable& table,
                    Image& image, Counters& counters)
 {
     for (int y = 0; y < camera.height; ++y) {
         for (int x = 0; x < camera.width; ++x) {
             const Ray ray{camera.eye, table.at(x, y)};
             ++counters.primary_rays;
-            const std::optional<Hit> hit = closest_hit(ray, scene.spheres, counters);
+            const std::optional<Hit> hit = closest_sphere_hit(ray, scene, counters);
             if (hit) ++counters.hits;
-            image.set(x, y, hit ? scene.colours[static_cast<std::size_t>(hit->object)]
+            image.set(x, y, hit ? scene.objects[static_cast<std::size_t>(hit->object)].material.colour
                                 : scene.background);
         }
     }

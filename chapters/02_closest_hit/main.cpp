@@ -20,7 +20,8 @@ int run(int argc, char** argv)
 
     const Camera camera{.width = options.width, .height = options.height};
     const DirectionTable table(camera);
-    const FlatScene scene = chapter02_scene();
+    const Scene scene = chapter02_scene();
+    validate_spheres_only(scene);
 
     Image image(camera.width, camera.height);
     Counters counters;
@@ -35,7 +36,7 @@ int run(int argc, char** argv)
 
     Report report = start_report(
         RAYSTEP_CHAPTER,
-        std::to_string(scene.spheres.size()) + " spheres, flat colours, geometric intersection",
+        std::to_string(scene.objects.size()) + " spheres, flat colours, geometric intersection",
         options);
     counters.add_to(report);
     report_render_time(report, timing);

@@ -101,12 +101,12 @@ inline std::vector<Case> scene_cases(int n, std::uint64_t seed, double shift = 0
                                      double length = 1.0)
 {
     Random rng(seed);
-    const FlatScene scene = chapter02_scene();
+    const Scene scene = chapter02_scene();
     const Camera camera;
     std::vector<Case> cases;
     const dvec3 offset(shift, shift, shift);
     for (int i = 0; i < n; ++i) {
-        const Sphere& s = scene.spheres[static_cast<std::size_t>(rng.below(5))];  // the visible five
+        const Sphere s = std::get<Sphere>(scene.objects[static_cast<std::size_t>(rng.below(5))].shape);  // the visible five
         const dvec3 eye = dvec3(camera.eye);
         const dvec3 centre = dvec3(s.centre);
         const dvec3 aim = centre + rng.in_ball(1.3 * static_cast<double>(s.radius));

@@ -128,7 +128,15 @@ inline std::string verdict_text(const std::vector<Row>& rows, const std::vector<
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     s += "  rays wrong of " + std::to_string(total) + ", fewest first:";
-    for (const auto& [wrong, method] : ranked) s += " " + std::string(method) + " " + std::to_string(wrong) + ",";
+    for (const auto& [wrong, method] : ranked) {
+        // Appended piece by piece: " " + std::string makes g++ 12 warn falsely (-Wrestrict,
+        // GCC bug 105651), which -Werror turns into a failed build.
+        s += ' ';
+        s += method;
+        s += ' ';
+        s += std::to_string(wrong);
+        s += ',';
+    }
     s.back() = '\n';
     const Row& geometric = find_row(rows, "scene", "geometric", "float");
     s += "  time / geometric's, scene rays:";

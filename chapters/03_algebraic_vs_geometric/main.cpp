@@ -178,7 +178,8 @@ int run(int argc, char** argv)
     // The pictures.
     const Camera camera{.width = options.width, .height = options.height};
     const DirectionTable table(camera);
-    const FlatScene scene = chapter02_scene();
+    const Scene scene = chapter02_scene();
+    const std::vector<Sphere> spheres = shapes_of<Sphere>(scene);
     std::vector<ExtraFile> extras;  // written with the main image by publish()
     std::vector<double> worst(kMethodCount);
     std::vector<std::uint64_t> wrong(kMethodCount);
@@ -209,8 +210,8 @@ int run(int argc, char** argv)
         for (int y = 0; y < camera.height; ++y)
             for (int x = 0; x < camera.width; ++x) {
                 ++counters.primary_rays;
-                counters.intersection_tests += scene.spheres.size();
-                if (closest_with(kRobust, camera.eye, table.at(x, y), scene.spheres).object >= 0)
+                counters.intersection_tests += spheres.size();
+                if (closest_with(kRobust, camera.eye, table.at(x, y), spheres).object >= 0)
                     ++counters.hits;
             }
     });

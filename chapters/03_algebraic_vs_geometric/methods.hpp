@@ -9,9 +9,7 @@
 #include <tuple>
 
 #include "chapters/03_algebraic_vs_geometric/variants.hpp"
-#include "common/shapes/sphere_algebraic.hpp"
-#include "common/shapes/sphere_geometric.hpp"
-#include "common/shapes/sphere_robust.hpp"
+#include "common/shapes/sphere.hpp"
 #include "common/shapes/sphere_robust_scaled.hpp"
 #include "common/maths/vec.hpp"
 

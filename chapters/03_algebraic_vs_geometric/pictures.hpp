@@ -201,26 +201,28 @@ struct SceneAnswers {
 };
 
 inline SceneAnswers scene_reference(const Camera& camera, const DirectionTable& table,
-                                    const FlatScene& scene)
+                                    const Scene& scene)
 {
     SceneAnswers answers;
     answers.width = camera.width;
     answers.height = camera.height;
     answers.reference.reserve(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height));
+    const std::vector<Sphere> spheres = shapes_of<Sphere>(scene);
     for (int y = 0; y < camera.height; ++y)
         for (int x = 0; x < camera.width; ++x)
-            answers.reference.push_back(closest_reference(camera.eye, table.at(x, y), scene.spheres));
+            answers.reference.push_back(closest_reference(camera.eye, table.at(x, y), spheres));
     return answers;
 }
 
 inline Image scene_image(int method, const Camera& camera, const DirectionTable& table,
-                         const FlatScene& scene)
+                         const Scene& scene)
 {
     Image image(camera.width, camera.height);
+    const std::vector<Sphere> spheres = shapes_of<Sphere>(scene);
     for (int y = 0; y < camera.height; ++y)
         for (int x = 0; x < camera.width; ++x) {
-            const PixelHit hit = closest_with(method, camera.eye, table.at(x, y), scene.spheres);
-            image.set(x, y, hit.object >= 0 ? scene.colours[static_cast<std::size_t>(hit.object)]
+            const PixelHit hit = closest_with(method, camera.eye, table.at(x, y), spheres);
+            image.set(x, y, hit.object >= 0 ? scene.objects[static_cast<std::size_t>(hit.object)].material.colour
                                             : scene.background);
         }
     return image;
@@ -240,16 +242,17 @@ inline vec3 heat(double ulps)
 
 // Also returns, through `worst`, the largest error in ulps it drew (for the report).
 inline Image heat_image(int method, const Camera& camera, const DirectionTable& table,
-                        const FlatScene& scene, const SceneAnswers& answers, double& worst,
+                        const Scene& scene, const SceneAnswers& answers, double& worst,
                         std::uint64_t& wrong)
 {
     Image image(camera.width, camera.height);
     worst = 0.0;
     wrong = 0;
     const vec3 background(0.13f, 0.15f, 0.20f);
+    const std::vector<Sphere> spheres = shapes_of<Sphere>(scene);
     for (int y = 0; y < camera.height; ++y)
         for (int x = 0; x < camera.width; ++x) {
-            const PixelHit hit = closest_with(method, camera.eye, table.at(x, y), scene.spheres);
+            const PixelHit hit = closest_with(method, camera.eye, table.at(x, y), spheres);
             const ReferenceHit& ref = answers.reference[static_cast<std::size_t>(y * camera.width + x)];
             vec3 colour = background;
             if (hit.object != ref.object) {

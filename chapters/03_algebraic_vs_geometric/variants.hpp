@@ -8,7 +8,7 @@
 #include <cmath>
 #include <optional>
 
-#include "common/shapes/first_root.hpp"
+#include "common/shapes/sphere.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep {

@@ -9,9 +9,8 @@
 
 #include "common/camera/camera.hpp"
 #include "common/maths/vec.hpp"
-#include "common/shapes/plane_intersect.hpp"
-#include "common/shapes/sphere_algebraic.hpp"
-#include "common/shapes/sphere_robust.hpp"
+#include "common/shapes/plane.hpp"
+#include "common/shapes/sphere.hpp"
 
 namespace raystep {
 

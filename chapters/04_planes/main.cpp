@@ -3,7 +3,7 @@
 #include "chapters/04_planes/ground_lab.hpp"
 #include "chapters/04_planes/planes.hpp"
 #include "common/shell/cli.hpp"
-#include "common/scene/ground_scene.hpp"
+#include "common/scene/scenes.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
 #include "common/shell/timing.hpp"
@@ -34,8 +34,8 @@ int run(int argc, char** argv)
 
     Report report = start_report(
         RAYSTEP_CHAPTER,
-        std::to_string(scene.spheres.size()) + " spheres and " +
-            std::to_string(scene.planes.size()) + " plane, flat colours, robust intersection",
+        std::to_string(count_of<Sphere>(scene)) + " spheres and " +
+            std::to_string(count_of<Plane>(scene)) + " plane, flat colours, robust intersection",
         options);
     counters.add_to(report);
     report_render_time(report, timing);

@@ -1,5 +1,5 @@
-// Chapter 04: planes. The ray-plane intersection (common/shapes/plane_intersect.hpp) joins the
-// sphere's in the closest-hit loop (common/scene/scene_hit.hpp); the ground is a checkered plane.
+// Chapter 04: planes. The ray-plane intersection (common/shapes/plane.hpp) joins the
+// sphere's in the closest-hit loop (common/scene/scene.hpp); the ground is a checkered plane.
 // Each pixel still takes the flat colour of what it sees. docs/04-planes.md walks through this;
 // ground_lab.hpp measures why the ground is a plane and not a huge sphere.
 #pragma once
@@ -11,7 +11,6 @@
 #include "common/camera/direction_table.hpp"
 #include "common/image/image.hpp"
 #include "common/scene/scene.hpp"
-#include "common/scene/scene_hit.hpp"
 
 namespace raystep {
 
@@ -24,7 +23,8 @@ inline void render_flat(const Scene& scene, const Camera& camera, const Directio
             const Ray ray{camera.eye, table.at(x, y)};
             ++counters.primary_rays;
             const std::optional<Hit> hit = closest_hit(ray, scene, counters);
-            image.set(x, y, hit ? scene.colour_at(hit->object, ray.at(hit->t)) : scene.background);
+            image.set(x, y, hit ? colour_at(scene.objects[static_cast<std::size_t>(hit->object)], ray.at(hit->t))
+                                : scene.background);
         }
     }
 }

@@ -6,7 +6,7 @@
 #include "chapters/05_shading/shading.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
-#include "common/scene/ground_scene.hpp"
+#include "common/scene/scenes.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
 #include "common/shell/timing.hpp"
@@ -40,7 +40,7 @@ int run(int argc, char** argv)
 
     Report report = start_report(
         RAYSTEP_CHAPTER,
-        std::to_string(scene.spheres.size()) + " spheres, " + std::to_string(scene.planes.size()) +
+        std::to_string(count_of<Sphere>(scene)) + " spheres, " + std::to_string(count_of<Plane>(scene)) +
             " plane, " + std::to_string(scene.lights.size()) + " point lights, Phong, sRGB",
         options);
     counters.add_to(report);

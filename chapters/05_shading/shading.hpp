@@ -13,7 +13,6 @@
 #include "common/shading/phong.hpp"
 #include "common/shading/surface.hpp"
 #include "common/scene/scene.hpp"
-#include "common/scene/scene_hit.hpp"
 #include "common/image/srgb.hpp"
 
 namespace raystep {

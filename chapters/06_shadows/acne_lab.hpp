@@ -1,6 +1,6 @@
 // Chapter 06's second measurement: rays spawned from the surfaces of random spheres of every
 // size, started at the raw hit point, past a fixed epsilon, or at the renderer's offset origin
-// (common/shading/ray_offset.hpp): how many find their own sphere again, how many miss a
+// (offset_ray_origin, common/shading/surface.hpp): how many find their own sphere again, how many miss a
 // blocker right next to them.
 #pragma once
 
@@ -10,9 +10,8 @@
 #include <optional>
 
 #include "common/maths/random.hpp"
-#include "common/scene/normal.hpp"
-#include "common/shading/ray_offset.hpp"
-#include "common/shapes/sphere_robust.hpp"
+#include "common/shading/surface.hpp"
+#include "common/shapes/sphere.hpp"
 
 namespace raystep {
 
@@ -85,8 +84,8 @@ inline SpawnStats spawn_trials(std::uint32_t seed, int spheres, double r_lo, dou
             if (!t) continue;
             ++stats.points;
             const vec3 rough = o + *t * d;
-            const SurfacePoint at = on_sphere(s, rough);
-            const vec3 n = facing(sphere_normal(s, at.point), d);
+            const SurfacePoint at = surface_point(s, rough);
+            const vec3 n = facing(outward_normal(s, at.point), d);
             for (int k = 0; k < directions; ++k) {
                 vec3 w = vec3(rng.unit_vector());
                 if (glm::dot(w, n) < 0.0f) w = -w;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "chapters/06_shadows/shadows.hpp"
@@ -52,17 +53,18 @@ inline Scene canopy_scene(const Scene& base)
     Scene scene;
     scene.background = base.background;
     scene.lights = base.lights;
-    for (std::size_t i = 0; i < base.planes.size(); ++i)
-        scene.add_plane(base.planes[i], base.plane_materials[i], base.plane_checkers[i]);
-    Material m = base.sphere_materials[0];
+    const Material m = base.objects.front().material;  // the base's first sphere's
     for (int row = 0; row < 10; ++row)
         for (int col = 0; col < 12; ++col)
-            scene.add_sphere({{-660.0f + 120.0f * float(col), -60.0f, 120.0f * float(row)}, 45.0f}, m);
+            scene.add(Sphere{{-660.0f + 120.0f * float(col), -60.0f, 120.0f * float(row)}, 45.0f}, m);
+    // The base's ground after the spheres, as the base has it after its own.
+    for (const Object& o : base.objects)
+        if (std::holds_alternative<Plane>(o.shape)) scene.objects.push_back(o);
     return scene;
 }
 
 // How far the shadow rays of one frame start from their hit points: the smallest and largest
-// offset d = dot(|n|, error) (common/shading/ray_offset.hpp), over every hit of a primary ray.
+// offset d = dot(|n|, error) (offset_ray_origin, common/shading/surface.hpp), over every hit of a primary ray.
 struct OffsetRange {
     float smallest = INFINITY;
     float largest = 0.0f;

@@ -9,7 +9,7 @@
 #include "chapters/06_shadows/shadows.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
-#include "common/scene/ground_scene.hpp"
+#include "common/scene/scenes.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
 #include "common/shell/timing.hpp"
@@ -49,7 +49,7 @@ int run(int argc, char** argv)
 
     Report report = start_report(
         RAYSTEP_CHAPTER,
-        std::to_string(scene.spheres.size()) + " spheres, " + std::to_string(scene.planes.size()) +
+        std::to_string(count_of<Sphere>(scene)) + " spheres, " + std::to_string(count_of<Plane>(scene)) +
             " plane, " + std::to_string(scene.lights.size()) + " point lights, shadows",
         options);
     counters.add_to(report);
@@ -60,7 +60,7 @@ int run(int argc, char** argv)
     const Scene canopy = canopy_scene(scene);
     validate(canopy);
     compare_shadow_queries(report, "canopy_", "under a canopy of " +
-                                                   std::to_string(canopy.spheres.size()) + " spheres",
+                                                   std::to_string(count_of<Sphere>(canopy)) + " spheres",
                            canopy, camera, table);
     const OffsetRange offsets = frame_offsets(scene, camera, table);
     report.number("offset_smallest", "origin offset, smallest", offsets.smallest, "units", 3);

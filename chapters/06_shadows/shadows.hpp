@@ -1,7 +1,7 @@
 // Chapter 06: shadows. From every shaded point a shadow ray goes toward each light in front of
-// the surface; a blocker closer than the light keeps that light out (common/shading/direct_light.hpp,
-// common/shading/shadow_ray.hpp). The shadow ray starts off the surface by the hit point's rounding
-// error (common/shading/ray_offset.hpp); started at the raw hit point it finds its own surface and the
+// the surface; a blocker closer than the light keeps that light out (common/shading/shadows.hpp).
+// The shadow ray starts off the surface by the hit point's rounding error (offset_ray_origin,
+// common/shading/surface.hpp); started at the raw hit point it finds its own surface and the
 // image breaks out in "acne". docs/06-shadows.md walks through this file; anyhit_lab.hpp and
 // acne_lab.hpp hold what the chapter measures.
 #pragma once
@@ -10,11 +10,10 @@
 
 #include "common/camera/camera.hpp"
 #include "common/scene/counters.hpp"
-#include "common/shading/direct_light.hpp"
+#include "common/shading/shadows.hpp"
 #include "common/camera/direction_table.hpp"
 #include "common/image/image.hpp"
 #include "common/scene/scene.hpp"
-#include "common/scene/scene_hit.hpp"
 #include "common/image/srgb.hpp"
 
 namespace raystep {

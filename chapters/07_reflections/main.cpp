@@ -5,7 +5,7 @@
 
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
-#include "common/scene/bench_scene.hpp"
+#include "common/scene/scenes.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
@@ -64,8 +64,8 @@ int run(int argc, char** argv)
 
     Report report = start_report(
         RAYSTEP_CHAPTER,
-        "scene '" + scene_name + "': " + how_many(scene.spheres.size(), "sphere") + ", " +
-            how_many(scene.planes.size(), "plane") + ", " +
+        "scene '" + scene_name + "': " + how_many(count_of<Sphere>(scene), "sphere") + ", " +
+            how_many(count_of<Plane>(scene), "plane") + ", " +
             how_many(scene.lights.size(), "light") + ", reflections to depth " +
             std::to_string(settings.max_depth),
         options);

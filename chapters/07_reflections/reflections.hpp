@@ -8,7 +8,7 @@
 // this file.
 //
 // render_frame() is also chapter 10's reference renderer (tools there call it on
-// common/scene/bench_scene.hpp), so it is plain scalar code: no virtual call, no allocation per ray.
+// common/scene/scenes.hpp), so it is plain scalar code: no virtual call, no allocation per ray.
 #pragma once
 
 #include <algorithm>
@@ -19,13 +19,11 @@
 
 #include "common/camera/camera.hpp"
 #include "common/scene/counters.hpp"
-#include "common/shading/direct_light.hpp"
+#include "common/shading/shadows.hpp"
 #include "common/camera/direction_table.hpp"
-#include "common/shell/errors.hpp"
 #include "common/image/image.hpp"
-#include "common/shading/ray_offset.hpp"
+#include "common/shading/surface.hpp"
 #include "common/scene/scene.hpp"
-#include "common/scene/scene_hit.hpp"
 #include "common/image/srgb_table.hpp"
 
 namespace raystep {
@@ -46,10 +44,9 @@ inline float brightest_light(const Scene& scene)
             local += (colour * m.diffuse + vec3(m.specular)) * l.intensity;
         most = glm::max(most, local);
     };
-    for (const Material& m : scene.sphere_materials) surface(m, m.colour);
-    for (std::size_t i = 0; i < scene.planes.size(); ++i) {
-        surface(scene.plane_materials[i], scene.plane_materials[i].colour);
-        surface(scene.plane_materials[i], scene.plane_checkers[i].other_colour);
+    for (const Object& o : scene.objects) {
+        surface(o.material, o.material.colour);
+        if (has_pattern(o.checker)) surface(o.material, o.checker.other_colour);
     }
     return std::max({most.r, most.g, most.b});
 }
@@ -128,7 +125,7 @@ inline void render_frame(const Scene& scene, const Camera& camera, const Directi
 {
     // per_depth has room for depths 0 .. kMaxDepthLimit only.
     if (settings.max_depth < 0 || settings.max_depth > kMaxDepthLimit)
-        throw UsageError("max depth must be 0 to " + std::to_string(kMaxDepthLimit) + ", got " +
+        throw SettingError("max depth must be 0 to " + std::to_string(kMaxDepthLimit) + ", got " +
                          std::to_string(settings.max_depth));
     static const SrgbTable srgb;
     for (int y = 0; y < camera.height; ++y) {

@@ -2,21 +2,17 @@
 // only the depth limit or the weight cut-off can stop).
 #pragma once
 
-#include "common/scene/ground_scene.hpp"
-#include "common/scene/placement.hpp"
+#include "common/scene/scenes.hpp"
 #include "common/scene/scene.hpp"
 
 namespace raystep {
 
 // Two chrome spheres side by side, each showing the other; coloured spheres around them, some
-// glossy, some matte, one half mirror; a slightly reflective checkered floor; a warm key light
-// and a cool fill light.
-inline Scene gallery_scene()
+// glossy, some matte, one half mirror.
+inline void add_gallery_spheres(Scene& scene)
 {
-    Scene scene;
-    scene.background = vec3(0.02f, 0.025f, 0.06f);
     auto resting = [&](float x, float z, float r, const Material& m) {
-        scene.add_sphere(resting_on_plane(kGroundY, x, z, r), m);
+        scene.add(resting_on_plane(kGroundY, x, z, r), m);
     };
     const Material chrome = make_material({0.90f, 0.90f, 0.92f}, 0.3f, 0.9f, 300.0f, 0.85f);
     resting(-190.0f, 330.0f, 190.0f, chrome);
@@ -27,11 +23,27 @@ inline Scene gallery_scene()
     resting(530.0f, 520.0f, 115.0f, make_material({0.10f, 0.30f, 0.85f}, 0.9f, 0.7f, 120.0f, 0.1f));
     resting(-620.0f, 1000.0f, 230.0f, make_material({0.85f, 0.62f, 0.25f}, 0.6f, 0.8f, 80.0f, 0.45f));
     resting(420.0f, 1300.0f, 260.0f, make_material({0.75f, 0.73f, 0.70f}, 0.9f, 0.3f, 20.0f, 0.0f));
-    scene.add_plane(make_plane({0.0f, kGroundY, 0.0f}, {0.0f, -1.0f, 0.0f}, "floor"),
-                    make_material({0.45f, 0.44f, 0.42f}, 0.9f, 0.2f, 20.0f, 0.2f),
-                    Checker{{0.04f, 0.04f, 0.05f}, 120.0f});
+}
+
+// A slightly reflective checkered floor, a warm key light and a cool fill light.
+inline void add_gallery_floor_and_lights(Scene& scene)
+{
+    scene.add(make_plane({0.0f, kGroundY, 0.0f}, {0.0f, -1.0f, 0.0f}, "floor"),
+              make_material({0.45f, 0.44f, 0.42f}, 0.9f, 0.2f, 20.0f, 0.2f),
+              Checker{{0.04f, 0.04f, 0.05f}, 120.0f});
     scene.lights.push_back({{-600.0f, -700.0f, -250.0f}, vec3(0.95f, 0.88f, 0.78f)});
     scene.lights.push_back({{700.0f, -400.0f, 50.0f}, vec3(0.30f, 0.36f, 0.48f)});
+}
+
+inline constexpr vec3 kGalleryBackground{0.02f, 0.025f, 0.06f};
+
+// The gallery: its spheres on its floor, under its lights.
+inline Scene gallery_scene()
+{
+    Scene scene;
+    scene.background = kGalleryBackground;
+    add_gallery_spheres(scene);
+    add_gallery_floor_and_lights(scene);
     return scene;
 }
 
@@ -42,8 +54,8 @@ inline Scene facing_mirrors_scene(float reflectivity, float w = 400.0f)
     Scene scene;
     scene.background = vec3(0.0f);
     const Material mirror = make_material({0.8f, 0.8f, 0.8f}, 0.9f, 0.0f, 1.0f, reflectivity);
-    scene.add_plane(make_plane({-w, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, "left mirror"), mirror);
-    scene.add_plane(make_plane({w, 0.0f, 0.0f}, {-1.0f, 0.0f, 0.0f}, "right mirror"), mirror);
+    scene.add(make_plane({-w, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, "left mirror"), mirror);
+    scene.add(make_plane({w, 0.0f, 0.0f}, {-1.0f, 0.0f, 0.0f}, "right mirror"), mirror);
     scene.lights.push_back({{0.0f, 0.0f, 0.0f}, vec3(1.0f)});
     return scene;
 }

@@ -17,7 +17,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/scene/checker.hpp"
+#include "common/scene/material.hpp"
 #include "common/shapes/plane.hpp"
 
 namespace raystep {

@@ -7,6 +7,7 @@
 #include "chapters/08_antialiasing/patterns.hpp"
 #include "chapters/08_antialiasing/radiance.hpp"
 #include "common/camera/camera.hpp"
+#include "common/scene/scene.hpp"
 
 namespace raystep {
 
@@ -46,13 +47,14 @@ inline vec3 sample(const View& view, int x, int y, const Offset& offset, float s
         ++tally.per_depth[0];
         return view.scene.background;
     }
-    vec3 colour = view.scene.colour_at(hit->object, ray.at(hit->t));
-    if (!view.scene.is_sphere(hit->object)) {
-        const std::size_t i = view.scene.plane_index(hit->object);
-        colour = filtered_checker(view.scene.planes[i], view.scene.plane_checkers[i],
-                                  view.scene.plane_materials[i].colour, view.camera.eye,
-                                  through_offset(view.camera, x, y, offset), spacing, ray.at(hit->t));
-    }
+    // The checker filtered over the footprint needs the plane it lies on; anything else keeps
+    // its colour at the point.
+    const Object& o = view.scene.objects[static_cast<std::size_t>(hit->object)];
+    const Plane* plane = std::get_if<Plane>(&o.shape);
+    const vec3 colour = plane ? filtered_checker(*plane, o.checker, o.material.colour, view.camera.eye,
+                                                 through_offset(view.camera, x, y, offset), spacing,
+                                                 ray.at(hit->t))
+                              : colour_at(o, ray.at(hit->t));
     return radiance_with_colour(view.scene, view.settings, ray, *hit, colour, tally);
 }
 //! endregion

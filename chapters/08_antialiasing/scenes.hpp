@@ -20,9 +20,9 @@ inline Scene specks_scene()
     const Material white = make_material({0.95f, 0.95f, 0.90f}, 0.9f, 0.3f, 20.0f, 0.0f);
     for (int row = 0; row < 5; ++row)
         for (int column = 0; column < 11; ++column)
-            scene.add_sphere({{-600.0f + 120.0f * static_cast<float>(column),
+            scene.add(Sphere{{-600.0f + 120.0f * static_cast<float>(column),
                                -400.0f + 200.0f * static_cast<float>(row), 600.0f}, 2.2f}, white);
-    scene.add_plane(make_plane({0.0f, 0.0f, 700.0f}, {0.0f, 0.0f, -1.0f}, "wall"),
+    scene.add(make_plane({0.0f, 0.0f, 700.0f}, {0.0f, 0.0f, -1.0f}, "wall"),
                     make_material({0.05f, 0.05f, 0.07f}, 0.9f, 0.0f, 1.0f, 0.0f));
     scene.lights.push_back({{-300.0f, -500.0f, -400.0f}, vec3(1.0f)});
     return scene;

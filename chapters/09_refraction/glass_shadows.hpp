@@ -8,23 +8,23 @@
 // direct_light, whose shadow rays stop at the first blocker.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <variant>
 
 #include "common/scene/counters.hpp"
 #include "common/scene/scene.hpp"
-#include "common/shading/direct_light.hpp"
-#include "common/shapes/plane_intersect.hpp"
-#include "common/shapes/sphere_robust.hpp"
+#include "common/shading/shadows.hpp"
+#include "common/shapes/plane.hpp"
+#include "common/shapes/sphere.hpp"
 
 namespace raystep {
 
 inline bool has_transparent_objects(const Scene& scene)
 {
-    for (const Material& m : scene.sphere_materials)
-        if (m.transparency > 0.0f) return true;
-    for (const Material& m : scene.plane_materials)
-        if (m.transparency > 0.0f) return true;
+    for (const Object& o : scene.objects)
+        if (o.material.transparency > 0.0f) return true;
     return false;
 }
 
@@ -36,37 +36,41 @@ inline vec3 beer_lambert(const vec3& absorption, float length)
 }
 
 //! region transmittance
+// The share of light a shadow ray of length `distance` keeps past one sphere of material m: 0
+// if the sphere is opaque and in the way, else its transparency for every surface crossed and
+// the absorption inside. Both roots in front of the origin: the ray crosses it whole; one: the
+// ray starts inside and crosses its surface once.
+inline vec3 share_through(const Sphere& s, const Material& m, const Ray& ray, float distance)
+{
+    const float a = glm::dot(ray.direction, ray.direction);
+    const std::optional<float> t_a = intersect(s, ray, a, 0.0f);
+    if (!t_a || *t_a >= distance) return vec3(1.0f);
+    if (m.transparency == 0.0f) return vec3(0.0f);
+    const std::optional<float> t_b = intersect_robust(ray.origin, ray.direction, s.centre, s.radius, *t_a);
+    const float enter = t_b ? *t_a : 0.0f;
+    const float leave = std::min(t_b ? *t_b : *t_a, distance);
+    const int surfaces = (t_b ? 1 : 0) + (leave < distance ? 1 : 0);
+    return std::pow(m.transparency, static_cast<float>(surfaces)) * beer_lambert(m.absorption, leave - enter);
+}
+
+// A plane in the way keeps its transparency's share (it has no inside to absorb in).
+inline vec3 share_through(const Plane& p, const Material& m, const Ray& ray, float distance)
+{
+    const std::optional<float> t = intersect_plane(ray.origin, ray.direction, p.point, p.normal);
+    return t && *t < distance ? vec3(m.transparency) : vec3(1.0f);
+}
+
 // What reaches the end of a shadow ray of length `distance` through the objects on its way:
-// 0 behind an opaque object, else the product of every crossed surface's transparency and of
-// the absorption inside. Both roots of a sphere in front of the origin: the ray crosses it
-// whole; one: the ray starts inside and crosses its surface once.
+// the product of every object's share, 0 as soon as one stops it.
 inline vec3 transmittance(const Ray& ray, float distance, const Scene& scene, Counters& counters)
 {
     vec3 through(1.0f);
     std::uint64_t tests = 0;
-    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+    for (const Object& o : scene.objects) {
         ++tests;
-        const Sphere& s = scene.spheres[i];
-        const std::optional<float> t_a = intersect_robust(ray.origin, ray.direction, s.centre, s.radius);
-        if (!t_a || *t_a >= distance) continue;
-        const Material& m = scene.sphere_materials[i];
-        if (m.transparency == 0.0f) {
-            through = vec3(0.0f);
-            break;
-        }
-        const std::optional<float> t_b =
-            intersect_robust(ray.origin, ray.direction, s.centre, s.radius, *t_a);
-        const float enter = t_b ? *t_a : 0.0f;
-        const float leave = std::min(t_b ? *t_b : *t_a, distance);
-        const int surfaces = (t_b ? 1 : 0) + (leave < distance ? 1 : 0);
-        through *= std::pow(m.transparency, static_cast<float>(surfaces)) *
-                   beer_lambert(m.absorption, leave - enter);
-    }
-    for (std::size_t i = 0; i < scene.planes.size() && through != vec3(0.0f); ++i) {
-        ++tests;
-        const Plane& p = scene.planes[i];
-        const std::optional<float> t = intersect_plane(ray.origin, ray.direction, p.point, p.normal);
-        if (t && *t < distance) through *= scene.plane_materials[i].transparency;
+        through *= std::visit([&](const auto& shape) { return share_through(shape, o.material, ray, distance); },
+                              o.shape);
+        if (through == vec3(0.0f)) break;
     }
     counters.intersection_tests += tests;
     counters.hits += through != vec3(1.0f);

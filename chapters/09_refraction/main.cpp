@@ -98,8 +98,8 @@ int run(int argc, char** argv)
 
     Report report = start_report(
         RAYSTEP_CHAPTER,
-        "scene '" + c.scene + "': " + std::to_string(scene.spheres.size()) + " spheres, " +
-            std::to_string(scene.planes.size()) + " plane, " + std::to_string(scene.lights.size()) +
+        "scene '" + c.scene + "': " + std::to_string(count_of<Sphere>(scene)) + " spheres, " +
+            std::to_string(count_of<Plane>(scene)) + " plane, " + std::to_string(scene.lights.size()) +
             " lights, depth " + std::to_string(settings.trace.max_depth) + ", Fresnel " + c.fresnel +
             (settings.glass_shadows ? ", shadows through glass" : ", no glass"),
         options);

@@ -50,13 +50,6 @@ struct Split {
     std::optional<vec3> transmitted;
 };
 
-inline bool entering(const Scene& scene, int object, const vec3& point, const vec3& d)
-{
-    if (scene.is_sphere(object))
-        return glm::dot(point - scene.spheres[static_cast<std::size_t>(object)].centre, d) < 0.0f;
-    return glm::dot(scene.planes[scene.plane_index(object)].normal, d) < 0.0f;  // the side behind it
-}
-
 inline Split split_at(const Media& media, int object, const Material& m, bool enters,
                       const vec3& d, const vec3& n, FresnelModel model)
 {
@@ -102,12 +95,11 @@ inline vec3 shade_opaque(const Scene& scene, const Ray& ray, const Surface& s, c
 // The shares add up to 1, so a transparent surface sends no more light than the brightest
 // of its parts, and chapter 07's weight cut-off still holds: each branch is traced only if its
 // path weight (the product of the shares along the path) is above it.
-inline vec3 shade_glass(const Scene& scene, const Ray& ray, const Surface& s, int object, const Media& media,
+inline vec3 shade_glass(const Scene& scene, const Ray& ray, const Surface& s, const Media& media,
                         int depth, float weight, const GlassSettings& settings, Tally& tally)
 {
     const Material& m = s.material;
-    const bool enters = entering(scene, object, s.point, ray.direction);
-    const Split split = split_at(media, object, m, enters, ray.direction, s.normal, settings.fresnel);
+    const Split split = split_at(media, s.object, m, s.entering, ray.direction, s.normal, settings.fresnel);
     ++tally.glass.fresnel_terms;
     if (!split.transmitted) ++tally.glass.total_internal_reflections;
 
@@ -130,7 +122,7 @@ inline vec3 shade_glass(const Scene& scene, const Ray& ray, const Surface& s, in
         ++tally.glass.refraction_rays[static_cast<std::size_t>(depth + 1)];
         // The far side of the surface: offset_ray_origin pushes against n, since t . n < 0.
         const Ray transmitted{offset_ray_origin(s.point, s.error, s.normal, t), t};
-        const Media beyond = media.crossed(object, m.refractive_index, enters, m.absorption);
+        const Media beyond = media.crossed(s.object, m.refractive_index, s.entering, m.absorption);
         colour += transmitted_share *
                   trace_glass(scene, transmitted, beyond, depth + 1, weight * transmitted_share, settings, tally);
     }
@@ -150,7 +142,7 @@ inline vec3 trace_glass(const Scene& scene, const Ray& ray, const Media& media, 
     const Surface s = surface_at(scene, ray, *hit);
     const vec3 colour = s.material.transparency == 0.0f
                             ? shade_opaque(scene, ray, s, media, depth, weight, settings, tally)
-                            : shade_glass(scene, ray, s, hit->object, media, depth, weight, settings, tally);
+                            : shade_glass(scene, ray, s, media, depth, weight, settings, tally);
     if (media.absorption() == vec3(0.0f)) return colour;
     return colour * beer_lambert(media.absorption(), hit->t * glm::length(ray.direction));
 }

@@ -13,7 +13,7 @@
 #include "common/camera/direction_table.hpp"
 #include "common/image/image.hpp"
 #include "common/image/srgb_table.hpp"
-#include "common/shell/errors.hpp"
+#include "common/maths/checks.hpp"
 
 namespace raystep {
 
@@ -34,7 +34,7 @@ Tally render_glass(const Scene& scene, const Camera& camera, const DirectionTabl
                    const GlassSettings& settings, int threads, Image& image, RowDone&& row_done)
 {
     if (settings.trace.max_depth < 0 || settings.trace.max_depth > kMaxDepthLimit)
-        throw UsageError("max depth must be 0 to " + std::to_string(kMaxDepthLimit) + ", got " +
+        throw SettingError("max depth must be 0 to " + std::to_string(kMaxDepthLimit) + ", got " +
                          std::to_string(settings.trace.max_depth));
     static const SrgbTable srgb;
     std::vector<Tally> tallies(static_cast<std::size_t>(std::max(threads, 1)));

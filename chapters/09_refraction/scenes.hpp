@@ -4,7 +4,7 @@
 #pragma once
 
 #include "chapters/07_reflections/scenes.hpp"
-#include "common/scene/placement.hpp"
+#include "common/scene/scenes.hpp"
 
 namespace raystep {
 
@@ -32,16 +32,19 @@ inline Material air_inside()
 //! region glass_gallery
 inline Scene glass_gallery_scene()
 {
-    Scene scene = gallery_scene();
+    Scene scene;
+    scene.background = kGalleryBackground;
+    add_gallery_spheres(scene);
     const Sphere solid = resting_on_plane(kGroundY, -235.0f, -180.0f, 72.0f);
-    scene.add_sphere(solid, glass(1.5f));
+    scene.add(solid, glass(1.5f));
     // A glass shell 8 units thick: two concentric spheres, the inner one of air.
     const Sphere shell = resting_on_plane(kGroundY, 120.0f, -220.0f, 62.0f);
-    scene.add_sphere(shell, glass(1.5f));
-    scene.add_sphere({shell.centre, shell.radius - 8.0f}, air_inside());
+    scene.add(shell, glass(1.5f));
+    scene.add(Sphere{shell.centre, shell.radius - 8.0f}, air_inside());
     // Green glass: it absorbs red and blue over the length a ray travels inside.
-    scene.add_sphere(resting_on_plane(kGroundY, -70.0f, -300.0f, 40.0f),
-                     glass(1.5f, {0.030f, 0.004f, 0.022f}));
+    scene.add(resting_on_plane(kGroundY, -70.0f, -300.0f, 40.0f),
+              glass(1.5f, {0.030f, 0.004f, 0.022f}));
+    add_gallery_floor_and_lights(scene);
     return scene;
 }
 //! endregion

@@ -54,8 +54,8 @@ inline RefractSpawnStats refract_spawn_trials(std::uint32_t seed, int spheres, d
             const std::optional<float> t_hit = intersect_robust(o, d, s.centre, s.radius);
             if (!t_hit) continue;
             const vec3 rough = o + *t_hit * d;
-            const SurfacePoint at = on_sphere(s, rough);
-            const vec3 n = facing(sphere_normal(s, at.point), d);
+            const SurfacePoint at = surface_point(s, rough);
+            const vec3 n = facing(outward_normal(s, at.point), d);
             const std::optional<vec3> t = refract(d, n, inward ? 1.0f / index : index);
             if (!t) continue;  // totally reflected: no transmitted ray
             ++stats.rays;

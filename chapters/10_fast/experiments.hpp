@@ -68,7 +68,7 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
                                     std::vector<std::unique_ptr<fast::Renderer>>& keep)
 {
     std::vector<Step> steps;
-    if (scene.spheres.size() <= 600) {  // chapter 07's renderer is affordable
+    if (count_of<Sphere>(scene) <= 600) {  // chapter 07's renderer is affordable
         const TraceSettings limits = trace_settings_for(scene, max_depth);
         steps.push_back({"chapter 07's renderer: one ray at a time",
                          [&scene, &camera, &table, limits](Image& im, Counters& c) {
@@ -168,7 +168,7 @@ inline void crossover(const Camera& camera, const std::vector<int>& counts, int 
             progress.advance();
         }
         progress.clear();  // the row starts on a clean line
-        out << cell(std::to_string(scene.spheres.size()), 9)
+        out << cell(std::to_string(count_of<Sphere>(scene)), 9)
             << cell(Report::grouped(cb.intersection_tests), 14)
             << cell(Report::grouped(cv.intersection_tests), 12) << "   ~" << fixed(median(tb), 2)
             << " ms, ~" << fixed(median(tv), 2) << " ms, ~" << fixed(median(tb) / median(tv), 2) << "\n";

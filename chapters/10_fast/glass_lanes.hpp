@@ -16,7 +16,7 @@
 
 #include "chapters/10_fast/hit_search.hpp"
 #include "chapters/09_refraction/refraction.hpp"
-#include "common/scene/scene_hit.hpp"
+#include "common/scene/scene.hpp"
 #include "common/shading/surface.hpp"
 
 namespace raystep::fast {
@@ -45,10 +45,7 @@ public:
     GlassLanes(const Scene& scene, int max_depth)
         : scene_(scene), settings_(glass_settings_for(scene, max_depth))
     {
-        const std::size_t objects = scene.spheres.size() + scene.planes.size();
-        transparency_.resize(objects);
-        for (std::size_t i = 0; i < objects; ++i)
-            transparency_[i] = scene.material(static_cast<int>(i)).transparency;
+        for (const Object& o : scene.objects) transparency_.push_back(o.material.transparency);
     }
 
     // Which of the `hit` lanes hit a transparent object.
@@ -110,8 +107,7 @@ private:
         const raystep::Surface s = raystep::surface_at(scene_, ray, hit);
         return s.material.transparency == 0.0f
                    ? shade_opaque(scene_, ray, s, Media{}, depth, weight, settings_, tally)
-                   : shade_glass(scene_, ray, s, hit.object, Media{}, depth, weight, settings_,
-                                 tally);
+                   : shade_glass(scene_, ray, s, Media{}, depth, weight, settings_, tally);
     }
 
     static Ray lane_ray(const Packet& p, int l)
@@ -128,7 +124,7 @@ private:
 
     const Scene& scene_;
     GlassSettings settings_;  // chapter 09's: the same limits as the SIMD levels, exact Fresnel
-    std::vector<float> transparency_;  // per object, spheres then planes
+    std::vector<float> transparency_;  // per object of the scene
 };
 
 }  // namespace raystep::fast

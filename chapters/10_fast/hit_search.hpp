@@ -8,6 +8,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <variant>
 #include <vector>
 
 #include "chapters/10_fast/bvh.hpp"
@@ -25,7 +26,7 @@ struct SphereSoA {
     std::vector<float> cx, cy, cz, r2;  // centre and squared radius
     std::vector<float> ex, ey, ez, eff; // the eye minus the centre, and its squared length
     std::vector<SphereSeen> seen;       // the sphere as the eye sees it (cones.hpp)
-    std::vector<int> index;             // which scene sphere (a BVH stores them in leaf order)
+    std::vector<int> index;             // which object of the scene (a BVH stores them in leaf order)
 
     void push(const Sphere& s, int i, const vec3& eye)
     {
@@ -47,16 +48,25 @@ struct SphereSoA {
 
 class HitSearch {
 public:
-    HitSearch(const Scene& scene, const vec3& eye, bool use_bvh) : planes_(scene.planes)
+    // Objects keep the scene's numbers (Hit::object): the spheres in structure-of-arrays form
+    // (in the BVH's leaf order when there is one), the planes each with its number.
+    HitSearch(const Scene& scene, const vec3& eye, bool use_bvh)
     {
-        first_plane_ = static_cast<std::int32_t>(scene.spheres.size());
-        if (use_bvh) {
-            bvh_ = build_bvh(scene.spheres);
-            for (int i : bvh_.order) soa_.push(scene.spheres[static_cast<std::size_t>(i)], i, eye);
-        } else {
-            for (std::size_t i = 0; i < scene.spheres.size(); ++i)
-                soa_.push(scene.spheres[i], static_cast<int>(i), eye);
+        std::vector<Sphere> spheres;
+        std::vector<int> numbers;  // spheres[i] is the scene's object numbers[i]
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            const Shape& shape = scene.objects[i].shape;
+            if (const Sphere* s = std::get_if<Sphere>(&shape)) {
+                spheres.push_back(*s);
+                numbers.push_back(static_cast<int>(i));
+            } else if (const Plane* p = std::get_if<Plane>(&shape)) {
+                planes_.push_back({*p, static_cast<std::int32_t>(i)});
+            }
         }
+        if (use_bvh) bvh_ = build_bvh(spheres);
+        const std::vector<int>& order = use_bvh ? bvh_.order : identity(spheres.size());
+        for (int i : order)
+            soa_.push(spheres[static_cast<std::size_t>(i)], numbers[static_cast<std::size_t>(i)], eye);
     }
 
     // A new eye for primary rays: every sphere's eye terms again, in the same order (the BVH
@@ -64,7 +74,8 @@ public:
     void set_eye(const Scene& scene, const vec3& eye)
     {
         SphereSoA moved;
-        for (int i : soa_.index) moved.push(scene.spheres[static_cast<std::size_t>(i)], i, eye);
+        for (int i : soa_.index)
+            moved.push(std::get<Sphere>(scene.objects[static_cast<std::size_t>(i)].shape), i, eye);
         soa_ = std::move(moved);
     }
 
@@ -94,7 +105,7 @@ public:
                 const LaneHits h = intersect_lanes<kSkip, kDivideOnce>(p, offset(p, k, from_eye), soa_.r2[k], live);
                 const maskv better = h.hit & simd::lt(h.t, best_t);  // the first of equal hits stays
                 best_t = simd::select(better, h.t, best_t);
-                best_i = simd::select(better, simd::splat_int(i), best_i);
+                best_i = simd::select(better, simd::splat_int(soa_.index[k]), best_i);
             }
         } else {
             traverse(p, live, best_t, c, [&](std::size_t k, maskv in) {
@@ -109,12 +120,12 @@ public:
                 return true;
             });
         }
-        for (std::size_t j = 0; j < planes_.size(); ++j) {
+        for (const NumberedPlane& plane : planes_) {
             c.intersection_tests += lanes_in(live);
-            const LaneHits h = intersect_plane_lanes(p, planes_[j], live);
+            const LaneHits h = intersect_plane_lanes(p, plane.plane, live);
             const maskv better = h.hit & simd::lt(h.t, best_t);  // a tie keeps the sphere
             best_t = simd::select(better, h.t, best_t);
-            best_i = simd::select(better, simd::splat_int(first_plane_ + static_cast<std::int32_t>(j)), best_i);
+            best_i = simd::select(better, simd::splat_int(plane.object), best_i);
         }
         c.hits += lanes_in(live & simd::ge(best_i, 0));
     }
@@ -145,11 +156,11 @@ public:
                 return simd::any(live & ~blocked);
             });
         }
-        for (const Plane& plane : planes_) {
+        for (const NumberedPlane& plane : planes_) {
             const maskv open = live & ~blocked;
             if (!simd::any(open)) break;
             tests += lanes_in(open);
-            const LaneHits h = intersect_plane_lanes(p, plane, open);
+            const LaneHits h = intersect_plane_lanes(p, plane.plane, open);
             blocked |= h.hit & simd::lt(h.t, distance);
         }
         c.intersection_tests += tests;
@@ -203,10 +214,21 @@ private:
         }
     }
 
+    static std::vector<int> identity(std::size_t n)
+    {
+        std::vector<int> order(n);
+        for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<int>(i);
+        return order;
+    }
+
+    struct NumberedPlane {
+        Plane plane;
+        std::int32_t object;  // its number in the scene
+    };
+
     SphereSoA soa_;
     Bvh bvh_;
-    std::vector<Plane> planes_;
-    std::int32_t first_plane_ = 0;
+    std::vector<NumberedPlane> planes_;
 };
 
 }  // namespace raystep::fast

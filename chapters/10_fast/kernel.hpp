@@ -60,7 +60,7 @@ inline Kernel choose_kernel(const Scene& scene, const Settings& settings)
 {
     Kernel k;
     k.bvh = settings.accel == Accel::bvh ||
-            (settings.accel == Accel::automatic && static_cast<int>(scene.spheres.size()) > kBvhCrossover);
+            (settings.accel == Accel::automatic && count_of<Sphere>(scene) > kBvhCrossover);
     k.skip_sqrt = settings.skip_sqrt;
     k.divide_once = settings.divide_once;
     k.glass = has_transparent_objects(scene);

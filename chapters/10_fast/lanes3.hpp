@@ -37,7 +37,7 @@ inline V3 abs(const V3& v) { return {abs(v.x), abs(v.y), abs(v.z)}; }
 inline V3 normalize(const V3& v) { return v * (1.0f / simd::sqrt(dot(v, v))); }
 inline V3 reflect(const V3& i, const V3& n) { return i - n * dot(n, i) * simd::splat(2.0f); }
 
-// common/shading/ray_offset.hpp's next_float_up(coordinate) where offset > 0, next_float_down where < 0,
+// common/shading/surface.hpp's next_float_up(coordinate) where offset > 0, next_float_down where < 0,
 // the coordinate itself where offset is 0, with the same bits as those two: a step of the bit
 // pattern away from zero when the two signs agree and toward it when they differ; from +-0
 // to the smallest float of the offset's sign; +-infinity stays when the step would leave it.
@@ -52,7 +52,7 @@ RAYSTEP_HOT floatv step_away(floatv coordinate, floatv offset)
     return simd::select(simd::gt(offset, 0.0f) | simd::lt(offset, 0.0f), simd::from_bits(r), coordinate);
 }
 
-// common/shading/ray_offset.hpp's offset_ray_origin for 16 lanes: the point p (within `error` of the
+// common/shading/surface.hpp's offset_ray_origin for 16 lanes: the point p (within `error` of the
 // surface) pushed along the normal n to the side the direction w leaves by, then one float
 // step further in each coordinate the push moved.
 RAYSTEP_HOT V3 offset_origin(const V3& p, const V3& error, const V3& n, const V3& w)

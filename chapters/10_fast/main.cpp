@@ -167,7 +167,7 @@ int run(int argc, char** argv)
     }) : Timing{};
 
     Report report = start_report(RAYSTEP_CHAPTER,
-                                 "scene " + scene_name + ", " + std::to_string(scene.spheres.size()) +
+                                 "scene " + scene_name + ", " + std::to_string(count_of<Sphere>(scene)) +
                                      " spheres, " + std::to_string(scene.lights.size()) + " lights",
                                  options);
     report.text("renderer", "renderer", what);

@@ -1,6 +1,6 @@
 // Sixteen rays in one value each (a packet), and the tests that intersect all sixteen with one
-// object at once: a sphere (common/shapes/sphere_robust.hpp's robust test), a plane
-// (common/shapes/plane_intersect.hpp) and a BVH node's box (the slab test).
+// object at once: a sphere (common/shapes/sphere.hpp's robust test), a plane
+// (common/shapes/plane.hpp) and a BVH node's box (the slab test).
 #pragma once
 
 #include <cmath>
@@ -76,7 +76,7 @@ RAYSTEP_HOT bool surely_missed(const Packet& p, const Offset& f, float r2, float
 }
 //! endregion
 
-// The robust intersection (common/shapes/sphere_robust.hpp) for 16 rays and one sphere of squared
+// The robust intersection (common/shapes/sphere.hpp) for 16 rays and one sphere of squared
 // radius r2. Exact (kDivideOnce false): the same operations in the same order, so each lane's
 // t has the scalar function's bits. kDivideOnce multiplies by the packet's 1/a instead of
 // dividing by a twice per sphere: t within a rounding or two of the exact one.
@@ -141,7 +141,7 @@ RAYSTEP_HOT maskv blocks_lanes(const Packet& p, const Offset& f, float r2, float
 }
 //! endregion
 
-// common/shapes/plane_intersect.hpp's intersect_plane for 16 rays and one plane, in its order.
+// common/shapes/plane.hpp's intersect_plane for 16 rays and one plane, in its order.
 inline LaneHits intersect_plane_lanes(const Packet& p, const Plane& plane, maskv live)
 {
     const floatv denominator = (p.dx * plane.normal.x + p.dy * plane.normal.y) + p.dz * plane.normal.z;

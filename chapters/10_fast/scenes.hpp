@@ -1,19 +1,18 @@
 // The scenes chapter 10 renders: chapter 07's gallery, chapter 09's gallery with glass, the bench
-// scene (common/scene/bench_scene.hpp) and the scaling scenes, N seeded random spheres standing on
+// scene (common/scene/scenes.hpp) and the scaling scenes, N seeded random spheres standing on
 // the bench scene's ground.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
 #include "chapters/09_refraction/scenes.hpp"
-#include "common/scene/bench_scene.hpp"
-#include "common/shell/errors.hpp"
-#include "common/scene/placement.hpp"
+#include "common/scene/scenes.hpp"
 #include "common/maths/random.hpp"
 #include "common/scene/scene.hpp"
 
@@ -26,9 +25,8 @@ inline Scene random_scene(int count, std::uint64_t seed = 2001)
 {
     const Scene bench = bench_scene();
     Scene s = bench;  // the ground (sphere 0), the lights, the background
-    s.spheres.resize(1);
-    s.sphere_materials.resize(1);
-    const Sphere ground = s.spheres[0];
+    s.objects.resize(1);
+    const Sphere ground = std::get<Sphere>(s.objects[0].shape);
     Random random(seed + static_cast<std::uint64_t>(count));  // common/maths/random.hpp
     const float scale = std::sqrt(50.0f / static_cast<float>(count));
     for (int i = 0; i < count; ++i) {
@@ -36,11 +34,11 @@ inline Scene random_scene(int count, std::uint64_t seed = 2001)
         const float half_width = 500.0f + 0.8f * (z + 600.0f);
         const float x = random.uniform_float(-half_width, half_width);
         const float r = scale * random.uniform_float(20.0f, 70.0f);
-        Material m = bench.sphere_materials[0];
+        Material m = bench.objects[0].material;
         m.colour = {random.uniform_float(0.15f, 0.95f), random.uniform_float(0.15f, 0.95f),
                     random.uniform_float(0.15f, 0.95f)};
         m.reflectivity = random.next() % 4 == 0 ? 0.4f : 0.0f;
-        s.add_sphere(resting_on_sphere(ground, x, z, r), m);
+        s.add(resting_on_sphere(ground, x, z, r), m);
     }
     return s;
 }
@@ -60,7 +58,7 @@ inline Scene scene_by_name(const std::string& name)
     if (name == "random50") return random_scene(50);
     if (name == "random500") return random_scene(500);
     if (name == "random5000") return random_scene(5000);
-    throw UsageError("--scene: unknown scene '" + name + "'");
+    throw SettingError("unknown scene '" + name + "'");
 }
 
 // The depth a scene is drawn to: chapter 07's default, 4 (kBenchMaxDepth), and for the glass

@@ -1,5 +1,5 @@
 // Shading for 16 lanes at once, in the steps chapters 06 and 07 take for one ray
-// (common/shading/ray_offset.hpp, common/scene/normal.hpp, common/shading/direct_light.hpp, chapter 07's trace()):
+// (common/shapes/sphere.hpp and plane.hpp, common/shading/surface.hpp and shadows.hpp, chapter 07's trace()):
 // the hit point moved back onto its surface with a bound on its rounding error (pbrt-v4,
 // section 6.8), the normal facing the ray, the ambient term, and for every light in front of
 // the surface a shadow ray started just outside that bound and, when it is open, the diffuse
@@ -9,11 +9,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <variant>
 #include <vector>
 
 #include "chapters/10_fast/hit_search.hpp"
 #include "common/shading/phong.hpp"
-#include "common/shading/ray_offset.hpp"
+#include "common/shading/surface.hpp"
 #include "common/scene/scene.hpp"
 
 namespace raystep::fast {
@@ -48,14 +49,12 @@ public:
     {
         // Squarings only where chapter 07's power() squares too, so that the bits are its bits;
         // when every material has one whole shininess, its squarings are known in advance.
-        auto whole = [](const Material& m) { return raystep::squares_to(m.shininess); };
-        const bool all_whole = std::all_of(scene.sphere_materials.begin(), scene.sphere_materials.end(), whole) &&
-                               std::all_of(scene.plane_materials.begin(), scene.plane_materials.end(), whole);
-        const auto& first = scene.sphere_materials.empty() ? scene.plane_materials : scene.sphere_materials;
-        auto same = [&](const Material& m) { return !first.empty() && m.shininess == first[0].shininess; };
-        if (shortcuts_.whole_power && all_whole && std::all_of(scene.sphere_materials.begin(), scene.sphere_materials.end(), same) &&
-            std::all_of(scene.plane_materials.begin(), scene.plane_materials.end(), same))
-            one_shininess_ = static_cast<int>(first[0].shininess);
+        auto whole = [](const Object& o) { return raystep::squares_to(o.material.shininess); };
+        auto same = [&](const Object& o) { return o.material.shininess == scene.objects.front().material.shininess; };
+        const auto& objects = scene.objects;
+        if (shortcuts_.whole_power && !objects.empty() && std::all_of(objects.begin(), objects.end(), whole) &&
+            std::all_of(objects.begin(), objects.end(), same))
+            one_shininess_ = static_cast<int>(objects.front().material.shininess);
         build_fields();
     }
 
@@ -131,9 +130,9 @@ private:
         return select(shiny, diffuse + intensity * (s.specular * highlight), diffuse);
     }
 
-    // What shading fetches per lane, one array per field, in object order (spheres, planes).
+    // What shading fetches per lane, one array per field, in the scene's object order.
     enum class Field { cx, cy, cz, radius, inverse_radius, nx, ny, nz, px, py, pz, r, g, b,
-                       ambient, diffuse, specular, shininess, reflectivity, count };
+                       ambient, diffuse, specular, shininess, reflectivity, is_plane, count };
 
     void build_fields();
     RAYSTEP_HOT floatv field(Field f, intv object) const
@@ -146,8 +145,15 @@ private:
     void on_spheres(const V3& rough, intv object, Surface& s) const;
     void on_planes(const V3& rough, maskv plane_lanes, intv object, Surface& s) const;
 
+    struct TexturedPlane {
+        Plane plane;
+        Checker checker;
+        std::int32_t object;  // its number in the scene
+    };
+
     const Scene& scene_;
     ShadingShortcuts shortcuts_;
+    std::vector<TexturedPlane> planes_;
     std::vector<float> fields_;  // field f of object i at f * stride_ + i
     std::size_t stride_ = 0;
     int one_shininess_ = -1;  // the whole shininess every material shares, or -1
@@ -155,23 +161,27 @@ private:
 
 inline void Shader::build_fields()
 {
-    const std::size_t spheres = scene_.spheres.size(), objects = spheres + scene_.planes.size();
+    const std::size_t objects = scene_.objects.size();
     stride_ = std::max<std::size_t>(objects, 16);  // 16 entries: one lookup16 table
     fields_.assign(static_cast<std::size_t>(Field::count) * stride_, 0.0f);
     for (std::size_t i = 0; i < objects; ++i) {
-        const bool sphere = i < spheres;
-        const Sphere sp = sphere ? scene_.spheres[i] : Sphere{vec3(0.0f), 1.0f};
-        const Plane pl = sphere ? Plane{vec3(0.0f), vec3(0.0f, -1.0f, 0.0f)} : scene_.planes[i - spheres];
-        const Material& m = scene_.material(static_cast<int>(i));
+        const Object& o = scene_.objects[i];
+        const Sphere* sphere = std::get_if<Sphere>(&o.shape);
+        const Plane* plane = std::get_if<Plane>(&o.shape);
+        if (plane != nullptr) planes_.push_back({*plane, o.checker, static_cast<std::int32_t>(i)});
+        // A plane's sphere fields, and a sphere's plane fields, are harmless stand-ins.
+        const Sphere sp = sphere ? *sphere : Sphere{vec3(0.0f), 1.0f};
+        const Plane pl = plane ? *plane : Plane{vec3(0.0f), vec3(0.0f, -1.0f, 0.0f)};
+        const Material& m = o.material;
         const float values[] = {sp.centre.x, sp.centre.y, sp.centre.z, sp.radius, 1.0f / sp.radius,
                                 pl.normal.x, pl.normal.y, pl.normal.z, pl.point.x, pl.point.y, pl.point.z,
                                 m.colour.r, m.colour.g, m.colour.b, m.ambient, m.diffuse,
-                                m.specular, m.shininess, m.reflectivity};
+                                m.specular, m.shininess, m.reflectivity, plane ? 1.0f : 0.0f};
         for (std::size_t f = 0; f < std::size(values); ++f) fields_[f * stride_ + i] = values[f];
     }
 }
 
-// common/shading/ray_offset.hpp's on_sphere for 16 lanes: back onto the sphere, with the error
+// common/shapes/sphere.hpp's surface_point for 16 lanes: back onto the sphere, with the error
 // bound; then the unit outward normal there.
 RAYSTEP_HOT void Shader::on_spheres(const V3& rough, intv object, Surface& s) const
 {
@@ -186,8 +196,9 @@ RAYSTEP_HOT void Shader::on_spheres(const V3& rough, intv object, Surface& s) co
     s.normal = shortcuts_.rsqrt ? local * field(Field::inverse_radius, object) : normalize(s.point - centre);
 }
 
-// common/scene/checker.hpp's checker_colour for the lanes `on` a plane, in its order of
-// operations: the square's two indices, and the other colour where their sum is odd. (For a
+// common/scene/material.hpp's checker_colour for the lanes `on` a plane, in its order of
+// operations (the surface coordinates of common/shapes/plane.hpp, then the square's two
+// indices), and the other colour where their sum is odd. (For a
 // whole number x, fmod(x, 2) != 0 is x - 2 floor(x / 2) != 0, every step exact; and both are
 // true for an infinite or NaN x.)
 inline void checker_lanes(const Plane& plane, const Checker& checker, const V3& point, maskv on, V3& colour)
@@ -213,10 +224,9 @@ inline void Shader::on_planes(const V3& rough, maskv plane_lanes, intv object, S
     s.point = select(plane_lanes, flat, s.point);
     s.error = select(plane_lanes, simd::splat(gamma(7)) * ((abs(flat) + abs(rough)) + abs(q)), s.error);
     s.normal = select(plane_lanes, n, s.normal);
-    const std::int32_t first = static_cast<std::int32_t>(scene_.spheres.size());
-    for (std::size_t j = 0; j < scene_.planes.size(); ++j) {
-        const maskv on = plane_lanes & simd::eq(object, first + static_cast<std::int32_t>(j));
-        if (simd::any(on)) checker_lanes(scene_.planes[j], scene_.plane_checkers[j], s.point, on, s.colour);
+    for (const TexturedPlane& plane : planes_) {
+        const maskv on = plane_lanes & simd::eq(object, plane.object);
+        if (simd::any(on)) checker_lanes(plane.plane, plane.checker, s.point, on, s.colour);
     }
 }
 
@@ -235,8 +245,8 @@ RAYSTEP_HOT Surface Shader::surface_at(const Packet& p, maskv hit, floatv t, int
     s.specular = field(Field::specular, object);
     s.shininess = field(Field::shininess, object);
     s.reflectivity = field(Field::reflectivity, object);
-    if (!scene_.planes.empty()) {
-        const maskv plane_lanes = hit & simd::ge(object, static_cast<std::int32_t>(scene_.spheres.size()));
+    if (!planes_.empty()) {
+        const maskv plane_lanes = hit & simd::gt(field(Field::is_plane, object), 0.5f);
         if (simd::any(plane_lanes)) on_planes(rough, plane_lanes, object, s);
     }
     s.normal = select(simd::gt(dot(s.normal, d), 0.0f), -s.normal, s.normal);  // facing the ray

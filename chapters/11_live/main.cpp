@@ -61,7 +61,7 @@ int run_headless(const Options& options, const Choices& c, const Scene& scene)
     progress.clear();
 
     Report report = start_report(RAYSTEP_CHAPTER,
-                                 "scene " + c.scene + ", " + std::to_string(scene.spheres.size()) + " spheres, path " +
+                                 "scene " + c.scene + ", " + std::to_string(count_of<Sphere>(scene)) + " spheres, path " +
                                      c.path + (c.events.empty() ? "" : " with events"),
                                  options);
     report.text("renderer", "renderer", "chapter 10's, " + fast::lanes_and_threads_text(c.threads));

@@ -1,87 +1,151 @@
-// A scene: spheres and planes, each with a material (common/scene/material.hpp), the point lights,
-// and the colour of rays that miss everything. Chapters 04 to 07 draw scenes of this shape;
-// each uses what it has learned so far (04 only the colours, 05 the lights, 07 reflectivity).
-// Introduced in chapter 04.
+// A scene: a list of objects, each a shape (a sphere or a plane) with its material and its
+// texture; the point lights; and the colour of rays that miss everything. And the first
+// question every chapter asks of it: what does a ray hit first (chapter 02's loop, over every
+// kind of shape)? Chapters 02 to 11 draw scenes of this shape, each using what it has learned so
+// far (02 and 04 only the colours, 05 the lights, 07 reflectivity, 09 transparency).
+//
+// A shape is one file (common/shapes/sphere.hpp, plane.hpp) that gives the same few functions:
+// shape_name, validate, intersect, outward_normal, enters, surface_point and
+// surface_coordinates. `Shape` below lists the kinds; a new kind of shape is its file and one
+// more entry in that list, and every loop here and in common/shading/surface.hpp takes it.
+// Introduced in chapter 02.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "common/scene/checker.hpp"
-#include "common/scene/light.hpp"
+#include "common/maths/checks.hpp"
+#include "common/maths/vec.hpp"
+#include "common/scene/counters.hpp"
 #include "common/scene/material.hpp"
 #include "common/shapes/plane.hpp"
 #include "common/shapes/sphere.hpp"
-#include "common/scene/validate.hpp"
 
 namespace raystep {
 
+//! region object
+using Shape = std::variant<Sphere, Plane>;
+
+struct Object {
+    Shape shape;
+    Material material;
+    Checker checker;  // its texture; size 0: the material's colour everywhere
+};
+
+// A point light: all its light leaves one point, with an RGB intensity (linear).
+struct PointLight {
+    vec3 position;
+    vec3 intensity{1.0f};
+};
+
+inline void validate(const PointLight& light, const std::string& name)
+{
+    require_finite(light.position, name + ": position");
+    require_non_negative(light.intensity, name + ": intensity");
+}
+
 struct Scene {
-    std::vector<Sphere> spheres;
-    std::vector<Material> sphere_materials;  // one per sphere
-    std::vector<Plane> planes;
-    std::vector<Material> plane_materials;   // one per plane
-    std::vector<Checker> plane_checkers;     // one per plane
+    std::vector<Object> objects;  // Hit::object is a position in this list
     std::vector<PointLight> lights;
     vec3 background{0.0f};
 
-    void add_sphere(const Sphere& s, const Material& m)
+    void add(const Shape& shape, const Material& m, const Checker& checker = {})
     {
-        spheres.push_back(s);
-        sphere_materials.push_back(m);
-    }
-    void add_plane(const Plane& p, const Material& m, const Checker& c = {})
-    {
-        planes.push_back(p);
-        plane_materials.push_back(m);
-        plane_checkers.push_back(c);
-    }
-
-    // Objects are numbered spheres first, then planes: Hit::object is such a number.
-    bool is_sphere(int object) const { return object < static_cast<int>(spheres.size()); }
-    std::size_t plane_index(int object) const
-    {
-        return static_cast<std::size_t>(object) - spheres.size();
-    }
-    const Material& material(int object) const
-    {
-        return is_sphere(object) ? sphere_materials[static_cast<std::size_t>(object)]
-                                 : plane_materials[plane_index(object)];
-    }
-
-    // The surface colour at point p of the object: the material's, or a checker square's.
-    vec3 colour_at(int object, const vec3& p) const
-    {
-        if (is_sphere(object)) return sphere_materials[static_cast<std::size_t>(object)].colour;
-        const std::size_t i = plane_index(object);
-        return checker_colour(planes[i], plane_checkers[i], plane_materials[i].colour, p);
+        objects.push_back({shape, m, checker});
     }
 };
+//! endregion
 
-// Every value checked before anything is drawn: one bad number is one line on stderr.
+// How many of the scene's objects are of kind S (a Sphere, a Plane).
+template <typename S>
+int count_of(const Scene& scene)
+{
+    int n = 0;
+    for (const Object& o : scene.objects) n += std::holds_alternative<S>(o.shape) ? 1 : 0;
+    return n;
+}
+
+// The scene's shapes of kind S, in the order of its objects.
+template <typename S>
+std::vector<S> shapes_of(const Scene& scene)
+{
+    std::vector<S> out;
+    for (const Object& o : scene.objects)
+        if (const S* shape = std::get_if<S>(&o.shape)) out.push_back(*shape);
+    return out;
+}
+
+// Every value checked before anything is drawn: one bad number is one line on stderr. An
+// object is named by its kind and its place among objects of that kind ("sphere 2").
 inline void validate(const Scene& scene)
 {
-    if (scene.sphere_materials.size() != scene.spheres.size() ||
-        scene.plane_materials.size() != scene.planes.size() ||
-        scene.plane_checkers.size() != scene.planes.size())
-        throw SceneError("scene: every object needs exactly one material");
-    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-        const std::string name = "sphere " + std::to_string(i);
-        validate(scene.spheres[i], name);
-        validate(scene.sphere_materials[i], name);
-    }
-    for (std::size_t i = 0; i < scene.planes.size(); ++i) {
-        const std::string name = "plane " + std::to_string(i);
-        validate(scene.planes[i], name);
-        validate(scene.plane_materials[i], name);
-        require_non_negative(scene.plane_checkers[i].other_colour, name + ": checker colour");
-        if (!(scene.plane_checkers[i].size >= 0.0f) || !std::isfinite(scene.plane_checkers[i].size))
-            throw SceneError(name + ": checker size must be finite and not negative, got " +
-                             describe(scene.plane_checkers[i].size));
+    std::vector<int> seen(std::variant_size_v<Shape>, 0);
+    for (const Object& o : scene.objects) {
+        std::visit([&](const auto& shape) {
+            const std::string name =
+                std::string(shape_name(shape)) + " " + std::to_string(seen[o.shape.index()]++);
+            validate(shape, name);
+            validate(o.material, name);
+            validate(o.checker, name);
+        }, o.shape);
     }
     for (std::size_t i = 0; i < scene.lights.size(); ++i)
         validate(scene.lights[i], "light " + std::to_string(i));
     require_non_negative(scene.background, "background");
 }
+
+// The colour of object o at the point p of its surface (`shape` is o's own): the material's,
+// or the checker's square there, in the shape's surface coordinates.
+template <typename S>
+vec3 colour_at(const Object& o, const S& shape, const vec3& p)
+{
+    if (!has_pattern(o.checker)) return o.material.colour;
+    return checker_colour(o.checker, o.material.colour, surface_coordinates(shape, p));
+}
+
+inline vec3 colour_at(const Object& o, const vec3& p)
+{
+    return std::visit([&](const auto& shape) { return colour_at(o, shape, p); }, o.shape);
+}
+
+// The hit record: where along the ray the closest surface is, and which object it belongs to.
+struct Hit {
+    float t;     // ray parameter of the hit: the point is ray.at(t)
+    int object;  // its position in Scene::objects
+};
+
+//! region closest_hit
+// Every object is tested, the nearest hit beyond tmin wins; spheres by chapter 03's robust
+// test after the cheap look (common/shapes/sphere.hpp), planes by chapter 04's.
+inline std::optional<Hit> closest_hit(const Ray& ray, const Scene& scene, Counters& counters,
+                                      float tmin = 0.0f)
+{
+    // The best hit so far as two plain numbers (object -1: none), made an optional once at the
+    // end, and each test's answer as a plain t (infinity: no hit): GCC keeps an optional's flag
+    // in memory, and each read of it after a write stalled the loop (chapter 07's page
+    // measures it).
+    float closest_t = INFINITY;  // every hit is finite (first_root_after, intersect_plane)
+    int closest = -1;
+    const float a = glm::dot(ray.direction, ray.direction);  // the same for every sphere
+    const int objects = static_cast<int>(scene.objects.size());
+    for (int i = 0; i < objects; ++i) {
+        const float t = std::visit(
+            [&](const auto& shape) { return intersect(shape, ray, a, tmin).value_or(INFINITY); },
+            scene.objects[static_cast<std::size_t>(i)].shape);
+        if (t < closest_t) {
+            closest_t = t;
+            closest = i;
+        }
+    }
+    counters.intersection_tests += static_cast<std::uint64_t>(objects);
+    if (closest < 0) return std::nullopt;
+    ++counters.hits;
+    return Hit{closest_t, closest};
+}
+//! endregion
 
 }  // namespace raystep

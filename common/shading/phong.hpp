@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "common/scene/light.hpp"
+#include "common/scene/scene.hpp"
 #include "common/scene/material.hpp"
 #include "common/maths/vec.hpp"
 

@@ -1,5 +1,5 @@
 // Ray-sphere intersection that also survives inputs whose squares overflow or underflow:
-// the steps of intersect_robust (common/shapes/sphere_robust.hpp: Haines, Guenther and
+// the steps of intersect_robust (common/shapes/sphere.hpp: Haines, Guenther and
 // Akenine-Moeller, Ray Tracing Gems ch. 7) on inputs rescaled by exact powers of two.
 //
 // The idea is the one behind overflow-free vector norms (J. L. Blue, "A Portable Fortran
@@ -25,8 +25,7 @@
 #include <optional>
 #include <type_traits>
 
-#include "common/shapes/first_root.hpp"
-#include "common/shapes/sphere_robust.hpp"
+#include "common/shapes/sphere.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep {

@@ -1,5 +1,6 @@
 // The skeleton of every chapter's main(): parse the command line, run, and turn failures into
-// one line on stderr and an exit code: 2 for bad input (UsageError); 1 for a file that
+// one line on stderr and an exit code: 2 for bad input (UsageError, and the tracer's
+// SettingError: a render setting it cannot use); 1 for a file that
 // cannot be written (IoError), for memory that ran out, or anything else the machine refused;
 // 3 for the program's own mistake (std::logic_error: a built-in scene that fails validation,
 // a NaN colour), which no input of the user's can fix.
@@ -13,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/maths/checks.hpp"
 #include "common/shell/checked_stdout.hpp"
 #include "common/shell/errors.hpp"
 
@@ -57,6 +59,10 @@ int run_program(const std::string& name, Body&& body)
         return code;
     } catch (const UsageError& e) {
         std::cout.flush();  // what was printed before the failure comes before its line
+        std::cerr << name << ": error: " << e.what() << '\n';
+        return 2;
+    } catch (const SettingError& e) {
+        std::cout.flush();
         std::cerr << name << ": error: " << e.what() << '\n';
         return 2;
     } catch (const IoError& e) {

@@ -17,11 +17,11 @@
 #include "chapters/03_algebraic_vs_geometric/pictures.hpp"
 #include "chapters/04_planes/planes.hpp"
 #include "chapters/05_shading/shading.hpp"
-#include "chapters/06_shadows/anyhit_lab.hpp"  // the canopy scene
+#include "chapters/06_shadows/anyhit_lab.hpp"
 #include "chapters/06_shadows/shadows.hpp"
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
-#include "common/scene/ground_scene.hpp"
+#include "common/scene/scenes.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/png.hpp"
 

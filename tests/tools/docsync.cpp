@@ -1,7 +1,7 @@
 // docsync: keeps the docs bound to the code and to what the programs print.
 //
 // In README.md and docs/*.md:
-//   <!-- quote: common/shapes/sphere_geometric.hpp#intersect_geometric -->
+//   <!-- quote: common/shapes/sphere.hpp#intersect_geometric -->
 //   ```cpp
 //   ...the lines between "//! region intersect_geometric" and "//! endregion"...
 //   ```

@@ -48,10 +48,7 @@
 #include <optional>
 #include <string>
 
-#include "common/shapes/first_root.hpp"
-#include "common/shapes/sphere_algebraic.hpp"
-#include "common/shapes/sphere_geometric.hpp"
-#include "common/shapes/sphere_robust.hpp"
+#include "common/shapes/sphere.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep::properties {

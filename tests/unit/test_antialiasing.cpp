@@ -185,7 +185,7 @@ TEST_CASE("adaptive sampling refines where a sphere's edge crosses, and only nea
     white.ambient = 1.0f;  // flat white: no shading gradient, only the silhouette
     white.diffuse = 0.0f;
     white.specular = 0.0f;
-    scene.add_sphere({{0.0f, 0.0f, 600.0f}, 300.0f}, white);
+    scene.add(Sphere{{0.0f, 0.0f, 600.0f}, 300.0f}, white);
     const View view{scene, Camera{.width = 64, .height = 48}, TraceSettings{}};
     Film film(64, 48);
     RayTally tally;
@@ -260,7 +260,7 @@ TEST_CASE("the filtered checker agrees with the point checker close up and avera
         // small part of a square.
         const vec3 through(random.uniform_float(-300.0f, 300.0f), 240.0f, 255.0f);
         const vec3 p = eye + (100.0f / through.y) * through;
-        const vec3 point = checker_colour(floor, checker, colour, p);
+        const vec3 point = checker_colour(checker, colour, surface_coordinates(floor, p));
         const vec3 filtered = filtered_checker(floor, checker, colour, eye, through, 1.0f, p);
         ++tries;
         agree += glm::length(point - filtered) < 0.05f ? 1 : 0;

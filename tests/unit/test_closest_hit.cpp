@@ -31,11 +31,14 @@ TEST_CASE("the geometric intersection from inside returns the far root, not a re
 
 TEST_CASE("closest hit picks the nearer of two spheres, whichever order they are listed in")
 {
-    const std::vector<Sphere> near_first{{{0, 0, 0}, 100}, {{0, 0, 500}, 100}};
-    const std::vector<Sphere> far_first{{{0, 0, 500}, 100}, {{0, 0, 0}, 100}};
+    Scene near_first, far_first;
+    near_first.add(Sphere{{0, 0, 0}, 100}, flat_colour(vec3(1)));
+    near_first.add(Sphere{{0, 0, 500}, 100}, flat_colour(vec3(1)));
+    far_first.add(Sphere{{0, 0, 500}, 100}, flat_colour(vec3(1)));
+    far_first.add(Sphere{{0, 0, 0}, 100}, flat_colour(vec3(1)));
     Counters counters;
-    const auto a = closest_hit(kForward, near_first, counters);
-    const auto b = closest_hit(kForward, far_first, counters);
+    const auto a = closest_sphere_hit(kForward, near_first, counters);
+    const auto b = closest_sphere_hit(kForward, far_first, counters);
     REQUIRE(a);
     REQUIRE(b);
     CHECK(a->object == 0);
@@ -47,10 +50,9 @@ TEST_CASE("closest hit picks the nearer of two spheres, whichever order they are
 
 TEST_CASE("a ray that misses every sphere gives the background")
 {
-    FlatScene scene;
+    Scene scene;
     scene.background = vec3(0.2f, 0.4f, 0.6f);
-    scene.spheres = {{{1000, 1000, 0}, 10}};
-    scene.colours = {vec3(1, 0, 0)};
+    scene.add(Sphere{{1000, 1000, 0}, 10}, flat_colour(vec3(1, 0, 0)));
     Camera camera;
     camera.width = 8;
     camera.height = 8;
@@ -68,10 +70,9 @@ TEST_CASE("a ray that misses every sphere gives the background")
 
 TEST_CASE("a sphere behind the eye is not drawn")
 {
-    FlatScene scene;
+    Scene scene;
     scene.background = vec3(0);
-    scene.spheres = {{{0, 0, -900}, 150}};  // on the view axis, 300 behind the eye
-    scene.colours = {vec3(1)};
+    scene.add(Sphere{{0, 0, -900}, 150}, flat_colour(vec3(1)));  // on the view axis, 300 behind the eye
     Camera camera;
     const DirectionTable table(camera);
     Image image(camera.width, camera.height);
@@ -82,14 +83,22 @@ TEST_CASE("a sphere behind the eye is not drawn")
 
 TEST_CASE("the chapter 02 scene's sphere behind the eye never shows")
 {
-    const FlatScene scene = chapter02_scene();
+    const Scene scene = chapter02_scene();
     const Camera camera;
     const DirectionTable table(camera);
     Counters counters;
     for (std::size_t i = 0; i < table.size(); ++i) {
-        const auto hit = closest_hit({camera.eye, table[i]}, scene.spheres, counters);
-        if (hit) REQUIRE(hit->object != static_cast<int>(scene.spheres.size()) - 1);
+        const auto hit = closest_sphere_hit({camera.eye, table[i]}, scene, counters);
+        if (hit) REQUIRE(hit->object != static_cast<int>(scene.objects.size()) - 1);
     }
+}
+
+TEST_CASE("chapter 02 refuses a scene with anything but spheres, in one line")
+{
+    Scene scene = chapter02_scene();
+    CHECK_NOTHROW(validate_spheres_only(scene));
+    scene.add(make_plane(vec3(0, 200, 0), vec3(0, -1, 0)), flat_colour(vec3(1)));
+    CHECK_THROWS_WITH_AS(validate_spheres_only(scene), "chapter 02 draws spheres only", SceneError);
 }
 
 TEST_CASE("a sphere's disc covers the pixels its analytic projection predicts, within 2%")
@@ -102,10 +111,9 @@ TEST_CASE("a sphere's disc covers the pixels its analytic projection predicts, w
     for (const float radius : {60.0f, 150.0f, 300.0f}) {
         CAPTURE(radius);
         const float distance = 900.0f;
-        FlatScene scene;
+        Scene scene;
         scene.background = vec3(0);
-        scene.spheres = {{camera.eye + vec3(0, 0, distance), radius}};
-        scene.colours = {vec3(1)};
+        scene.add(Sphere{camera.eye + vec3(0, 0, distance), radius}, flat_colour(vec3(1)));
         const DirectionTable table(camera);
         Image image(camera.width, camera.height);
         Counters counters;

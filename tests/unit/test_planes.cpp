@@ -6,7 +6,7 @@
 
 #include "chapters/04_planes/ground_lab.hpp"
 #include "chapters/04_planes/planes.hpp"
-#include "common/scene/ground_scene.hpp"
+#include "common/scene/scenes.hpp"
 
 using namespace raystep;
 
@@ -75,17 +75,23 @@ TEST_CASE("validate(Scene) names the bad object")
 {
     Scene scene = ground_scene();
     CHECK_NOTHROW(validate(scene));
-    scene.spheres[2].radius = -1.0f;
+    std::get<Sphere>(scene.objects[2].shape).radius = -1.0f;
     CHECK_THROWS_WITH_AS(validate(scene), doctest::Contains("sphere 2: radius"), SceneError);
     scene = ground_scene();
-    scene.planes[0].normal = vec3(0);
+    std::get<Plane>(scene.objects.back().shape).normal = vec3(0);
     CHECK_THROWS_WITH_AS(validate(scene), doctest::Contains("plane 0: normal"), SceneError);
     scene = ground_scene();
     scene.lights[1].position.x = std::numeric_limits<float>::quiet_NaN();
     CHECK_THROWS_WITH_AS(validate(scene), doctest::Contains("light 1: position"), SceneError);
     scene = ground_scene();
-    scene.sphere_materials.pop_back();
-    CHECK_THROWS_AS(validate(scene), SceneError);
+    scene.objects.back().checker.size = -1.0f;
+    CHECK_THROWS_WITH_AS(validate(scene), doctest::Contains("plane 0: checker size"), SceneError);
+    // Objects are named by kind: a plane first does not renumber the spheres after it.
+    Scene mixed;
+    mixed.add(make_plane(vec3(0, 200, 0), vec3(0, -1, 0)), flat_colour(vec3(1)));
+    mixed.add(Sphere{vec3(0), 1.0f}, flat_colour(vec3(1)));
+    mixed.add(Sphere{vec3(0), 0.0f}, flat_colour(vec3(1)));
+    CHECK_THROWS_WITH_AS(validate(mixed), doctest::Contains("sphere 1: radius"), SceneError);
 }
 
 TEST_CASE("the checker alternates between neighbouring squares, on both sides of zero")
@@ -99,20 +105,20 @@ TEST_CASE("the checker alternates between neighbouring squares, on both sides of
     CHECK(std::abs(glm::dot(v, ground.normal)) < 1e-6f);
     CHECK(std::abs(glm::dot(u, v)) < 1e-6f);
     const vec3 p = ground.point + 50.0f * u + 50.0f * v;
-    const vec3 c00 = checker_colour(ground, checker, a, p);
-    CHECK(checker_colour(ground, checker, a, p + 100.0f * u) != c00);
-    CHECK(checker_colour(ground, checker, a, p + 100.0f * v) != c00);
-    CHECK(checker_colour(ground, checker, a, p + 100.0f * u + 100.0f * v) == c00);
-    CHECK(checker_colour(ground, checker, a, p - 100.0f * u) != c00);
-    CHECK(checker_colour(ground, checker, a, p - 200.0f * u) == c00);
-    CHECK(checker_colour(ground, Checker{vec3(0), 0.0f}, a, p) == a);  // no pattern
+    const vec3 c00 = checker_colour(checker, a, surface_coordinates(ground, p));
+    CHECK(checker_colour(checker, a, surface_coordinates(ground, p + 100.0f * u)) != c00);
+    CHECK(checker_colour(checker, a, surface_coordinates(ground, p + 100.0f * v)) != c00);
+    CHECK(checker_colour(checker, a, surface_coordinates(ground, p + 100.0f * u + 100.0f * v)) == c00);
+    CHECK(checker_colour(checker, a, surface_coordinates(ground, p - 100.0f * u)) != c00);
+    CHECK(checker_colour(checker, a, surface_coordinates(ground, p - 200.0f * u)) == c00);
+    CHECK(checker_colour(Checker{vec3(0), 0.0f}, a, surface_coordinates(ground, p)) == a);  // no pattern
 }
 
 TEST_CASE("closest hit over spheres and planes: a sphere in front of the plane wins")
 {
     Scene scene;
-    scene.add_sphere({{0, 0, 100}, 10}, Material{});
-    scene.add_plane(make_plane(vec3(0, 0, 200), vec3(0, 0, 1)), Material{});
+    scene.add(Sphere{{0, 0, 100}, 10}, Material{});
+    scene.add(make_plane(vec3(0, 0, 200), vec3(0, 0, 1)), Material{});
     Counters counters;
     const auto hit = closest_hit({vec3(0), vec3(0, 0, 1)}, scene, counters);
     REQUIRE(hit);

@@ -10,8 +10,7 @@
 #include "chapters/06_shadows/shadows.hpp"
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
-#include "common/scene/bench_scene.hpp"
-#include "common/scene/ground_scene.hpp"
+#include "common/scene/scenes.hpp"
 #include "common/maths/random.hpp"
 
 using namespace raystep;
@@ -118,7 +117,7 @@ TEST_CASE("a half mirror mixes its own light and what it reflects, half and half
     Material m;
     m.colour = vec3(1);
     m.reflectivity = 0.5f;
-    scene.add_plane(make_plane(vec3(0, 0, 10), vec3(0, 0, -1)), m);
+    scene.add(make_plane(vec3(0, 0, 10), vec3(0, 0, -1)), m);
     const Ray ray{vec3(0), vec3(0, 0, 1)};
     Counters c;
     DepthCounts per_depth{};
@@ -201,9 +200,9 @@ TEST_CASE("render_frame refuses a depth its per-depth counts have no room for")
 {
     TraceSettings settings;
     settings.max_depth = kMaxDepthLimit + 1;
-    CHECK_THROWS_AS(render07(gallery_scene(), settings), UsageError);
+    CHECK_THROWS_AS(render07(gallery_scene(), settings), SettingError);
     settings.max_depth = -1;
-    CHECK_THROWS_AS(render07(gallery_scene(), settings), UsageError);
+    CHECK_THROWS_AS(render07(gallery_scene(), settings), SettingError);
 }
 
 TEST_CASE("the same frame twice gives the same bytes, with or without the per-depth counts")
@@ -244,14 +243,15 @@ TEST_CASE("the bench scene: four spheres rest on the ground sphere, one floats")
 {
     const Scene scene = bench_scene();
     CHECK_NOTHROW(validate(scene));
-    REQUIRE(scene.spheres.size() == 6);
-    REQUIRE(scene.planes.empty());
-    const Sphere& ground = scene.spheres[0];
+    const std::vector<Sphere> spheres = shapes_of<Sphere>(scene);
+    REQUIRE(spheres.size() == 6);
+    REQUIRE(scene.objects.size() == 6);
+    const Sphere& ground = spheres[0];
     CHECK(ground.centre == vec3(0, 5150, 300));
     CHECK(ground.radius == 5000.0f);
     for (std::size_t i = 1; i <= 4; ++i) {
         CAPTURE(i);
-        const Sphere& s = scene.spheres[i];
+        const Sphere& s = spheres[i];
         // The placement: centre r straight above the ground's top at (x, z).
         const double x = s.centre.x, z = s.centre.z;
         const double top = 5150.0 - std::sqrt(5000.0 * 5000.0 - x * x - (z - 300.0) * (z - 300.0));
@@ -262,13 +262,14 @@ TEST_CASE("the bench scene: four spheres rest on the ground sphere, one floats")
         CHECK(gap < 0.0);
         CHECK(gap > -1.0);
     }
-    CHECK(scene.spheres[1].centre.x == 0.0f);
-    CHECK(scene.spheres[1].centre.z == 100.0f);
-    CHECK(scene.spheres[1].radius == 150.0f);
-    CHECK(scene.spheres[5].centre == vec3(120, -250, 450));
-    CHECK(scene.sphere_materials[4].reflectivity == 0.0f);
-    CHECK(scene.sphere_materials[1].reflectivity == 0.5f);
-    for (const Material& m : scene.sphere_materials) {
+    CHECK(spheres[1].centre.x == 0.0f);
+    CHECK(spheres[1].centre.z == 100.0f);
+    CHECK(spheres[1].radius == 150.0f);
+    CHECK(spheres[5].centre == vec3(120, -250, 450));
+    CHECK(scene.objects[4].material.reflectivity == 0.0f);
+    CHECK(scene.objects[1].material.reflectivity == 0.5f);
+    for (const Object& o : scene.objects) {
+        const Material& m = o.material;
         CHECK(m.ambient == 0.1f);
         CHECK(m.diffuse == 0.9f);
         CHECK(m.specular == 0.6f);

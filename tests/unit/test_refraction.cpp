@@ -63,7 +63,7 @@ const vec3 kNormal{0.0f, 0.0f, -1.0f};
 Scene one_sphere(const Sphere& s, const Material& m)
 {
     Scene scene;
-    scene.add_sphere(s, m);
+    scene.add(s, m);
     return scene;
 }
 
@@ -137,8 +137,8 @@ TEST_CASE("into tiny, unit and huge glass spheres: the transmitted direction wit
             const vec3 d = glm::normalize(target);
             const std::optional<float> t_hit = intersect_robust(vec3(0.0f), d, s.centre, s.radius);
             if (!t_hit) continue;
-            const SurfacePoint at = on_sphere(s, *t_hit * d);
-            const vec3 n = facing(sphere_normal(s, at.point), d);
+            const SurfacePoint at = surface_point(s, *t_hit * d);
+            const vec3 n = facing(outward_normal(s, at.point), d);
             const std::optional<vec3> t = refract(d, n, 1.0f / 1.5f);
             REQUIRE(t);
             // binary128: the nearer root of |t d - c|^2 = r^2, its outward normal, Snell.
@@ -231,9 +231,9 @@ TEST_CASE("Schlick matches the exact form head on and grazing, and stays within 
 TEST_CASE("RTC: n1 and n2 at every hit of the nested spheres")
 {
     Scene scene;
-    scene.add_sphere({{0, 0, 0}, 2.0f}, glass_of(1.5f));
-    scene.add_sphere({{0, 0, -0.25f}, 1.0f}, glass_of(2.0f));
-    scene.add_sphere({{0, 0, 0.25f}, 1.0f}, glass_of(2.5f));
+    scene.add(Sphere{{0, 0, 0}, 2.0f}, glass_of(1.5f));
+    scene.add(Sphere{{0, 0, -0.25f}, 1.0f}, glass_of(2.0f));
+    scene.add(Sphere{{0, 0, 0.25f}, 1.0f}, glass_of(2.5f));
     const float expected[6][2] = {{1.0f, 1.5f}, {1.5f, 2.0f}, {2.0f, 2.5f}, {2.5f, 2.5f}, {2.5f, 1.5f}, {1.5f, 1.0f}};
     const float at_t[6] = {2.0f, 2.75f, 3.25f, 4.75f, 5.25f, 6.0f};
     Ray ray{{0, 0, -4}, {0, 0, 1}};
@@ -244,8 +244,8 @@ TEST_CASE("RTC: n1 and n2 at every hit of the nested spheres")
         REQUIRE(hit);
         const Surface s = surface_at(scene, ray, *hit);
         CHECK(s.point.z + 4.0f == doctest::Approx(at_t[i]));
-        const Material& m = scene.sphere_materials[std::size_t(hit->object)];
-        const bool enters = entering(scene, hit->object, s.point, ray.direction);
+        const Material& m = scene.objects[std::size_t(hit->object)].material;
+        const bool enters = s.entering;
         const IndexPair ni = indices_at(media, hit->object, m.refractive_index, enters);
         CHECK(ni.n1 == expected[i][0]);
         CHECK(ni.n2 == expected[i][1]);
@@ -269,8 +269,8 @@ TEST_CASE("RTC: the under point, where a transmitted ray starts, is just beyond 
             const vec3 d = glm::normalize(target - o);
             const std::optional<float> t = intersect_robust(o, d, s.centre, s.radius);
             REQUIRE(t);
-            const SurfacePoint at = on_sphere(s, o + *t * d);
-            const vec3 n = facing(sphere_normal(s, at.point), d);
+            const SurfacePoint at = surface_point(s, o + *t * d);
+            const vec3 n = facing(outward_normal(s, at.point), d);
             const std::optional<vec3> w = refract(d, n, 1.0f / 1.5f);
             REQUIRE(w);
             const vec3 under = offset_ray_origin(at.point, at.error, n, *w);
@@ -292,7 +292,7 @@ TEST_CASE("RTC: Schlick under total internal reflection, head on, and at a small
         const std::optional<Hit> hit = closest_hit(ray, scene, counters);
         REQUIRE(hit);
         const Surface s = surface_at(scene, ray, *hit);
-        const bool enters = entering(scene, hit->object, s.point, ray.direction);
+        const bool enters = s.entering;
         Media media;
         if (!enters) media = media.crossed(0, 1.5f, true);  // the ray starts inside the sphere
         return split_at(media, hit->object, s.material, enters, ray.direction, s.normal, FresnelModel::schlick);
@@ -349,10 +349,10 @@ TEST_CASE("RTC: shade_hit with a transparent floor, and with a transparent, refl
             Material floor = make_material(vec3(1.0f), 0.9f, 0.9f, 200.0f, reflective ? 0.5f : 0.0f);
             floor.transparency = 0.5f;
             floor.refractive_index = 1.5f;
-            scene.add_plane(make_plane({0, -1, 0}, {0, 1, 0}), floor);
+            scene.add(make_plane({0, -1, 0}, {0, 1, 0}), floor);
             Material ball = make_material({1, 0, 0}, 0.9f, 0.9f, 200.0f);
             ball.ambient = 0.5f;
-            scene.add_sphere({{0, -3.5f, -0.5f}, 1.0f}, ball);
+            scene.add(Sphere{{0, -3.5f, -0.5f}, 1.0f}, ball);
             const float h = std::sqrt(2.0f) / 2.0f;
             GlassSettings settings = uncut(5);
             settings.fresnel = model;
@@ -397,8 +397,8 @@ TEST_CASE("Beer-Lambert: through a clear-index absorbing sphere the light falls 
 TEST_CASE("a hollow sphere: four surfaces crossed straight through the centre, n1/n2 right at each")
 {
     Scene scene;
-    scene.add_sphere({{0, 0, 0}, 10.0f}, glass_of(1.5f));
-    scene.add_sphere({{0, 0, 0}, 9.0f}, air_inside());
+    scene.add(Sphere{{0, 0, 0}, 10.0f}, glass_of(1.5f));
+    scene.add(Sphere{{0, 0, 0}, 9.0f}, air_inside());
     const float pairs[4][2] = {{1.0f, 1.5f}, {1.5f, 1.0f}, {1.0f, 1.5f}, {1.5f, 1.0f}};
     Ray ray{{0, 0, -50}, {0, 0, 1}};
     Media media;
@@ -407,8 +407,8 @@ TEST_CASE("a hollow sphere: four surfaces crossed straight through the centre, n
         const std::optional<Hit> hit = closest_hit(ray, scene, counters);
         REQUIRE(hit);
         const Surface s = surface_at(scene, ray, *hit);
-        const Material& m = scene.sphere_materials[std::size_t(hit->object)];
-        const bool enters = entering(scene, hit->object, s.point, ray.direction);
+        const Material& m = scene.objects[std::size_t(hit->object)].material;
+        const bool enters = s.entering;
         const Split split = split_at(media, hit->object, m, enters, ray.direction, s.normal, FresnelModel::exact);
         CHECK(split.indices.n1 == pairs[i][0]);
         CHECK(split.indices.n2 == pairs[i][1]);
@@ -520,8 +520,8 @@ TEST_CASE("a solid glass sphere never reflects totally what came in from outside
     auto total_reflections = [](bool hollow) {
         Scene scene;
         scene.background = vec3(0.5f);
-        scene.add_sphere({{0, 0, 0}, 100.0f}, glass(1.5f));
-        if (hollow) scene.add_sphere({{0, 0, 0}, 85.0f}, air_inside());
+        scene.add(Sphere{{0, 0, 0}, 100.0f}, glass(1.5f));
+        if (hollow) scene.add(Sphere{{0, 0, 0}, 85.0f}, air_inside());
         scene.lights.push_back({{-300, -300, -300}, vec3(1)});
         Camera camera;
         camera.width = 120;

@@ -11,7 +11,7 @@
 
 #include "chapters/03_algebraic_vs_geometric/lab.hpp"
 #include "common/maths/random.hpp"
-#include "common/shapes/sphere_robust.hpp"
+#include "common/shapes/sphere.hpp"
 #include "common/shapes/sphere_robust_scaled.hpp"
 
 using namespace raystep;

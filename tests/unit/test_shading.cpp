@@ -6,7 +6,7 @@
 #include <random>
 
 #include "chapters/05_shading/shading.hpp"
-#include "common/scene/ground_scene.hpp"
+#include "common/scene/scenes.hpp"
 
 using namespace raystep;
 
@@ -63,11 +63,11 @@ TEST_CASE("Phong: light behind the surface leaves only the ambient 0.1")
 TEST_CASE("the sphere's normal points outward, and turns toward a ray from inside")
 {
     const Sphere s{{1, 2, 3}, 2};
-    const vec3 n = sphere_normal(s, vec3(1, 2, 5));
+    const vec3 n = outward_normal(s, vec3(1, 2, 5));
     CHECK(n == vec3(0, 0, 1));
     CHECK(facing(n, vec3(0, 0, -1)) == vec3(0, 0, 1));  // from outside: unchanged
     CHECK(facing(n, vec3(0, 0, 1)) == vec3(0, 0, -1));  // from inside: flipped
-    const vec3 m = sphere_normal(s, vec3(1 + std::sqrt(2.0f), 2 + std::sqrt(2.0f), 3));
+    const vec3 m = outward_normal(s, vec3(1 + std::sqrt(2.0f), 2 + std::sqrt(2.0f), 3));
     CHECK(glm::length(m) == doctest::Approx(1.0f));
     CHECK(m.x == doctest::Approx(kHalfRoot2));
 }
@@ -77,7 +77,7 @@ TEST_CASE("a ray from inside a sphere is lit by a light inside it, not left blac
     Scene scene;
     Material m;
     m.colour = vec3(1);
-    scene.add_sphere({{0, 0, 0}, 10}, m);
+    scene.add(Sphere{{0, 0, 0}, 10}, m);
     scene.lights.push_back({{0, 0, 0}, vec3(1)});
     const Ray ray{{0, 0, 0}, {0, 0, 1}};
     Counters counters;
@@ -108,7 +108,7 @@ TEST_CASE("power: a whole exponent by squaring, within a few roundings of std::p
 TEST_CASE("a plane's normal faces the ray from either side")
 {
     Scene scene;
-    scene.add_plane(make_plane(vec3(0, 200, 0), vec3(0, -1, 0)), Material{});
+    scene.add(make_plane(vec3(0, 200, 0), vec3(0, -1, 0)), Material{});
     Counters counters;
     const Ray from_above{{0, 0, 0}, {0, 1, 0}}, from_below{{0, 400, 0}, {0, -1, 0}};
     const auto above = closest_hit(from_above, scene, counters);
@@ -125,10 +125,10 @@ TEST_CASE("surface_at: the point on the surface, the facing normal, the eye and 
     Material red;
     red.colour = {0.8f, 0.1f, 0.1f};
     red.reflectivity = 0.25f;
-    scene.add_sphere({{0, 0, 100}, 10}, red);
+    scene.add(Sphere{{0, 0, 100}, 10}, red);
     Material pale;
     pale.colour = vec3(0.9f);
-    scene.add_plane(make_plane(vec3(0, 50, 0), vec3(0, -1, 0)), pale, Checker{vec3(0.1f), 20.0f});
+    scene.add(make_plane(vec3(0, 50, 0), vec3(0, -1, 0)), pale, Checker{vec3(0.1f), 20.0f});
     Counters counters;
 
     const Ray at_sphere{{0, 0, 0}, {0, 0, 1}};
@@ -228,5 +228,5 @@ TEST_CASE("no lights: only the ambient term, colour times ambient")
     REQUIRE(hit);
     REQUIRE(hit->object == 0);
     const vec3 c = shade(scene, ray, *hit);
-    CHECK(c == scene.sphere_materials[0].colour * scene.sphere_materials[0].ambient);
+    CHECK(c == scene.objects[0].material.colour * scene.objects[0].material.ambient);
 }

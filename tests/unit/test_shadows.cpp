@@ -6,7 +6,7 @@
 #include "chapters/06_shadows/acne_lab.hpp"
 #include "chapters/06_shadows/anyhit_lab.hpp"
 #include "chapters/06_shadows/shadows.hpp"
-#include "common/scene/ground_scene.hpp"
+#include "common/scene/scenes.hpp"
 
 using namespace raystep;
 
@@ -68,7 +68,7 @@ TEST_CASE("no spawned ray finds its own plane again, for random planes and point
             const auto t = intersect_plane(o, d, plane.point, plane.normal);
             if (!t) continue;
             const vec3 rough = o + *t * d;
-            const SurfacePoint at = on_plane(plane, rough);
+            const SurfacePoint at = surface_point(plane, rough);
             const vec3 n = facing(plane.normal, d);
             for (int k = 0; k < 20; ++k) {
                 vec3 w(rng.unit_vector());
@@ -108,10 +108,10 @@ TEST_CASE("reprojection puts the point on the sphere, with an error bound that c
     for (int i = 0; i < 1000; ++i) {
         const double radius = 500.0 + rng.uniform(-1.0, 1.0);
         const vec3 rough = s.centre + vec3(radius * rng.unit_vector());
-        const SurfacePoint at = on_sphere(s, rough);
+        const SurfacePoint at = surface_point(s, rough);
         const double distance = glm::length(dvec3(at.point) - dvec3(s.centre)) - 500.0;
         // |distance| is at most the error box's reach along the (radial) normal.
-        const vec3 n = sphere_normal(s, at.point);
+        const vec3 n = outward_normal(s, at.point);
         REQUIRE(std::abs(distance) <= double(glm::dot(glm::abs(n), at.error)));
     }
 }
@@ -119,8 +119,8 @@ TEST_CASE("reprojection puts the point on the sphere, with an error bound that c
 TEST_CASE("occluded: a blocker between point and light, but not beyond the light or behind")
 {
     Scene scene;
-    scene.add_sphere({{0, 0, 10}, 1}, Material{});
-    scene.add_sphere({{0, 0, 50}, 1}, Material{});
+    scene.add(Sphere{{0, 0, 10}, 1}, Material{});
+    scene.add(Sphere{{0, 0, 50}, 1}, Material{});
     const Ray ray{{0, 0, 0}, {0, 0, 1}};
     Counters c;
     CHECK(occluded(ray, 20.0f, scene, c));
@@ -130,14 +130,14 @@ TEST_CASE("occluded: a blocker between point and light, but not beyond the light
     CHECK_FALSE(occluded(ray, 5.0f, scene, c2));  // the light is before both spheres
     CHECK(c2.intersection_tests == 2);
     CHECK_FALSE(occluded({{0, 0, 60}, {0, 0, 1}}, 100.0f, scene, c2));  // both behind
-    scene.add_plane(make_plane(vec3(0, 0, 5), vec3(0, 0, 1)), Material{});
+    scene.add(make_plane(vec3(0, 0, 5), vec3(0, 0, 1)), Material{});
     CHECK(occluded({{5, 0, 0}, {0, 0, 1}}, 20.0f, scene, c2));  // the plane blocks
 }
 
 TEST_CASE("a light behind the surface costs no shadow ray, and no lights cost none at all")
 {
     Scene scene;
-    scene.add_plane(make_plane(vec3(0, 200, 0), vec3(0, -1, 0)), Material{});
+    scene.add(make_plane(vec3(0, 200, 0), vec3(0, -1, 0)), Material{});
     scene.lights.push_back({{0, 500, 0}, vec3(1)});  // under the ground: behind it
     const Ray ray{{0, 0, -600}, glm::normalize(vec3(0, 1, 1))};
     Counters c;

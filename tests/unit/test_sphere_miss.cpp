@@ -1,11 +1,10 @@
-// Chapter 04's cheap first test, surely_misses (common/shapes/sphere_miss.hpp): it may say
+// Chapter 04's cheap first test, surely_misses (common/shapes/sphere.hpp): it may say
 // "miss" only where intersect_robust finds no hit (tmin = 0), or the chapters' images would
 // depend on it. Checked where that is hardest: rays aimed at the rim, origins just off the
 // surface, scenes across float's whole range, and directions from 1e-5 to 1e5 long.
 #include <doctest/doctest.h>
 
-#include "common/shapes/sphere_miss.hpp"
-#include "common/shapes/sphere_robust.hpp"
+#include "common/shapes/sphere.hpp"
 #include "tests/unit/extreme_rays.hpp"
 
 using namespace raystep;

@@ -1,14 +1,14 @@
-// Scene validation (common/scene/validate.hpp, material.hpp, light.hpp): every bad value is a
+// Scene validation (common/maths/checks.hpp, material.hpp, light.hpp): every bad value is a
 // SceneError that names the object and the field, before any rendering.
 #include <doctest/doctest.h>
 
 #include <limits>
 #include <string>
 
-#include "common/scene/light.hpp"
+#include "common/scene/scene.hpp"
 #include "common/scene/material.hpp"
 #include "common/shapes/plane.hpp"
-#include "common/scene/validate.hpp"
+#include "common/maths/checks.hpp"
 
 using namespace raystep;
 

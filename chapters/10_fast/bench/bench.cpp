@@ -109,8 +109,8 @@ void print_scene(const SceneBench& b, const Peaks& peaks, int max_threads, bool 
 {
     const Counters& fc = b.fast_counters();
     const double rays = b.rays();
-    const double pairs = rays * static_cast<double>(b.scene.spheres.size());
-    std::cout << "\nscene " << b.name << ": " << b.scene.spheres.size() << " spheres, " << b.scene.lights.size()
+    const double pairs = rays * static_cast<double>(count_of<Sphere>(b.scene));
+    std::cout << "\nscene " << b.name << ": " << count_of<Sphere>(b.scene) << " spheres, " << b.scene.lights.size()
               << " lights, " << Report::grouped(static_cast<std::uint64_t>(rays)) << " rays a frame ("
               << Report::grouped(fc.primary_rays) << " primary, " << Report::grouped(fc.shadow_rays) << " shadow, "
               << Report::grouped(fc.reflection_rays) << " reflection"
@@ -118,7 +118,7 @@ void print_scene(const SceneBench& b, const Peaks& peaks, int max_threads, bool 
     std::cout << "  " << pad("renderer", 52, true) << pad("thr", 4) << pad("median ms", 11) << pad("best ms", 10)
               << pad("fps", 9) << pad("Mrays/s", 10) << pad("ns/pair", 10) << pad("x rtc1", 9) << pad("x rtc16", 9)
               << pad("FLOP lim", 10) << pad("px != fast", 12) << "\n";
-    json << (first ? "" : ",") << "\n    {\"scene\": \"" << b.name << "\", \"spheres\": " << b.scene.spheres.size()
+    json << (first ? "" : ",") << "\n    {\"scene\": \"" << b.name << "\", \"spheres\": " << count_of<Sphere>(b.scene)
          << ", \"rays\": " << static_cast<std::uint64_t>(rays) << ", \"renderers\": [";
     // No Embree rows (the glass scene): no ratio to them, null in the JSON.
     auto ratio = [&](double x) { return b.embree ? fixed(x, 6) : std::string("null"); };
@@ -131,7 +131,7 @@ void print_scene(const SceneBench& b, const Peaks& peaks, int max_threads, bool 
         const std::string suffix = e.hits_only() ? "-hits" : "";
         const double primary = static_cast<double>(fc.primary_rays);
         const double mrays = (e.hits_only() ? primary : rays) / (med * 1e3);
-        const double row_pairs = e.hits_only() ? primary * static_cast<double>(b.scene.spheres.size()) : pairs;
+        const double row_pairs = e.hits_only() ? primary * static_cast<double>(count_of<Sphere>(b.scene)) : pairs;
         const double ns_pair = med * 1e6 / row_pairs;
         const double x1 = b.median_of("embree1" + suffix, e.threads) / med;
         const double x16 = b.median_of("embree16" + suffix, e.threads) / med;

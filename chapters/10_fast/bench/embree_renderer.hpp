@@ -1,4 +1,4 @@
-// The same scenes and chapter 07's shading (common/shading/ray_offset.hpp, common/scene/normal.hpp,
+// The same scenes and chapter 07's shading (common/shading/surface.hpp,
 // common/shading/phong.hpp, the reflection rule of chapter 07's trace()) with Intel Embree 3 finding
 // the hits: rays one at a time (rtcIntersect1 / rtcOccluded1) or sixteen at a time
 // (rtcIntersect16 / rtcOccluded16), shading lane by lane. And the primary rays' closest hits
@@ -14,9 +14,8 @@
 #include "common/camera/camera.hpp"
 #include "common/camera/direction_table.hpp"
 #include "common/image/image.hpp"
-#include "common/shading/direct_light.hpp"
+#include "common/shading/shadows.hpp"
 #include "common/shading/phong.hpp"
-#include "common/shading/ray_offset.hpp"
 #include "common/shading/surface.hpp"
 #include "common/image/srgb_table.hpp"
 

@@ -18,7 +18,6 @@
 #include "chapters/10_fast/workers.hpp"
 #include "common/scene/counters.hpp"
 #include "common/shell/errors.hpp"
-#include "common/maths/ray.hpp"
 #include "common/scene/scene.hpp"
 
 namespace raystep::bench {
@@ -27,19 +26,20 @@ class EmbreeScene {
 public:
     explicit EmbreeScene(const Scene& scene)
     {
-        if (!scene.planes.empty())
+        const std::vector<Sphere> spheres = shapes_of<Sphere>(scene);
+        if (spheres.size() != scene.objects.size())
             throw UsageError("the Embree renderer of the bench draws spheres only, not planes");
         device_ = rtcNewDevice(nullptr);
         if (!device_) throw std::runtime_error("Embree: rtcNewDevice failed");
         scene_ = rtcNewScene(device_);
         RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
         auto* points = static_cast<float*>(rtcSetNewGeometryBuffer(
-            geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), scene.spheres.size()));
-        for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-            points[4 * i + 0] = scene.spheres[i].centre.x;
-            points[4 * i + 1] = scene.spheres[i].centre.y;
-            points[4 * i + 2] = scene.spheres[i].centre.z;
-            points[4 * i + 3] = scene.spheres[i].radius;
+            geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), spheres.size()));
+        for (std::size_t i = 0; i < spheres.size(); ++i) {
+            points[4 * i + 0] = spheres[i].centre.x;
+            points[4 * i + 1] = spheres[i].centre.y;
+            points[4 * i + 2] = spheres[i].centre.z;
+            points[4 * i + 3] = spheres[i].radius;
         }
         rtcCommitGeometry(geometry);
         rtcAttachGeometry(scene_, geometry);

@@ -98,7 +98,7 @@ void build_rows(SceneBench& b, int max_threads, int scalar_limit)
         add("chapter 09 (scalar, recursive)", "scalar", 1, [&b](Image& im, Counters& c) {
             c += render_glass(b.scene, b.camera, b.table, b.glass_limits, 1, im, [] {}).counters;
         });
-    else if (static_cast<int>(b.scene.spheres.size()) <= scalar_limit)
+    else if (count_of<Sphere>(b.scene) <= scalar_limit)
         add("chapter 07 (scalar, recursive)", "scalar", 1,
             [&b](Image& im, Counters& c) { render_frame(b.scene, b.camera, b.table, b.limits, im, c); });
     for (int t = 1; t <= max_threads; ++t) {

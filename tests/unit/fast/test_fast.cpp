@@ -60,7 +60,7 @@ TEST_CASE("10_fast draws chapter 07's image of the bench scene: exactly without 
 TEST_CASE("10_fast draws chapter 07's gallery (spheres and a checkered floor plane), with and without a BVH")
 {
     const Scene scene = scene_by_name("chapter07");
-    REQUIRE(scene.planes.size() == 1);
+    REQUIRE(count_of<Plane>(scene) == 1);
     const Camera camera = camera_of(320, 240);
     Counters expected;
     const Image reference = render_07(scene, camera, expected);
@@ -194,16 +194,16 @@ TEST_CASE("the BVH and brute force draw the same image of random500, with far fe
 
 TEST_CASE("the BVH holds every sphere once, each inside its leaf's box")
 {
-    const Scene scene = random_scene(500);
-    const Bvh bvh = build_bvh(scene.spheres);
-    std::vector<int> seen(scene.spheres.size(), 0);
+    const std::vector<Sphere> spheres = shapes_of<Sphere>(random_scene(500));
+    const Bvh bvh = build_bvh(spheres);
+    std::vector<int> seen(spheres.size(), 0);
     for (const BvhNode& n : bvh.nodes) {
         if (n.count == 0) continue;
         CHECK(n.count <= Bvh::kLeafSize);
         for (int k = n.first; k < n.first + n.count; ++k) {
             const int i = bvh.order[static_cast<std::size_t>(k)];
             ++seen[static_cast<std::size_t>(i)];
-            const Sphere& s = scene.spheres[static_cast<std::size_t>(i)];
+            const Sphere& s = spheres[static_cast<std::size_t>(i)];
             CHECK(glm::all(glm::lessThanEqual(n.lo, s.centre - vec3(s.radius))));
             CHECK(glm::all(glm::greaterThanEqual(n.hi, s.centre + vec3(s.radius))));
         }
@@ -216,7 +216,7 @@ TEST_CASE("the kernel follows the scene: no shadow rays without lights, no refle
     Scene dark = bench_scene();
     dark.lights.clear();
     Scene matte = bench_scene();
-    for (Material& m : matte.sphere_materials) m.reflectivity = 0.0f;
+    for (Object& o : matte.objects) o.material.reflectivity = 0.0f;
     const fast::Settings automatic;
     CHECK_FALSE(fast::choose_kernel(bench_scene(), automatic).bvh);
     CHECK_FALSE(fast::choose_kernel(random_scene(fast::kBvhCrossover - 1), automatic).bvh);  // + the ground

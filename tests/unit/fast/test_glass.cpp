@@ -143,7 +143,7 @@ TEST_CASE("a packet where every lane hits glass, and one where none does")
     // whole gallery. Every primary lane goes to chapter 09's code, so even the shortcuts leave
     // the image chapter 09's, bit for bit.
     Scene every = scene_by_name("chapter07");
-    every.add_sphere({camera.eye + vec3(0.0f, 0.0f, 1010.0f), 1000.0f}, glass(1.5f));
+    every.add(Sphere{camera.eye + vec3(0.0f, 0.0f, 1010.0f), 1000.0f}, glass(1.5f));
     const GlassFrame every_10 = render_10(every, camera, depth);
     for (bool exact : {true, false}) {
         const FastFrame f = render_fast(every, camera, exact ? fast::Settings::exact() : fast::Settings{}, depth);
@@ -154,7 +154,7 @@ TEST_CASE("a packet where every lane hits glass, and one where none does")
     // No lane: a glass sphere behind the eye, which no ray of the frame meets. The glass path is
     // on, yet every lane stays SIMD: chapter 07's image, which chapter 09 draws too.
     Scene none = scene_by_name("chapter07");
-    none.add_sphere({camera.eye - vec3(0.0f, 0.0f, 3000.0f), 50.0f}, glass(1.5f));
+    none.add(Sphere{camera.eye - vec3(0.0f, 0.0f, 3000.0f), 50.0f}, glass(1.5f));
     const GlassFrame none_10 = render_10(none, camera, kBenchMaxDepth);
     Image reference_07(camera.width, camera.height);
     Counters c07;

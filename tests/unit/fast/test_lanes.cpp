@@ -17,8 +17,8 @@
 #include "chapters/10_fast/packet.hpp"
 #include "chapters/10_fast/pixels.hpp"
 #include "chapters/10_fast/shade.hpp"
-#include "common/shading/ray_offset.hpp"
-#include "common/shapes/sphere_robust.hpp"
+#include "common/shading/surface.hpp"
+#include "common/shapes/sphere.hpp"
 #include "common/image/srgb_table.hpp"
 #include "tests/unit/extreme_rays.hpp"
 
@@ -255,7 +255,7 @@ TEST_CASE("the checker pattern and the whole-power test, a packet at once, give 
             fast::V3 lanes = fast::splat(colour);
             fast::checker_lanes(plane, checker, p, simd::from_bitmask(simd::kAllLanes), lanes);
             for (int l = 0; l < simd::kLanes; ++l) {
-                const vec3 want = checker_colour(plane, checker, colour, {p.x[l], p.y[l], p.z[l]});
+                const vec3 want = checker_colour(checker, colour, surface_coordinates(plane, {p.x[l], p.y[l], p.z[l]}));
                 wrong += vec3(lanes.x[l], lanes.y[l], lanes.z[l]) != want;
                 odd += want == checker.other_colour;
                 ++checked;

@@ -1,9 +1,11 @@
-// Checking scene values before any rendering: a NaN position or a negative radius would
+// Checking values before anything is drawn: a NaN position or a negative radius would
 // otherwise surface, much later, as a black pixel or a wrong number. Each check throws a
-// SceneError that names the object and the value. Every scene in the book is built by the
-// program itself, so a failed check is the program's bug, not the user's (common/shell/program.hpp
-// reports it as an internal error, exit code 3).
-// Introduced in chapter 04.
+// SceneError that names the object and the value; a render setting out of its range throws a
+// SettingError. The tracer only throws them: the program around it (common/shell/program.hpp)
+// says whose mistake it is. A built-in scene that fails is the program's bug (an internal
+// error, exit code 3); a setting from the command line is the user's (a usage error, exit 2).
+// Introduced in chapter 01, whose program reports these errors (common/shell/program.hpp);
+// chapter 02 is the first to check a scene.
 #pragma once
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/shapes/sphere.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep {
@@ -19,6 +20,12 @@ namespace raystep {
 // A scene value that cannot be drawn (a NaN centre, a negative radius, ...).
 struct SceneError : std::logic_error {
     using std::logic_error::logic_error;
+};
+
+// A render setting outside what the tracer can do (a depth beyond its tables, an unknown
+// scene name, ...).
+struct SettingError : std::runtime_error {
+    using std::runtime_error::runtime_error;
 };
 
 // A number in a message, with six significant digits, as the reports print them.
@@ -70,12 +77,6 @@ inline void require_in_range(float value, float lo, float hi, const std::string&
     if (!(value >= lo && value <= hi))  // also rejects NaN
         throw SceneError(what + " must be in [" + describe(lo) + ", " +
                          describe(hi) + "], got " + describe(value));
-}
-
-inline void validate(const Sphere& sphere, const std::string& name)
-{
-    require_finite(sphere.centre, name + ": centre");
-    require_positive(sphere.radius, name + ": radius");
 }
 
 }  // namespace raystep

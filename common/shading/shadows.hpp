@@ -1,18 +1,46 @@
-// The light a surface point receives straight from the point lights, with shadows: the
-// ambient term, then, for every light in front of the surface that no object blocks, its
-// diffuse and specular light (common/shading/phong.hpp). Chapters 06 and 07 shade with this.
+// Shadows: the light a surface point receives straight from the point lights. The ambient term,
+// then, for every light in front of the surface that no object blocks, its diffuse and specular
+// light (common/shading/phong.hpp). Whether an object blocks is the shadow query: is anything
+// between the point and the light? Any blocker answers it, so the loop stops at the first hit
+// closer than the light, where the closest-hit loop would test every object and keep the
+// nearest (docs/06-shadows.md measures the difference). Chapters 06 and 07 shade with this.
 // Introduced in chapter 06.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
+#include <variant>
 
+#include "common/maths/vec.hpp"
 #include "common/scene/counters.hpp"
-#include "common/shading/phong.hpp"
-#include "common/shading/ray_offset.hpp"
 #include "common/scene/scene.hpp"
-#include "common/shading/shadow_ray.hpp"
+#include "common/shading/phong.hpp"
 #include "common/shading/surface.hpp"
 
 namespace raystep {
+
+//! region occluded
+inline bool occluded(const Ray& ray, float distance, const Scene& scene, Counters& counters)
+{
+    // Tests are counted in a local and added once: an increment in memory per test would chain
+    // every iteration to the last one.
+    std::uint64_t tests = 0;
+    bool blocked = false;
+    const float a = glm::dot(ray.direction, ray.direction);
+    for (const Object& o : scene.objects) {
+        ++tests;
+        const float t = std::visit(
+            [&](const auto& shape) { return intersect(shape, ray, a, 0.0f).value_or(INFINITY); }, o.shape);
+        if (t < distance) {
+            blocked = true;  // one blocker is enough: stop here
+            break;
+        }
+    }
+    counters.intersection_tests += tests;
+    counters.hits += blocked;
+    return blocked;
+}
+//! endregion
 
 // A shadow ray, and the distance to its light: a blocker beyond the light casts no shadow.
 struct ShadowRay {
@@ -22,9 +50,9 @@ struct ShadowRay {
 
 //! region shadow_ray_toward
 // Where every shadow ray of surface s starts: just off the surface, on the normal's side
-// (common/shading/ray_offset.hpp). offset_ray_origin asks of a direction only which side of
-// the surface it leaves by, and a shadow ray always leaves by the normal's side (a light
-// behind the surface gets none), so one origin serves every light.
+// (offset_ray_origin, common/shading/surface.hpp). offset_ray_origin asks of a direction only
+// which side of the surface it leaves by, and a shadow ray always leaves by the normal's side
+// (a light behind the surface gets none), so one origin serves every light.
 inline vec3 shadow_origin(const Surface& s) { return offset_ray_origin(s.point, s.error, s.normal, s.normal); }
 
 // The shadow ray from surface s toward light l, from `origin` (shadow_origin(s)), into
