@@ -16,7 +16,8 @@
 #include "chapters/03_algebraic_vs_geometric/families.hpp"
 #include "chapters/03_algebraic_vs_geometric/judging.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
-#include "chapters/03_algebraic_vs_geometric/svg.hpp"
+#include "common/image/plot.hpp"
+#include "common/image/svg.hpp"
 
 namespace raystep {
 
@@ -94,20 +95,82 @@ struct Point {
     double x, y;
     int method;
     const Row* row;
+    double reach;  // how far from (x, y) the marker and its ring are drawn
 };
+
+struct Label {
+    std::string text;
+    double x, y, font;  // the text's left end on its baseline
+};
+
+// What a panel shows: a point per method and precision, and in the large panels the names of
+// points that fall on one another, placed where they cover no marker, no ring and no other name.
+struct PanelLayout {
+    std::vector<Point> points;
+    std::vector<Label> labels;
+};
+
+// The points of `family` within `near` of each other, in the order drawn, as groups of indices.
+inline std::vector<std::vector<std::size_t>> overlapping(const std::vector<Point>& points, double near)
+{
+    std::vector<bool> grouped(points.size(), false);
+    std::vector<std::vector<std::size_t>> groups;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (grouped[i]) continue;
+        std::vector<std::size_t> group{i};
+        for (std::size_t j = i + 1; j < points.size(); ++j)
+            if (!grouped[j] && std::fabs(points[j].x - points[i].x) < near && std::fabs(points[j].y - points[i].y) < near) {
+                grouped[j] = true;
+                group.push_back(j);
+            }
+        groups.push_back(group);
+    }
+    return groups;
+}
+
+// A group's name: its methods joined by " = " when their errors are the same, else by ", ".
+inline std::string group_name(const std::vector<Point>& points, const std::vector<std::size_t>& group)
+{
+    bool same_error = true;
+    for (std::size_t k : group) same_error &= points[k].row->median_relative == points[group[0]].row->median_relative;
+    std::string name;
+    for (std::size_t k : group)
+        name += (name.empty() ? "" : same_error ? " = " : ", ") +
+                std::string(kMethodNames[static_cast<std::size_t>(points[k].method)]);
+    return name;
+}
+
+inline PanelLayout layout(const Panel& p, const std::vector<Row>& rows, const std::string& family)
+{
+    PanelLayout out;
+    for (const Row& r : rows) {
+        if (r.family != family || !r.measured) continue;
+        const double reach = (r.wrong_share() > 0.01 ? 10.5 : 6.5) * p.size;
+        out.points.push_back({p.x + p.w * std::min(1.0, r.ns_per_call / p.ns_max), y_of(p, r.median_relative),
+                              method_index(r.method), &r, reach});
+    }
+    if (p.size <= 1.0) return out;
+    LabelSpace space({p.x + 2, p.y + 2, p.x + p.w - 2, p.y + p.h + kZeroBand * p.size});
+    for (const Point& d : out.points) space.block(around(d.x, d.y, d.reach));
+    const double font = 9.0 * p.size, gap = 4.0 * p.size;
+    for (const std::vector<std::size_t>& group : overlapping(out.points, 5.0 * p.size)) {
+        if (group.size() < 2) continue;
+        const std::string name = group_name(out.points, group);
+        Box box = around(out.points[group[0]].x, out.points[group[0]].y, out.points[group[0]].reach);
+        for (std::size_t k : group) box = box.united(around(out.points[k].x, out.points[k].y, out.points[k].reach));
+        if (const std::optional<Point2> at = space.place_beside(name, font, box, gap))
+            out.labels.push_back({name, at->x, at->y, font});
+    }
+    return out;
+}
 
 inline void points(Svg& svg, const Panel& p, const std::vector<Row>& rows, const std::string& family)
 {
-    std::vector<Point> drawn;
-    for (const Row& r : rows) {
-        if (r.family != family || !r.measured) continue;
-        drawn.push_back({p.x + p.w * std::min(1.0, r.ns_per_call / p.ns_max), y_of(p, r.median_relative),
-                         method_index(r.method), &r});
-    }
-    if (drawn.empty())
+    const PanelLayout drawn = layout(p, rows, family);
+    if (drawn.points.empty())
         svg.text("no hits to measure t on", {{"x", p.x + p.w / 2}, {"y", p.y + p.h / 2}, {"text-anchor", "middle"},
                                              {"fill", "#666"}, {"font-size", 11 * p.size}});
-    for (const Point& d : drawn) {
+    for (const Point& d : drawn.points) {
         const std::string_view colour = d.row->precision == "float" ? kFloatColour : kDoubleColour;
         const bool exact = d.row->median_relative == 0.0;  // hollow, in the band below
         marker(svg, d.method, d.x, d.y, p.size, exact ? "white" : colour, exact ? colour : "black");
@@ -115,48 +178,8 @@ inline void points(Svg& svg, const Panel& p, const std::vector<Row>& rows, const
             svg.element("circle", {{"cx", d.x}, {"cy", d.y}, {"r", 9.5 * p.size}, {"fill", "none"},
                                    {"stroke", kWrongColour}, {"stroke-width", 1.5}});
     }
-    // In the large panels, points that fall on one another get their names beside them ("="
-    // when their errors are the same), kept inside the panel.
-    if (p.size <= 1.0) return;
-    std::vector<bool> named(drawn.size(), false);
-    std::vector<std::array<double, 3>> placed;  // the labels so far: x from, x to, baseline
-    const double near = 5.0 * p.size, font = 9.0 * p.size;
-    for (std::size_t i = 0; i < drawn.size(); ++i) {
-        if (named[i]) continue;
-        std::string names(kMethodNames[static_cast<std::size_t>(drawn[i].method)]);
-        bool same_error = true;
-        double left = drawn[i].x;
-        double right = left;
-        int together = 1;
-        for (std::size_t j = i + 1; j < drawn.size(); ++j)
-            if (!named[j] && std::fabs(drawn[j].x - drawn[i].x) < near && std::fabs(drawn[j].y - drawn[i].y) < near) {
-                named[j] = true;
-                same_error &= drawn[j].row->median_relative == drawn[i].row->median_relative;
-                names += "|" + std::string(kMethodNames[static_cast<std::size_t>(drawn[j].method)]);
-                left = std::min(left, drawn[j].x);
-                right = std::max(right, drawn[j].x);
-                ++together;
-            }
-        if (together < 2) continue;
-        std::string text;
-        for (char c : names) text += c == '|' ? (same_error ? std::string(" = ") : std::string(", ")) : std::string(1, c);
-        names = text;
-        const double text_w = 0.55 * font * static_cast<double>(names.size());
-        const bool fits_right = right + 8 * p.size + text_w <= p.x + p.w;
-        const double x0 = fits_right ? right + 8 * p.size : std::max(p.x + 2, left - 8 * p.size - text_w);
-        double y = drawn[i].y - 5 * p.size;
-        // Below any label already placed across the same span.
-        for (bool moved = true; moved;) {
-            moved = false;
-            for (const auto& [bx0, bx1, by] : placed)
-                if (x0 < bx1 && bx0 < x0 + text_w && std::fabs(y - by) < font + 1) {
-                    y = by + font + 2;
-                    moved = true;
-                }
-        }
-        placed.push_back({x0, x0 + text_w, y});
-        svg.text(names, {{"x", x0}, {"y", y}, {"font-size", font}, {"fill", "#333"}});
-    }
+    for (const Label& l : drawn.labels)
+        svg.text(l.text, {{"x", l.x}, {"y", l.y}, {"font-size", l.font}, {"fill", "#333"}});
 }
 
 // The largest time of each family; a family much slower than the rest (subnormal arithmetic,
@@ -202,7 +225,6 @@ inline std::string error_time_svg(const std::vector<Row>& rows, const std::vecto
     const int small_rows = (static_cast<int>(families.size()) - 2 + columns - 1) / columns;
     const int height = 150 + large_h + 70 + small_rows * (small_h + 75) + 10;
     Svg svg(width, height, 13);
-    svg.element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "white"}});
     svg.text("Error of t against the cost of a call, per case family", {{"x", 70}, {"y", 28}, {"font-size", 19}});
     svg.text("up: median relative error of t on the rays both the method and the reference hit; "
              "across: ns per call, measured in this run",

@@ -10,9 +10,12 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "chapters/09_refraction/snell.hpp"
+#include "common/image/plot.hpp"
+#include "common/image/svg.hpp"
 
 namespace raystep {
 
@@ -65,54 +68,44 @@ inline std::array<double, 5> worst_cos_t2_error(float eta, double delta, int sam
     return worst;
 }
 
-// A log-log figure of worst_cos_t2_error over delta from 1e-6 to 0.5 radians, as SVG.
+// A log-log figure of worst_cos_t2_error over delta from 1e-6 to 0.5 radians, as SVG (the
+// book's plot writer, common/image/plot.hpp).
 inline std::string cos_t2_error_svg(float eta)
 {
     const double x0 = 60, y0 = 20, w = 520, h = 300;  // the plot area in the picture
-    const double lx_lo = -6, lx_hi = std::log10(0.5), ly_lo = -1, ly_hi = 7;
-    auto px = [&](double lx) { return x0 + (lx - lx_lo) / (lx_hi - lx_lo) * w; };
-    auto py = [&](double ly) { return y0 + (ly_hi - std::clamp(ly, ly_lo, ly_hi)) / (ly_hi - ly_lo) * h; };
-    const char* colours[] = {"#c0392b", "#e67e22", "#8e44ad", "#2980b9", "#27ae60"};
-    std::string svg = "<svg xmlns='http://www.w3.org/2000/svg' width='720' height='380' "
-                      "font-family='sans-serif' font-size='12'>\n<rect width='720' height='380' fill='white'/>\n";
-    char buf[400];
-    for (int ly = -1; ly <= 7; ++ly) {
-        std::snprintf(buf, sizeof buf, "<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f' stroke='#ddd'/>"
-                      "<text x='%.1f' y='%.1f' text-anchor='end'>1e%d</text>\n",
-                      x0, py(ly), x0 + w, py(ly), x0 - 6, py(ly) + 4, ly);
-        svg += buf;
+    const Axis x{-6.0, std::log10(0.5), x0, x0 + w, true};
+    const Axis y{-1.0, 7.0, y0 + h, y0, true};
+    const auto py = [&](double error) { return y.at(std::clamp(error, 0.1, 1e7)); };
+    const std::string_view colours[] = {"#c0392b", "#e67e22", "#8e44ad", "#2980b9", "#27ae60"};
+    Svg svg(720, 380, 12);
+    for (double v : log_ticks(y, true)) {
+        svg.element("line", {{"x1", x0}, {"y1", py(v)}, {"x2", x0 + w}, {"y2", py(v)}, {"stroke", "#ddd"}});
+        svg.text(decade_text(v), {{"x", x0 - 6}, {"y", py(v) + 4}, {"text-anchor", "end"}});
     }
-    for (int lx = -6; lx <= 0; ++lx) {
-        if (lx > lx_hi) break;
-        std::snprintf(buf, sizeof buf, "<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f' stroke='#ddd'/>"
-                      "<text x='%.1f' y='%.1f' text-anchor='middle'>1e%d</text>\n",
-                      px(lx), y0, px(lx), y0 + h, px(lx), y0 + h + 16, lx);
-        svg += buf;
+    for (double v : log_ticks(x, true)) {
+        svg.element("line", {{"x1", x.at(v)}, {"y1", y0}, {"x2", x.at(v)}, {"y2", y0 + h}, {"stroke", "#ddd"}});
+        svg.text(decade_text(v), {{"x", x.at(v)}, {"y", y0 + h + 16}, {"text-anchor", "middle"}});
     }
-    std::snprintf(buf, sizeof buf, "<text x='%.1f' y='%.1f' text-anchor='middle'>distance below the critical "
-                  "angle, radians (eta = %.2f)</text>\n<text x='14' y='%.1f' transform='rotate(-90 14 %.1f)' "
-                  "text-anchor='middle'>worst relative error of cos&#178;&#952;t, in u = 2^-24</text>\n",
-                  x0 + w / 2, y0 + h + 34, double(eta), y0 + h / 2, y0 + h / 2);
-    svg += buf;
-    std::vector<std::string> lines(5);
+    char eta_text[64];
+    std::snprintf(eta_text, sizeof eta_text, "%.2f", double(eta));
+    svg.text("distance below the critical angle, radians (eta = " + std::string(eta_text) + ")",
+             {{"x", x0 + w / 2}, {"y", y0 + h + 34}, {"text-anchor", "middle"}});
+    const std::string turn = "rotate(-90 14 " + Svg::number(y0 + h / 2) + ")";
+    svg.text("worst relative error of cos\u00b2\u03b8t, in u = 2^-24",
+             {{"x", 14}, {"y", y0 + h / 2}, {"transform", std::string_view(turn)}, {"text-anchor", "middle"}});
+    std::vector<std::vector<Point2>> lines(5);
     for (int k = 0; k <= 48; ++k) {
-        const double lx = lx_lo + (lx_hi - lx_lo) * k / 48.0;
+        const double lx = x.lo + (x.hi - x.lo) * k / 48.0;
         const std::array<double, 5> worst = worst_cos_t2_error(eta, std::pow(10.0, lx));
-        for (std::size_t f = 0; f < 5; ++f) {
-            std::snprintf(buf, sizeof buf, "%s%.1f,%.1f", k == 0 ? "" : " ", px(lx),
-                          py(std::log10(std::max(worst[f], 1e-3))));
-            lines[f] += buf;
-        }
+        for (std::size_t f = 0; f < 5; ++f) lines[f].push_back({x.at(std::pow(10.0, lx)), py(std::max(worst[f], 1e-3))});
     }
     for (std::size_t f = 0; f < 5; ++f) {
-        svg += std::string("<polyline fill='none' stroke='") + colours[f] + "' stroke-width='2' points='" +
-               lines[f] + "'/>\n";
-        std::snprintf(buf, sizeof buf, "<text x='%.1f' y='%.1f' fill='%s'>%s</text>\n", x0 + w + 10,
-                      y0 + 20 + 18.0 * double(f), colours[f], cos_forms()[f].name);
-        svg += buf;
+        const std::string corners = Svg::points(lines[f]);
+        svg.element("polyline", {{"fill", "none"}, {"stroke", colours[f]}, {"stroke-width", 2},
+                                 {"points", std::string_view(corners)}});
+        svg.text(cos_forms()[f].name, {{"x", x0 + w + 10}, {"y", y0 + 20 + 18.0 * double(f)}, {"fill", colours[f]}});
     }
-    svg += "</svg>\n";
-    return svg;
+    return svg.finish();
 }
 
 }  // namespace raystep

@@ -1,5 +1,10 @@
-// A small SVG writer: elements with attributes, text with its characters escaped. Enough for
-// the chapter's plot, and it keeps the plot's code about what is drawn, not about quotes.
+// The figures' writer: an SVG picture built as text, element by element, with every attribute
+// quoted and every character of text escaped, so a figure's code says what is drawn, not how
+// quotes nest. It only returns the text; writing the file is the program shell's job, like a
+// PNG's. The picture uses no script, no external file and a generic font, so it shows the same
+// on a repository's web page as in a browser. Introduced in chapter 03; the plots of chapters
+// 03, 08 and 09 and chapter 07's traced pixel are drawn with it (common/image/plot.hpp has
+// their axes and the placing of labels).
 #pragma once
 
 #include <cstdio>
@@ -8,21 +13,27 @@
 #include <string_view>
 #include <utility>
 #include <variant>
+#include <vector>
 
 namespace raystep {
+
+struct Point2 {
+    double x, y;
+};
 
 class Svg {
 public:
     using Value = std::variant<int, double, std::string_view>;
     using Attributes = std::initializer_list<std::pair<std::string_view, Value>>;
 
-    // The picture is drawn in a width x height box and scales to whatever shows it.
+    // The picture is drawn in a width x height box, on white, and scales to whatever shows it.
     Svg(int width, int height, int font_size)
         : out_("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + std::to_string(width) + " " +
                std::to_string(height) + "\" width=\"" + std::to_string(width) + "\" height=\"" +
                std::to_string(height) + "\" font-family=\"sans-serif\" font-size=\"" +
                std::to_string(font_size) + "\">\n")
     {
+        element("rect", {{"width", "100%"}, {"height", "100%"}, {"fill", "white"}});
     }
 
     // <name a="v" .../>
@@ -41,8 +52,37 @@ public:
         out_ += "</text>\n";
     }
 
-    std::string finish() { return out_ + "</svg>\n"; }
+    // A title, which a reader's screen reader and a browser's tooltip show.
+    void title(std::string_view text)
+    {
+        out_ += "<title>" + escaped(text) + "</title>\n";
+    }
 
+    // An arrow head for line ends (marker-end="url(#arrow-ID)"), in the line's own colour.
+    void arrow_marker(std::string_view id, std::string_view colour)
+    {
+        out_ += "<defs><marker id=\"arrow-" + escaped(id) +
+                "\" viewBox=\"0 0 10 10\" refX=\"9\" refY=\"5\" markerWidth=\"7\" markerHeight=\"7\" "
+                "orient=\"auto-start-reverse\"><path d=\"M0,0 L10,5 L0,10 z\" fill=\"" +
+                escaped(colour) + "\"/></marker></defs>\n";
+    }
+
+    // The corners of a polyline or polygon, as its "points" attribute wants them.
+    static std::string points(const std::vector<Point2>& corners)
+    {
+        std::string s;
+        for (const Point2& p : corners) {
+            if (!s.empty()) s += ' ';
+            s += number(p.x);
+            s += ',';
+            s += number(p.y);
+        }
+        return s;
+    }
+
+    std::string finish() const { return out_ + "</svg>\n"; }
+
+    // One decimal: a tenth of a unit is finer than any screen shows, and keeps the files short.
     static std::string number(double v)
     {
         char buffer[32];
