@@ -503,3 +503,20 @@ if(TARGET 09_refraction)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_counts.cmake)
   endif()
 endif()
+
+# ---- Chapter 07's traced pixel: bad pixels refused with one line and exit 2; the bytes it
+# prints are the image's, and its figure is the one docs/07-reflections.md shows.
+if(TARGET 07_reflections)
+  set(ch07 $<TARGET_FILE:07_reflections>)
+  set(ch07_bad
+      "trace_pixel_no_comma|--trace-pixel 3|--trace-pixel: expected X,Y inside the 16x12 image \\(0 to 15, 0 to 11\\), got '3'"
+      "trace_pixel_outside|--trace-pixel 16,0|--trace-pixel: expected X,Y inside the 16x12 image \\(0 to 15, 0 to 11\\), got '16,0'"
+      "trace_pixel_negative|--trace-pixel 0,-1|--trace-pixel: expected X,Y inside the 16x12 image \\(0 to 15, 0 to 11\\), got '0,-1'"
+      "trace_pixel_words|--trace-pixel x,y|--trace-pixel: expected X,Y inside the 16x12 image \\(0 to 15, 0 to 11\\), got 'x,y'"
+      "trace_pixel_empty|--trace-pixel=|--trace-pixel: empty value")
+  raystep_bad_flags(07_reflections ${ch07} "${ch07_bad}")
+  add_test(NAME 07_reflections.traced_pixel_is_the_image_pixel
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch07} -D DIR=${scratch}/07_reflections.traced -D PIXEL=212,346
+                   -D PNG_TOOL=$<TARGET_FILE:png_tool> -D FIGURE=${PROJECT_SOURCE_DIR}/docs/figures/07-traced-pixel.svg
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/traced_pixel.cmake)
+endif()

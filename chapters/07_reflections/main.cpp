@@ -1,12 +1,18 @@
 // Chapter 07: reflections. Chrome and coloured spheres on a reflective floor, two lights; or,
 // with --scene bench, the benchmark scene of chapter 10; or, with --scene mirrors, two mirrors
-// facing each other. Reports how many rays each depth traced.
+// facing each other. Reports how many rays each depth traced; with --trace-pixel X,Y, follows
+// that one pixel end to end instead and prints every number on the way, with a figure of it.
+#include <array>
 #include <string>
+#include <string_view>
 
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
+#include "chapters/07_reflections/trace_figure.hpp"
+#include "chapters/07_reflections/trace_text.hpp"
 #include "common/scene/bench_scene.hpp"
 #include "common/shell/cli.hpp"
+#include "common/shell/extra_image.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
 #include "common/shell/timing.hpp"
@@ -18,6 +24,33 @@ namespace {
 std::string how_many(std::size_t n, const std::string& thing)
 {
     return std::to_string(n) + " " + thing + (n == 1 ? "" : "s");
+}
+
+// "X,Y" as a pixel of the image.
+std::array<int, 2> pixel_named(const std::string& text, const Options& options)
+{
+    const std::size_t comma = text.find(',');
+    try {
+        if (comma == std::string::npos) throw UsageError("");
+        return {parse_int("--trace-pixel", std::string_view(text).substr(0, comma), 0, options.width - 1),
+                parse_int("--trace-pixel", std::string_view(text).substr(comma + 1), 0, options.height - 1)};
+    } catch (const UsageError&) {
+        throw UsageError("--trace-pixel: expected X,Y inside the " + size_text(options.width, options.height) +
+                         " image (0 to " + std::to_string(options.width - 1) + ", 0 to " +
+                         std::to_string(options.height - 1) + "), got '" + printable(text) + "'");
+    }
+}
+
+// The report of --trace-pixel: the pixel's trace instead of the frame's counts, and its figure.
+void publish_trace(const Options& options, const Scene& scene, const std::string& scene_name, const Camera& camera,
+                   const DirectionTable& table, const TraceSettings& settings, const Image& image,
+                   const std::array<int, 2>& at)
+{
+    const TracedPixel traced = trace_pixel(scene, camera, table, settings, at[0], at[1]);
+    Report report = start_report(RAYSTEP_CHAPTER, "scene '" + scene_name + "', one pixel traced, reflections to depth " +
+                                                      std::to_string(settings.max_depth), options);
+    for (const std::string& line : trace_lines(scene, traced)) report.heading(line);
+    publish(options, image, report, {{extra_image_path(options.out, "trace", "svg"), trace_svg(scene, camera, traced)}});
 }
 
 int run(int argc, char** argv)
@@ -34,7 +67,13 @@ int run(int argc, char** argv)
     cli.add_int("--max-depth", &max_depth, 0, kMaxDepthLimit,
                 "reflection depth limit, 0 to " + std::to_string(kMaxDepthLimit) +
                     " (default 4; 16 for mirrors)");
+    std::string trace_at;  // "X,Y", or empty: no pixel traced
+    cli.add_string("--trace-pixel", &trace_at, "X,Y",
+                   "follow pixel (X, Y) end to end and print every number on the way, instead of the "
+                   "counts; also writes its figure beside --out (NAME-trace.svg)");
     if (!cli.parse(argc, argv, options)) return 0;
+    const bool tracing = !trace_at.empty();
+    const std::array<int, 2> traced_at = tracing ? pixel_named(trace_at, options) : std::array<int, 2>{0, 0};
 
     const Scene scene = scene_name == "bench"     ? bench_scene()
                         : scene_name == "mirrors" ? facing_mirrors_scene(0.9f)
@@ -55,6 +94,10 @@ int run(int argc, char** argv)
         per_depth = DepthCounts{};
         render_frame(scene, camera, table, settings, image, counters, per_depth);
     });
+    if (tracing) {
+        publish_trace(options, scene, scene_name, camera, table, settings, image, traced_at);
+        return 0;
+    }
     // What the weight cut-off saved: the same frame with every path traced to the depth limit.
     TraceSettings uncut = settings;
     uncut.min_weight = 0.0f;

@@ -67,6 +67,22 @@ public:
                 escaped(colour) + "\"/></marker></defs>\n";
     }
 
+    // A rectangle that a group can be cut to (clip-path="url(#ID)").
+    void clip_rect(std::string_view id, double x, double y, double w, double h)
+    {
+        out_ += "<defs><clipPath id=\"" + escaped(id) + "\">";
+        element("rect", {{"x", x}, {"y", y}, {"width", w}, {"height", h}});
+        out_ += "</clipPath></defs>\n";
+    }
+
+    // <g a="v" ...> ... </g>: what is drawn in between shares the group's attributes.
+    void open_group(Attributes attributes)
+    {
+        open("g", attributes);
+        out_ += ">\n";
+    }
+    void close_group() { out_ += "</g>\n"; }
+
     // The corners of a polyline or polygon, as its "points" attribute wants them.
     static std::string points(const std::vector<Point2>& corners)
     {

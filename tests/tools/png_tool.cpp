@@ -3,6 +3,7 @@
 //   png_tool diff A B [LEVELS SHARE] exits 1 unless A and B have the same size and at most
 //                                    SHARE (default 0.001) of their pixels differ by more than
 //                                    LEVELS (default 1) in some channel
+//   png_tool pixel FILE X Y          prints pixel (X, Y) of FILE as "R G B"
 #include <stb/stb_image.h>
 
 #include <cstdio>
@@ -69,6 +70,19 @@ int diff(const char* a_path, const char* b_path, int levels, double share)
 
 }  // namespace
 
+int pixel(const char* path, int x, int y)
+{
+    Png png;
+    if (!load(path, png)) return 1;
+    if (x < 0 || y < 0 || x >= png.width || y >= png.height) {
+        std::fprintf(stderr, "png_tool: (%d, %d) is outside %s (%dx%d)\n", x, y, path, png.width, png.height);
+        return 1;
+    }
+    const unsigned char* p = png.pixels.get() + (static_cast<long>(y) * png.width + x) * 3;
+    std::printf("%d %d %d\n", p[0], p[1], p[2]);
+    return 0;
+}
+
 int main(int argc, char** argv)
 {
     const std::string mode = argc > 1 ? argv[1] : "";
@@ -76,6 +90,7 @@ int main(int argc, char** argv)
     if (mode == "diff" && (argc == 4 || argc == 6))
         return diff(argv[2], argv[3], argc == 6 ? std::atoi(argv[4]) : 1,
                     argc == 6 ? std::atof(argv[5]) : 0.001);
-    std::fprintf(stderr, "usage: png_tool check FILE W H | png_tool diff A B [LEVELS SHARE]\n");
+    if (mode == "pixel" && argc == 5) return pixel(argv[2], std::atoi(argv[3]), std::atoi(argv[4]));
+    std::fprintf(stderr, "usage: png_tool check FILE W H | png_tool diff A B [LEVELS SHARE] | png_tool pixel FILE X Y\n");
     return 2;
 }
