@@ -1,13 +1,18 @@
 // Where adaptive sampling spent its rays: one pixel of the map per pixel of the image, dark
 // blue where a pixel kept its one ray, through red and orange, to pale yellow where it got the
 // most (the colour steps with the rounds of refinement, chapters/08_antialiasing/adaptive.hpp).
+// Its legend, drawn into the top-left corner (the sky, where every pixel keeps its one ray),
+// gives each colour's number of rays.
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <string>
+#include <vector>
 
 #include "chapters/08_antialiasing/adaptive.hpp"
 #include "common/image/image.hpp"
+#include "common/image/label.hpp"
 
 namespace raystep {
 
@@ -29,6 +34,11 @@ inline Image heat_map(const AdaptiveStats& stats, int width, int height, int rou
             while (round < rounds && rays >= rays_after_round(round + 1)) ++round;
             map.set(x, y, heat_colour(round));
         }
+    std::vector<LegendEntry> legend;
+    for (int round = 0; round <= rounds; ++round)
+        legend.push_back({heat_colour(round), std::to_string(rays_after_round(round))});
+    const int scale = label_scale(width);
+    draw_legend(map, 4 * scale, 4 * scale, "camera rays a pixel:", legend, scale, vec3(0.95f), vec3(0.32f));
     return map;
 }
 

@@ -198,11 +198,17 @@ int run(int argc, char** argv)
         const TableRow* sixteen = find_row(rows, "stratified", 16);
         const TableRow* best = find_row(rows, "adaptive+box", 0);
         const TableRow* filtered = find_row(rows, "grid+box", 1);
-        const std::vector<Window> windows = c.scene == "specks" ? std::vector<Window>{kSpecksWindow}
-                                                                : std::vector<Window>{kEdgeWindow, kHorizonWindow};
+        // The specks are faint (their brightest pixels are about 110 of 255): their row is
+        // shown twice as bright, and says so.
+        const std::vector<CropRow> windows =
+            c.scene == "specks" ? std::vector<CropRow>{{kSpecksWindow, "specks, brightness x2", 2.0f}}
+                                : std::vector<CropRow>{{kEdgeWindow, "the red sphere's edge"},
+                                                       {kHorizonWindow, "the floor at the horizon"}};
         if (one && sixteen && best && filtered)
             extras.push_back(extra_png(options.out, "crops",
-                                       crops({&one->image, &sixteen->image, &best->image, &filtered->image, &reference.image},
+                                       crops({{&one->image, "1 ray"}, {&sixteen->image, "stratified 16"},
+                                              {&best->image, "adaptive+box"}, {&filtered->image, "grid+box, 1 ray"},
+                                              {&reference.image, "reference, " + std::to_string(c.reference_samples)}},
                                              windows, 8)));
         if (!c.plot.empty()) extras.push_back({c.plot, error_time_svg(rows)});
         report_directions(report, view.camera);

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "common/image/image.hpp"
@@ -68,6 +69,50 @@ inline void draw_label(Image& image, int x, int y, std::string_view text, int sc
                   x + static_cast<int>(corner[1][0]) * scale, y + static_cast<int>(corner[1][1]) * scale,
                   colour);
     }
+}
+
+// The scale for labels in a picture `width` pixels wide: one font pixel per image pixel up
+// to 320, then larger, so that a label keeps its size relative to the picture.
+inline int label_scale(int width) { return std::max(1, width / 320); }
+
+// `text` on a plate of `plate` colour reaching `scale` * 2 pixels around it, so that it reads
+// over any picture; (x, y) is the text's top-left corner. Returns the plate's right edge.
+inline int draw_plated_label(Image& image, int x, int y, std::string_view text, int scale, vec3 colour,
+                             vec3 plate)
+{
+    const int pad = 2 * scale;
+    const int right = x + label_width(text, scale) + pad;
+    fill_rect(image, x - pad, y - pad, right, y + (kLabelCapHeight + 2) * scale + pad, plate);
+    draw_label(image, x, y, text, scale, colour);
+    return right;
+}
+
+// One swatch of a legend: its colour and what it stands for.
+struct LegendEntry {
+    vec3 colour;
+    std::string text;
+};
+
+// A legend on one line, top-left corner at (x, y): `title`, then each entry as a square of
+// its colour and its text, all on a dark plate. Returns the plate's right edge.
+inline int draw_legend(Image& image, int x, int y, std::string_view title, const std::vector<LegendEntry>& entries,
+                       int scale, vec3 text_colour = vec3(0.92f, 0.92f, 0.88f), vec3 plate = vec3(0.06f, 0.07f, 0.09f))
+{
+    const int box = kLabelCapHeight * scale, gap = 4 * scale;
+    int width = label_width(title, scale);
+    for (const LegendEntry& e : entries) width += gap + box + scale * 2 + label_width(e.text, scale);
+    const int pad = 2 * scale;
+    fill_rect(image, x - pad, y - pad, x + width + pad, y + (kLabelCapHeight + 2) * scale + pad, plate);
+    draw_label(image, x, y, title, scale, text_colour);
+    int at = x + label_width(title, scale);
+    for (const LegendEntry& e : entries) {
+        at += gap;
+        fill_rect(image, at, y, at + box, y + box, e.colour);
+        at += box + scale * 2;
+        draw_label(image, at, y, e.text, scale, text_colour);
+        at += label_width(e.text, scale);
+    }
+    return x + width + pad;
 }
 
 }  // namespace raystep

@@ -66,3 +66,35 @@ TEST_CASE("labels: text running off any edge is clipped; other bytes become '?'"
     CHECK(lit_pixels(image) > 0);
     CHECK(label_width(std::string("\xc3\xa9"), 1) == label_width("??", 1));
 }
+
+TEST_CASE("labels: a legend draws each swatch in its colour, on its plate, and returns its right edge")
+{
+    Image image(200, 30);
+    const vec3 red(1.0f, 0.0f, 0.0f), green(0.0f, 1.0f, 0.0f);
+    const int right = draw_legend(image, 4, 4, "rays:", {{red, "1"}, {green, "5"}}, 1);
+    int reds = 0, greens = 0, beyond = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const std::uint8_t* p = image.pixel(x, y);
+            reds += p[0] == 255 && p[1] == 0 && p[2] == 0;
+            greens += p[0] == 0 && p[1] == 255 && p[2] == 0;
+            beyond += x >= right && (p[0] | p[1] | p[2]) != 0;
+        }
+    CHECK(reds == kLabelCapHeight * kLabelCapHeight);
+    CHECK(greens == kLabelCapHeight * kLabelCapHeight);
+    CHECK(beyond == 0);
+    CHECK(right > 4 + label_width("rays: 1 5", 1));
+}
+
+TEST_CASE("labels: a plated label covers what is under it, and nothing past its plate")
+{
+    Image image(100, 30);
+    fill_rect(image, 0, 0, 100, 30, vec3(1.0f));
+    const int right = draw_plated_label(image, 10, 10, "Hi", 1, vec3(1.0f, 1.0f, 0.0f), vec3(0.0f));
+    CHECK(image.pixel(9, 9)[0] == 0);                 // the plate, around the text
+    CHECK(image.pixel(right, 12)[0] == 255);         // past it: the picture
+    CHECK(image.pixel(5, 12)[0] == 255);
+    CHECK(label_scale(320) == 1);
+    CHECK(label_scale(1280) == 4);
+    CHECK(label_scale(1) == 1);
+}
