@@ -198,8 +198,8 @@ int run(int argc, char** argv)
         const TableRow* sixteen = find_row(rows, "stratified", 16);
         const TableRow* best = find_row(rows, "adaptive+box", 0);
         const TableRow* filtered = find_row(rows, "grid+box", 1);
-        // The specks are faint (their brightest pixels are about 110 of 255): their row is
-        // shown twice as bright, and says so.
+        // The specks are faint (averaged over a pixel, their brightest pixels are about 110 of
+        // 255): their row is shown twice as bright, and says so.
         const std::vector<CropRow> windows =
             c.scene == "specks" ? std::vector<CropRow>{{kSpecksWindow, "specks, brightness x2", 2.0f}}
                                 : std::vector<CropRow>{{kEdgeWindow, "the red sphere's edge"},
