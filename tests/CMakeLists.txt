@@ -520,3 +520,8 @@ if(TARGET 07_reflections)
                    -D PNG_TOOL=$<TARGET_FILE:png_tool> -D FIGURE=${PROJECT_SOURCE_DIR}/docs/figures/07-traced-pixel.svg
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/traced_pixel.cmake)
 endif()
+
+# ---- The figures of docs/figures: each shown by its chapter's page, the geometry figures and
+# the traced pixel present, every SVG free of scripts, linked files and named fonts.
+add_test(NAME docs.figures_shown_and_plain
+         COMMAND ${CMAKE_COMMAND} -D DOCS=${PROJECT_SOURCE_DIR}/docs -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/figures.cmake)
