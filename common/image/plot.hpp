@@ -33,19 +33,18 @@ struct Axis {
 };
 
 namespace plot_detail {
-// log10 of the largest of 1, 2, 5 times a power of ten at or below v (at_or_below), or the
-// smallest at or above it.
-inline double tick_log10(double v, bool at_or_below)
+// log10 of the largest of 1, 2 and 5 times a power of ten at or below v (down), or of the
+// smallest at or above it (1 times v's decade is always at or below v, 10 times it above).
+inline double tick_log10(double v, bool down)
 {
     const double decade = std::floor(std::log10(v));
-    const double steps[] = {1.0, 2.0, 5.0, 10.0};
-    double pick = at_or_below ? decade : decade + 1.0;
-    for (double m : steps) {
-        const double t = std::log10(m) + decade;
-        if (at_or_below && m * std::pow(10.0, decade) <= v * (1 + 1e-12)) pick = t;
-        if (!at_or_below && m * std::pow(10.0, decade) >= v * (1 - 1e-12)) return t;
+    double below = decade;
+    for (double m : {1.0, 2.0, 5.0, 10.0}) {
+        const double tick = m * std::pow(10.0, decade);
+        if (down && tick <= v * (1 + 1e-12)) below = std::log10(tick);
+        if (!down && tick >= v * (1 - 1e-12)) return std::log10(tick);
     }
-    return pick;
+    return below;
 }
 }  // namespace plot_detail
 
