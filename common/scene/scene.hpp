@@ -79,6 +79,18 @@ std::vector<S> shapes_of(const Scene& scene)
     return out;
 }
 
+// An object's name in messages and reports: its kind and its place among objects of that kind
+// ("sphere 2", "plane 0").
+inline std::string object_name(const Scene& scene, int object)
+{
+    const Shape& shape = scene.objects[static_cast<std::size_t>(object)].shape;
+    int same_kind = 0;
+    for (int i = 0; i < object; ++i)
+        same_kind += scene.objects[static_cast<std::size_t>(i)].shape.index() == shape.index() ? 1 : 0;
+    return std::visit([](const auto& s) { return std::string(shape_name(s)); }, shape) + " " +
+           std::to_string(same_kind);
+}
+
 // Every value checked before anything is drawn: one bad number is one line on stderr. An
 // object is named by its kind and its place among objects of that kind ("sphere 2").
 inline void validate(const Scene& scene)
