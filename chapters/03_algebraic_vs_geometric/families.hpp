@@ -1,4 +1,4 @@
-// The case families: about 6,700 rays in 13 families, from the chapter-02 scene to far, tiny,
+// The case families: about 7,400 rays in 14 families, from the chapter-02 scene to far, tiny,
 // huge, grazing, overflowing and NaN cases, generated seeded, each with its reference answer.
 #pragma once
 
@@ -95,6 +95,30 @@ inline std::vector<Case> inside_cases(int n, std::uint64_t seed)
     return cases;
 }
 
+// Dust: r = 1e-42 .. 1e-19 seen from 0.5 .. 2 (2^62 .. 2^140 radii), rays aimed within 1.5
+// radii of the centre. Only a ray along a coordinate axis can pass that close to a float
+// centre (an ulp of a coordinate near 1 is 10^12 radii or more), so centre, origin and aim
+// differ off the axis by a few radii. Every other direction is 0.1 .. 10 long.
+inline std::vector<Case> dust_cases(int n, std::uint64_t seed)
+{
+    Random rng(seed);
+    std::vector<Case> cases;
+    for (int i = 0; i < n; ++i) {
+        const double r = rng.log_uniform(1e-42, 1e-19);
+        const int axis = i % 3;
+        const double side = rng.below(2) ? 1.0 : -1.0;
+        dvec3 centre = rng.in_ball(2.0 * r);
+        centre[axis] = rng.uniform(-1.0, 1.0);
+        dvec3 origin = centre + rng.in_ball(2.0 * r);
+        origin[axis] = centre[axis] + side * rng.log_uniform(0.5, 2.0);
+        dvec3 aim = centre + rng.in_ball(1.5 * r);
+        aim[axis] = centre[axis];
+        const double length = i % 2 ? rng.log_uniform(0.1, 10.0) : 1.0;
+        cases.push_back(make_case(origin, glm::normalize(aim - origin) * length, centre, r));
+    }
+    return cases;
+}
+
 // The chapter-02 scene's camera rays, aimed at its spheres; optionally moved far away and
 // with a direction of length `length`.
 inline std::vector<Case> scene_cases(int n, std::uint64_t seed, double shift = 0.0,
@@ -118,8 +142,8 @@ inline std::vector<Case> scene_cases(int n, std::uint64_t seed, double shift = 0
 
 // The families' names in the order make_families builds them: the choices of --family, known
 // before any case is made.
-inline constexpr std::array<std::string_view, 13> kFamilyNames = {
-    "scene", "far_unit", "rtg_ortho", "tiny", "ground", "grazing", "surface",
+inline constexpr std::array<std::string_view, 14> kFamilyNames = {
+    "scene", "far_unit", "rtg_ortho", "tiny", "dust", "ground", "grazing", "surface",
     "inside", "behind", "non_unit", "translated", "extreme", "special"};
 
 // `progress`, if given, advances by one per family.
@@ -158,6 +182,7 @@ inline std::vector<Family> make_families(std::uint64_t seed = 3, Progress* progr
         }
         add("tiny", "r = 1e-3 at 1e3, r = 1e-6 at 1 and 1e-2", v);
     }
+    add("dust", "r = 1e-42 .. 1e-19 at 0.5 .. 2, along an axis", dust_cases(600, seed + 15));
     {  // a huge sphere as the ground: R = 1e3 .. 1e7, the eye 0.1 .. 10 above it
         Random rng(seed + 5);
         std::vector<Case> v;

@@ -10,10 +10,17 @@
 // largest |d_i| lie in [1, 2); every square and product then fits T easily, and the roots are
 // scaled back by 2^(p - q).
 //
+// A sphere more than about 2^26 radii away in float (2^55 in double) needs more than scaling.
+// Its half chord is then below the rounding of t, so only hit or miss is left to decide, and
+// robust's f_perp = f - (b'/a) d cannot decide it: b'/a's rounding puts up to about 2^-24 |f|
+// along the ray, four radii or more. The moment f x d (|f x d| = |f_perp| |d|) holds no such
+// quotient: each of its components is a difference of two products of inputs.
+//
 // Semantics, the same as intersect_robust: a non-finite or zero-length input is a miss, a NaN
 // root is a miss, and the hit is the first root beyond tmin (compared in the caller's units,
 // so tmin is never rescaled). Where intersect_robust has no overflow or underflow anywhere,
-// every value here is its value times a power of two: the answer has robust's bits exactly.
+// every value here is its value times a power of two: the answer has robust's bits exactly,
+// unless the sphere is that far and robust's hit or miss is the wrong one.
 // Introduced in chapter 03.
 #pragma once
 
@@ -82,8 +89,40 @@ Bits<T> largest_magnitude_bits(const vec3_t<T>& v)
 }
 
 // Inputs whose largest magnitudes lie in [2^-kSafe, 2^kSafe) need no scaling: the largest
-// product robust forms, |f|^2 |d|^2, stays far from overflow, the smallest far from underflow.
+// product robust forms, |f|^2 |d|^2, stays far from overflow, the smallest, a r^2, far from
+// underflow.
 inline constexpr int kSafe = 30;
+
+// A sphere is "far" when r < 2^-kFar max |f_i|: its half chord, at most r |d|, is then below
+// half an ulp of |b'| (nearly |f| |d| on a hit), so q = -b' whatever the discriminant.
+template <typename T>
+inline constexpr int kFar = std::numeric_limits<T>::digits + 2;  // 26, 55
+
+// Whether the ray's line passes within r of the centre, |f x d| <= r |d|, for a far sphere.
+// In double, where float's products and their squares all fit; f, r and d are scaled to [1, 2)
+// as below, and |f x d| and r |d| to their own size before squaring (both may be 2^-100 or less).
+// Out of line and cold: a call among the rescaled steps makes GCC keep their values in memory,
+// which cost chapter 03's extreme family 40 % more time per call.
+//! region line_within_radius
+template <typename T>
+[[gnu::cold, gnu::noinline]] bool line_within_radius(const vec3_t<T>& origin, const vec3_t<T>& direction,
+                                                     const vec3_t<T>& centre, T radius)
+{
+    using W = double;
+    const vec3_t<W> o(origin), c(centre), d(direction);
+    const int pre = exponent_of(std::max(largest_magnitude(o), largest_magnitude(c))) >=
+                    std::numeric_limits<W>::max_exponent - 2 ? 2 : 0;  // o - c overflows: quarters
+    const vec3_t<W> f = (o - c) * power_of_two<W>(-pre);
+    const int p = exponent_of(largest_magnitude(f)), q = exponent_of(largest_magnitude(d));
+    const vec3_t<W> fs = f * power_of_two<W>(-p), ds = d * power_of_two<W>(-q);
+    const W rs = W(radius) * power_of_two<W>(-pre) * power_of_two<W>(-p);
+    const vec3_t<W> moment = glm::cross(fs, ds);
+    const int s = exponent_of(std::max(largest_magnitude(moment), std::fabs(rs)));
+    const vec3_t<W> m = moment * power_of_two<W>(-s);
+    const W r = rs * power_of_two<W>(-s);
+    return glm::dot(m, m) <= glm::dot(ds, ds) * (r * r);
+}
+//! endregion
 
 // The rescaled computation, for inputs outside that range (kept out of line: it is rare).
 template <typename T>
@@ -104,15 +143,23 @@ template <typename T>
     const T r = r_pre * power_of_two<T>(-p);
     const vec3_t<T> d = direction * power_of_two<T>(-q);
 
-    // intersect_robust's steps: nothing here can overflow, since every input is below 2.
+    // intersect_robust's steps: nothing here can overflow, since every input is below 2, and
+    // no square that decides hit or miss underflows, but a far sphere's: the moment decides it.
     const T a = glm::dot(d, d);
     if (!(a > T(0)) || !std::isfinite(a)) return std::nullopt;  // no direction: no ray
     const T b_half = glm::dot(f, d);
-    const vec3_t<T> f_perp = f - (b_half / a) * d;
     const T r2 = r * r;
-    const T discriminant = a * (r2 - glm::dot(f_perp, f_perp));
-    if (discriminant < T(0)) return std::nullopt;
-    const T root_q = -(b_half + std::copysign(std::sqrt(discriminant), b_half));
+    T root_q = -b_half;  // a far sphere's: the half chord is below b's rounding
+    if (std::fabs(r) < power_of_two<T>(-kFar<T>)) {  // far (r < 2^-kFar max |f_i|, within 2x)
+        // A non-finite input makes b' infinite or NaN: a miss, without the moment.
+        if (!std::isfinite(b_half) || !line_within_radius(origin, direction, centre, radius))
+            return std::nullopt;
+    } else {
+        const vec3_t<T> f_perp = f - (b_half / a) * d;
+        const T discriminant = a * (r2 - glm::dot(f_perp, f_perp));
+        if (discriminant < T(0)) return std::nullopt;
+        root_q = -(b_half + std::copysign(std::sqrt(discriminant), b_half));
+    }
     T t0 = T(0), t1 = T(0);  // q = 0: the origin on the surface, the ray tangent there
     if (root_q != T(0)) {
         t0 = (glm::dot(f, f) - r2) / root_q;
@@ -139,10 +186,15 @@ std::optional<T> intersect_robust_scaled(const vec3_t<T>& origin, const vec3_t<T
     const Bits<T> low = std::bit_cast<Bits<T>>(power_of_two<T>(-kSafe));
     const Bits<T> high = std::bit_cast<Bits<T>>(power_of_two<T>(kSafe));
     const Bits<T> ends = std::max(largest_magnitude_bits(origin), largest_magnitude_bits(centre));
-    const Bits<T> position = std::max(largest_magnitude_bits(vec3_t<T>(origin - centre)), magnitude_bits(radius));
+    const vec3_t<T> f = origin - centre;
+    const Bits<T> position = std::max(largest_magnitude_bits(f), magnitude_bits(radius));
     const Bits<T> along = largest_magnitude_bits(direction);
-    // The usual case: the inputs as they are (NaN's bits are above `high`: rescaled, a miss).
-    if (ends < high && position >= low && position < high && along >= low && along < high)
+    // The usual case: the inputs as they are (NaN's bits are above `high`: rescaled, a miss), for
+    // a sphere that is not far and has r >= 2^-kSafe (so that a r^2 >= 2^-120), both tested at
+    // once: max(|f_i|, 2^(kFar - kSafe)) <= r 2^kFar.
+    const T least = std::max(largest_magnitude(f), power_of_two<T>(kFar<T> - kSafe));
+    if (ends < high && position < high && along >= low && along < high &&
+        least <= std::fabs(radius) * power_of_two<T>(kFar<T>))
         return intersect_robust(origin, direction, centre, radius, tmin);
     return intersect_rescaled(origin, direction, centre, radius, tmin);
 }

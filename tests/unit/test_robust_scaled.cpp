@@ -1,18 +1,25 @@
 // robust_scaled (common/shapes/sphere_robust_scaled.hpp): in float it answers what double answers
-// where squares overflow or underflow and directions are far from unit length, and where the
+// where squares overflow or underflow and directions are far from unit length; it calls every
+// ray at a sphere of dust (r = 1e-40, seen from 1) in float and double; over float's whole
+// exponent range its hit or miss is binary128's but within rounding of tangency; and where the
 // plain robust form has no trouble it returns robust's very bits.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "chapters/03_algebraic_vs_geometric/lab.hpp"
 #include "common/maths/random.hpp"
 #include "common/shapes/sphere_robust.hpp"
 #include "common/shapes/sphere_robust_scaled.hpp"
+#include "tests/unit/tangency.hpp"
 
 using namespace raystep;
 
@@ -27,6 +34,11 @@ std::optional<float> scaled_float(const Case& c)
 std::optional<double> robust_double(const Case& c)
 {
     return intersect_robust(c.origin, c.direction, c.centre, c.radius, c.tmin);
+}
+
+std::optional<double> scaled_double(const Case& c)
+{
+    return intersect_robust_scaled(c.origin, c.direction, c.centre, c.radius, c.tmin);
 }
 
 // The error bound of the chapter's tests: a few times the case's own 1-ulp sensitivity, plus
@@ -46,6 +58,38 @@ void check_answers_as_double_does(const LabCase& lab)
     const Verdict v = judge<float>(lab, t);
     CHECK_FALSE(v.wrong);
     if (v.measured) CHECK(v.relative <= bound(lab));
+}
+
+// Dust (chapter 03's family): r = 1e-42 .. 1e-19 at distance 0.5 .. 2, rays along an axis,
+// hits and misses near the rim. Scaled so that |f| is about 1, r and |f_perp| stay about 1e-40
+// and their squares underflow to 0; and robust's f_perp = f - (b'/a) d carries b'/a's rounding,
+// up to 2^-24 |f| along the ray, which is 10^11 radii or more. Both precisions must call every
+// ray, and t keep its digits: c / q rounds three times (c, q, the quotient), so 2 ulps at most.
+// Returns the float answer's error in ulps (-1 on a miss).
+double check_dust(const LabCase& lab)
+{
+    CAPTURE(lab.input.origin.x);
+    CAPTURE(lab.input.origin.y);
+    CAPTURE(lab.input.direction.x);
+    CAPTURE(lab.input.radius);
+    REQUIRE_FALSE(lab.fragile);
+    const Verdict in_float = judge<float>(lab, scaled_float(lab.input));
+    const Verdict in_double = judge<double>(lab, scaled_double(lab.input));
+    CHECK_FALSE(in_float.wrong);
+    CHECK_FALSE(in_double.wrong);
+    if (in_float.measured) CHECK(in_float.ulps <= 2.0);
+    if (in_double.measured) CHECK(in_double.ulps <= 2.0);
+    return in_float.measured ? in_float.ulps : -1.0;
+}
+
+// A case as hexadecimal floats, for the failure messages.
+std::string describe(const Case& k)
+{
+    char text[400];
+    std::snprintf(text, sizeof text, "origin (%a, %a, %a) direction (%a, %a, %a) centre (%a, %a, %a) radius %a",
+                  k.origin.x, k.origin.y, k.origin.z, k.direction.x, k.direction.y, k.direction.z,
+                  k.centre.x, k.centre.y, k.centre.z, k.radius);
+    return text;
 }
 
 }  // namespace
@@ -75,6 +119,10 @@ TEST_CASE("robust_scaled: squares past float's range, directions far from unit l
         make_case({0, 0, -5}, {0, 0, 1e30}, {0, 0, 0}, 1.0),                 // |d| = 1e30: t = 4e-30
         make_case({0, 0, -3e38}, {0, 0, 1e10}, {0, 0, 3e38}, 1e38),          // o - c = 6e38 overflows
         make_case({1e20, 0, -5e20}, {1e-10, 2e-11, 1e-10}, {1e20, 1e20, 0}, 4e20),  // t near 4e30
+        // r = 2^-47 along a direction 2^-29 long: a r^2 = 2^-152 underflows. A miss at 1.2 r,
+        // a hit at 0.8 r.
+        make_case({0, 1.2 * 0x1p-47, -0x1p-29}, {0, 0, 0x1p-29}, {0, 0, 0}, 0x1p-47),
+        make_case({0, 0.8 * 0x1p-47, -0x1p-29}, {0, 0, 0x1p-29}, {0, 0, 0}, 0x1p-47),
     };
     for (const Case& c : cases) check_answers_as_double_does(with_reference(c));
     // The plain robust form fails at least one of them in float (which is why this form exists).
@@ -83,6 +131,44 @@ TEST_CASE("robust_scaled: squares past float's range, directions far from unit l
         robust_wrong += judge<float>(with_reference(c), intersect_robust(vec3(c.origin), vec3(c.direction),
                                                                           vec3(c.centre), float(c.radius), 0.0f)).wrong;
     CHECK(robust_wrong >= 3);
+}
+
+TEST_CASE("robust_scaled: a sphere of r = 1e-40 at distance 1 is hit and missed where the reference says")
+{
+    const double r = 1e-40;
+    const Case cases[] = {
+        make_case({0, 3 * r, -1}, {0, 0, 1}, {0, 0, 0}, r),           // 3 radii off: a miss
+        make_case({0, 0.5 * r, -1}, {0, 0, 1}, {0, 0, 0}, r),         // half a radius off: a hit
+        make_case({0, 1.1 * r, -1}, {0, 0, 1}, {0, 0, 0}, r),         // just outside the rim
+        make_case({-1, 0, 0}, {1, 2 * r, 0}, {0, 0, 0}, r),           // tilted by 2r: a miss
+        make_case({-1, 0, 0}, {1, 0.6 * r, 0.6 * r}, {0, 0, 0}, r),   // tilted by 0.85r: a hit
+        make_case({0, 0.5 * r, -1.3}, {0, 0, 0.7}, {0, 0, 0}, r),     // |d| = 0.7: a hit
+        make_case({0.3, 1.5 * r, 2}, {0, 0, -3}, {0.3, 0, 0.5}, r),   // |d| = 3: a miss
+        make_case({0, 0.99e-20, -1}, {0, 0, 1}, {0, 0, 0}, 1e-20),    // 2^66 radii away: a hit
+        make_case({0, 1.01e-20, -1}, {0, 0, 1}, {0, 0, 0}, 1e-20),    // and a miss
+    };
+    for (const Case& c : cases) check_dust(with_reference(c));
+}
+
+TEST_CASE("robust_scaled calls every ray of the dust family right, in float and double")
+{
+    int hits = 0, misses = 0, robust_wrong = 0;
+    std::vector<double> ulps;
+    for (const Family& f : make_families())
+        if (f.name == "dust")
+            for (const LabCase& lab : f.cases) {
+                if (const double e = check_dust(lab); e >= 0) ulps.push_back(e);
+                hits += lab.ref.hit;
+                misses += !lab.ref.hit;
+                const Case& c = lab.input;
+                robust_wrong += judge<float>(lab, intersect_robust(vec3(c.origin), vec3(c.direction), vec3(c.centre),
+                                                                   float(c.radius), 0.0f)).wrong;
+            }
+    CHECK(hits > 200);
+    CHECK(misses > 200);
+    CHECK(robust_wrong > 150);  // the plain robust form in float fails this family
+    std::sort(ulps.begin(), ulps.end());
+    CHECK(ulps[ulps.size() / 2] <= 0.5);  // the median below half an ulp
 }
 
 TEST_CASE("robust_scaled: NaN, infinite and zero-length inputs miss, as in every method")
@@ -140,4 +226,58 @@ TEST_CASE("robust_scaled gives robust's bits wherever robust has no trouble (see
     CHECK(compared > 10000);
     CHECK(hits > 2000);
     CHECK(rescaled > 2000);  // the rescaled path was taken often, not only the usual one
+}
+
+// Over float's whole exponent range (radius, distance, direction length and place drawn
+// independently, log-uniform; tests/unit/tangency.hpp): hit or miss as binary128 says except
+// within rounding of tangency, and robust's bits wherever robust has no overflow or underflow,
+// except where robust's hit or miss is the wrong one (only for spheres decided by the moment).
+TEST_CASE("robust_scaled in float over the whole exponent range: binary128's hit or miss, robust's bits")
+{
+    using namespace raystep::tangency;
+    Random random(20260101);
+    int inputs = 0, hits = 0, misses = 0, far_hits = 0, far_misses = 0, allowed = 0;
+    int unrepresentable = 0, compared = 0, robust_wrong = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const Case k = wide_case(random, i % 2 == 0);
+        if (!finite_in_float(k)) continue;
+        ++inputs;
+        const raystep::Reference ref = reference_intersect(k);
+        if (!t_representable(ref)) {
+            ++unrepresentable;
+            continue;
+        }
+        const vec3 o(k.origin), d(k.direction), c(k.centre);
+        const float r = static_cast<float>(k.radius);
+        const std::optional<float> got = intersect_robust_scaled(o, d, c, r);
+        CAPTURE(describe(k));
+        const Tangency t = tangency_of(k);
+        if (got.has_value() != ref.hit) {
+            CHECK(quad_abs(t.distance - quad(k.radius)) <= t.margin);
+            CHECK_FALSE(t.far);  // a far sphere is the moment's to decide, exact far below S
+            ++allowed;
+            continue;
+        }
+        ref.hit ? ++hits : ++misses;
+        if (t.far) ref.hit ? ++far_hits : ++far_misses;
+        if (!robust_untroubled(k)) continue;
+        ++compared;
+        const std::optional<float> robust = intersect_robust(o, d, c, r);
+        if (robust.has_value() != got.has_value()) {
+            CHECK(t.maybe_far);  // robust is the one that is wrong
+            ++robust_wrong;
+        } else if (got) {
+            CHECK(std::bit_cast<std::uint32_t>(*got) == std::bit_cast<std::uint32_t>(*robust));
+        }
+    }
+    MESSAGE("inputs " << inputs << ": hits " << hits << " (far " << far_hits << "), misses " << misses
+            << " (far " << far_misses << "), allowed within rounding of tangency " << allowed
+            << ", t past float's range " << unrepresentable << "; robust's bits compared " << compared
+            << ", robust wrong there " << robust_wrong);
+    CHECK(inputs > 150000);
+    CHECK(hits > 50000);
+    CHECK(far_hits > 5000);    // rays through a far speck of a sphere...
+    CHECK(far_misses > 5000);  // ...and rays just beside one
+    CHECK(allowed < inputs / 200);
+    CHECK(compared > 3000);
 }
