@@ -8,7 +8,6 @@
 #include <cstdlib>
 
 #include "common/camera/camera.hpp"
-#include "common/camera/direction_table.hpp"
 
 namespace raystep {
 

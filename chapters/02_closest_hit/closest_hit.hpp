@@ -8,7 +8,6 @@
 
 #include "common/camera/camera.hpp"
 #include "common/scene/counters.hpp"
-#include "common/camera/direction_table.hpp"
 #include "common/scene/scene.hpp"
 #include "common/image/image.hpp"
 #include "common/shapes/sphere.hpp"

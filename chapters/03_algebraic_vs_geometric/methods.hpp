@@ -10,7 +10,7 @@
 
 #include "chapters/03_algebraic_vs_geometric/variants.hpp"
 #include "common/shapes/sphere.hpp"
-#include "common/shapes/sphere_robust_scaled.hpp"
+#include "chapters/03_algebraic_vs_geometric/robust_scaled.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep {

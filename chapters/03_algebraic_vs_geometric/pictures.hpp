@@ -17,7 +17,6 @@
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
 #include "chapters/03_algebraic_vs_geometric/reference.hpp"
 #include "common/camera/camera.hpp"
-#include "common/camera/direction_table.hpp"
 #include "common/image/image.hpp"
 #include "common/image/label.hpp"
 

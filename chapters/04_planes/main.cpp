@@ -3,7 +3,7 @@
 #include "chapters/04_planes/ground_lab.hpp"
 #include "chapters/04_planes/planes.hpp"
 #include "common/shell/cli.hpp"
-#include "common/scene/scenes.hpp"
+#include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
 #include "common/shell/timing.hpp"

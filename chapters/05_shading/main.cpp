@@ -6,7 +6,7 @@
 #include "chapters/05_shading/shading.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
-#include "common/scene/scenes.hpp"
+#include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
 #include "common/shell/timing.hpp"

@@ -8,7 +8,6 @@
 
 #include "common/camera/camera.hpp"
 #include "common/scene/counters.hpp"
-#include "common/camera/direction_table.hpp"
 #include "common/image/image.hpp"
 #include "common/shading/phong.hpp"
 #include "common/shading/surface.hpp"

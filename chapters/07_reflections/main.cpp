@@ -10,7 +10,7 @@
 #include "chapters/07_reflections/scenes.hpp"
 #include "chapters/07_reflections/trace_figure.hpp"
 #include "chapters/07_reflections/trace_text.hpp"
-#include "common/scene/scenes.hpp"
+#include "chapters/07_reflections/scenes.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
 #include "common/shell/program.hpp"

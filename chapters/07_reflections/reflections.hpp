@@ -8,7 +8,7 @@
 // this file.
 //
 // render_frame() is also chapter 10's reference renderer (tools there call it on
-// common/scene/scenes.hpp), so it is plain scalar code: no virtual call, no allocation per ray.
+// chapters/07_reflections/scenes.hpp), so it is plain scalar code: no virtual call, no allocation per ray.
 #pragma once
 
 #include <algorithm>
@@ -20,11 +20,10 @@
 #include "common/camera/camera.hpp"
 #include "common/scene/counters.hpp"
 #include "common/shading/shadows.hpp"
-#include "common/camera/direction_table.hpp"
 #include "common/image/image.hpp"
 #include "common/shading/surface.hpp"
 #include "common/scene/scene.hpp"
-#include "common/image/srgb_table.hpp"
+#include "common/image/srgb.hpp"
 
 namespace raystep {
 

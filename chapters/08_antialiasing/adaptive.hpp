@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "chapters/08_antialiasing/uniform.hpp"
-#include "common/image/srgb_table.hpp"
+#include "common/image/srgb.hpp"
 
 namespace raystep {
 

@@ -30,11 +30,6 @@ struct Offset {
 
 enum class Pattern { grid, stratified, halton };
 
-inline const char* pattern_name(Pattern p)
-{
-    return p == Pattern::grid ? "grid" : p == Pattern::stratified ? "stratified" : "halton";
-}
-
 // The side of the k x k grid for n samples, or 0 when n is not a square.
 inline int grid_side(int n)
 {

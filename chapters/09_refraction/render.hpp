@@ -10,9 +10,8 @@
 #include "chapters/08_antialiasing/parallel.hpp"
 #include "chapters/09_refraction/refraction.hpp"
 #include "common/camera/camera.hpp"
-#include "common/camera/direction_table.hpp"
 #include "common/image/image.hpp"
-#include "common/image/srgb_table.hpp"
+#include "common/image/srgb.hpp"
 #include "common/maths/checks.hpp"
 
 namespace raystep {

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "chapters/07_reflections/scenes.hpp"
-#include "common/scene/scenes.hpp"
+#include "chapters/07_reflections/scenes.hpp"
 
 namespace raystep {
 

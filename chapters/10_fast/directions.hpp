@@ -1,5 +1,5 @@
 // The primary rays' directions for chapter 10's packets: the direction table
-// (common/camera/direction_table.hpp) as structure of arrays, a packet's directions turned with
+// (common/camera/camera.hpp) as structure of arrays, a packet's directions turned with
 // a camera that has turned (chapter 11), and the cone round each packet's directions
 // (cones.hpp).
 #pragma once
@@ -17,7 +17,7 @@ namespace raystep::fast {
 using simd::floatv;
 using simd::kLanes;
 
-// The direction table (common/camera/direction_table.hpp) as structure of arrays, each row padded to
+// The direction table (common/camera/camera.hpp) as structure of arrays, each row padded to
 // a whole number of packets: three loads give a packet its directions.
 struct DirectionTableSoA {
     int stride = 0;

@@ -1,5 +1,5 @@
 // The scenes chapter 10 renders: chapter 07's gallery, chapter 09's gallery with glass, the bench
-// scene (common/scene/scenes.hpp) and the scaling scenes, N seeded random spheres standing on
+// scene (chapters/07_reflections/scenes.hpp) and the scaling scenes, N seeded random spheres standing on
 // the bench scene's ground.
 #pragma once
 
@@ -12,7 +12,7 @@
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
 #include "chapters/09_refraction/scenes.hpp"
-#include "common/scene/scenes.hpp"
+#include "chapters/07_reflections/scenes.hpp"
 #include "common/maths/random.hpp"
 #include "common/scene/scene.hpp"
 

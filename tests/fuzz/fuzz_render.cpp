@@ -21,7 +21,7 @@
 #include "chapters/06_shadows/shadows.hpp"
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
-#include "common/scene/scenes.hpp"
+#include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/png.hpp"
 

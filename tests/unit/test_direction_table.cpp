@@ -5,7 +5,6 @@
 
 #include "chapters/01_direction_table/table_lab.hpp"
 #include "common/camera/camera.hpp"
-#include "common/camera/direction_table.hpp"
 
 using namespace raystep;
 

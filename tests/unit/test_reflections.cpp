@@ -9,8 +9,10 @@
 #include "chapters/06_shadows/anyhit_lab.hpp"
 #include "chapters/06_shadows/shadows.hpp"
 #include "chapters/07_reflections/reflections.hpp"
+#include "chapters/04_planes/ground_scene.hpp"
 #include "chapters/07_reflections/scenes.hpp"
-#include "common/scene/scenes.hpp"
+#include "chapters/04_planes/ground_scene.hpp"
+#include "chapters/07_reflections/scenes.hpp"
 #include "common/maths/random.hpp"
 
 using namespace raystep;

@@ -1,4 +1,4 @@
-// robust_scaled (common/shapes/sphere_robust_scaled.hpp): in float it answers what double answers
+// robust_scaled (chapters/03_algebraic_vs_geometric/robust_scaled.hpp): in float it answers what double answers
 // where squares overflow or underflow and directions are far from unit length; it calls every
 // ray at a sphere of dust (r = 1e-40, seen from 1) in float and double; over float's whole
 // exponent range its hit or miss is binary128's but within rounding of tangency; and where the
@@ -18,7 +18,7 @@
 #include "chapters/03_algebraic_vs_geometric/lab.hpp"
 #include "common/maths/random.hpp"
 #include "common/shapes/sphere.hpp"
-#include "common/shapes/sphere_robust_scaled.hpp"
+#include "chapters/03_algebraic_vs_geometric/robust_scaled.hpp"
 #include "tests/unit/tangency.hpp"
 
 using namespace raystep;

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "chapters/05_shading/shading.hpp"
-#include "common/scene/scenes.hpp"
+#include "chapters/04_planes/ground_scene.hpp"
 
 using namespace raystep;
 

@@ -6,7 +6,7 @@
 #include "chapters/06_shadows/acne_lab.hpp"
 #include "chapters/06_shadows/anyhit_lab.hpp"
 #include "chapters/06_shadows/shadows.hpp"
-#include "common/scene/scenes.hpp"
+#include "chapters/04_planes/ground_scene.hpp"
 
 using namespace raystep;
 

@@ -12,12 +12,11 @@
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/10_fast/bench/embree_scene.hpp"
 #include "common/camera/camera.hpp"
-#include "common/camera/direction_table.hpp"
 #include "common/image/image.hpp"
 #include "common/shading/shadows.hpp"
 #include "common/shading/phong.hpp"
 #include "common/shading/surface.hpp"
-#include "common/image/srgb_table.hpp"
+#include "common/image/srgb.hpp"
 
 namespace raystep::bench {
 

@@ -19,7 +19,7 @@
 #include "chapters/10_fast/shade.hpp"
 #include "common/shading/surface.hpp"
 #include "common/shapes/sphere.hpp"
-#include "common/image/srgb_table.hpp"
+#include "common/image/srgb.hpp"
 #include "tests/unit/extreme_rays.hpp"
 
 using namespace raystep;
