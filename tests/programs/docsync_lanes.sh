@@ -29,8 +29,9 @@ page="$dir/root/docs/page.md"
 cat > "$page" <<'EOF'
 # A page
 
-<!-- output: report -->
+<!-- output: build/release/bin/report -->
 ```text
+$ build/release/bin/report
 renderer  16 lanes
 tests     1,234
 time      ~ 4.2 ms

@@ -6,9 +6,10 @@
 //   ...the lines between "//! region intersect_geometric" and "//! endregion"...
 //   ```
 // and
-//   <!-- output: 02_closest_hit --frames 5 -->
+//   <!-- output: build/release/bin/02_closest_hit --frames 5 -->
 //   ```text
-//   ...what `02_closest_hit --frames 5` prints...
+//   $ build/release/bin/02_closest_hit --frames 5
+//   ...what that command prints, run at the repository's root as written...
 //   ```
 // and
 //   <!-- bad-inputs: tests/programs/bad_inputs.txt 02_closest_hit -->
@@ -19,16 +20,17 @@
 // --check fails (exit 1) when a quoted block differs from its region, when a printed block
 // differs from what the program prints now (numbers after a "~", the report's mark for a
 // measured time, are not compared), or when a relative link points to a missing file.
-// --update rewrites the blocks instead.
+// --update rewrites the blocks instead; with --remeasure it rewrites every printed block, so
+// that the measured figures of a page are all taken again, in one run, at a quiet moment.
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
+
+#include "page_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -36,26 +38,13 @@ namespace {
 
 struct Settings {
     bool update = false;
+    bool remeasure = false;  // --update --remeasure: every printed block again, times and all
     fs::path root, bin, work;
     std::vector<std::string> skipped;  // programs not built here (--skip-program): their blocks stay
 };
 
-std::vector<std::string> read_lines(const fs::path& path)
-{
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot read " + path.string());
-    std::vector<std::string> lines;
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-}
-
-std::string trim(const std::string& s)
-{
-    const auto b = s.find_first_not_of(" \t");
-    if (b == std::string::npos) return "";
-    const auto e = s.find_last_not_of(" \t\r");
-    return s.substr(b, e - b + 1);
-}
+using page_text::read_lines;
+using page_text::trim;
 
 // The region's lines, without the marker lines of any nested region, dedented.
 std::vector<std::string> region(const fs::path& file, const std::string& name)
@@ -87,36 +76,6 @@ std::vector<std::string> region(const fs::path& file, const std::string& name)
         if (!trim(l).empty()) indent = std::min(indent, l.find_first_not_of(' '));
     for (std::string& l : out) l = l.size() >= indent ? l.substr(indent) : trim(l);
     return out;
-}
-
-// The folder the printed commands run in stands for the repository root: it holds a link to
-// each of the root's entries, so a path in a command (chapters/03_.../examples.cases) means
-// what it means to a reader who types the command at the root, wherever the build folder is,
-// while the files the command writes land here, not in the source tree.
-void mirror_root(const Settings& s)
-{
-    fs::create_directories(s.work);
-    for (const auto& entry : fs::directory_iterator(s.root)) {
-        const fs::path link = s.work / entry.path().filename();
-        if (!fs::exists(fs::symlink_status(link))) fs::create_symlink(fs::absolute(entry.path()), link);
-    }
-}
-
-std::vector<std::string> run(const Settings& s, const std::string& command)
-{
-    mirror_root(s);
-    // The program name is the first word; everything else passes through the shell as written.
-    const std::string shell = "cd '" + s.work.string() + "' && '" + s.bin.string() + "'/" + command;
-    FILE* pipe = ::popen(shell.c_str(), "r");
-    if (!pipe) throw std::runtime_error("cannot run " + command);
-    std::string text;
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, n);
-    if (::pclose(pipe) != 0) throw std::runtime_error("'" + command + "' failed");
-    std::vector<std::string> lines;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
 }
 
 // A printed line with its measured numbers (those after a "~") replaced, for comparison.
@@ -234,27 +193,41 @@ int process(const Settings& s, const fs::path& md)
             i = end - 1;
             continue;
         }
-        if (std::regex_match(line, m, quote_marker)) {
+        // A marker and its block may be indented (inside a list item): the block's lines are
+        // compared and written without that indentation.
+        const std::string marker = trim(line);
+        const std::string indent = line.substr(0, line.find_first_not_of(' '));
+        if (std::regex_match(marker, m, quote_marker)) {
             what = "quote of " + m[1].str() + "#" + m[2].str();
             wanted = region(s.root / m[1].str(), m[2].str());
-        } else if (std::regex_match(line, m, output_marker)) {
-            const std::string program = m[1].str().substr(0, m[1].str().find(' '));
+        } else if (std::regex_match(marker, m, output_marker)) {
+            const std::string command = m[1].str();
+            const std::string program = page_text::program_of(command);
+            if (program.empty())
+                throw std::runtime_error(where + ":" + std::to_string(i + 1) + ": '" + command +
+                                         "' does not run from the repository's root as written: "
+                                         "name the program " + page_text::kBin + "NAME");
             if (std::find(s.skipped.begin(), s.skipped.end(), program) != s.skipped.end()) continue;
-            what = "output of '" + m[1].str() + "'";
-            wanted = run(s, m[1].str());
+            what = "output of '" + command + "'";
+            // The block shows the command first, as a reader types it at the root.
+            page_text::mirror_root(s.root, s.work, s.bin);
+            wanted = page_text::run_command(s.work, command);
+            wanted.insert(wanted.begin(), "$ " + command);
         } else {
             continue;
         }
         // The fenced block right after the marker.
-        if (i + 1 >= lines.size() || lines[i + 1].rfind("```", 0) != 0)
+        const auto fence = [&](std::size_t k) { return lines[k].rfind(indent + "```", 0) == 0; };
+        if (i + 1 >= lines.size() || !fence(i + 1))
             throw std::runtime_error(where + ":" + std::to_string(i + 1) + ": " + what +
                                      " must be followed by a ``` block");
         std::size_t end = i + 2;
-        while (end < lines.size() && lines[end].rfind("```", 0) != 0) ++end;
+        while (end < lines.size() && !fence(end)) ++end;
         if (end >= lines.size())
             throw std::runtime_error(where + ":" + std::to_string(i + 2) + ": unclosed ``` block");
-        const std::vector<std::string> present(lines.begin() + static_cast<long>(i) + 2,
-                                               lines.begin() + static_cast<long>(end));
+        std::vector<std::string> present;
+        for (std::size_t k = i + 2; k < end; ++k)
+            present.push_back(lines[k].rfind(indent, 0) == 0 ? lines[k].substr(indent.size()) : trim(lines[k]));
         const bool output = what.rfind("output", 0) == 0;
         const std::string recorded_lanes = output ? lanes_named(present) : "";
         if (!recorded_lanes.empty() && recorded_lanes != lanes_named(wanted)) {
@@ -278,8 +251,8 @@ int process(const Settings& s, const fs::path& md)
             ++problems;
         }
         result.push_back(lines[i + 1]);
-        const std::vector<std::string>& keep = (s.update && !same) ? wanted : present;
-        result.insert(result.end(), keep.begin(), keep.end());
+        const std::vector<std::string>& keep = (s.update && (!same || (output && s.remeasure))) ? wanted : present;
+        for (const std::string& l : keep) result.push_back(l.empty() ? l : indent + l);
         result.push_back(lines[end]);
         i = end;
     }
@@ -300,22 +273,21 @@ int main(int argc, char** argv)
         const std::string a = argv[i];
         if (a == "--check") s.update = false;
         else if (a == "--update") s.update = true;
+        else if (a == "--remeasure") s.remeasure = true;
         else if (a == "--root" && i + 1 < argc) s.root = argv[++i];
         else if (a == "--bin" && i + 1 < argc) s.bin = argv[++i];
         else if (a == "--work" && i + 1 < argc) s.work = argv[++i];
         else if (a == "--skip-program" && i + 1 < argc) s.skipped.emplace_back(argv[++i]);
         else {
-            std::cerr << "usage: docsync --check|--update --root DIR --bin DIR --work DIR [--skip-program NAME]...\n";
+            std::cerr << "usage: docsync --check|--update [--remeasure] --root DIR --bin DIR --work DIR "
+                         "[--skip-program NAME]...\n";
             return 2;
         }
     }
     try {
-        std::vector<fs::path> pages{s.root / "README.md"};
-        for (const auto& entry : fs::directory_iterator(s.root / "docs"))
-            if (entry.path().extension() == ".md") pages.push_back(entry.path());
+        const std::vector<fs::path> pages = page_text::book_pages(s.root);
         int problems = 0;
-        for (const fs::path& page : pages)
-            if (fs::exists(page)) problems += process(s, page);
+        for (const fs::path& page : pages) problems += process(s, page);
         if (problems) {
             std::cerr << "docsync: " << problems << " problem(s)\n";
             return 1;

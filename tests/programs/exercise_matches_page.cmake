@@ -1,0 +1,53 @@
+# Runs a chapter program as an exercise of a page tells the reader to, and checks that the
+# exercise states what the program prints: for each label of LINES, the value on the report's
+# line of that label must appear in the text of exercise EXERCISE of PAGE. Usage:
+#   cmake -D PROGRAM=P "-D ARGS=..." -D WORKDIR=D -D PAGE=FILE -D EXERCISE=N "-D LINES=a;b"
+#         -P exercise_matches_page.cmake
+file(MAKE_DIRECTORY ${WORKDIR})
+separate_arguments(args UNIX_COMMAND "${ARGS}")
+execute_process(COMMAND ${PROGRAM} ${args} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err
+                WORKING_DIRECTORY ${WORKDIR})
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "${PROGRAM} ${ARGS}: exit ${code}: ${err}")
+endif()
+
+# The exercise's text: the EXERCISE-th numbered item of the page's "## Exercises" section.
+file(READ ${PAGE} page)
+string(FIND "${page}" "\n## Exercises\n" at)
+if(at LESS 0)
+  message(FATAL_ERROR "${PAGE} has no Exercises section")
+endif()
+string(SUBSTRING "${page}" ${at} -1 section)
+string(SUBSTRING "${section}" 1 -1 section)
+string(FIND "${section}" "\n## " end)
+if(end GREATER 0)
+  string(SUBSTRING "${section}" 0 ${end} section)
+endif()
+math(EXPR next "${EXERCISE} + 1")
+string(FIND "${section}" "\n${EXERCISE}. " begin)
+if(begin LESS 0)
+  message(FATAL_ERROR "${PAGE} has no exercise ${EXERCISE}")
+endif()
+string(SUBSTRING "${section}" ${begin} -1 item)
+string(FIND "${item}" "\n${next}. " stop)
+if(stop GREATER 0)
+  string(SUBSTRING "${item}" 0 ${stop} item)
+endif()
+string(REGEX REPLACE "\n +" " " item "${item}")
+
+set(problems "")
+foreach(label IN LISTS LINES)
+  if(NOT out MATCHES "\n  ${label}  +([^\n]+)")
+    string(APPEND problems "the report has no line '${label}'\n")
+    continue()
+  endif()
+  string(STRIP "${CMAKE_MATCH_1}" value)
+  string(FIND "${item}" "${value}" found)
+  if(found LESS 0)
+    string(APPEND problems "exercise ${EXERCISE} does not state ${label} = ${value}\n")
+  endif()
+endforeach()
+if(problems)
+  message(FATAL_ERROR "${PROGRAM} ${ARGS}:\n${problems}--- exercise:\n${item}\n--- report:\n${out}")
+endif()
+message(STATUS "exercise ${EXERCISE} of ${PAGE} states what the program prints")
