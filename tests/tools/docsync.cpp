@@ -21,7 +21,8 @@
 // differs from what the program prints now (numbers after a "~", the report's mark for a
 // measured time, are not compared), or when a relative link points to a missing file.
 // --update rewrites the blocks instead; with --remeasure it rewrites every printed block, so
-// that the measured figures of a page are all taken again, in one run, at a quiet moment.
+// that the measured figures of a page are all taken again, in one run, at a quiet moment
+// (--page docs/NN-name.md, repeated, limits either to those pages).
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -41,6 +42,7 @@ struct Settings {
     bool remeasure = false;  // --update --remeasure: every printed block again, times and all
     fs::path root, bin, work;
     std::vector<std::string> skipped;  // programs not built here (--skip-program): their blocks stay
+    std::vector<std::string> only;     // --page PAGE: these pages alone (relative to the root)
 };
 
 using page_text::read_lines;
@@ -278,16 +280,19 @@ int main(int argc, char** argv)
         else if (a == "--bin" && i + 1 < argc) s.bin = argv[++i];
         else if (a == "--work" && i + 1 < argc) s.work = argv[++i];
         else if (a == "--skip-program" && i + 1 < argc) s.skipped.emplace_back(argv[++i]);
+        else if (a == "--page" && i + 1 < argc) s.only.emplace_back(argv[++i]);
         else {
             std::cerr << "usage: docsync --check|--update [--remeasure] --root DIR --bin DIR --work DIR "
-                         "[--skip-program NAME]...\n";
+                         "[--skip-program NAME]... [--page PAGE]...\n";
             return 2;
         }
     }
     try {
         const std::vector<fs::path> pages = page_text::book_pages(s.root);
         int problems = 0;
-        for (const fs::path& page : pages) problems += process(s, page);
+        for (const fs::path& page : pages)
+            if (s.only.empty() || std::find(s.only.begin(), s.only.end(), fs::relative(page, s.root).string()) != s.only.end())
+                problems += process(s, page);
         if (problems) {
             std::cerr << "docsync: " << problems << " problem(s)\n";
             return 1;
