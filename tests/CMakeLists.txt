@@ -277,10 +277,11 @@ add_test(NAME docs.other_lane_width_checks_lines_and_labels
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/docsync_lanes.sh $<TARGET_FILE:docsync>
                  ${scratch}/docsync_lanes)
 # The pages as a book a learner finishes: no page tells the code's history, no chapter page is
-# longer than a sitting's reading, every command runs from the root as written, and every link
-# to a section finds its heading
-# (docs/robustness.md is left out of the first and last while its owner rewrites it: take the
-# --skip out when it passes). The last
+# longer than a sitting's reading, every command runs from the root as written, every link
+# to a section finds its heading, and every measured figure the prose quotes ("~0.91 ms") is
+# one a report on the same page prints
+# (docs/robustness.md is left out of the checks of history, commands and figures while its
+# owner rewrites it: take the --skip out when it passes). The last
 # test breaks each rule on a small book of its own: each check must fail there.
 add_test(NAME docs.no_history_of_the_code
          COMMAND pagecheck --root ${PROJECT_SOURCE_DIR} --history --skip docs/robustness.md)
@@ -290,6 +291,8 @@ add_test(NAME docs.commands_run_from_the_root_as_written
          COMMAND pagecheck --root ${PROJECT_SOURCE_DIR} --bin $<TARGET_FILE_DIR:01_direction_table> --commands
                  --skip docs/robustness.md)
 add_test(NAME docs.links_reach_their_headings COMMAND pagecheck --root ${PROJECT_SOURCE_DIR} --anchors)
+add_test(NAME docs.measured_figures_quoted_from_the_page
+         COMMAND pagecheck --root ${PROJECT_SOURCE_DIR} --measured --skip docs/robustness.md)
 add_test(NAME docs.page_checks_fail_on_each_rule
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/pagecheck_rules.sh $<TARGET_FILE:pagecheck>
                  $<TARGET_FILE:docsync> ${scratch}/pagecheck_rules)

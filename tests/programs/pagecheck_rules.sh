@@ -3,9 +3,10 @@
 #   pagecheck_rules.sh PAGECHECK DOCSYNC DIR
 # pagecheck --history on a page that tells the code's history, --words on a chapter page that
 # is too long, --commands on a bare program name and on a flag the program does not have,
-# --anchors on a link to a heading that is not there; docsync on a printed report whose command
-# is not run from the root as written, and on one whose "$ command" line is not the command
-# that printed it. A clean page passes all of them.
+# --anchors on a link to a heading that is not there, --measured on a measured figure no
+# report of the page prints; docsync on a printed report whose command is not run from the
+# root as written, and on one whose "$ command" line is not the command that printed it. A
+# clean page passes all of them.
 set -u
 pagecheck=$1
 docsync=$2
@@ -91,6 +92,15 @@ See [the page](#02--a-page) and [its command](02-page.md#no-such-section)."
 run anchor "$pagecheck" --root "$dir/root" --anchors && fail "--anchors passed a link to a missing heading"
 grep -q "no heading '#no-such-section'" "$dir/anchor.out" || fail "--anchors did not name the missing heading"
 grep -q "#02--a-page" "$dir/anchor.out" && fail "--anchors refused the page's own heading"
+
+book "$clean
+
+It runs in ~0.51 ms."
+run measured "$pagecheck" --root "$dir/root" --measured && fail "--measured passed a figure no report on the page prints"
+book "$(printf '%s\n' "$clean" | sed 's/primary rays   307,200/primary rays   307,200\ntime           ~ 0.512 ms/')
+
+It runs in ~0.51 ms."
+run measured_shown "$pagecheck" --root "$dir/root" --measured || fail "--measured refused a figure its report prints: $(cat "$dir/measured_shown.out")"
 
 book "$(printf '%s\n' "$clean" | sed 's#<!-- output: build/release/bin/#<!-- output: #')"
 run bare_output "$docsync" --check --root "$dir/root" --bin "$dir/bin" --work "$dir/work" &&

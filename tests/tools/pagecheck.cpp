@@ -12,11 +12,15 @@
 // --commands  every command a page shows runs from the repository's root as written: a
 //             chapter program is named build/release/bin/NN_name, never by its bare name, the
 //             name is a program, and (with --bin) every --flag is one its --help lists.
+// --measured  a measured figure the prose quotes, written with the reports' "~" (~0.91 ms), is
+//             one that a report printed on the same page shows after its "~", to the digits
+//             quoted: the prose cannot cite a run the page does not show.
 // --anchors   every link to a section (page.md#section, #section) names a heading of that
 //             page, as GitHub makes anchors of headings. (docsync checks that the files exist.)
 // Each problem is one line, PAGE:LINE: what; the exit code is 1 if there was any.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <regex>
@@ -220,6 +224,46 @@ void check_commands(const std::string& where, const std::vector<std::string>& li
     }
 }
 
+// The numbers of `text` after its first "~" (the reports' mark for a measured value).
+std::vector<double> measured_numbers(const std::string& text)
+{
+    static const std::regex number(R"((\d[\d,]*\.?\d*))");
+    std::vector<double> out;
+    const std::size_t tilde = text.find('~');
+    if (tilde == std::string::npos) return out;
+    const std::string rest = text.substr(tilde);
+    for (auto it = std::sregex_iterator(rest.begin(), rest.end(), number); it != std::sregex_iterator(); ++it) {
+        std::string digits = (*it)[1];
+        digits.erase(std::remove(digits.begin(), digits.end(), ','), digits.end());
+        out.push_back(std::stod(digits));
+    }
+    return out;
+}
+
+void check_measured(const std::string& where, const std::vector<std::string>& lines, Problems& problem)
+{
+    const std::vector<Kind> kinds = page_text::classify(lines);
+    std::vector<double> printed;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+        if (kinds[i] == Kind::code)
+            for (double v : measured_numbers(lines[i])) printed.push_back(v);
+    static const std::regex quoted(R"(~ ?(\d[\d,]*(\.(\d+))?))");
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (kinds[i] != Kind::prose) continue;
+        for (auto it = std::sregex_iterator(lines[i].begin(), lines[i].end(), quoted); it != std::sregex_iterator(); ++it) {
+            std::string digits = (*it)[1];
+            digits.erase(std::remove(digits.begin(), digits.end(), ','), digits.end());
+            const double v = std::stod(digits), scale = std::pow(10.0, double((*it)[3].length()));
+            const bool shown = std::any_of(printed.begin(), printed.end(), [&](double b) {
+                return std::abs(std::round(b * scale) / scale - v) < 0.5 / scale / 1000.0;
+            });
+            if (!shown)
+                problem(where + ":" + std::to_string(i + 1),
+                        "quotes the measured " + (*it)[0].str() + ", which no report on the page prints");
+        }
+    }
+}
+
 // GitHub's anchor for a heading: lower case, spaces to hyphens, and every other character but
 // letters, digits, '-' and '_' left out ("The seed's index: `x + (y<<9)`" -> "the-seeds-index-x--y9").
 std::string anchor_of(const std::string& heading)
@@ -269,7 +313,7 @@ int main(int argc, char** argv)
 {
     fs::path root, bin;
     std::vector<std::string> skipped;
-    bool history = false, commands = false, anchors = false;
+    bool history = false, commands = false, anchors = false, measured = false;
     int limit = 0;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -279,9 +323,10 @@ int main(int argc, char** argv)
         else if (a == "--history") history = true;
         else if (a == "--commands") commands = true;
         else if (a == "--anchors") anchors = true;
+        else if (a == "--measured") measured = true;
         else if (a == "--words" && i + 1 < argc) limit = std::stoi(argv[++i]);
         else {
-            std::cerr << "usage: pagecheck --root DIR [--bin DIR] [--skip PAGE]... [--history] [--words N] [--commands] [--anchors]\n";
+            std::cerr << "usage: pagecheck --root DIR [--bin DIR] [--skip PAGE]... [--history] [--words N] [--commands] [--anchors] [--measured]\n";
             return 2;
         }
     }
@@ -295,6 +340,7 @@ int main(int argc, char** argv)
             if (history) check_history(where, lines, problem);
             if (commands) check_commands(where, lines, programs, problem);
             if (anchors) check_anchors(page, where, lines, problem);
+            if (measured) check_measured(where, lines, problem);
             if (limit > 0) {
                 const int words = count_words(lines);
                 std::cout << where << ": " << words << " words\n";
