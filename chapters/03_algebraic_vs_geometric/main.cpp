@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "chapters/02_closest_hit/closest_hit.hpp"
-#include "chapters/03_algebraic_vs_geometric/cases.hpp"
-#include "chapters/03_algebraic_vs_geometric/lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/cases_lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/precision_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
-#include "chapters/03_algebraic_vs_geometric/pictures.hpp"
-#include "chapters/03_algebraic_vs_geometric/plot.hpp"
+#include "chapters/03_algebraic_vs_geometric/pictures_lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/plot_lab.hpp"
 #include "common/shell/atomic_file.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"

@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "chapters/08_antialiasing/crops.hpp"
-#include "chapters/08_antialiasing/directions.hpp"
+#include "chapters/08_antialiasing/directions_lab.hpp"
 #include "chapters/08_antialiasing/heat_map.hpp"
-#include "chapters/08_antialiasing/methods.hpp"
-#include "chapters/08_antialiasing/plot.hpp"
-#include "chapters/08_antialiasing/reference.hpp"
+#include "chapters/08_antialiasing/methods_lab.hpp"
+#include "chapters/08_antialiasing/plot_lab.hpp"
+#include "chapters/08_antialiasing/reference_lab.hpp"
 #include "chapters/08_antialiasing/scenes.hpp"
-#include "chapters/08_antialiasing/table.hpp"
+#include "chapters/08_antialiasing/table_lab.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"

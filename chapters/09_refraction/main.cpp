@@ -7,7 +7,7 @@
 #include <string>
 
 #include "chapters/09_refraction/difference_map.hpp"
-#include "chapters/09_refraction/lab_report.hpp"
+#include "chapters/09_refraction/report_lab.hpp"
 #include "chapters/09_refraction/render.hpp"
 #include "chapters/09_refraction/scenes.hpp"
 #include "common/shell/cli.hpp"

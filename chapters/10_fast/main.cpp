@@ -4,7 +4,7 @@
 // renderer instead (chapter 09's for glass), `--compare` runs both, `--exact` drops every shortcut.
 #include <sys/resource.h>
 
-#include "chapters/10_fast/experiments.hpp"
+#include "chapters/10_fast/experiments_lab.hpp"
 #include "chapters/10_fast/memory.hpp"
 #include "chapters/10_fast/renderer.hpp"
 #include "chapters/10_fast/scenes.hpp"

@@ -1,5 +1,5 @@
 // libFuzzer target: chapter 03's reader of the learners' cases files
-// (read_cases in chapters/03_algebraic_vs_geometric/cases.hpp).
+// (read_cases in chapters/03_algebraic_vs_geometric/cases_lab.hpp).
 // Bytes -> the first byte picks allow_special (--special), the rest is the file's text.
 // Properties: read_cases returns or throws UsageError, nothing else; a message is one
 // non-empty line without control characters that starts "line N: " with N a line of the
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "chapters/03_algebraic_vs_geometric/cases.hpp"
+#include "chapters/03_algebraic_vs_geometric/cases_lab.hpp"
 
 namespace {
 

@@ -14,7 +14,7 @@
 
 #include "tests/fuzz/fuzz_words.hpp"
 #include "chapters/02_closest_hit/closest_hit.hpp"
-#include "chapters/03_algebraic_vs_geometric/pictures.hpp"
+#include "chapters/03_algebraic_vs_geometric/pictures_lab.hpp"
 #include "chapters/04_planes/planes.hpp"
 #include "chapters/05_shading/shading.hpp"
 #include "chapters/06_shadows/anyhit_lab.hpp"

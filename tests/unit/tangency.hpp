@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "chapters/03_algebraic_vs_geometric/families.hpp"
-#include "chapters/03_algebraic_vs_geometric/judging.hpp"
+#include "chapters/03_algebraic_vs_geometric/families_lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/judging_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/reference.hpp"
 #include "common/maths/random.hpp"
 #include "common/maths/vec.hpp"

@@ -14,10 +14,10 @@
 #include "chapters/08_antialiasing/adaptive.hpp"
 #include "chapters/08_antialiasing/checker_filter.hpp"
 #include "chapters/08_antialiasing/image_error.hpp"
-#include "chapters/08_antialiasing/methods.hpp"
+#include "chapters/08_antialiasing/methods_lab.hpp"
 #include "chapters/08_antialiasing/patterns.hpp"
-#include "chapters/08_antialiasing/reference.hpp"
-#include "chapters/08_antialiasing/table.hpp"
+#include "chapters/08_antialiasing/reference_lab.hpp"
+#include "chapters/08_antialiasing/table_lab.hpp"
 #include "chapters/08_antialiasing/uniform.hpp"
 
 using namespace raystep;

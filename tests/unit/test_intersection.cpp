@@ -7,8 +7,8 @@
 #include <limits>
 #include <sstream>
 
-#include "chapters/03_algebraic_vs_geometric/cases.hpp"
-#include "chapters/03_algebraic_vs_geometric/lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/cases_lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/precision_lab.hpp"
 
 using namespace raystep;
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "chapters/03_algebraic_vs_geometric/plot.hpp"
+#include "chapters/03_algebraic_vs_geometric/plot_lab.hpp"
 #include "common/image/plot.hpp"
 
 using namespace raystep;

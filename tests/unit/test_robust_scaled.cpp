@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "chapters/03_algebraic_vs_geometric/lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/precision_lab.hpp"
 #include "common/maths/random.hpp"
 #include "common/shapes/sphere.hpp"
 #include "chapters/03_algebraic_vs_geometric/robust_scaled.hpp"

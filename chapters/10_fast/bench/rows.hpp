@@ -12,7 +12,7 @@
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/10_fast/bench/embree_renderer.hpp"
 #include "chapters/10_fast/bench/machine.hpp"
-#include "chapters/10_fast/experiments.hpp"
+#include "chapters/10_fast/experiments_lab.hpp"
 #include "chapters/10_fast/renderer.hpp"
 #include "chapters/10_fast/scenes.hpp"
 #include "chapters/09_refraction/render.hpp"

@@ -123,7 +123,7 @@ Verdict judge(const LabCase& lab, std::optional<T> t)
 //! endregion
 
 // ---- One method x precision over one family: error figures (the run time is filled in by
-// the timing, lab_timing.hpp).
+// the timing, timing_lab.hpp).
 struct Row {
     std::string family;
     std::string method;

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "chapters/03_algebraic_vs_geometric/judging.hpp"
+#include "chapters/03_algebraic_vs_geometric/judging_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
 #include "common/shell/timing.hpp"
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "chapters/08_antialiasing/image_error.hpp"
-#include "chapters/08_antialiasing/methods.hpp"
+#include "chapters/08_antialiasing/methods_lab.hpp"
 
 namespace raystep {
 

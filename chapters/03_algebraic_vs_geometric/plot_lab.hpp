@@ -13,8 +13,8 @@
 #include <string_view>
 #include <vector>
 
-#include "chapters/03_algebraic_vs_geometric/families.hpp"
-#include "chapters/03_algebraic_vs_geometric/judging.hpp"
+#include "chapters/03_algebraic_vs_geometric/families_lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/judging_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
 #include "common/image/plot.hpp"
 #include "common/image/svg.hpp"

@@ -12,7 +12,7 @@
 
 #include "chapters/02_closest_hit/closest_hit.hpp"
 #include "chapters/03_algebraic_vs_geometric/cases.hpp"
-#include "chapters/03_algebraic_vs_geometric/judging.hpp"
+#include "chapters/03_algebraic_vs_geometric/judging_lab.hpp"
 #include "common/camera/camera.hpp"
 #include "common/shell/progress.hpp"
 #include "common/maths/random.hpp"

@@ -12,9 +12,9 @@
 #include <utility>
 #include <vector>
 
-#include "chapters/03_algebraic_vs_geometric/families.hpp"
-#include "chapters/03_algebraic_vs_geometric/judging.hpp"
-#include "chapters/03_algebraic_vs_geometric/lab_timing.hpp"
+#include "chapters/03_algebraic_vs_geometric/families_lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/judging_lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/timing_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
 #include "common/shell/progress.hpp"
 

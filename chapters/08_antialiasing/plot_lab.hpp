@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "chapters/08_antialiasing/table.hpp"
+#include "chapters/08_antialiasing/table_lab.hpp"
 #include "common/image/plot.hpp"
 #include "common/image/svg.hpp"
 

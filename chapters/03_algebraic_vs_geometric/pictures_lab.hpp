@@ -1,6 +1,6 @@
 // Chapter 03's pictures, all deterministic: the stiff scene per method (the main image), the
 // chapter-02 scene per method, and per-pixel error heat maps against the reference. (The
-// error-against-time plot is plot.hpp.)
+// error-against-time plot is plot_lab.hpp.)
 #pragma once
 
 #include <algorithm>
@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "chapters/02_closest_hit/closest_hit.hpp"
-#include "chapters/03_algebraic_vs_geometric/judging.hpp"
+#include "chapters/03_algebraic_vs_geometric/judging_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
 #include "chapters/03_algebraic_vs_geometric/reference.hpp"
 #include "common/camera/camera.hpp"
