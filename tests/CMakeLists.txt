@@ -205,8 +205,35 @@ if(TARGET 11_live)
       "events_on_orbit|--path orbit --events x|--events: starts from the seed's camera, so needs --path still"
       "shots_headless|--shots .|--shots: needs --window"
       "window_with_out|--window|--out: not used in --window mode"
-      "lab_with_out|--lab|--out: not used in --lab mode")
+      "lab_with_out|--lab|--out: not used in --lab mode"
+      "passes_on_orbit|--path orbit --passes 4|--passes: not used by --path orbit"
+      "events_endless_line|--events /dev/zero|--events /dev/zero line 1: longer than 4096 characters"
+      "events_folder|--events .|--events: cannot read '.': read error"
+      "events_past_frames|--frames 5 --events ${scratch}/ch11-late.events|--events .*ch11-late.events line 2: frame 5 comes after the last frame drawn \\(--frames 5\\)"
+      "events_after_quit|--frames 5 --events ${scratch}/ch11-after-quit.events|--events .*ch11-after-quit.events line 2: comes after the quit on line 1"
+      "events_scene_key_headless|--frames 5 --events ${scratch}/ch11-scene-key.events|--events .*ch11-scene-key.events line 1: key 6 switches the scene: needs --window"
+      "events_shot_key_headless|--frames 5 --events ${scratch}/ch11-shot-key.events|--events .*ch11-shot-key.events line 1: key p takes a screenshot: needs --window"
+      "events_help_key_headless|--frames 5 --events ${scratch}/ch11-help-key.events|--events .*ch11-help-key.events line 1: key h shows or hides the help line: needs --window"
+      "events_quit_headless|--frames 5 --events ${scratch}/ch11-quit.events|--events .*ch11-quit.events line 1: quit closes the window: needs --window")
+  file(WRITE ${scratch}/ch11-late.events "0 key w\n5 key w\n")
+  file(WRITE ${scratch}/ch11-after-quit.events "2 quit\n3 key w\n")
+  file(WRITE ${scratch}/ch11-scene-key.events "1 key 6\n")
+  file(WRITE ${scratch}/ch11-shot-key.events "1 key p\n")
+  file(WRITE ${scratch}/ch11-help-key.events "1 key h\n")
+  file(WRITE ${scratch}/ch11-quit.events "0 quit\n")
   raystep_bad_flags(11_live ${ch11} "${ch11_bad}")
+  # The window's own flags, refused before a window opens (no display needed).
+  foreach(row "shots_missing|--shots ${scratch}/no-such-folder|--shots: cannot use '.*no-such-folder': No such file or directory"
+              "shots_not_a_folder|--shots ${scratch}/ch11-late.events|--shots: '.*ch11-late.events' is not a folder")
+    string(REPLACE "|" ";" parts "${row}")
+    list(GET parts 0 name)
+    list(GET parts 1 args)
+    list(GET parts 2 message)
+    separate_arguments(args UNIX_COMMAND "${args}")
+    add_test(NAME 11_live.bad_flag.window_${name}
+             COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1 "-D STDERR=^11_live: error: ${message}"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- ${ch11} --window --size 16x12 ${args})
+  endforeach()
   # A bad event script: the file and the line in the one message.
   file(WRITE ${scratch}/ch11-bad-events.txt "2 key w\n3 jump\n")
   add_test(NAME 11_live.bad_flag.events_bad_line
@@ -228,11 +255,21 @@ if(TARGET 11_live)
                    "-D STDERR=^11_live: error: cannot open a window: no display" -D WORKDIR=${scratch}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- ${ch11} --window --size 64x48)
   set_tests_properties(11_live.window_without_display PROPERTIES TIMEOUT 30)
+  # The same when a variable is there but empty: an empty DISPLAY names no display, and an
+  # empty SDL_VIDEODRIVER names no driver (SDL then falls back to one that draws nowhere).
+  foreach(empty DISPLAY SDL_VIDEODRIVER)
+    add_test(NAME 11_live.window_without_display.empty_${empty}
+             COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=SDL_VIDEODRIVER ${empty}=
+                     ${CMAKE_COMMAND} -D EXIT=1 -D STDERR_LINES=1
+                     "-D STDERR=^11_live: error: cannot open a window: no display" -D WORKDIR=${scratch}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- ${ch11} --window --size 64x48)
+    set_tests_properties(11_live.window_without_display.empty_${empty} PROPERTIES TIMEOUT 30)
+  endforeach()
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)
-    foreach(kind screenshot unwritable_screenshot_folder)
+    foreach(kind screenshot screenshot_write_fails)
       set(unwritable OFF)
-      if(kind STREQUAL "unwritable_screenshot_folder")
+      if(kind STREQUAL "screenshot_write_fails")
         set(unwritable ON)
       endif()
       add_test(NAME 11_live.window.${kind}
@@ -241,17 +278,25 @@ if(TARGET 11_live)
                        -D UNWRITABLE=${unwritable} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_window.cmake)
       set_tests_properties(11_live.window.${kind} PROPERTIES LABELS window)
     endforeach()
-    add_test(NAME 11_live.window.signals_exit_0
+    add_test(NAME 11_live.window.signals_end_it
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_signal.sh ${ch11} ${XVFB_RUN}
                      ${scratch}/11_live.signals)
-    set_tests_properties(11_live.window.signals_exit_0 PROPERTIES LABELS window)
+    add_test(NAME 11_live.window.shots_never_replaced
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch11} -D XVFB_RUN=${XVFB_RUN}
+                     -D PNG_TOOL=$<TARGET_FILE:png_tool> -D DIR=${scratch}/11_live.shots
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_shots.cmake)
+    add_test(NAME 11_live.window.display_lost
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_lost_display.sh ${ch11} ${scratch}/11_live.lost)
+    set_tests_properties(11_live.window.signals_end_it 11_live.window.shots_never_replaced
+                         11_live.window.display_lost PROPERTIES LABELS window TIMEOUT 180)
     # Under the sanitizers, no leak check for the window runs alone: SDL's D-Bus and X11
     # libraries keep a few small allocations to the end of the process (LeakSanitizer reports
     # about a kilobyte from libdbus, with stacks it cannot unwind); the headless runs and the
     # unit tests of chapter 11 keep the leak check, and every other sanitizer stays on.
     if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
-      set_tests_properties(11_live.window.screenshot 11_live.window.unwritable_screenshot_folder
-                           11_live.window.signals_exit_0 PROPERTIES ENVIRONMENT
+      set_tests_properties(11_live.window.screenshot 11_live.window.screenshot_write_fails
+                           11_live.window.signals_end_it 11_live.window.shots_never_replaced
+                           11_live.window.display_lost PROPERTIES ENVIRONMENT
                            "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1")
     endif()
   else()
@@ -259,6 +304,15 @@ if(TARGET 11_live)
                    "packages 'xvfb' and 'xauth' (sudo apt-get install xvfb xauth)")
   endif()
 endif()
+
+# ---- ./raystep deps, render and test refuse a word after them before doing anything (no
+# install, no build): one line and exit 2.
+foreach(command deps render test)
+  add_test(NAME raystep.${command}_refuses_arguments
+           COMMAND ${CMAKE_COMMAND} -D EXIT=2 -D STDERR_LINES=1
+                   "-D STDERR=^raystep: ${command} takes no arguments, got '--quiet' \\(only live passes its arguments on\\)"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- ${PROJECT_SOURCE_DIR}/raystep ${command} --quiet)
+endforeach()
 
 # ---- The docs: every quoted region is the code it quotes, every printed report is what the
 # program prints now (measured values, marked "~", aside).
@@ -358,12 +412,27 @@ endif()
 # ---- Chapter 11's unit tests (its camera, table, keys, scripts and refinement: no window),
 # with chapter 10's flags like chapter 10's own.
 if(TARGET raystep_fast_flags)
-  add_executable(raystep_live_tests unit/main.cpp unit/live/test_live.cpp)
+  add_executable(raystep_live_tests unit/main.cpp unit/live/test_live.cpp unit/live/test_live_inputs.cpp)
   target_link_libraries(raystep_live_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
   target_compile_definitions(raystep_live_tests PRIVATE RAYSTEP_CHAPTER="11_live")
+  # The window's key table, where SDL2 is here (as for 11_live itself).
+  find_package(SDL2 CONFIG QUIET)
+  if(SDL2_FOUND)
+    target_sources(raystep_live_tests PRIVATE unit/live/test_window_keys.cpp)
+    target_link_libraries(raystep_live_tests PRIVATE SDL2::SDL2)
+  endif()
   doctest_discover_tests(raystep_live_tests TEST_PREFIX "live: " ADD_LABELS 1)
 endif()
 if(TARGET 10_fast)
+  # The fast renderer's settings with the scalar renderer, which has none of them.
+  set(ch08_bad "")
+  foreach(flag --threads=2 --accel=bvh --sqrt-always --no-table --exact)
+    string(REGEX REPLACE "=.*" "" name ${flag})
+    string(REGEX REPLACE "^--" "" row ${name})
+    string(REPLACE "-" "_" row ${row})
+    list(APPEND ch08_bad "scalar_${row}|--renderer scalar ${flag}|${name}: not used by --renderer scalar")
+  endforeach()
+  raystep_bad_flags(10_fast $<TARGET_FILE:10_fast> "${ch08_bad}")
   # The same image from 1 and 2 threads, and from 10_fast and 07_reflections on the bench.
   add_test(NAME 10_fast.threads_same_image
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast> -D DIR=${scratch}/10_fast.threads
@@ -456,11 +525,20 @@ if(TARGET 08_antialiasing)
       "reference_spp_too_few|--reference-spp 9|--reference-spp: 9 is out of range \\(16 to 1024\\)"
       "reference_cache_empty|--reference-cache=|--reference-cache: empty value"
       "plot_without_table|--table none --plot x.svg|--plot: needs the table"
-      "scene_unknown|--scene nowhere|--scene: 'nowhere' is not one of gallery, specks")
+      "scene_unknown|--scene nowhere|--scene: 'nowhere' is not one of gallery, specks"
+      "spp_with_adaptive|--spp 4|--spp: not used by --method adaptive"
+      "threshold_without_adaptive|--method grid --table none --threshold 8|--threshold: not used by --method grid with --table none"
+      "rounds_without_adaptive|--method halton --table none --rounds 3|--rounds: not used by --method halton with --table none"
+      "reference_spp_without_table|--table none --reference-spp 64|--reference-spp: not used with --table none"
+      "reference_cache_without_table|--table none --reference-cache c|--reference-cache: not used with --table none")
   raystep_bad_flags(08_antialiasing ${ch09} "${ch09_bad}")
   add_test(NAME 08_antialiasing.reference_cache
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch09} -D DIR=${scratch}/08_antialiasing.cache
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/reference_cache.cmake)
+  add_test(NAME 08_antialiasing.reference_cache_regular_files_only
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch09} -D DIR=${scratch}/08_antialiasing.cache_kinds
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/reference_cache_kinds.cmake)
+  set_tests_properties(08_antialiasing.reference_cache_regular_files_only PROPERTIES TIMEOUT 300)
   add_test(NAME 08_antialiasing.specks_image_matches_docs
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch09} -D DIR=${scratch}/08_antialiasing.specks
                    -D DOCS_IMAGES=${PROJECT_SOURCE_DIR}/docs/images -D PNG_TOOL=$<TARGET_FILE:png_tool>
@@ -478,7 +556,8 @@ if(TARGET 09_refraction)
       "max_depth_too_deep|--max-depth 17|--max-depth: 17 is out of range \\(0 to 16\\)"
       "max_depth_word|--max-depth deep|--max-depth: expected a whole number, got 'deep'"
       "threads_negative|--threads -1|--threads: -1 is out of range \\(0 to 64\\)"
-      "plot_empty|--plot=|--plot: empty value")
+      "plot_empty|--plot=|--plot: empty value"
+      "fresnel_without_glass|--scene chapter07 --fresnel schlick|--fresnel: not used by --scene chapter07")
   raystep_bad_flags(09_refraction ${ch10} "${ch10_bad}")
   add_test(NAME 09_refraction.plot_matches_docs
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D DIR=${scratch}/09_refraction.plot

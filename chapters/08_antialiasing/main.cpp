@@ -2,6 +2,7 @@
 // (adaptively, by default: more rays only where the picture needs them) and measures what
 // every way of sampling buys: judged against a reference image of many samples (computed
 // once, then cached), in rays, time and the error a viewer sees.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,24 @@ void add_flags(CommandLine& cli, Choices& c)
     cli.add_string("--reference-cache", &c.reference_folder, "DIR",
                    "where references are cached (default: reference/ beside the program)");
     cli.add_string("--plot", &c.plot, "PATH", "also write the table's error against time as an SVG");
+}
+
+// Flags that do nothing in the run asked for are refused rather than ignored.
+void refuse_unused(const CommandLine& cli, const std::vector<std::string>& flags, const std::string& why)
+{
+    for (const std::string& flag : flags)
+        if (cli.given(flag)) throw UsageError(std::string(flag).append(": not used ").append(why));
+}
+
+void refuse_unused_flags(const CommandLine& cli, const Choices& c)
+{
+    const bool adaptive = c.method.sampling == "adaptive";
+    if (adaptive) refuse_unused(cli, {"--spp"}, "by --method adaptive (its samples follow --threshold and --rounds)");
+    // The table's adaptive rows read --threshold and --rounds too.
+    if (!adaptive && c.table == "none")
+        refuse_unused(cli, {"--threshold", "--rounds"}, "by --method " + c.method.sampling + " with --table none");
+    if (c.table == "none")
+        refuse_unused(cli, {"--reference-spp", "--reference-cache"}, "with --table none (no table, no reference)");
 }
 
 void report_adaptive(Report& report, const AdaptiveStats& stats, const AdaptiveSettings& settings)
@@ -152,6 +171,7 @@ int run(int argc, char** argv)
     if (c.method.sampling == "grid" || c.method.sampling == "stratified") require_square("--spp", c.method.samples);
     require_square("--reference-spp", c.reference_samples);
     if (!c.plot.empty() && c.table == "none") throw UsageError("--plot: needs the table (not --table none)");
+    refuse_unused_flags(cli, c);
     c.method.filtered = c.checker == "filtered";
     if (c.threads == 0) c.threads = default_threads();
     if (c.reference_folder.empty()) c.reference_folder = default_reference_folder();
@@ -181,6 +201,7 @@ int run(int argc, char** argv)
     report_render_time(report, timing);
     report.json_only("threads", c.threads);  // the machine's, so not in the printed table
     std::vector<ExtraFile> extras;
+    std::optional<Reference> reference;  // cached only once the run's own files are written
     if (adaptive) {
         report_adaptive(report, drawn.stats, c.adaptive);
         extras.push_back(extra_png(options.out, "samples",
@@ -188,11 +209,11 @@ int run(int argc, char** argv)
     }
     if (c.table != "none") {
         const ReferenceKey key{c.scene, options.width, options.height, c.reference_samples};
-        const Reference reference = obtain_reference(view, key, c.threads, c.reference_folder, options.quiet);
+        reference.emplace(obtain_reference(view, key, c.threads, c.reference_folder, options.quiet));
         report.text("", "reference", std::to_string(c.reference_samples) + " stratified samples a pixel, " + key.file_name());
-        report.measured("reference_ms", "reference render time (0: cached)", reference.ms, "ms");
-        if (!reference.cached.empty()) report.text("", "reference not cached", reference.cached);
-        const std::vector<TableRow> rows = table_rows(view, c, drawn, reference.image);
+        report.measured("reference_ms", "reference render time (0: cached)", reference->ms, "ms");
+        if (!reference->not_cached().empty()) report.text("", "reference not cached", reference->not_cached());
+        const std::vector<TableRow> rows = table_rows(view, c, drawn, reference->image);
         report_table(report, rows);
         const TableRow* one = find_row(rows, "grid", 1);
         const TableRow* sixteen = find_row(rows, "stratified", 16);
@@ -202,12 +223,13 @@ int run(int argc, char** argv)
                                                                 : std::vector<Window>{kEdgeWindow, kHorizonWindow};
         if (one && sixteen && best && filtered)
             extras.push_back(extra_png(options.out, "crops",
-                                       crops({&one->image, &sixteen->image, &best->image, &filtered->image, &reference.image},
+                                       crops({&one->image, &sixteen->image, &best->image, &filtered->image, &reference->image},
                                              windows, 8)));
         if (!c.plot.empty()) extras.push_back({c.plot, error_time_svg(rows)});
         report_directions(report, view.camera);
     }
     publish(options, drawn.image, report, extras);
+    if (reference) reference->keep();
     return 0;
 }
 

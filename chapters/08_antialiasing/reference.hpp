@@ -3,18 +3,21 @@
 // later runs read it back in a blink. A cached file is used only if its header names exactly
 // what the run would compute (scene, size, samples, the renderer's version) and it holds
 // exactly the bytes that size needs; anything else is recomputed and the file replaced.
-// The file is written atomically (common/shell/atomic_file.hpp): a reader never sees half.
+// The cache holds regular files only: an entry that is anything else (a FIFO, a device, a
+// folder, a link to one of those or to nothing) is neither read nor written, and the report
+// says why the reference was not cached. A computed reference is staged beside its place
+// (common/shell/atomic_file.hpp: a reader never sees half) and put there only once the run
+// has written its own files: a run that fails leaves the cache as it was.
 #pragma once
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
+#include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include "chapters/08_antialiasing/uniform.hpp"
@@ -56,24 +59,63 @@ inline std::string reference_bytes(const ReferenceKey& key, const Image& image)
     return bytes;
 }
 
+// What the entry at `path` is when it is not a regular file (nor a link to one), or "" when it
+// is one, or when nothing is there yet.
+inline std::string not_a_cache_file(const std::string& path)
+{
+    struct stat s {};
+    if (::stat(path.c_str(), &s) != 0) {
+        const int error = errno;
+        if (error == ENOENT && ::lstat(path.c_str(), &s) != 0) return "";  // nothing there
+        return printable(path) + (error == ENOENT ? " is a link to nothing" : std::string(": ") + std::strerror(error));
+    }
+    if (S_ISREG(s.st_mode)) return "";
+    const char* kind = S_ISFIFO(s.st_mode) ? "a pipe (FIFO)"
+                       : S_ISDIR(s.st_mode) ? "a folder"
+                       : S_ISCHR(s.st_mode) || S_ISBLK(s.st_mode) ? "a device"
+                                                                  : "a socket";
+    return printable(path) + " is " + kind + ", not a regular file";
+}
+
+// All of a regular file's bytes, if `path` is one of exactly `size` bytes. Opened without
+// waiting (a FIFO put there meanwhile would block a plain open for ever) and checked by the
+// open descriptor, so nothing else is ever read.
+inline std::optional<std::string> regular_file_bytes(const std::string& path, std::size_t size)
+{
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return std::nullopt;
+    struct stat s {};
+    std::string bytes;
+    if (::fstat(fd, &s) == 0 && S_ISREG(s.st_mode) && static_cast<std::size_t>(s.st_size) == size) {
+        bytes.resize(size + 1);  // one more: a file grown meanwhile is seen to be longer
+        std::size_t done = 0;
+        while (done < bytes.size()) {
+            const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) break;  // the end, or a read error: the size check below refuses it
+            done += static_cast<std::size_t>(n);
+        }
+        bytes.resize(done);
+    }
+    ::close(fd);
+    if (bytes.size() != size) return std::nullopt;
+    return bytes;
+}
+
 // The cached image, if the file at `path` is one for `key`; nothing if it is missing, stale
-// or broken.
+// or broken, or not a regular file.
 inline std::optional<Image> read_reference(const std::string& path, const ReferenceKey& key)
 {
     const std::string header = "raystep-reference\n" + key.text() + "\n";
     const std::size_t pixels = static_cast<std::size_t>(key.width) * static_cast<std::size_t>(key.height) * 3;
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
     // The size first: a file of any other length is not read at all.
-    if (!in || static_cast<std::size_t>(in.tellg()) != header.size() + pixels) return std::nullopt;
-    in.seekg(0);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (bytes.size() != header.size() + pixels || bytes.compare(0, header.size(), header) != 0)
-        return std::nullopt;
+    const std::optional<std::string> bytes = regular_file_bytes(path, header.size() + pixels);
+    if (!bytes || bytes->compare(0, header.size(), header) != 0) return std::nullopt;
     Image image(key.width, key.height);
     for (int y = 0; y < key.height; ++y) {
         for (int x = 0; x < key.width; ++x) {
             const std::size_t at = header.size() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(key.width) + static_cast<std::size_t>(x)) * 3;
-            const auto channel = [&](std::size_t c) { return static_cast<float>(static_cast<unsigned char>(bytes[at + c])) / 255.0f; };
+            const auto channel = [&](std::size_t c) { return static_cast<float>(static_cast<unsigned char>((*bytes)[at + c])) / 255.0f; };
             image.set(x, y, vec3(channel(0), channel(1), channel(2)));
         }
     }
@@ -91,26 +133,85 @@ inline std::string default_reference_folder()
     return (slash == std::string::npos ? std::string(".") : exe.substr(0, slash)) + "/reference";
 }
 
-// Writes the reference into `folder` (made if missing). The cache only saves time, so a
-// folder that cannot be written is no error: the reason comes back, for the report.
-inline std::string cache_reference(const std::string& folder, const ReferenceKey& key,
-                                   const Image& image)
-{
-    if (::mkdir(folder.c_str(), 0755) != 0 && errno != EEXIST)
-        return "not cached: cannot make " + printable(folder) + ": " + std::strerror(errno);
-    const std::string path = folder + "/" + key.file_name();
-    try {
-        write_file_atomically(path, reference_bytes(key, image));
-    } catch (const IoError& e) {
-        return std::string("not cached: ") + e.what();
+// A computed reference on its way into the cache folder (made if missing): staged there now,
+// put in place by keep(), and gone, with a folder made for it, if keep() is never called.
+// The cache only saves time, so a place that cannot take it is no error: why_not() says why,
+// for the report.
+class CacheEntry {
+public:
+    CacheEntry(const std::string& folder, const ReferenceKey& key, const Image& image)
+        : folder_(folder), path_(folder + "/" + key.file_name())
+    {
+        if (::mkdir(folder.c_str(), 0755) == 0) {
+            made_folder_ = true;
+        } else if (errno != EEXIST) {
+            why_not_ = "not cached: cannot make " + printable(folder) + ": " + std::strerror(errno);
+            return;
+        }
+        if (const std::string other = not_a_cache_file(path_); !other.empty()) {
+            why_not_ = "not cached: " + other;
+            return;
+        }
+        try {
+            staged_ = std::make_unique<StagedFile>(path_, reference_bytes(key, image));
+        } catch (const IoError& e) {
+            why_not_ = std::string("not cached: ") + e.what();
+        } catch (const UsageError& e) {
+            why_not_ = std::string("not cached: ") + e.what();
+        }
     }
-    return "cached in " + printable(path);
+    CacheEntry(const CacheEntry&) = delete;
+    CacheEntry& operator=(const CacheEntry&) = delete;
+    ~CacheEntry()
+    {
+        staged_.reset();  // removes the staged file, if it was not kept
+        if (made_folder_) ::rmdir(folder_.c_str());
+    }
+
+    // The staged file in its place. A rename that fails now (the folder changed meanwhile)
+    // only means the next run computes the reference again.
+    void keep()
+    {
+        if (!staged_) return;
+        try {
+            staged_->commit();
+            made_folder_ = false;
+        } catch (const IoError& e) {
+            why_not_ = std::string("not cached: ") + e.what();
+        }
+        staged_.reset();
+    }
+
+    const std::string& why_not() const { return why_not_; }
+    const std::string& path() const { return path_; }
+
+private:
+    std::string folder_, path_;
+    std::unique_ptr<StagedFile> staged_;
+    std::string why_not_;  // empty: staged
+    bool made_folder_ = false;
+};
+
+// Writes the reference into the cache at once: "cached in PATH", or why not.
+inline std::string cache_reference(const std::string& folder, const ReferenceKey& key, const Image& image)
+{
+    CacheEntry entry(folder, key, image);
+    entry.keep();
+    return entry.why_not().empty() ? "cached in " + printable(entry.path()) : entry.why_not();
 }
 
 struct Reference {
     Image image;
-    double ms = 0.0;     // the time it took to compute (0 when read from the cache)
-    std::string cached;  // empty, or why a computed reference could not be cached
+    double ms = 0.0;  // the time it took to compute (0 when read from the cache)
+    std::unique_ptr<CacheEntry> entry;  // a computed reference for the cache; null when read from it
+
+    // Empty, or why a computed reference cannot be cached.
+    std::string not_cached() const { return entry ? entry->why_not() : ""; }
+    // Once the run has written its files: the computed reference into the cache.
+    void keep()
+    {
+        if (entry) entry->keep();
+    }
 };
 
 // Seeds the reference's samples apart from those of the images it judges.
@@ -122,7 +223,7 @@ inline Reference obtain_reference(const View& view, const ReferenceKey& key, int
 {
     const std::string path = folder + "/" + key.file_name();
     if (std::optional<Image> cached = read_reference(path, key))
-        return {std::move(*cached), 0.0, ""};
+        return {std::move(*cached), 0.0, nullptr};
     Film film(view.camera.width, view.camera.height);
     RayTally tally;
     Stopwatch watch;
@@ -134,8 +235,8 @@ inline Reference obtain_reference(const View& view, const ReferenceKey& key, int
     }
     const double ms = watch.elapsed_ms();
     Image image = film.developed();
-    const std::string cached = cache_reference(folder, key, image);
-    return {std::move(image), ms, cached.rfind("cached in ", 0) == 0 ? "" : cached};
+    auto entry = std::make_unique<CacheEntry>(folder, key, image);
+    return {std::move(image), ms, std::move(entry)};
 }
 //! endregion
 

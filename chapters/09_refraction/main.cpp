@@ -71,6 +71,8 @@ int run(int argc, char** argv)
     if (!cli.parse(argc, argv, options)) return 0;
     if (c.threads == 0) c.threads = default_threads();
     const bool gallery_only = c.scene == "chapter07";
+    if (gallery_only && cli.given("--fresnel"))
+        throw UsageError("--fresnel: not used by --scene chapter07 (it has no glass, so no Fresnel term)");
     if (gallery_only && !cli.given("--max-depth")) c.max_depth = 4;  // chapter 07's depth
 
     const Scene scene = gallery_only ? gallery_scene() : glass_gallery_scene();

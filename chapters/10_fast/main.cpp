@@ -89,6 +89,10 @@ int run(int argc, char** argv)
                    "time brute force against the BVH on random scenes (--frames rounds); no image");
     if (!cli.parse(argc, argv, options)) return 0;
     if (compare && renderer == "scalar") throw UsageError("--compare: needs the fast renderer, not --renderer scalar");
+    // The scalar renderer is chapter 07's (or 09's) on one thread, with none of the fast one's settings.
+    if (renderer == "scalar")
+        for (const char* flag : {"--threads", "--accel", "--sqrt-always", "--no-table", "--exact"})
+            if (cli.given(flag)) throw UsageError(std::string(flag) + ": not used by --renderer scalar");
     // The timing modes write no files and build their own renderers: refuse what they ignore.
     const std::vector<std::string> render_flags{"--out", "--json", "--quiet", "--threads", "--accel",
                                                 "--renderer", "--sqrt-always", "--no-table", "--exact", "--compare"};

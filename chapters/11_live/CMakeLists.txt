@@ -6,7 +6,14 @@ if(NOT SDL2_FOUND)
                  "package 'libsdl2-dev' (sudo apt-get install libsdl2-dev)")
   return()
 endif()
-raystep_add_chapter(11_live LIBRARIES raystep_fast_flags SDL2::SDL2)
+raystep_add_chapter(11_live SOURCES main.cpp lost_display.cpp LIBRARIES raystep_fast_flags SDL2::SDL2)
+# Xlib (Debian: libx11-dev, which libsdl2-dev brings) for one handler: a lost display is one
+# line and exit code 1 rather than Xlib's own two lines.
+find_package(X11 QUIET)
+if(X11_FOUND)
+  target_link_libraries(11_live PRIVATE X11::X11)
+  target_compile_definitions(11_live PRIVATE RAYSTEP_HAVE_X11)
+endif()
 
 # docs-images also photographs the window: a screenshot (P) taken under Xvfb after the
 # events of window.events, into build/images/11_window.png.

@@ -28,22 +28,25 @@ struct Control {
     int scene = 0;  // for Action::scene: 0 to 5
 };
 
-// The key names of the event scripts and of the window, lower case: w, up, plus, 1, escape...
+// Every key by the name the event scripts and the window use, lower case. The window's table
+// of SDL's keys (chapters/11_live/screen.hpp) has an entry for each, a test checks.
+struct KeyControl {
+    std::string_view key;
+    Control control;
+};
+inline constexpr KeyControl kKeyControls[] = {
+    {"w", {Action::forward}}, {"up", {Action::forward}}, {"s", {Action::back}}, {"down", {Action::back}},
+    {"a", {Action::left}}, {"left", {Action::left}}, {"d", {Action::right}}, {"right", {Action::right}},
+    {"e", {Action::up}}, {"q", {Action::down}}, {"plus", {Action::wider}}, {"minus", {Action::narrower}},
+    {"r", {Action::reset}}, {"p", {Action::screenshot}}, {"h", {Action::help}}, {"escape", {Action::quit}},
+    {"1", {Action::scene, 0}}, {"2", {Action::scene, 1}}, {"3", {Action::scene, 2}},
+    {"4", {Action::scene, 3}}, {"5", {Action::scene, 4}}, {"6", {Action::scene, 5}},
+};
+
 inline std::optional<Control> control_for_key(std::string_view key)
 {
-    if (key == "w" || key == "up") return Control{Action::forward};
-    if (key == "s" || key == "down") return Control{Action::back};
-    if (key == "a" || key == "left") return Control{Action::left};
-    if (key == "d" || key == "right") return Control{Action::right};
-    if (key == "e") return Control{Action::up};
-    if (key == "q") return Control{Action::down};
-    if (key == "plus") return Control{Action::wider};
-    if (key == "minus") return Control{Action::narrower};
-    if (key == "r") return Control{Action::reset};
-    if (key == "p") return Control{Action::screenshot};
-    if (key == "h") return Control{Action::help};
-    if (key == "escape") return Control{Action::quit};
-    if (key.size() == 1 && key[0] >= '1' && key[0] <= '6') return Control{Action::scene, key[0] - '1'};
+    for (const KeyControl& k : kKeyControls)
+        if (k.key == key) return k.control;
     return std::nullopt;
 }
 

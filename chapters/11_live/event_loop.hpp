@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "chapters/11_live/screen.hpp"
+#include "chapters/11_live/screenshots.hpp"
 #include "chapters/11_live/shared.hpp"
 #include "common/image/label.hpp"
-#include "common/shell/atomic_file.hpp"
 #include "common/shell/png.hpp"
 
 namespace raystep::live {
@@ -59,7 +59,7 @@ inline void draw_overlay(Image& image, const std::string& rate, bool help)
 class EventLoop {
 public:
     EventLoop(const WindowSetup& setup, Shared& shared, Screen& screen)
-        : setup_(setup), shared_(shared), screen_(screen), picture_(setup.width, setup.height),
+        : setup_(setup), shared_(shared), screen_(screen), shots_(setup.shots), picture_(setup.width, setup.height),
           shown_(setup.width, setup.height)
     {
         state_.scene = setup.scene;
@@ -68,7 +68,7 @@ public:
     void run()
     {
         Uint32 last_title = 0;
-        while (!state_.quit && !g_stop_asked.load()) {
+        while (!state_.quit && g_stop_signal.load() == 0) {
             for (; next_event_ < setup_.events.size() && setup_.events[next_event_].frame <= presented_; ++next_event_)
                 push_event(setup_.events[next_event_]);
             SDL_Event event;
@@ -88,6 +88,7 @@ public:
             }
             if (stopped()) break;
         }
+        finish_screenshots();
     }
 
     WindowResult result()
@@ -143,6 +144,7 @@ private:
             shared_.fresh = false;
             picture_ = shared_.front;
             picture_version_ = shared_.front_version;
+            have_picture_ = true;
             rate_ = rate_text(shared_.clock, shared_.front_passes,
                               scene_names()[static_cast<std::size_t>(shared_.wanted.scene)]);
             measure_inputs();
@@ -166,23 +168,32 @@ private:
     }
     //! endregion
 
-    // Screenshots asked for, once a frame drawn with everything asked before them is here:
-    // the picture without the overlay, written whole or not at all; a failure is one line
-    // on stderr, and the window goes on.
+    // Screenshots asked for, once a frame drawn with everything asked before them is here
+    // (not before the first frame: the picture is still black then): the picture without the
+    // overlay, under a name of its own (chapters/11_live/screenshots.hpp). A failure is one
+    // line on stderr, the window goes on, and the run ends with exit code 1.
     void write_screenshots()
     {
-        while (!shots_wanted_.empty() && shots_wanted_.front() <= picture_version_) {
+        while (have_picture_ && !shots_wanted_.empty() && shots_wanted_.front() <= picture_version_) {
             shots_wanted_.erase(shots_wanted_.begin());
-            char name[32];
-            std::snprintf(name, sizeof name, "/%s-shot-%03d.png", RAYSTEP_CHAPTER, ++shot_number_);
-            const std::string path = setup_.shots + name;
             try {
-                write_file_atomically(path, encode_png(picture_, path));
+                const std::string path = shots_.write(encode_png(picture_, shots_.next_path()));
                 ++result_.screenshots;
                 if (!setup_.quiet) std::cout << RAYSTEP_CHAPTER << ": screenshot written " << path << '\n' << std::flush;
             } catch (const IoError& e) {
+                ++result_.failed_screenshots;
                 std::cerr << RAYSTEP_CHAPTER << ": error: " << e.what() << '\n';
             }
+        }
+    }
+
+    // A quit or a signal right after P: the screenshot still waits for its frame.
+    void finish_screenshots()
+    {
+        while (!shots_wanted_.empty() && !stopped()) {
+            take_frame();
+            write_screenshots();
+            SDL_Delay(1);
         }
     }
 
@@ -204,16 +215,17 @@ private:
     const WindowSetup& setup_;
     Shared& shared_;
     Screen& screen_;
+    ShotWriter shots_;
     LiveState state_;
     std::uint64_t version_ = 0;
     std::vector<Probe> probes_;
     std::vector<std::uint64_t> shots_wanted_;
     Image picture_, shown_;
     std::uint64_t picture_version_ = 0;
+    bool have_picture_ = false;  // a frame has come
     std::string rate_;
     int presented_ = 0;
     std::size_t next_event_ = 0;
-    int shot_number_ = 0;
     bool redraw_ = false;
     Uint32 last_present_ = 0;
     WindowResult result_;

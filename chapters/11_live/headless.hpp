@@ -2,7 +2,8 @@
 // script from the seed's camera) for --frames frames with no window and no display, and the
 // report says how fast: the benchmark. Each live frame is followed by one frame of chapter
 // 10's renderer on the seed's camera, so the two are timed under the same load and their
-// ratio survives a change of machine. The scene stays --scene (keys 1-6 change the window's).
+// ratio survives a change of machine. The scene stays --scene: keys 1-6, like P, H and Esc,
+// are the window's, and a script for the headless run may not use them.
 #pragma once
 
 #include <string>
@@ -33,6 +34,35 @@ struct FlightResult {
     int passes = 0;          // frames averaged into the last picture
     int worst_input_frames = 0;  // the most frames from an event to a frame drawn with it
 };
+
+// What a key does that only the window has, or "" for a key the headless run obeys too.
+inline std::string window_only(Action action)
+{
+    if (action == Action::scene) return "switches the scene";
+    if (action == Action::screenshot) return "takes a screenshot";
+    if (action == Action::help) return "shows or hides the help line";
+    if (action == Action::quit) return "closes the window";
+    return "";
+}
+
+// The events a headless run of `frames` frames would ignore, refused: one after its last
+// frame, and a key that only the window has. A quit too: the headless run draws --frames
+// frames, no fewer (a quit at frame 0 drew none).
+inline void refuse_unused_events(const std::vector<ScriptEvent>& events, const std::string& name, int frames)
+{
+    for (const ScriptEvent& e : events) {
+        const std::string where = event_place(name, e.line);
+        if (e.frame >= frames)
+            throw UsageError(where + "frame " + std::to_string(e.frame) +
+                             " comes after the last frame drawn (--frames " + std::to_string(frames) + ")");
+        if (e.kind == ScriptEvent::Kind::quit)
+            throw UsageError(where + "quit closes the window: needs --window (the headless run draws --frames frames)");
+        if (e.kind != ScriptEvent::Kind::key) continue;
+        const std::string only = window_only(control_for_key(e.key)->action);
+        if (!only.empty())
+            throw UsageError(std::string(where).append("key ").append(e.key).append(" ").append(only).append(": needs --window"));
+    }
+}
 
 inline std::uint64_t rays_of(const Counters& c) { return c.primary_rays + c.shadow_rays + c.reflection_rays; }
 

@@ -6,6 +6,7 @@
 #include "chapters/10_fast/scenes.hpp"
 #include "chapters/11_live/headless.hpp"
 #include "chapters/11_live/lab.hpp"
+#include "chapters/11_live/screenshots.hpp"
 #include "chapters/11_live/window.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
@@ -18,7 +19,8 @@ namespace {
 struct Choices {
     std::string scene = "chapter07";
     std::string path = "still";
-    std::string events;
+    std::string events;  // the script's path
+    std::vector<live::ScriptEvent> script;
     std::string shots = ".";
     int threads = 0;
     int passes = 64;
@@ -40,9 +42,25 @@ int scene_index(const std::string& name)
     return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
 }
 
-void add_rates(Report& report, const Timing& timing, std::uint64_t rays_per_frame)
+// Counts that depend on when the frames came, printed with "~" as the times are (the JSON
+// keeps the number).
+struct TimedCounts {
+    Report& report;
+    void count(const std::string& key, const std::string& label, std::uint64_t value) const
+    {
+        report.text("", label, "~ " + Report::grouped(value));
+        report.json_only(key, static_cast<double>(value));
+    }
+};
+
+// The frames, their times and the rates that follow; `counts` takes the frame count: the
+// report itself, or TimedCounts.
+template <typename Counts>
+void add_rates(Report& report, Counts& counts, const Timing& timing, std::uint64_t rays_per_frame)
 {
-    report_render_time(report, timing);
+    counts.count("frames", "frames rendered", static_cast<std::uint64_t>(timing.runs));
+    report.measured("median_ms", "render time, median", timing.median_ms, "ms");
+    report.measured("min_ms", "render time, best", timing.min_ms, "ms");
     report.measured("fps", "frames per second, median", 1000.0 / timing.median_ms, "");
     report.measured("best_fps", "frames per second, best", 1000.0 / timing.min_ms, "");
     report.measured("mrays_per_s", "rays per second", static_cast<double>(rays_per_frame) / (timing.median_ms * 1e3), "M");
@@ -53,7 +71,7 @@ int run_headless(const Options& options, const Choices& c, const Scene& scene)
     live::Flight flight;
     flight.path = c.path;
     flight.passes = c.passes;
-    if (!c.events.empty()) flight.events = live::read_events(c.events);
+    flight.events = c.script;
     Image image(options.width, options.height);
     Progress progress(RAYSTEP_CHAPTER, "flying the " + c.path + " path, frame",
                       static_cast<std::uint64_t>(options.frames), options.quiet);
@@ -67,7 +85,7 @@ int run_headless(const Options& options, const Choices& c, const Scene& scene)
     report.text("renderer", "renderer", "chapter 10's, " + fast::lanes_and_threads_text(c.threads));
     r.last.add_to(report);
     const Timing timing = r.live.timing();
-    add_rates(report, timing, live::rays_of(r.last));
+    add_rates(report, report, timing, live::rays_of(r.last));
     report.measured("chapter08_ms", "chapter 10's frame, seed's camera", r.chapter08.median_ms, "ms");
     report.measured("ratio_to_08", "frame time / chapter 10's", timing.median_ms / r.chapter08.median_ms, "");
     report.count("passes", "frames averaged in the image", static_cast<std::uint64_t>(r.passes));
@@ -88,18 +106,26 @@ int run_window(const Options& options, const Choices& c)
     setup.passes = c.passes;
     setup.shots = c.shots;
     setup.quiet = options.quiet;
-    if (!c.events.empty()) setup.events = live::read_events(c.events);
+    setup.events = c.script;
     const live::WindowResult r = live::run_window(setup);
+    if (r.signal != 0) {  // killed: no report, no JSON
+        live::die_of(r.signal);
+        return 128 + r.signal;
+    }
 
+    // How many frames were drawn before the quit, which pass of the refinement the last one
+    // was, whether a frame was under way when an input came: these depend on the machine's
+    // moment, so they carry "~" (the headless run's counts repeat, and carry none).
     Report report = start_report(RAYSTEP_CHAPTER, "the window, scene " + c.scene + " first", options);
     report.text("renderer", "renderer", "chapter 10's, " + fast::lanes_and_threads_text(c.threads));
-    r.last.add_to(report);
-    add_rates(report, r.timing, live::rays_of(r.last));
-    report.count("input_frames", "frames from input to picture, most", static_cast<std::uint64_t>(r.worst_input_frames));
+    TimedCounts timed{report};
+    r.last.add_to(timed);
+    add_rates(report, timed, r.timing, live::rays_of(r.last));
+    timed.count("input_frames", "frames from input to picture, most", static_cast<std::uint64_t>(r.worst_input_frames));
     report.count("screenshots", "screenshots written", static_cast<std::uint64_t>(r.screenshots));
     if (!options.json.empty()) write_file_atomically(options.json, report.json());
     if (!options.quiet) report.print(std::cout);
-    return 0;
+    return r.failed_screenshots > 0 ? 1 : 0;  // each failure was told on stderr as it came
 }
 
 int run_lab(const Options& options, const Choices& c, const Scene& scene)
@@ -145,6 +171,11 @@ int run(int argc, char** argv)
     if (c.lab) cli.refuse_in_mode("--lab", {"--out", "--json", "--path", "--events", "--shots", "--quiet"});
     if (!c.window && cli.given("--shots")) throw UsageError("--shots: needs --window");
     if (!c.events.empty() && c.path != "still") throw UsageError("--events: starts from the seed's camera, so needs --path still");
+    if (c.path == "orbit" && cli.given("--passes"))
+        throw UsageError("--passes: not used by --path orbit (its camera moves every frame, so no frame is averaged)");
+    if (c.window) live::check_shot_folder(c.shots);
+    if (!c.events.empty()) c.script = live::read_events(c.events);
+    if (!c.window) live::refuse_unused_events(c.script, c.events, options.frames);
 
     const Scene scene = scene_by_name(c.scene);
     validate(scene);

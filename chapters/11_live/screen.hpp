@@ -12,6 +12,17 @@
 
 namespace raystep::live {
 
+// A variable set to something: an empty one names nothing, and SDL takes it as unset.
+inline bool set_in_environment(const char* name)
+{
+    const char* value = std::getenv(name);
+    return value != nullptr && *value != '\0';
+}
+
+// With SDL's X11 driver: a lost connection to the display ends the program with one line on
+// stderr and exit code 1 (chapters/11_live/lost_display.cpp).
+void end_on_lost_display();
+
 class Screen {
 public:
     Screen(int width, int height)
@@ -19,8 +30,8 @@ public:
         // Without a display SDL falls back to drivers that draw nowhere (and its probes print
         // on stderr): a window nobody sees would run until killed. A driver named in
         // SDL_VIDEODRIVER is taken as asked.
-        const bool named = std::getenv("SDL_VIDEODRIVER") != nullptr;
-        if (!named && std::getenv("DISPLAY") == nullptr && std::getenv("WAYLAND_DISPLAY") == nullptr)
+        const bool named = set_in_environment("SDL_VIDEODRIVER");
+        if (!named && !set_in_environment("DISPLAY") && !set_in_environment("WAYLAND_DISPLAY"))
             throw IoError("cannot open a window: no display (neither DISPLAY nor WAYLAND_DISPLAY is set)");
         if (SDL_Init(SDL_INIT_VIDEO) != 0) fail("cannot open a window (is there a display?)");
         const std::string driver = SDL_GetCurrentVideoDriver() ? SDL_GetCurrentVideoDriver() : "";
@@ -30,6 +41,7 @@ public:
         }
         window_ = SDL_CreateWindow(RAYSTEP_CHAPTER, SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height, 0);
         if (window_ == nullptr) fail("cannot open a window");
+        if (driver == "x11") end_on_lost_display();
         renderer_ = SDL_CreateRenderer(window_, -1, 0);
         if (renderer_ == nullptr) fail("cannot draw in the window");
         texture_ = SDL_CreateTexture(renderer_, SDL_PIXELFORMAT_RGB24, SDL_TEXTUREACCESS_STREAMING, width, height);
@@ -84,7 +96,7 @@ inline constexpr KeyName kKeys[] = {
     {SDLK_UP, "up"}, {SDLK_DOWN, "down"}, {SDLK_LEFT, "left"}, {SDLK_RIGHT, "right"},
     {SDLK_PLUS, "plus"}, {SDLK_EQUALS, "plus"}, {SDLK_KP_PLUS, "plus"}, {SDLK_MINUS, "minus"},
     {SDLK_KP_MINUS, "minus"}, {SDLK_r, "r"}, {SDLK_p, "p"}, {SDLK_h, "h"}, {SDLK_ESCAPE, "escape"},
-    {SDLK_1, "1"}, {SDLK_2, "2"}, {SDLK_3, "3"}, {SDLK_4, "4"}, {SDLK_5, "5"},
+    {SDLK_1, "1"}, {SDLK_2, "2"}, {SDLK_3, "3"}, {SDLK_4, "4"}, {SDLK_5, "5"}, {SDLK_6, "6"},
 };
 
 inline std::string key_name(SDL_Keycode code)

@@ -17,8 +17,9 @@
 
 namespace raystep::live {
 
-// SIGINT and SIGTERM end the event loop like Esc: the run ends with code 0.
-inline std::atomic<bool> g_stop_asked{false};
+// SIGINT, SIGTERM or SIGHUP: the signal's number. The event loop ends as on Esc, and the
+// program then dies of that signal (chapters/11_live/window.hpp).
+inline std::atomic<int> g_stop_signal{0};
 
 struct WindowSetup {
     int width = 640, height = 480;
@@ -36,6 +37,8 @@ struct WindowResult {
     Counters last;              // the last frame's counts
     int worst_input_frames = 0; // the most frames from an event to the first frame drawn with it
     int screenshots = 0;        // written
+    int failed_screenshots = 0; // asked for and not written (each told on stderr)
+    int signal = 0;             // the signal that ended the window, or 0
 };
 
 // Everything below is read and written under `mutex`.

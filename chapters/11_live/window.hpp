@@ -21,15 +21,32 @@
 
 namespace raystep::live {
 
-extern "C" inline void on_stop_signal(int) { g_stop_asked.store(true); }
+extern "C" inline void on_stop_signal(int signal_number) { g_stop_signal.store(signal_number); }
 
+// SIGINT, SIGTERM and SIGHUP close the window as Esc does (a screenshot under way is finished);
+// a signal the program was started with ignored (nohup) stays ignored.
 inline void stop_on_signals()
 {
     interrupt::install_once();  // first, so a later screenshot does not replace the handlers below
     struct sigaction stop {};
     stop.sa_handler = on_stop_signal;
     ::sigemptyset(&stop.sa_mask);
-    for (const int signal_number : {SIGINT, SIGTERM}) ::sigaction(signal_number, &stop, nullptr);
+    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+        struct sigaction old {};
+        if (::sigaction(signal_number, nullptr, &old) == 0 && old.sa_handler != SIG_IGN)
+            ::sigaction(signal_number, &stop, nullptr);
+    }
+}
+
+// After the window has closed: the end a signal has by default, so that the shell sees the
+// program killed by it (exit status 128 + N), as for every other chapter.
+inline void die_of(int signal_number)
+{
+    struct sigaction fallback {};
+    fallback.sa_handler = SIG_DFL;
+    ::sigemptyset(&fallback.sa_mask);
+    ::sigaction(signal_number, &fallback, nullptr);
+    ::raise(signal_number);
 }
 
 //! region render_loop
@@ -77,7 +94,7 @@ inline void render_loop(Shared& shared, const WindowSetup& setup)
 }
 //! endregion
 
-// Runs the window until Esc, a closed window, SIGINT or a scripted quit.
+// Runs the window until Esc, a closed window, a scripted quit or a signal.
 inline WindowResult run_window(const WindowSetup& setup)
 {
     stop_on_signals();
@@ -104,7 +121,9 @@ inline WindowResult run_window(const WindowSetup& setup)
     shared.wake.notify_all();
     renderer.join();
     if (failure) std::rethrow_exception(failure);
-    return loop.result();
+    WindowResult result = loop.result();
+    result.signal = g_stop_signal.load();
+    return result;
 }
 
 }  // namespace raystep::live

@@ -1,6 +1,7 @@
 #!/bin/sh
-# Chapter 11's window ends cleanly on SIGINT and SIGTERM: exit 0, the report printed, and no
-# file left in its folder (no screenshot was asked for).
+# Chapter 11's window on SIGINT, SIGTERM and SIGHUP: it closes as on Esc, then the program dies
+# of that signal, as every other chapter does (the shell sees 128 + N): no report on stdout,
+# nothing on stderr, and no file left in its folder (no screenshot was asked for).
 #   live_signal.sh PROGRAM XVFB_RUN DIR
 set -u
 program=$1
@@ -10,9 +11,13 @@ rm -rf "$dir"
 mkdir -p "$dir"
 cd "$dir" || exit 1
 status=0
-for signal in INT TERM; do
+for pair in INT:2 TERM:15 HUP:1; do
+    signal=${pair%:*}
     # xvfb-run stays the parent; the signal goes to the program itself, found by its pid file.
-    "$xvfb" -a sh -c 'echo $$ >pid; exec "$0" --window --size 160x120 --quiet' "$program" 2>err &
+    # A job started with & has SIGINT ignored (as nohup would have SIGHUP), and the program
+    # keeps a signal ignored: env gives it SIGINT as a terminal's foreground job has it.
+    "$xvfb" -a env --default-signal=INT sh -c 'echo $$ >pid; exec "$0" --window --size 160x120' "$program" \
+        >out 2>err &
     runner=$!
     tries=0
     while [ ! -s pid ] && [ $tries -lt 100 ]; do sleep 0.1; tries=$((tries + 1)); done
@@ -20,10 +25,15 @@ for signal in INT TERM; do
     kill -"$signal" "$(cat pid)"
     wait $runner
     code=$?
-    [ $code = 0 ] || { echo "FAILED: SIG$signal: exit $code: $(cat err)"; status=1; }
-    rm -f pid err
+    expected=$((128 + ${pair#*:}))
+    [ $code = $expected ] || { echo "FAILED: SIG$signal: exit $code, expected $expected: $(cat err)"; status=1; }
+    [ ! -s out ] || { echo "FAILED: SIG$signal: a report on stdout: $(cat out)"; status=1; }
+    # (xvfb-run's shell names a signal that killed its command: "Terminated", "Hangup".)
+    said=$(grep -v -x -e Terminated -e Hangup err)
+    [ -z "$said" ] || { echo "FAILED: SIG$signal: stderr: $said"; status=1; }
+    rm -f pid out err
     left=$(ls -A | tr '\n' ' ')
     [ -z "$left" ] || { echo "FAILED: SIG$signal left: $left"; status=1; }
 done
-[ $status = 0 ] && echo "SIGINT and SIGTERM: exit 0, nothing left"
+[ $status = 0 ] && echo "SIGINT, SIGTERM and SIGHUP: the window closed, killed by the signal, nothing left"
 exit $status

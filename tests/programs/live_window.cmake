@@ -2,37 +2,35 @@
 # SDL's queue, then a pushed quit. The run must exit 0, write one screenshot that matches the
 # headless render of the same events (within the image tolerance: at most 1 level on 0.05 %
 # of pixels), report at most two frames from an input to its picture, and leave nothing else.
-# With -D UNWRITABLE=ON the screenshot folder is a path under a regular file: the screenshot
-# fails with one line on stderr and the window goes on until Esc.
+# With -D UNWRITABLE=ON the screenshot cannot be written (the window runs under `ulimit -f 8`,
+# SIGXFSZ ignored: a write past 8 KB fails): one line on stderr, the window goes on until Esc,
+# nothing is left in the folder, and the run ends with exit code 1.
 #   cmake -D PROGRAM=... -D XVFB_RUN=... -D PNG_TOOL=... -D DIR=... [-D UNWRITABLE=ON] -P live_window.cmake
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR}/shots)
-file(WRITE ${DIR}/events.txt
-"# two steps ahead, a turn right and up, a step right, a wider view, then a screenshot
-3 key w
-3 key up
-4 drag 60 -20
-5 key d
-5 key plus
-8 key p
-")
+# Two steps ahead, a turn right and up, a step right, a wider view (the headless run replays
+# these), then, in the window only, a screenshot.
+set(moves "3 key w\n3 key up\n4 drag 60 -20\n5 key d\n5 key plus\n")
+file(WRITE ${DIR}/moves.txt "${moves}")
+file(WRITE ${DIR}/events.txt "${moves}8 key p\n")
 # The first run ends with a pushed quit (what closing the window sends), the other with Esc.
 if(UNWRITABLE)
   file(APPEND ${DIR}/events.txt "14 key escape\n")
 else()
   file(APPEND ${DIR}/events.txt "14 quit\n")
 endif()
-set(shots ${DIR}/shots)
+set(limit)
+set(expected_code 0)
 if(UNWRITABLE)
-  file(WRITE ${DIR}/plain "a file, not a folder\n")
-  set(shots ${DIR}/plain)
+  set(limit bash -c "trap '' XFSZ && ulimit -f 8 && exec \"$0\" \"$@\"")
+  set(expected_code 1)
 endif()
-execute_process(COMMAND ${XVFB_RUN} -a ${PROGRAM} --window --size 320x240 --events ${DIR}/events.txt
-                        --passes 1 --shots ${shots} --json ${DIR}/window.json
+execute_process(COMMAND ${XVFB_RUN} -a ${limit} ${PROGRAM} --window --size 320x240 --events ${DIR}/events.txt
+                        --passes 1 --shots ${DIR}/shots --json ${DIR}/window.json
                 WORKING_DIRECTORY ${DIR} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err
                 TIMEOUT 120)
-if(NOT code EQUAL 0)
-  message(FATAL_ERROR "the window run exited ${code}\n${out}${err}")
+if(NOT code EQUAL expected_code)
+  message(FATAL_ERROR "the window run exited ${code}, expected ${expected_code}\n${out}${err}")
 endif()
 file(READ ${DIR}/window.json json)
 string(JSON input_frames GET "${json}" input_frames)
@@ -43,11 +41,15 @@ endif()
 if(UNWRITABLE)
   string(REGEX MATCHALL "[^\n]+" lines "${err}")
   list(LENGTH lines count)
-  if(NOT count EQUAL 1 OR NOT err MATCHES "^11_live: error: cannot write .*plain/11_live-shot-001.png: Not a directory")
+  if(NOT count EQUAL 1 OR NOT err MATCHES "^11_live: error: cannot write .*shots/11_live-shot-001.png: File too large")
     message(FATAL_ERROR "expected one line on stderr about the screenshot, got:\n${err}")
   endif()
   if(NOT screenshots EQUAL 0)
     message(FATAL_ERROR "the report counts ${screenshots} screenshots written")
+  endif()
+  file(GLOB left RELATIVE ${DIR}/shots ${DIR}/shots/* ${DIR}/shots/.*)
+  if(left)
+    message(FATAL_ERROR "the failed screenshot left: ${left}")
   endif()
   message(STATUS "the screenshot failed with: ${err}the window went on to its quit")
   return()
@@ -57,7 +59,7 @@ if(NOT written STREQUAL "11_live-shot-001.png" OR NOT screenshots EQUAL 1)
   message(FATAL_ERROR "expected one screenshot, found: '${written}' (report: ${screenshots})")
 endif()
 # The same events headless: the frames after the last camera change show the same camera.
-execute_process(COMMAND ${PROGRAM} --size 320x240 --events ${DIR}/events.txt --frames 10 --passes 1
+execute_process(COMMAND ${PROGRAM} --size 320x240 --events ${DIR}/moves.txt --frames 10 --passes 1
                         --out ${DIR}/headless.png --quiet RESULT_VARIABLE code ERROR_VARIABLE err)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "the headless run exited ${code}: ${err}")
@@ -77,7 +79,7 @@ endif()
 file(REMOVE ${DIR}/seed.png)
 file(GLOB left RELATIVE ${DIR} ${DIR}/* ${DIR}/.*)
 list(SORT left)
-if(NOT left STREQUAL "events.txt;headless.png;shots;window.json")
+if(NOT left STREQUAL "events.txt;headless.png;moves.txt;shots;window.json")
   message(FATAL_ERROR "files left in the run's folder: ${left}")
 endif()
 message(STATUS "${diff}; input to picture in ${input_frames} frame(s)")
