@@ -158,8 +158,7 @@ inline std::optional<Hit> closest_hit(const Ray& ray, const Scene& scene, Counte
 {
     // The best hit so far as two plain numbers (object -1: none), made an optional once at the
     // end, and each test's answer as a plain t (infinity: no hit): GCC keeps an optional's flag
-    // in memory, and each read of it after a write stalled the loop (chapter 07's page
-    // measures it).
+    // in memory, and each read of it after a write stalls the loop (docs/07-reflections.md).
     float closest_t = INFINITY;  // every hit is finite (first_root_after, intersect_plane)
     int closest = -1;
     const float a = glm::dot(ray.direction, ray.direction);  // the same for every sphere

@@ -58,8 +58,8 @@ inline vec3 shadow_origin(const Surface& s) { return offset_ray_origin(s.point, 
 // The shadow ray from surface s toward light l, from `origin` (shadow_origin(s)), into
 // `shadow`; or false, and no ray: a light behind the surface adds no light, and needs no ray
 // to find that out. (An out-parameter rather than a std::optional: GCC builds an optional's
-// copy through memory in pieces and reads it back whole, a stall that cost chapter 07 about a
-// sixth of its frame.)
+// copy through memory in pieces and reads it back whole, a stall in the hottest loop of
+// chapter 07's frame; docs/07-reflections.md explains it.)
 inline bool shadow_ray_toward(const Surface& s, const vec3& origin, const PointLight& l, ShadowRay& shadow)
 {
     const vec3 to_light = l.position - s.point;
