@@ -401,7 +401,7 @@ endforeach()
 add_test(NAME layout.check_lets_programs_and_labs_use_the_shell
          COMMAND layout_check --check --root ${CMAKE_CURRENT_SOURCE_DIR}/programs/layout_fixture --page page.md)
 set_tests_properties(layout.check_lets_programs_and_labs_use_the_shell PROPERTIES
-                     FAIL_REGULAR_EXPRESSION "main.cpp includes|two_lab.hpp includes"
+                     FAIL_REGULAR_EXPRESSION "main.cpp includes|two_lab.hpp includes|app/window.hpp includes"
                      PASS_REGULAR_EXPRESSION "two.hpp includes the shell")
 add_custom_target(docs
   COMMAND layout_check --update --root ${PROJECT_SOURCE_DIR} --page docs/00-introduction.md

@@ -29,7 +29,7 @@ struct Control {
 };
 
 // Every key by the name the event scripts and the window use, lower case. The window's table
-// of SDL's keys (chapters/11_live/screen.hpp) has an entry for each, a test checks.
+// of SDL's keys (chapters/11_live/app/screen.hpp) has an entry for each, a test checks.
 struct KeyControl {
     std::string_view key;
     Control control;

@@ -4,10 +4,10 @@
 #include <iostream>
 
 #include "chapters/10_fast/scenes.hpp"
-#include "chapters/11_live/headless.hpp"
-#include "chapters/11_live/lab.hpp"
-#include "chapters/11_live/screenshots.hpp"
-#include "chapters/11_live/window.hpp"
+#include "chapters/11_live/app/headless.hpp"
+#include "chapters/11_live/live_lab.hpp"
+#include "chapters/11_live/app/screenshots.hpp"
+#include "chapters/11_live/app/window.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"

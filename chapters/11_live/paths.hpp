@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "chapters/11_live/look_camera.hpp"
-#include "common/shell/errors.hpp"
+#include "common/maths/checks.hpp"
 
 namespace raystep::live {
 
@@ -38,7 +38,7 @@ inline LookCamera path_camera(const std::string& path, int frame)
 {
     if (path == "still") return LookCamera{};
     if (path == "orbit") return orbit_camera(frame);
-    throw UsageError("--path: unknown path '" + path + "'");
+    throw SettingError("--path: unknown path '" + path + "'");
 }
 
 }  // namespace raystep::live

@@ -4,8 +4,9 @@
 //    through another header. The ray tracer must not depend on the program around it (the
 //    command line, files, reports), so that a later chapter, a test or a window can use the
 //    tracer without them. In chapters/ the same holds for every file but a program's own: its
-//    main.cpp, its labs (experiments, timing tables, plots: files named *_lab.hpp) and the
-//    bench program (a chapter's bench/ folder).
+//    main.cpp, its labs (experiments, timing tables, plots: files named *_lab.hpp), and the
+//    files in a chapter's subfolders, where the machinery of its programs lives (chapter 10's
+//    bench/, chapter 11's app/: the window and the headless runs).
 // 2. Reading order: a chapter's file includes only common/ and chapters with smaller numbers
 //    (or its own), so that the chapters can be read in their order.
 // 3. Which chapter introduces what: a chapter uses a header when one of its files includes it,
@@ -108,10 +109,12 @@ bool ends_with(const std::string& s, const std::string& end)
     return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 
-// A program's own file in a chapter, which may use the shell: main.cpp, a lab, the bench.
+// A program's own file in a chapter, which may use the shell: main.cpp, a lab, or a file in
+// one of the chapter's subfolders ("chapters/NN_slug/SUB/file").
 bool is_program_file(const std::string& f)
 {
-    return ends_with(f, "/main.cpp") || ends_with(f, "_lab.hpp") || f.find("/bench/") != std::string::npos;
+    const bool in_subfolder = std::count(f.begin(), f.end(), '/') >= 3;
+    return ends_with(f, "/main.cpp") || ends_with(f, "_lab.hpp") || in_subfolder;
 }
 
 // Tracer code: every header of common/ but the shell's, and every chapter file but a program's.
@@ -228,7 +231,7 @@ std::string closures_table(const fs::path& root, const Graph& graph)
 {
     std::string s = "| chapter | files | lines | of them the program shell's (files, lines) |\n|---|---|---|---|\n";
     for (const auto& [file, includes] : graph) {
-        if (!ends_with(file, "/main.cpp") || file.find("/bench/") != std::string::npos) continue;
+        if (!ends_with(file, "/main.cpp") || std::count(file.begin(), file.end(), '/') != 2) continue;
         std::set<std::string> read = closure(graph, file);
         read.insert(file);
         std::size_t lines = 0, shell_files = 0, shell_lines = 0;

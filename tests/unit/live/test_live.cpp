@@ -13,10 +13,10 @@
 #include "chapters/10_fast/scenes.hpp"
 #include "chapters/08_antialiasing/image_error.hpp"
 #include "chapters/08_antialiasing/uniform.hpp"
-#include "chapters/11_live/events.hpp"
-#include "chapters/11_live/frame_clock.hpp"
-#include "chapters/11_live/headless.hpp"
-#include "chapters/11_live/lab.hpp"
+#include "chapters/11_live/app/events.hpp"
+#include "chapters/11_live/app/frame_clock.hpp"
+#include "chapters/11_live/app/headless.hpp"
+#include "chapters/11_live/live_lab.hpp"
 
 using namespace raystep;
 using namespace raystep::live;
@@ -142,7 +142,7 @@ TEST_CASE("the orbit moves and turns every frame, at the seed's distance from th
         CHECK(glm::length(forward_of(a) + glm::normalize(a.position)) < 1e-5f);
     }
     CHECK(path_camera("still", 17) == LookCamera{});
-    CHECK_THROWS_AS(path_camera("spiral", 0), UsageError);
+    CHECK_THROWS_AS(path_camera("spiral", 0), SettingError);
 }
 
 TEST_CASE("keys: each moves the camera its way, R resets, the field of view stays in its limits")

@@ -13,9 +13,9 @@
 #include <sstream>
 #include <string>
 
-#include "chapters/11_live/events.hpp"
-#include "chapters/11_live/headless.hpp"
-#include "chapters/11_live/screenshots.hpp"
+#include "chapters/11_live/app/events.hpp"
+#include "chapters/11_live/app/headless.hpp"
+#include "chapters/11_live/app/screenshots.hpp"
 
 using namespace raystep;
 using namespace raystep::live;

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "chapters/11_live/controls.hpp"
-#include "chapters/11_live/screen.hpp"
+#include "chapters/11_live/app/screen.hpp"
 
 using namespace raystep::live;
 

@@ -14,9 +14,9 @@
 #include <mutex>
 #include <thread>
 
-#include "chapters/11_live/event_loop.hpp"
-#include "chapters/11_live/screen.hpp"
-#include "chapters/11_live/shared.hpp"
+#include "chapters/11_live/app/event_loop.hpp"
+#include "chapters/11_live/app/screen.hpp"
+#include "chapters/11_live/app/shared.hpp"
 #include "common/shell/signal_cleanup.hpp"
 
 namespace raystep::live {

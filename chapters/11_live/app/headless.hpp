@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "chapters/10_fast/renderer.hpp"
-#include "chapters/11_live/events.hpp"
-#include "chapters/11_live/frame_clock.hpp"
+#include "chapters/11_live/app/events.hpp"
+#include "chapters/11_live/app/frame_clock.hpp"
 #include "chapters/11_live/live_view.hpp"
 #include "chapters/11_live/paths.hpp"
 #include "common/shell/progress.hpp"

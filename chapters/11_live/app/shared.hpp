@@ -1,4 +1,4 @@
-// What the window's two threads share (chapters/11_live/window.hpp), and what each is given.
+// What the window's two threads share (chapters/11_live/app/window.hpp), and what each is given.
 #pragma once
 
 #include <atomic>
@@ -11,14 +11,14 @@
 
 #include "chapters/10_fast/scenes.hpp"
 #include "chapters/11_live/controls.hpp"
-#include "chapters/11_live/events.hpp"
-#include "chapters/11_live/frame_clock.hpp"
+#include "chapters/11_live/app/events.hpp"
+#include "chapters/11_live/app/frame_clock.hpp"
 #include "chapters/11_live/live_view.hpp"
 
 namespace raystep::live {
 
 // SIGINT, SIGTERM or SIGHUP: the signal's number. The event loop ends as on Esc, and the
-// program then dies of that signal (chapters/11_live/window.hpp).
+// program then dies of that signal (chapters/11_live/app/window.hpp).
 inline std::atomic<int> g_stop_signal{0};
 
 struct WindowSetup {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "chapters/11_live/screen.hpp"
-#include "chapters/11_live/screenshots.hpp"
-#include "chapters/11_live/shared.hpp"
+#include "chapters/11_live/app/screen.hpp"
+#include "chapters/11_live/app/screenshots.hpp"
+#include "chapters/11_live/app/shared.hpp"
 #include "common/image/label.hpp"
 #include "common/shell/png.hpp"
 
@@ -170,7 +170,7 @@ private:
 
     // Screenshots asked for, once a frame drawn with everything asked before them is here
     // (not before the first frame: the picture is still black then): the picture without the
-    // overlay, under a name of its own (chapters/11_live/screenshots.hpp). A failure is one
+    // overlay, under a name of its own (chapters/11_live/app/screenshots.hpp). A failure is one
     // line on stderr, the window goes on, and the run ends with exit code 1.
     void write_screenshots()
     {

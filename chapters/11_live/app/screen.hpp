@@ -20,7 +20,7 @@ inline bool set_in_environment(const char* name)
 }
 
 // With SDL's X11 driver: a lost connection to the display ends the program with one line on
-// stderr and exit code 1 (chapters/11_live/lost_display.cpp).
+// stderr and exit code 1 (chapters/11_live/app/lost_display.cpp).
 void end_on_lost_display();
 
 class Screen {

@@ -2,7 +2,7 @@
 // as None and Status that would leak into the rest). When the X server closes the window's
 // connection (xkill, the server ending), Xlib calls its I/O error handler and then exits;
 // its own prints two lines about requests. Ours prints the program's one line and exits 1.
-#include "chapters/11_live/screen.hpp"
+#include "chapters/11_live/app/screen.hpp"
 
 #ifdef RAYSTEP_HAVE_X11
 #include <X11/Xlib.h>
