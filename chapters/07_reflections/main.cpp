@@ -88,11 +88,9 @@ int run(int argc, char** argv)
 
     Image image(camera.width, camera.height);
     Counters counters;
-    DepthCounts per_depth{};
     const Timing timing = time_runs(options.frames, [&] {
         counters = Counters{};
-        per_depth = DepthCounts{};
-        render_frame(scene, camera, table, settings, image, counters, per_depth);
+        render_frame(scene, camera, table, settings, image, counters);
     });
     if (tracing) {
         publish_trace(options, scene, scene_name, camera, table, settings, image, traced_at);
@@ -121,7 +119,7 @@ int run(int argc, char** argv)
     report.heading("rays traced at each depth (0: primary)");
     for (int d = 0; d <= settings.max_depth; ++d)
         report.count("rays_depth_" + std::to_string(d), "depth " + std::to_string(d),
-                     per_depth[static_cast<std::size_t>(d)]);
+                     counters.per_depth[static_cast<std::size_t>(d)]);
     publish(options, image, report);
     return 0;
 }

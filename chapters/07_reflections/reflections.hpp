@@ -27,7 +27,6 @@
 
 namespace raystep {
 
-inline constexpr int kMaxDepthLimit = 16;  // the most --max-depth accepts
 
 //! region min_weight
 // The most light a ray can bring back from `scene`, in any channel: a surface sends at most
@@ -78,16 +77,13 @@ inline TraceSettings trace_settings_for(const Scene& scene, int max_depth)
     return settings;
 }
 
-// Rays traced at each depth: [0] the primary rays, [d] the reflection rays of the d-th bounce.
-using DepthCounts = std::array<std::uint64_t, kMaxDepthLimit + 1>;
-
 inline vec3 trace(const Scene& scene, const Ray& ray, int depth, float weight,
-                  const TraceSettings& settings, Counters& counters, DepthCounts& per_depth);
+                  const TraceSettings& settings, Counters& counters);
 
 //! region trace
 // The colour leaving surface `s`, hit by `ray` at `depth` with path weight `weight`.
 inline vec3 shade(const Scene& scene, const Ray& ray, const Surface& s, int depth, float weight,
-                  const TraceSettings& settings, Counters& counters, DepthCounts& per_depth)
+                  const TraceSettings& settings, Counters& counters)
 {
     const vec3 local = direct_light(scene, s, counters);
 
@@ -98,31 +94,30 @@ inline vec3 shade(const Scene& scene, const Ray& ray, const Surface& s, int dept
         const vec3 r = glm::reflect(ray.direction, s.normal);  // d - 2 (d.n) n
         ++counters.reflection_rays;
         const Ray reflected{offset_ray_origin(s.point, s.error, s.normal, r), r};
-        colour += k * trace(scene, reflected, depth + 1, weight * k, settings, counters, per_depth);
+        colour += k * trace(scene, reflected, depth + 1, weight * k, settings, counters);
     }
     return colour;
 }
 
 // The colour seen along `ray`: the closest hit's shade, or the background.
 inline vec3 trace(const Scene& scene, const Ray& ray, int depth, float weight,
-                  const TraceSettings& settings, Counters& counters, DepthCounts& per_depth)
+                  const TraceSettings& settings, Counters& counters)
 {
-    ++per_depth[static_cast<std::size_t>(depth)];
+    ++counters.per_depth[static_cast<std::size_t>(depth)];
     const std::optional<Hit> hit = closest_hit(ray, scene, counters);
     if (!hit) return scene.background;
-    return shade(scene, ray, surface_at(scene, ray, *hit), depth, weight, settings, counters, per_depth);
+    return shade(scene, ray, surface_at(scene, ray, *hit), depth, weight, settings, counters);
 }
 //! endregion
 
 // One frame: a primary ray per pixel (directions from the table), traced with reflections,
 // clamped and encoded to sRGB (through the table: the same bytes as encode_srgb, faster).
-// Counters and per-depth counts are added to, not reset.
+// The counters are added to, not reset.
 //! region render_frame
 inline void render_frame(const Scene& scene, const Camera& camera, const DirectionTable& table,
-                         const TraceSettings& settings, Image& image, Counters& counters,
-                         DepthCounts& per_depth)
+                         const TraceSettings& settings, Image& image, Counters& counters)
 {
-    // per_depth has room for depths 0 .. kMaxDepthLimit only.
+    // Counters::per_depth has room for depths 0 .. kMaxDepthLimit only.
     if (settings.max_depth < 0 || settings.max_depth > kMaxDepthLimit)
         throw SettingError("max depth must be 0 to " + std::to_string(kMaxDepthLimit) + ", got " +
                          std::to_string(settings.max_depth));
@@ -131,19 +126,10 @@ inline void render_frame(const Scene& scene, const Camera& camera, const Directi
         for (int x = 0; x < camera.width; ++x) {
             const Ray ray{camera.eye, table.at(x, y)};
             ++counters.primary_rays;
-            srgb.set_pixel(image, x, y, trace(scene, ray, 0, 1.0f, settings, counters, per_depth));
+            srgb.set_pixel(image, x, y, trace(scene, ray, 0, 1.0f, settings, counters));
         }
     }
 }
 //! endregion
-
-// The same frame without the per-depth counts (for callers that only want the image and the
-// counters, such as chapter 10's comparison).
-inline void render_frame(const Scene& scene, const Camera& camera, const DirectionTable& table,
-                         const TraceSettings& settings, Image& image, Counters& counters)
-{
-    DepthCounts per_depth{};
-    render_frame(scene, camera, table, settings, image, counters, per_depth);
-}
 
 }  // namespace raystep

@@ -95,11 +95,11 @@ inline int largest_change(const Levels& a, const Levels& b)
 
 //! region render_adaptive
 inline void render_adaptive(const View& view, const AdaptiveSettings& settings, int threads,
-                            Film& film, RayTally& tally, AdaptiveStats& stats)
+                            Film& film, Counters& tally, AdaptiveStats& stats)
 {
     const int w = view.camera.width, h = view.camera.height;
     const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    std::vector<RayTally> tallies(static_cast<std::size_t>(std::max(1, threads)));
+    std::vector<Counters> tallies(static_cast<std::size_t>(std::max(1, threads)));
     // Round 0: one ray through every pixel's centre.
     for_each_row(h, threads, [&](int y, int worker) {
         for (int x = 0; x < w; ++x)
@@ -139,7 +139,7 @@ inline void render_adaptive(const View& view, const AdaptiveSettings& settings, 
         }
         levels = now;
     }
-    for (const RayTally& t : tallies) add(tally, t);
+    for (const Counters& t : tallies) tally += t;
 
     stats = AdaptiveStats{};
     stats.histogram.assign(static_cast<std::size_t>(settings.rounds) + 1, 0);

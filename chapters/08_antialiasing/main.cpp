@@ -197,7 +197,7 @@ int run(int argc, char** argv)
                       : std::to_string(c.method.samples) + " samples a pixel") +
             ", " + c.checker + " checker",
         options);
-    drawn.tally.counters.add_to(report);
+    drawn.tally.add_to(report);
     report_render_time(report, timing);
     report.json_only("threads", c.threads);  // the machine's, so not in the printed table
     std::vector<ExtraFile> extras;

@@ -20,7 +20,7 @@ struct Method {
 
 struct Rendered {
     Image image{1, 1};
-    RayTally tally;
+    Counters tally;
     AdaptiveStats stats;  // adaptive only
     double ms = 0.0;      // render time (measured)
 };

@@ -11,26 +11,20 @@
 
 namespace raystep {
 
-// What one ray costs and found, added over a whole image.
-struct RayTally {
-    Counters counters;
-    DepthCounts per_depth{};
-};
-
 //! region radiance
 // The linear colour seen along a camera ray (chapter 07's trace, from depth 0).
 inline vec3 radiance(const Scene& scene, const TraceSettings& settings, const Ray& ray,
-                     RayTally& tally)
+                     Counters& tally)
 {
-    ++tally.counters.primary_rays;
-    return trace(scene, ray, 0, 1.0f, settings, tally.counters, tally.per_depth);
+    ++tally.primary_rays;
+    return trace(scene, ray, 0, 1.0f, settings, tally);
 }
 //! endregion
 
 // The first surface a camera ray meets, or nothing (the ray sees the background).
-inline std::optional<Hit> first_hit(const Scene& scene, const Ray& ray, RayTally& tally)
+inline std::optional<Hit> first_hit(const Scene& scene, const Ray& ray, Counters& tally)
 {
-    return closest_hit(ray, scene, tally.counters);
+    return closest_hit(ray, scene, tally);
 }
 
 // The same colour as radiance() for a ray whose first hit is known, with the surface colour
@@ -39,19 +33,14 @@ inline std::optional<Hit> first_hit(const Scene& scene, const Ray& ray, RayTally
 // and its reflected ray traced by chapter 07 itself.
 inline vec3 radiance_with_colour(const Scene& scene, const TraceSettings& settings,
                                  const Ray& ray, const Hit& hit, const vec3& colour,
-                                 RayTally& tally)
+                                 Counters& tally)
 {
-    ++tally.counters.primary_rays;
+    ++tally.primary_rays;
     ++tally.per_depth[0];
     Surface s = surface_at(scene, ray, hit);
     s.material.colour = colour;
-    return shade(scene, ray, s, 0, 1.0f, settings, tally.counters, tally.per_depth);
+    return shade(scene, ray, s, 0, 1.0f, settings, tally);
 }
 
-inline void add(RayTally& total, const RayTally& part)
-{
-    total.counters += part.counters;
-    for (std::size_t d = 0; d < total.per_depth.size(); ++d) total.per_depth[d] += part.per_depth[d];
-}
 
 }  // namespace raystep

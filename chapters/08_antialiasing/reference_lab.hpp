@@ -225,7 +225,7 @@ inline Reference obtain_reference(const View& view, const ReferenceKey& key, int
     if (std::optional<Image> cached = read_reference(path, key))
         return {std::move(*cached), 0.0, nullptr};
     Film film(view.camera.width, view.camera.height);
-    RayTally tally;
+    Counters tally;
     Stopwatch watch;
     {
         Progress progress("08_antialiasing", "reference row",

@@ -37,13 +37,13 @@ inline Ray sample_ray(const Camera& camera, int x, int y, const Offset& offset)
 //! region sample
 // The linear colour of one sample; `spacing` is the width of the sample's share of the pixel
 // (1 for one sample, 1/k for a k x k pattern), the footprint the filtered checker averages over.
-inline vec3 sample(const View& view, int x, int y, const Offset& offset, float spacing, RayTally& tally)
+inline vec3 sample(const View& view, int x, int y, const Offset& offset, float spacing, Counters& tally)
 {
     const Ray ray = sample_ray(view.camera, x, y, offset);
     if (!view.filter_checker) return radiance(view.scene, view.settings, ray, tally);
     const std::optional<Hit> hit = first_hit(view.scene, ray, tally);
     if (!hit) {
-        ++tally.counters.primary_rays;
+        ++tally.primary_rays;
         ++tally.per_depth[0];
         return view.scene.background;
     }

@@ -50,7 +50,7 @@ inline TableRow table_row(const Method& method, Rendered&& rendered, const Image
 {
     const double pixels = static_cast<double>(rendered.image.width()) * rendered.image.height();
     const ErrorFigures far = image_error(rendered.image, reference, horizon).edges;  // the masked part
-    return {method, static_cast<double>(rendered.tally.counters.primary_rays) / pixels,
+    return {method, static_cast<double>(rendered.tally.primary_rays) / pixels,
             rendered.ms, image_error(rendered.image, reference, edges), far, std::move(rendered.image)};
 }
 

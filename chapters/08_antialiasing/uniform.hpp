@@ -18,16 +18,16 @@ namespace raystep {
 // pixels' generators (the reference draws other numbers than the images it judges);
 // row_done, if given, is called after each row (from the thread that drew it).
 inline void render_uniform(const View& view, Pattern pattern, int n, int threads, Film& film,
-                           RayTally& tally, int pass = 0,
+                           Counters& tally, int pass = 0,
                            const std::function<void()>& row_done = nullptr)
 {
-    std::vector<RayTally> tallies(static_cast<std::size_t>(std::max(1, threads)));
+    std::vector<Counters> tallies(static_cast<std::size_t>(std::max(1, threads)));
     std::vector<std::vector<Offset>> offsets(tallies.size());
     for (auto& o : offsets) o.reserve(static_cast<std::size_t>(n));
     const int k = grid_side(n);
     const float spacing = k > 0 ? 1.0f / static_cast<float>(k) : 1.0f / std::sqrt(static_cast<float>(n));
     for_each_row(view.camera.height, threads, [&](int y, int worker) {
-        RayTally& mine = tallies[static_cast<std::size_t>(worker)];
+        Counters& mine = tallies[static_cast<std::size_t>(worker)];
         std::vector<Offset>& pixel = offsets[static_cast<std::size_t>(worker)];
         for (int x = 0; x < view.camera.width; ++x) {
             Random random = pixel_random(x, y, pass);
@@ -36,7 +36,7 @@ inline void render_uniform(const View& view, Pattern pattern, int n, int threads
         }
         if (row_done) row_done();
     });
-    for (const RayTally& t : tallies) add(tally, t);
+    for (const Counters& t : tallies) tally += t;
 }
 
 }  // namespace raystep

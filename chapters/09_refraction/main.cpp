@@ -45,7 +45,7 @@ void add_flags(CommandLine& cli, Choices& c)
 
 struct Drawn {
     Image image;
-    Tally tally;
+    Counters tally;
     Timing timing;
 };
 
@@ -105,13 +105,13 @@ int run(int argc, char** argv)
             " lights, depth " + std::to_string(settings.trace.max_depth) + ", Fresnel " + c.fresnel +
             (settings.glass_shadows ? ", shadows through glass" : ", no glass"),
         options);
-    drawn.tally.counters.add_to(report);
+    drawn.tally.add_to(report);
     report_render_time(report, drawn.timing);
     report.json_only("threads", c.threads);
     report_glass_counts(report, drawn.tally, settings.trace.max_depth);
     if (compared)
         report_fresnel_comparison(report, c.fresnel, drawn.image, drawn.timing, compared->image, compared->timing,
-                                  drawn.tally.glass.fresnel_terms, labs.fresnel_times);
+                                  drawn.tally.fresnel_terms, labs.fresnel_times);
     report_labs(report, labs);
     std::vector<ExtraFile> extras;
     if (compared) extras.push_back(extra_png(options.out, "fresnel", difference_map(drawn.image, compared->image)));

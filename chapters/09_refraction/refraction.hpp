@@ -17,19 +17,6 @@
 
 namespace raystep {
 
-// What chapter 09 counts on top of chapter 07's counters.
-struct GlassCounts {
-    std::uint64_t fresnel_terms = 0;               // transparent surfaces shaded
-    std::uint64_t total_internal_reflections = 0;  // ... of them past the critical angle
-    DepthCounts refraction_rays{};                 // [d]: transmitted rays of depth d
-};
-
-struct Tally {
-    Counters counters;
-    DepthCounts per_depth{};  // every ray traced, by depth, as chapter 07 counts them
-    GlassCounts glass;
-};
-
 struct GlassSettings {
     TraceSettings trace;  // chapter 07's depth limit and weight cut-off
     FresnelModel fresnel = FresnelModel::exact;
@@ -61,7 +48,7 @@ inline Split split_at(const Media& media, int object, const Material& m, bool en
 //! endregion
 
 inline vec3 trace_glass(const Scene& scene, const Ray& ray, const Media& media, int depth, float weight,
-                        const GlassSettings& settings, Tally& tally);
+                        const GlassSettings& settings, Counters& tally);
 
 // The light from the lights at s: chapter 06's, or with shadows through glass.
 inline vec3 local_light(const Scene& scene, const Surface& s, const GlassSettings& settings, Counters& counters)
@@ -72,15 +59,15 @@ inline vec3 local_light(const Scene& scene, const Surface& s, const GlassSetting
 
 // Chapter 07's shade, word for word, for an opaque surface (its recursion is trace_glass).
 inline vec3 shade_opaque(const Scene& scene, const Ray& ray, const Surface& s, const Media& media,
-                         int depth, float weight, const GlassSettings& settings, Tally& tally)
+                         int depth, float weight, const GlassSettings& settings, Counters& tally)
 {
-    const vec3 local = local_light(scene, s, settings, tally.counters);
+    const vec3 local = local_light(scene, s, settings, tally);
     const float k = s.material.reflectivity;
     if (k == 0.0f) return local;
     vec3 colour = (1.0f - k) * local;
     if (depth < settings.trace.max_depth && weight * k >= settings.trace.min_weight) {
         const vec3 r = glm::reflect(ray.direction, s.normal);
-        ++tally.counters.reflection_rays;
+        ++tally.reflection_rays;
         const Ray reflected{offset_ray_origin(s.point, s.error, s.normal, r), r};
         colour += k * trace_glass(scene, reflected, media, depth + 1, weight * k, settings, tally);
     }
@@ -96,22 +83,22 @@ inline vec3 shade_opaque(const Scene& scene, const Ray& ray, const Surface& s, c
 // of its parts, and chapter 07's weight cut-off still holds: each branch is traced only if its
 // path weight (the product of the shares along the path) is above it.
 inline vec3 shade_glass(const Scene& scene, const Ray& ray, const Surface& s, const Media& media,
-                        int depth, float weight, const GlassSettings& settings, Tally& tally)
+                        int depth, float weight, const GlassSettings& settings, Counters& tally)
 {
     const Material& m = s.material;
     const Split split = split_at(media, s.object, m, s.entering, ray.direction, s.normal, settings.fresnel);
-    ++tally.glass.fresnel_terms;
-    if (!split.transmitted) ++tally.glass.total_internal_reflections;
+    ++tally.fresnel_terms;
+    if (!split.transmitted) ++tally.total_internal_reflections;
 
     const float tau = m.transparency, k = m.reflectivity;
     const float reflected_share = (1.0f - tau) * k + tau * split.reflectance;
     const float transmitted_share = tau * (1.0f - split.reflectance);
     vec3 colour(0.0f);
-    if (tau < 1.0f) colour = (1.0f - tau) * (1.0f - k) * local_light(scene, s, settings, tally.counters);
+    if (tau < 1.0f) colour = (1.0f - tau) * (1.0f - k) * local_light(scene, s, settings, tally);
     const bool deeper = depth < settings.trace.max_depth;
     if (deeper && reflected_share > 0.0f && weight * reflected_share >= settings.trace.min_weight) {
         const vec3 r = glm::reflect(ray.direction, s.normal);
-        ++tally.counters.reflection_rays;
+        ++tally.reflection_rays;
         const Ray reflected{offset_ray_origin(s.point, s.error, s.normal, r), r};
         colour += reflected_share *
                   trace_glass(scene, reflected, media, depth + 1, weight * reflected_share, settings, tally);
@@ -119,7 +106,7 @@ inline vec3 shade_glass(const Scene& scene, const Ray& ray, const Surface& s, co
     if (split.transmitted && deeper && transmitted_share > 0.0f &&
         weight * transmitted_share >= settings.trace.min_weight) {
         const vec3 t = *split.transmitted;
-        ++tally.glass.refraction_rays[static_cast<std::size_t>(depth + 1)];
+        ++tally.refraction_rays[static_cast<std::size_t>(depth + 1)];
         // The far side of the surface: offset_ray_origin pushes against n, since t . n < 0.
         const Ray transmitted{offset_ray_origin(s.point, s.error, s.normal, t), t};
         const Media beyond = media.crossed(s.object, m.refractive_index, s.entering, m.absorption);
@@ -134,10 +121,10 @@ inline vec3 shade_glass(const Scene& scene, const Ray& ray, const Surface& s, co
 // The colour seen along `ray` from inside `media`: the closest hit's shade, dimmed by what
 // the medium absorbs on the way there; or the background.
 inline vec3 trace_glass(const Scene& scene, const Ray& ray, const Media& media, int depth, float weight,
-                        const GlassSettings& settings, Tally& tally)
+                        const GlassSettings& settings, Counters& tally)
 {
     ++tally.per_depth[static_cast<std::size_t>(depth)];
-    const std::optional<Hit> hit = closest_hit(ray, scene, tally.counters);
+    const std::optional<Hit> hit = closest_hit(ray, scene, tally);
     if (!hit) return scene.background;
     const Surface s = surface_at(scene, ray, *hit);
     const vec3 colour = s.material.transparency == 0.0f

@@ -16,38 +16,27 @@
 
 namespace raystep {
 
-inline void add(Tally& into, const Tally& t)
-{
-    into.counters += t.counters;
-    into.glass.fresnel_terms += t.glass.fresnel_terms;
-    into.glass.total_internal_reflections += t.glass.total_internal_reflections;
-    for (std::size_t d = 0; d < t.per_depth.size(); ++d) {
-        into.per_depth[d] += t.per_depth[d];
-        into.glass.refraction_rays[d] += t.glass.refraction_rays[d];
-    }
-}
-
 // `row_done` is called after every row (a progress line), from whichever thread drew it.
 template <typename RowDone>
-Tally render_glass(const Scene& scene, const Camera& camera, const DirectionTable& table,
+Counters render_glass(const Scene& scene, const Camera& camera, const DirectionTable& table,
                    const GlassSettings& settings, int threads, Image& image, RowDone&& row_done)
 {
     if (settings.trace.max_depth < 0 || settings.trace.max_depth > kMaxDepthLimit)
         throw SettingError("max depth must be 0 to " + std::to_string(kMaxDepthLimit) + ", got " +
                          std::to_string(settings.trace.max_depth));
     static const SrgbTable srgb;
-    std::vector<Tally> tallies(static_cast<std::size_t>(std::max(threads, 1)));
+    std::vector<Counters> tallies(static_cast<std::size_t>(std::max(threads, 1)));
     for_each_row(camera.height, threads, [&](int y, int worker) {
-        Tally& tally = tallies[static_cast<std::size_t>(worker)];
+        Counters& tally = tallies[static_cast<std::size_t>(worker)];
         for (int x = 0; x < camera.width; ++x) {
             const Ray ray{camera.eye, table.at(x, y)};
-            ++tally.counters.primary_rays;
+            ++tally.primary_rays;
             srgb.set_pixel(image, x, y, trace_glass(scene, ray, Media{}, 0, 1.0f, settings, tally));
         }
         row_done();
     });
-    Tally total;
-    for (const Tally& t : tallies) add(total, t);
+    Counters total;
+    for (const Counters& t : tallies) total += t;
     return total;
 }
 

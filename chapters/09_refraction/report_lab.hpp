@@ -26,18 +26,18 @@ inline std::string percent(std::uint64_t part, std::uint64_t whole)
     return Report::format(whole ? 100.0 * double(part) / double(whole) : 0.0, 3) + " %";
 }
 
-inline void report_glass_counts(Report& report, const Tally& t, int max_depth)
+inline void report_glass_counts(Report& report, const Counters& t, int max_depth)
 {
-    report.count("fresnel_terms", "transparent surfaces shaded (Fresnel terms)", t.glass.fresnel_terms);
-    report.count("total_internal_reflections", "total internal reflections", t.glass.total_internal_reflections);
+    report.count("fresnel_terms", "transparent surfaces shaded (Fresnel terms)", t.fresnel_terms);
+    report.count("total_internal_reflections", "total internal reflections", t.total_internal_reflections);
     report.heading("rays traced at each depth (0: primary), and how many of them were transmitted");
     for (int d = 0; d <= max_depth; ++d) {
         const std::size_t i = static_cast<std::size_t>(d);
         report.text("", "depth " + std::to_string(d),
                     Report::grouped(t.per_depth[i]) + " rays, " +
-                        Report::grouped(t.glass.refraction_rays[i]) + " transmitted");
+                        Report::grouped(t.refraction_rays[i]) + " transmitted");
         report.json_only("rays_depth_" + std::to_string(d), double(t.per_depth[i]));
-        report.json_only("refraction_rays_depth_" + std::to_string(d), double(t.glass.refraction_rays[i]));
+        report.json_only("refraction_rays_depth_" + std::to_string(d), double(t.refraction_rays[i]));
     }
 }
 

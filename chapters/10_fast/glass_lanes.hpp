@@ -21,25 +21,6 @@
 
 namespace raystep::fast {
 
-// What the glass lanes did, added up over a frame (all zero for a scene without glass).
-struct GlassTally {
-    std::uint64_t glass_lanes = 0;         // lanes finished by chapter 09's trace_glass
-    std::uint64_t glass_shadow_lanes = 0;  // lanes whose direct light was worked out again
-    std::uint64_t fresnel_terms = 0;       // chapter 09's counts, from the scalar code
-    std::uint64_t total_internal_reflections = 0;
-    std::uint64_t refraction_rays = 0;
-
-    GlassTally& operator+=(const GlassTally& part)
-    {
-        glass_lanes += part.glass_lanes;
-        glass_shadow_lanes += part.glass_shadow_lanes;
-        fresnel_terms += part.fresnel_terms;
-        total_internal_reflections += part.total_internal_reflections;
-        refraction_rays += part.refraction_rays;
-        return *this;
-    }
-};
-
 class GlassLanes {
 public:
     GlassLanes(const Scene& scene, int max_depth)
@@ -59,10 +40,9 @@ public:
     //! region finish
     // The colour of every `glass` lane at this level, chapter 09's trace_glass from air, into
     // `colour`; the lane's whole subtree is traced here, so it takes no further SIMD level.
-    void finish(const Packet& p, maskv glass, int depth, floatv weight, V3& colour, Counters& c,
-                GlassTally& g) const
+    void finish(const Packet& p, maskv glass, int depth, floatv weight, V3& colour, Counters& c) const
     {
-        Tally tally;
+        Counters tally;  // chapter 09's counts of the subtrees, as chapter 09 counts them
         Counters again;
         for (std::uint32_t m = simd::movemask(glass); m != 0; m &= m - 1) {
             const int l = std::countr_zero(m);
@@ -72,13 +52,10 @@ public:
             const std::optional<Hit> hit = closest_hit(ray, scene_, again);
             set_lane(colour, l,
                      hit ? shade_at(ray, *hit, depth, weight[l], tally) : scene_.background);
-            ++g.glass_lanes;
+            ++c.glass_lanes;
         }
-        c += tally.counters;
+        c += tally;
         c.intersection_tests += again.intersection_tests;  // the search done twice: only its work
-        g.fresnel_terms += tally.glass.fresnel_terms;
-        g.total_internal_reflections += tally.glass.total_internal_reflections;
-        for (std::uint64_t n : tally.glass.refraction_rays) g.refraction_rays += n;
     }
     //! endregion
 
@@ -86,8 +63,7 @@ public:
     // shadow ray) worked out again by chapter 09, whose shadow rays pass through glass, into
     // `light`. Its rays were counted already by the SIMD pass, once each as chapter 09 counts
     // them; only its intersection tests are added, work done a second time.
-    void relight(const Packet& p, maskv shadowed, floatv t, intv object, V3& light, Counters& c,
-                 GlassTally& g) const
+    void relight(const Packet& p, maskv shadowed, floatv t, intv object, V3& light, Counters& c) const
     {
         Counters again;
         for (std::uint32_t m = simd::movemask(shadowed); m != 0; m &= m - 1) {
@@ -95,14 +71,14 @@ public:
             const Ray ray = lane_ray(p, l);
             const raystep::Surface s = raystep::surface_at(scene_, ray, Hit{t[l], object[l]});
             set_lane(light, l, direct_light_through_glass(scene_, s, again));
-            ++g.glass_shadow_lanes;
+            ++c.glass_shadow_lanes;
         }
         c.intersection_tests += again.intersection_tests;
     }
 
 private:
     // Chapter 09's trace_glass from `hit` on, in air: no absorption on the way.
-    vec3 shade_at(const Ray& ray, const Hit& hit, int depth, float weight, Tally& tally) const
+    vec3 shade_at(const Ray& ray, const Hit& hit, int depth, float weight, Counters& tally) const
     {
         const raystep::Surface s = raystep::surface_at(scene_, ray, hit);
         return s.material.transparency == 0.0f

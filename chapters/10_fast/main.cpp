@@ -35,7 +35,7 @@ std::string draw_scalar(const Scene& scene, const Camera& camera, int max_depth,
 {
     const DirectionTable table(camera);
     if (has_transparent_objects(scene)) {
-        counters = render_glass(scene, camera, table, glass_settings_for(scene, max_depth), 1, image, [] {}).counters;
+        counters = render_glass(scene, camera, table, glass_settings_for(scene, max_depth), 1, image, [] {});
         return "chapter 09's renderer, 1 thread";
     }
     counters = Counters{};
@@ -143,7 +143,6 @@ int run(int argc, char** argv)
 
     Image image(camera.width, camera.height);
     Counters counters;
-    fast::GlassTally glass;
     std::string what;
     Timing timing;
     double cpu_before = 0.0;
@@ -158,8 +157,7 @@ int run(int argc, char** argv)
         glass_kernel = fast_renderer.kernel().glass;
         timing = time_runs(options.frames, [&] {
             counters = Counters{};
-            glass = {};
-            fast_renderer.render(image, counters, glass);
+            fast_renderer.render(image, counters);
         });
     }
     const double cpu_per_frame = (cpu_ms() - cpu_before) / options.frames;
@@ -185,10 +183,10 @@ int run(int argc, char** argv)
     report.measured("ns_per_test", "time per ray-sphere test",
                     timing.median_ms * 1e6 / static_cast<double>(counters.intersection_tests), "ns");
     if (glass_kernel) {
-        report.count("glass_lanes", "glass lanes finished by chapter 09's code", glass.glass_lanes);
-        report.count("glass_shadow_lanes", "lanes relit through glass", glass.glass_shadow_lanes);
-        report.count("fresnel_terms", "transparent surfaces shaded (Fresnel terms)", glass.fresnel_terms);
-        report.count("refraction_rays", "refraction rays", glass.refraction_rays);
+        report.count("glass_lanes", "glass lanes finished by chapter 09's code", counters.glass_lanes);
+        report.count("glass_shadow_lanes", "lanes relit through glass", counters.glass_shadow_lanes);
+        report.count("fresnel_terms", "transparent surfaces shaded (Fresnel terms)", counters.fresnel_terms);
+        report.count("refraction_rays", "refraction rays", counters.refraction_rays_total());
     }
     if (compare) {
         report.text("scalar_renderer", "scalar renderer", scalar_what);

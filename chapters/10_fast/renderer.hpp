@@ -65,27 +65,24 @@ public:
     static int default_threads() { return Workers::cpus(); }
 
     //! region dispatch
-    void render(Image& image, Counters& counters, GlassTally& glass) const
+    void render(Image& image, Counters& counters) const
     {
         with_flag(kernel_.bvh, [&](auto bvh) {
             with_flag(kernel_.skip_sqrt, [&](auto skip) {
                 with_flag(kernel_.divide_once, [&](auto once) {
-                    run<decltype(bvh)::value, decltype(skip)::value, decltype(once)::value>(image, counters, glass);
+                    run<decltype(bvh)::value, decltype(skip)::value, decltype(once)::value>(image, counters);
                 });
             });
         });
     }
     //! endregion
 
-    void render(Image& image, Counters& counters) const { GlassTally unused; render(image, counters, unused); }
-
     // The primary rays' closest hits and nothing else (no shading, no pixels): the kernel's
     // share of a frame, for the bench's intersection-only rows.
     void render_hits(Counters& counters) const
     {
-        GlassTally none;
         with_flag(kernel_.bvh, [&](auto bvh) {
-            over_packets(counters, none, [&](int x0, int y, Counters& c, GlassTally&) {
+            over_packets(counters, [&](int x0, int y, Counters& c) {
                 const int lanes = std::min(kLanes, camera_.width - x0);
                 c.primary_rays += static_cast<std::uint64_t>(lanes);
                 Packet p = primary_.packet(x0, y);
@@ -104,36 +101,32 @@ private:
     static constexpr int kLevels = kMaxDepthLimit + 1;  // the primary ray and every reflection
 
     template <bool kBvh, bool kSkip, bool kOnce>
-    void run(Image& image, Counters& counters, GlassTally& glass) const
+    void run(Image& image, Counters& counters) const
     {
-        over_packets(counters, glass, [&](int x0, int y, Counters& c, GlassTally& g) {
-            trace_packet<kBvh, kSkip, kOnce>(x0, y, image, c, g);
+        over_packets(counters, [&](int x0, int y, Counters& c) {
+            trace_packet<kBvh, kSkip, kOnce>(x0, y, image, c);
         });
     }
 
-    // packet(x0, y, counters, glass) for every packet of the frame, rows handed out to the workers
+    // packet(x0, y, counters) for every packet of the frame, rows handed out to the workers
     // a block of settings_.rows_per_task at a time; a pixel's colour depends only on its ray, so
     // the image is the same whichever thread draws which row.
     template <typename Packet16>
-    void over_packets(Counters& counters, GlassTally& glass, Packet16&& packet) const
+    void over_packets(Counters& counters, Packet16&& packet) const
     {
         std::atomic<int> next_row{0};
         std::vector<Counters> per_thread(static_cast<std::size_t>(workers_.count()));
-        std::vector<GlassTally> glass_per_thread(per_thread.size());
         const int block = std::max(1, settings_.rows_per_task);
         //! region rows
         workers_.run([&](int id) {
             Counters c;  // on this thread's stack: threads never write to one cache line
-            GlassTally g;
             for (int first = next_row.fetch_add(block); first < camera_.height; first = next_row.fetch_add(block))
                 for (int y = first; y < std::min(first + block, camera_.height); ++y)
-                    for (int x0 = 0; x0 < camera_.width; x0 += kLanes) packet(x0, y, c, g);
+                    for (int x0 = 0; x0 < camera_.width; x0 += kLanes) packet(x0, y, c);
             per_thread[static_cast<std::size_t>(id)] = c;
-            glass_per_thread[static_cast<std::size_t>(id)] = g;
         });
         //! endregion
         for (const Counters& c : per_thread) counters += c;
-        for (const GlassTally& g : glass_per_thread) glass += g;
     }
 
     // ---- kLanes pixels of row y from x0: per level the closest hits, their direct light and the
@@ -141,7 +134,7 @@ private:
     // up, as chapter 07's recursion combines them.
     //! region trace_packet
     template <bool kBvh, bool kSkip, bool kOnce>
-    void trace_packet(int x0, int y, Image& image, Counters& c, GlassTally& g) const
+    void trace_packet(int x0, int y, Image& image, Counters& c) const
     {
         const int lanes = std::min(kLanes, camera_.width - x0);
         std::uint32_t going = lanes == kLanes ? simd::kAllLanes : (1u << lanes) - 1u;  // lanes still traced
@@ -176,7 +169,7 @@ private:
             }
             // Glass lanes: their whole colour here, by chapter 09's code (glass_lanes.hpp).
             const maskv on_glass = kernel_.glass ? glass_.transparent(hit, object) : simd::no_lanes();
-            if (simd::any(on_glass)) glass_.finish(p, on_glass, depth, weight, kept[depth], c, g);
+            if (simd::any(on_glass)) glass_.finish(p, on_glass, depth, weight, kept[depth], c);
             const maskv opaque = hit & ~on_glass;
             if (!simd::any(opaque)) continue;
 
@@ -185,7 +178,7 @@ private:
             maskv shadowed = simd::no_lanes();
             V3 light = shader_.direct_light<kBvh, kSkip, kOnce>(s, -d, opaque, search_, c,
                                                                 kernel_.glass ? &shadowed : nullptr);
-            if (simd::any(shadowed)) glass_.relight(p, shadowed, t, object, light, c, g);
+            if (simd::any(shadowed)) glass_.relight(p, shadowed, t, object, light, c);
             const floatv k = s.reflectivity;  // a mirror keeps (1 - k) of its own light
             kept[depth] = select(opaque, select(simd::eq(k, 0.0f), light, (1.0f - k) * light), kept[depth]);
 

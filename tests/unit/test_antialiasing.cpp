@@ -151,9 +151,9 @@ TEST_CASE("uniform supersampling draws the same image on 1, 2 and 3 threads")
     std::vector<Image> images;
     for (int threads : {1, 2, 3}) {
         Film film(37, 23);
-        RayTally tally;
+        Counters tally;
         render_uniform(view, Pattern::stratified, 4, threads, film, tally);
-        CHECK(tally.counters.primary_rays == 37u * 23u * 4u);
+        CHECK(tally.primary_rays == 37u * 23u * 4u);
         images.push_back(film.developed());
     }
     CHECK(images[0].bytes() == images[1].bytes());
@@ -167,10 +167,10 @@ TEST_CASE("adaptive sampling never refines a flat region: an empty scene gets on
     const View view{scene, Camera{.width = 40, .height = 30}, TraceSettings{}};
     for (int threshold : {1, 4, 50}) {
         Film film(40, 30);
-        RayTally tally;
+        Counters tally;
         AdaptiveStats stats;
         render_adaptive(view, AdaptiveSettings{threshold, 3}, 2, film, tally, stats);
-        CHECK(tally.counters.primary_rays == 40u * 30u);
+        CHECK(tally.primary_rays == 40u * 30u);
         CHECK(stats.pixels_refined == 0);
         CHECK(stats.histogram[0] == 40u * 30u);
     }
@@ -188,7 +188,7 @@ TEST_CASE("adaptive sampling refines where a sphere's edge crosses, and only nea
     scene.add(Sphere{{0.0f, 0.0f, 600.0f}, 300.0f}, white);
     const View view{scene, Camera{.width = 64, .height = 48}, TraceSettings{}};
     Film film(64, 48);
-    RayTally tally;
+    Counters tally;
     AdaptiveStats stats;
     render_adaptive(view, AdaptiveSettings{}, 1, film, tally, stats);
     CHECK(stats.pixels_refined > 0);
@@ -198,7 +198,7 @@ TEST_CASE("adaptive sampling refines where a sphere's edge crosses, and only nea
     CHECK(stats.rays[static_cast<std::size_t>(47 * 64 + 63)] == 1);
     std::uint64_t total = 0;
     for (int r : stats.rays) total += static_cast<std::uint64_t>(r);
-    CHECK(total == tally.counters.primary_rays);
+    CHECK(total == tally.primary_rays);
 }
 
 TEST_CASE("adaptive sampling at its defaults matches stratified-16's error on the gallery with under half its rays")
@@ -206,7 +206,7 @@ TEST_CASE("adaptive sampling at its defaults matches stratified-16's error on th
     const Scene scene = gallery_scene();
     const View view{scene, Camera{.width = 160, .height = 120}, TraceSettings{}};
     Film reference_film(160, 120);
-    RayTally reference_tally;
+    Counters reference_tally;
     render_uniform(view, Pattern::stratified, 256, 2, reference_film, reference_tally, kReferencePass);
     const Image reference = reference_film.developed();
     const Rendered uniform16 = render_method(view, {"stratified", 16}, AdaptiveSettings{}, 2);
@@ -214,9 +214,9 @@ TEST_CASE("adaptive sampling at its defaults matches stratified-16's error on th
     const double uniform_error = image_error(uniform16.image, reference).all.rmse;
     const double adaptive_error = image_error(adaptive.image, reference).all.rmse;
     MESSAGE("RMSE: stratified-16 " << uniform_error << ", adaptive " << adaptive_error << "; rays "
-            << uniform16.tally.counters.primary_rays << " and " << adaptive.tally.counters.primary_rays);
+            << uniform16.tally.primary_rays << " and " << adaptive.tally.primary_rays);
     CHECK(adaptive_error <= uniform_error);
-    CHECK(2 * adaptive.tally.counters.primary_rays < uniform16.tally.counters.primary_rays);
+    CHECK(2 * adaptive.tally.primary_rays < uniform16.tally.primary_rays);
 }
 
 TEST_CASE("adaptive sampling draws the same image on 1 and 3 threads")
@@ -226,7 +226,7 @@ TEST_CASE("adaptive sampling draws the same image on 1 and 3 threads")
     std::vector<std::vector<std::uint8_t>> bytes;
     for (int threads : {1, 3}) {
         Film film(41, 29);
-        RayTally tally;
+        Counters tally;
         AdaptiveStats stats;
         render_adaptive(view, AdaptiveSettings{}, threads, film, tally, stats);
         bytes.push_back(film.developed().bytes());

@@ -192,9 +192,8 @@ TEST_CASE("exercise 07.2: inside a chrome sphere every depth traces every ray, i
     const DirectionTable table(camera);
     Image image(camera.width, camera.height);
     Counters counters;
-    DepthCounts per_depth{};
-    render_frame(scene, camera, table, trace_settings_for(scene, 4), image, counters, per_depth);
-    for (int d = 0; d <= 4; ++d) CHECK(per_depth[static_cast<std::size_t>(d)] == 307200);
+    render_frame(scene, camera, table, trace_settings_for(scene, 4), image, counters);
+    for (int d = 0; d <= 4; ++d) CHECK(counters.per_depth[static_cast<std::size_t>(d)] == 307200);
     CHECK(counters.shadow_rays > 0);
     CHECK(counters.hits == 5 * 307200 + counters.shadow_rays);  // every shadow ray blocked
     const auto [darkest, brightest] = std::minmax_element(image.bytes().begin(), image.bytes().end());
@@ -212,11 +211,10 @@ TEST_CASE("exercise 07.3: between half mirrors the weight stops every path after
     const DirectionTable table(camera);
     Image image(camera.width, camera.height);
     Counters counters;
-    DepthCounts per_depth{};
     const TraceSettings settings = trace_settings_for(scene, kMaxDepthLimit);
-    render_frame(scene, camera, table, settings, image, counters, per_depth);
-    for (int d = 1; d <= 12; ++d) CHECK(per_depth[static_cast<std::size_t>(d)] == 19080);
-    for (int d = 13; d <= 16; ++d) CHECK(per_depth[static_cast<std::size_t>(d)] == 0);
+    render_frame(scene, camera, table, settings, image, counters);
+    for (int d = 1; d <= 12; ++d) CHECK(counters.per_depth[static_cast<std::size_t>(d)] == 19080);
+    for (int d = 13; d <= 16; ++d) CHECK(counters.per_depth[static_cast<std::size_t>(d)] == 0);
     CHECK(fixed(settings.min_weight * 1e4, 1) == "1.9");
     CHECK(states("docs/07-reflections.md", 3, "depths 1 to 12 trace 19,080 rays each"));
     CHECK(states("docs/07-reflections.md", 3, "1.9·10⁻⁴"));

@@ -22,7 +22,6 @@ namespace {
 struct Frame {
     Image image{80, 60};
     Counters counters;
-    DepthCounts per_depth{};
 };
 
 Camera small_camera()
@@ -38,7 +37,7 @@ Frame render07(const Scene& scene, const TraceSettings& settings = {})
     const Camera camera = small_camera();
     const DirectionTable table(camera);
     Frame f;
-    render_frame(scene, camera, table, settings, f.image, f.counters, f.per_depth);
+    render_frame(scene, camera, table, settings, f.image, f.counters);
     return f;
 }
 
@@ -52,11 +51,10 @@ TEST_CASE("two facing perfect mirrors: the depth limit ends the recursion, one r
         TraceSettings settings;
         settings.max_depth = max_depth;
         Counters counters;
-        DepthCounts per_depth{};
-        trace(scene, {vec3(0), vec3(1, 0, 0)}, 0, 1.0f, settings, counters, per_depth);
+        trace(scene, {vec3(0), vec3(1, 0, 0)}, 0, 1.0f, settings, counters);
         CHECK(counters.reflection_rays == static_cast<std::uint64_t>(max_depth));
         for (int d = 0; d <= kMaxDepthLimit; ++d)
-            CHECK(per_depth[static_cast<std::size_t>(d)] == (d <= max_depth ? 1u : 0u));
+            CHECK(counters.per_depth[static_cast<std::size_t>(d)] == (d <= max_depth ? 1u : 0u));
     }
 }
 
@@ -71,11 +69,10 @@ TEST_CASE("two facing half mirrors: the weight cut-off ends it first, after 12 b
     settings.max_depth = kMaxDepthLimit;
     settings.min_weight = min_weight_for(scene);
     Counters counters;
-    DepthCounts per_depth{};
-    trace(scene, {vec3(0), vec3(1, 0, 0)}, 0, 1.0f, settings, counters, per_depth);
+    trace(scene, {vec3(0), vec3(1, 0, 0)}, 0, 1.0f, settings, counters);
     CHECK(counters.reflection_rays == 12);
-    CHECK(per_depth[12] == 1);
-    CHECK(per_depth[13] == 0);
+    CHECK(counters.per_depth[12] == 1);
+    CHECK(counters.per_depth[13] == 0);
 }
 
 TEST_CASE("brightest_light bounds every ray's colour, so the cut-off moves no pixel by a code")
@@ -88,9 +85,8 @@ TEST_CASE("brightest_light bounds every ray's colour, so the cut-off moves no pi
     const Camera camera = small_camera();
     const DirectionTable table(camera);
     Counters counters;
-    DepthCounts per_depth{};
     for (std::size_t i = 0; i < table.size(); ++i) {
-        const vec3 c = trace(scene, {camera.eye, table[i]}, 0, 1.0f, uncut, counters, per_depth);
+        const vec3 c = trace(scene, {camera.eye, table[i]}, 0, 1.0f, uncut, counters);
         REQUIRE(std::max({c.r, c.g, c.b}) <= brightest);
     }
     const Frame a = render07(scene, cut), b = render07(scene, uncut);
@@ -103,12 +99,12 @@ TEST_CASE("the mirrors scene renders to the end: every pixel's path is bounded")
     TraceSettings settings;
     settings.max_depth = kMaxDepthLimit;
     const Frame f = render07(facing_mirrors_scene(0.9f), settings);
-    CHECK(f.per_depth[0] == 80 * 60);
+    CHECK(f.counters.per_depth[0] == 80 * 60);
     std::uint64_t reflected = 0;
-    for (int d = 1; d <= kMaxDepthLimit; ++d) reflected += f.per_depth[static_cast<std::size_t>(d)];
+    for (int d = 1; d <= kMaxDepthLimit; ++d) reflected += f.counters.per_depth[static_cast<std::size_t>(d)];
     CHECK(reflected == f.counters.reflection_rays);
     // 0.9^n >= 0.5/255 up to n = 59, so the depth limit of 16 is what stops these paths.
-    CHECK(f.per_depth[16] > 0);
+    CHECK(f.counters.per_depth[16] > 0);
     CHECK(f.counters.reflection_rays <= 16u * 80 * 60);
 }
 
@@ -122,8 +118,7 @@ TEST_CASE("a half mirror mixes its own light and what it reflects, half and half
     scene.add(make_plane(vec3(0, 0, 10), vec3(0, 0, -1)), m);
     const Ray ray{vec3(0), vec3(0, 0, 1)};
     Counters c;
-    DepthCounts per_depth{};
-    const vec3 colour = trace(scene, ray, 0, 1.0f, TraceSettings{}, c, per_depth);
+    const vec3 colour = trace(scene, ray, 0, 1.0f, TraceSettings{}, c);
     // No light: local = ambient 0.1; the reflected ray goes back out to the background.
     const vec3 expected = 0.5f * vec3(0.1f) + 0.5f * scene.background;
     CHECK(colour.r == doctest::Approx(expected.r));
@@ -145,7 +140,7 @@ TEST_CASE("no reflective material: chapter 07 draws chapter 06's image with no r
     CHECK(f.counters.reflection_rays == 0);
     CHECK(f.counters.shadow_rays == c6.shadow_rays);
     CHECK(f.counters.intersection_tests == c6.intersection_tests);
-    CHECK(f.per_depth[1] == 0);
+    CHECK(f.counters.per_depth[1] == 0);
     CHECK(f.image.bytes() == six.bytes());
 }
 
@@ -187,15 +182,15 @@ TEST_CASE("max depth 0 turns reflections off; the gallery then traces only prima
     settings.max_depth = 0;
     const Frame f = render07(gallery_scene(), settings);
     CHECK(f.counters.reflection_rays == 0);
-    CHECK(f.per_depth[1] == 0);
+    CHECK(f.counters.per_depth[1] == 0);
     const Frame g = render07(gallery_scene());
     CHECK(g.counters.reflection_rays > 0);
-    CHECK(g.per_depth[0] == 80 * 60);
-    CHECK(g.per_depth[1] + g.per_depth[2] + g.per_depth[3] + g.per_depth[4] ==
+    CHECK(g.counters.per_depth[0] == 80 * 60);
+    CHECK(g.counters.per_depth[1] + g.counters.per_depth[2] + g.counters.per_depth[3] + g.counters.per_depth[4] ==
           g.counters.reflection_rays);
-    CHECK(g.per_depth[5] == 0);
+    CHECK(g.counters.per_depth[5] == 0);
     // Each depth traces no more rays than the one before: a ray spawns at most one reflection.
-    for (int d = 1; d <= 4; ++d) CHECK(g.per_depth[static_cast<std::size_t>(d)] <= g.per_depth[static_cast<std::size_t>(d - 1)]);
+    for (int d = 1; d <= 4; ++d) CHECK(g.counters.per_depth[static_cast<std::size_t>(d)] <= g.counters.per_depth[static_cast<std::size_t>(d - 1)]);
 }
 
 TEST_CASE("render_frame refuses a depth its per-depth counts have no room for")
@@ -229,15 +224,14 @@ TEST_CASE("the bench scene traces about the 830,000 rays it is defined by, and p
     const DirectionTable table(camera);
     Image image(camera.width, camera.height);
     Counters c;
-    DepthCounts per_depth{};
     TraceSettings settings;
     settings.max_depth = kBenchMaxDepth;
-    render_frame(scene, camera, table, settings, image, c, per_depth);
+    render_frame(scene, camera, table, settings, image, c);
     const std::uint64_t rays = c.primary_rays + c.shadow_rays + c.reflection_rays;
     CHECK(rays > 800000);
     CHECK(rays < 860000);
-    CHECK(per_depth[0] == 640 * 480);
-    CHECK(per_depth[5] == 0);
+    CHECK(c.per_depth[0] == 640 * 480);
+    CHECK(c.per_depth[5] == 0);
     CHECK(c.shadow_rays < 2 * (c.primary_rays + c.reflection_rays));
 }
 

@@ -314,24 +314,24 @@ TEST_CASE("RTC: no transmitted ray from an opaque surface, at the depth limit, o
 {
     const Sphere unit{{0, 0, 0}, 1.0f};
     const Ray from_outside{{0, 0, -5}, {0, 0, 1}};
-    Tally opaque;
+    Counters opaque;
     trace_glass(one_sphere(unit, Material{}), from_outside, Media{}, 0, 1.0f, uncut(5), opaque);
-    CHECK(opaque.glass.fresnel_terms == 0);
-    CHECK(opaque.glass.refraction_rays[1] == 0);
-    Tally at_limit;
+    CHECK(opaque.fresnel_terms == 0);
+    CHECK(opaque.refraction_rays[1] == 0);
+    Counters at_limit;
     trace_glass(one_sphere(unit, glass_of(1.5f)), from_outside, Media{}, 0, 1.0f, uncut(0), at_limit);
-    CHECK(at_limit.glass.fresnel_terms == 1);
-    CHECK(at_limit.glass.refraction_rays[1] == 0);
-    CHECK(at_limit.counters.reflection_rays == 0);
-    Tally tir;
+    CHECK(at_limit.fresnel_terms == 1);
+    CHECK(at_limit.refraction_rays[1] == 0);
+    CHECK(at_limit.reflection_rays == 0);
+    Counters tir;
     Media inside;
     inside = inside.crossed(0, 1.5f, true);
     const float h = std::sqrt(2.0f) / 2.0f;
     trace_glass(one_sphere(unit, glass_of(1.5f)), {{0, 0, h}, {0, 1, 0}}, inside, 0, 1.0f, uncut(1), tir);
     // The reflected ray meets the sphere at 45 degrees again: a second total reflection.
-    CHECK(tir.glass.total_internal_reflections == 2);
-    CHECK(tir.glass.refraction_rays[1] == 0);
-    CHECK(tir.counters.reflection_rays == 1);
+    CHECK(tir.total_internal_reflections == 2);
+    CHECK(tir.refraction_rays[1] == 0);
+    CHECK(tir.reflection_rays == 1);
 }
 
 // RTC's shade_hit with a transparent floor (transparency 0.5, n 1.5) over a red ball (ambient
@@ -357,7 +357,7 @@ TEST_CASE("RTC: shade_hit with a transparent floor, and with a transparent, refl
             GlassSettings settings = uncut(5);
             settings.fresnel = model;
             settings.glass_shadows = true;
-            Tally tally;
+            Counters tally;
             const vec3 c = trace_glass(scene, {{0, 0, -3}, {0, -h, h}}, Media{}, 0, 1.0f, settings, tally);
 
             const double ci = std::sqrt(0.5), ct = std::sqrt(1.0 - 0.5 / 2.25);
@@ -370,7 +370,7 @@ TEST_CASE("RTC: shade_hit with a transparent floor, and with a transparent, refl
             CHECK(c.r == doctest::Approx(local + 0.5 * (1.0 - r) * 0.5).epsilon(1e-5));
             CHECK(c.g == doctest::Approx(local).epsilon(1e-5));
             CHECK(c.b == doctest::Approx(local).epsilon(1e-5));
-            CHECK(tally.glass.refraction_rays[1] == 1);
+            CHECK(tally.refraction_rays[1] == 1);
         }
     }
 }
@@ -383,14 +383,14 @@ TEST_CASE("Beer-Lambert: through a clear-index absorbing sphere the light falls 
     for (const float r : {1e-3f, 1.0f, 50.0f, 1e6f}) {
         Scene scene = one_sphere({{0, 0, 3.0f * r}, r}, m);
         scene.background = vec3(1.0f);
-        Tally tally;
+        Counters tally;
         const vec3 c = trace_glass(scene, {{0, 0, 0}, {0, 0, 1}}, Media{}, 0, 1.0f, uncut(4), tally);
         for (int i = 0; i < 3; ++i) {
             CAPTURE(r);
             CHECK(c[i] == doctest::Approx(std::exp(-2.0 * double(m.absorption[i]) * double(r))).epsilon(1e-4));
         }
-        CHECK(tally.glass.refraction_rays[1] == 1);
-        CHECK(tally.glass.refraction_rays[2] == 1);
+        CHECK(tally.refraction_rays[1] == 1);
+        CHECK(tally.refraction_rays[2] == 1);
     }
 }
 
@@ -445,18 +445,17 @@ TEST_CASE("on chapter 07's gallery chapter 09 draws chapter 07's bytes, with no 
     Image ours(camera.width, camera.height), theirs(camera.width, camera.height);
     const GlassSettings settings = glass_settings_for(scene, 4);
     CHECK_FALSE(settings.glass_shadows);
-    const Tally tally = render_glass(scene, camera, table, settings, 2, ours, [] {});
+    const Counters tally = render_glass(scene, camera, table, settings, 2, ours, [] {});
     Counters counters;
-    DepthCounts per_depth{};
-    render_frame(scene, camera, table, settings.trace, theirs, counters, per_depth);
+    render_frame(scene, camera, table, settings.trace, theirs, counters);
     CHECK(ours.bytes() == theirs.bytes());
-    CHECK(tally.counters.shadow_rays == counters.shadow_rays);
-    CHECK(tally.counters.reflection_rays == counters.reflection_rays);
-    CHECK(tally.counters.intersection_tests == counters.intersection_tests);
-    CHECK(tally.per_depth == per_depth);
-    CHECK(tally.glass.fresnel_terms == 0);
-    CHECK(tally.glass.total_internal_reflections == 0);
-    for (const std::uint64_t n : tally.glass.refraction_rays) CHECK(n == 0);
+    CHECK(tally.shadow_rays == counters.shadow_rays);
+    CHECK(tally.reflection_rays == counters.reflection_rays);
+    CHECK(tally.intersection_tests == counters.intersection_tests);
+    CHECK(tally.per_depth == counters.per_depth);
+    CHECK(tally.fresnel_terms == 0);
+    CHECK(tally.total_internal_reflections == 0);
+    for (const std::uint64_t n : tally.refraction_rays) CHECK(n == 0);
 }
 
 TEST_CASE("the glass gallery: every ray's colour within brightest_light, the cut-off moves no pixel by a code")
@@ -470,17 +469,17 @@ TEST_CASE("the glass gallery: every ray's colour within brightest_light, the cut
     const DirectionTable table(camera);
     GlassSettings cut = glass_settings_for(scene, 8), all = cut;
     all.trace.min_weight = 0.0f;
-    Tally tally;
+    Counters tally;
     for (std::size_t i = 0; i < table.size(); ++i) {
         const vec3 c = trace_glass(scene, {camera.eye, table[i]}, Media{}, 0, 1.0f, all, tally);
         REQUIRE(std::max({c.r, c.g, c.b}) <= brightest * (1.0f + 1e-6f));  // up to rounding
     }
     Image a(80, 60), b(80, 60);
-    const Tally ta = render_glass(scene, camera, table, cut, 1, a, [] {});
-    const Tally tb = render_glass(scene, camera, table, all, 2, b, [] {});
+    const Counters ta = render_glass(scene, camera, table, cut, 1, a, [] {});
+    const Counters tb = render_glass(scene, camera, table, all, 2, b, [] {});
     for (std::size_t i = 0; i < a.bytes().size(); ++i)
         REQUIRE(std::abs(int(a.bytes()[i]) - int(b.bytes()[i])) <= 1);
-    CHECK(ta.glass.total_internal_reflections > 0);
+    CHECK(ta.total_internal_reflections > 0);
     std::uint64_t cut_rays = 0, all_rays = 0;
     for (std::size_t d = 0; d < ta.per_depth.size(); ++d) {
         cut_rays += ta.per_depth[d];
@@ -529,9 +528,9 @@ TEST_CASE("a solid glass sphere never reflects totally what came in from outside
         camera.eye = vec3(0, 0, -400);
         const DirectionTable table(camera);
         Image image(camera.width, camera.height);
-        const Tally tally = render_glass(scene, camera, table, uncut(12), 1, image, [] {});
-        REQUIRE(tally.glass.fresnel_terms > 2000);
-        return tally.glass.total_internal_reflections;
+        const Counters tally = render_glass(scene, camera, table, uncut(12), 1, image, [] {});
+        REQUIRE(tally.fresnel_terms > 2000);
+        return tally.total_internal_reflections;
     };
     CHECK(total_reflections(false) == 0);
     CHECK(total_reflections(true) > 100);

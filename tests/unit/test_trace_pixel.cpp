@@ -33,8 +33,7 @@ void check_every_pixel(const Scene& scene, int max_depth)
         for (int x = 0; x < camera.width; ++x) {
             const TracedPixel p = trace_pixel(scene, camera, table, settings, x, y);
             Counters unused;
-            DepthCounts depths{};
-            const vec3 traced = trace(scene, Ray{camera.eye, table.at(x, y)}, 0, 1.0f, settings, unused, depths);
+            const vec3 traced = trace(scene, Ray{camera.eye, table.at(x, y)}, 0, 1.0f, settings, unused);
             const std::uint8_t* drawn = image.pixel(x, y);
             differ += !same_bits(p.linear, traced) || p.bytes[0] != drawn[0] || p.bytes[1] != drawn[1] ||
                       p.bytes[2] != drawn[2];

@@ -96,7 +96,7 @@ void build_rows(SceneBench& b, int max_threads, int scalar_limit)
     };
     if (b.glass)
         add("chapter 09 (scalar, recursive)", "scalar", 1, [&b](Image& im, Counters& c) {
-            c += render_glass(b.scene, b.camera, b.table, b.glass_limits, 1, im, [] {}).counters;
+            c += render_glass(b.scene, b.camera, b.table, b.glass_limits, 1, im, [] {});
         });
     else if (count_of<Sphere>(b.scene) <= scalar_limit)
         add("chapter 07 (scalar, recursive)", "scalar", 1,
@@ -133,9 +133,8 @@ void build_rows(SceneBench& b, int max_threads, int scalar_limit)
     if (b.glass) {  // one frame's refraction rays, untimed
         Image im(b.camera.width, b.camera.height);
         Counters c;
-        fast::GlassTally g;
-        b.fast[0]->render(im, c, g);
-        b.refraction_rays = g.refraction_rays;
+        b.fast[0]->render(im, c);
+        b.refraction_rays = c.refraction_rays_total();
     }
 }
 

@@ -18,21 +18,20 @@ namespace {
 struct FastFrame {
     Image image;
     Counters counters;
-    fast::GlassTally glass;
 };
 
 FastFrame render_fast(const Scene& scene, const Camera& camera, fast::Settings settings, int max_depth)
 {
     settings.max_depth = max_depth;
-    FastFrame f{Image(camera.width, camera.height), {}, {}};
+    FastFrame f{Image(camera.width, camera.height), {}};
     const fast::Renderer renderer(scene, camera, settings);
-    renderer.render(f.image, f.counters, f.glass);
+    renderer.render(f.image, f.counters);
     return f;
 }
 
 struct GlassFrame {
     Image image;
-    Tally tally;
+    Counters tally;
 };
 
 GlassFrame render_10(const Scene& scene, const Camera& camera, int max_depth)
@@ -42,23 +41,18 @@ GlassFrame render_10(const Scene& scene, const Camera& camera, int max_depth)
     return f;
 }
 
-std::uint64_t refraction_rays(const Tally& t)
-{
-    std::uint64_t n = 0;
-    for (std::uint64_t r : t.glass.refraction_rays) n += r;
-    return n;
-}
+std::uint64_t refraction_rays(const Counters& t) { return t.refraction_rays_total(); }
 
 // The rays chapter 09 traced, counted alike: its own scalar code traced every glass lane's subtree.
-void check_counts_of_10(const FastFrame& f, const Tally& t)
+void check_counts_of_10(const FastFrame& f, const Counters& t)
 {
-    CHECK(f.counters.primary_rays == t.counters.primary_rays);
-    CHECK(f.counters.shadow_rays == t.counters.shadow_rays);
-    CHECK(f.counters.reflection_rays == t.counters.reflection_rays);
-    CHECK(f.counters.hits == t.counters.hits);
-    CHECK(f.glass.fresnel_terms == t.glass.fresnel_terms);
-    CHECK(f.glass.total_internal_reflections == t.glass.total_internal_reflections);
-    CHECK(f.glass.refraction_rays == refraction_rays(t));
+    CHECK(f.counters.primary_rays == t.primary_rays);
+    CHECK(f.counters.shadow_rays == t.shadow_rays);
+    CHECK(f.counters.reflection_rays == t.reflection_rays);
+    CHECK(f.counters.hits == t.hits);
+    CHECK(f.counters.fresnel_terms == t.fresnel_terms);
+    CHECK(f.counters.total_internal_reflections == t.total_internal_reflections);
+    CHECK(f.counters.refraction_rays_total() == refraction_rays(t));
 }
 
 }  // namespace
@@ -82,9 +76,9 @@ TEST_CASE("10_fast draws chapter 09's glass scene: exactly without shortcuts, wi
                             << ": pixels that differ " << d.off << ", largest difference " << d.worst);
                 MESSAGE("BVH " << (accel == fast::Accel::bvh) << ", threads " << threads << ", exact " << exact
                                << ": pixels that differ " << d.off << ", largest difference " << d.worst);
-                CHECK(f.counters.primary_rays == reference.tally.counters.primary_rays);
-                CHECK(f.glass.glass_lanes > 0);
-                CHECK(f.glass.glass_shadow_lanes > 0);
+                CHECK(f.counters.primary_rays == reference.tally.primary_rays);
+                CHECK(f.counters.glass_lanes > 0);
+                CHECK(f.counters.glass_shadow_lanes > 0);
                 if (exact) {
                     CHECK(f.image.bytes() == reference.image.bytes());
                     check_counts_of_10(f, reference.tally);
@@ -103,9 +97,9 @@ TEST_CASE("the glass scene's image and glass counts do not depend on the number 
     s.threads = 2;
     const FastFrame two = render_fast(scene, camera, s, max_depth_for("glass"));
     CHECK(one.image.bytes() == two.image.bytes());
-    CHECK(one.glass.glass_lanes == two.glass.glass_lanes);
-    CHECK(one.glass.glass_shadow_lanes == two.glass.glass_shadow_lanes);
-    CHECK(one.glass.fresnel_terms == two.glass.fresnel_terms);
+    CHECK(one.counters.glass_lanes == two.counters.glass_lanes);
+    CHECK(one.counters.glass_shadow_lanes == two.counters.glass_shadow_lanes);
+    CHECK(one.counters.fresnel_terms == two.counters.fresnel_terms);
     CHECK(one.counters.shadow_rays == two.counters.shadow_rays);
 }
 
@@ -126,10 +120,10 @@ TEST_CASE("scenes without glass take none of the glass path: chapter 07's image,
                 render_fast(scene, camera, exact ? fast::Settings::exact() : fast::Settings{}, max_depth_for(name));
             if (exact) CHECK(f.image.bytes() == reference.bytes());
             check_within_contract(reference, f.image);
-            CHECK(f.glass.glass_lanes == 0);
-            CHECK(f.glass.glass_shadow_lanes == 0);
-            CHECK(f.glass.fresnel_terms == 0);
-            CHECK(f.glass.refraction_rays == 0);
+            CHECK(f.counters.glass_lanes == 0);
+            CHECK(f.counters.glass_shadow_lanes == 0);
+            CHECK(f.counters.fresnel_terms == 0);
+            CHECK(f.counters.refraction_rays_total() == 0);
         }
     }
     CHECK(fast::choose_kernel(scene_by_name("glass"), {}).glass);
@@ -147,8 +141,8 @@ TEST_CASE("a packet where every lane hits glass, and one where none does")
     const GlassFrame every_10 = render_10(every, camera, depth);
     for (bool exact : {true, false}) {
         const FastFrame f = render_fast(every, camera, exact ? fast::Settings::exact() : fast::Settings{}, depth);
-        CHECK(f.glass.glass_lanes == static_cast<std::uint64_t>(camera.width * camera.height));
-        CHECK(f.counters.reflection_rays == every_10.tally.counters.reflection_rays);
+        CHECK(f.counters.glass_lanes == static_cast<std::uint64_t>(camera.width * camera.height));
+        CHECK(f.counters.reflection_rays == every_10.tally.reflection_rays);
         CHECK(f.image.bytes() == every_10.image.bytes());
     }
     // No lane: a glass sphere behind the eye, which no ray of the frame meets. The glass path is
@@ -163,8 +157,8 @@ TEST_CASE("a packet where every lane hits glass, and one where none does")
     for (bool exact : {true, false}) {
         const FastFrame f = render_fast(none, camera, exact ? fast::Settings::exact() : fast::Settings{}, kBenchMaxDepth);
         CHECK(fast::choose_kernel(none, {}).glass);
-        CHECK(f.glass.glass_lanes == 0);
-        CHECK(f.glass.fresnel_terms == 0);
+        CHECK(f.counters.glass_lanes == 0);
+        CHECK(f.counters.fresnel_terms == 0);
         if (exact) CHECK(f.image.bytes() == none_10.image.bytes());
         check_within_contract(none_10.image, f.image);
     }

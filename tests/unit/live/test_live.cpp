@@ -264,7 +264,7 @@ TEST_CASE("a still view after 16 frames is closer to chapter 08's reference than
     // Chapter 08's reference: 64 stratified samples a pixel, the checker point-sampled as here.
     const View reference_view{scene, camera, trace_settings_for(scene, kBenchMaxDepth), false};
     Film film(w, h);
-    RayTally tally;
+    Counters tally;
     render_uniform(reference_view, Pattern::stratified, 64, 2, film, tally, 1);
     const Image reference = film.developed();
 
