@@ -7,7 +7,7 @@ target_link_libraries(raystep_tests PRIVATE raystep_common doctest::doctest)
 # test_intersection.cpp: chapter 03's binary128 reference takes its square root from libquadmath.
 target_link_libraries(raystep_tests PRIVATE quadmath)
 target_compile_definitions(raystep_tests PRIVATE RAYSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-doctest_discover_tests(raystep_tests ADD_LABELS 1)
+doctest_discover_tests(raystep_tests ADD_LABELS 1 PROPERTIES FIXTURES_REQUIRED outside_writes)
 
 # ---- Every common/ header compiles on its own (it includes what it uses). One generated
 # source per header, also what clang-tidy and cppcheck read common/ through (tests/tools/analyse.sh).
@@ -34,9 +34,15 @@ target_link_libraries(layout_check PRIVATE raystep_warnings)
 set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --)
 
-# ---- The bad inputs every program is tried with: one line each in bad_inputs.txt, which
-# docs/robustness.md shows as a table (docsync builds it from the same file). Chapter 03's
-# bad cases files are in bad_cases.txt, in the same format, tried on that program only.
+# ---- The bad inputs: one line each in bad_inputs.txt, which docs/robustness.md shows as a
+# table (docsync builds it from the same file). Chapter 03's bad cases files are in
+# bad_cases.txt, in the same format, tried on that program only. The code they try is the
+# shell's, the same in every chapter: the whole table runs against the shell itself
+# (tests/unit/test_bad_inputs.cpp) and against one program; each chapter runs the rows about
+# its own files and modes (setup "only:CHAPTER") and, for its image mode, one smoke row: its
+# outputs are checked by the shell before its work.
+set(bad_input_program 02_closest_hit)
+set(bad_input_smoke_row json_missing_folder)
 # raystep_read_bad_inputs(FILE LIST): the names of FILE's lines into LIST, and for each NAME
 # bad_NAME_setup, _exit, _args and _message.
 macro(raystep_read_bad_inputs file list)
@@ -74,20 +80,27 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
                    "-D STDOUT=render time, median +~ [0-9.e+-]+ ms.*image written +${chapter}-report.png \\(32x24\\)"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
                    ${program} --size 32x24 --out ${chapter}-report.png)
-  set(names ${bad_input_names})
+  set(names "")
+  foreach(name IN LISTS bad_input_names)
+    # "only:CHAPTER" in the setup: a row about that chapter's own files or modes.
+    if(bad_${name}_setup MATCHES "(^|,)only:([0-9a-z_]+)")
+      if(CMAKE_MATCH_2 STREQUAL chapter)
+        list(APPEND names ${name})
+      endif()
+    elseif(chapter STREQUAL bad_input_program OR name STREQUAL bad_input_smoke_row)
+      list(APPEND names ${name})
+    endif()
+  endforeach()
   if(chapter STREQUAL "03_algebraic_vs_geometric")
     list(APPEND names ${bad_cases_names})
   endif()
   foreach(name IN LISTS names)
-    # "only:CHAPTER" in the setup: a row about that chapter's own files or modes.
-    if(bad_${name}_setup MATCHES "(^|,)only:([0-9a-z_]+)" AND NOT CMAKE_MATCH_2 STREQUAL chapter)
-      continue()
-    endif()
     add_test(NAME ${chapter}.bad.${name}
              COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
                      -D WORKDIR=${scratch}/${chapter}.bad/${name} -D EXIT=${bad_${name}_exit}
                      "-D ARGS=${bad_${name}_args}" "-D MESSAGE=${bad_${name}_message}"
                      -D SETUP=${bad_${name}_setup} -D SOURCE=${PROJECT_SOURCE_DIR}
+                     -D PRIVATE_DEV=${CMAKE_CURRENT_SOURCE_DIR}/programs/private_dev.sh
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_input.cmake)
     set_tests_properties(${chapter}.bad.${name} PROPERTIES LABELS bad_input
                          SKIP_REGULAR_EXPRESSION "SKIP: ")
@@ -98,10 +111,11 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
                    -D DIR=${scratch}/${chapter}.sizes -D PNG_TOOL=$<TARGET_FILE:png_tool>
                    "-D SIZES=1x1 1x2 2x1 3x1 8x2 17x1 64x1 1x64 997x13"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/small_sizes.cmake)
-  # Modes, links, /dev/stdout (in a private mount namespace), pipes: how every file is written.
+  # Modes, links, /dev/stdout and /dev/null (with a /dev of its own), pipes: how every file is
+  # written, and that a chapter with files beside its image refuses a device for --out.
   add_test(NAME ${chapter}.file_rules
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/file_rules.sh ${program}
-                   ${scratch}/${chapter}.file_rules)
+                   ${scratch}/${chapter}.file_rules ${CMAKE_CURRENT_SOURCE_DIR}/programs/private_dev.sh)
   set_tests_properties(${chapter}.file_rules PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: ")
   add_test(NAME ${chapter}.deterministic
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
@@ -116,12 +130,58 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
 endforeach()
 
 # ---- Interrupted while writing: no temporary file left (chapter 05, whose second image can
-# be made to block; the code is the same for every chapter).
+# be made to block; the code is the same for every chapter); a signal between the renames of
+# an image and its JSON leaves a pair (02, with a library that sends it at that moment).
 if(TARGET 05_shading)
   add_test(NAME 05_shading.signal_leaves_no_temporary_file
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/signal_cleanup.sh
                    $<TARGET_FILE:05_shading> ${scratch}/05_shading.signals)
 endif()
+add_library(signal_after_rename MODULE tools/signal_after_rename.cpp)
+target_link_libraries(signal_after_rename PRIVATE raystep_warnings ${CMAKE_DL_LIBS})
+# Loaded into a sanitized program, it stays plain: the program's runtime serves them both.
+target_compile_options(signal_after_rename PRIVATE -fno-sanitize=all)
+target_link_options(signal_after_rename PRIVATE -fno-sanitize=all)
+add_test(NAME ${bad_input_program}.signal_between_renames_leaves_a_pair
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/signal_between_renames.sh
+                 $<TARGET_FILE:${bad_input_program}> $<TARGET_FILE:signal_after_rename>
+                 ${scratch}/signal_between_renames)
+# /dev/stdout appended to and written between the shell's lines, a deleted file behind it,
+# a JSON that is the whole of stdout, a FIFO's early reader, escape codes in the report, two
+# runs at once (tests/programs/stdout_rules.sh): the shell's, tried on one program.
+add_test(NAME ${bad_input_program}.stdout_fifo_and_two_runs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/stdout_rules.sh $<TARGET_FILE:${bad_input_program}>
+                 ${scratch}/stdout_rules ${CMAKE_CURRENT_SOURCE_DIR}/programs/private_dev.sh)
+set_tests_properties(${bad_input_program}.stdout_fifo_and_two_runs PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: ")
+# A mode that writes no image does not look at the default image path: with a folder there,
+# each still runs (or, for the window without a display, fails for that reason alone).
+set(no_image_modes
+    "10_fast|steps|0|--steps --size 8x8 --frames 1"
+    "10_fast|crossover|0|--crossover --size 8x8 --frames 1"
+    "03_algebraic_vs_geometric|cases|0|cases ${PROJECT_SOURCE_DIR}/chapters/03_algebraic_vs_geometric/examples.cases"
+    "11_live|lab|0|--lab --size 8x8 --frames 1 --passes 1"
+    "11_live|window|1|--window --size 8x8")
+foreach(entry IN LISTS no_image_modes)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 chapter)
+  list(GET parts 1 mode)
+  list(GET parts 2 code)
+  list(GET parts 3 args)
+  if(NOT TARGET ${chapter})
+    continue()
+  endif()
+  separate_arguments(args UNIX_COMMAND "${args}")
+  set(folder ${scratch}/no_image.${chapter}.${mode})
+  file(MAKE_DIRECTORY ${folder}/${chapter}.png)
+  set(stderr_check -D STDERR_LINES=0)
+  if(mode STREQUAL "window")
+    set(stderr_check -D STDERR_LINES=1 "-D STDERR=^11_live: error: cannot open a window: no display")
+  endif()
+  add_test(NAME ${chapter}.${mode}_ignores_a_folder_at_the_image_path
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=SDL_VIDEODRIVER
+                   ${CMAKE_COMMAND} -D EXIT=${code} ${stderr_check} -D WORKDIR=${folder}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- $<TARGET_FILE:${chapter}> ${args})
+endforeach()
 
 # ---- Progress: a long run shows a progress line on a terminal and none in a pipe
 # (programs/progress.cmake). One test per long mode: ARGS make a run of a few seconds, LINE
@@ -187,6 +247,7 @@ function(raystep_bad_flags chapter program rows)
                      "-D STDERR=^${chapter}: error: ${message}" -D ABSENT=${scratch}/${chapter}-bad.png
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
                      ${program} --size 16x12 --out ${scratch}/${chapter}-bad.png ${args})
+    set_tests_properties(${chapter}.bad_flag.${name} PROPERTIES LABELS bad_input)
   endforeach()
 endfunction()
 
@@ -332,7 +393,8 @@ if(TARGET raystep_fast_flags)
   add_executable(raystep_fast_tests unit/main.cpp unit/fast/test_fast.cpp unit/fast/test_lanes.cpp
                  unit/fast/test_glass.cpp)
   target_link_libraries(raystep_fast_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
-  doctest_discover_tests(raystep_fast_tests TEST_PREFIX "fast: " ADD_LABELS 1)
+  doctest_discover_tests(raystep_fast_tests TEST_PREFIX "fast: " ADD_LABELS 1
+                         PROPERTIES FIXTURES_REQUIRED outside_writes)
 endif()
 # The same tests on the narrower SIMD paths a reader's computer may take (simd.hpp: 8 lanes with
 # AVX2, 4 with SSE2, which every x86-64 has), where this machine can run them.
@@ -352,7 +414,8 @@ if(TARGET raystep_fast_flags AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
                  unit/fast/test_glass.cpp)
     target_link_libraries(raystep_fast_tests_${name} PRIVATE raystep_common doctest::doctest Threads::Threads)
     target_compile_options(raystep_fast_tests_${name} PRIVATE -ffp-contract=off -Wno-psabi -march=${march})
-    doctest_discover_tests(raystep_fast_tests_${name} TEST_PREFIX "fast ${name}: " ADD_LABELS 1)
+    doctest_discover_tests(raystep_fast_tests_${name} TEST_PREFIX "fast ${name}: " ADD_LABELS 1
+                           PROPERTIES FIXTURES_REQUIRED outside_writes)
   endforeach()
 endif()
 # ---- Chapter 11's unit tests (its camera, table, keys, scripts and refinement: no window),
@@ -361,7 +424,8 @@ if(TARGET raystep_fast_flags)
   add_executable(raystep_live_tests unit/main.cpp unit/live/test_live.cpp)
   target_link_libraries(raystep_live_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
   target_compile_definitions(raystep_live_tests PRIVATE RAYSTEP_CHAPTER="11_live")
-  doctest_discover_tests(raystep_live_tests TEST_PREFIX "live: " ADD_LABELS 1)
+  doctest_discover_tests(raystep_live_tests TEST_PREFIX "live: " ADD_LABELS 1
+                         PROPERTIES FIXTURES_REQUIRED outside_writes)
 endif()
 if(TARGET 10_fast)
   # The same image from 1 and 2 threads, and from 10_fast and 07_reflections on the bench.
@@ -456,6 +520,8 @@ if(TARGET 08_antialiasing)
       "reference_spp_too_few|--reference-spp 9|--reference-spp: 9 is out of range \\(16 to 1024\\)"
       "reference_cache_empty|--reference-cache=|--reference-cache: empty value"
       "plot_without_table|--table none --plot x.svg|--plot: needs the table"
+      "plot_dash|--plot -|--plot: '-' is not a file name here"
+      "plot_same_as_out|--plot ${scratch}/08_antialiasing-bad.png|--plot '[^']*08_antialiasing-bad.png' is the same file as --out '[^']*08_antialiasing-bad.png'"
       "scene_unknown|--scene nowhere|--scene: 'nowhere' is not one of gallery, specks")
   raystep_bad_flags(08_antialiasing ${ch09} "${ch09_bad}")
   add_test(NAME 08_antialiasing.reference_cache
@@ -478,7 +544,9 @@ if(TARGET 09_refraction)
       "max_depth_too_deep|--max-depth 17|--max-depth: 17 is out of range \\(0 to 16\\)"
       "max_depth_word|--max-depth deep|--max-depth: expected a whole number, got 'deep'"
       "threads_negative|--threads -1|--threads: -1 is out of range \\(0 to 64\\)"
-      "plot_empty|--plot=|--plot: empty value")
+      "plot_empty|--plot=|--plot: empty path"
+      "plot_dash|--plot -|--plot: '-' is not a file name here"
+      "plot_same_as_out|--plot ${scratch}/09_refraction-bad.png|--plot '[^']*09_refraction-bad.png' is the same file as --out '[^']*09_refraction-bad.png'")
   raystep_bad_flags(09_refraction ${ch10} "${ch10_bad}")
   add_test(NAME 09_refraction.plot_matches_docs
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch10} -D DIR=${scratch}/09_refraction.plot
@@ -503,3 +571,18 @@ if(TARGET 09_refraction)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_counts.cmake)
   endif()
 endif()
+
+# ---- Nothing outside the build and temporary folders: /dev, the top of / and of the home
+# folder, and the files git does not track in the source tree, listed before every other
+# test and compared after them all (tests/programs/outside_writes.sh).
+add_test(NAME outside_writes.listed_before
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/outside_writes.sh snapshot ${scratch}/outside_writes.txt
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME outside_writes.none_after
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/outside_writes.sh check ${scratch}/outside_writes.txt
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(outside_writes.listed_before PROPERTIES FIXTURES_SETUP outside_writes)
+set_tests_properties(outside_writes.none_after PROPERTIES FIXTURES_CLEANUP outside_writes)
+get_property(every_test DIRECTORY PROPERTY TESTS)
+list(REMOVE_ITEM every_test outside_writes.listed_before outside_writes.none_after)
+set_tests_properties(${every_test} PROPERTIES FIXTURES_REQUIRED outside_writes)

@@ -88,6 +88,7 @@ int run(int argc, char** argv)
                                      "draws it, and measures it against computing directions.");
     Options options;
     if (!cli.parse(argc, argv, options)) return 0;
+    check_outputs(options);
 
     const Camera camera{.width = options.width, .height = options.height};
 

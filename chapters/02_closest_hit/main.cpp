@@ -17,6 +17,7 @@ int run(int argc, char** argv)
                     "Draws spheres in flat colours: each pixel takes the closest sphere its ray hits.");
     Options options;
     if (!cli.parse(argc, argv, options)) return 0;
+    check_outputs(options);
 
     const Camera camera{.width = options.width, .height = options.height};
     const DirectionTable table(camera);

@@ -161,6 +161,10 @@ int run(int argc, char** argv)
         return run_cases(options.positionals[1], special);
     }
     refuse_unused_flags(argc, argv, false);
+    std::vector<std::string> beside{"table.tsv", "plot.svg"};  // and each method's two pictures
+    for (const std::string_view name : kMethodNames)
+        beside.insert(beside.end(), {"scene-" + std::string(name) + ".png", "heat-" + std::string(name) + ".png"});
+    check_outputs(options, {.beside = beside});
 
     // The lab: every family, every method, both precisions.
     std::vector<Family> families;
@@ -199,8 +203,8 @@ int run(int argc, char** argv)
         }
         stiff = stiff_image(options.width, options.height);
     }
-    extras.push_back({extra_image_path(options.out, "table", "tsv"), table_tsv(rows)});
-    extras.push_back({extra_image_path(options.out, "plot", "svg"), error_time_svg(rows, families)});
+    extras.push_back({beside_out(options.out, "table.tsv"), table_tsv(rows)});
+    extras.push_back({beside_out(options.out, "plot.svg"), error_time_svg(rows, families)});
 
     // The frame time the chapter reports: the chapter-02 scene with the robust form in float.
     Counters counters;

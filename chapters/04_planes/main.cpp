@@ -19,6 +19,7 @@ int run(int argc, char** argv)
                     "plane with a sphere of radius 1e6 as the ground.");
     Options options;
     if (!cli.parse(argc, argv, options)) return 0;
+    check_outputs(options);
 
     const Scene scene = ground_scene();
     validate(scene);

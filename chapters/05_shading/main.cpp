@@ -22,6 +22,7 @@ int run(int argc, char** argv)
                     "sRGB; also writes NAME-linear.png without the sRGB curve.");
     Options options;
     if (!cli.parse(argc, argv, options)) return 0;
+    check_outputs(options, {.beside = {"linear.png"}});
 
     const Scene scene = ground_scene();
     validate(scene);

@@ -31,6 +31,7 @@ int run(int argc, char** argv)
                     "closest-hit, and spawned rays on spheres of every size.");
     Options options;
     if (!cli.parse(argc, argv, options)) return 0;
+    check_outputs(options, {.beside = {"acne.png"}});
 
     const Scene scene = ground_scene();
     validate(scene);

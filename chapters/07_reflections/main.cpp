@@ -35,6 +35,7 @@ int run(int argc, char** argv)
                 "reflection depth limit, 0 to " + std::to_string(kMaxDepthLimit) +
                     " (default 4; 16 for mirrors)");
     if (!cli.parse(argc, argv, options)) return 0;
+    check_outputs(options);
 
     const Scene scene = scene_name == "bench"     ? bench_scene()
                         : scene_name == "mirrors" ? facing_mirrors_scene(0.9f)

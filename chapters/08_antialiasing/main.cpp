@@ -65,7 +65,7 @@ void add_flags(CommandLine& cli, Choices& c)
                 "the reference's stratified samples a pixel, a square (default 256)");
     cli.add_string("--reference-cache", &c.reference_folder, "DIR",
                    "where references are cached (default: reference/ beside the program)");
-    cli.add_string("--plot", &c.plot, "PATH", "also write the table's error against time as an SVG");
+    cli.add_output("--plot", &c.plot, "also write the table's error against time as an SVG");
 }
 
 void report_adaptive(Report& report, const AdaptiveStats& stats, const AdaptiveSettings& settings)
@@ -155,6 +155,10 @@ int run(int argc, char** argv)
     c.method.filtered = c.checker == "filtered";
     if (c.threads == 0) c.threads = default_threads();
     if (c.reference_folder.empty()) c.reference_folder = default_reference_folder();
+    Writes writes;  // the heat map of adaptive sampling, the crops beside the table
+    if (c.method.sampling == "adaptive") writes.beside.push_back("samples.png");
+    if (c.table != "none") writes.beside.push_back("crops.png");
+    check_outputs(options, writes);
 
     const Scene scene = scene_named(c.scene);
     validate(scene);

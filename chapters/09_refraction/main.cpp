@@ -40,7 +40,7 @@ void add_flags(CommandLine& cli, Choices& c)
     cli.add_string("--fresnel", &c.fresnel, "MODEL", "the image's Fresnel term: exact (default) or schlick",
                    {"exact", "schlick"});
     cli.add_int("--threads", &c.threads, 0, 64, "render threads (default 0: every core)");
-    cli.add_string("--plot", &c.plot, "PATH", "also write the error of cos(theta_t) near the critical angle as an SVG");
+    cli.add_output("--plot", &c.plot, "also write the error of cos(theta_t) near the critical angle as an SVG");
 }
 
 struct Drawn {
@@ -78,6 +78,9 @@ int run(int argc, char** argv)
     GlassSettings settings = glass_settings_for(scene, c.max_depth);
     settings.fresnel = c.fresnel == "exact" ? FresnelModel::exact : FresnelModel::schlick;
     const Camera camera{.width = options.width, .height = options.height};
+    Writes writes;  // the difference map of the Fresnel comparison, for a scene with glass
+    if (settings.glass_shadows) writes.beside.push_back("fresnel.png");
+    check_outputs(options, writes);
 
     const std::uint64_t rows = static_cast<std::uint64_t>(camera.height);
     Progress progress(RAYSTEP_CHAPTER, "row", rows * static_cast<std::uint64_t>(options.frames), options.quiet);

@@ -136,6 +136,7 @@ int run(int argc, char** argv)
         }
         return 0;
     }
+    check_outputs(options);
 
     Image image(camera.width, camera.height);
     Counters counters;

@@ -177,7 +177,7 @@ private:
             std::snprintf(name, sizeof name, "/%s-shot-%03d.png", RAYSTEP_CHAPTER, ++shot_number_);
             const std::string path = setup_.shots + name;
             try {
-                write_file_atomically(path, encode_png(picture_, path));
+                write_file_atomically(path, encode_png(picture_));
                 ++result_.screenshots;
                 if (!setup_.quiet) std::cout << RAYSTEP_CHAPTER << ": screenshot written " << path << '\n' << std::flush;
             } catch (const IoError& e) {

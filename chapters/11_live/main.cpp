@@ -97,8 +97,7 @@ int run_window(const Options& options, const Choices& c)
     add_rates(report, r.timing, live::rays_of(r.last));
     report.count("input_frames", "frames from input to picture, most", static_cast<std::uint64_t>(r.worst_input_frames));
     report.count("screenshots", "screenshots written", static_cast<std::uint64_t>(r.screenshots));
-    if (!options.json.empty()) write_file_atomically(options.json, report.json());
-    if (!options.quiet) report.print(std::cout);
+    publish_report(options, report);
     return 0;
 }
 
@@ -146,6 +145,7 @@ int run(int argc, char** argv)
     if (!c.window && cli.given("--shots")) throw UsageError("--shots: needs --window");
     if (!c.events.empty() && c.path != "still") throw UsageError("--events: starts from the seed's camera, so needs --path still");
 
+    if (!c.lab) check_outputs(options, {.image = !c.window});
     const Scene scene = scene_by_name(c.scene);
     validate(scene);
     if (c.lab) return run_lab(options, c, scene);

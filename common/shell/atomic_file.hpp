@@ -1,26 +1,27 @@
-// Writing files so that readers see the old version or the whole new one, never half: write
-// a temporary file in the target's folder, flush it to disk, then rename it over the target
-// (rename is atomic within one file system on POSIX). Where a path leads (links, devices,
-// pipes) is decided by common/shell/output_path.hpp; a device or a pipe is written in place.
-//
-// StagedFile splits this in two, for a program that writes several files: first stage each
-// one (everything that can fail for want of space or permission happens here), then
-// commit_all() renames them all or, if one rename fails, puts every earlier file back. A run
-// that fails or is interrupted (common/shell/signal_cleanup.hpp) leaves nothing behind.
-//
-// A new file gets the usual mode (0666 less the umask); a replaced file keeps its mode and,
-// where the user may set it (root), its owner.
+// Writing what common/shell/output_path.hpp resolved, by its rules. A regular file's bytes go
+// to a temporary file beside it (".raystep-XXXXXX": short, so the longest name still fits),
+// flushed, given the mode and owner of the file it replaces, then renamed into place: a
+// reader sees the old file or the whole new one. Several outputs (write_outputs): the
+// temporary files first, then the in-place outputs, then the files go in place together,
+// each by an exchange (renameat2's RENAME_EXCHANGE) that leaves the old file under the
+// temporary name, so that when one fails (an immutable file, another user's in a sticky
+// folder) the ones done are swapped back; the old files go once all are in place. Other
+// runs wait meanwhile (a lock on each folder), so two runs at once leave all the files of
+// one, and so do fatal signals (common/shell/signal_cleanup.hpp).
 // Introduced in chapter 01.
 #pragma once
 
 #include <fcntl.h>
+#include <stdio.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <memory>
+#include <map>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "common/shell/errors.hpp"
@@ -45,199 +46,174 @@ inline int write_all(int fd, std::string_view bytes)
     return 0;
 }
 
-// A descriptor above 0-2: with stdout closed, a new file would otherwise become fd 1 and
-// /dev/stdout (and any report printed) would lead into it.
-inline int above_standard_streams(int fd)
+inline void write_through(Target& t, std::string_view bytes)
 {
-    if (fd < 0 || fd > STDERR_FILENO) return fd;
-    const int moved = ::fcntl(fd, F_DUPFD_CLOEXEC, STDERR_FILENO + 1);
-    const int error = errno;
-    ::close(fd);
-    errno = error;
-    return moved;
+    const int error = write_all(*t.fd, bytes);
+    const int closed = ::close(*t.fd) == 0 ? 0 : errno;  // close() may report a deferred error
+    *t.fd = -1;
+    if (error != 0 || closed != 0) cannot_write(t.given, error != 0 ? error : closed);
 }
 
-// The umask can only be read by setting it; files are staged by one thread at a time.
-inline mode_t current_umask()
+// A new file gets 0666 less the umask (which can only be read by setting it); a replaced one
+// keeps its mode and, where the user may set it, its owner: only root may give a file away,
+// and anyone else's replacement is theirs, as an editor's would be. chown() clears
+// set-user-ID bits, so the mode comes after.
+inline int set_mode(int fd, const Target& t)
 {
     const mode_t mask = ::umask(022);
     ::umask(mask);
-    return mask;
+    if (t.exists && ::fchown(fd, t.owner, t.group) != 0 && errno != EPERM) return errno;
+    return ::fchmod(fd, t.exists ? t.mode : 0666 & ~mask) == 0 ? 0 : errno;
 }
 
-inline void write_in_place(const OutputTarget& t, std::string_view bytes)
-{
-    int flags = O_WRONLY | O_CLOEXEC;
-    if (t.kind == OutputTarget::Kind::pipe) flags |= O_NONBLOCK;  // never wait for a reader
-    const int fd = above_standard_streams(::open(t.file.c_str(), flags));
-    if (fd < 0 && errno == ENXIO) cannot_write(t.given, "a pipe (FIFO) that no program is reading");
-    if (fd < 0) cannot_write(t.given, errno);
-    if (flags & O_NONBLOCK) ::fcntl(fd, F_SETFL, O_WRONLY);  // a reader is there: now block
-    const int error = write_all(fd, bytes);
-    // close() may report a deferred write error: count it too.
-    if (::close(fd) != 0 && error == 0) cannot_write(t.given, errno);
-    if (error != 0) cannot_write(t.given, error);
-}
+// An exclusive lock on each folder, taken in one order (device, inode) by every run, so that
+// two runs never wait for each other in a circle; one per folder (a second open of it would
+// wait on the first). A folder that cannot be opened is not locked.
+class FolderLocks {
+public:
+    explicit FolderLocks(const std::vector<std::string>& folders)
+    {
+        for (const std::string& folder : folders) {
+            const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+            struct stat st {};
+            if (fd >= 0 && (::fstat(fd, &st) != 0 || !locks_.emplace(std::pair{st.st_dev, st.st_ino}, fd).second))
+                ::close(fd);
+        }
+        for (const auto& [folder, fd] : locks_)
+            while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {}
+    }
+    FolderLocks(const FolderLocks&) = delete;
+    FolderLocks& operator=(const FolderLocks&) = delete;
+    ~FolderLocks()
+    {
+        for (const auto& [folder, fd] : locks_) ::close(fd);  // closing releases the lock
+    }
 
-// Why a temporary file could not be made. For a new file the reasons writing the file itself
-// would meet (permission, space) are told plainly; others are about the temporary file
-// (a folder like /proc that takes no new files), and say so.
-[[noreturn]] inline void cannot_stage(const OutputTarget& t, int error)
-{
-    const bool plain = t.kind == OutputTarget::Kind::new_file &&
-                       (error == EACCES || error == EPERM || error == EROFS || error == ENOSPC ||
-                        error == EDQUOT || error == EFBIG);
-    if (plain) cannot_write(t.given, error);
-    cannot_write(t.given, "cannot create a temporary file in " + printable(t.shown_folder) +
-                              ": " + std::strerror(error));
-}
-
-// A short hidden name in `folder` ("/.raystep-XXXXXX"): the target's own name may already
-// be as long as a name can be.
-inline std::string temp_pattern(const std::string& folder, const char* kind)
-{
-    return folder + (folder == "/" ? "" : "/") + ".raystep-" + kind + "-XXXXXX";
-}
+private:
+    std::map<std::pair<dev_t, ino_t>, int> locks_;  // in that order, one descriptor a folder
+};
 
 }  // namespace detail
 
+// The new bytes of one regular file, in a temporary file beside it until swapped in.
 class StagedFile {
 public:
-    // Writes `bytes` to a temporary file beside the target and flushes it (or, for a device
-    // or a pipe, writes them there now). Throws IoError, leaving nothing behind.
-    StagedFile(const std::string& path, std::string_view bytes)
-        : StagedFile(resolve_output(path), bytes)
+    // Throws IoError, leaving nothing behind.
+    StagedFile(const Target& target, std::string_view bytes) : target_(target)
     {
-    }
-
-    StagedFile(OutputTarget target, std::string_view bytes) : target_(std::move(target))
-    {
-        if (target_.written_in_place()) {
-            detail::write_in_place(target_, bytes);
-            return;
+        temp_ = detail::join(detail::folder_of(target.file), ".raystep-XXXXXX");
+        const int fd = detail::above_standard_streams(interrupt::create_temporary(temp_, slot_));
+        if (fd < 0) {
+            const int error = errno;
+            temp_.clear();
+            detail::cannot_stage(target, error);
         }
-        std::string name = detail::temp_pattern(target_.folder, "new");
-        const int fd = detail::above_standard_streams(::mkstemp(name.data()));
-        if (fd < 0) detail::cannot_stage(target_, errno);
-        temp_ = name;
-        slot_ = interrupt::remove_on_signal(temp_);
-
         int error = detail::write_all(fd, bytes);
-        if (error == 0) error = set_mode(fd);
+        if (error == 0) error = detail::set_mode(fd, target);
         if (error == 0 && ::fsync(fd) != 0) error = errno;
         if (::close(fd) != 0 && error == 0) error = errno;
         if (error != 0) {
             discard();
-            cannot_write(target_.given, error);
+            cannot_write(target.given, error);
         }
     }
-
     StagedFile(const StagedFile&) = delete;
     StagedFile& operator=(const StagedFile&) = delete;
     ~StagedFile() { discard(); }
 
-    // Puts the staged file in place of the target. Throws IoError (the old file, if any, stays).
-    void commit()
+    const Target& target() const { return target_; }
+
+    // Puts the new file in place, the old one (if any) under the temporary name; on a file
+    // system that cannot exchange (EINVAL: FAT, NFS), a plain rename, which cannot be undone.
+    // False, with errno set, when the rename fails.
+    bool swap_in()
     {
-        if (temp_.empty()) return;  // written in place already, or committed
-        if (::rename(temp_.c_str(), target_.file.c_str()) != 0) {
-            const int error = errno;
-            discard();
-            cannot_write(target_.given, error);
+        const char* temp = temp_.c_str();
+        const char* file = target_.file.c_str();
+        if (::renameat2(AT_FDCWD, temp, AT_FDCWD, file, RENAME_EXCHANGE) == 0) {
+            state_ = State::exchanged;
+            struct stat old {};  // an exchange takes anything: a folder made there meanwhile
+            if (::lstat(temp, &old) != 0 || S_ISREG(old.st_mode) || S_ISLNK(old.st_mode)) return true;
+            swap_back();
+            errno = S_ISDIR(old.st_mode) ? EISDIR : EEXIST;
+            return false;
         }
-        done();
+        if (errno != ENOENT && errno != EINVAL) return false;
+        const State after = errno == ENOENT ? State::created : State::replaced;
+        if (::rename(temp, file) != 0) return false;
+        state_ = after;
+        return true;
     }
 
-    const OutputTarget& target() const { return target_; }
-    bool pending() const { return !temp_.empty(); }
+    // Undoes swap_in(): the old file back in place (a new file taken away again).
+    void swap_back()
+    {
+        if (state_ == State::exchanged)
+            ::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, target_.file.c_str(), RENAME_EXCHANGE);
+        if (state_ == State::created) ::rename(target_.file.c_str(), temp_.c_str());
+        if (state_ != State::replaced) state_ = State::staged;
+    }
+
+    // Once every file is in place: the old file goes, the temporary name is forgotten.
+    void finish()
+    {
+        if (state_ != State::exchanged) temp_.clear();
+        discard();
+    }
 
 private:
-    int set_mode(int fd) const
-    {
-        if (target_.kind == OutputTarget::Kind::new_file)
-            return ::fchmod(fd, 0666 & ~detail::current_umask()) == 0 ? 0 : errno;
-        // Only root may give a file away; anyone else's replacement is theirs, as an
-        // editor's would be. chown() clears set-user-ID bits, so the mode comes after.
-        const int ignored = ::fchown(fd, target_.owner, target_.group);
-        (void)ignored;
-        return ::fchmod(fd, target_.mode) == 0 ? 0 : errno;
-    }
+    enum class State { staged, exchanged, created, replaced };
 
-    void done() noexcept
+    void discard() noexcept
     {
+        if (!temp_.empty()) ::unlink(temp_.c_str());
         interrupt::forget(slot_);
         slot_ = -1;
         temp_.clear();
     }
 
-    void discard() noexcept
-    {
-        if (!temp_.empty()) ::unlink(temp_.c_str());
-        done();
-    }
-
-    OutputTarget target_;
-    std::string temp_;  // the staged file not yet renamed; empty when there is none
+    const Target& target_;
+    std::string temp_;  // the temporary name; empty once nothing is left under it
     int slot_ = -1;     // its place in the list a signal handler removes
+    State state_ = State::staged;
 };
 
-// Renames every staged file over its target, all or nothing: each file about to be replaced
-// is first kept under a second name (a hard link, so it costs no copy), and if a rename fails
-// (an immutable file, a folder made read-only meanwhile) the files already renamed are put
-// back, new ones removed, before the error is thrown.
-inline void commit_all(const std::vector<StagedFile*>& files)
+// One output and its bytes; `wanted` false: checked, but this run had nothing to put there.
+struct Output {
+    NamedOutput name;
+    Target target;
+    std::string bytes;
+    bool wanted = false;
+};
+
+// Throws IoError; a failure leaves every file as it was (a device or a pipe may have had its
+// bytes already).
+inline void write_outputs(std::vector<Output>& outputs)
 {
-    struct Undo {
-        std::string target;
-        std::string kept;  // the old file's second name; empty: there was none (a new file)
-        int slot = -1;
-        bool was_new = false;  // nothing was there before: undone by removing it
-    };
-    std::vector<Undo> undo;
-    const auto forget_kept = [&undo] {
-        for (Undo& u : undo) {
-            if (!u.kept.empty()) ::unlink(u.kept.c_str());
-            interrupt::forget(u.slot);
+    std::vector<std::unique_ptr<StagedFile>> files;
+    std::vector<std::string> folders;
+    for (Output& o : outputs)
+        if (o.wanted && o.target.is_file()) {
+            files.push_back(std::make_unique<StagedFile>(o.target, o.bytes));
+            folders.push_back(detail::folder_of(o.target.file));
         }
-    };
-    for (StagedFile* file : files) {
-        if (!file->pending()) continue;
-        const OutputTarget& t = file->target();
-        Undo u{t.file, "", -1, t.kind == OutputTarget::Kind::new_file};
-        if (t.kind == OutputTarget::Kind::regular_file) {
-            // A free name for the link: make a file, then link in its place.
-            std::string name = detail::temp_pattern(t.folder, "old");
-            const int fd = ::mkstemp(name.data());
-            if (fd >= 0) {
-                ::close(fd);
-                ::unlink(name.c_str());
-                if (::link(t.file.c_str(), name.c_str()) == 0) u.kept = name;
-            }
-            u.slot = u.kept.empty() ? -1 : interrupt::remove_on_signal(u.kept);
-        }
-        try {
-            file->commit();
-        } catch (const IoError&) {
-            for (auto it = undo.rbegin(); it != undo.rend(); ++it) {
-                if (!it->kept.empty()) {
-                    if (::rename(it->kept.c_str(), it->target.c_str()) == 0) it->kept.clear();
-                } else if (it->was_new) {
-                    ::unlink(it->target.c_str());
-                }
-            }
-            if (!u.kept.empty()) ::unlink(u.kept.c_str());
-            interrupt::forget(u.slot);
-            forget_kept();
-            throw;
-        }
-        undo.push_back(std::move(u));
+    for (Output& o : outputs)
+        if (o.wanted && !o.target.is_file()) detail::write_through(o.target, o.bytes);
+    const detail::FolderLocks locks(folders);  // then all in place, or none (see the top)
+    const interrupt::Holdback held;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        if (files[i]->swap_in()) continue;
+        const int error = errno;
+        for (std::size_t j = i; j-- > 0;) files[j]->swap_back();
+        cannot_write(files[i]->target().given, error);
     }
-    forget_kept();
+    for (const auto& f : files) f->finish();
 }
 
 inline void write_file_atomically(const std::string& path, std::string_view bytes)
 {
-    StagedFile(path, bytes).commit();
+    std::vector<Output> one{{{"", path}, resolve_output(path), std::string(bytes), true}};
+    write_outputs(one);
 }
 
 }  // namespace raystep

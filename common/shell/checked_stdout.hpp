@@ -3,17 +3,22 @@
 // stream only remembers that something failed, and errno is long overwritten by the time
 // the program asks. Installed by run_program (common/shell/program.hpp) for the whole run.
 // On a terminal each line is written when it ends, as stdio would; elsewhere in blocks.
+// When one of the run's outputs is stdout itself (--json /dev/stdout | jq), the report is
+// not printed: stdout carries the file (g_report_muted, set by check_outputs).
 // Introduced in chapter 01.
 #pragma once
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstddef>
 #include <streambuf>
 
 #include "common/shell/atomic_file.hpp"
 
 namespace raystep {
+
+inline std::atomic<bool> g_report_muted{false};
 
 class CheckedStdout : public std::streambuf {
 public:
@@ -35,7 +40,8 @@ protected:
 
     int sync() override
     {
-        if (used_ > 0 && error_ == 0) error_ = detail::write_all(STDOUT_FILENO, {buffer_, used_});
+        if (used_ > 0 && error_ == 0 && !g_report_muted.load())
+            error_ = detail::write_all(STDOUT_FILENO, {buffer_, used_});
         used_ = 0;
         return error_ == 0 ? 0 : -1;
     }

@@ -1,63 +1,45 @@
-// Where an output path really leads, decided before anything is written:
-//   - every symbolic link is followed, as Unix tools do (`echo > link` writes the link's
-//     target): a link to a file replaces that file, a dangling link creates its target, and
-//     a loop of links is an error. The link itself is never replaced.
-//   - an existing regular file is replaced (keeping its mode); a missing one is created in
-//     its folder, which must exist.
-//   - a character device (/dev/null, /dev/full, a terminal) is written in place; so is a pipe
-//     (a FIFO, or /dev/stdout into `| head`), but only one a program is reading: with none,
-//     the write would wait for ever. Anything else (a folder, a block device, a socket) is
-//     refused, naming what it is.
-// Two outputs are the same file when they resolve to the same device and inode (or, for a
-// file still to be created, the same folder and name), whatever their spelling.
+// Where an output path leads, decided before any work, and the rule for each kind of place:
+//   - a regular file, or a name not yet taken in a folder, links followed as `echo > link`
+//     follows them: written to a temporary file beside it, then renamed into place.
+//   - one of the program's own descriptors (/dev/stdout, /dev/fd/N, /proc/self/fd/N, or a
+//     link to one): written through that descriptor, as `cat` writes its stdout.
+//   - a character device (/dev/null, a terminal), a named pipe (FIFO) or another program's
+//     descriptor: opened now, once, as `>` opens it, and written in place; a FIFO nobody
+//     reads is refused now, as a write to it would wait for ever.
+//   - anything else (a folder, a block device, a socket, a closed descriptor) is refused.
+// Only a regular file is renamed over, and only beside one is there room for more files.
+// Two outputs are one place when they lead to one device and inode (for a file still to be
+// made, one folder and name), whatever their spelling.
 // Introduced in chapter 01.
 #pragma once
 
 #include <fcntl.h>
 #include <sys/stat.h>
-#include <sys/types.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
-#include <cstring>
+#include <memory>
 #include <string>
-#include <vector>
 
 #include "common/shell/errors.hpp"
 
 namespace raystep {
 
-[[noreturn]] inline void cannot_write(const std::string& path, const std::string& reason)
-{
-    throw IoError("cannot write " + printable(path) + ": " + reason);
-}
-
-[[noreturn]] inline void cannot_write(const std::string& path, int error)
-{
-    cannot_write(path, std::strerror(error));
-}
-
-struct OutputTarget {
-    enum class Kind { new_file, regular_file, device, pipe };
-    std::string given;  // as the user wrote it: what messages name
-    std::string file;   // the path to write, every symbolic link followed
-    std::string folder; // where the temporary file goes (the file's own folder) ...
-    std::string shown_folder;  // ... as messages name it (relative when the path was)
-    Kind kind = Kind::new_file;
-    dev_t device = 0;   // identity: the file's, or for a new file its folder's ...
+struct Target {
+    std::string given;         // as the user wrote it: what messages name
+    std::string file;          // a regular file: its path, links followed
+    std::shared_ptr<int> fd;   // anything else: the descriptor it is written through
+    dev_t device = 0;          // identity: the file's, or a new file's folder's with its name
     ino_t inode = 0;
-    std::string name;   // ... with its name in that folder
-    mode_t mode = 0;    // an existing file's permissions and owner, which a replacement keeps
+    std::string name;
+    bool exists = false;  // a regular file there now, whose mode and owner are kept
+    mode_t mode = 0;
     uid_t owner = 0;
     gid_t group = 0;
 
-    bool written_in_place() const { return kind == Kind::device || kind == Kind::pipe; }
-    bool same_file_as(const OutputTarget& other) const
-    {
-        return !written_in_place() && !other.written_in_place() && device == other.device &&
-               inode == other.inode && name == other.name;
-    }
+    bool is_file() const { return fd == nullptr; }
+    bool same_place_as(const Target& o) const { return device == o.device && inode == o.inode && name == o.name; }
 };
 
 namespace detail {
@@ -65,114 +47,144 @@ namespace detail {
 inline std::string folder_of(const std::string& path)
 {
     const std::size_t slash = path.find_last_of('/');
-    if (slash == std::string::npos) return ".";
-    return slash == 0 ? "/" : path.substr(0, slash);
+    return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
 }
 
-inline std::string name_of(const std::string& path)
+inline std::string name_of(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
+
+inline std::string join(const std::string& folder, const std::string& name)
 {
-    const std::size_t slash = path.find_last_of('/');
-    return slash == std::string::npos ? path : path.substr(slash + 1);
+    return folder + (folder == "/" ? "" : "/") + name;
 }
 
-inline std::string real_path(const std::string& path)
+// A descriptor above 0-2: with stdout closed, a new file would otherwise become fd 1 and
+// the report printed would go into it.
+inline int above_standard_streams(int fd)
 {
-    char* real = ::realpath(path.c_str(), nullptr);
-    if (real == nullptr) return path;
-    std::string result = real;
-    std::free(real);
-    return result;
-}
-
-// A FIFO: writable only while some program has it open for reading. Opening it without
-// O_NONBLOCK would wait for a reader; with it, no reader is ENXIO at once (POSIX open()).
-inline void check_pipe_has_reader(const std::string& given, const std::string& path)
-{
-    const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0 && errno == ENXIO) cannot_write(given, "a pipe (FIFO) that no program is reading");
-    if (fd < 0) cannot_write(given, errno);
+    if (fd < 0 || fd > STDERR_FILENO) return fd;
+    const int moved = ::fcntl(fd, F_DUPFD_CLOEXEC, STDERR_FILENO + 1);
+    const int error = errno;
     ::close(fd);
+    errno = error;
+    return moved;
 }
 
-inline void describe_existing(OutputTarget& t, const std::string& path, const struct stat& st)
+inline void keep_descriptor(Target& t, int fd)
 {
-    if (S_ISDIR(st.st_mode)) cannot_write(t.given, EISDIR);
-    if (S_ISBLK(st.st_mode)) cannot_write(t.given, "a block device, not a regular file");
-    if (S_ISSOCK(st.st_mode)) cannot_write(t.given, "a socket, not a regular file");
-    t.device = st.st_dev;
-    t.inode = st.st_ino;
-    if (S_ISCHR(st.st_mode)) {
-        t.kind = OutputTarget::Kind::device;
-        t.file = path;
-    } else if (S_ISFIFO(st.st_mode)) {
-        t.kind = OutputTarget::Kind::pipe;
-        t.file = path;
-        check_pipe_has_reader(t.given, path);
-    } else if (S_ISREG(st.st_mode)) {
-        t.kind = OutputTarget::Kind::regular_file;
-        t.file = real_path(path);  // also through /proc/self/fd's links to files
-        t.folder = folder_of(t.file);
-        t.shown_folder = real_path(folder_of(path)) == t.folder ? folder_of(path) : t.folder;
-        t.mode = st.st_mode & 07777;
-        t.owner = st.st_uid;
-        t.group = st.st_gid;
-    } else {
-        cannot_write(t.given, "not a regular file");
-    }
-}
-
-inline void describe_new(OutputTarget& t, const std::string& path)
-{
-    t.name = name_of(path);
-    if (t.name.empty() || t.name == "." || t.name == "..") cannot_write(t.given, EISDIR);
-    const std::string folder = folder_of(path);
+    if (fd < 0) cannot_write(t.given, errno);
+    t.fd = std::shared_ptr<int>(new int(fd), [](const int* p) { ::close(*p); delete p; });
     struct stat st {};
-    if (::stat(folder.c_str(), &st) != 0) cannot_write(t.given, errno);
-    if (!S_ISDIR(st.st_mode)) cannot_write(t.given, ENOTDIR);
-    // /dev/stdout leads to /proc/self/fd/1; missing there means the descriptor is closed.
-    const std::string real_folder = real_path(folder);
-    if (real_folder.rfind("/proc/", 0) == 0 && name_of(real_folder) == "fd")
-        cannot_write(t.given, "file descriptor " + printable(t.name) + " is closed");
-    t.kind = OutputTarget::Kind::new_file;
+    ::fstat(fd, &st);
+    if (S_ISDIR(st.st_mode)) cannot_write(t.given, EISDIR);
     t.device = st.st_dev;
     t.inode = st.st_ino;
-    t.folder = real_folder;
-    t.shown_folder = folder;
-    t.file = t.folder + (t.folder == "/" ? "" : "/") + t.name;
+}
+
+// The folder of `path`, every link in it resolved; it must exist and be a folder.
+inline std::string real_folder(const Target& t, const std::string& path)
+{
+    const std::unique_ptr<char, decltype(&std::free)> real(::realpath(folder_of(path).c_str(), nullptr), &std::free);
+    struct stat st {};
+    if (!real || ::stat(real.get(), &st) != 0) cannot_write(t.given, errno);
+    if (!S_ISDIR(st.st_mode)) cannot_write(t.given, ENOTDIR);
+    return real.get();
+}
+
+// The process whose descriptors `folder` lists (/proc/PID/fd, /proc/PID/task/TID/fd), or 0.
+inline long descriptor_folder_pid(const std::string& folder)
+{
+    if (folder.rfind("/proc/", 0) != 0 || name_of(folder) != "fd") return 0;
+    char* rest = nullptr;
+    const long pid = std::strtol(folder.c_str() + 6, &rest, 10);
+    const std::string after = rest;  // "/fd" or "/task/TID/fd"
+    return after == "/fd" || (after.rfind("/task/", 0) == 0 && after.find('/', 6) == after.size() - 3) ? pid : 0;
+}
+
+inline void own_descriptor(Target& t, const std::string& name)
+{
+    const bool number = !name.empty() && name.size() < 10 && name.find_first_not_of("0123456789") == std::string::npos;
+    const int n = number ? std::atoi(name.c_str()) : -1;
+    const int flags = n < 0 ? -1 : ::fcntl(n, F_GETFL);
+    if (flags < 0) cannot_write(t.given, "file descriptor " + printable(name) + " is closed");
+    if ((flags & O_ACCMODE) == O_RDONLY) cannot_write(t.given, "file descriptor " + name + " is open for reading only");
+    keep_descriptor(t, ::fcntl(n, F_DUPFD_CLOEXEC, STDERR_FILENO + 1));
+}
+
+// Opened as `>` opens a path, without making a file; O_NONBLOCK makes a FIFO without a
+// reader fail at once (ENXIO, POSIX open()), and is then taken off, so that writes wait.
+inline void open_in_place(Target& t, const std::string& path, bool fifo)
+{
+    const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0 && errno == ENXIO && fifo) cannot_write(t.given, "a pipe (FIFO) that no program is reading");
+    if (fd >= 0) ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    keep_descriptor(t, above_standard_streams(fd));
+}
+
+// Why the temporary file for `t` cannot be made: for a new file, as writing it would fail
+// (permission, space); for a file there already, about the temporary file and its folder.
+[[noreturn]] inline void cannot_stage(const Target& t, int error)
+{
+    if (!t.exists) cannot_write(t.given, error);
+    cannot_write(t.given, "cannot create a temporary file in " + printable(folder_of(t.file)) + ": " +
+                              std::strerror(error));
+}
+
+// A regular file there (`st`) or to be made: its folder must take the temporary file.
+inline void file_in(Target& t, const std::string& folder, const std::string& name, const struct stat* st)
+{
+    t.file = join(folder, name);
+    t.exists = st != nullptr;
+    if (::access(folder.c_str(), W_OK | X_OK) != 0) cannot_stage(t, errno);
+    struct stat here {};
+    if (!t.exists) ::stat(folder.c_str(), &here);  // a new file: the folder, with the name
+    const struct stat& id = t.exists ? *st : here;
+    t.device = id.st_dev;
+    t.inode = id.st_ino;
+    t.name = t.exists ? "" : name;
+    t.mode = id.st_mode & 07777;
+    t.owner = id.st_uid;
+    t.group = id.st_gid;
 }
 
 }  // namespace detail
 
-// Follows `path` to what would be written; throws IoError for a target that cannot be.
-inline OutputTarget resolve_output(const std::string& path)
+// Follows `given` a link at a time (to Linux's limit of 40, path_resolution(7)) to where it
+// leads. Throws IoError for a place that cannot be written.
+inline Target resolve_output(const std::string& given)
 {
-    OutputTarget t;
-    t.given = path;
-    std::string current = path;
-    for (int links = 0;; ++links) {
+    Target t;
+    t.given = given;
+    std::string path = given;
+    for (int links = 0; links <= 40; ++links) {
+        const std::string folder = detail::real_folder(t, path), name = detail::name_of(path);
+        if (name.empty() || name == "." || name == "..") cannot_write(given, EISDIR);
+        const std::string full = detail::join(folder, name);
+        const long pid = detail::descriptor_folder_pid(folder);  // another's: its link followed
         struct stat st {};
-        if (::stat(current.c_str(), &st) == 0) {
-            detail::describe_existing(t, current, st);
-            return t;
-        }
-        if (errno != ENOENT) cannot_write(path, errno);  // ELOOP: a loop of links
-        // Missing, or a dangling link: follow the link by hand to the file it would create.
-        struct stat link {};
-        if (::lstat(current.c_str(), &link) != 0 || !S_ISLNK(link.st_mode)) {
-            detail::describe_new(t, current);
-            return t;
-        }
-        if (links >= 40) cannot_write(path, ELOOP);  // Linux's own limit (path_resolution(7))
-        std::string target(static_cast<std::size_t>(link.st_size) + 256, '\0');
-        const ssize_t n = ::readlink(current.c_str(), target.data(), target.size());
-        if (n < 0) cannot_write(path, errno);
-        target.resize(static_cast<std::size_t>(n));
-        if (target[0] == '/') {
-            current = target;
+        if (pid == ::getpid()) {
+            detail::own_descriptor(t, name);
+        } else if ((pid != 0 ? ::stat(full.c_str(), &st) : ::lstat(full.c_str(), &st)) != 0) {
+            if (errno != ENOENT || pid != 0) cannot_write(given, errno);
+            detail::file_in(t, folder, name, nullptr);
+        } else if (S_ISLNK(st.st_mode)) {
+            std::string target(static_cast<std::size_t>(st.st_size) + 256, '\0');
+            const ssize_t n = ::readlink(full.c_str(), target.data(), target.size());
+            if (n <= 0) cannot_write(given, n < 0 ? errno : ENOENT);
+            target.resize(static_cast<std::size_t>(n));
+            path = target[0] == '/' ? target : detail::join(folder, target);
+            continue;
+        } else if (S_ISREG(st.st_mode) && pid == 0) {
+            detail::file_in(t, folder, name, &st);
+        } else if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode) || pid != 0) {
+            detail::open_in_place(t, full, S_ISFIFO(st.st_mode));
         } else {
-            current = detail::folder_of(current).append("/").append(target);
+            cannot_write(given, S_ISDIR(st.st_mode)   ? std::strerror(EISDIR)
+                                : S_ISBLK(st.st_mode) ? "a block device, not a regular file"
+                                                      : "a socket, not a regular file");
         }
+        return t;
     }
+    cannot_write(given, ELOOP);
 }
 
 // One output of a run and how messages name it: by its flag ("--out", "--json"), or, for a
@@ -183,25 +195,11 @@ struct NamedOutput {
 
     std::string describe() const
     {
-        const bool flag = role.rfind("--", 0) == 0;
-        return flag ? role + " '" + printable(path) + "'" : "'" + printable(path) + "' (" + role + ")";
+        std::string quoted = "'";  // appended, not `"'" + ...`: g++ 12 warns falsely on that
+        quoted += printable(path);
+        quoted += '\'';
+        return role.rfind("--", 0) == 0 ? role + " " + quoted : quoted + " (" + role + ")";
     }
 };
-
-// Resolves every output; throws UsageError when two are one file under two names (the
-// second would silently replace the first), IoError when one cannot be written at all.
-inline std::vector<OutputTarget> resolve_outputs(const std::vector<NamedOutput>& outputs)
-{
-    std::vector<OutputTarget> targets;
-    for (const NamedOutput& output : outputs) {
-        OutputTarget t = resolve_output(output.path);
-        for (std::size_t i = 0; i < targets.size(); ++i)
-            if (t.same_file_as(targets[i]))
-                throw UsageError(output.describe() + " is the same file as " +
-                                 outputs[i].describe());
-        targets.push_back(std::move(t));
-    }
-    return targets;
-}
 
 }  // namespace raystep

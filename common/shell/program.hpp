@@ -15,20 +15,9 @@
 
 #include "common/shell/checked_stdout.hpp"
 #include "common/shell/errors.hpp"
+#include "common/shell/signal_cleanup.hpp"
 
 namespace raystep {
-
-// The report (and chapter 03's table, chapter 10's timings) is written to stdout, and a
-// write there can fail as any other: a full disk behind `> file`, a closed stdout (`>&-`).
-// A pipe whose reader has gone (`| head -1`) ends the program quietly by SIGPIPE, as for any
-// Unix tool, unless SIGPIPE is ignored: then the write fails with EPIPE and is reported like
-// the others.
-inline void check_stdout(const CheckedStdout& out)
-{
-    std::cout.flush();
-    if (out.error() != 0)
-        throw IoError(std::string("cannot write the report to stdout: ") + std::strerror(out.error()));
-}
 
 // Puts std::cout back as it was, however the run ends.
 class StdoutSwap {
@@ -46,37 +35,48 @@ private:
     std::streambuf* saved_;
 };
 
+// The exit code and the line on stderr for the exception being handled.
+inline int failure(const std::string& name)
+{
+    const auto say = [&](const std::string& line, int code) {
+        std::cout.flush();  // what was printed before the failure comes before its line
+        std::cerr << name << line << '\n';
+        return code;
+    };
+    try {
+        throw;
+    } catch (const UsageError& e) {
+        return say(std::string(": error: ") + e.what(), 2);
+    } catch (const IoError& e) {
+        return say(std::string(": error: ") + e.what(), 1);
+    } catch (const std::logic_error& e) {
+        return say(std::string(": internal error (a bug in the program, not in your input): ") + e.what(), 3);
+    } catch (const std::bad_alloc&) {
+        return say(": error: out of memory (try a smaller --size)", 1);  // a large --size on a small machine
+    } catch (const std::exception& e) {
+        return say(std::string(": internal error: ") + e.what(), 1);
+    }
+}
+
+// The report (and chapter 03's table, chapter 10's timings) is written to stdout, and a
+// write there can fail as any other: a full disk behind `> file`, a closed stdout (`>&-`).
+// A pipe whose reader has gone (`| head -1`) ends the program quietly by SIGPIPE, as for any
+// Unix tool, unless SIGPIPE is ignored: then the write fails with EPIPE and is reported like
+// the others.
 template <typename Body>
 int run_program(const std::string& name, Body&& body)
 {
+    interrupt::install_once();  // from this thread, the one that writes the files
     CheckedStdout out;
     const StdoutSwap swap(&out);
     try {
         const int code = body();
-        check_stdout(out);
+        std::cout.flush();
+        if (out.error() != 0)
+            throw IoError(std::string("cannot write the report to stdout: ") + std::strerror(out.error()));
         return code;
-    } catch (const UsageError& e) {
-        std::cout.flush();  // what was printed before the failure comes before its line
-        std::cerr << name << ": error: " << e.what() << '\n';
-        return 2;
-    } catch (const IoError& e) {
-        std::cout.flush();
-        std::cerr << name << ": error: " << e.what() << '\n';
-        return 1;
-    } catch (const std::logic_error& e) {
-        std::cout.flush();
-        std::cerr << name << ": internal error (a bug in the program, not in your input): "
-                  << e.what() << '\n';
-        return 3;
-    } catch (const std::bad_alloc&) {
-        std::cout.flush();
-        // A large --size on a small machine: say what ran out, not "std::bad_alloc".
-        std::cerr << name << ": error: out of memory (try a smaller --size)\n";
-        return 1;
-    } catch (const std::exception& e) {
-        std::cout.flush();
-        std::cerr << name << ": internal error: " << e.what() << '\n';
-        return 1;
+    } catch (const std::exception&) {
+        return failure(name);
     }
 }
 

@@ -101,21 +101,16 @@ public:
     // The line for `done` units after `elapsed_ms` (what advance() prints after a "\r").
     std::string line(std::uint64_t done, double elapsed_ms) const
     {
-        if (done > total_) done = total_;
-        char text[320];
+        done = std::min(done, total_);
         const double fraction = total_ == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total_);
-        const double left_s = done == 0 ? 0.0 : elapsed_ms / 1000.0 * (1.0 - fraction) / fraction;
-        const std::string head = phase_.empty() ? label_ : label_ + ": " + phase_;
-        std::snprintf(text, sizeof text, "%s: %s %llu of %llu (%.0f%%), %.1f s so far, %s",
-                      head.c_str(), what_.c_str(), static_cast<unsigned long long>(done),
-                      static_cast<unsigned long long>(total_), 100.0 * fraction,
-                      elapsed_ms / 1000.0, done == 0 ? "time left unknown" : "");
-        std::string s = text;
-        if (done > 0) {
-            std::snprintf(text, sizeof text, "about %.1f s left", left_s);
-            s += text;
-        }
-        return s;
+        char text[320];
+        std::snprintf(text, sizeof text, "%s%s%s: %s %llu of %llu (%.0f%%), %.1f s so far, ", label_.c_str(),
+                      phase_.empty() ? "" : ": ", phase_.c_str(), what_.c_str(), static_cast<unsigned long long>(done),
+                      static_cast<unsigned long long>(total_), 100.0 * fraction, elapsed_ms / 1000.0);
+        const std::string so_far = text;
+        if (done == 0) return so_far + "time left unknown";
+        std::snprintf(text, sizeof text, "about %.1f s left", elapsed_ms / 1000.0 * (1.0 - fraction) / fraction);
+        return so_far + text;
     }
 
 private:

@@ -1,19 +1,26 @@
-// The end of every chapter's run: the render time in the report, the image on disk, the JSON
-// beside it, and the report on stdout.
+// The two ends of every chapter's run around its work: check_outputs, before it, finds where
+// every file the mode writes goes (common/shell/output_path.hpp), so that a bad output path
+// costs no render; publish, after it, puts the render time in the report, writes the image,
+// the files beside it and the JSON together (common/shell/atomic_file.hpp), then prints the
+// report: a failure in any write stops the program before it claims success.
 // Introduced in chapter 01.
 #pragma once
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
-#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "common/image/image.hpp"
 #include "common/shell/atomic_file.hpp"
+#include "common/shell/checked_stdout.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
 #include "common/shell/output_path.hpp"
-#include "common/image/image.hpp"
 #include "common/shell/png.hpp"
 #include "common/shell/report.hpp"
 #include "common/shell/timing.hpp"
@@ -43,43 +50,75 @@ inline void report_render_time(Report& report, const Timing& timing)
     report.measured("min_ms", "render time, best", timing.min_ms, "ms");
 }
 
-// Every file a run writes, as messages name them: the image, each extra file, the JSON.
-inline std::vector<NamedOutput> outputs_of(const Options& options,
-                                          const std::vector<ExtraFile>& extras)
+// Hands over the bytes for the output at `path`, which check_outputs must have found.
+inline void give(const Options& options, const std::string& path, std::string bytes)
 {
-    std::vector<NamedOutput> outputs{{"--out", options.out}};
-    for (const ExtraFile& extra : extras)
-        outputs.push_back({"written beside --out", extra.path});
-    if (!options.json.empty()) outputs.push_back({"--json", options.json});
-    return outputs;
+    if (!options.plan) throw std::logic_error("publish() without check_outputs() before the work");
+    for (Output& o : *options.plan)
+        if (o.name.path == path && !o.wanted) {
+            o.bytes = std::move(bytes);
+            o.wanted = true;
+            return;
+        }
+    throw std::logic_error("'" + printable(path) + "' was not among the outputs checked before the work");
 }
 
-// Checks where every file goes (two names for one file is an error: the second would
-// replace the first), stages the image, the extra files and the JSON
-// (common/shell/atomic_file.hpp), then puts them all in place at once, then prints the
-// report: a failure in any write stops the program before it claims success, and leaves
-// every earlier file as it was (a new image beside a missing JSON would look like success).
-// The main image is staged first, so an unwritable --out is the error reported.
+inline const std::string kBesideOut = "written beside --out";
+
+// What a mode writes: the image (--out, or NAME.png), and files beside it ("linear.png" is
+// NAME-linear.png for --out NAME.png); the output flags given (--json, --plot) always.
+struct Writes {
+    bool image = true;
+    std::vector<std::string> beside = {};
+};
+
+// Finds, before any work, where every output goes; throws IoError for one that cannot be
+// written, UsageError for two that are one place under two names (the second would replace
+// the first) or for files beside an --out that is not a file.
+inline void check_outputs(Options& options, const Writes& writes = {})
+{
+    std::vector<NamedOutput> named;
+    if (writes.image) named.push_back({"--out", options.out});
+    for (const std::string& what : writes.beside) named.push_back({kBesideOut, beside_out(options.out, what)});
+    named.insert(named.end(), options.outputs.begin(), options.outputs.end());
+    auto plan = std::make_shared<std::vector<Output>>();
+    struct stat stdout_st {};
+    const bool stdout_open = ::fstat(STDOUT_FILENO, &stdout_st) == 0;
+    for (const NamedOutput& output : named) {
+        if (output.role == kBesideOut && !plan->front().target.is_file())
+            throw UsageError("--out '" + printable(options.out) + "' is not a file, so '" + printable(output.path) +
+                             "' cannot be written beside it");
+        Target t = resolve_output(output.path);
+        for (const Output& earlier : *plan)
+            if (t.same_place_as(earlier.target))
+                throw UsageError(output.describe() + " is the same file as " + earlier.name.describe());
+        if (!t.is_file() && stdout_open && t.device == stdout_st.st_dev && t.inode == stdout_st.st_ino)
+            g_report_muted.store(true);
+        plan->push_back({output, std::move(t), "", false});
+    }
+    options.plan = std::move(plan);
+}
+
+// The JSON, if asked for, and every file given so far, put in place; then the report printed.
+inline void publish_report(const Options& options, Report& report)
+{
+    if (!options.json.empty()) give(options, options.json, report.json());
+    if (options.plan) write_outputs(*options.plan);  // without a plan, nothing was given
+    if (!options.quiet) report.print(std::cout);
+}
+
+// The image, the extra files (each named beside --out, or by its flag, before the work), the
+// JSON, then the report.
 inline void publish(const Options& options, const Image& image, Report& report,
                     const std::vector<ExtraFile>& extras = {})
 {
-    std::vector<OutputTarget> targets = resolve_outputs(outputs_of(options, extras));
-    std::vector<std::unique_ptr<StagedFile>> staged;
-    staged.push_back(std::make_unique<StagedFile>(std::move(targets[0]),
-                                                  encode_png(image, options.out)));
-    report.text("image", "image written", options.out + " (" +
-                                              size_text(image.width(), image.height()) + ")");
-    for (std::size_t i = 0; i < extras.size(); ++i) {
-        staged.push_back(std::make_unique<StagedFile>(std::move(targets[i + 1]), extras[i].bytes));
-        report.text("", "also written", extras[i].path);
+    give(options, options.out, encode_png(image));
+    report.text("image", "image written", options.out + " (" + size_text(image.width(), image.height()) + ")");
+    for (const ExtraFile& extra : extras) {
+        give(options, extra.path, extra.bytes);
+        report.text("", "also written", extra.path);
     }
-    if (!options.json.empty())
-        staged.push_back(std::make_unique<StagedFile>(std::move(targets.back()), report.json()));
-    std::vector<StagedFile*> files;
-    files.reserve(staged.size());
-    for (auto& file : staged) files.push_back(file.get());
-    commit_all(files);
-    if (!options.quiet) report.print(std::cout);
+    publish_report(options, report);
 }
 
 }  // namespace raystep

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/shell/text.hpp"
@@ -20,10 +21,7 @@ namespace raystep {
 
 class Report {
 public:
-    explicit Report(std::string chapter) : chapter_(std::move(chapter))
-    {
-        json_.push_back({"chapter", quote(chapter_)});
-    }
+    explicit Report(const std::string& chapter) { json_.push_back({"chapter", quote(chapter)}); }
 
     // A heading line, e.g. what the program drew.
     void heading(std::string text) { rows_.push_back({std::move(text), "", true}); }
@@ -56,31 +54,27 @@ public:
     // A JSON-only figure (no line in the table), e.g. a value the table shows merged.
     void json_only(const std::string& key, double value) { json_.push_back({key, json_number(value)}); }
 
+    // The table; text from the user in it (a path with an escape code or a newline) is
+    // printed as \xNN, as in a message.
     void print(std::ostream& out) const
     {
         std::size_t width = 0;
         for (const Row& row : rows_)
             if (!row.is_heading) width = std::max(width, row.label.size());
-        for (const Row& row : rows_) {
-            if (row.is_heading) {
-                out << row.label << '\n';
-                continue;
-            }
-            out << "  " << row.label << std::string(width + 2 - row.label.size(), ' ')
-                << row.value << '\n';
-        }
+        for (const Row& row : rows_)
+            out << (row.is_heading ? "" : "  " + row.label + std::string(width + 2 - row.label.size(), ' '))
+                << printable(row.is_heading ? row.label : row.value, std::string::npos) << '\n';
     }
 
     std::string json() const
     {
         std::string s = "{\n";
         for (std::size_t i = 0; i < json_.size(); ++i) {
-            s += "  " + quote(json_[i].key) + ": " + json_[i].value;
+            s += "  " + quote(json_[i].first) + ": " + json_[i].second;
             s += i + 1 < json_.size() ? ",\n" : "\n";
         }
         return s + "}\n";
     }
-
 
     static std::string format(double value, int digits)
     {
@@ -109,10 +103,6 @@ private:
         std::string value;
         bool is_heading = false;
     };
-    struct JsonField {
-        std::string key;
-        std::string value;
-    };
 
     void add(const std::string& key, std::string label, std::string value, std::string json)
     {
@@ -136,33 +126,20 @@ private:
     static std::string quote(const std::string& text)
     {
         std::string s = "\"";
-        for (std::size_t i = 0; i < text.size();) {
+        for (std::size_t i = 0, length = 0; i < text.size(); i += std::max<std::size_t>(length, 1)) {
             const auto byte = static_cast<unsigned char>(text[i]);
-            const std::size_t length = utf8_length(text, i);
-            char buffer[8];
-            if (length == 0) {
-                std::snprintf(buffer, sizeof buffer, "\\\\x%02x", byte);
-                s += buffer;
-                ++i;
-                continue;
-            }
-            if (byte == '"' || byte == '\\') {
-                s += '\\';
-                s += static_cast<char>(byte);
-            } else if (byte < 0x20 || byte == 0x7f) {
-                std::snprintf(buffer, sizeof buffer, "\\u%04x", byte);
-                s += buffer;
-            } else {
-                s.append(text, i, length);
-            }
-            i += length;
+            length = utf8_length(text, i);
+            char escaped[8] = {};
+            if (length == 0) std::snprintf(escaped, sizeof escaped, "\\\\x%02x", byte);
+            else if (byte == '"' || byte == '\\') std::snprintf(escaped, sizeof escaped, "\\%c", byte);
+            else if (byte < 0x20 || byte == 0x7f) std::snprintf(escaped, sizeof escaped, "\\u%04x", byte);
+            s += escaped[0] != '\0' ? std::string(escaped) : text.substr(i, length);
         }
         return s + "\"";
     }
 
-    std::string chapter_;
     std::vector<Row> rows_;
-    std::vector<JsonField> json_;
+    std::vector<std::pair<std::string, std::string>> json_;  // key, and the value as JSON text
 };
 
 }  // namespace raystep

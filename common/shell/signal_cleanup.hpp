@@ -1,15 +1,21 @@
-// What a program must undo when it is interrupted (Ctrl-C, kill, a closed terminal): the
-// temporary files it has staged but not yet renamed, and a progress line on the terminal.
-// On SIGINT, SIGTERM or SIGHUP the handler removes them, then dies of the same signal, so the
-// shell still sees "killed by SIGTERM". A signal the program was started with ignored
-// (nohup ignores SIGHUP) stays ignored.
-//
-// A handler may only call async-signal-safe functions (POSIX.1-2017, section 2.4.3): it reads
-// fixed buffers filled in advance and calls unlink(), write(), sigaction() and raise().
+// What a signal that ends a program (Ctrl-C, kill, a closed terminal or pipe, a file size or
+// CPU limit, a timer) must undo first: the temporary files not yet renamed, and a progress
+// line on the terminal. The handler removes them, then ends the program by the same signal,
+// so the shell still sees "killed by SIGTERM"; the faults only a bug raises (SIGSEGV, SIGBUS,
+// SIGILL, SIGFPE, SIGABRT, SIGTRAP, SIGSYS) are left to the sanitizers, and a signal ignored
+// at the start (nohup) stays ignored. The thread that installs the handlers (run_program's)
+// writes the files: a signal that reaches another thread is passed on to it, so the handler
+// never runs beside the code whose files it removes, and that thread holds signals back
+// (Holdback) while it makes a temporary file or renames files: a signal comes before or
+// after, never between. The handler calls only async-signal-safe functions (POSIX.1-2017,
+// section 2.4.3).
 // Introduced in chapter 01.
 #pragma once
 
+#include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -19,73 +25,96 @@
 
 namespace raystep::interrupt {
 
-inline constexpr int kSlots = 32;
+inline constexpr int kSlots = 64;
 inline constexpr std::size_t kMaxPath = 4096;
 inline constexpr std::size_t kMaxLine = 512;
 
-// A slot is free (0), being filled (1), or holds a path to remove (2).
-struct PathSlot {
-    std::atomic<int> state{0};
-    char path[kMaxPath] = {};
-};
-
-inline PathSlot g_paths[kSlots];
+inline std::atomic<bool> g_used[kSlots];  // slot i holds a file to remove, at g_paths[i]
+inline char g_paths[kSlots][kMaxPath] = {};
 inline char g_erase[kMaxLine] = {};  // what erases the progress line, "\r    \r"
 inline std::atomic<std::size_t> g_erase_length{0};
+inline pthread_t g_writer{};  // the thread that writes the files, and cleans up
+
+inline const sigset_t& fatal_signals()
+{
+    static const sigset_t set = [] {
+        sigset_t s;
+        ::sigemptyset(&s);
+        for (const int n : {SIGHUP, SIGINT, SIGQUIT, SIGPIPE, SIGALRM, SIGTERM, SIGUSR1, SIGUSR2,
+                            SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF, SIGIO, SIGPWR, SIGSTKFLT})
+            ::sigaddset(&s, n);
+        for (int n = SIGRTMIN; n <= SIGRTMAX; ++n) ::sigaddset(&s, n);
+        return s;
+    }();
+    return set;
+}
 
 extern "C" inline void on_fatal_signal(int signal_number)
 {
-    for (PathSlot& slot : g_paths)
-        if (slot.state.load() == 2) ::unlink(slot.path);
-    const std::size_t length = g_erase_length.load();
-    if (length > 0) {
-        const ssize_t ignored = ::write(STDERR_FILENO, g_erase, length);
-        (void)ignored;
+    if (::pthread_equal(::pthread_self(), g_writer) == 0) {
+        ::pthread_kill(g_writer, signal_number);  // held back there, if it is renaming
+        return;
     }
-    struct sigaction fallback {};
-    fallback.sa_handler = SIG_DFL;
-    ::sigemptyset(&fallback.sa_mask);
-    ::sigaction(signal_number, &fallback, nullptr);
+    for (int i = 0; i < kSlots; ++i)
+        if (g_used[i].load()) ::unlink(g_paths[i]);
+    if (const std::size_t length = g_erase_length.load(); length > 0) {
+        [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, g_erase, length);
+    }
+    ::signal(signal_number, SIG_DFL);
     ::raise(signal_number);  // delivered when the handler returns: the signal's default end
 }
 
+// Installs the handlers, once, and makes the calling thread the one that cleans up.
 inline void install_once()
 {
-    static const bool installed = [] {
-        for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+    [[maybe_unused]] static const bool installed = [] {
+        g_writer = ::pthread_self();
+        struct sigaction handler {};
+        handler.sa_handler = on_fatal_signal;
+        handler.sa_mask = fatal_signals();
+        handler.sa_flags = SA_RESTART;  // a thread that passes a signal on goes on as it was
+        for (int n = 1; n < NSIG; ++n) {
             struct sigaction old {};
-            if (::sigaction(signal_number, nullptr, &old) != 0 || old.sa_handler == SIG_IGN)
-                continue;
-            struct sigaction handler {};
-            handler.sa_handler = on_fatal_signal;
-            ::sigemptyset(&handler.sa_mask);
-            for (const int other : {SIGINT, SIGTERM, SIGHUP}) ::sigaddset(&handler.sa_mask, other);
-            ::sigaction(signal_number, &handler, nullptr);
+            const bool ignored = ::sigaction(n, nullptr, &old) == 0 && old.sa_handler == SIG_IGN;
+            if (::sigismember(&fatal_signals(), n) == 1 && !ignored) ::sigaction(n, &handler, nullptr);
         }
         return true;
     }();
-    (void)installed;
 }
 
-// Marks `path` for removal on a signal; returns its slot for forget(), or -1 when the path
-// is too long or every slot is taken (the file then stays if a signal comes).
-inline int remove_on_signal(const std::string& path)
+// While one lives, the fatal signals wait on this thread (they are delivered when it ends).
+class Holdback {
+public:
+    Holdback() { ::pthread_sigmask(SIG_BLOCK, &fatal_signals(), &saved_); }
+    Holdback(const Holdback&) = delete;
+    Holdback& operator=(const Holdback&) = delete;
+    ~Holdback() { ::pthread_sigmask(SIG_SETMASK, &saved_, nullptr); }
+
+private:
+    sigset_t saved_{};
+};
+
+// Makes a new file from `pattern` (its last six characters XXXXXX, replaced) that a fatal
+// signal removes until forget(slot). Returns its descriptor, or -1 with errno set; `slot` is
+// -1 when every slot is taken (the file then stays if a signal comes).
+inline int create_temporary(std::string& pattern, int& slot)
 {
-    if (path.size() >= kMaxPath) return -1;
     install_once();
-    for (int i = 0; i < kSlots; ++i) {
-        int expected = 0;
-        if (!g_paths[i].state.compare_exchange_strong(expected, 1)) continue;
-        std::memcpy(g_paths[i].path, path.c_str(), path.size() + 1);
-        g_paths[i].state.store(2);
-        return i;
-    }
-    return -1;
+    const Holdback held;  // no signal between making the file and remembering it
+    const int fd = ::mkostemp(pattern.data(), O_CLOEXEC);
+    slot = -1;
+    for (int i = 0; i < kSlots && slot < 0 && fd >= 0 && pattern.size() < kMaxPath; ++i)
+        if (!g_used[i].exchange(true)) {
+            std::memcpy(g_paths[i], pattern.c_str(), pattern.size() + 1);
+            slot = i;
+        }
+    return fd;
 }
 
+// The file was renamed or removed: no longer the handler's to remove.
 inline void forget(int slot)
 {
-    if (slot >= 0 && slot < kSlots) g_paths[slot].state.store(0);
+    if (slot >= 0 && slot < kSlots) g_used[slot].store(false);
 }
 
 // The text a signal writes to stderr to erase the progress line (empty: nothing to erase).

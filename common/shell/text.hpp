@@ -1,11 +1,14 @@
-// UTF-8 as the messages and the JSON report need it: how long the character starting at a
-// byte is, or that the byte starts none (a stray continuation byte, an overlong or truncated
-// sequence, a UTF-16 surrogate, a code point past U+10FFFF). The rules are those of
-// RFC 3629, section 4.
+// UTF-8 as the messages and the reports need it: how long the character starting at a byte
+// is, or that the byte starts none (a stray continuation byte, an overlong or truncated
+// sequence, a UTF-16 surrogate, a code point past U+10FFFF), by the rules of RFC 3629,
+// section 4; and text from the user made safe to print.
 // Introduced in chapter 01.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdio>
+#include <string>
 #include <string_view>
 
 namespace raystep {
@@ -37,12 +40,35 @@ inline std::size_t utf8_length(std::string_view text, std::size_t at)
     return 0;
 }
 
-// A C1 control character (U+0080 to U+009F, in UTF-8 0xC2 0x80 to 0xC2 0x9F): invisible,
-// and some terminals act on them as they do on ESC.
-inline bool is_c1_control(std::string_view text, std::size_t at)
+// Text from the user (a flag's value, a path, a line of a file) in a message or a report: it
+// must stay one readable line. Control characters (C0, DEL and C1) and bytes that are not
+// UTF-8 become \xNN; text past `max_length` bytes is cut, at a character, with "..." (a
+// 200 MB line is not echoed whole).
+inline constexpr std::size_t kMaxEchoed = 200;
+
+inline std::string printable(std::string_view text, std::size_t max_length = kMaxEchoed)
 {
-    return at + 1 < text.size() && static_cast<unsigned char>(text[at]) == 0xc2 &&
-           static_cast<unsigned char>(text[at + 1]) <= 0x9f;
+    std::string out;
+    const auto escape = [&out](unsigned char byte) {
+        char escaped[8];
+        std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
+        out += escaped;
+    };
+    for (std::size_t i = 0, length = 0; i < text.size(); i += length) {
+        if (out.size() >= max_length) return out + "...";
+        const auto byte = static_cast<unsigned char>(text[i]);
+        const std::size_t valid = utf8_length(text, i);  // 0: not a character
+        length = std::max<std::size_t>(valid, 1);
+        // C1 controls (U+0080 to U+009F, 0xC2 0x80 to 0xC2 0x9F) are invisible, and some
+        // terminals obey them as they do ESC.
+        const bool c1 = length == 2 && byte == 0xc2 && static_cast<unsigned char>(text[i + 1]) <= 0x9f;
+        if (byte < 0x20 || byte == 0x7f || valid == 0 || c1) {
+            for (std::size_t k = i; k < i + length; ++k) escape(static_cast<unsigned char>(text[k]));
+        } else {
+            out.append(text.substr(i, length));
+        }
+    }
+    return out;
 }
 
 }  // namespace raystep

@@ -41,11 +41,8 @@ struct Timing {
 
 inline Timing summarize(const std::vector<double>& times_ms)
 {
-    Timing t;
-    t.runs = static_cast<int>(times_ms.size());
-    t.median_ms = median(times_ms);
-    t.min_ms = times_ms.empty() ? 0.0 : *std::min_element(times_ms.begin(), times_ms.end());
-    return t;
+    const double best = times_ms.empty() ? 0.0 : *std::min_element(times_ms.begin(), times_ms.end());
+    return {median(times_ms), best, static_cast<int>(times_ms.size())};
 }
 
 // Runs `work` `runs` times and times each run.

@@ -1,8 +1,9 @@
 // libFuzzer target: the command-line parser (common/shell/cli.hpp).
 // Bytes -> an argv (words split at NUL bytes; the first byte picks whether positionals are
-// allowed). Properties: parse() returns or throws UsageError (or IoError about an output),
-// nothing else; every message is one non-empty line of bounded length; a successful parse
-// leaves every option within its stated limits.
+// allowed). Properties: parse() returns or throws UsageError, nothing else (it looks at no
+// file: where outputs lead is check_outputs's, after it); every message is one non-empty
+// line of bounded length; a successful parse leaves every option within its stated limits,
+// and every output flag given recorded with a path that is a file's name.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -35,8 +36,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     raystep::CommandLine cli("fuzzed", "a program with the flags chapters add");
     int count = 3;
     std::string mode = "fast";
+    std::string plot;
     bool verbose = false;
     cli.add_int("--count", &count, -5, 5, "a number in a range that includes negatives");
+    cli.add_output("--plot", &plot, "a file of its own");
     cli.add_string("--mode", &mode, "MODE", "one of two", {"fast", "slow"});
     cli.add_switch("--verbose", &verbose, "a switch");
     if (positionals) cli.allow_positionals("[cases FILE]", 2);
@@ -44,9 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     raystep::Options options;
     try {
         if (!cli.parse(line.argc(), line.argv.data(), options)) return 0;  // --help
-    } catch (const std::runtime_error& e) {
-        // UsageError, or IoError for an --out or --json the file system refuses (a folder,
-        // a FIFO nobody reads): both one line.
+    } catch (const raystep::UsageError& e) {
         const std::string message = e.what();
         if (message.empty()) fail("empty message", "");
         if (message.find('\n') != std::string::npos || message.find('\r') != std::string::npos)
@@ -62,7 +63,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (options.frames < 1 || options.frames > raystep::kMaxFrames)
         fail("frames out of limits", std::to_string(options.frames));
     if (options.out.empty()) fail("empty --out", "");
-    if (options.json == options.out) fail("--json same as --out", options.out);
+    for (const raystep::NamedOutput& o : options.outputs)
+        if (o.path.empty() || o.path == "-" || o.path == "--") fail("an output flag without a file's name", o.role);
+    if (!plot.empty() && (options.outputs.empty() || options.outputs.back().path != plot))
+        fail("--plot given but not recorded", plot);
     if (count < -5 || count > 5) fail("--count out of range", std::to_string(count));
     if (mode != "fast" && mode != "slow") fail("--mode not a choice", mode);
     if (!positionals && !options.positionals.empty()) fail("positional accepted", options.positionals[0]);

@@ -70,8 +70,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (!cli.parse(line.argc(), line.argv.data(), options)) return 0;
     } catch (const UsageError&) {
         return 0;
-    } catch (const IoError&) {
-        return 0;  // an --out the file system refuses: not this target's concern
     }
     // Small images only: many executions a second, and the sizes where layouts break.
     if (options.width > 96 || options.height > 96) return 0;
@@ -81,7 +79,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const Image image = render_chapter(which, camera);
     if (image.width() != camera.width || image.height() != camera.height)
         fail("wrong image size", std::to_string(image.width()) + "x" + std::to_string(image.height()));
-    const std::string png = encode_png(image, "fuzz.png");
+    const std::string png = encode_png(image);
     if (png.size() < 8) fail("no PNG", std::to_string(png.size()) + " bytes");
     return 0;
 }

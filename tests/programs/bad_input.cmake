@@ -1,9 +1,13 @@
 # One line of tests/programs/bad_inputs.txt, tried on one program:
 #   cmake -D PROGRAM=path -D NAME=chapter -D WORKDIR=dir -D EXIT=N -D "ARGS=a b"
-#         -D "MESSAGE=PROGRAM: error: ..." -D SETUP=setup -D SOURCE=source_tree -P bad_input.cmake
+#         -D "MESSAGE=PROGRAM: error: ..." -D SETUP=setup -D SOURCE=source_tree
+#         -D PRIVATE_DEV=tests/programs/private_dev.sh -P bad_input.cmake
 # (or one line of tests/programs/bad_cases.txt, the same format).
 # Passes when the program exits EXIT with nothing on stdout and exactly MESSAGE (PROGRAM
 # replaced by NAME) as its one line on stderr, and WORKDIR holds nothing but the setup.
+# A command that names a path in /dev runs with a /dev of its own (private_dev.sh), which
+# must hold afterwards what it held before: a program that wrongly wrote beside a device
+# or renamed over one fails the test without touching the machine's /dev.
 # An immutable file left by an interrupted run would stop the folder's removal.
 if(EXISTS ${WORKDIR})
   execute_process(COMMAND chattr -R -i ${WORKDIR} OUTPUT_QUIET ERROR_QUIET)
@@ -16,8 +20,28 @@ separate_arguments(args UNIX_COMMAND "${ARGS}")
 
 set(keep "")        # what the setup made: the only things allowed in WORKDIR afterwards
 set(earlier "")     # an image that must stay byte-identical
-set(prefix "")      # a wrapper around the command (a file size limit)
+set(prefix "")      # a wrapper around the command (a file size limit, a redirection)
+set(user "")        # another user to run it as (setpriv)
+set(session "")     # a session of its own, without a terminal (setsid)
 set(immutable "")   # files made immutable, made mutable again after the run
+
+# Root is not stopped by permissions: a row about them runs the program as the unprivileged
+# user "nobody" (setpriv, util-linux), for whom the mode bits count.
+macro(raystep_run_as_nobody)
+  execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(uid STREQUAL "0")
+    find_program(SETPRIV setpriv)
+    if(NOT SETPRIV)
+      # tests/CMakeLists.txt marks this output as a skip (SKIP_REGULAR_EXPRESSION).
+      message("SKIP: running as root without setpriv: permissions would not stop the write")
+      return()
+    endif()
+    set(user ${SETPRIV} --reuid=65534 --regid=65534 --clear-groups)
+  elseif(NOT item STREQUAL "readonly")
+    message("SKIP: not root: the files of another user cannot be made here")
+    return()
+  endif()
+endmacro()
 string(REPLACE "," ";" setup_items "${SETUP}")
 foreach(item IN LISTS setup_items)
   if(item STREQUAL "-")
@@ -75,24 +99,29 @@ foreach(item IN LISTS setup_items)
       set(prefix /bin/sh -c "exec \"$0\" \"$@\" >&-")
     endif()
   elseif(item MATCHES "^readonly:(.+)$")
-    execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
-    if(uid STREQUAL "0")
-      # Root writes into a read-only folder anyway (CI runs as root): run the program as the
-      # unprivileged user "nobody" (setpriv, util-linux), for whom the mode bits count.
-      find_program(SETPRIV setpriv)
-      if(NOT SETPRIV)
-        # tests/CMakeLists.txt marks this output as a skip (SKIP_REGULAR_EXPRESSION).
-        message("SKIP: running as root without setpriv: permissions would not stop the write")
-        return()
-      endif()
-      set(prefix ${SETPRIV} --reuid=65534 --regid=65534 --clear-groups)
-    endif()
+    set(item readonly)
+    raystep_run_as_nobody()
     file(MAKE_DIRECTORY ${WORKDIR}/${CMAKE_MATCH_1})
     file(CHMOD ${WORKDIR}/${CMAKE_MATCH_1} DIRECTORY_PERMISSIONS OWNER_READ OWNER_EXECUTE)
     list(APPEND keep ${CMAKE_MATCH_1})
+  elseif(item STREQUAL "nobody" OR item STREQUAL "sticky")
+    # A folder shared with another user: anyone may write it (sticky: as /tmp, where only a
+    # file's owner may remove or replace it); the setup's files are root's, the run nobody's.
+    raystep_run_as_nobody()
+    if(item STREQUAL "sticky")
+      execute_process(COMMAND chmod 1777 ${WORKDIR})
+    else()
+      execute_process(COMMAND chmod 0777 ${WORKDIR})
+    endif()
+  elseif(item MATCHES "^open:(.+)$")
+    # A file of the setup that anyone may read and write (chmod 0666).
+    execute_process(COMMAND chmod 0666 ${WORKDIR}/${CMAKE_MATCH_1})
+  elseif(item STREQUAL "notty")
+    set(session setsid -w)
   elseif(item MATCHES "^earlier:(.+)$")
     set(earlier ${CMAKE_MATCH_1})
-    execute_process(COMMAND ${PROGRAM} --size 8x8 --out ${earlier} --quiet
+    # 4x4: unlike the 8x8 images the rows draw, so that a replaced image cannot look unchanged.
+    execute_process(COMMAND ${PROGRAM} --size 4x4 --out ${earlier} --quiet
                     WORKING_DIRECTORY ${WORKDIR} RESULT_VARIABLE code)
     if(NOT code EQUAL 0)
       message(FATAL_ERROR "could not draw the earlier image ${earlier}")
@@ -117,9 +146,15 @@ foreach(item IN LISTS setup_items)
   endif()
 endforeach()
 
+set(dev "")
+set(dev_list ${WORKDIR}.dev-after)
+file(REMOVE ${dev_list})
+if("${ARGS}" MATCHES "/dev/")
+  set(dev ${PRIVATE_DEV} ${dev_list})
+endif()
 # A time limit: a program that waits for ever (a pipe nobody reads) fails instead of hanging.
-execute_process(COMMAND ${prefix} ${PROGRAM} ${args} WORKING_DIRECTORY ${WORKDIR} TIMEOUT 300
-                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+execute_process(COMMAND ${dev} ${session} ${user} ${prefix} ${PROGRAM} ${args} WORKING_DIRECTORY ${WORKDIR}
+                TIMEOUT 300 RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 foreach(file IN LISTS immutable)
   execute_process(COMMAND chattr -i ${file})
 endforeach()
@@ -166,10 +201,10 @@ if(earlier)
     string(APPEND problems "the earlier ${earlier} changed\n")
   endif()
 endif()
-if("${ARGS}" MATCHES "/dev/full")
-  execute_process(COMMAND test -c /dev/full RESULT_VARIABLE not_device)
-  if(not_device)
-    string(APPEND problems "/dev/full is no longer a character device\n")
+if(EXISTS ${dev_list})
+  file(STRINGS ${dev_list} dev_after)
+  if(NOT "${dev_after}" STREQUAL "fd l;full c;null c;random c;stderr l;stdin l;stdout l;tty c;urandom c;zero c")
+    string(APPEND problems "the private /dev holds afterwards: ${dev_after}\n")
   endif()
 endif()
 if(problems)

@@ -1,52 +1,50 @@
-// Atomic file writes (common/shell/atomic_file.hpp): the old file or the whole new one, never half,
-// never a temporary file left behind, never a device node replaced.
+// Writing (common/shell/atomic_file.hpp): a regular file is replaced whole or not at all, keeps
+// its mode, and leaves no temporary file; several files are put in place all or none; one
+// run's commit waits for another's.
 #include <doctest/doctest.h>
 
 #include <fcntl.h>
-#include <sys/stat.h>
+#include <linux/fs.h>
+#include <sys/file.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <optional>
-#include <string>
+#include <chrono>
+#include <functional>
+#include <thread>
 
-#include "common/shell/atomic_file.hpp"
+#include "tests/unit/scratch_files.hpp"
 
 using namespace raystep;
-namespace fs = std::filesystem;
+using namespace scratch;
 
 namespace {
 
-fs::path fresh_folder(const std::string& name)
+// Stages and commits several outputs, the way publish() does.
+std::string write_several(const std::vector<std::pair<std::string, std::string>>& files,
+                          const std::function<void()>& before_writing = [] {})
 {
-    const fs::path dir = fs::temp_directory_path() /
-                         ("raystep-test-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-std::string read(const fs::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::size_t entries(const fs::path& dir)
-{
-    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
-}
-
-std::string error_of(const std::string& path, const std::string& bytes)
-{
+    std::vector<Output> outputs;
+    for (const auto& [path, bytes] : files) outputs.push_back({{"--out", path}, resolve_output(path), bytes, true});
+    before_writing();
     try {
-        write_file_atomically(path, bytes);
+        write_outputs(outputs);
     } catch (const IoError& e) {
         return e.what();
     }
     return "";
+}
+
+// chattr +i / -i; false where the file system or the user cannot.
+bool set_immutable(const std::string& path, bool on)
+{
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    int flags = 0;
+    bool done = fd >= 0 && ::ioctl(fd, FS_IOC_GETFLAGS, &flags) == 0;
+    flags = on ? flags | FS_IMMUTABLE_FL : flags & ~FS_IMMUTABLE_FL;
+    done = done && ::ioctl(fd, FS_IOC_SETFLAGS, &flags) == 0;
+    if (fd >= 0) ::close(fd);
+    return done;
 }
 
 }  // namespace
@@ -62,17 +60,6 @@ TEST_CASE("a write replaces the old file whole, and leaves only the file")
     fs::remove_all(dir);
 }
 
-namespace {
-
-mode_t mode_of(const std::string& path)
-{
-    struct stat st {};
-    REQUIRE(::stat(path.c_str(), &st) == 0);
-    return st.st_mode & 07777;
-}
-
-}  // namespace
-
 TEST_CASE("a new file follows the umask; a replaced file keeps its mode")
 {
     const fs::path dir = fresh_folder("modes");
@@ -81,7 +68,6 @@ TEST_CASE("a new file follows the umask; a replaced file keeps its mode")
     write_file_atomically(fresh, "x\n");
     CHECK(mode_of(fresh) == 0640);
     ::umask(saved);
-
     const std::string secret = (dir / "secret.txt").string();
     write_file_atomically(secret, "first\n");
     REQUIRE(::chmod(secret.c_str(), 0600) == 0);
@@ -110,27 +96,40 @@ TEST_CASE("a failed temporary file says so, and where")
           "cannot write /proc/version: cannot create a temporary file in /proc: No such file or directory");
 }
 
-TEST_CASE("committing several files is all or nothing: a failed rename puts the others back")
+TEST_CASE("several files are all or nothing: a failed rename swaps back the ones already done")
 {
     const fs::path dir = fresh_folder("all-or-nothing");
-    const std::string image = (dir / "x.png").string();
-    const std::string fresh = (dir / "new.txt").string();
+    const std::string image = (dir / "x.png").string(), fresh = (dir / "new.txt").string();
     const std::string json = (dir / "x.json").string();
     write_file_atomically(image, "old image\n");
-    StagedFile a(image, "new image\n");
-    StagedFile b(fresh, "a new file\n");
-    StagedFile c(json, "{}\n");
-    // Now a folder, not empty, where the JSON goes: its rename must fail.
-    fs::create_directories(dir / "x.json" / "inside");
-    try {
-        commit_all({&a, &b, &c});
-        FAIL("the commit succeeded");
-    } catch (const IoError& e) {
-        CHECK(std::string(e.what()).rfind("cannot write " + json + ": ", 0) == 0);
-    }
+    // A folder, not empty, made where the JSON goes once the paths were checked.
+    const std::string error = write_several({{image, "new image\n"}, {fresh, "a new file\n"}, {json, "{}\n"}},
+                                            [&] { fs::create_directories(dir / "x.json" / "inside"); });
+    CHECK(error == "cannot write " + json + ": Is a directory");
     CHECK(read(image) == "old image\n");
     CHECK_FALSE(fs::exists(fresh));
-    CHECK(entries(dir) == 2);  // x.png and the folder x.json: no staged or kept file
+    CHECK(fs::exists(dir / "x.json" / "inside"));
+    CHECK(entries(dir) == 2);  // x.png and the folder x.json: no temporary file
+    fs::remove_all(dir);
+}
+
+TEST_CASE("an immutable second file: the first is not replaced, and no second name is needed")
+{
+    const fs::path dir = fresh_folder("immutable");
+    const std::string image = (dir / "x.png").string(), json = (dir / "x.json").string();
+    write_file_atomically(image, "old image\n");
+    write_file_atomically(json, "{}\n");
+    if (!set_immutable(json, true)) {
+        MESSAGE("skipped: chattr +i does not work here (needs root and a file system that has it)");
+        fs::remove_all(dir);
+        return;
+    }
+    const std::string error = write_several({{image, "new image\n"}, {json, "{\"new\": 1}\n"}});
+    set_immutable(json, false);
+    CHECK(error == "cannot write " + json + ": Operation not permitted");
+    CHECK(read(image) == "old image\n");
+    CHECK(read(json) == "{}\n");
+    CHECK(entries(dir) == 2);
     fs::remove_all(dir);
 }
 
@@ -139,9 +138,7 @@ TEST_CASE("all committed: every file new, nothing else left")
     const fs::path dir = fresh_folder("all-committed");
     const std::string image = (dir / "x.png").string();
     write_file_atomically(image, "old\n");
-    StagedFile a(image, "new\n");
-    StagedFile b((dir / "x.json").string(), "{}\n");
-    commit_all({&a, &b});
+    CHECK(write_several({{image, "new\n"}, {(dir / "x.json").string(), "{}\n"}}) == "");
     CHECK(read(image) == "new\n");
     CHECK(read(dir / "x.json") == "{}\n");
     CHECK(entries(dir) == 2);
@@ -163,40 +160,30 @@ TEST_CASE("links: a dangling one creates its target, a loop is an error, the lin
     fs::remove_all(dir);
 }
 
-TEST_CASE("the same file under two names is found; two different files are not")
+TEST_CASE("a write through a symbolic link replaces the file it points to, not the link")
 {
-    const fs::path dir = fresh_folder("same-file");
-    fs::create_directories(dir / "sub");
-    const std::string a = (dir / "a.png").string();
-    const auto same = [&](const std::string& other) {
-        try {
-            resolve_outputs({{"--out", a}, {"--json", other}});
-        } catch (const UsageError&) {
-            return true;
-        }
-        return false;
-    };
-    CHECK(same((dir / "sub" / ".." / "a.png").string()));
-    CHECK(same((dir / "." / "a.png").string()));
-    CHECK_FALSE(same((dir / "sub" / "a.png").string()));
-    write_file_atomically(a, "x");
-    fs::create_symlink(a, dir / "link.png");
-    CHECK(same((dir / "link.png").string()));
-    fs::create_hard_link(a, dir / "hard.png");
-    CHECK(same((dir / "hard.png").string()));
-    CHECK_FALSE(same("/dev/null"));
+    const fs::path dir = fresh_folder("symlink");
+    fs::create_directories(dir / "real");
+    write_file_atomically((dir / "real" / "a.txt").string(), "old\n");
+    fs::create_symlink(dir / "real" / "a.txt", dir / "link.txt");
+    write_file_atomically((dir / "link.txt").string(), "new\n");
+    CHECK(fs::is_symlink(dir / "link.txt"));
+    CHECK(read(dir / "real" / "a.txt") == "new\n");
+    CHECK(entries(dir) == 2);           // the folder and the link: no temporary file
+    CHECK(entries(dir / "real") == 1);  // the temporary file was made beside the real one
     fs::remove_all(dir);
 }
 
-TEST_CASE("with stdout closed, a staged file does not become descriptor 1")
+TEST_CASE("with stdout closed, a temporary file does not become descriptor 1")
 {
     const fs::path dir = fresh_folder("fd1");
+    const Target target = resolve_output((dir / "x.png").string());
     const int saved = ::dup(STDOUT_FILENO);
     REQUIRE(saved >= 0);
     ::close(STDOUT_FILENO);
     std::string error;
     {
-        StagedFile staged((dir / "x.png").string(), "x");
+        const StagedFile staged(target, "x");
         struct stat st {};
         error = ::fstat(STDOUT_FILENO, &st) == 0 ? "descriptor 1 is open" : "";
     }
@@ -206,22 +193,18 @@ TEST_CASE("with stdout closed, a staged file does not become descriptor 1")
     fs::remove_all(dir);
 }
 
-TEST_CASE("staged files: nothing appears before commit, nothing stays if never committed")
+TEST_CASE("a staged file changes nothing until committed, and goes if never committed")
 {
     const fs::path dir = fresh_folder("staged");
     const std::string path = (dir / "b.txt").string();
     write_file_atomically(path, "old\n");
+    const Target target = resolve_output(path);
     {
-        StagedFile staged(path, "new\n");
+        const StagedFile staged(target, "new\n");
         CHECK(read(path) == "old\n");
-        CHECK(entries(dir) == 2);  // the target and the staged temporary file
-    }                              // dropped without commit
+        CHECK(entries(dir) == 2);  // the target and the temporary file
+    }
     CHECK(read(path) == "old\n");
-    CHECK(entries(dir) == 1);
-    StagedFile staged(path, "new\n");
-    staged.commit();
-    staged.commit();  // a second commit is harmless
-    CHECK(read(path) == "new\n");
     CHECK(entries(dir) == 1);
     fs::remove_all(dir);
 }
@@ -239,45 +222,20 @@ TEST_CASE("failures name the path and the reason, and change nothing")
     fs::remove_all(dir);
 }
 
-TEST_CASE("a pipe nobody reads is refused at once; a block device is named")
+TEST_CASE("a run's commit waits while another holds the folder, so pairs of files stay pairs")
 {
-    const fs::path dir = fresh_folder("fifo");
-    const std::string fifo = (dir / "fifo").string();
-    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
-    CHECK(error_of(fifo, "x") == "cannot write " + fifo + ": a pipe (FIFO) that no program is reading");
+    const fs::path dir = fresh_folder("lock");
+    const std::string image = (dir / "x.png").string();
+    write_file_atomically(image, "old\n");
+    interrupt::install_once();  // this thread writes the files; the other only commits here
+    const int folder = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+    REQUIRE(::flock(folder, LOCK_EX) == 0);  // another run, in the middle of its commit
+    std::thread writer([&] { write_file_atomically(image, "new\n"); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    CHECK(read(image) == "old\n");
+    ::close(folder);  // the other run is done
+    writer.join();
+    CHECK(read(image) == "new\n");
     CHECK(entries(dir) == 1);
-    // With a reader (this test, through a descriptor that never blocks), it is written.
-    const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
-    REQUIRE(reader >= 0);
-    CHECK(error_of(fifo, "through") == "");
-    char got[16] = {};
-    CHECK(::read(reader, got, sizeof got) == 7);
-    CHECK(std::string(got) == "through");
-    ::close(reader);
-    fs::remove_all(dir);
-}
-
-TEST_CASE("a device is written in place, and /dev/full stays a device")
-{
-    CHECK(error_of("/dev/full", "bytes") == "cannot write /dev/full: No space left on device");
-    struct stat st {};
-    REQUIRE(::stat("/dev/full", &st) == 0);
-    CHECK(S_ISCHR(st.st_mode));
-    CHECK(error_of("/dev/null", "bytes") == "");
-    REQUIRE(::stat("/dev/null", &st) == 0);
-    CHECK(S_ISCHR(st.st_mode));
-}
-
-TEST_CASE("a write through a symbolic link replaces the file it points to, not the link")
-{
-    const fs::path dir = fresh_folder("symlink");
-    fs::create_directories(dir / "real");
-    write_file_atomically((dir / "real" / "a.txt").string(), "old\n");
-    fs::create_symlink(dir / "real" / "a.txt", dir / "link.txt");
-    write_file_atomically((dir / "link.txt").string(), "new\n");
-    CHECK(fs::is_symlink(dir / "link.txt"));
-    CHECK(read(dir / "real" / "a.txt") == "new\n");
-    CHECK(entries(dir) == 2);           // the folder and the link: no temporary file
-    CHECK(entries(dir / "real") == 1);  // the staged file was made beside the real one
     fs::remove_all(dir);
 }

@@ -1,6 +1,6 @@
 // The shared command line (common/shell/cli.hpp): what it accepts, and the exact message for what
-// it does not. The per-program tests (tests/programs/bad_inputs.txt) run the same through every
-// chapter; these cover the parts a chapter adds (add_int, add_string, positionals).
+// it does not. tests/unit/test_bad_inputs.cpp runs the whole table of bad inputs through it;
+// these cover the parts a chapter adds (add_int, add_string, add_output, positionals).
 #include <doctest/doctest.h>
 
 #include <initializer_list>
@@ -124,12 +124,40 @@ TEST_CASE("a message quoting the user's text stays one line")
     CHECK(printable("caf\xc3\xa9") == "caf\xc3\xa9");  // UTF-8 is text, not control
 }
 
-TEST_CASE("the JSON may not overwrite the image, under any name")
+TEST_CASE("parsing looks at no file: outputs are recorded, to be checked by the mode")
 {
-    CHECK(parse({"--json", "prog.png"}).error == "--json 'prog.png' is the same file as --out 'prog.png'");
-    CHECK(parse({"--json", "./prog.png"}).error ==
-          "--json './prog.png' is the same file as --out 'prog.png'");
-    CHECK(parse({"--out", "a", "--json", "b"}).error == "");
+    const Parsed p = parse({"--out", "/", "--json", "/no/such/folder/x.json"});
+    CHECK(p.error == "");
+    CHECK(p.options.out == "/");
+    REQUIRE(p.options.outputs.size() == 1);
+    CHECK(p.options.outputs[0].role == "--json");
+    CHECK(p.options.outputs[0].path == "/no/such/folder/x.json");
+    CHECK(parse({}).options.outputs.empty());
+}
+
+TEST_CASE("a chapter's output flag takes a path like --out, and is recorded after --json")
+{
+    CommandLine cli("prog", "test");
+    std::string plot;
+    cli.add_output("--plot", &plot, "an SVG");
+    Options options;
+    std::vector<std::string> words{"prog", "--plot", "p.svg", "--json", "r.json"};
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(w.data());
+    REQUIRE(cli.parse(static_cast<int>(argv.size()), argv.data(), options));
+    CHECK(plot == "p.svg");
+    REQUIRE(options.outputs.size() == 2);
+    CHECK(options.outputs[0].describe() == "--json 'r.json'");
+    CHECK(options.outputs[1].describe() == "--plot 'p.svg'");
+    CommandLine again("prog", "test");
+    again.add_output("--plot", &plot, "an SVG");
+    std::vector<std::string> dash{"prog", "--plot", "-"};
+    std::vector<char*> dash_argv;
+    for (std::string& w : dash) dash_argv.push_back(w.data());
+    Options other;
+    CHECK_THROWS_WITH_AS(again.parse(3, dash_argv.data(), other),
+                         "--plot: '-' is not a file name here (for stdout give /dev/stdout; for a file of that name, ./-)",
+                         UsageError);
 }
 
 TEST_CASE("C1 controls and bytes that are not UTF-8 are escaped; long text is cut")

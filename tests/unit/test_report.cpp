@@ -2,6 +2,7 @@
 // JSON text must be UTF-8, so a byte that is not is written as the characters \xNN.
 #include <doctest/doctest.h>
 
+#include <sstream>
 #include <string>
 
 #include "common/shell/report.hpp"
@@ -43,4 +44,15 @@ TEST_CASE("UTF-8, quotes, backslashes and control characters in a JSON string")
     CHECK(json_of("caf\xc3\xa9.png").find("\"caf\xc3\xa9.png\"") != std::string::npos);
     CHECK(json_of("a\"b\\c").find("\"a\\\"b\\\\c\"") != std::string::npos);
     CHECK(json_of("a\nb\x7f").find("\"a\\u000ab\\u007f\"") != std::string::npos);
+}
+
+TEST_CASE("the printed table shows a path's escape codes and newlines as \\xNN; the JSON keeps them")
+{
+    Report report("prog");
+    report.heading("prog: \x1b[2J a heading");
+    report.text("image", "image written", "a\x1b[2Jb\n.png (8x8)");
+    std::ostringstream table;
+    report.print(table);
+    CHECK(table.str() == "prog: \\x1b[2J a heading\n  image written  a\\x1b[2Jb\\x0a.png (8x8)\n");
+    CHECK(report.json().find("\"a\\u001b[2Jb\\u000a.png (8x8)\"") != std::string::npos);
 }
