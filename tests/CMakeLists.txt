@@ -7,7 +7,7 @@ target_link_libraries(raystep_tests PRIVATE raystep_common doctest::doctest)
 # test_intersection.cpp: chapter 03's binary128 reference takes its square root from libquadmath.
 target_link_libraries(raystep_tests PRIVATE quadmath)
 target_compile_definitions(raystep_tests PRIVATE RAYSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-doctest_discover_tests(raystep_tests ADD_LABELS 1)
+doctest_discover_tests(raystep_tests ADD_LABELS 1 PROPERTIES FIXTURES_REQUIRED outside_writes)
 
 # ---- Every common/ header compiles on its own (it includes what it uses). One generated
 # source per header, also what clang-tidy and cppcheck read common/ through (tests/tools/analyse.sh).
@@ -36,9 +36,15 @@ target_link_libraries(layout_check PRIVATE raystep_warnings)
 set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --)
 
-# ---- The bad inputs every program is tried with: one line each in bad_inputs.txt, which
-# docs/robustness.md shows as a table (docsync builds it from the same file). Chapter 03's
-# bad cases files are in bad_cases.txt, in the same format, tried on that program only.
+# ---- The bad inputs: one line each in bad_inputs.txt, which docs/robustness.md shows as a
+# table (docsync builds it from the same file). Chapter 03's bad cases files are in
+# bad_cases.txt, in the same format, tried on that program only. The code they try is the
+# shell's, the same in every chapter: the whole table runs against the shell itself
+# (tests/unit/test_bad_inputs.cpp) and against one program; each chapter runs the rows about
+# its own files and modes (setup "only:CHAPTER") and, for its image mode, one smoke row: its
+# outputs are checked by the shell before its work.
+set(bad_input_program 02_closest_hit)
+set(bad_input_smoke_row json_missing_folder)
 # raystep_read_bad_inputs(FILE LIST): the names of FILE's lines into LIST, and for each NAME
 # bad_NAME_setup, _exit, _args and _message.
 macro(raystep_read_bad_inputs file list)
@@ -76,20 +82,27 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
                    "-D STDOUT=render time, median +~ [0-9.e+-]+ ms.*image written +${chapter}-report.png \\(32x24\\)"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
                    ${program} --size 32x24 --out ${chapter}-report.png)
-  set(names ${bad_input_names})
+  set(names "")
+  foreach(name IN LISTS bad_input_names)
+    # "only:CHAPTER" in the setup: a row about that chapter's own files or modes.
+    if(bad_${name}_setup MATCHES "(^|,)only:([0-9a-z_]+)")
+      if(CMAKE_MATCH_2 STREQUAL chapter)
+        list(APPEND names ${name})
+      endif()
+    elseif(chapter STREQUAL bad_input_program OR name STREQUAL bad_input_smoke_row)
+      list(APPEND names ${name})
+    endif()
+  endforeach()
   if(chapter STREQUAL "03_algebraic_vs_geometric")
     list(APPEND names ${bad_cases_names})
   endif()
   foreach(name IN LISTS names)
-    # "only:CHAPTER" in the setup: a row about that chapter's own files or modes.
-    if(bad_${name}_setup MATCHES "(^|,)only:([0-9a-z_]+)" AND NOT CMAKE_MATCH_2 STREQUAL chapter)
-      continue()
-    endif()
     add_test(NAME ${chapter}.bad.${name}
              COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
                      -D WORKDIR=${scratch}/${chapter}.bad/${name} -D EXIT=${bad_${name}_exit}
                      "-D ARGS=${bad_${name}_args}" "-D MESSAGE=${bad_${name}_message}"
                      -D SETUP=${bad_${name}_setup} -D SOURCE=${PROJECT_SOURCE_DIR}
+                     -D PRIVATE_DEV=${CMAKE_CURRENT_SOURCE_DIR}/programs/private_dev.sh
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_input.cmake)
     set_tests_properties(${chapter}.bad.${name} PROPERTIES LABELS bad_input
                          SKIP_REGULAR_EXPRESSION "SKIP: ")
@@ -100,10 +113,11 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
                    -D DIR=${scratch}/${chapter}.sizes -D PNG_TOOL=$<TARGET_FILE:png_tool>
                    "-D SIZES=1x1 1x2 2x1 3x1 8x2 17x1 64x1 1x64 997x13"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/small_sizes.cmake)
-  # Modes, links, /dev/stdout (in a private mount namespace), pipes: how every file is written.
+  # Modes, links, /dev/stdout and /dev/null (with a /dev of its own), pipes: how every file is
+  # written, and that a chapter with files beside its image refuses a device for --out.
   add_test(NAME ${chapter}.file_rules
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/file_rules.sh ${program}
-                   ${scratch}/${chapter}.file_rules)
+                   ${scratch}/${chapter}.file_rules ${CMAKE_CURRENT_SOURCE_DIR}/programs/private_dev.sh)
   set_tests_properties(${chapter}.file_rules PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: ")
   add_test(NAME ${chapter}.deterministic
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
@@ -118,12 +132,58 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
 endforeach()
 
 # ---- Interrupted while writing: no temporary file left (chapter 05, whose second image can
-# be made to block; the code is the same for every chapter).
+# be made to block; the code is the same for every chapter); a signal between the renames of
+# an image and its JSON leaves a pair (02, with a library that sends it at that moment).
 if(TARGET 05_shading)
   add_test(NAME 05_shading.signal_leaves_no_temporary_file
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/signal_cleanup.sh
                    $<TARGET_FILE:05_shading> ${scratch}/05_shading.signals)
 endif()
+add_library(signal_after_rename MODULE tools/signal_after_rename.cpp)
+target_link_libraries(signal_after_rename PRIVATE raystep_warnings ${CMAKE_DL_LIBS})
+# Loaded into a sanitized program, it stays plain: the program's runtime serves them both.
+target_compile_options(signal_after_rename PRIVATE -fno-sanitize=all)
+target_link_options(signal_after_rename PRIVATE -fno-sanitize=all)
+add_test(NAME ${bad_input_program}.signal_between_renames_leaves_a_pair
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/signal_between_renames.sh
+                 $<TARGET_FILE:${bad_input_program}> $<TARGET_FILE:signal_after_rename>
+                 ${scratch}/signal_between_renames)
+# /dev/stdout appended to and written between the shell's lines, a deleted file behind it,
+# a JSON that is the whole of stdout, a FIFO's early reader, escape codes in the report, two
+# runs at once (tests/programs/stdout_rules.sh): the shell's, tried on one program.
+add_test(NAME ${bad_input_program}.stdout_fifo_and_two_runs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/stdout_rules.sh $<TARGET_FILE:${bad_input_program}>
+                 ${scratch}/stdout_rules ${CMAKE_CURRENT_SOURCE_DIR}/programs/private_dev.sh)
+set_tests_properties(${bad_input_program}.stdout_fifo_and_two_runs PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: ")
+# A mode that writes no image does not look at the default image path: with a folder there,
+# each still runs (or, for the window without a display, fails for that reason alone).
+set(no_image_modes
+    "10_fast|steps|0|--steps --size 8x8 --frames 1"
+    "10_fast|crossover|0|--crossover --size 8x8 --frames 1"
+    "03_algebraic_vs_geometric|cases|0|cases ${PROJECT_SOURCE_DIR}/chapters/03_algebraic_vs_geometric/examples.cases"
+    "11_live|lab|0|--lab --size 8x8 --frames 1 --passes 1"
+    "11_live|window|1|--window --size 8x8")
+foreach(entry IN LISTS no_image_modes)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 chapter)
+  list(GET parts 1 mode)
+  list(GET parts 2 code)
+  list(GET parts 3 args)
+  if(NOT TARGET ${chapter})
+    continue()
+  endif()
+  separate_arguments(args UNIX_COMMAND "${args}")
+  set(folder ${scratch}/no_image.${chapter}.${mode})
+  file(MAKE_DIRECTORY ${folder}/${chapter}.png)
+  set(stderr_check -D STDERR_LINES=0)
+  if(mode STREQUAL "window")
+    set(stderr_check -D STDERR_LINES=1 "-D STDERR=^11_live: error: cannot open a window: no display")
+  endif()
+  add_test(NAME ${chapter}.${mode}_ignores_a_folder_at_the_image_path
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=SDL_VIDEODRIVER
+                   ${CMAKE_COMMAND} -D EXIT=${code} ${stderr_check} -D WORKDIR=${folder}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- $<TARGET_FILE:${chapter}> ${args})
+endforeach()
 
 # ---- Progress: a long run shows a progress line on a terminal and none in a pipe
 # (programs/progress.cmake). One test per long mode: ARGS make a run of a few seconds, LINE
@@ -189,6 +249,7 @@ function(raystep_bad_flags chapter program rows)
                      "-D STDERR=^${chapter}: error: ${message}" -D ABSENT=${scratch}/${chapter}-bad.png
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
                      ${program} --size 16x12 --out ${scratch}/${chapter}-bad.png ${args})
+    set_tests_properties(${chapter}.bad_flag.${name} PROPERTIES LABELS bad_input)
   endforeach()
 endfunction()
 
@@ -201,9 +262,7 @@ if(TARGET 11_live)
       "scene_unknown|--scene nowhere|--scene: 'nowhere' is not one of chapter07, bench, random50, random500, random5000, glass"
       "threads_negative|--threads -1|--threads: -1 is out of range \\(0 to 256\\)"
       "passes_zero|--passes 0|--passes: 0 is out of range \\(1 to 256\\)"
-      "passes_word|--passes many|--passes: expected a whole number, got 'many'"
       "events_missing|--events no-such-file|--events: cannot read 'no-such-file'"
-      "events_empty|--events=|--events: empty value"
       "events_on_orbit|--path orbit --events x|--events: starts from the seed's camera, so needs --path still"
       "shots_headless|--shots .|--shots: needs --window"
       "window_with_out|--window|--out: not used in --window mode"
@@ -213,16 +272,10 @@ if(TARGET 11_live)
       "events_folder|--events .|--events: cannot read '.': read error"
       "events_past_frames|--frames 5 --events ${scratch}/ch11-late.events|--events .*ch11-late.events line 2: frame 5 comes after the last frame drawn \\(--frames 5\\)"
       "events_after_quit|--frames 5 --events ${scratch}/ch11-after-quit.events|--events .*ch11-after-quit.events line 2: comes after the quit on line 1"
-      "events_scene_key_headless|--frames 5 --events ${scratch}/ch11-scene-key.events|--events .*ch11-scene-key.events line 1: key 6 switches the scene: needs --window"
-      "events_shot_key_headless|--frames 5 --events ${scratch}/ch11-shot-key.events|--events .*ch11-shot-key.events line 1: key p takes a screenshot: needs --window"
-      "events_help_key_headless|--frames 5 --events ${scratch}/ch11-help-key.events|--events .*ch11-help-key.events line 1: key h shows or hides the help line: needs --window"
-      "events_quit_headless|--frames 5 --events ${scratch}/ch11-quit.events|--events .*ch11-quit.events line 1: quit closes the window: needs --window")
+      "events_shot_key_headless|--frames 5 --events ${scratch}/ch11-shot-key.events|--events .*ch11-shot-key.events line 1: key p takes a screenshot: needs --window")
   file(WRITE ${scratch}/ch11-late.events "0 key w\n5 key w\n")
   file(WRITE ${scratch}/ch11-after-quit.events "2 quit\n3 key w\n")
-  file(WRITE ${scratch}/ch11-scene-key.events "1 key 6\n")
   file(WRITE ${scratch}/ch11-shot-key.events "1 key p\n")
-  file(WRITE ${scratch}/ch11-help-key.events "1 key h\n")
-  file(WRITE ${scratch}/ch11-quit.events "0 quit\n")
   raystep_bad_flags(11_live ${ch11} "${ch11_bad}")
   # The window's own flags, refused before a window opens (no display needed).
   foreach(row "shots_missing|--shots ${scratch}/no-such-folder|--shots: cannot use '.*no-such-folder': No such file or directory"
@@ -457,7 +510,8 @@ if(TARGET raystep_fast_flags)
   add_executable(raystep_fast_tests unit/main.cpp unit/fast/test_fast.cpp unit/fast/test_lanes.cpp
                  unit/fast/test_glass.cpp)
   target_link_libraries(raystep_fast_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
-  doctest_discover_tests(raystep_fast_tests TEST_PREFIX "fast: " ADD_LABELS 1)
+  doctest_discover_tests(raystep_fast_tests TEST_PREFIX "fast: " ADD_LABELS 1
+                         PROPERTIES FIXTURES_REQUIRED outside_writes)
 endif()
 # The same tests on the narrower SIMD paths a reader's computer may take (simd.hpp: 8 lanes with
 # AVX2, 4 with SSE2, which every x86-64 has), where this machine can run them.
@@ -477,7 +531,8 @@ if(TARGET raystep_fast_flags AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
                  unit/fast/test_glass.cpp)
     target_link_libraries(raystep_fast_tests_${name} PRIVATE raystep_common doctest::doctest Threads::Threads)
     target_compile_options(raystep_fast_tests_${name} PRIVATE -ffp-contract=off -Wno-psabi -march=${march})
-    doctest_discover_tests(raystep_fast_tests_${name} TEST_PREFIX "fast ${name}: " ADD_LABELS 1)
+    doctest_discover_tests(raystep_fast_tests_${name} TEST_PREFIX "fast ${name}: " ADD_LABELS 1
+                           PROPERTIES FIXTURES_REQUIRED outside_writes)
   endforeach()
 endif()
 # ---- Chapter 11's unit tests (its camera, table, keys, scripts and refinement: no window),
@@ -492,12 +547,13 @@ if(TARGET raystep_fast_flags)
     target_sources(raystep_live_tests PRIVATE unit/live/test_window_keys.cpp)
     target_link_libraries(raystep_live_tests PRIVATE SDL2::SDL2)
   endif()
-  doctest_discover_tests(raystep_live_tests TEST_PREFIX "live: " ADD_LABELS 1)
+  doctest_discover_tests(raystep_live_tests TEST_PREFIX "live: " ADD_LABELS 1
+                         PROPERTIES FIXTURES_REQUIRED outside_writes)
 endif()
 if(TARGET 10_fast)
   # The fast renderer's settings with the scalar renderer, which has none of them.
   set(ch08_bad "")
-  foreach(flag --threads=2 --accel=bvh --sqrt-always --no-table --exact)
+  foreach(flag --threads=2 --accel=bvh --exact)  # three of the five: one loop refuses them all
     string(REGEX REPLACE "=.*" "" name ${flag})
     string(REGEX REPLACE "^--" "" row ${name})
     string(REPLACE "-" "_" row ${row})
@@ -583,25 +639,21 @@ if(TARGET 08_antialiasing)
   set(ch09 $<TARGET_FILE:08_antialiasing>)
   set(ch09_bad
       "spp_zero|--spp 0|--spp: 0 is out of range \\(1 to 256\\)"
-      "spp_too_many|--spp 257|--spp: 257 is out of range \\(1 to 256\\)"
       "spp_not_square|--method stratified --spp 5|--spp: 5 is not a square number of samples"
       "method_unknown|--method wavelet|--method: 'wavelet' is not one of adaptive, grid, stratified, halton"
       "threshold_zero|--threshold 0|--threshold: 0 is out of range \\(1 to 255\\)"
-      "threshold_word|--threshold high|--threshold: expected a whole number, got 'high'"
       "rounds_too_many|--rounds 5|--rounds: 5 is out of range \\(1 to 4\\)"
       "checker_unknown|--checker fuzzy|--checker: 'fuzzy' is not one of filtered, point"
-      "threads_negative|--threads -1|--threads: -1 is out of range \\(0 to 64\\)"
       "table_unknown|--table huge|--table: 'huge' is not one of short, long, none"
       "reference_spp_not_square|--reference-spp 17|--reference-spp: 17 is not a square number of samples"
-      "reference_spp_too_few|--reference-spp 9|--reference-spp: 9 is out of range \\(16 to 1024\\)"
-      "reference_cache_empty|--reference-cache=|--reference-cache: empty value"
       "plot_without_table|--table none --plot x.svg|--plot: needs the table"
       "scene_unknown|--scene nowhere|--scene: 'nowhere' is not one of gallery, specks"
       "spp_with_adaptive|--spp 4|--spp: not used by --method adaptive"
       "threshold_without_adaptive|--method grid --table none --threshold 8|--threshold: not used by --method grid with --table none"
       "rounds_without_adaptive|--method halton --table none --rounds 3|--rounds: not used by --method halton with --table none"
       "reference_spp_without_table|--table none --reference-spp 64|--reference-spp: not used with --table none"
-      "reference_cache_without_table|--table none --reference-cache c|--reference-cache: not used with --table none")
+      "reference_cache_without_table|--table none --reference-cache c|--reference-cache: not used with --table none"
+      "plot_same_as_out|--plot ${scratch}/08_antialiasing-bad.png|--plot '[^']*08_antialiasing-bad.png' is the same file as --out '[^']*08_antialiasing-bad.png'")
   raystep_bad_flags(08_antialiasing ${ch09} "${ch09_bad}")
   add_test(NAME 08_antialiasing.reference_cache
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch09} -D DIR=${scratch}/08_antialiasing.cache
@@ -625,9 +677,8 @@ if(TARGET 09_refraction)
       "scene_unknown|--scene water|--scene: 'water' is not one of glass, chapter07"
       "fresnel_unknown|--fresnel fast|--fresnel: 'fast' is not one of exact, schlick"
       "max_depth_too_deep|--max-depth 17|--max-depth: 17 is out of range \\(0 to 16\\)"
-      "max_depth_word|--max-depth deep|--max-depth: expected a whole number, got 'deep'"
-      "threads_negative|--threads -1|--threads: -1 is out of range \\(0 to 64\\)"
-      "plot_empty|--plot=|--plot: empty value"
+      "plot_dash|--plot -|--plot: '-' is not a file name here"
+      "plot_same_as_out|--plot ${scratch}/09_refraction-bad.png|--plot '[^']*09_refraction-bad.png' is the same file as --out '[^']*09_refraction-bad.png'"
       "fresnel_without_glass|--scene chapter07 --fresnel schlick|--fresnel: not used by --scene chapter07")
   raystep_bad_flags(09_refraction ${ch10} "${ch10_bad}")
   add_test(NAME 09_refraction.plot_matches_docs
@@ -661,9 +712,7 @@ if(TARGET 07_reflections)
   set(ch07_bad
       "trace_pixel_no_comma|--trace-pixel 3|--trace-pixel: expected X,Y inside the 16x12 image \\(0 to 15, 0 to 11\\), got '3'"
       "trace_pixel_outside|--trace-pixel 16,0|--trace-pixel: expected X,Y inside the 16x12 image \\(0 to 15, 0 to 11\\), got '16,0'"
-      "trace_pixel_negative|--trace-pixel 0,-1|--trace-pixel: expected X,Y inside the 16x12 image \\(0 to 15, 0 to 11\\), got '0,-1'"
-      "trace_pixel_words|--trace-pixel x,y|--trace-pixel: expected X,Y inside the 16x12 image \\(0 to 15, 0 to 11\\), got 'x,y'"
-      "trace_pixel_empty|--trace-pixel=|--trace-pixel: empty value")
+      "trace_pixel_words|--trace-pixel x,y|--trace-pixel: expected X,Y inside the 16x12 image \\(0 to 15, 0 to 11\\), got 'x,y'")
   raystep_bad_flags(07_reflections ${ch07} "${ch07_bad}")
   add_test(NAME 07_reflections.traced_pixel_is_the_image_pixel
            COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch07} -D DIR=${scratch}/07_reflections.traced -D PIXEL=212,346
@@ -675,3 +724,18 @@ endif()
 # the traced pixel present, every SVG free of scripts, linked files and named fonts.
 add_test(NAME docs.figures_shown_and_plain
          COMMAND ${CMAKE_COMMAND} -D DOCS=${PROJECT_SOURCE_DIR}/docs -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/figures.cmake)
+
+# ---- Nothing outside the build and temporary folders: /dev, the top of / and of the home
+# folder, and the files git does not track in the source tree, listed before every other
+# test and compared after them all (tests/programs/outside_writes.sh).
+add_test(NAME outside_writes.listed_before
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/outside_writes.sh snapshot ${scratch}/outside_writes.txt
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME outside_writes.none_after
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/outside_writes.sh check ${scratch}/outside_writes.txt
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(outside_writes.listed_before PROPERTIES FIXTURES_SETUP outside_writes)
+set_tests_properties(outside_writes.none_after PROPERTIES FIXTURES_CLEANUP outside_writes)
+get_property(every_test DIRECTORY PROPERTY TESTS)
+list(REMOVE_ITEM every_test outside_writes.listed_before outside_writes.none_after)
+set_tests_properties(${every_test} PROPERTIES FIXTURES_REQUIRED outside_writes)

@@ -5,9 +5,9 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "chapters/07_reflections/reflections.hpp"
-#include "chapters/07_reflections/scenes.hpp"
 #include "chapters/07_reflections/trace_figure.hpp"
 #include "chapters/07_reflections/trace_text.hpp"
 #include "chapters/07_reflections/scenes.hpp"
@@ -50,7 +50,7 @@ void publish_trace(const Options& options, const Scene& scene, const std::string
     Report report = start_report(RAYSTEP_CHAPTER, "scene '" + scene_name + "', one pixel traced, reflections to depth " +
                                                       std::to_string(settings.max_depth), options);
     for (const std::string& line : trace_lines(scene, traced)) report.heading(line);
-    publish(options, image, report, {{extra_image_path(options.out, "trace", "svg"), trace_svg(scene, camera, traced)}});
+    publish(options, image, report, {{beside_out(options.out, "trace.svg"), trace_svg(scene, camera, traced)}});
 }
 
 int run(int argc, char** argv)
@@ -74,6 +74,7 @@ int run(int argc, char** argv)
     if (!cli.parse(argc, argv, options)) return 0;
     const bool tracing = !trace_at.empty();
     const std::array<int, 2> traced_at = tracing ? pixel_named(trace_at, options) : std::array<int, 2>{0, 0};
+    check_outputs(options, {.beside = tracing ? std::vector<std::string>{"trace.svg"} : std::vector<std::string>{}});
 
     const Scene scene = scene_name == "bench"     ? bench_scene()
                         : scene_name == "mirrors" ? facing_mirrors_scene(0.9f)

@@ -133,10 +133,10 @@ inline std::string default_reference_folder()
     return (slash == std::string::npos ? std::string(".") : exe.substr(0, slash)) + "/reference";
 }
 
-// A computed reference on its way into the cache folder (made if missing): staged there now,
-// put in place by keep(), and gone, with a folder made for it, if keep() is never called.
-// The cache only saves time, so a place that cannot take it is no error: why_not() says why,
-// for the report.
+// A computed reference on its way into the cache folder (made if missing): its place checked
+// now, the file written by keep(), once the run has succeeded; a folder made for it goes
+// again if keep() is never called. The cache only saves time, so a place that cannot take
+// it is no error: why_not() says why, for the report.
 class CacheEntry {
 public:
     CacheEntry(const std::string& folder, const ReferenceKey& key, const Image& image)
@@ -152,34 +152,29 @@ public:
             why_not_ = "not cached: " + other;
             return;
         }
-        try {
-            staged_ = std::make_unique<StagedFile>(path_, reference_bytes(key, image));
-        } catch (const IoError& e) {
-            why_not_ = std::string("not cached: ") + e.what();
-        } catch (const UsageError& e) {
-            why_not_ = std::string("not cached: ") + e.what();
-        }
+        bytes_ = reference_bytes(key, image);
     }
     CacheEntry(const CacheEntry&) = delete;
     CacheEntry& operator=(const CacheEntry&) = delete;
     ~CacheEntry()
     {
-        staged_.reset();  // removes the staged file, if it was not kept
         if (made_folder_) ::rmdir(folder_.c_str());
     }
 
-    // The staged file in its place. A rename that fails now (the folder changed meanwhile)
-    // only means the next run computes the reference again.
+    // The file in its place, whole (common/shell/atomic_file.hpp). A write that fails now
+    // (the folder changed meanwhile) only means the next run computes the reference again.
     void keep()
     {
-        if (!staged_) return;
+        if (!why_not_.empty()) return;
         try {
-            staged_->commit();
+            write_file_atomically(path_, bytes_);
             made_folder_ = false;
         } catch (const IoError& e) {
             why_not_ = std::string("not cached: ") + e.what();
+        } catch (const UsageError& e) {
+            why_not_ = std::string("not cached: ") + e.what();
         }
-        staged_.reset();
+        bytes_.clear();
     }
 
     const std::string& why_not() const { return why_not_; }
@@ -187,8 +182,8 @@ public:
 
 private:
     std::string folder_, path_;
-    std::unique_ptr<StagedFile> staged_;
-    std::string why_not_;  // empty: staged
+    std::string bytes_;     // the file's bytes, until keep()
+    std::string why_not_;  // empty: to be cached
     bool made_folder_ = false;
 };
 

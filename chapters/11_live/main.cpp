@@ -123,8 +123,7 @@ int run_window(const Options& options, const Choices& c)
     add_rates(report, timed, r.timing, live::rays_of(r.last));
     timed.count("input_frames", "frames from input to picture, most", static_cast<std::uint64_t>(r.worst_input_frames));
     report.count("screenshots", "screenshots written", static_cast<std::uint64_t>(r.screenshots));
-    if (!options.json.empty()) write_file_atomically(options.json, report.json());
-    if (!options.quiet) report.print(std::cout);
+    publish_report(options, report);
     return r.failed_screenshots > 0 ? 1 : 0;  // each failure was told on stderr as it came
 }
 
@@ -177,6 +176,7 @@ int run(int argc, char** argv)
     if (!c.events.empty()) c.script = live::read_events(c.events);
     if (!c.window) live::refuse_unused_events(c.script, c.events, options.frames);
 
+    if (!c.lab) check_outputs(options, {.image = !c.window});
     const Scene scene = scene_by_name(c.scene);
     validate(scene);
     if (c.lab) return run_lab(options, c, scene);

@@ -177,7 +177,7 @@ private:
         while (have_picture_ && !shots_wanted_.empty() && shots_wanted_.front() <= picture_version_) {
             shots_wanted_.erase(shots_wanted_.begin());
             try {
-                const std::string path = shots_.write(encode_png(picture_, shots_.next_path()));
+                const std::string path = shots_.write(encode_png(picture_));
                 ++result_.screenshots;
                 if (!setup_.quiet) std::cout << RAYSTEP_CHAPTER << ": screenshot written " << path << '\n' << std::flush;
             } catch (const IoError& e) {

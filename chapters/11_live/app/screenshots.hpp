@@ -42,9 +42,9 @@ public:
     std::string write(std::string_view png)
     {
         std::string temp = folder_ + "/." RAYSTEP_CHAPTER "-shot-XXXXXX";
-        const int fd = ::mkstemp(temp.data());
+        int slot = -1;
+        const int fd = interrupt::create_temporary(temp, slot);  // a fatal signal removes it
         if (fd < 0) fail(next_path(), errno);
-        const int slot = interrupt::remove_on_signal(temp);  // a fatal signal removes it
         const auto discard = [&](const std::string& path, int error) {
             ::unlink(temp.c_str());
             interrupt::forget(slot);
