@@ -5,7 +5,7 @@
 #include "common/shell/program.hpp"
 #include "common/shell/progress.hpp"
 #include "common/shell/publish.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 using namespace raystep;
 

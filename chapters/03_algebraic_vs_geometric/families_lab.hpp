@@ -159,7 +159,6 @@ inline std::vector<Family> make_families(std::uint64_t seed = 3, Progress* progr
 
     add("scene", "chapter-02 scene rays", scene_cases(600, seed + 1));
     add("far_unit", "r = 1 at 1e2 .. 1e7", far_unit_cases(1e2, 1e7, 600, seed + 2));
-
     {  // RTG fig. 7-3: an orthographic view of a unit sphere at 100 .. 4100
         Random rng(seed + 3);
         std::vector<Case> v;

@@ -14,7 +14,7 @@
 
 #include "chapters/03_algebraic_vs_geometric/cases.hpp"
 #include "chapters/03_algebraic_vs_geometric/reference.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep {

@@ -16,7 +16,6 @@
 #include "chapters/03_algebraic_vs_geometric/families_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/judging_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
-#include "common/image/plot.hpp"
 #include "common/image/svg.hpp"
 
 namespace raystep {

@@ -10,7 +10,7 @@
 
 #include "chapters/03_algebraic_vs_geometric/judging_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 namespace raystep {
 

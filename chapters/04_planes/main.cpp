@@ -6,7 +6,7 @@
 #include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 using namespace raystep;
 

@@ -5,11 +5,10 @@
 
 #include "chapters/05_shading/shading.hpp"
 #include "common/shell/cli.hpp"
-#include "common/shell/extra_image.hpp"
+#include "common/shell/publish.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/program.hpp"
-#include "common/shell/publish.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 using namespace raystep;
 

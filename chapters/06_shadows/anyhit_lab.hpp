@@ -14,7 +14,6 @@
 
 #include "chapters/06_shadows/shadows.hpp"
 #include "common/shell/report.hpp"
-#include "common/shell/timing.hpp"
 
 namespace raystep {
 

@@ -8,11 +8,10 @@
 #include "chapters/06_shadows/anyhit_lab.hpp"
 #include "chapters/06_shadows/shadows.hpp"
 #include "common/shell/cli.hpp"
-#include "common/shell/extra_image.hpp"
+#include "common/shell/publish.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/program.hpp"
-#include "common/shell/publish.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 using namespace raystep;
 

@@ -9,13 +9,12 @@
 
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/trace_figure.hpp"
-#include "chapters/07_reflections/trace_text.hpp"
+#include "chapters/07_reflections/trace_lab.hpp"
 #include "chapters/07_reflections/scenes.hpp"
 #include "common/shell/cli.hpp"
-#include "common/shell/extra_image.hpp"
-#include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/report.hpp"
 
 using namespace raystep;
 

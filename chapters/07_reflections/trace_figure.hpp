@@ -13,9 +13,8 @@
 
 #include "chapters/07_reflections/trace_lab.hpp"
 #include "common/camera/camera.hpp"
-#include "common/image/plot.hpp"
-#include "common/image/srgb.hpp"
 #include "common/image/svg.hpp"
+#include "common/image/srgb.hpp"
 
 namespace raystep {
 

@@ -17,7 +17,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/scene/material.hpp"
+#include "common/scene/scene.hpp"
 #include "common/shapes/plane.hpp"
 
 namespace raystep {

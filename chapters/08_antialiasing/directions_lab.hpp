@@ -13,7 +13,7 @@
 #include "chapters/08_antialiasing/patterns.hpp"
 #include "chapters/08_antialiasing/sample.hpp"
 #include "common/camera/camera.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 namespace raystep {
 

@@ -6,7 +6,7 @@
 #include "chapters/08_antialiasing/adaptive.hpp"
 #include "chapters/08_antialiasing/uniform.hpp"
 #include "common/image/image.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 namespace raystep {
 

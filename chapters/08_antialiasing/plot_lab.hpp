@@ -1,7 +1,7 @@
 // The table as a picture: error (RMSE in sRGB levels) against render time, both on log
 // scales, where a method that converges as time^-p is a straight line of slope -p. One line
 // per pattern through its sample counts; the other methods as single marked points. Drawn
-// with the book's plot writer (common/image/plot.hpp).
+// with the book's plot writer (common/image/svg.hpp).
 #pragma once
 
 #include <algorithm>
@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "chapters/08_antialiasing/table_lab.hpp"
-#include "common/image/plot.hpp"
 #include "common/image/svg.hpp"
 
 namespace raystep {

@@ -24,7 +24,7 @@
 #include "common/image/image.hpp"
 #include "common/shell/atomic_file.hpp"
 #include "common/shell/progress.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 namespace raystep {
 

@@ -11,11 +11,10 @@
 #include "chapters/09_refraction/render.hpp"
 #include "chapters/09_refraction/scenes.hpp"
 #include "common/shell/cli.hpp"
-#include "common/shell/extra_image.hpp"
+#include "common/shell/publish.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/progress.hpp"
-#include "common/shell/publish.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 using namespace raystep;
 

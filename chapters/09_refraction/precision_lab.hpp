@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "chapters/09_refraction/snell.hpp"
-#include "common/image/plot.hpp"
 #include "common/image/svg.hpp"
 
 namespace raystep {
@@ -69,7 +68,7 @@ inline std::array<double, 5> worst_cos_t2_error(float eta, double delta, int sam
 }
 
 // A log-log figure of worst_cos_t2_error over delta from 1e-6 to 0.5 radians, as SVG (the
-// book's plot writer, common/image/plot.hpp).
+// book's plot writer, common/image/svg.hpp).
 inline std::string cos_t2_error_svg(float eta)
 {
     const double x0 = 60, y0 = 20, w = 520, h = 300;  // the plot area in the picture

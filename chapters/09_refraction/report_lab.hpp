@@ -15,7 +15,6 @@
 #include "common/image/compare.hpp"
 #include "common/image/image.hpp"
 #include "common/shell/report.hpp"
-#include "common/shell/timing.hpp"
 
 namespace raystep {
 

@@ -20,7 +20,6 @@
 #include "common/image/compare.hpp"
 #include "common/shell/progress.hpp"
 #include "common/shell/report.hpp"
-#include "common/shell/timing.hpp"
 
 namespace raystep::experiments {
 

@@ -13,7 +13,7 @@
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 using namespace raystep;
 

@@ -196,7 +196,7 @@ RAYSTEP_HOT void Shader::on_spheres(const V3& rough, intv object, Surface& s) co
     s.normal = shortcuts_.rsqrt ? local * field(Field::inverse_radius, object) : normalize(s.point - centre);
 }
 
-// common/scene/material.hpp's checker_colour for the lanes `on` a plane, in its order of
+// common/scene/scene.hpp's checker_colour for the lanes `on` a plane, in its order of
 // operations (the surface coordinates of common/shapes/plane.hpp, then the square's two
 // indices), and the other colour where their sum is odd. (For a
 // whole number x, fmod(x, 2) != 0 is x - 2 floor(x / 2) != 0, every step exact; and both are

@@ -10,7 +10,7 @@
 #include "chapters/11_live/live_view.hpp"
 #include "chapters/11_live/paths.hpp"
 #include "chapters/11_live/refine.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 namespace raystep::live {
 

@@ -1,5 +1,5 @@
 // An 8-bit RGB image in memory: the buffer every chapter draws into. Encoding it as a PNG
-// file is the program shell's job (common/shell/png.hpp).
+// file is the program shell's job (common/shell/publish.hpp).
 // Introduced in chapter 01.
 #pragma once
 

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "common/scene/scene.hpp"
-#include "common/scene/material.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep {

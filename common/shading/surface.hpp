@@ -17,9 +17,7 @@
 #include <cstddef>
 #include <variant>
 
-#include "common/maths/rounding.hpp"
 #include "common/maths/vec.hpp"
-#include "common/scene/material.hpp"
 #include "common/scene/scene.hpp"
 
 namespace raystep {

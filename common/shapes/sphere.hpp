@@ -14,7 +14,6 @@
 #include <string>
 
 #include "common/maths/checks.hpp"
-#include "common/maths/rounding.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep {

@@ -7,7 +7,7 @@
 // temporary name, so that when one fails (an immutable file, another user's in a sticky
 // folder) the ones done are swapped back; the old files go once all are in place. Other
 // runs wait meanwhile (a lock on each folder), so two runs at once leave all the files of
-// one, and so do fatal signals (common/shell/signal_cleanup.hpp).
+// one, and so do fatal signals (common/shell/program.hpp).
 // Introduced in chapter 01.
 #pragma once
 
@@ -18,33 +18,19 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <memory>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "common/shell/errors.hpp"
 #include "common/shell/output_path.hpp"
-#include "common/shell/signal_cleanup.hpp"
+#include "common/shell/program.hpp"
 
 namespace raystep {
 
 namespace detail {
-
-// Writes all of `bytes` to `fd`, retrying short writes; returns 0 or the errno that stopped it.
-inline int write_all(int fd, std::string_view bytes)
-{
-    std::size_t done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) return errno;
-        if (n == 0) return ENOSPC;
-        done += static_cast<std::size_t>(n);
-    }
-    return 0;
-}
 
 inline void write_through(Target& t, std::string_view bytes)
 {

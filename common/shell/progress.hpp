@@ -4,7 +4,7 @@
 // nothing), and only once the work has taken over a second: short runs stay silent.
 // The line is rewritten in place (\r) and erased when the work ends, fails (the destructor
 // runs before common/shell/program.hpp prints the error, so the message starts on a clean
-// line) or is interrupted (common/shell/signal_cleanup.hpp). advance() may be called from
+// line) or is interrupted (common/shell/program.hpp). advance() may be called from
 // several threads; phase() from one. The tests that run a program under a terminal shorten
 // the second with RAYSTEP_PROGRESS_AFTER_MS (progress_delay_ms), so that the line shows on
 // any machine, however fast.
@@ -24,8 +24,8 @@
 #include <ostream>
 #include <string>
 
-#include "common/shell/signal_cleanup.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/report.hpp"
 
 namespace raystep {
 

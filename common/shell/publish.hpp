@@ -1,8 +1,9 @@
 // The two ends of every chapter's run around its work: check_outputs, before it, finds where
 // every file the mode writes goes (common/shell/output_path.hpp), so that a bad output path
-// costs no render; publish, after it, puts the render time in the report, writes the image,
-// the files beside it and the JSON together (common/shell/atomic_file.hpp), then prints the
-// report: a failure in any write stops the program before it claims success.
+// costs no render; publish, after it, puts the render time in the report, writes the image
+// (encoded as PNG in memory), the files beside it and the JSON together
+// (common/shell/atomic_file.hpp), then prints the report: a failure in any write stops the
+// program before it claims success.
 // Introduced in chapter 01.
 #pragma once
 
@@ -11,21 +12,61 @@
 
 #include <iostream>
 #include <memory>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <stb/stb_image_write.h>
+
 #include "common/image/image.hpp"
 #include "common/shell/atomic_file.hpp"
-#include "common/shell/checked_stdout.hpp"
 #include "common/shell/cli.hpp"
-#include "common/shell/extra_image.hpp"
 #include "common/shell/output_path.hpp"
-#include "common/shell/png.hpp"
+#include "common/shell/program.hpp"
 #include "common/shell/report.hpp"
-#include "common/shell/timing.hpp"
 
 namespace raystep {
+
+// The PNG file's bytes (stb_image_write), encoded in memory, so nothing touches the disk
+// until the whole file exists.
+inline std::string encode_png(const Image& image)
+{
+    std::string png;
+    auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                                   static_cast<std::size_t>(size));
+    };
+    // The arguments are always valid here, so stb fails only when an allocation does: out
+    // of memory, which run_program (common/shell/program.hpp) names as such.
+    if (!stbi_write_png_to_func(append, &png, image.width(), image.height(), 3,
+                                image.bytes().data(), image.width() * 3))
+        throw std::bad_alloc();
+    return png;
+}
+
+// The files a chapter writes beside its main image: for --out DIR/NAME.png, DIR/NAME-WHAT.EXT
+// (the image test compares every docs/images/NAME-*.png too). A chapter names them before
+// its work (check_outputs, below) and hands their bytes to publish(), which writes them with
+// the main image and the JSON.
+// DIR/NAME.png and "linear.png" -> DIR/NAME-linear.png (a --out without .png keeps its name).
+inline std::string beside_out(const std::string& out, const std::string& what)
+{
+    const std::string png = ".png";
+    const bool has_png = out.size() >= png.size() && out.compare(out.size() - png.size(), png.size(), png) == 0;
+    return (has_png ? out.substr(0, out.size() - png.size()) : out) + "-" + what;
+}
+
+struct ExtraFile {
+    std::string path;
+    std::string bytes;
+};
+
+inline ExtraFile extra_png(const std::string& out, const std::string& what, const Image& image)
+{
+    const std::string path = beside_out(out, what + ".png");
+    return {path, encode_png(image)};
+}
 
 inline std::string size_text(int width, int height)
 {

@@ -23,7 +23,7 @@
 #include "chapters/07_reflections/scenes.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/cli.hpp"
-#include "common/shell/png.hpp"
+#include "common/shell/publish.hpp"
 
 using namespace raystep;
 

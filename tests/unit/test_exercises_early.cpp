@@ -11,7 +11,7 @@
 #include "chapters/02_closest_hit/closest_hit.hpp"
 #include "common/camera/camera.hpp"
 #include "common/image/image.hpp"
-#include "common/scene/material.hpp"
+#include "common/scene/scene.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
 #include "common/shapes/plane.hpp"
 #include "common/shapes/sphere.hpp"

@@ -1,4 +1,4 @@
-// common/image/plot.hpp and the plots drawn with it: axes, ticks, and labels that cover nothing.
+// common/image/svg.hpp and the plots drawn with it: axes, ticks, and labels that cover nothing.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "chapters/03_algebraic_vs_geometric/plot_lab.hpp"
-#include "common/image/plot.hpp"
+#include "common/image/svg.hpp"
 
 using namespace raystep;
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "common/shell/report.hpp"
-#include "common/shell/text.hpp"
+#include "common/shell/errors.hpp"
 
 using namespace raystep;
 

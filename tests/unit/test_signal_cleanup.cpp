@@ -1,4 +1,4 @@
-// Signals (common/shell/signal_cleanup.hpp): every signal that ends a program from outside
+// Signals (common/shell/program.hpp): every signal that ends a program from outside
 // removes the temporary files and ends the program by that signal; one that reaches another
 // thread is passed on to the writing thread; one that comes while the files are renamed waits.
 // Each case runs in a child process, which the signal ends.

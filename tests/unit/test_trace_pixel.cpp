@@ -9,8 +9,6 @@
 #include "chapters/07_reflections/scenes.hpp"
 #include "chapters/07_reflections/trace_figure.hpp"
 #include "chapters/07_reflections/trace_lab.hpp"
-#include "chapters/07_reflections/trace_text.hpp"
-#include "chapters/07_reflections/scenes.hpp"
 
 using namespace raystep;
 

@@ -1,4 +1,4 @@
-// Scene validation (common/maths/checks.hpp, material.hpp, light.hpp): every bad value is a
+// Scene validation (common/maths/checks.hpp, common/scene/scene.hpp): every bad value is a
 // SceneError that names the object and the field, before any rendering.
 #include <doctest/doctest.h>
 
@@ -6,7 +6,6 @@
 #include <string>
 
 #include "common/scene/scene.hpp"
-#include "common/scene/material.hpp"
 #include "common/shapes/plane.hpp"
 #include "common/maths/checks.hpp"
 

@@ -22,7 +22,6 @@
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/report.hpp"
-#include "common/shell/timing.hpp"
 
 using namespace raystep;
 using namespace raystep::bench;

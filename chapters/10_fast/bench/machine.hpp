@@ -14,7 +14,7 @@
 #include <immintrin.h>
 #endif
 
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 namespace raystep::bench {
 

@@ -18,7 +18,7 @@
 #include "chapters/09_refraction/render.hpp"
 #include "common/image/compare.hpp"
 #include "common/shell/progress.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 namespace raystep::bench {
 

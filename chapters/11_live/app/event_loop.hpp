@@ -13,7 +13,7 @@
 #include "chapters/11_live/app/screenshots.hpp"
 #include "chapters/11_live/app/shared.hpp"
 #include "common/image/label.hpp"
-#include "common/shell/png.hpp"
+#include "common/shell/publish.hpp"
 
 namespace raystep::live {
 

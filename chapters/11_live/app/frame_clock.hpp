@@ -6,7 +6,7 @@
 #include <deque>
 #include <vector>
 
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 namespace raystep::live {
 

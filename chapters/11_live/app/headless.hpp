@@ -15,7 +15,7 @@
 #include "chapters/11_live/live_view.hpp"
 #include "chapters/11_live/paths.hpp"
 #include "common/shell/progress.hpp"
-#include "common/shell/timing.hpp"
+#include "common/shell/report.hpp"
 
 namespace raystep::live {
 

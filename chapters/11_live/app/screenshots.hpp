@@ -17,7 +17,7 @@
 #include <string_view>
 
 #include "common/shell/errors.hpp"
-#include "common/shell/signal_cleanup.hpp"
+#include "common/shell/program.hpp"
 
 namespace raystep::live {
 
@@ -50,7 +50,7 @@ public:
             interrupt::forget(slot);
             fail(path, error);
         };
-        int error = write_all(fd, png);
+        int error = detail::write_all(fd, png);  // common/shell/program.hpp
         if (error == 0 && ::fchmod(fd, 0666 & ~current_umask()) != 0) error = errno;  // mkstemp's is 0600
         if (error == 0 && ::fsync(fd) != 0) error = errno;
         if (::close(fd) != 0 && error == 0) error = errno;
@@ -83,17 +83,6 @@ private:
     [[noreturn]] static void fail(const std::string& path, int error)
     {
         throw IoError("cannot write " + printable(path) + ": " + std::strerror(error));
-    }
-
-    static int write_all(int fd, std::string_view bytes)
-    {
-        while (!bytes.empty()) {
-            const ssize_t n = ::write(fd, bytes.data(), bytes.size());
-            if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) return n < 0 ? errno : ENOSPC;
-            bytes.remove_prefix(static_cast<std::size_t>(n));
-        }
-        return 0;
     }
 
     // The umask can only be read by setting it; only the window's main thread makes files.

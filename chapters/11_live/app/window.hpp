@@ -17,7 +17,7 @@
 #include "chapters/11_live/app/event_loop.hpp"
 #include "chapters/11_live/app/screen.hpp"
 #include "chapters/11_live/app/shared.hpp"
-#include "common/shell/signal_cleanup.hpp"
+#include "common/shell/program.hpp"
 
 namespace raystep::live {
 
