@@ -1,8 +1,12 @@
 include(${doctest_DIR}/doctest.cmake)
 
-# ---- Unit tests: every tests/unit/test_*.cpp, one doctest binary, each TEST_CASE a CTest test.
-file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
-add_executable(raystep_tests unit/main.cpp ${unit_sources})
+# ---- Unit tests: one doctest binary, each TEST_CASE a CTest test. tests/unit/ mirrors the
+# source: common/DIR/ tests common/DIR, chapters/NN_name/ a chapter, exercises/ the pages'
+# exercises; chapters 10 and 11 have binaries of their own, built with chapter 10's flags.
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/common/*/test_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/unit/chapters/0[1-9]_*/test_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/unit/exercises/test_*.cpp)
+add_executable(raystep_tests unit/support/main.cpp ${unit_sources})
 target_link_libraries(raystep_tests PRIVATE raystep_common doctest::doctest)
 # test_intersection.cpp: chapter 03's binary128 reference takes its square root from libquadmath.
 target_link_libraries(raystep_tests PRIVATE quadmath)
@@ -40,9 +44,9 @@ set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake
 # table (docsync builds it from the same file). Chapter 03's bad cases files are in
 # bad_cases.txt, in the same format, tried on that program only. The code they try is the
 # shell's, the same in every chapter: the whole table runs against the shell itself
-# (tests/unit/test_bad_inputs.cpp) and against one program; each chapter runs the rows about
-# its own files and modes (setup "only:CHAPTER") and, for its image mode, one smoke row: its
-# outputs are checked by the shell before its work.
+# (tests/unit/common/shell/test_bad_inputs.cpp) and against one program; each chapter runs the
+# rows about its own files and modes (setup "only:CHAPTER") and, for its image mode, one smoke
+# row: its outputs are checked by the shell before its work.
 set(bad_input_program 02_closest_hit)
 set(bad_input_smoke_row json_missing_folder)
 # raystep_read_bad_inputs(FILE LIST): the names of FILE's lines into LIST, and for each NAME
@@ -404,7 +408,7 @@ add_test(NAME docs.page_checks_fail_on_each_rule
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/pagecheck_rules.sh $<TARGET_FILE:pagecheck>
                  $<TARGET_FILE:docsync> ${scratch}/pagecheck_rules)
 # Exercises whose outcome a program prints: the exercise must state what it prints (the others
-# are worked out by tests/unit/test_exercises_*.cpp).
+# are worked out by tests/unit/exercises/test_exercises_*.cpp).
 # raystep_exercise(PAGE N WHAT PROGRAM "ARGS" "LABEL;LABEL..."): the test docs.exercise_NN_N_WHAT.
 function(raystep_exercise page number what program args lines)
   string(REGEX REPLACE "^([0-9]+)-.*" "\\1" chapter ${page})
@@ -507,8 +511,9 @@ endif()
 # ---- Chapter 10's unit tests, compiled with chapter 10's flags (-march=native,
 # -ffp-contract=off) so they test the SIMD code 10_fast runs.
 if(TARGET raystep_fast_flags)
-  add_executable(raystep_fast_tests unit/main.cpp unit/fast/test_fast.cpp unit/fast/test_lanes.cpp
-                 unit/fast/test_glass.cpp)
+  file(GLOB fast_unit_sources CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/unit/chapters/10_fast/test_*.cpp)
+  add_executable(raystep_fast_tests unit/support/main.cpp ${fast_unit_sources})
   target_link_libraries(raystep_fast_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
   doctest_discover_tests(raystep_fast_tests TEST_PREFIX "fast: " ADD_LABELS 1
                          PROPERTIES FIXTURES_REQUIRED outside_writes)
@@ -527,8 +532,7 @@ if(TARGET raystep_fast_flags AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     endif()
   endif()
   foreach(name march IN ZIP_LISTS fast_names fast_march)
-    add_executable(raystep_fast_tests_${name} unit/main.cpp unit/fast/test_fast.cpp unit/fast/test_lanes.cpp
-                 unit/fast/test_glass.cpp)
+    add_executable(raystep_fast_tests_${name} unit/support/main.cpp ${fast_unit_sources})
     target_link_libraries(raystep_fast_tests_${name} PRIVATE raystep_common doctest::doctest Threads::Threads)
     target_compile_options(raystep_fast_tests_${name} PRIVATE -ffp-contract=off -Wno-psabi -march=${march})
     doctest_discover_tests(raystep_fast_tests_${name} TEST_PREFIX "fast ${name}: " ADD_LABELS 1
@@ -538,13 +542,16 @@ endif()
 # ---- Chapter 11's unit tests (its camera, table, keys, scripts and refinement: no window),
 # with chapter 10's flags like chapter 10's own.
 if(TARGET raystep_fast_flags)
-  add_executable(raystep_live_tests unit/main.cpp unit/live/test_live.cpp unit/live/test_live_inputs.cpp)
+  file(GLOB live_unit_sources CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/unit/chapters/11_live/test_*.cpp)
+  list(FILTER live_unit_sources EXCLUDE REGEX "/test_window_keys\\.cpp$")  # needs SDL2: below
+  add_executable(raystep_live_tests unit/support/main.cpp ${live_unit_sources})
   target_link_libraries(raystep_live_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
   target_compile_definitions(raystep_live_tests PRIVATE RAYSTEP_CHAPTER="11_live")
   # The window's key table, where SDL2 is here (as for 11_live itself).
   find_package(SDL2 CONFIG QUIET)
   if(SDL2_FOUND)
-    target_sources(raystep_live_tests PRIVATE unit/live/test_window_keys.cpp)
+    target_sources(raystep_live_tests PRIVATE unit/chapters/11_live/test_window_keys.cpp)
     target_link_libraries(raystep_live_tests PRIVATE SDL2::SDL2)
   endif()
   doctest_discover_tests(raystep_live_tests TEST_PREFIX "live: " ADD_LABELS 1

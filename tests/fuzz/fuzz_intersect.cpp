@@ -1,6 +1,6 @@
 // libFuzzer target: the three ray-sphere intersections (common/sphere_*.hpp), in float and
 // in double. Bytes -> origin, direction, centre, radius, tmin; the properties and the error
-// bound they are held to are in tests/unit/intersection_properties.hpp.
+// bound they are held to are in tests/unit/support/intersection_properties.hpp.
 //
 // The first byte picks the precision and how the other bytes become numbers: raw bit
 // patterns (every NaN, infinity and subnormal there is), or sign, exponent in [-30, 41] and
@@ -12,7 +12,7 @@
 #include <cstring>
 #include <iostream>
 
-#include "tests/unit/intersection_properties.hpp"
+#include "tests/unit/support/intersection_properties.hpp"
 
 namespace {
 

@@ -16,7 +16,7 @@
 #include "common/shapes/plane.hpp"
 #include "common/shapes/sphere.hpp"
 #include "chapters/03_algebraic_vs_geometric/variants.hpp"
-#include "exercise_page.hpp"
+#include "tests/unit/exercises/exercise_page.hpp"
 
 using namespace raystep;
 using namespace raystep::exercises;

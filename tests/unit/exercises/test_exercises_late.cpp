@@ -17,7 +17,7 @@
 #include "common/image/srgb.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
 #include "common/shading/phong.hpp"
-#include "exercise_page.hpp"
+#include "tests/unit/exercises/exercise_page.hpp"
 
 using namespace raystep;
 using namespace raystep::exercises;

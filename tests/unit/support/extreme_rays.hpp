@@ -2,8 +2,8 @@
 // a scene anywhere from 1e-30 to 1e25 across, ray origins anywhere in the scene or just off
 // the surface, aimed within 1e-3 or 1e-6 of the rim, with directions of many lengths. There
 // |f|^2, b'^2 and a c overflow or underflow, and a test that trusts them says "miss" wrongly.
-// Shared by test_sphere_miss.cpp (chapter 04's surely_misses) and fast/test_lanes.cpp
-// (chapter 10's surely_missed).
+// Shared by common/shapes/test_sphere_miss.cpp (chapter 04's surely_misses) and
+// chapters/10_fast/test_lanes.cpp (chapter 10's surely_missed).
 #pragma once
 
 #include <cmath>

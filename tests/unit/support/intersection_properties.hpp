@@ -1,7 +1,8 @@
 // What every ray-sphere intersection must do, as checks the fuzz target
-// (tests/fuzz/fuzz_intersect.cpp) and the seeded property tests (tests/unit/test_properties.cpp)
-// share. The reference is the robust formula evaluated in long double (64-bit significand:
-// 2^11 times finer than double, 2^40 times finer than float).
+// (tests/fuzz/fuzz_intersect.cpp) and the seeded property tests
+// (tests/unit/common/shapes/test_properties.cpp) share. The reference is the robust formula
+// evaluated in long double (64-bit significand: 2^11 times finer than double, 2^40 times finer than
+// float).
 //
 // The error bound (u = unit roundoff of T: 2^-24 for float, 2^-53 for double; f = o - c):
 //

@@ -1,3 +1,3 @@
-// The doctest runner for every test_*.cpp in this folder.
+// The doctest runner, linked into each unit-test binary (tests/CMakeLists.txt lists them).
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>

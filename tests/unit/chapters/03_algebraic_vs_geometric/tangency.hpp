@@ -1,6 +1,7 @@
 // Rays over float's whole exponent range, and what "within rounding of tangency" means for them:
-// the property test of robust_scaled (tests/unit/test_robust_scaled.cpp) allows a hit or miss
-// that differs from the binary128 reference only there, and counts how often it did.
+// the property test of robust_scaled
+// (tests/unit/chapters/03_algebraic_vs_geometric/test_robust_scaled.cpp) allows a hit or miss that
+// differs from the binary128 reference only there, and counts how often it did.
 #pragma once
 
 #include <algorithm>

@@ -19,7 +19,7 @@
 #include "common/maths/random.hpp"
 #include "common/shapes/sphere.hpp"
 #include "chapters/03_algebraic_vs_geometric/robust_scaled.hpp"
-#include "tests/unit/tangency.hpp"
+#include "tests/unit/chapters/03_algebraic_vs_geometric/tangency.hpp"
 
 using namespace raystep;
 
@@ -229,9 +229,10 @@ TEST_CASE("robust_scaled gives robust's bits wherever robust has no trouble (see
 }
 
 // Over float's whole exponent range (radius, distance, direction length and place drawn
-// independently, log-uniform; tests/unit/tangency.hpp): hit or miss as binary128 says except
-// within rounding of tangency, and robust's bits wherever robust has no overflow or underflow,
-// except where robust's hit or miss is the wrong one (only for spheres decided by the moment).
+// independently, log-uniform; tests/unit/chapters/03_algebraic_vs_geometric/tangency.hpp): hit or
+// miss as binary128 says except within rounding of tangency, and robust's bits wherever robust has
+// no overflow or underflow, except where robust's hit or miss is the wrong one (only for spheres
+// decided by the moment).
 TEST_CASE("robust_scaled in float over the whole exponent range: binary128's hit or miss, robust's bits")
 {
     using namespace raystep::tangency;

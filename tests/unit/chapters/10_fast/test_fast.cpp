@@ -1,6 +1,6 @@
 // Chapter 10: the SIMD renderer against chapter 07's renderer (images and counts), each exact
 // trick, the shortcuts' tolerance, threads, the BVH and the kernel a scene selects
-// (tests/fast/test_lanes.cpp tests the pieces). Built with chapter 10's own flags
+// (tests/unit/chapters/10_fast/test_lanes.cpp tests the pieces). Built with chapter 10's own flags
 // (-march=native), so it tests the code 10_fast runs.
 #include <doctest/doctest.h>
 
@@ -11,7 +11,7 @@
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/10_fast/renderer.hpp"
 #include "chapters/10_fast/scenes.hpp"
-#include "tests/unit/fast/image_contract.hpp"
+#include "tests/unit/chapters/10_fast/image_contract.hpp"
 
 using namespace raystep;
 using namespace raystep::fast_test;

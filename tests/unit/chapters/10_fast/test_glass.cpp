@@ -8,7 +8,7 @@
 #include "chapters/10_fast/renderer.hpp"
 #include "chapters/10_fast/scenes.hpp"
 #include "chapters/09_refraction/render.hpp"
-#include "tests/unit/fast/image_contract.hpp"
+#include "tests/unit/chapters/10_fast/image_contract.hpp"
 
 using namespace raystep;
 using namespace raystep::fast_test;

@@ -20,7 +20,7 @@
 #include "common/shading/surface.hpp"
 #include "common/shapes/sphere.hpp"
 #include "common/image/srgb.hpp"
-#include "tests/unit/extreme_rays.hpp"
+#include "tests/unit/support/extreme_rays.hpp"
 
 using namespace raystep;
 using simd::floatv;
@@ -448,8 +448,8 @@ TEST_CASE("the cheap look before the robust discriminant never counts out a ray 
     CHECK(hits > 1000);
     CHECK(blocked > 500);
 
-    // Then the ends of float's range (tests/unit/extreme_rays.hpp), with directions from 1e-18
-    // to 1e18 long: the look must then count nothing out rather than trust its products.
+    // Then the ends of float's range (tests/unit/support/extreme_rays.hpp), with directions from
+    // 1e-18 to 1e18 long: the look must then count nothing out rather than trust its products.
     // 1,280,000 rays, whatever the packet width.
     extreme::Rays rays(29);
     wrong = hits = blocked = 0;

@@ -1,8 +1,8 @@
 // Seeded property tests over wide magnitudes: the three intersections against a long double
-// reference (the properties and the bound: tests/unit/intersection_properties.hpp), and Phong
-// shading's values (common/shading/phong.hpp). The generator is common/maths/random.hpp's, not <random>'s
-// distributions, whose output differs between standard libraries: the same seed gives the
-// same cases everywhere.
+// reference (the properties and the bound: tests/unit/support/intersection_properties.hpp), and
+// Phong shading's values (common/shading/phong.hpp). The generator is common/maths/random.hpp's,
+// not <random>'s distributions, whose output differs between standard libraries: the same seed
+// gives the same cases everywhere.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "common/shading/phong.hpp"
 #include "common/maths/random.hpp"
-#include "tests/unit/intersection_properties.hpp"
+#include "tests/unit/support/intersection_properties.hpp"
 
 using namespace raystep;
 using namespace raystep::properties;

@@ -5,7 +5,7 @@
 #include <doctest/doctest.h>
 
 #include "common/shapes/sphere.hpp"
-#include "tests/unit/extreme_rays.hpp"
+#include "tests/unit/support/extreme_rays.hpp"
 
 using namespace raystep;
 

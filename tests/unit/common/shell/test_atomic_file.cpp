@@ -13,7 +13,7 @@
 #include <functional>
 #include <thread>
 
-#include "tests/unit/scratch_files.hpp"
+#include "tests/unit/common/shell/scratch_files.hpp"
 
 using namespace raystep;
 using namespace scratch;

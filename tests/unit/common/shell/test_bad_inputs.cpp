@@ -27,7 +27,7 @@
 
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
-#include "tests/unit/scratch_files.hpp"
+#include "tests/unit/common/shell/scratch_files.hpp"
 
 using namespace raystep;
 using namespace scratch;

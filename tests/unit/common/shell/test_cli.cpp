@@ -1,6 +1,6 @@
 // The shared command line (common/shell/cli.hpp): what it accepts, and the exact message for what
-// it does not. tests/unit/test_bad_inputs.cpp runs the whole table of bad inputs through it;
-// these cover the parts a chapter adds (add_int, add_string, add_output, positionals).
+// it does not. tests/unit/common/shell/test_bad_inputs.cpp runs the whole table of bad inputs
+// through it; these cover the parts a chapter adds (add_int, add_string, add_output, positionals).
 #include <doctest/doctest.h>
 
 #include <initializer_list>

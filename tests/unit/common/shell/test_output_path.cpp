@@ -14,7 +14,7 @@
 #include <sstream>
 #include <thread>
 
-#include "tests/unit/scratch_files.hpp"
+#include "tests/unit/common/shell/scratch_files.hpp"
 
 using namespace raystep;
 using namespace scratch;

@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "common/shell/publish.hpp"
-#include "tests/unit/scratch_files.hpp"
+#include "tests/unit/common/shell/scratch_files.hpp"
 
 using namespace raystep;
 using namespace scratch;

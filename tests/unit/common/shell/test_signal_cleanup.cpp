@@ -11,7 +11,7 @@
 
 #include <thread>
 
-#include "tests/unit/scratch_files.hpp"
+#include "tests/unit/common/shell/scratch_files.hpp"
 
 using namespace raystep;
 using namespace scratch;
