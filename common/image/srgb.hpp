@@ -10,8 +10,8 @@
 // theirs (it only assumes that the curve never decreases). A channel's byte is then read from a
 // bucket of [0, 1] and at most one comparison. Chapter 07 uses it one pixel at a time; chapter
 // 10 for the few lanes its arithmetic cannot be sure of (chapters/10_fast/pixels.hpp);
-// tests/unit/chapters/07_reflections/test_reflections.cpp and
-// tests/unit/chapters/10_fast/test_lanes.cpp check it around every step.
+// tests/unit/common/image/test_srgb_table.cpp and
+// tests/unit/chapters/10_fast/test_srgb_bytes.cpp check it around every step.
 // Introduced in chapter 05.
 #pragma once
 

@@ -3,7 +3,7 @@
 // the surface, aimed within 1e-3 or 1e-6 of the rim, with directions of many lengths. There
 // |f|^2, b'^2 and a c overflow or underflow, and a test that trusts them says "miss" wrongly.
 // Shared by common/shapes/test_sphere_miss.cpp (chapter 04's surely_misses) and
-// chapters/10_fast/test_lanes.cpp (chapter 10's surely_missed).
+// chapters/10_fast/test_shadow_lanes.cpp (chapter 10's surely_missed).
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // Chapter 10: the SIMD renderer against chapter 07's renderer (images and counts), each exact
 // trick, the shortcuts' tolerance, threads, the BVH and the kernel a scene selects
-// (tests/unit/chapters/10_fast/test_lanes.cpp tests the pieces). Built with chapter 10's own flags
+// (the other test_*.cpp here test the pieces). Built with chapter 10's own flags
 // (-march=native), so it tests the code 10_fast runs.
 #include <doctest/doctest.h>
 

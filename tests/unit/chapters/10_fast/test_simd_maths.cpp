@@ -1,0 +1,114 @@
+// Chapter 10's arithmetic in lanes against the scalar answers: floor and the checker pattern,
+// the whole-power test and both whole powers, and splat.
+// Built with chapter 10's own flags (-march=native), so it tests the code 10_fast runs.
+#include <doctest/doctest.h>
+
+#include <bit>
+#include <cmath>
+#include <iterator>
+#include <random>
+
+#include "chapters/10_fast/shade.hpp"
+#include "common/shading/surface.hpp"
+
+using namespace raystep;
+using simd::floatv;
+using simd::maskv;
+
+TEST_CASE("the checker pattern and the whole-power test, a packet at once, give the scalar answers")
+{
+    // Rounding down: std::floor's bits, at halves, negatives, -0, huge values and infinities.
+    const float values[] = {0.0f, -0.0f, 0.5f, -0.5f, 1.0f, -1.0f, 2.5f, -2.5f, 1e-30f, -1e-30f,
+                            16777217.0f, -16777216.0f, 3e38f, -3e38f, INFINITY, -INFINITY};
+    for (std::size_t i = 0; i < std::size(values); i += simd::kLanes) {
+        floatv v{};
+        for (int l = 0; l < simd::kLanes; ++l) v[l] = values[(i + static_cast<std::size_t>(l)) % std::size(values)];
+        const floatv f = simd::floor(v);
+        for (int l = 0; l < simd::kLanes; ++l) CHECK(std::bit_cast<std::uint32_t>(f[l]) == std::bit_cast<std::uint32_t>(std::floor(v[l])));
+    }
+    CHECK(std::isnan(simd::floor(simd::splat(NAN))[0]));
+
+    // Whole shininess below 256 squares; everything else goes to std::pow.
+    const float shininess[] = {0.0f, 1.0f, 32.0f, 255.0f, 255.5f, 256.0f, 300.0f, -1.0f, 0.25f, 1e10f, NAN, INFINITY};
+    for (float n : shininess) CHECK(simd::lane_set(fast::squares_to(simd::splat(n)), 0) == raystep::squares_to(n));
+
+    // The checker on a tilted plane and on the floor, with points on square edges, at -0, far
+    // out (where every whole float is even) and at infinity.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> spread(-3000.0f, 3000.0f);
+    const Plane planes[] = {{vec3(0.0f, 150.0f, 0.0f), vec3(0.0f, -1.0f, 0.0f)},
+                            {vec3(10.0f, -20.0f, 30.0f), glm::normalize(vec3(0.3f, -1.0f, 0.2f))}};
+    const Checker checker{vec3(0.1f, 0.2f, 0.3f), 50.0f};
+    const vec3 colour(0.9f, 0.8f, 0.7f);
+    int wrong = 0, odd = 0, checked = 0;
+    for (const Plane& plane : planes)
+        for (int round = 0; round < 400; ++round) {
+            fast::V3 p;
+            for (int l = 0; l < simd::kLanes; ++l) {
+                const int kind = (round * simd::kLanes + l) % 8;
+                vec3 q(spread(rng), spread(rng), spread(rng));
+                if (kind == 1) q = vec3(std::round(q.x / 50.0f) * 50.0f, plane.point.y, std::round(q.z / 50.0f) * 50.0f);
+                if (kind == 2) q = vec3(-0.0f, plane.point.y, -0.0f);
+                if (kind == 3) q *= 1e5f;
+                if (kind == 4) q = vec3(INFINITY, plane.point.y, -INFINITY);
+                p.x[l] = q.x, p.y[l] = q.y, p.z[l] = q.z;
+            }
+            fast::V3 lanes = fast::splat(colour);
+            fast::checker_lanes(plane, checker, p, simd::from_bitmask(simd::kAllLanes), lanes);
+            for (int l = 0; l < simd::kLanes; ++l) {
+                const vec3 want = checker_colour(checker, colour, surface_coordinates(plane, {p.x[l], p.y[l], p.z[l]}));
+                wrong += vec3(lanes.x[l], lanes.y[l], lanes.z[l]) != want;
+                odd += want == checker.other_colour;
+                ++checked;
+            }
+        }
+    INFO(checked << " points, " << odd << " on odd squares");
+    CHECK(wrong == 0);
+    CHECK(odd > checked / 4);  // both colours were tested
+}
+
+TEST_CASE("both whole powers of a packet give chapter 07's power() bits for every whole n below 256, and agree above it")
+{
+    // Values of r.e a highlight meets: near 1 (the highlight's centre), small, tiny (where the
+    // powers underflow through subnormals to 0), exact ones and -0.
+    const float xs[] = {0.999f, 0.9999999f, 0.7071f, 0.5f, 0.1f, 1e-3f, 1e-20f, 1.0f, 0.0f, -0.0f, 0.123456f,
+                        0.99f, 0.3f, 0.05f, 1e-7f, 0.875f};
+    floatv x{};
+    for (int l = 0; l < simd::kLanes; ++l) x[l] = xs[static_cast<std::size_t>(l) % std::size(xs)];
+    int wrong_uniform = 0, wrong_per_lane = 0;
+    for (unsigned n = 0; n < 256; ++n) {
+        const floatv uniform = simd::pow_whole(x, n);
+        simd::intv per_lane_n{};
+        for (int l = 0; l < simd::kLanes; ++l) per_lane_n[l] = static_cast<std::int32_t>((n + 37u * static_cast<unsigned>(l)) % 256u);
+        const floatv per_lane = simd::pow_whole(x, per_lane_n);
+        for (int l = 0; l < simd::kLanes; ++l) {
+            const auto bits = [](float v) { return std::bit_cast<std::uint32_t>(v); };
+            wrong_uniform += bits(uniform[l]) != bits(raystep::power(x[l], static_cast<float>(n)));
+            wrong_per_lane += bits(per_lane[l]) != bits(raystep::power(x[l], static_cast<float>(per_lane_n[l])));
+        }
+    }
+    CHECK(wrong_uniform == 0);
+    CHECK(wrong_per_lane == 0);
+
+    // Above 255 power() calls std::pow, so the one-exponent form is held to the per-lane one:
+    // the same squarings, whatever the exponent's width.
+    int wrong_wide = 0;
+    const unsigned wide[] = {256u, 300u, 511u, 1000u, 65535u, 1u << 20};
+    for (unsigned n : wide) {
+        const floatv uniform = simd::pow_whole(x, n);
+        const floatv per_lane = simd::pow_whole(x, simd::splat_int(static_cast<std::int32_t>(n)));
+        for (int l = 0; l < simd::kLanes; ++l)
+            wrong_wide += std::bit_cast<std::uint32_t>(uniform[l]) != std::bit_cast<std::uint32_t>(per_lane[l]);
+    }
+    CHECK(wrong_wide == 0);
+}
+
+TEST_CASE("splat puts the value itself in every lane, -0 and infinities included")
+{
+    const float values[] = {-0.0f, 0.0f, 1.5f, -3e38f, 1e-45f, INFINITY, -INFINITY};
+    for (float v : values) {
+        const floatv s = simd::splat(v);
+        for (int l = 0; l < simd::kLanes; ++l) CHECK(std::bit_cast<std::uint32_t>(s[l]) == std::bit_cast<std::uint32_t>(v));
+    }
+    CHECK(std::isnan(simd::splat(NAN)[simd::kLanes - 1]));
+}
