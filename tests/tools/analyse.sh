@@ -3,7 +3,7 @@
 # cppcheck (suppressions, each with its reason, in tests/tools/cppcheck-suppressions.txt), both
 # reading the compile commands of an already configured build (default build/ci-clang:
 # clang's view of the flags). common/ is header-only: it is read through the one-line
-# sources tests/CMakeLists.txt generates per header (build/.../tests/headers/*.cpp).
+# sources tests/cmake/unit.cmake generates per header (build/.../tests/headers/*.cpp).
 #   tests/tools/analyse.sh [BUILD_DIR]
 # Exit 0 when both are clean, 1 with their findings otherwise.
 set -euo pipefail
