@@ -2,9 +2,8 @@
 // every number they compute kept, so that --trace-pixel X,Y can print them: the primary ray,
 // each hit with its point, error bound and normal, each light's shadow ray and what it meets,
 // the Phong terms, the reflection ray, the mix on the way back, and the pixel's bytes. The
-// colour it arrives at is trace()'s to the bit
-// (tests/unit/chapters/07_reflections/test_reflections.cpp checks every pixel of a frame), so the
-// printed bytes are the image's.
+// colour it arrives at is trace()'s to the bit (chapter 07's test_reflections.cpp in tests/unit/
+// checks every pixel of a frame), so the printed bytes are the image's.
 #pragma once
 
 #include <algorithm>
