@@ -32,7 +32,7 @@ macro(raystep_run_as_nobody)
   if(uid STREQUAL "0")
     find_program(SETPRIV setpriv)
     if(NOT SETPRIV)
-      # tests/CMakeLists.txt marks this output as a skip (SKIP_REGULAR_EXPRESSION).
+      # tests/cmake/bad_input.cmake marks this output as a skip (SKIP_REGULAR_EXPRESSION).
       message("SKIP: running as root without setpriv: permissions would not stop the write")
       return()
     endif()
@@ -58,7 +58,7 @@ foreach(item IN LISTS setup_items)
     file(COPY_FILE ${SOURCE}/${CMAKE_MATCH_1} ${WORKDIR}/${copied})
     list(APPEND keep ${copied})
   elseif(item MATCHES "^only:")
-    # Registered for that chapter only (tests/CMakeLists.txt): nothing to do here.
+    # Registered for that chapter only (tests/cmake/bad_input.cmake): nothing to do here.
   elseif(item MATCHES "^dir:(.+)$")
     file(MAKE_DIRECTORY ${WORKDIR}/${CMAKE_MATCH_1})
     list(APPEND keep ${CMAKE_MATCH_1})

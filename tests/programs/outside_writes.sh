@@ -1,6 +1,6 @@
 #!/bin/sh
 # The test suite writes nothing outside its build and temporary folders. Two CTest fixtures
-# around every other test (tests/CMakeLists.txt):
+# around every other test (the last block of tests/CMakeLists.txt):
 #   outside_writes.sh snapshot FILE SOURCE    lists what lies outside them into FILE
 #   outside_writes.sh check FILE SOURCE       lists again; fails, naming each entry, when
 #                                             one appeared, went, or changed kind

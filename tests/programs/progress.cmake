@@ -8,7 +8,7 @@
 # (script(1), bsdutils) must show "\rNAME: LINE" and end with the line erased; the same run
 # with stderr a pipe must print nothing to stderr. The image and the report are the same in
 # both (the line is never on stdout).
-# To register another long mode: one add_test in tests/CMakeLists.txt's progress section, with
+# To register another long mode: one raystep_progress_test in tests/cmake/programs.cmake, with
 # its ARGS and LINE.
 find_program(SCRIPT script)
 if(NOT SCRIPT)

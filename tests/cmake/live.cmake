@@ -1,0 +1,61 @@
+# Chapter 11's window: without a display one line and exit 1, and, under Xvfb, the real window
+# driven by pushed events (screenshots, signals, a display that goes away).
+
+if(TARGET 11_live)
+  set(ch11 $<TARGET_FILE:11_live>)
+  # No display: one line and exit 1, not a window drawn nowhere.
+  add_test(NAME 11_live.window_without_display
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=SDL_VIDEODRIVER
+                   ${CMAKE_COMMAND} -D EXIT=1 -D STDERR_LINES=1
+                   "-D STDERR=^11_live: error: cannot open a window: no display" -D WORKDIR=${scratch}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- ${ch11} --window --size 64x48)
+  set_tests_properties(11_live.window_without_display PROPERTIES TIMEOUT 30)
+  # The same when a variable is there but empty: an empty DISPLAY names no display, and an
+  # empty SDL_VIDEODRIVER names no driver (SDL then falls back to one that draws nowhere).
+  foreach(empty DISPLAY SDL_VIDEODRIVER)
+    add_test(NAME 11_live.window_without_display.empty_${empty}
+             COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=SDL_VIDEODRIVER ${empty}=
+                     ${CMAKE_COMMAND} -D EXIT=1 -D STDERR_LINES=1
+                     "-D STDERR=^11_live: error: cannot open a window: no display" -D WORKDIR=${scratch}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- ${ch11} --window --size 64x48)
+    set_tests_properties(11_live.window_without_display.empty_${empty} PROPERTIES TIMEOUT 30)
+  endforeach()
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    foreach(kind screenshot screenshot_write_fails)
+      set(unwritable OFF)
+      if(kind STREQUAL "screenshot_write_fails")
+        set(unwritable ON)
+      endif()
+      add_test(NAME 11_live.window.${kind}
+               COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch11} -D XVFB_RUN=${XVFB_RUN}
+                       -D PNG_TOOL=$<TARGET_FILE:png_tool> -D DIR=${scratch}/11_live.window.${kind}
+                       -D UNWRITABLE=${unwritable} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_window.cmake)
+      set_tests_properties(11_live.window.${kind} PROPERTIES LABELS window)
+    endforeach()
+    add_test(NAME 11_live.window.signals_end_it
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_signal.sh ${ch11} ${XVFB_RUN}
+                     ${scratch}/11_live.signals)
+    add_test(NAME 11_live.window.shots_never_replaced
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch11} -D XVFB_RUN=${XVFB_RUN}
+                     -D PNG_TOOL=$<TARGET_FILE:png_tool> -D DIR=${scratch}/11_live.shots
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_shots.cmake)
+    add_test(NAME 11_live.window.display_lost
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_lost_display.sh ${ch11} ${scratch}/11_live.lost)
+    set_tests_properties(11_live.window.signals_end_it 11_live.window.shots_never_replaced
+                         11_live.window.display_lost PROPERTIES LABELS window TIMEOUT 180)
+    # Under the sanitizers, no leak check for the window runs alone: SDL's D-Bus and X11
+    # libraries keep a few small allocations to the end of the process (LeakSanitizer reports
+    # about a kilobyte from libdbus, with stacks it cannot unwind); the headless runs and the
+    # unit tests of chapter 11 keep the leak check, and every other sanitizer stays on.
+    if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+      set_tests_properties(11_live.window.screenshot 11_live.window.screenshot_write_fails
+                           11_live.window.signals_end_it 11_live.window.shots_never_replaced
+                           11_live.window.display_lost PROPERTIES ENVIRONMENT
+                           "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1")
+    endif()
+  else()
+    message(STATUS "raystep: 11_live's window tests skipped: xvfb-run not found; install the Debian "
+                   "packages 'xvfb' and 'xauth' (sudo apt-get install xvfb xauth)")
+  endif()
+endif()
