@@ -1,6 +1,6 @@
-// The exercises of a page, as the page states them: the tests of tests/unit/test_exercises*.cpp
-// work an exercise out with the tracer's own code and check both the answer and that the page
-// states that answer, so neither can drift from the other.
+// The exercises of a page, as the page states them: the tests of the test_exercises_*.cpp beside
+// this file work an exercise out with the tracer's own code and check both the answer and that
+// the page states that answer, so neither can drift from the other.
 #pragma once
 
 #include <fstream>
