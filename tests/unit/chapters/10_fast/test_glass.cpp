@@ -1,0 +1,165 @@
+// Chapter 10 with chapter 09's glass: the fast renderer against chapter 09's renderer on the
+// glass scene (images and counts), the glass path left out where there is no glass, and the two
+// stiff packets: every lane on glass, no lane on glass.
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+
+#include "chapters/10_fast/renderer.hpp"
+#include "chapters/10_fast/scenes.hpp"
+#include "chapters/09_refraction/render.hpp"
+#include "tests/unit/chapters/10_fast/image_contract.hpp"
+
+using namespace raystep;
+using namespace raystep::fast_test;
+
+namespace {
+
+struct FastFrame {
+    Image image;
+    Counters counters;
+};
+
+FastFrame render_fast(const Scene& scene, const Camera& camera, fast::Settings settings, int max_depth)
+{
+    settings.max_depth = max_depth;
+    FastFrame f{Image(camera.width, camera.height), {}};
+    const fast::Renderer renderer(scene, camera, settings);
+    renderer.render(f.image, f.counters);
+    return f;
+}
+
+struct GlassFrame {
+    Image image;
+    Counters tally;
+};
+
+GlassFrame render_10(const Scene& scene, const Camera& camera, int max_depth)
+{
+    GlassFrame f{Image(camera.width, camera.height), {}};
+    f.tally = render_glass(scene, camera, DirectionTable(camera), glass_settings_for(scene, max_depth), 1, f.image, [] {});
+    return f;
+}
+
+std::uint64_t refraction_rays(const Counters& t) { return t.refraction_rays_total(); }
+
+// The rays chapter 09 traced, counted alike: its own scalar code traced every glass lane's subtree.
+void check_counts_of_10(const FastFrame& f, const Counters& t)
+{
+    CHECK(f.counters.primary_rays == t.primary_rays);
+    CHECK(f.counters.shadow_rays == t.shadow_rays);
+    CHECK(f.counters.reflection_rays == t.reflection_rays);
+    CHECK(f.counters.hits == t.hits);
+    CHECK(f.counters.fresnel_terms == t.fresnel_terms);
+    CHECK(f.counters.total_internal_reflections == t.total_internal_reflections);
+    CHECK(f.counters.refraction_rays_total() == refraction_rays(t));
+}
+
+}  // namespace
+
+TEST_CASE("10_fast draws chapter 09's glass scene: exactly without shortcuts, within the contract with them")
+{
+    const Scene scene = scene_by_name("glass");
+    const int depth = max_depth_for("glass");
+    REQUIRE(depth == kMaxDepthLimit);  // as chapter 09 draws it
+    const Camera camera = camera_of(320, 240);
+    const GlassFrame reference = render_10(scene, camera, depth);
+    for (fast::Accel accel : {fast::Accel::brute, fast::Accel::bvh})
+        for (int threads : {1, 2})
+            for (bool exact : {true, false}) {
+                fast::Settings s = exact ? fast::Settings::exact() : fast::Settings{};
+                s.accel = accel;
+                s.threads = threads;
+                const FastFrame f = render_fast(scene, camera, s, depth);
+                const Diff d = compare(reference.image, f.image);
+                INFO("BVH " << (accel == fast::Accel::bvh) << ", threads " << threads << ", exact " << exact
+                            << ": pixels that differ " << d.off << ", largest difference " << d.worst);
+                MESSAGE("BVH " << (accel == fast::Accel::bvh) << ", threads " << threads << ", exact " << exact
+                               << ": pixels that differ " << d.off << ", largest difference " << d.worst);
+                CHECK(f.counters.primary_rays == reference.tally.primary_rays);
+                CHECK(f.counters.glass_lanes > 0);
+                CHECK(f.counters.glass_shadow_lanes > 0);
+                if (exact) {
+                    CHECK(f.image.bytes() == reference.image.bytes());
+                    check_counts_of_10(f, reference.tally);
+                }
+                check_within_contract(reference.image, f.image);
+            }
+}
+
+TEST_CASE("the glass scene's image and glass counts do not depend on the number of threads")
+{
+    const Scene scene = scene_by_name("glass");
+    const Camera camera = camera_of(203, 97);  // partial packets at the end of each row
+    fast::Settings s;
+    s.threads = 1;
+    const FastFrame one = render_fast(scene, camera, s, max_depth_for("glass"));
+    s.threads = 2;
+    const FastFrame two = render_fast(scene, camera, s, max_depth_for("glass"));
+    CHECK(one.image.bytes() == two.image.bytes());
+    CHECK(one.counters.glass_lanes == two.counters.glass_lanes);
+    CHECK(one.counters.glass_shadow_lanes == two.counters.glass_shadow_lanes);
+    CHECK(one.counters.fresnel_terms == two.counters.fresnel_terms);
+    CHECK(one.counters.shadow_rays == two.counters.shadow_rays);
+}
+
+TEST_CASE("scenes without glass take none of the glass path: chapter 07's image, and no glass work")
+{
+    const Camera camera = camera_of(320, 240);
+    for (const char* name : {"chapter07", "bench"}) {
+        const Scene scene = scene_by_name(name);
+        INFO("scene " << name);
+        CHECK_FALSE(fast::choose_kernel(scene, {}).glass);
+        CHECK(describe(fast::choose_kernel(scene, {})).find("glass") == std::string::npos);
+        Image reference(camera.width, camera.height);
+        Counters expected;
+        render_frame(scene, camera, DirectionTable(camera), trace_settings_for(scene, kBenchMaxDepth), reference,
+                     expected);
+        for (bool exact : {true, false}) {
+            const FastFrame f =
+                render_fast(scene, camera, exact ? fast::Settings::exact() : fast::Settings{}, max_depth_for(name));
+            if (exact) CHECK(f.image.bytes() == reference.bytes());
+            check_within_contract(reference, f.image);
+            CHECK(f.counters.glass_lanes == 0);
+            CHECK(f.counters.glass_shadow_lanes == 0);
+            CHECK(f.counters.fresnel_terms == 0);
+            CHECK(f.counters.refraction_rays_total() == 0);
+        }
+    }
+    CHECK(fast::choose_kernel(scene_by_name("glass"), {}).glass);
+}
+
+TEST_CASE("a packet where every lane hits glass, and one where none does")
+{
+    const Camera camera = camera_of(67, 33);  // 67: the last packet of a row is partial
+    const int depth = max_depth_for("glass");
+    // Every lane: a glass sphere 10 units in front of the eye, wider than the view, around the
+    // whole gallery. Every primary lane goes to chapter 09's code, so even the shortcuts leave
+    // the image chapter 09's, bit for bit.
+    Scene every = scene_by_name("chapter07");
+    every.add(Sphere{camera.eye + vec3(0.0f, 0.0f, 1010.0f), 1000.0f}, glass(1.5f));
+    const GlassFrame every_10 = render_10(every, camera, depth);
+    for (bool exact : {true, false}) {
+        const FastFrame f = render_fast(every, camera, exact ? fast::Settings::exact() : fast::Settings{}, depth);
+        CHECK(f.counters.glass_lanes == static_cast<std::uint64_t>(camera.width * camera.height));
+        CHECK(f.counters.reflection_rays == every_10.tally.reflection_rays);
+        CHECK(f.image.bytes() == every_10.image.bytes());
+    }
+    // No lane: a glass sphere behind the eye, which no ray of the frame meets. The glass path is
+    // on, yet every lane stays SIMD: chapter 07's image, which chapter 09 draws too.
+    Scene none = scene_by_name("chapter07");
+    none.add(Sphere{camera.eye - vec3(0.0f, 0.0f, 3000.0f), 50.0f}, glass(1.5f));
+    const GlassFrame none_10 = render_10(none, camera, kBenchMaxDepth);
+    Image reference_07(camera.width, camera.height);
+    Counters c07;
+    render_frame(none, camera, DirectionTable(camera), trace_settings_for(none, kBenchMaxDepth), reference_07, c07);
+    CHECK(none_10.image.bytes() == reference_07.bytes());
+    for (bool exact : {true, false}) {
+        const FastFrame f = render_fast(none, camera, exact ? fast::Settings::exact() : fast::Settings{}, kBenchMaxDepth);
+        CHECK(fast::choose_kernel(none, {}).glass);
+        CHECK(f.counters.glass_lanes == 0);
+        CHECK(f.counters.fresnel_terms == 0);
+        if (exact) CHECK(f.image.bytes() == none_10.image.bytes());
+        check_within_contract(none_10.image, f.image);
+    }
+}
