@@ -32,6 +32,10 @@ add_executable(pagecheck tools/pagecheck.cpp)
 target_link_libraries(pagecheck PRIVATE raystep_warnings)
 add_executable(layout_check tools/layout_check.cpp)
 target_link_libraries(layout_check PRIVATE raystep_warnings)
+# povray_compare runs the chapter programs beside it, so it is built into the same folder.
+add_executable(povray_compare tools/povray_compare.cpp)
+target_link_libraries(povray_compare PRIVATE raystep_common)
+set_target_properties(povray_compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --)
@@ -376,6 +380,13 @@ set(docsync_skips "")
 if(NOT TARGET 11_live)
   set(docsync_skips --skip-program 11_live)
 endif()
+# POV-Ray's reports are printed in docs/povray.md; without povray they stay as they are.
+find_program(POVRAY povray)
+if(NOT POVRAY)
+  list(APPEND docsync_skips --skip-program povray_compare)
+  message(STATUS "raystep: the POV-Ray comparisons will say SKIP: povray not found; install the Debian "
+                 "package 'povray' (sudo apt-get install povray, or ./raystep deps)")
+endif()
 add_test(NAME docs.quotes_match_source
          COMMAND docsync --check --root ${PROJECT_SOURCE_DIR} --bin $<TARGET_FILE_DIR:01_direction_table>
                  --work ${scratch}/docsync ${docsync_skips})
@@ -704,6 +715,26 @@ if(TARGET 09_refraction)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_counts.cmake)
   endif()
 endif()
+
+# ---- POV-Ray as an outside check (docs/povray.md): each case's picture against POV-Ray's
+# picture of the scene the chapter exports with --export-pov, region by region, within the
+# bounds of tests/tools/povray_cases.hpp. Without povray each says SKIP.
+foreach(case ground-flat ground-phong ground ground-checkered gallery glass glass-clear glass-solid)
+  add_test(NAME povray.${case} COMMAND povray_compare ${case} --work ${scratch}/povray.${case})
+  set_tests_properties(povray.${case} PROPERTIES LABELS povray SKIP_REGULAR_EXPRESSION "SKIP: ")
+endforeach()
+# Without povray on PATH the comparison says SKIP and why, and draws nothing.
+add_test(NAME povray.skip_without_povray COMMAND povray_compare ground --work ${scratch}/povray.skip)
+set_tests_properties(povray.skip_without_povray PROPERTIES ENVIRONMENT "PATH=${scratch}/povray.no-such-folder"
+                     PASS_REGULAR_EXPRESSION "^SKIP: povray not found")
+# The side-by-side pictures docs/povray.md shows.
+add_custom_target(docs-povray
+  COMMAND povray_compare ground --out ${PROJECT_SOURCE_DIR}/docs/images/povray-ground.png
+  COMMAND povray_compare gallery --out ${PROJECT_SOURCE_DIR}/docs/images/povray-gallery.png
+  COMMAND povray_compare glass --out ${PROJECT_SOURCE_DIR}/docs/images/povray-glass.png
+  DEPENDS povray_compare ${RAYSTEP_CHAPTERS}
+  COMMENT "Drawing docs/images/povray-*.png: our pictures beside POV-Ray's"
+  VERBATIM USES_TERMINAL)
 
 # ---- Chapter 07's traced pixel: bad pixels refused with one line and exit 2; the bytes it
 # prints are the image's, and its figure is the one docs/07-reflections.md shows.

@@ -2,6 +2,7 @@
 // that show why the ground is a plane and not a huge sphere.
 #include "chapters/04_planes/ground_lab.hpp"
 #include "chapters/04_planes/planes.hpp"
+#include "common/scene/povray.hpp"
 #include "common/shell/cli.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/program.hpp"
@@ -18,6 +19,8 @@ int run(int argc, char** argv)
                     "Draws spheres on a checkered ground plane in flat colours, and compares the "
                     "plane with a sphere of radius 1e6 as the ground.");
     Options options;
+    std::string pov_path;  // --export-pov PATH; empty: not asked for
+    cli.add_output("--export-pov", &pov_path, kExportPovHelp);
     if (!cli.parse(argc, argv, options)) return 0;
     check_outputs(options);
 
@@ -63,7 +66,11 @@ int run(int argc, char** argv)
         report.number("sphere_robust_units_row_" + r, "row " + r + ": sphere, robust, error",
                       e.robust_units, "units", 2);
     }
-    publish(options, image, report);
+    std::vector<ExtraFile> extras;
+    if (!pov_path.empty())
+        extras.push_back({pov_path, povray_scene(scene, camera, {RAYSTEP_CHAPTER ": the ground scene in flat colours",
+                                                                 PovLighting::flat})});
+    publish(options, image, report, extras);
     return 0;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "chapters/05_shading/shading.hpp"
+#include "common/scene/povray.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
@@ -21,6 +22,8 @@ int run(int argc, char** argv)
                     "Draws the chapter 04 scene shaded by two point lights (Phong), encoded to "
                     "sRGB; also writes NAME-linear.png without the sRGB curve.");
     Options options;
+    std::string pov_path;  // --export-pov PATH; empty: not asked for
+    cli.add_output("--export-pov", &pov_path, kExportPovHelp);
     if (!cli.parse(argc, argv, options)) return 0;
     check_outputs(options, {.beside = {"linear.png"}});
 
@@ -53,7 +56,11 @@ int run(int argc, char** argv)
         report.count("byte_linear_" + key, label + ": byte as it is", to_byte(v));
         report.count("byte_srgb_" + key, label + ": byte in sRGB", to_byte(encode_srgb(v)));
     }
-    publish(options, image, report, {extra_png(options.out, "linear", linear)});
+    std::vector<ExtraFile> extras{extra_png(options.out, "linear", linear)};
+    if (!pov_path.empty())
+        extras.push_back({pov_path, povray_scene(scene, camera, {RAYSTEP_CHAPTER ": the ground scene, Phong, no shadows",
+                                                                 PovLighting::unshadowed})});
+    publish(options, image, report, extras);
     return 0;
 }
 

@@ -7,6 +7,7 @@
 #include "chapters/06_shadows/acne_lab.hpp"
 #include "chapters/06_shadows/anyhit_lab.hpp"
 #include "chapters/06_shadows/shadows.hpp"
+#include "common/scene/povray.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
@@ -30,6 +31,8 @@ int run(int argc, char** argv)
                     "shadow rays started at the raw hit point. Measures any-hit against "
                     "closest-hit, and spawned rays on spheres of every size.");
     Options options;
+    std::string pov_path;  // --export-pov PATH; empty: not asked for
+    cli.add_output("--export-pov", &pov_path, kExportPovHelp);
     if (!cli.parse(argc, argv, options)) return 0;
     check_outputs(options, {.beside = {"acne.png"}});
 
@@ -86,7 +89,11 @@ int run(int argc, char** argv)
         report.text(key + "_offset_missed", tag + "blockers missed, offset",
                     percent(s.offset_missed, s.blockers));
     }
-    publish(options, image, report, {extra_png(options.out, "acne", acne)});
+    std::vector<ExtraFile> extras{extra_png(options.out, "acne", acne)};
+    if (!pov_path.empty())
+        extras.push_back({pov_path, povray_scene(scene, camera, {RAYSTEP_CHAPTER ": the ground scene, Phong and shadows",
+                                                                 PovLighting::shadowed})});
+    publish(options, image, report, extras);
     return 0;
 }
 

@@ -11,6 +11,7 @@
 #include "chapters/07_reflections/trace_figure.hpp"
 #include "chapters/07_reflections/trace_text.hpp"
 #include "chapters/07_reflections/scenes.hpp"
+#include "common/scene/povray.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
 #include "common/shell/program.hpp"
@@ -44,13 +45,14 @@ std::array<int, 2> pixel_named(const std::string& text, const Options& options)
 // The report of --trace-pixel: the pixel's trace instead of the frame's counts, and its figure.
 void publish_trace(const Options& options, const Scene& scene, const std::string& scene_name, const Camera& camera,
                    const DirectionTable& table, const TraceSettings& settings, const Image& image,
-                   const std::array<int, 2>& at)
+                   const std::array<int, 2>& at, std::vector<ExtraFile> extras)
 {
     const TracedPixel traced = trace_pixel(scene, camera, table, settings, at[0], at[1]);
     Report report = start_report(RAYSTEP_CHAPTER, "scene '" + scene_name + "', one pixel traced, reflections to depth " +
                                                       std::to_string(settings.max_depth), options);
     for (const std::string& line : trace_lines(scene, traced)) report.heading(line);
-    publish(options, image, report, {{beside_out(options.out, "trace.svg"), trace_svg(scene, camera, traced)}});
+    extras.push_back({beside_out(options.out, "trace.svg"), trace_svg(scene, camera, traced)});
+    publish(options, image, report, extras);
 }
 
 int run(int argc, char** argv)
@@ -71,6 +73,8 @@ int run(int argc, char** argv)
     cli.add_string("--trace-pixel", &trace_at, "X,Y",
                    "follow pixel (X, Y) end to end and print every number on the way, instead of the "
                    "counts; also writes its figure beside --out (NAME-trace.svg)");
+    std::string pov_path;  // --export-pov PATH; empty: not asked for
+    cli.add_output("--export-pov", &pov_path, kExportPovHelp);
     if (!cli.parse(argc, argv, options)) return 0;
     const bool tracing = !trace_at.empty();
     const std::array<int, 2> traced_at = tracing ? pixel_named(trace_at, options) : std::array<int, 2>{0, 0};
@@ -93,8 +97,15 @@ int run(int argc, char** argv)
         counters = Counters{};
         render_frame(scene, camera, table, settings, image, counters);
     });
+    std::vector<ExtraFile> extras;
+    if (!pov_path.empty())
+        extras.push_back({pov_path, povray_scene(scene, camera,
+                                                 {RAYSTEP_CHAPTER ": scene '" + scene_name + "', reflections to depth " +
+                                                      std::to_string(settings.max_depth),
+                                                  PovLighting::shadowed, true, false, settings.max_depth,
+                                                  settings.min_weight})});
     if (tracing) {
-        publish_trace(options, scene, scene_name, camera, table, settings, image, traced_at);
+        publish_trace(options, scene, scene_name, camera, table, settings, image, traced_at, extras);
         return 0;
     }
     // What the weight cut-off saved: the same frame with every path traced to the depth limit.
@@ -121,7 +132,7 @@ int run(int argc, char** argv)
     for (int d = 0; d <= settings.max_depth; ++d)
         report.count("rays_depth_" + std::to_string(d), "depth " + std::to_string(d),
                      counters.per_depth[static_cast<std::size_t>(d)]);
-    publish(options, image, report);
+    publish(options, image, report, extras);
     return 0;
 }
 

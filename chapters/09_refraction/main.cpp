@@ -10,6 +10,7 @@
 #include "chapters/09_refraction/report_lab.hpp"
 #include "chapters/09_refraction/render.hpp"
 #include "chapters/09_refraction/scenes.hpp"
+#include "common/scene/povray.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
 #include "common/shell/program.hpp"
@@ -27,6 +28,7 @@ struct Choices {
     std::string fresnel = "exact";
     int threads = 0;
     std::string plot;  // the precision figure as SVG; empty: none
+    std::string pov_path;  // --export-pov: the scene as POV-Ray SDL; empty: none
 };
 
 void add_flags(CommandLine& cli, Choices& c)
@@ -41,6 +43,7 @@ void add_flags(CommandLine& cli, Choices& c)
                    {"exact", "schlick"});
     cli.add_int("--threads", &c.threads, 0, 64, "render threads (default 0: every core)");
     cli.add_output("--plot", &c.plot, "also write the error of cos(theta_t) near the critical angle as an SVG");
+    cli.add_output("--export-pov", &c.pov_path, kExportPovHelp);
 }
 
 struct Drawn {
@@ -119,6 +122,12 @@ int run(int argc, char** argv)
     std::vector<ExtraFile> extras;
     if (compared) extras.push_back(extra_png(options.out, "fresnel", difference_map(drawn.image, compared->image)));
     if (!c.plot.empty()) extras.push_back({c.plot, cos_t2_error_svg(kGlassToAir)});
+    if (!c.pov_path.empty())
+        extras.push_back({c.pov_path, povray_scene(scene, camera,
+                                                   {RAYSTEP_CHAPTER ": scene '" + c.scene + "', depth " +
+                                                        std::to_string(settings.trace.max_depth),
+                                                    PovLighting::shadowed, true, true, settings.trace.max_depth,
+                                                    settings.trace.min_weight})});
     publish(options, drawn.image, report, extras);
     return 0;
 }
