@@ -11,7 +11,8 @@
 //             than N: a page a learner reads in one sitting.
 // --commands  every command a page shows runs from the repository's root as written: a
 //             chapter program is named build/release/bin/NN_name, never by its bare name, the
-//             name is a program, and (with --bin) every --flag is one its --help lists.
+//             name is a program (a chapter's, or a tool built beside them), and (with --bin)
+//             every --flag is one its --help lists.
 // --measured  a measured figure the prose quotes, written with the reports' "~" (~0.91 ms), is
 //             one that a report printed on the same page shows after its "~", to the digits
 //             quoted: the prose cannot cite a run the page does not show.
@@ -158,7 +159,12 @@ struct Programs {
     fs::path root, bin;
     std::map<std::string, std::string> help;  // program -> its --help text
 
-    bool exists(const std::string& name) const { return fs::is_directory(root / "chapters" / name); }
+    // A chapter's program, or a tool of tests/tools/ built beside them (povray_compare).
+    bool exists(const std::string& name) const
+    {
+        if (fs::is_directory(root / "chapters" / name)) return true;
+        return fs::is_regular_file(root / "tests" / "tools" / (name + ".cpp")) && (bin.empty() || fs::exists(bin / name));
+    }
     const std::string& help_of(const std::string& name)
     {
         auto it = help.find(name);

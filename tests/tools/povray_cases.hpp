@@ -30,13 +30,14 @@ struct Bound {
 //! region bounds
 // Away from edges, on opaque surfaces, both renderers compute the same formulas, ours in float
 // and POV-Ray's in double: the two values differ by a few roundings, far less than a level, so
-// a pixel moves by one level where its value lies on a step between two, and by no more.
+// a pixel moves by a level where its value lies on a step between two (by two, rarely, where
+// glass dims a shadow), never by more than 3: the RMSE stays under 0.1.
 constexpr Bound kSame{0.2, 0.0};
 // At an edge one renderer's ray can land on the other side of the border, and the pixel takes
 // the other colour; near the horizon, where a checker square is smaller than a pixel, that
-// happens to a share of the pixels (1 to 2 % of them at 640x480, RMSE up to 14). A picture
-// moved by one pixel puts about 20 % of them over 3 levels (RMSE 24 to 33); a checker out of
-// phase or a shadow missing, most of them.
+// happens to a share of the pixels (under 2 % of them at 640x480, RMSE up to 14). A picture
+// moved by one pixel puts about 20 % of them over 3 levels (RMSE 24 to 33), the shadows left
+// out a quarter to a third, a checker out of phase most of them.
 constexpr Bound kEdges{20.0, 0.05};
 // Clear glass: under total internal reflection POV-Ray sends the whole ray back, we send tau
 // of it; and its conserve_energy takes the whole reflected share out of the transmitted light,
