@@ -8,6 +8,7 @@
 #   images.cmake             the images and figures the pages show, and where chapters agree
 #   live.cmake               chapter 11's window
 #   docs.cmake               the pages bound to the code, and the docs targets
+#   povray.cmake             POV-Ray's pictures of our scenes against ours
 #   layout.cmake             the shape of common/ and chapters/
 # The scripts those tests run are in tests/programs/, the tools they use in tests/tools/.
 include(${doctest_DIR}/doctest.cmake)
@@ -21,6 +22,10 @@ add_executable(pagecheck tools/pagecheck.cpp)
 target_link_libraries(pagecheck PRIVATE raystep_warnings)
 add_executable(layout_check tools/layout_check.cpp)
 target_link_libraries(layout_check PRIVATE raystep_warnings)
+# povray_compare runs the chapter programs beside it, so it is built into the same folder.
+add_executable(povray_compare tools/povray_compare.cpp)
+target_link_libraries(povray_compare PRIVATE raystep_common)
+set_target_properties(povray_compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set(expect ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --)
@@ -35,6 +40,7 @@ include(cmake/files_and_signals.cmake)
 include(cmake/images.cmake)
 include(cmake/live.cmake)
 include(cmake/docs.cmake)
+include(cmake/povray.cmake)
 include(cmake/layout.cmake)
 
 # ---- Fuzz targets (libFuzzer: clang only). Preset "fuzz" turns this on; tests/fuzz/run.sh runs them.

@@ -9,6 +9,13 @@ set(docsync_skips "")
 if(NOT TARGET 11_live)
   set(docsync_skips --skip-program 11_live)
 endif()
+# POV-Ray's reports are printed in docs/povray.md; without povray they stay as they are.
+find_program(POVRAY povray)
+if(NOT POVRAY)
+  list(APPEND docsync_skips --skip-program povray_compare)
+  message(STATUS "raystep: the POV-Ray comparisons will say SKIP: povray not found; install the Debian "
+                 "package 'povray' (sudo apt-get install povray, or ./raystep deps)")
+endif()
 add_test(NAME docs.quotes_match_source
          COMMAND docsync --check --root ${PROJECT_SOURCE_DIR} --bin $<TARGET_FILE_DIR:01_direction_table>
                  --work ${scratch}/docsync ${docsync_skips})

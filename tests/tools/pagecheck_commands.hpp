@@ -17,7 +17,12 @@ struct Programs {
     fs::path root, bin;
     std::map<std::string, std::string> help;  // program -> its --help text
 
-    bool exists(const std::string& name) const { return fs::is_directory(root / "chapters" / name); }
+    // A chapter's program, or a tool of tests/tools/ built beside them (povray_compare).
+    bool exists(const std::string& name) const
+    {
+        if (fs::is_directory(root / "chapters" / name)) return true;
+        return fs::is_regular_file(root / "tests" / "tools" / (name + ".cpp")) && (bin.empty() || fs::exists(bin / name));
+    }
     const std::string& help_of(const std::string& name)
     {
         auto it = help.find(name);
