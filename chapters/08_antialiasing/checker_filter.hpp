@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/camera/camera.hpp"
 #include "common/scene/material.hpp"
 #include "common/shapes/plane.hpp"
 
@@ -69,18 +70,20 @@ inline double footprint_share(const glm::dvec2& c, const glm::dvec2& e_x, const 
 //! endregion
 
 //! region footprint
-// The checker's colour averaged over the footprint of a camera ray from `eye` through the
-// screen point `through` (not normalized), the sample's share of the pixel being `spacing`
-// screen units wide, hitting the plane at `p`.
+// The checker's colour averaged over the footprint of a ray of `camera` through the screen
+// point `through` (in camera space, not normalized), the sample's share of the pixel being
+// `spacing` screen units wide, hitting the plane at `p`. The screen's x and y axes are the
+// camera's right and down (the world's x and y for the seed's camera).
 inline vec3 filtered_checker(const Plane& plane, const Checker& checker, const vec3& colour,
-                             const vec3& eye, const vec3& through, float spacing, const vec3& p)
+                             const Camera& camera, const vec3& through, float spacing, const vec3& p)
 {
     if (!(checker.size > 0.0f)) return colour;
-    const dvec3 n(plane.normal), d(through);
+    const dvec3 n(plane.normal), d(camera.to_world(through));
+    const dvec3 e_right(camera.turn[0]), e_down(camera.turn[1]);
     const double dn = glm::dot(d, n);
-    const double s = glm::dot(dvec3(plane.point) - dvec3(eye), n) / dn;
-    const dvec3 dp_dx = s * (dvec3(1, 0, 0) - (n.x / dn) * d) * double(spacing);
-    const dvec3 dp_dy = s * (dvec3(0, 1, 0) - (n.y / dn) * d) * double(spacing);
+    const double s = glm::dot(dvec3(plane.point) - dvec3(camera.eye), n) / dn;
+    const dvec3 dp_dx = s * (e_right - (glm::dot(e_right, n) / dn) * d) * double(spacing);
+    const dvec3 dp_dy = s * (e_down - (glm::dot(e_down, n) / dn) * d) * double(spacing);
     vec3 u, v;
     plane_axes(plane.normal, u, v);
     const double size = checker.size;

@@ -30,7 +30,7 @@ inline vec3 through_offset(const Camera& camera, int x, int y, const Offset& off
 
 inline Ray sample_ray(const Camera& camera, int x, int y, const Offset& offset)
 {
-    return {camera.eye, glm::normalize(through_offset(camera, x, y, offset))};
+    return {camera.eye, camera.to_world(glm::normalize(through_offset(camera, x, y, offset)))};
 }
 //! endregion
 
@@ -51,7 +51,7 @@ inline vec3 sample(const View& view, int x, int y, const Offset& offset, float s
     // its colour at the point.
     const Object& o = view.scene.objects[static_cast<std::size_t>(hit->object)];
     const Plane* plane = std::get_if<Plane>(&o.shape);
-    const vec3 colour = plane ? filtered_checker(*plane, o.checker, o.material.colour, view.camera.eye,
+    const vec3 colour = plane ? filtered_checker(*plane, o.checker, o.material.colour, view.camera,
                                                  through_offset(view.camera, x, y, offset), spacing,
                                                  ray.at(hit->t))
                               : colour_at(o, ray.at(hit->t));

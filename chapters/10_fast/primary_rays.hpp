@@ -20,6 +20,7 @@ public:
         : camera_(camera), use_table_(use_table), use_cones_(use_cones && use_table), table_(camera),
           cones_(packet_cones(table_, camera.width, camera.height)), eye_(camera.eye)
     {
+        set_view(camera.eye, camera.turn);  // a camera that looks elsewhere (a scene file's) is turned from the start
     }
 
     const vec3& eye() const { return eye_; }

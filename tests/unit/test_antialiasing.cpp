@@ -253,6 +253,7 @@ TEST_CASE("the filtered checker agrees with the point checker close up and avera
     const Plane floor = make_plane({0.0f, 100.0f, 0.0f}, {0.0f, -1.0f, 0.0f});
     const Checker checker{vec3(0.0f), 120.0f};
     const vec3 colour(1.0f), eye(0.0f, 0.0f, -600.0f);
+    const Camera camera{.eye = eye};
     Random random(7);
     int agree = 0, tries = 0;
     for (int i = 0; i < 200; ++i) {
@@ -261,7 +262,7 @@ TEST_CASE("the filtered checker agrees with the point checker close up and avera
         const vec3 through(random.uniform_float(-300.0f, 300.0f), 240.0f, 255.0f);
         const vec3 p = eye + (100.0f / through.y) * through;
         const vec3 point = checker_colour(checker, colour, surface_coordinates(floor, p));
-        const vec3 filtered = filtered_checker(floor, checker, colour, eye, through, 1.0f, p);
+        const vec3 filtered = filtered_checker(floor, checker, colour, camera, through, 1.0f, p);
         ++tries;
         agree += glm::length(point - filtered) < 0.05f ? 1 : 0;
     }
@@ -269,7 +270,7 @@ TEST_CASE("the filtered checker agrees with the point checker close up and avera
     // Towards the horizon a pixel covers many squares: the average of the two colours.
     const vec3 through(40.0f, 0.3f, 255.0f);
     const vec3 p = eye + (100.0f / through.y) * through;
-    const vec3 far = filtered_checker(floor, checker, colour, eye, through, 1.0f, p);
+    const vec3 far = filtered_checker(floor, checker, colour, camera, through, 1.0f, p);
     CHECK(far.r == doctest::Approx(0.5f).epsilon(0.1));
 }
 
