@@ -33,6 +33,10 @@ add_library(raystep_stb INTERFACE)
 target_include_directories(raystep_stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})
 target_link_libraries(raystep_stb INTERFACE ${STB_LIBRARY})
 
+# The scene files (docs/scene-files.md) are JSON, read with nlohmann-json.
+find_package(nlohmann_json 3 CONFIG QUIET)
+raystep_require(nlohmann_json_FOUND "nlohmann-json 3 (the scene files' JSON reader)" nlohmann-json3-dev)
+
 if(RAYSTEP_TESTS)
   find_package(doctest CONFIG QUIET)
   raystep_require(doctest_FOUND "doctest" doctest-dev)
@@ -46,7 +50,7 @@ target_compile_options(raystep_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # ---- common/: header-only, one idea per header.
 add_library(raystep_common INTERFACE)
 target_include_directories(raystep_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(raystep_common INTERFACE glm::glm raystep_stb raystep_warnings)
+target_link_libraries(raystep_common INTERFACE glm::glm nlohmann_json::nlohmann_json raystep_stb raystep_warnings)
 # GLM: radians everywhere, and no implicit conversions we did not ask for.
 target_compile_definitions(raystep_common INTERFACE GLM_FORCE_RADIANS GLM_FORCE_EXPLICIT_CTOR)
 

@@ -2,6 +2,7 @@
 // that show why the ground is a plane and not a huge sphere.
 #include "chapters/04_planes/ground_lab.hpp"
 #include "chapters/04_planes/planes.hpp"
+#include "common/scene/scene_input.hpp"
 #include "common/shell/cli.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/program.hpp"
@@ -18,12 +19,15 @@ int run(int argc, char** argv)
                     "Draws spheres on a checkered ground plane in flat colours, and compares the "
                     "plane with a sphere of radius 1e6 as the ground.");
     Options options;
+    std::string scene_path;
+    cli.add_string("--scene-file", &scene_path, "PATH", kSceneFileHelp);
     if (!cli.parse(argc, argv, options)) return 0;
     check_outputs(options);
 
-    const Scene scene = ground_scene();
+    const std::optional<SceneFile> file = scene_file_if_given(scene_path, RAYSTEP_CHAPTER);
+    const Scene scene = file ? file->scene : ground_scene();
     validate(scene);
-    const Camera camera{.width = options.width, .height = options.height};
+    const Camera camera = camera_for(file, options.width, options.height);
     const DirectionTable table(camera);
 
     Image image(camera.width, camera.height);
@@ -38,6 +42,7 @@ int run(int argc, char** argv)
         std::to_string(count_of<Sphere>(scene)) + " spheres and " +
             std::to_string(count_of<Plane>(scene)) + " plane, flat colours, robust intersection",
         options);
+    if (file) report.text("scene_file", "scene file", printable(scene_file_line(scene_path, *file)));
     counters.add_to(report);
     report_render_time(report, timing);
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "chapters/05_shading/shading.hpp"
+#include "common/scene/scene_input.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
@@ -21,12 +22,15 @@ int run(int argc, char** argv)
                     "Draws the chapter 04 scene shaded by two point lights (Phong), encoded to "
                     "sRGB; also writes NAME-linear.png without the sRGB curve.");
     Options options;
+    std::string scene_path;
+    cli.add_string("--scene-file", &scene_path, "PATH", kSceneFileHelp);
     if (!cli.parse(argc, argv, options)) return 0;
     check_outputs(options, {.beside = {"linear.png"}});
 
-    const Scene scene = ground_scene();
+    const std::optional<SceneFile> file = scene_file_if_given(scene_path, RAYSTEP_CHAPTER);
+    const Scene scene = file ? file->scene : ground_scene();
     validate(scene);
-    const Camera camera{.width = options.width, .height = options.height};
+    const Camera camera = camera_for(file, options.width, options.height);
     const DirectionTable table(camera);
 
     Image image(camera.width, camera.height);
@@ -44,6 +48,7 @@ int run(int argc, char** argv)
         std::to_string(count_of<Sphere>(scene)) + " spheres, " + std::to_string(count_of<Plane>(scene)) +
             " plane, " + std::to_string(scene.lights.size()) + " point lights, Phong, sRGB",
         options);
+    if (file) report.text("scene_file", "scene file", printable(scene_file_line(scene_path, *file)));
     counters.add_to(report);
     report_render_time(report, timing);
     report.heading("linear light to an 8-bit pixel: written as it is, or through the sRGB curve");

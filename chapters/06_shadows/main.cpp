@@ -7,6 +7,7 @@
 #include "chapters/06_shadows/acne_lab.hpp"
 #include "chapters/06_shadows/anyhit_lab.hpp"
 #include "chapters/06_shadows/shadows.hpp"
+#include "common/scene/scene_input.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
@@ -30,12 +31,15 @@ int run(int argc, char** argv)
                     "shadow rays started at the raw hit point. Measures any-hit against "
                     "closest-hit, and spawned rays on spheres of every size.");
     Options options;
+    std::string scene_path;
+    cli.add_string("--scene-file", &scene_path, "PATH", kSceneFileHelp);
     if (!cli.parse(argc, argv, options)) return 0;
     check_outputs(options, {.beside = {"acne.png"}});
 
-    const Scene scene = ground_scene();
+    const std::optional<SceneFile> file = scene_file_if_given(scene_path, RAYSTEP_CHAPTER);
+    const Scene scene = file ? file->scene : ground_scene();
     validate(scene);
-    const Camera camera{.width = options.width, .height = options.height};
+    const Camera camera = camera_for(file, options.width, options.height);
     const DirectionTable table(camera);
 
     Image image(camera.width, camera.height);
@@ -53,16 +57,19 @@ int run(int argc, char** argv)
         std::to_string(count_of<Sphere>(scene)) + " spheres, " + std::to_string(count_of<Plane>(scene)) +
             " plane, " + std::to_string(scene.lights.size()) + " point lights, shadows",
         options);
+    if (file) report.text("scene_file", "scene file", printable(scene_file_line(scene_path, *file)));
     counters.add_to(report);
     report_render_time(report, timing);
 
     // Any-hit against closest-hit: the same shadow rays, the same answers, different work.
     compare_shadow_queries(report, "", "this scene", scene, camera, table);
-    const Scene canopy = canopy_scene(scene);
-    validate(canopy);
-    compare_shadow_queries(report, "canopy_", "under a canopy of " +
-                                                   std::to_string(count_of<Sphere>(canopy)) + " spheres",
-                           canopy, camera, table);
+    if (!scene.objects.empty()) {  // the canopy takes the scene's first material
+        const Scene canopy = canopy_scene(scene);
+        validate(canopy);
+        compare_shadow_queries(report, "canopy_", "under a canopy of " +
+                                                       std::to_string(count_of<Sphere>(canopy)) + " spheres",
+                               canopy, camera, table);
+    }
     const OffsetRange offsets = frame_offsets(scene, camera, table);
     report.number("offset_smallest", "origin offset, smallest", offsets.smallest, "units", 3);
     report.number("offset_largest", "origin offset, largest", offsets.largest, "units", 3);

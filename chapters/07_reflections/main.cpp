@@ -9,8 +9,9 @@
 
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/trace_figure.hpp"
-#include "chapters/07_reflections/trace_text.hpp"
 #include "chapters/07_reflections/scenes.hpp"
+#include "chapters/07_reflections/trace_text.hpp"
+#include "common/scene/scene_input.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
 #include "common/shell/program.hpp"
@@ -20,6 +21,8 @@
 using namespace raystep;
 
 namespace {
+
+static_assert(kSceneFileMostDepth == kMaxDepthLimit, "a scene file's max_depth is this chapter's --max-depth");
 
 std::string how_many(std::size_t n, const std::string& thing)
 {
@@ -66,25 +69,32 @@ int run(int argc, char** argv)
                    {"gallery", "bench", "mirrors"});
     cli.add_int("--max-depth", &max_depth, 0, kMaxDepthLimit,
                 "reflection depth limit, 0 to " + std::to_string(kMaxDepthLimit) +
-                    " (default 4; 16 for mirrors)");
+                    " (default 4; 16 for mirrors; a scene file's max_depth)");
     std::string trace_at;  // "X,Y", or empty: no pixel traced
     cli.add_string("--trace-pixel", &trace_at, "X,Y",
                    "follow pixel (X, Y) end to end and print every number on the way, instead of the "
                    "counts; also writes its figure beside --out (NAME-trace.svg)");
+    std::string scene_path;
+    cli.add_string("--scene-file", &scene_path, "PATH", kSceneFileHelp);
     if (!cli.parse(argc, argv, options)) return 0;
+    if (cli.given("--scene") && cli.given("--scene-file")) throw UsageError("--scene-file: not with --scene (one scene at a time)");
     const bool tracing = !trace_at.empty();
     const std::array<int, 2> traced_at = tracing ? pixel_named(trace_at, options) : std::array<int, 2>{0, 0};
     check_outputs(options, {.beside = tracing ? std::vector<std::string>{"trace.svg"} : std::vector<std::string>{}});
 
-    const Scene scene = scene_name == "bench"     ? bench_scene()
+    const std::optional<SceneFile> file = scene_file_if_given(scene_path, RAYSTEP_CHAPTER);
+    if (file) scene_name = file->name.empty() ? scene_path : file->name;
+    const Scene scene = file                      ? file->scene
+                        : scene_name == "bench"   ? bench_scene()
                         : scene_name == "mirrors" ? facing_mirrors_scene(0.9f)
                                                   : gallery_scene();
     validate(scene);
-    const TraceSettings settings = trace_settings_for(scene, max_depth >= 0 ? max_depth
-                                                             : scene_name == "bench"   ? kBenchMaxDepth
-                                                             : scene_name == "mirrors" ? kMaxDepthLimit
-                                                                                       : 4);
-    const Camera camera{.width = options.width, .height = options.height};
+    const int scene_depth = file                      ? file->max_depth.value_or(4)
+                            : scene_name == "bench"   ? kBenchMaxDepth
+                            : scene_name == "mirrors" ? kMaxDepthLimit
+                                                      : 4;
+    const TraceSettings settings = trace_settings_for(scene, max_depth >= 0 ? max_depth : scene_depth);
+    const Camera camera = camera_for(file, options.width, options.height);
     const DirectionTable table(camera);
 
     Image image(camera.width, camera.height);
@@ -111,6 +121,7 @@ int run(int argc, char** argv)
             how_many(scene.lights.size(), "light") + ", reflections to depth " +
             std::to_string(settings.max_depth),
         options);
+    if (file) report.text("scene_file", "scene file", printable(scene_file_line(scene_path, *file)));
     counters.add_to(report);
     report_render_time(report, timing);
     report.measured("fps", "frames per second (1 thread)", 1000.0 / timing.median_ms, "");

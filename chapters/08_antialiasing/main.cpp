@@ -2,6 +2,8 @@
 // (adaptively, by default: more rays only where the picture needs them) and measures what
 // every way of sampling buys: judged against a reference image of many samples (computed
 // once, then cached), in rays, time and the error a viewer sees.
+#include <cstdint>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,9 +16,11 @@
 #include "chapters/08_antialiasing/reference_lab.hpp"
 #include "chapters/08_antialiasing/scenes.hpp"
 #include "chapters/08_antialiasing/table_lab.hpp"
+#include "common/scene/scene_input.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
+#include "common/scene/scene_writer.hpp"
 
 using namespace raystep;
 
@@ -32,6 +36,7 @@ struct Choices {
     std::string reference_folder;
     std::string table = "short";
     std::string plot;  // an SVG of error against time; empty: none
+    std::string scene_file;  // --scene-file; empty: none
 };
 
 void require_square(const std::string& flag, int n)
@@ -67,6 +72,7 @@ void add_flags(CommandLine& cli, Choices& c)
     cli.add_string("--reference-cache", &c.reference_folder, "DIR",
                    "where references are cached (default: reference/ beside the program)");
     cli.add_output("--plot", &c.plot, "also write the table's error against time as an SVG");
+    cli.add_string("--scene-file", &c.scene_file, "PATH", kSceneFileHelp);
 }
 
 // Flags that do nothing in the run asked for are refused rather than ignored.
@@ -85,6 +91,18 @@ void refuse_unused_flags(const CommandLine& cli, const Choices& c)
         refuse_unused(cli, {"--threshold", "--rounds"}, "by --method " + c.method.sampling + " with --table none");
     if (c.table == "none")
         refuse_unused(cli, {"--reference-spp", "--reference-cache"}, "with --table none (no table, no reference)");
+}
+
+// A scene file's name in the reference cache: a hash of everything it draws (the file as the
+// writer prints it, camera and depth included), so an edited file is never judged against the
+// reference of its earlier self.
+std::string reference_name(const SceneFile& file)
+{
+    std::uint64_t hash = 14695981039346656037ull;  // FNV-1a, 64 bits
+    for (const char ch : scene_file_text(file)) hash = (hash ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+    return std::string("file-") + hex;
 }
 
 void report_adaptive(Report& report, const AdaptiveStats& stats, const AdaptiveSettings& settings)
@@ -180,10 +198,14 @@ int run(int argc, char** argv)
     if (c.table != "none") writes.beside.push_back("crops.png");
     check_outputs(options, writes);
 
-    const Scene scene = scene_named(c.scene);
+    if (cli.given("--scene") && cli.given("--scene-file")) throw UsageError("--scene-file: not with --scene (one scene at a time)");
+    const std::optional<SceneFile> file = scene_file_if_given(c.scene_file, RAYSTEP_CHAPTER);
+    const std::string reference_scene = file ? reference_name(*file) : c.scene;
+    if (file) c.scene = file->name.empty() ? c.scene_file : file->name;
+    const Scene scene = file ? file->scene : scene_named(c.scene);
     validate(scene);
-    const View view{scene, Camera{.width = options.width, .height = options.height},
-                    trace_settings_for(scene, 4)};  // chapter 07's depth and cut-off for the gallery
+    // Chapter 07's depth and cut-off, as for the gallery, unless the file says otherwise.
+    const View view{scene, camera_for(file, options.width, options.height), trace_settings_for(scene, file ? file->max_depth.value_or(4) : 4)};
 
     Rendered drawn;
     std::vector<double> times;
@@ -201,6 +223,7 @@ int run(int argc, char** argv)
                       : std::to_string(c.method.samples) + " samples a pixel") +
             ", " + c.checker + " checker",
         options);
+    if (file) report.text("scene_file", "scene file", printable(scene_file_line(c.scene_file, *file)));
     drawn.tally.add_to(report);
     report_render_time(report, timing);
     report.json_only("threads", c.threads);  // the machine's, so not in the printed table
@@ -212,7 +235,7 @@ int run(int argc, char** argv)
                                    heat_map(drawn.stats, options.width, options.height, c.adaptive.rounds)));
     }
     if (c.table != "none") {
-        const ReferenceKey key{c.scene, options.width, options.height, c.reference_samples};
+        const ReferenceKey key{reference_scene, options.width, options.height, c.reference_samples};
         reference.emplace(obtain_reference(view, key, c.threads, c.reference_folder, options.quiet));
         report.text("", "reference", std::to_string(c.reference_samples) + " stratified samples a pixel, " + key.file_name());
         report.measured("reference_ms", "reference render time (0: cached)", reference->ms, "ms");
@@ -226,7 +249,7 @@ int run(int argc, char** argv)
         // The specks are faint (averaged over a pixel, their brightest pixels are about 110 of
         // 255): their row is shown twice as bright, and says so.
         const std::vector<CropRow> windows =
-            c.scene == "specks" ? std::vector<CropRow>{{kSpecksWindow, "specks, brightness x2", 2.0f}}
+            !file && c.scene == "specks" ? std::vector<CropRow>{{kSpecksWindow, "specks, brightness x2", 2.0f}}
                                 : std::vector<CropRow>{{kEdgeWindow, "the red sphere's edge"},
                                                        {kHorizonWindow, "the floor at the horizon"}};
         if (one && sixteen && best && filtered)
@@ -236,7 +259,7 @@ int run(int argc, char** argv)
                                               {&reference->image, "reference, " + std::to_string(c.reference_samples)}},
                                              windows, 8)));
         if (!c.plot.empty()) extras.push_back({c.plot, error_time_svg(rows)});
-        report_directions(report, view.camera);
+        report_directions(report, Camera{.width = options.width, .height = options.height});  // the seed's: the lab times the table, not the view
     }
     publish(options, drawn.image, report, extras);
     if (reference) reference->keep();

@@ -10,6 +10,7 @@
 #include "chapters/09_refraction/report_lab.hpp"
 #include "chapters/09_refraction/render.hpp"
 #include "chapters/09_refraction/scenes.hpp"
+#include "common/scene/scene_input.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/extra_image.hpp"
 #include "common/shell/program.hpp"
@@ -27,6 +28,7 @@ struct Choices {
     std::string fresnel = "exact";
     int threads = 0;
     std::string plot;  // the precision figure as SVG; empty: none
+    std::string scene_file;  // --scene-file; empty: none
 };
 
 void add_flags(CommandLine& cli, Choices& c)
@@ -41,6 +43,7 @@ void add_flags(CommandLine& cli, Choices& c)
                    {"exact", "schlick"});
     cli.add_int("--threads", &c.threads, 0, 64, "render threads (default 0: every core)");
     cli.add_output("--plot", &c.plot, "also write the error of cos(theta_t) near the critical angle as an SVG");
+    cli.add_string("--scene-file", &c.scene_file, "PATH", kSceneFileHelp);
 }
 
 struct Drawn {
@@ -70,16 +73,20 @@ int run(int argc, char** argv)
     add_flags(cli, c);
     if (!cli.parse(argc, argv, options)) return 0;
     if (c.threads == 0) c.threads = default_threads();
-    const bool gallery_only = c.scene == "chapter07";
+    if (cli.given("--scene") && cli.given("--scene-file")) throw UsageError("--scene-file: not with --scene (one scene at a time)");
+    const std::optional<SceneFile> file = scene_file_if_given(c.scene_file, RAYSTEP_CHAPTER);
+    const bool gallery_only = !file && c.scene == "chapter07";
     if (gallery_only && cli.given("--fresnel"))
         throw UsageError("--fresnel: not used by --scene chapter07 (it has no glass, so no Fresnel term)");
     if (gallery_only && !cli.given("--max-depth")) c.max_depth = 4;  // chapter 07's depth
+    if (file && !cli.given("--max-depth")) c.max_depth = file->max_depth.value_or(kMaxDepthLimit);
+    if (file) c.scene = file->name.empty() ? c.scene_file : file->name;
 
-    const Scene scene = gallery_only ? gallery_scene() : glass_gallery_scene();
+    const Scene scene = file ? file->scene : gallery_only ? gallery_scene() : glass_gallery_scene();
     validate(scene);
     GlassSettings settings = glass_settings_for(scene, c.max_depth);
     settings.fresnel = c.fresnel == "exact" ? FresnelModel::exact : FresnelModel::schlick;
-    const Camera camera{.width = options.width, .height = options.height};
+    const Camera camera = camera_for(file, options.width, options.height);
     Writes writes;  // the difference map of the Fresnel comparison, for a scene with glass
     if (settings.glass_shadows) writes.beside.push_back("fresnel.png");
     check_outputs(options, writes);
@@ -108,6 +115,7 @@ int run(int argc, char** argv)
             " lights, depth " + std::to_string(settings.trace.max_depth) + ", Fresnel " + c.fresnel +
             (settings.glass_shadows ? ", shadows through glass" : ", no glass"),
         options);
+    if (file) report.text("scene_file", "scene file", printable(scene_file_line(c.scene_file, *file)));
     drawn.tally.add_to(report);
     report_render_time(report, drawn.timing);
     report.json_only("threads", c.threads);

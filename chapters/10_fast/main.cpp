@@ -10,9 +10,11 @@
 #include "chapters/10_fast/scenes.hpp"
 #include "chapters/09_refraction/render.hpp"
 #include "common/image/compare.hpp"
+#include "common/scene/scene_input.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
+#include "common/scene/scene_writer.hpp"
 #include "common/shell/timing.hpp"
 
 using namespace raystep;
@@ -87,7 +89,16 @@ int run(int argc, char** argv)
                    "time each optimisation step (--frames rounds) and print the table; no image");
     cli.add_switch("--crossover", &crossover,
                    "time brute force against the BVH on random scenes (--frames rounds); no image");
+    std::string scene_path, write_path;
+    cli.add_string("--scene-file", &scene_path, "PATH", kSceneFileHelp);
+    cli.add_output("--write-scene-file", &write_path,
+                   "write the scene (--scene NAME or --scene-file) as a scene file to PATH, and nothing else");
     if (!cli.parse(argc, argv, options)) return 0;
+    if (cli.given("--scene") && cli.given("--scene-file")) throw UsageError("--scene-file: not with --scene (one scene at a time)");
+    if (!write_path.empty()) {
+        cli.refuse_in_mode("--write-scene-file", {"--out", "--json", "--steps", "--crossover", "--compare"});
+        check_outputs(options, {.image = false});  // the scene file alone, found before the scene is made
+    }
     if (compare && renderer == "scalar") throw UsageError("--compare: needs the fast renderer, not --renderer scalar");
     // The scalar renderer is chapter 07's (or 09's) on one thread, with none of the fast one's settings.
     if (renderer == "scalar")
@@ -101,16 +112,28 @@ int run(int argc, char** argv)
         cli.refuse_in_mode("--steps", render_flags);
     }
     if (crossover) {
-        cli.refuse_in_mode("--crossover", {"--scene"});
+        cli.refuse_in_mode("--crossover", {"--scene", "--scene-file"});
         cli.refuse_in_mode("--crossover", render_flags);
     }
 
-    const Scene scene = scene_by_name(scene_name);
+    const std::optional<SceneFile> file = scene_file_if_given(scene_path, RAYSTEP_CHAPTER);
+    const Scene scene = file ? file->scene : scene_by_name(scene_name);
     validate(scene);
-    const Camera camera{.width = options.width, .height = options.height};
+    // A file's own depth, else chapter 09's for glass and chapter 07's for the rest, as for the scenes named here.
+    const int depth = file ? file->max_depth.value_or(has_transparent_objects(scene) ? kMaxDepthLimit : kBenchMaxDepth)
+                           : max_depth_for(scene_name);
+    if (!write_path.empty()) {
+        give(options, write_path, scene_file_text(file ? *file : scene_file_of(scene, scene_name, depth)));
+        Report report = start_report(RAYSTEP_CHAPTER, "scene " + scene_name + " as a scene file", options);
+        report.text("", "scene file written", write_path);
+        publish_report(options, report);
+        return 0;
+    }
+    if (file) scene_name = file->name.empty() ? scene_path : file->name;
+    const Camera camera = camera_for(file, options.width, options.height);
 
     fast::Settings settings = exact ? fast::Settings::exact() : fast::Settings{};
-    settings.max_depth = max_depth_for(scene_name);
+    settings.max_depth = depth;
     settings.threads = threads;
     settings.accel = accel == "bvh" ? fast::Accel::bvh
                                     : (accel == "brute" ? fast::Accel::brute : fast::Accel::automatic);
@@ -173,6 +196,7 @@ int run(int argc, char** argv)
                                  "scene " + scene_name + ", " + std::to_string(count_of<Sphere>(scene)) +
                                      " spheres, " + std::to_string(scene.lights.size()) + " lights",
                                  options);
+    if (file) report.text("scene_file", "scene file", printable(scene_file_line(scene_path, *file)));
     report.text("renderer", "renderer", what);
     counters.add_to(report);
     report_render_time(report, timing);
