@@ -720,6 +720,44 @@ if(TARGET 07_reflections)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/traced_pixel.cmake)
 endif()
 
+# ---- Each built-in scene's twin in scenes/ draws the same bytes and counts the same as the
+# built-in scene, in every chapter that has that scene (programs/scene_twin.cmake); chapter
+# 10's generated scenes round-trip through a file it writes itself (--write-scene-file).
+# Rows "CHAPTER|SCENE|the built-in's arguments|the twin's arguments".
+set(scene_twins
+    "04_planes|ground||--scene-file scenes/ground.json"
+    "05_shading|ground||--scene-file scenes/ground.json"
+    "06_shadows|ground||--scene-file scenes/ground.json"
+    "07_reflections|gallery||--scene-file scenes/gallery.json"
+    "07_reflections|bench|--scene bench|--scene-file scenes/bench.json"
+    "07_reflections|mirrors|--scene mirrors|--scene-file scenes/mirrors.json"
+    "08_antialiasing|gallery|--table none|--table none --scene-file scenes/gallery.json"
+    "08_antialiasing|specks|--table none --scene specks|--table none --scene-file scenes/specks.json"
+    "09_refraction|glass||--scene-file scenes/glass.json"
+    "09_refraction|gallery|--scene chapter07|--scene-file scenes/gallery.json"
+    "10_fast|gallery|--scene chapter07|--scene-file scenes/gallery.json"
+    "10_fast|bench|--scene bench|--scene-file scenes/bench.json"
+    "10_fast|glass|--scene glass|--scene-file scenes/glass.json")
+foreach(entry IN LISTS scene_twins)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 chapter)
+  list(GET parts 1 scene)
+  list(GET parts 2 built_in)
+  list(GET parts 3 twin)
+  add_test(NAME ${chapter}.scene_twin.${scene}
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:${chapter}> -D DIR=${scratch}/${chapter}.twin.${scene}
+                   -D SIZE=48x36 "-D A=${built_in}" "-D B=${twin}" -D SOURCE=${PROJECT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/scene_twin.cmake)
+  set_tests_properties(${chapter}.scene_twin.${scene} PROPERTIES LABELS scene_file)
+endforeach()
+foreach(n 50 500 5000)
+  add_test(NAME 10_fast.scene_twin.random${n}_written_and_read
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast> -D DIR=${scratch}/10_fast.twin.random${n}
+                   -D SIZE=48x36 "-D A=--scene random${n}" "-D WRITE=--scene random${n}" "-D B=--scene-file WRITTEN"
+                   -D SOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/scene_twin.cmake)
+  set_tests_properties(10_fast.scene_twin.random${n}_written_and_read PROPERTIES LABELS scene_file)
+endforeach()
+
 # ---- The figures of docs/figures: each shown by its chapter's page, the geometry figures and
 # the traced pixel present, every SVG free of scripts, linked files and named fonts.
 add_test(NAME docs.figures_shown_and_plain
