@@ -65,6 +65,7 @@ macro(raystep_read_bad_inputs file list)
 endmacro()
 raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_inputs.txt bad_input_names)
 raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_cases.txt bad_cases_names)
+raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_scene_files.txt bad_scene_file_names)
 
 # ---- Every chapter program: runs small and writes a valid PNG and JSON; every bad input
 # gets its one line on stderr and its exit code, and leaves nothing behind; the same command
@@ -756,6 +757,25 @@ foreach(n 50 500 5000)
                    -D SIZE=48x36 "-D A=--scene random${n}" "-D WRITE=--scene random${n}" "-D B=--scene-file WRITTEN"
                    -D SOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/scene_twin.cmake)
   set_tests_properties(10_fast.scene_twin.random${n}_written_and_read PROPERTIES LABELS scene_file)
+endforeach()
+
+# ---- Malformed scene files (programs/bad_scene_files.txt, the bad inputs' format and runner):
+# a row runs against 05_shading, or with "only:CHAPTER" against that chapter, labelled
+# scene_file. The reader itself is tried on every kind of malformed file by
+# tests/unit/test_scene_file_errors.cpp.
+foreach(name IN LISTS bad_scene_file_names)
+  set(chapter 05_shading)
+  if(bad_${name}_setup MATCHES "(^|,)only:([0-9a-z_]+)")
+    set(chapter ${CMAKE_MATCH_2})
+  endif()
+  add_test(NAME ${chapter}.bad.${name}
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:${chapter}> -D NAME=${chapter}
+                   -D WORKDIR=${scratch}/${chapter}.bad/${name} -D EXIT=${bad_${name}_exit}
+                   "-D ARGS=${bad_${name}_args}" "-D MESSAGE=${bad_${name}_message}"
+                   -D SETUP=${bad_${name}_setup} -D SOURCE=${PROJECT_SOURCE_DIR}
+                   -D PRIVATE_DEV=${CMAKE_CURRENT_SOURCE_DIR}/programs/private_dev.sh
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_input.cmake)
+  set_tests_properties(${chapter}.bad.${name} PROPERTIES LABELS scene_file SKIP_REGULAR_EXPRESSION "SKIP: ")
 endforeach()
 
 # ---- The figures of docs/figures: each shown by its chapter's page, the geometry figures and

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/maths/checks.hpp"
+#include "common/scene/json_text.hpp"
 
 namespace raystep {
 
@@ -97,41 +98,6 @@ public:
 private:
     std::vector<std::size_t> line_starts_;
 };
-
-namespace json_detail {
-
-// Text of the file (or its path) inside a message: control characters as \xNN, cut to
-// `most` bytes with "...", so that a message stays one short line.
-inline std::string escaped(std::string_view text, std::size_t most = 40)
-{
-    std::string out;
-    for (std::size_t i = 0; i < text.size() && i < most; ++i) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        if (c < 0x20 || c == 0x7f) {
-            constexpr char kHex[] = "0123456789abcdef";
-            out += "\\x";
-            out += kHex[c >> 4];
-            out += kHex[c & 15];
-        } else {
-            out += static_cast<char>(c);
-        }
-    }
-    return out + (text.size() > most ? "..." : "");
-}
-
-inline std::string quoted(std::string_view text, std::size_t most = 40) { return "'" + escaped(text, most) + "'"; }
-
-}  // namespace json_detail
-
-// The path of member `key` of the object at `path`: "objects[3].radius"; a key that is not a
-// plain word is quoted, "materials['my chrome']".
-inline std::string json_member_path(const std::string& path, std::string_view key)
-{
-    const bool plain = !key.empty() && key.size() <= 40 && key.find_first_of(".[]'\" ") == std::string_view::npos &&
-                       json_detail::quoted(key) == "'" + std::string(key) + "'";
-    const std::string part = plain ? std::string(key) : "[" + json_detail::quoted(key) + "]";
-    return path.empty() ? part : path + (plain ? "." : "") + part;
-}
 
 namespace json_detail {
 
@@ -224,6 +190,13 @@ private:
         // semicolons CMake's lists would split a test's expected line at.
         for (std::size_t at; (at = message.find("; ")) != std::string::npos;) message.replace(at, 2, ", ");
         if (const std::size_t dash = message.find(" - "); dash != std::string::npos) message.replace(dash, 3, ": ");
+        // What a value may start with, in words a learner reads (and without the lone '[' that
+        // would end a CMake list element in the tests' tables).
+        const std::string lexer_words = "expected '[', '{', or a literal";
+        if (const std::size_t at = message.find(lexer_words); at != std::string::npos)
+            message.replace(at, lexer_words.size(), "expected a value: an object, a list, a string, a number, true, false or null");
+        // nlohmann echoes what it last read, which may be a byte that is not UTF-8.
+        message = escaped(message, 400);
         return message.rfind("syntax error", 0) == 0 ? message : "syntax error: " + message;
     }
 
