@@ -395,9 +395,10 @@ add_test(NAME docs.no_history_of_the_code
          COMMAND pagecheck --root ${PROJECT_SOURCE_DIR} --history --skip docs/robustness.md)
 add_test(NAME docs.chapter_pages_at_most_4000_words
          COMMAND pagecheck --root ${PROJECT_SOURCE_DIR} --words 4000)
+# The pages with a bad-inputs table name the program bare in it, as the tests run it.
 add_test(NAME docs.commands_run_from_the_root_as_written
          COMMAND pagecheck --root ${PROJECT_SOURCE_DIR} --bin $<TARGET_FILE_DIR:01_direction_table> --commands
-                 --skip docs/robustness.md)
+                 --skip docs/robustness.md --skip docs/scene-files.md)
 add_test(NAME docs.links_reach_their_headings COMMAND pagecheck --root ${PROJECT_SOURCE_DIR} --anchors)
 add_test(NAME docs.measured_figures_quoted_from_the_page
          COMMAND pagecheck --root ${PROJECT_SOURCE_DIR} --measured --skip docs/robustness.md)

@@ -123,3 +123,16 @@ TEST_CASE("scene file: the chapter's number comes from its program's name")
     CHECK(chapter_number("10_fast") == 10);
     CHECK(chapter_number("live") == 0);
 }
+
+TEST_CASE("scene file: the complete file docs/scene-files.md shows is scenes/gallery.json as it is")
+{
+    const std::string root = RAYSTEP_SOURCE_DIR;
+    const std::string page = scratch::read(root + "/docs/scene-files.md");
+    const std::string marker = "<!-- example: scenes/gallery.json -->\n```json\n";
+    const std::size_t start = page.find(marker);
+    REQUIRE(start != std::string::npos);
+    const std::size_t from = start + marker.size();
+    const std::size_t end = page.find("```\n", from);
+    REQUIRE(end != std::string::npos);
+    CHECK(page.substr(from, end - from) == scratch::read(root + "/scenes/gallery.json"));
+}
