@@ -24,3 +24,6 @@ raystep_add_fuzzer(fuzz_cases fuzz_cases.cpp)
 # The command line and then a render at the size it asks for, through chapters 02-07's code.
 raystep_add_fuzzer(fuzz_render fuzz_render.cpp)
 target_link_libraries(fuzz_render PRIVATE quadmath)  # chapter 03's binary128 reference
+
+# The scene files' reader (common/scene/scene_file.hpp), and its writer on what it accepts.
+raystep_add_fuzzer(fuzz_scene fuzz_scene.cpp)

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Runs the fuzz targets for a bounded time each, from build/fuzz (preset "fuzz", clang).
-#   tests/fuzz/run.sh TARGET SECONDS      one target (fuzz_intersect, fuzz_cli, fuzz_cases, fuzz_render)
+#   tests/fuzz/run.sh TARGET SECONDS      one target (fuzz_intersect, fuzz_cli, fuzz_cases, fuzz_render,
+#                                         fuzz_scene)
 #   tests/fuzz/run.sh all SECONDS         every target, SECONDS each
 # Each target keeps its corpus in build/fuzz/corpus/TARGET (so runs build on each other) and
 # writes any crashing input to build/fuzz/findings/. Prints one summary line per target:
 # executions, corpus size, and whether it found anything (exit 1 if it did).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-targets=(fuzz_intersect fuzz_cli fuzz_cases fuzz_render)
+targets=(fuzz_intersect fuzz_cli fuzz_cases fuzz_render fuzz_scene)
 [ $# -eq 2 ] || { echo "usage: tests/fuzz/run.sh TARGET|all SECONDS" >&2; exit 2; }
 [[ "$2" =~ ^[0-9]+$ ]] && [ "$2" -gt 0 ] || { echo "run.sh: SECONDS must be a positive whole number" >&2; exit 2; }
 if [ "$1" = all ]; then selected=("${targets[@]}"); else selected=("$1"); fi
@@ -24,9 +25,14 @@ for target in "${selected[@]}"; do
     mkdir -p "$corpus" "$findings"
     set +e
     dict=()
+    seeds=()
+    max_len=256
     case $target in fuzz_cli|fuzz_render) dict=(-dict=tests/fuzz/cli.dict) ;; esac
-    "$binary" "${dict[@]}" -max_total_time="$2" -max_len=256 -timeout=10 -rss_limit_mb=1024 -print_final_stats=1 \
-        -artifact_prefix="$findings/$target-" "$corpus" >"$log" 2>&1
+    # The scene reader starts from the scenes in scenes/ (read, never written: the corpus
+    # libFuzzer adds to is the first folder), whole files of up to 8 KiB.
+    case $target in fuzz_scene) dict=(-dict=tests/fuzz/scene.dict) seeds=(scenes) max_len=8192 ;; esac
+    "$binary" "${dict[@]}" -max_total_time="$2" -max_len="$max_len" -timeout=10 -rss_limit_mb=1024 -print_final_stats=1 \
+        -artifact_prefix="$findings/$target-" "$corpus" "${seeds[@]}" >"$log" 2>&1
     code=$?
     set -e
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
