@@ -9,6 +9,7 @@
 #   live.cmake               chapter 11's window
 #   docs.cmake               the pages bound to the code, and the docs targets
 #   povray.cmake             POV-Ray's pictures of our scenes against ours
+#   scene_files.cmake        the scene files: each built-in scene's twin, malformed files
 #   layout.cmake             the shape of common/ and chapters/
 # The scripts those tests run are in tests/programs/, the tools they use in tests/tools/.
 include(${doctest_DIR}/doctest.cmake)
@@ -41,6 +42,7 @@ include(cmake/images.cmake)
 include(cmake/live.cmake)
 include(cmake/docs.cmake)
 include(cmake/povray.cmake)
+include(cmake/scene_files.cmake)
 include(cmake/layout.cmake)
 
 # ---- Fuzz targets (libFuzzer: clang only). Preset "fuzz" turns this on; tests/fuzz/run.sh runs them.

@@ -5,6 +5,7 @@
 
 #include "chapters/05_shading/shading.hpp"
 #include "common/scene/povray.hpp"
+#include "common/scene/scene_input.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/publish.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
@@ -23,12 +24,15 @@ int run(int argc, char** argv)
     Options options;
     std::string pov_path;  // --export-pov PATH; empty: not asked for
     cli.add_output("--export-pov", &pov_path, kExportPovHelp);
+    std::string scene_path;
+    cli.add_string("--scene-file", &scene_path, "PATH", kSceneFileHelp);
     if (!cli.parse(argc, argv, options)) return 0;
     check_outputs(options, {.beside = {"linear.png"}});
 
-    const Scene scene = ground_scene();
+    const std::optional<SceneFile> file = scene_file_if_given(scene_path, RAYSTEP_CHAPTER);
+    const Scene scene = file ? file->scene : ground_scene();
     validate(scene);
-    const Camera camera{.width = options.width, .height = options.height};
+    const Camera camera = camera_for(file, options.width, options.height);
     const DirectionTable table(camera);
 
     Image image(camera.width, camera.height);
@@ -46,6 +50,7 @@ int run(int argc, char** argv)
         std::to_string(count_of<Sphere>(scene)) + " spheres, " + std::to_string(count_of<Plane>(scene)) +
             " plane, " + std::to_string(scene.lights.size()) + " point lights, Phong, sRGB",
         options);
+    if (file) report.text("scene_file", "scene file", printable(scene_file_line(scene_path, *file)));
     counters.add_to(report);
     report_render_time(report, timing);
     report.heading("linear light to an 8-bit pixel: written as it is, or through the sRGB curve");

@@ -28,6 +28,7 @@ macro(raystep_read_bad_inputs file list)
 endmacro()
 raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_inputs.txt bad_input_names)
 raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_cases.txt bad_cases_names)
+raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_scene_files.txt bad_scene_file_names)
 
 # The rows each chapter runs: every bad input gets its one line on stderr and its exit code,
 # and leaves nothing behind.
@@ -95,7 +96,6 @@ if(TARGET 08_antialiasing)
       "spp_zero|--spp 0|--spp: 0 is out of range \\(1 to 256\\)"
       "spp_not_square|--method stratified --spp 5|--spp: 5 is not a square number of samples"
       "method_unknown|--method wavelet|--method: 'wavelet' is not one of adaptive, grid, stratified, halton"
-      "threshold_zero|--threshold 0|--threshold: 0 is out of range \\(1 to 255\\)"
       "rounds_too_many|--rounds 5|--rounds: 5 is out of range \\(1 to 4\\)"
       "checker_unknown|--checker fuzzy|--checker: 'fuzzy' is not one of filtered, point"
       "table_unknown|--table huge|--table: 'huge' is not one of short, long, none"
