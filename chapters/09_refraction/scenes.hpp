@@ -4,7 +4,6 @@
 #pragma once
 
 #include "chapters/07_reflections/scenes.hpp"
-#include "chapters/07_reflections/scenes.hpp"
 
 namespace raystep {
 

@@ -12,7 +12,6 @@
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/07_reflections/scenes.hpp"
 #include "chapters/09_refraction/scenes.hpp"
-#include "chapters/07_reflections/scenes.hpp"
 #include "common/maths/random.hpp"
 #include "common/scene/scene.hpp"
 

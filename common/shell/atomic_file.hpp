@@ -32,7 +32,7 @@ namespace raystep {
 
 namespace detail {
 
-inline void write_through(Target& t, std::string_view bytes)
+inline void write_through(const Target& t, std::string_view bytes)
 {
     const int error = write_all(*t.fd, bytes);
     const int closed = ::close(*t.fd) == 0 ? 0 : errno;  // close() may report a deferred error
@@ -85,9 +85,9 @@ private:
 class StagedFile {
 public:
     // Throws IoError, leaving nothing behind.
-    StagedFile(const Target& target, std::string_view bytes) : target_(target)
+    StagedFile(const Target& target, std::string_view bytes)
+        : target_(target), temp_(detail::join(detail::folder_of(target.file), ".raystep-XXXXXX"))
     {
-        temp_ = detail::join(detail::folder_of(target.file), ".raystep-XXXXXX");
         const int fd = detail::above_standard_streams(interrupt::create_temporary(temp_, slot_));
         if (fd < 0) {
             const int error = errno;

@@ -228,7 +228,7 @@ private:
 };
 
 // The exit code and the line on stderr for the exception being handled.
-inline int failure(const std::string& name)
+inline int report_failure(const std::string& name)
 {
     const auto say = [&](const std::string& line, int code) {
         std::cout.flush();  // what was printed before the failure comes before its line
@@ -236,6 +236,7 @@ inline int failure(const std::string& name)
         return code;
     };
     try {
+        // cppcheck-suppress rethrowNoCurrentException ; called only inside run_program's catch
         throw;
     } catch (const UsageError& e) {
         return say(std::string(": error: ") + e.what(), 2);
@@ -270,7 +271,7 @@ int run_program(const std::string& name, Body&& body)
             throw IoError(std::string("cannot write the report to stdout: ") + std::strerror(out.error()));
         return code;
     } catch (const std::exception&) {
-        return failure(name);
+        return report_failure(name);
     }
 }
 

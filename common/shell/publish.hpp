@@ -141,7 +141,7 @@ inline void check_outputs(Options& options, const Writes& writes = {})
 }
 
 // The JSON, if asked for, and every file given so far, put in place; then the report printed.
-inline void publish_report(const Options& options, Report& report)
+inline void publish_report(const Options& options, const Report& report)
 {
     if (!options.json.empty()) give(options, options.json, report.json());
     if (options.plan) write_outputs(*options.plan);  // without a plan, nothing was given

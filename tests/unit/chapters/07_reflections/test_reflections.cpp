@@ -11,8 +11,6 @@
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
 #include "chapters/07_reflections/scenes.hpp"
-#include "chapters/04_planes/ground_scene.hpp"
-#include "chapters/07_reflections/scenes.hpp"
 
 using namespace raystep;
 
