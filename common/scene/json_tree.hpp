@@ -185,7 +185,7 @@ private:
             if (const std::size_t colon = message.find(": ", column); colon != std::string::npos)
                 message.erase(0, colon + 2);
         if (message.rfind("[json.exception.", 0) == 0)
-            if (const std::size_t close = message.find("] "); close != std::string::npos) message.erase(0, close + 2);
+            if (const std::size_t end = message.find("] "); end != std::string::npos) message.erase(0, end + 2);
         // One clause after another with commas: a message stays one plain line, free of the
         // semicolons CMake's lists would split a test's expected line at.
         for (std::size_t at; (at = message.find("; ")) != std::string::npos;) message.replace(at, 2, ", ");

@@ -214,13 +214,13 @@ inline std::string pov_shape(const Plane& p)
 inline std::string pov_object(const Scene& scene, int index, const PovSettings& s)
 {
     const Object& o = scene.objects[static_cast<std::size_t>(index)];
-    const bool glass = s.glass && s.lighting != PovLighting::flat && o.material.transparency > 0.0f;
-    const float transmit = glass ? o.material.transparency : 0.0f;
+    const bool is_glass = s.glass && s.lighting != PovLighting::flat && o.material.transparency > 0.0f;
+    const float transmit = is_glass ? o.material.transparency : 0.0f;
     const auto shape = [](const auto& sh) { return pov_shape(sh); };
     std::string text = joined({"// ", object_name(scene, index), "\n", std::visit(shape, o.shape), "\n  texture {\n    ",
-                               pov_pigment(o, s.lighting, transmit), "\n    ", pov_finish(o.material, s, glass),
+                               pov_pigment(o, s.lighting, transmit), "\n    ", pov_finish(o.material, s, is_glass),
                                "\n  }\n"});
-    if (glass) text += joined({"  ", pov_interior(o.material), "\n"});
+    if (is_glass) text += joined({"  ", pov_interior(o.material), "\n"});
     // Chapter 05's lights reach every surface they face: no object casts a shadow. (A
     // `shadowless` light would do that too, but POV-Ray gives such a light no highlight.)
     if (s.lighting == PovLighting::unshadowed) text += "  no_shadow\n";

@@ -141,6 +141,7 @@ inline void read_object(const JsonDocument& doc, const JsonNode& node, const std
     const auto found = materials.find(name);
     if (found == materials.end()) {
         std::vector<std::string> names;
+        names.reserve(materials.size());
         for (const auto& [n, m] : materials) names.push_back(n);
         doc.fail(material_node.at, o.member_path("material") + ": no material named " + json_detail::quoted(name) +
                                        (names.empty() ? " (the file has no \"materials\")"
@@ -225,14 +226,14 @@ inline std::optional<std::string> beyond_chapter(const SceneFile& file, int chap
 {
     for (std::size_t i = 0; i < file.scene.objects.size(); ++i) {
         const Material& m = file.scene.objects[i].material;
-        const std::string what = file.object_at[i] + ": objects[" + std::to_string(i) + "] has material '" +
-                                 file.material_of[i] + "', ";
+        std::string what = file.object_at[i] + ": objects[" + std::to_string(i) + "] has material '" +
+                           file.material_of[i] + "', ";
         if (m.transparency > 0.0f && chapter < 9)
-            return what + "which is glass (transparency " + describe(m.transparency) + "): " + program +
-                   " draws no glass (09_refraction and later do)";
+            return what.append("which is glass (transparency ").append(describe(m.transparency)).append("): ")
+                .append(program).append(" draws no glass (09_refraction and later do)");
         if (m.reflectivity > 0.0f && chapter < 7)
-            return what + "which is a mirror (reflectivity " + describe(m.reflectivity) + "): " + program +
-                   " draws no reflections (07_reflections and later do)";
+            return what.append("which is a mirror (reflectivity ").append(describe(m.reflectivity)).append("): ")
+                .append(program).append(" draws no reflections (07_reflections and later do)");
     }
     return std::nullopt;
 }

@@ -25,7 +25,7 @@ fi
 
 echo "cppcheck: the same sources"
 # (cppcheck matches the filters against paths as the compile commands give them, relative.)
-cppcheck --project="$build/compile_commands.json" "--file-filter=*chapters/*" \
+cppcheck --project="$build/compile_commands.json" "--file-filter=$PWD/chapters/*" \
     "--file-filter=*tests/headers/*" --enable=warning,style,performance,portability \
     --inline-suppr --suppressions-list=tests/tools/cppcheck-suppressions.txt \
     --error-exitcode=1 --quiet -j 2 --template='{file}:{line}: {severity} ({id}): {message}' ||
