@@ -1,6 +1,7 @@
 // A scene file's text inside a message: bytes that are not printable UTF-8 escaped, text cut
-// short, and the path of a key ("objects[3].radius"), so that every message about a file
-// stays one readable line (common/scene/json_tree.hpp, json_fields.hpp).
+// short, nlohmann's syntax errors in plain words, and the path of a key ("objects[3].radius"),
+// so that every message about a file stays one readable line (common/scene/json_tree.hpp,
+// json_fields.hpp).
 // Introduced in chapter 04, the first to read scene files (docs/scene-files.md).
 #pragma once
 
@@ -59,6 +60,29 @@ inline std::string quoted(std::string_view text, std::size_t most = 40)
     out += escaped(text, most);
     out += "'";
     return out;
+}
+
+// nlohmann's message without its "[json.exception.parse_error.101] parse error at line 1,
+// column 2: " (we say where ourselves).
+inline std::string syntax_message(std::string message)
+{
+    if (const std::size_t column = message.find("column "); column != std::string::npos)
+        if (const std::size_t colon = message.find(": ", column); colon != std::string::npos)
+            message.erase(0, colon + 2);
+    if (message.rfind("[json.exception.", 0) == 0)
+        if (const std::size_t end = message.find("] "); end != std::string::npos) message.erase(0, end + 2);
+    // One clause after another with commas: a message stays one plain line, free of the
+    // semicolons CMake's lists would split a test's expected line at.
+    for (std::size_t at; (at = message.find("; ")) != std::string::npos;) message.replace(at, 2, ", ");
+    if (const std::size_t dash = message.find(" - "); dash != std::string::npos) message.replace(dash, 3, ": ");
+    // What a value may start with, in words a learner reads (and without the lone '[' that
+    // would end a CMake list element in the tests' tables).
+    const std::string lexer_words = "expected '[', '{', or a literal";
+    if (const std::size_t at = message.find(lexer_words); at != std::string::npos)
+        message.replace(at, lexer_words.size(), "expected a value: an object, a list, a string, a number, true, false or null");
+    // nlohmann echoes what it last read, which may be a byte that is not UTF-8.
+    message = escaped(message, 400);
+    return message.rfind("syntax error", 0) == 0 ? message : "syntax error: " + message;
 }
 
 }  // namespace json_detail
