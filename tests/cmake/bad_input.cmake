@@ -30,10 +30,22 @@ raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_inputs.txt bad_
 raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_cases.txt bad_cases_names)
 raystep_read_bad_inputs(${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_scene_files.txt bad_scene_file_names)
 
+# One row of a table read above, run against one chapter (tests/programs/bad_input.cmake):
+# CHAPTER.bad.NAME, with LABEL.
+function(raystep_bad_input_test chapter name label)
+  add_test(NAME ${chapter}.bad.${name}
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:${chapter}> -D NAME=${chapter}
+                   -D WORKDIR=${scratch}/${chapter}.bad/${name} -D EXIT=${bad_${name}_exit}
+                   "-D ARGS=${bad_${name}_args}" "-D MESSAGE=${bad_${name}_message}"
+                   -D SETUP=${bad_${name}_setup} -D SOURCE=${PROJECT_SOURCE_DIR}
+                   -D PRIVATE_DEV=${CMAKE_CURRENT_SOURCE_DIR}/programs/private_dev.sh
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_input.cmake)
+  set_tests_properties(${chapter}.bad.${name} PROPERTIES LABELS ${label} SKIP_REGULAR_EXPRESSION "SKIP: ")
+endfunction()
+
 # The rows each chapter runs: every bad input gets its one line on stderr and its exit code,
 # and leaves nothing behind.
 foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
-  set(program $<TARGET_FILE:${chapter}>)
   set(names "")
   foreach(name IN LISTS bad_input_names)
     # "only:CHAPTER" in the setup: a row about that chapter's own files or modes.
@@ -49,15 +61,7 @@ foreach(chapter IN LISTS RAYSTEP_CHAPTERS)
     list(APPEND names ${bad_cases_names})
   endif()
   foreach(name IN LISTS names)
-    add_test(NAME ${chapter}.bad.${name}
-             COMMAND ${CMAKE_COMMAND} -D PROGRAM=${program} -D NAME=${chapter}
-                     -D WORKDIR=${scratch}/${chapter}.bad/${name} -D EXIT=${bad_${name}_exit}
-                     "-D ARGS=${bad_${name}_args}" "-D MESSAGE=${bad_${name}_message}"
-                     -D SETUP=${bad_${name}_setup} -D SOURCE=${PROJECT_SOURCE_DIR}
-                     -D PRIVATE_DEV=${CMAKE_CURRENT_SOURCE_DIR}/programs/private_dev.sh
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_input.cmake)
-    set_tests_properties(${chapter}.bad.${name} PROPERTIES LABELS bad_input
-                         SKIP_REGULAR_EXPRESSION "SKIP: ")
+    raystep_bad_input_test(${chapter} ${name} bad_input)
   endforeach()
 endforeach()
 

@@ -39,18 +39,11 @@ endforeach()
 # ---- Malformed scene files (programs/bad_scene_files.txt, the bad inputs' format and runner):
 # a row runs against 05_shading, or with "only:CHAPTER" against that chapter, labelled
 # scene_file. The reader itself is tried on every kind of malformed file by
-# tests/unit/test_scene_file_errors.cpp.
+# tests/unit/common/scene/test_scene_file_errors.cpp.
 foreach(name IN LISTS bad_scene_file_names)
   set(chapter 05_shading)
   if(bad_${name}_setup MATCHES "(^|,)only:([0-9a-z_]+)")
     set(chapter ${CMAKE_MATCH_2})
   endif()
-  add_test(NAME ${chapter}.bad.${name}
-           COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:${chapter}> -D NAME=${chapter}
-                   -D WORKDIR=${scratch}/${chapter}.bad/${name} -D EXIT=${bad_${name}_exit}
-                   "-D ARGS=${bad_${name}_args}" "-D MESSAGE=${bad_${name}_message}"
-                   -D SETUP=${bad_${name}_setup} -D SOURCE=${PROJECT_SOURCE_DIR}
-                   -D PRIVATE_DEV=${CMAKE_CURRENT_SOURCE_DIR}/programs/private_dev.sh
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_input.cmake)
-  set_tests_properties(${chapter}.bad.${name} PROPERTIES LABELS scene_file SKIP_REGULAR_EXPRESSION "SKIP: ")
+  raystep_bad_input_test(${chapter} ${name} scene_file)
 endforeach()
