@@ -6,7 +6,9 @@
 // Introduced in chapter 04, the first to read scene files (docs/scene-files.md).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -114,6 +116,10 @@ inline Shape read_shape(const JsonDocument& doc, const JsonObject& o, const std:
     if (!(length2 > 1e-30 && length2 < 1e38))
         doc.fail(normal_node.at, o.member_path("normal") + ": expected a direction (length more than 1e-15 and "
                                                            "less than 1e19), got " + describe(normal));
+    // A normal already of unit length to float's precision (within 8 epsilon, where float's
+    // normalize lands within 3) is kept as written: normalizing it again could move its last
+    // bit, and a scene written and read again would not be the same scene.
+    if (std::abs(length2 - 1.0) <= 8.0 * std::numeric_limits<float>::epsilon()) return Plane{point, normal};
     return make_plane(point, normal);
 }
 

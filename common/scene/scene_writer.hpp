@@ -1,8 +1,8 @@
 // A scene as a scene file's text (docs/scene-files.md), the reverse of
 // common/scene/scene_file.hpp: what `10_fast --scene random500 --write-scene-file PATH` writes.
 // Every float is written with the fewest digits that read back to the same float, so a scene
-// written and read again is the same scene, bit for bit (a plane's normal is normalized again
-// as it is read, which can move its last bit unless it is an axis, as every plane here is).
+// written and read again is the same scene, bit for bit (the reader keeps a normal that is
+// already of unit length as it is written, rather than normalizing it again).
 // Introduced in chapter 08, which names its cached references by a hash of the text.
 #pragma once
 

@@ -90,6 +90,25 @@ TEST_CASE("scene file: the gallery written and read back is the same scene, bit 
     CHECK(scene_file_text(read) == scene_file_text(written));  // and its text is a fixed point
 }
 
+TEST_CASE("scene file: a tilted plane's normal is normalized once, and reads back as it is written")
+{
+    // 0.70710677 is float's normalize of (1, -1, 0); normalized again it would move to
+    // 0.7071068, and a written scene read back would not be the one written.
+    const auto plane_read = [](const std::string& normal) {
+        const SceneFile file = read_scene_text(R"({"materials": {"m": {}}, "objects": [{"shape": "plane", "point": [0, 0, 0], "normal": )" +
+                                               normal + R"(, "material": "m"}]})");
+        return std::get<Plane>(file.scene.objects.at(0).shape);
+    };
+    const Plane unit = plane_read("[0.70710677, -0.70710677, 0]");
+    CHECK(unit.normal == vec3(0.70710677f, -0.70710677f, 0.0f));
+    const Plane scaled = plane_read("[3, -3, 0]");  // any length: normalized as it is read
+    CHECK(scaled.normal == glm::normalize(vec3(3.0f, -3.0f, 0.0f)));
+    Scene tilted;
+    tilted.add(scaled, Material{});
+    const SceneFile file = read_scene_text(scene_file_text(scene_file_of(tilted, "tilted", 1)));
+    CHECK(std::get<Plane>(file.scene.objects.at(0).shape).normal == scaled.normal);
+}
+
 TEST_CASE("scene file: the camera's keys give looking_at's camera, and the seed's when they say the seed's")
 {
     const SceneFile seed_like = read_scene_text(
