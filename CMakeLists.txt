@@ -50,9 +50,20 @@ target_compile_options(raystep_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 # ---- common/: header-only, one idea per header.
 add_library(raystep_common INTERFACE)
 target_include_directories(raystep_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(raystep_common INTERFACE glm::glm nlohmann_json::nlohmann_json raystep_stb raystep_warnings)
+target_link_libraries(raystep_common INTERFACE glm::glm raystep_stb raystep_warnings)
 # GLM: radians everywhere, and no implicit conversions we did not ask for.
 target_compile_definitions(raystep_common INTERFACE GLM_FORCE_RADIANS GLM_FORCE_EXPLICIT_CTOR)
+
+# ---- The scene-file library: scenes read from JSON, written back and exported for POV-Ray,
+# behind one header (common/scene/scene_files.hpp). Compiled once and linked by the chapters
+# from 04 on, so a chapter's reader sees the interface and JSON is parsed in one place.
+set(RAYSTEP_SCENE_FILE_SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/common/scene/scene_file.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/common/scene/scene_input.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/common/scene/scene_writer.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/common/scene/povray.cpp)
+add_library(raystep_scene_files STATIC ${RAYSTEP_SCENE_FILE_SOURCES})
+target_link_libraries(raystep_scene_files PUBLIC raystep_common PRIVATE nlohmann_json::nlohmann_json)
 
 # ---- Chapters: every folder chapters/NN_slug builds the executable NN_slug.
 # Every preset builds in build/<preset>; the images of all of them land in one place,

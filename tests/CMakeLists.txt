@@ -25,7 +25,7 @@ add_executable(layout_check tools/layout_check.cpp)
 target_link_libraries(layout_check PRIVATE raystep_warnings)
 # povray_compare runs the chapter programs beside it, so it is built into the same folder.
 add_executable(povray_compare tools/povray_compare.cpp)
-target_link_libraries(povray_compare PRIVATE raystep_common)
+target_link_libraries(povray_compare PRIVATE raystep_common raystep_scene_files)
 set_target_properties(povray_compare PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)

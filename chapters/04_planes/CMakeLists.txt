@@ -1,1 +1,1 @@
-raystep_add_chapter(04_planes)
+raystep_add_chapter(04_planes LIBRARIES raystep_scene_files)

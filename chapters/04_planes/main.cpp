@@ -2,8 +2,7 @@
 // that show why the ground is a plane and not a huge sphere.
 #include "chapters/04_planes/ground_lab.hpp"
 #include "chapters/04_planes/planes.hpp"
-#include "common/scene/povray.hpp"
-#include "common/scene/scene_input.hpp"
+#include "common/scene/scene_files.hpp"
 #include "common/shell/cli.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/program.hpp"

@@ -1,1 +1,1 @@
-raystep_add_chapter(05_shading)
+raystep_add_chapter(05_shading LIBRARIES raystep_scene_files)

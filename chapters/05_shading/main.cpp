@@ -4,8 +4,7 @@
 #include <string>
 
 #include "chapters/05_shading/shading.hpp"
-#include "common/scene/povray.hpp"
-#include "common/scene/scene_input.hpp"
+#include "common/scene/scene_files.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/publish.hpp"
 #include "chapters/04_planes/ground_scene.hpp"

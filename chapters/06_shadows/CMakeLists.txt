@@ -1,1 +1,1 @@
-raystep_add_chapter(06_shadows)
+raystep_add_chapter(06_shadows LIBRARIES raystep_scene_files)

@@ -1,1 +1,1 @@
-raystep_add_chapter(07_reflections)
+raystep_add_chapter(07_reflections LIBRARIES raystep_scene_files)

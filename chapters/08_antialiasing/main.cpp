@@ -16,11 +16,10 @@
 #include "chapters/08_antialiasing/reference_lab.hpp"
 #include "chapters/08_antialiasing/scenes.hpp"
 #include "chapters/08_antialiasing/table_lab.hpp"
-#include "common/scene/scene_input.hpp"
+#include "common/scene/scene_files.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
-#include "common/scene/scene_writer.hpp"
 
 using namespace raystep;
 

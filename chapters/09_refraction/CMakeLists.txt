@@ -1,2 +1,2 @@
 find_package(Threads REQUIRED)
-raystep_add_chapter(09_refraction LIBRARIES Threads::Threads)
+raystep_add_chapter(09_refraction LIBRARIES raystep_scene_files Threads::Threads)

@@ -11,7 +11,7 @@ target_compile_options(raystep_fast_flags INTERFACE -ffp-contract=off
                        $<$<BOOL:${RAYSTEP_NATIVE}>:-march=native>
                        -Wno-psabi)
 target_link_libraries(raystep_fast_flags INTERFACE Threads::Threads)
-raystep_add_chapter(10_fast LIBRARIES raystep_fast_flags)
+raystep_add_chapter(10_fast LIBRARIES raystep_scene_files raystep_fast_flags)
 
 # ---- bench: 10_fast against chapter 07 and Embree 3. Not part of the tutorial's
 # build: configure with -DRAYSTEP_BENCH=ON (preset `bench`) and Debian's libembree-dev.

@@ -10,11 +10,10 @@
 #include "chapters/10_fast/scenes.hpp"
 #include "chapters/09_refraction/render.hpp"
 #include "common/image/compare.hpp"
-#include "common/scene/scene_input.hpp"
+#include "common/scene/scene_files.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
-#include "common/scene/scene_writer.hpp"
 #include "common/shell/report.hpp"
 
 using namespace raystep;

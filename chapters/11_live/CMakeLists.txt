@@ -6,7 +6,7 @@ if(NOT SDL2_FOUND)
                  "package 'libsdl2-dev' (sudo apt-get install libsdl2-dev)")
   return()
 endif()
-raystep_add_chapter(11_live SOURCES main.cpp app/lost_display.cpp LIBRARIES raystep_fast_flags SDL2::SDL2)
+raystep_add_chapter(11_live SOURCES main.cpp app/lost_display.cpp LIBRARIES raystep_scene_files raystep_fast_flags SDL2::SDL2)
 # Xlib (Debian: libx11-dev, which libsdl2-dev brings) for one handler: a lost display is one
 # line and exit code 1 rather than Xlib's own two lines.
 find_package(X11 QUIET)

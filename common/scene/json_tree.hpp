@@ -22,16 +22,9 @@
 
 #include "common/maths/checks.hpp"
 #include "common/scene/json_text.hpp"
+#include "common/scene/scene_files.hpp"
 
 namespace raystep {
-
-// What a scene file may hold, at most. The file's size bounds the time a read takes; the
-// count of values bounds the memory (a tree node is about 130 bytes, so a file of a million
-// tiny values needs about 130 MB); the nesting depth bounds the recursion of every walk over
-// the tree (a scene nests five deep: objects, an object, its checker, a colour).
-inline constexpr std::size_t kSceneFileMaxBytes = std::size_t{16} << 20;  // 16 MiB
-inline constexpr std::size_t kSceneFileMaxValues = 1000000;
-inline constexpr int kSceneFileMaxDepth = 16;
 
 // Something wrong in a scene file: what, and where (a byte offset into the text, turned into
 // a line and column by the message). A setting the tracer cannot use, as any other: the

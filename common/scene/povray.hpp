@@ -7,7 +7,8 @@
 // Conventions: our y points down the screen and POV-Ray's up, so every y is negated (which
 // also turns our right-handed frame into POV-Ray's left-handed one); colours are linear light
 // on both sides (assumed_gamma 1.0), encoded to sRGB when the PNG is written.
-// Introduced in chapter 04.
+// The pieces of the file; povray.cpp puts them together as povray_scene (scene_files.hpp).
+// Introduced in chapter 04, through the scene-file library.
 #pragma once
 
 #include <charconv>
@@ -20,30 +21,11 @@
 #include "common/camera/camera.hpp"
 #include "common/maths/vec.hpp"
 #include "common/scene/scene.hpp"
+#include "common/scene/scene_files.hpp"
 #include "common/shapes/plane.hpp"
 #include "common/shapes/sphere.hpp"
 
 namespace raystep {
-
-// What the chapter's renderer does with a scene, as far as POV-Ray must know.
-enum class PovLighting {
-    flat,        // chapter 04: each surface's colour as it is, no lights, no sRGB curve
-    unshadowed,  // chapter 05: Phong, every light in front of a surface reaches it
-    shadowed,    // chapter 06 on: Phong with hard shadows
-};
-
-struct PovSettings {
-    std::string title;  // the first comment line
-    PovLighting lighting = PovLighting::shadowed;
-    bool reflections = false;  // chapter 07 on: mirrors mix (1 - k) local + k reflected
-    bool glass = false;        // chapter 09 on: transparency, refraction, Fresnel, absorption
-    int max_depth = 0;         // reflected and transmitted rays after the primary one
-    float min_weight = 1.0f / 255.0f;  // chapter 07's weight cut-off (POV-Ray's adc_bailout)
-};
-
-// The help line of --export-pov, a flag of every chapter from 04 on that draws these scenes.
-inline constexpr const char* kExportPovHelp =
-    "also write the scene as POV-Ray 3.7 SDL, as this chapter draws it (docs/povray.md)";
 
 // The pieces one after the other. (Built by appending: g++ 12 warns falsely, GCC bug 105651,
 // on "text" + std::string, and -Werror builds would fail.)
@@ -245,18 +227,5 @@ inline std::string pov_preamble(const Camera& camera, const PovSettings& s)
                    "  max_trace_level ", std::to_string(trace_level), "\n  adc_bailout ", pov_number(s.min_weight),
                    "\n}\n"});
 }
-
-//! region povray_scene
-// The whole file: the settings, the background, the camera, the lights and the objects.
-inline std::string povray_scene(const Scene& scene, const Camera& camera, const PovSettings& s)
-{
-    std::string text = joined({pov_preamble(camera, s), "background { ", pov_colour(scene.background, s.lighting),
-                               " }\n", pov_camera(camera)});
-    if (s.lighting != PovLighting::flat)
-        for (const PointLight& l : scene.lights) text += pov_light(l, s.lighting);
-    for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) text += pov_object(scene, i, s);
-    return text;
-}
-//! endregion
 
 }  // namespace raystep

@@ -5,7 +5,7 @@ set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                -fno-omit-frame-pointer -g)
 
 function(raystep_add_fuzzer name source)
-  add_executable(${name} ${source})
+  add_executable(${name} ${source} ${ARGN})
   target_link_libraries(${name} PRIVATE raystep_common)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${fuzz_flags})
@@ -25,5 +25,7 @@ raystep_add_fuzzer(fuzz_cases fuzz_cases.cpp)
 raystep_add_fuzzer(fuzz_render fuzz_render.cpp)
 target_link_libraries(fuzz_render PRIVATE quadmath)  # chapter 03's binary128 reference
 
-# The scene files' reader (common/scene/scene_file.hpp), and its writer on what it accepts.
-raystep_add_fuzzer(fuzz_scene fuzz_scene.cpp)
+# The scene files' reader (common/scene/scene_file.cpp), and its writer on what it accepts: the
+# library's sources compiled into the target, so that libFuzzer sees their coverage.
+raystep_add_fuzzer(fuzz_scene fuzz_scene.cpp ${RAYSTEP_SCENE_FILE_SOURCES})
+target_link_libraries(fuzz_scene PRIVATE nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-// libFuzzer target: the scene file's reader (read_scene_text, common/scene/scene_file.hpp).
+// libFuzzer target: the scene file's reader (read_scene_text, common/scene/scene_file.cpp).
 // Bytes -> the file's text. Properties: the reader returns a scene that passes validate(), or
 // throws SettingError with one non-empty printable line that starts "line L, column C: " with
 // L a line of the input; nothing else is thrown (anything else escapes and libFuzzer reports
@@ -11,8 +11,7 @@
 #include <iostream>
 #include <string>
 
-#include "common/scene/scene_file.hpp"
-#include "common/scene/scene_writer.hpp"
+#include "common/scene/scene_files.hpp"
 
 namespace {
 

@@ -17,7 +17,10 @@
 // 4. What a learner reads: for each chapter, the project files its main.cpp includes, directly
 //    or not, and their lines, as the table between "<!-- closures -->" and
 //    "<!-- end closures -->" in the same page (the table is left alone if the page has no such
-//    markers).
+//    markers). A source file in common/ is a library's: it implements the header it includes
+//    first, and a chapter that reads that header links it. Its code runs in the chapter's
+//    program but is not read with it; the table counts it apart, and item 3 counts the headers
+//    it includes as used by the chapter.
 //
 // Includes are read as text: every project include is a quoted path from the repository root
 // ("common/scene/scene.hpp"), so the quoted lines are the whole include graph.

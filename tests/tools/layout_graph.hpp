@@ -75,18 +75,37 @@ inline std::set<std::string> closure(const Graph& graph, const std::string& file
     return seen;
 }
 
-inline bool is_header(const std::string& f) { return f.rfind("common/", 0) == 0; }
+inline bool ends_with(const std::string& s, const std::string& end)
+{
+    return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+inline bool in_common(const std::string& f) { return f.rfind("common/", 0) == 0; }
+inline bool is_header(const std::string& f) { return in_common(f) && ends_with(f, ".hpp"); }
 inline bool is_shell(const std::string& f) { return f.rfind("common/shell/", 0) == 0; }
+
+// A source file of common/ (a library's, compiled once: the scene files') implements the
+// header it includes first, and is linked into every program that reads that header.
+inline bool is_library_source(const std::string& f) { return in_common(f) && ends_with(f, ".cpp"); }
+
+// The library sources a program links because it reads `read`, and all they include: the
+// code that runs behind the interfaces, which a reader of the chapter need not read.
+inline std::set<std::string> linked(const Graph& graph, const std::set<std::string>& read)
+{
+    std::set<std::string> out;
+    for (const auto& [file, includes] : graph) {
+        if (!is_library_source(file) || includes.empty() || !read.count(includes.front())) continue;
+        out.insert(file);
+        for (const std::string& inc : closure(graph, file))
+            if (!read.count(inc)) out.insert(inc);
+    }
+    return out;
+}
 
 // "chapters/05_shading/main.cpp" -> "05"
 inline std::string chapter_of(const std::string& f)
 {
     return f.rfind("chapters/", 0) == 0 ? f.substr(9, 2) : "";
-}
-
-inline bool ends_with(const std::string& s, const std::string& end)
-{
-    return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 
 // A program's own file in a chapter, which may use the shell: main.cpp, a lab, or a file in
@@ -97,10 +116,10 @@ inline bool is_program_file(const std::string& f)
     return ends_with(f, "/main.cpp") || ends_with(f, "_lab.hpp") || in_subfolder;
 }
 
-// Tracer code: every header of common/ but the shell's, and every chapter file but a program's.
+// Tracer code: every file of common/ but the shell's, and every chapter file but a program's.
 inline bool is_tracer(const std::string& f)
 {
-    if (is_header(f)) return !is_shell(f);
+    if (in_common(f)) return !is_shell(f);
     return !chapter_of(f).empty() && !is_program_file(f);
 }
 

@@ -14,7 +14,7 @@
 
 namespace layout_check {
 
-// header -> the chapters that use it, in order
+// header -> the chapters that use it, in order: that read it, or link a library that does.
 inline std::map<std::string, std::set<std::string>> users(const Graph& graph)
 {
     std::map<std::string, std::set<std::string>> out;
@@ -23,8 +23,10 @@ inline std::map<std::string, std::set<std::string>> users(const Graph& graph)
     for (const auto& [file, includes] : graph) {
         const std::string chapter = chapter_of(file);
         if (chapter.empty()) continue;
-        for (const std::string& inc : closure(graph, file))
-            if (is_header(inc)) out[inc].insert(chapter);
+        const std::set<std::string> read = closure(graph, file);
+        for (const std::set<std::string>& used : {read, linked(graph, read)})
+            for (const std::string& inc : used)
+                if (is_header(inc)) out[inc].insert(chapter);
     }
     return out;
 }
@@ -73,11 +75,21 @@ inline std::size_t line_count(const std::string& text)
     return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
+// The files and lines of a set, as "F, L".
+inline std::string files_and_lines(const fs::path& root, const std::set<std::string>& files)
+{
+    std::size_t lines = 0;
+    for (const std::string& f : files) lines += line_count(read_file(root / f));
+    return std::to_string(files.size()) + ", " + std::to_string(lines);
+}
+
 // For each chapter: how many project files its main.cpp reads, directly or through others,
-// and how many lines they hold; the shell's share of both.
+// and how many lines they hold; the shell's share of both; and the library sources it links
+// behind the headers it reads.
 inline std::string closures_table(const fs::path& root, const Graph& graph)
 {
-    std::string s = "| chapter | files | lines | of them the program shell's (files, lines) |\n|---|---|---|---|\n";
+    std::string s = "| chapter | files | lines | of them the program shell's (files, lines) | "
+                    "library code linked behind them (files, lines) |\n|---|---|---|---|---|\n";
     for (const auto& [file, includes] : graph) {
         if (!ends_with(file, "/main.cpp") || std::count(file.begin(), file.end(), '/') != 2) continue;
         std::set<std::string> read = closure(graph, file);
@@ -92,8 +104,10 @@ inline std::string closures_table(const fs::path& root, const Graph& graph)
             }
         }
         const std::string folder = file.substr(9, file.size() - 9 - std::string("/main.cpp").size());
+        const std::set<std::string> behind = linked(graph, read);
         s += "| " + folder + " | " + std::to_string(read.size()) + " | " + std::to_string(lines) + " | " +
-             std::to_string(shell_files) + ", " + std::to_string(shell_lines) + " |\n";
+             std::to_string(shell_files) + ", " + std::to_string(shell_lines) + " | " +
+             (behind.empty() ? std::string("-") : files_and_lines(root, behind)) + " |\n";
     }
     return s;
 }

@@ -16,7 +16,7 @@
 #include "chapters/07_reflections/scenes.hpp"
 #include "chapters/09_refraction/render.hpp"
 #include "chapters/09_refraction/scenes.hpp"
-#include "common/scene/povray.hpp"
+#include "common/scene/scene_files.hpp"
 #include "common/shell/errors.hpp"
 #include "povray_regions.hpp"
 

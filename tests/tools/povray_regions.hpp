@@ -15,7 +15,7 @@
 #include "chapters/09_refraction/glass_shadows.hpp"
 #include "chapters/09_refraction/refraction.hpp"
 #include "common/camera/camera.hpp"
-#include "common/scene/povray.hpp"
+#include "common/scene/scene_files.hpp"
 #include "common/scene/scene.hpp"
 #include "common/shading/shadows.hpp"
 #include "common/shading/surface.hpp"

@@ -1,5 +1,5 @@
 // Running POV-Ray (Debian's povray, 3.7) on a scene the chapters export with --export-pov
-// (common/scene/povray.hpp): inside a folder of ours, with HOME pointed there too, so that
+// (povray_scene, common/scene/scene_files.hpp): inside a folder of ours, with HOME pointed there too, so that
 // nothing it reads or writes lies outside it; one ray a pixel (-A), no window (-D), a PNG. Its
 // own statistics say how long it traced the image, apart from starting up, reading the scene
 // and building its bounding boxes. Used by tests/tools/povray_compare.cpp, which compares

@@ -12,9 +12,7 @@
 #include <string>
 
 #include "chapters/07_reflections/scenes.hpp"
-#include "common/scene/scene_file.hpp"
-#include "common/scene/scene_input.hpp"
-#include "common/scene/scene_writer.hpp"
+#include "common/scene/scene_files.hpp"
 #include "tests/unit/support/scratch_files.hpp"
 
 using namespace raystep;

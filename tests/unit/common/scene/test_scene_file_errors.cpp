@@ -6,8 +6,7 @@
 
 #include <string>
 
-#include "common/scene/scene_file.hpp"
-#include "common/scene/scene_input.hpp"
+#include "common/scene/scene_files.hpp"
 
 using namespace raystep;
 

@@ -1,12 +1,8 @@
 // --scene-file PATH, for every chapter from 04 on: the file's bytes read (at most
 // kSceneFileMaxBytes, so /dev/zero ends too; a folder or a pipe refused), its text turned into
-// a scene (common/scene/scene_file.hpp), and the check that this chapter can draw what it
-// holds. Every problem is a SettingError, which the program around the tracer turns into one
-// line and exit 2 (common/shell/program.hpp): it names the file, the line and column, the
-// key's path and what was expected, as "gallery.json: line 12, column 5: objects[3].material:
-// no material named 'chrom', did you mean 'chrome'? (the materials are chrome, floor, red)".
-// Introduced in chapter 04.
-#pragma once
+// a scene (scene_file.cpp), and the check that this chapter can draw what it holds. Part of
+// the scene-file library that common/scene/scene_files.hpp declares.
+#include "common/scene/scene_files.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -17,15 +13,10 @@
 #include <optional>
 #include <string>
 
-#include "common/camera/camera.hpp"
 #include "common/maths/checks.hpp"
-#include "common/scene/scene_file.hpp"
+#include "common/scene/json_tree.hpp"
 
 namespace raystep {
-
-// The --scene-file flag's line in every chapter's --help.
-inline constexpr const char* kSceneFileHelp =
-    "draw the scene in this JSON file instead (docs/scene-files.md; scenes/ holds the built-in ones)";
 
 namespace scene_input_detail {
 
@@ -68,7 +59,7 @@ inline int open_for_reading(const std::string& path)
 }  // namespace scene_input_detail
 
 // The file's bytes, refused past the size limit before more are read.
-inline std::string read_scene_bytes(const std::string& path)
+std::string read_scene_bytes(const std::string& path)
 {
     const scene_input_detail::FileDescriptor file{scene_input_detail::open_for_reading(path)};
     std::string bytes;
@@ -85,17 +76,15 @@ inline std::string read_scene_bytes(const std::string& path)
     }
 }
 
-// The chapter's number from its program's name ("07_reflections": 7).
-inline int chapter_number(const std::string& program)
+int chapter_number(const std::string& program)
 {
     const bool numbered = program.size() >= 2 && program[0] >= '0' && program[0] <= '9' && program[1] >= '0' &&
                           program[1] <= '9';
     return numbered ? (program[0] - '0') * 10 + (program[1] - '0') : 0;
 }
 
-//! region scene_file_for
 // The scene of --scene-file PATH, if this chapter can draw it.
-inline SceneFile scene_file_for(const std::string& path, const std::string& program)
+SceneFile scene_file_for(const std::string& path, const std::string& program)
 {
     const std::string name = json_detail::escaped(path, 200);
     SceneFile file;
@@ -107,29 +96,6 @@ inline SceneFile scene_file_for(const std::string& path, const std::string& prog
     if (const std::optional<std::string> beyond = beyond_chapter(file, chapter_number(program), program))
         throw SettingError(name + ": " + *beyond);
     return file;
-}
-//! endregion
-
-// The same for a path that may be empty (no --scene-file: none).
-inline std::optional<SceneFile> scene_file_if_given(const std::string& path, const std::string& program)
-{
-    if (path.empty()) return std::nullopt;
-    return scene_file_for(path, program);
-}
-
-// The camera a run draws with: the file's (or the seed's) at the command line's size.
-inline Camera camera_for(const std::optional<SceneFile>& file, int width, int height)
-{
-    Camera camera = file ? file->camera : Camera{};
-    camera.width = width;
-    camera.height = height;
-    return camera;
-}
-
-// The report's words for the file drawn: its path, and its name if it has one.
-inline std::string scene_file_line(const std::string& path, const SceneFile& file)
-{
-    return path + (file.name.empty() ? "" : " (" + file.name + ")");
 }
 
 }  // namespace raystep

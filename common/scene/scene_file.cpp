@@ -2,9 +2,9 @@
 // is seen from and the depth it is traced to. docs/scene-files.md defines every key with its
 // unit, range and default; this reader is that page in code, and refuses anything else with
 // one message naming the line, the column and the key's path (`objects[3].material`).
-// Reading the file from disk is common/scene/scene_input.hpp; this is the text.
-// Introduced in chapter 04, the first to read scene files (docs/scene-files.md).
-#pragma once
+// Reading the file from disk is scene_input.cpp; this is the text. Part of the scene-file
+// library that common/scene/scene_files.hpp declares.
+#include "common/scene/scene_files.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -14,35 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "common/camera/camera.hpp"
 #include "common/maths/checks.hpp"
 #include "common/scene/json_fields.hpp"
 #include "common/scene/json_tree.hpp"
-#include "common/scene/scene.hpp"
 
 namespace raystep {
-
-inline constexpr std::size_t kSceneFileMaxObjects = 100000;
-inline constexpr std::size_t kSceneFileMaxLights = 100;
-inline constexpr int kSceneFileMostDepth = 16;  // chapter 07's kMaxDepthLimit, which it checks
-
-// A file's "camera" as it gives it, kept to write it back unchanged (the turn and focal
-// distance worked out from it would not give back the same digits).
-struct CameraKeys {
-    vec3 eye, look_at, up;
-    std::optional<float> fov;  // degrees, across; none: the seed's
-};
-
-struct SceneFile {
-    std::string name;         // "name", or empty
-    std::string description;  // "description", or empty
-    Scene scene;
-    Camera camera;            // its width and height are the command line's, set by the program
-    std::optional<CameraKeys> camera_keys;  // the file's "camera", if it has one
-    std::optional<int> max_depth;         // "max_depth", or the chapter's own
-    std::vector<std::string> material_of; // each object's material name, in the order of objects
-    std::vector<std::string> object_at;   // where each object is: "line L, column C"
-};
 
 namespace scene_file_detail {
 
@@ -188,7 +164,7 @@ inline CameraKeys read_camera(const JsonDocument& doc, const JsonObject& o)
 
 //! region read_scene_file
 // The whole file's text into a scene. Throws SceneFileError: "line L, column C: PATH: what".
-inline SceneFile read_scene_text(std::string text)
+SceneFile read_scene_text(std::string text)
 {
     using namespace scene_file_detail;
     const JsonDocument doc = parse_json_tree(std::move(text));
@@ -226,9 +202,7 @@ inline SceneFile read_scene_text(std::string text)
 }
 //! endregion
 
-// What a chapter cannot draw, each with the chapter that can: the first such thing in the
-// file, as "line L, column C: objects[3] ... (09_refraction and later do)", or nothing.
-inline std::optional<std::string> beyond_chapter(const SceneFile& file, int chapter, const std::string& program)
+std::optional<std::string> beyond_chapter(const SceneFile& file, int chapter, const std::string& program)
 {
     for (std::size_t i = 0; i < file.scene.objects.size(); ++i) {
         const Material& m = file.scene.objects[i].material;

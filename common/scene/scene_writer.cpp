@@ -1,10 +1,11 @@
 // A scene as a scene file's text (docs/scene-files.md), the reverse of
-// common/scene/scene_file.hpp: what `10_fast --scene random500 --write-scene-file PATH` writes.
+// scene_file.cpp: what `10_fast --scene random500 --write-scene-file PATH` writes.
 // Every float is written with the fewest digits that read back to the same float, so a scene
 // written and read again is the same scene, bit for bit (the reader keeps a normal that is
 // already of unit length as it is written, rather than normalizing it again).
-// Introduced in chapter 08, which names its cached references by a hash of the text.
-#pragma once
+// Chapter 08 names its cached references by a hash of the text. Part of the scene-file
+// library that common/scene/scene_files.hpp declares.
+#include "common/scene/scene_files.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -12,9 +13,6 @@
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "common/scene/scene.hpp"
-#include "common/scene/scene_file.hpp"
 
 namespace raystep {
 
@@ -27,9 +25,13 @@ inline std::string number(float value)
     return std::string(buffer, result.ptr);
 }
 
+// Built by appending: g++ 12 warns falsely (GCC bug 105651) on "text" + std::string, and
+// -Werror builds would fail.
 inline std::string triple(const vec3& v)
 {
-    return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]";
+    std::string text = "[";
+    text.append(number(v.x)).append(", ").append(number(v.y)).append(", ").append(number(v.z));
+    return text += ']';
 }
 
 // A JSON string: quotes, backslashes and control characters escaped.
@@ -90,9 +92,7 @@ inline std::string object(const Object& o, const std::string& material_name)
 
 }  // namespace writer_detail
 
-// A built-in scene as a file: its materials named "material_1", "material_2", ... in the
-// order the objects first use them (one name for materials that are equal in every field).
-inline SceneFile scene_file_of(const Scene& scene, const std::string& name, std::optional<int> max_depth)
+SceneFile scene_file_of(const Scene& scene, const std::string& name, std::optional<int> max_depth)
 {
     SceneFile file;
     file.name = name;
@@ -109,7 +109,7 @@ inline SceneFile scene_file_of(const Scene& scene, const std::string& name, std:
 }
 
 //! region write_scene_file
-inline std::string scene_file_text(const SceneFile& file)
+std::string scene_file_text(const SceneFile& file)
 {
     using namespace writer_detail;
     std::string out = "{\n";
