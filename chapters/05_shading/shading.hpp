@@ -12,7 +12,6 @@
 #include "common/shading/phong.hpp"
 #include "common/shading/surface.hpp"
 #include "common/scene/scene.hpp"
-#include "common/image/srgb.hpp"
 
 namespace raystep {
 

@@ -13,7 +13,6 @@
 #include "common/shading/shadows.hpp"
 #include "common/image/image.hpp"
 #include "common/scene/scene.hpp"
-#include "common/image/srgb.hpp"
 
 namespace raystep {
 

@@ -23,7 +23,6 @@
 #include "common/image/image.hpp"
 #include "common/shading/surface.hpp"
 #include "common/scene/scene.hpp"
-#include "common/image/srgb.hpp"
 
 namespace raystep {
 

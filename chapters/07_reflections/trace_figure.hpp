@@ -14,7 +14,7 @@
 #include "chapters/07_reflections/trace_lab.hpp"
 #include "common/camera/camera.hpp"
 #include "common/image/svg.hpp"
-#include "common/image/srgb.hpp"
+#include "common/image/image.hpp"
 
 namespace raystep {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "chapters/08_antialiasing/uniform.hpp"
-#include "common/image/srgb.hpp"
+#include "common/image/image.hpp"
 
 namespace raystep {
 

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "common/image/image.hpp"
-#include "common/image/srgb.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep {

@@ -11,7 +11,6 @@
 #include "chapters/09_refraction/refraction.hpp"
 #include "common/camera/camera.hpp"
 #include "common/image/image.hpp"
-#include "common/image/srgb.hpp"
 #include "common/maths/checks.hpp"
 
 namespace raystep {

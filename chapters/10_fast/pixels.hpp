@@ -1,7 +1,7 @@
 // The last step of a packet: 16 linear colours to sRGB bytes, written into the image, exactly
 // the bytes chapter 07 writes. The sRGB curve is worked out in SIMD arithmetic, close enough
 // that a byte is certain unless the value lies within a hair of a step between two bytes;
-// those few lanes take common/image/srgb.hpp's exact table, one at a time.
+// those few lanes take common/image/image.hpp's exact table, one at a time.
 #pragma once
 
 #include <cmath>
@@ -10,7 +10,6 @@
 
 #include "chapters/10_fast/lanes3.hpp"
 #include "common/image/image.hpp"
-#include "common/image/srgb.hpp"
 
 namespace raystep::fast {
 

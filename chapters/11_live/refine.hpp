@@ -18,7 +18,6 @@
 #include "chapters/08_antialiasing/patterns.hpp"
 #include "chapters/11_live/look_camera.hpp"
 #include "common/image/image.hpp"
-#include "common/image/srgb.hpp"
 
 namespace raystep::live {
 

@@ -16,7 +16,6 @@
 #include "common/shading/shadows.hpp"
 #include "common/shading/phong.hpp"
 #include "common/shading/surface.hpp"
-#include "common/image/srgb.hpp"
 
 namespace raystep::bench {
 

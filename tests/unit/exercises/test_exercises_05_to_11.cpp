@@ -14,7 +14,6 @@
 #include "chapters/11_live/look_camera.hpp"
 #include "common/camera/camera.hpp"
 #include "common/image/image.hpp"
-#include "common/image/srgb.hpp"
 #include "chapters/04_planes/ground_scene.hpp"
 #include "common/shading/phong.hpp"
 #include "tests/unit/exercises/exercise_page.hpp"

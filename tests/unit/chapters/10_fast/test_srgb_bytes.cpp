@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "chapters/10_fast/pixels.hpp"
-#include "common/image/srgb.hpp"
+#include "common/image/image.hpp"
 
 using namespace raystep;
 using simd::floatv;

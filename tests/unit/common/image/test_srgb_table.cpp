@@ -1,4 +1,4 @@
-// The sRGB byte table (common/image/srgb.hpp): the bytes of to_byte(encode_srgb(c)), at every
+// The sRGB byte table (common/image/image.hpp): the bytes of to_byte(encode_srgb(c)), at every
 // step and anywhere, and set_pixel's bytes the same as Image::set's.
 #include <doctest/doctest.h>
 
@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "common/image/image.hpp"
-#include "common/image/srgb.hpp"
 #include "common/maths/random.hpp"
 
 using namespace raystep;
