@@ -11,7 +11,7 @@
 
 namespace raystep::live {
 
-enum class Action { forward, back, left, right, up, down, wider, narrower, reset, screenshot, help, scene, quit };
+enum class Action { forward, back, left, right, up, down, wider, narrower, reset, screenshot, help, scene, reload, quit };
 
 inline constexpr float kStep = 20.0f;          // world units a key press moves the camera
 inline constexpr float kTurnPerPixel = 0.004f;  // radians a pixel of mouse drag turns it
@@ -20,8 +20,8 @@ inline constexpr float kMinFocal = 60.0f, kMaxFocal = 2000.0f;  // 158 to 18 deg
 
 inline constexpr const char* kKeyHelp =
     "keys: W/S or Up/Down move ahead/back, A/D or Left/Right move sideways, E/Q up/down,\n"
-    "      drag with the mouse to turn, +/- field of view, R the seed's camera again,\n"
-    "      P screenshot, 1-6 scene, H help line on/off, Esc quit";
+    "      drag with the mouse to turn, +/- field of view, R the first view again,\n"
+    "      P screenshot, 1-6 scene, F5 read the scene file again, H help line on/off, Esc quit";
 
 struct Control {
     Action action;
@@ -38,7 +38,8 @@ inline constexpr KeyControl kKeyControls[] = {
     {"w", {Action::forward}}, {"up", {Action::forward}}, {"s", {Action::back}}, {"down", {Action::back}},
     {"a", {Action::left}}, {"left", {Action::left}}, {"d", {Action::right}}, {"right", {Action::right}},
     {"e", {Action::up}}, {"q", {Action::down}}, {"plus", {Action::wider}}, {"minus", {Action::narrower}},
-    {"r", {Action::reset}}, {"p", {Action::screenshot}}, {"h", {Action::help}}, {"escape", {Action::quit}},
+    {"r", {Action::reset}}, {"p", {Action::screenshot}}, {"h", {Action::help}}, {"f5", {Action::reload}},
+    {"escape", {Action::quit}},
     {"1", {Action::scene, 0}}, {"2", {Action::scene, 1}}, {"3", {Action::scene, 2}},
     {"4", {Action::scene, 3}}, {"5", {Action::scene, 4}}, {"6", {Action::scene, 5}},
 };
@@ -86,11 +87,16 @@ inline LookCamera dragged(const LookCamera& c, int dx, int dy)
 // Everything the keys change.
 struct LiveState {
     LookCamera camera;
-    int scene = 0;
+    LookCamera home;  // where R goes: the seed's camera, or the scene file's
+    int scene = 0;    // in scene_names(), or kFileScene
     bool help = true;  // the help line on screen
     bool quit = false;
     int screenshots = 0;  // asked for so far
+    int reloads = 0;      // F5 presses so far
 };
+
+// LiveState::scene when the window draws --scene-file's scene.
+inline constexpr int kFileScene = -1;
 
 inline void press(LiveState& s, Control control)
 {
@@ -99,6 +105,8 @@ inline void press(LiveState& s, Control control)
     case Action::help: s.help = !s.help; break;
     case Action::quit: s.quit = true; break;
     case Action::screenshot: ++s.screenshots; break;
+    case Action::reload: ++s.reloads; break;
+    case Action::reset: s.camera = s.home; break;
     default: s.camera = apply(s.camera, control.action);
     }
 }

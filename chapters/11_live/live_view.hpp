@@ -22,6 +22,14 @@ public:
         set_scene(scene);
     }
 
+    // A new scene, drawn from the next frame on with `settings` (a scene file's own depth),
+    // its refinement started again.
+    void set_scene(const Scene& scene, const fast::Settings& settings)
+    {
+        settings_ = settings;
+        set_scene(scene);
+    }
+
     void set_scene(const Scene& scene)
     {
         renderer_ = std::make_unique<fast::Renderer>(scene, Camera{.width = width_, .height = height_}, settings_);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/camera/camera.hpp"
 #include "common/maths/vec.hpp"
 
 namespace raystep::live {
@@ -64,6 +65,20 @@ inline LookCamera looking_at(const vec3& position, const vec3& target)
     c.position = position;
     c.yaw = std::atan2(d.x, d.z);
     c.pitch = clamp_pitch(std::asin(std::clamp(-d.y, -1.0f, 1.0f)));
+    return c;
+}
+
+// The live camera where a still one (a scene file's) stands, looking along its forward axis
+// with its field of view. The live camera keeps the horizon level, so a still camera rolled
+// about its view (an `up` that leans sideways) starts level; the seed's camera is LookCamera{}.
+inline LookCamera look_camera_of(const Camera& still)
+{
+    const vec3 forward = still.turn[2];
+    LookCamera c;
+    c.position = still.eye;
+    c.yaw = std::atan2(forward.x, forward.z);
+    c.pitch = clamp_pitch(std::asin(std::clamp(-forward.y, -1.0f, 1.0f)));
+    c.focal = still.focal_640;
     return c;
 }
 

@@ -13,6 +13,7 @@
 #include "chapters/11_live/app/screenshots.hpp"
 #include "chapters/11_live/app/shared.hpp"
 #include "common/image/label.hpp"
+#include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
 
 namespace raystep::live {
@@ -62,7 +63,9 @@ public:
         : setup_(setup), shared_(shared), screen_(screen), shots_(setup.shots), picture_(setup.width, setup.height),
           shown_(setup.width, setup.height)
     {
+        file_ = setup.file;
         state_.scene = setup.scene;
+        if (file_) state_.camera = state_.home = file_->start;
     }
 
     void run()
@@ -118,10 +121,36 @@ private:
         } else if (event.type == SDL_MOUSEMOTION && (event.motion.state & SDL_BUTTON_LMASK) != 0) {
             state_.camera = dragged(state_.camera, event.motion.xrel, event.motion.yrel);
         }
+        const bool reloaded = state_.reloads != before.reloads && reload();
         if (state_.help != before.help) redraw_ = true;
-        if (!(state_.camera == before.camera) || state_.scene != before.scene) publish();
+        if (reloaded || !(state_.camera == before.camera) || state_.scene != before.scene) publish();
         if (state_.screenshots != before.screenshots) shots_wanted_.push_back(version_);
     }
+
+    //! region reload
+    // F5: the scene file read again, with every check of the command line. Read, it replaces
+    // the scene drawn (the render thread prepares it anew and starts refining again) and R's
+    // view, while the camera stays where it is; refused, its one line goes to stderr and the
+    // old scene stays on screen.
+    bool reload()
+    {
+        if (setup_.scene_file.empty()) {
+            std::cerr << RAYSTEP_CHAPTER << ": F5: no scene file to read again (--scene-file PATH names one)\n";
+            return false;
+        }
+        try {
+            file_ = std::make_shared<const FileScene>(read_file_scene(setup_.scene_file, RAYSTEP_CHAPTER));
+        } catch (const std::exception&) {
+            report_failure(RAYSTEP_CHAPTER);  // the line the command line prints for this file
+            ++result_.failed_reloads;
+            return false;
+        }
+        state_.scene = kFileScene;
+        state_.home = file_->start;
+        ++result_.reloads;
+        return true;
+    }
+    //! endregion
 
     // The new state to the render thread, and a note of how many frames it had drawn.
     void publish()
@@ -129,6 +158,7 @@ private:
         {
             const std::lock_guard<std::mutex> lock(shared_.mutex);
             shared_.wanted = state_;
+            shared_.file = file_;
             version_ = ++shared_.version;
             probes_.push_back({version_, shared_.frames_done});
         }
@@ -146,7 +176,9 @@ private:
             picture_version_ = shared_.front_version;
             have_picture_ = true;
             rate_ = rate_text(shared_.clock, shared_.front_passes,
-                              scene_names()[static_cast<std::size_t>(shared_.wanted.scene)]);
+                              shared_.wanted.scene == kFileScene
+                                  ? shared_.file->name
+                                  : scene_names()[static_cast<std::size_t>(shared_.wanted.scene)]);
             measure_inputs();
         }
         return true;
@@ -217,6 +249,7 @@ private:
     Screen& screen_;
     ShotWriter shots_;
     LiveState state_;
+    std::shared_ptr<const FileScene> file_;  // the scene file as last read, or none
     std::uint64_t version_ = 0;
     std::vector<Probe> probes_;
     std::vector<std::uint64_t> shots_wanted_;

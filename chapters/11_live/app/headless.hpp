@@ -1,9 +1,10 @@
 // The headless run: the camera flies a scripted path (chapters/11_live/paths.hpp, or an event
-// script from the seed's camera) for --frames frames with no window and no display, and the
-// report says how fast: the benchmark. Each live frame is followed by one frame of chapter
-// 10's renderer on the seed's camera, so the two are timed under the same load and their
-// ratio survives a change of machine. The scene stays --scene: keys 1-6, like P, H and Esc,
-// are the window's, and a script for the headless run may not use them.
+// script from the seed's camera or a scene file's) for --frames frames with no window and no
+// display, and the report says how fast: the benchmark. Each live frame is followed by one
+// frame of chapter 10's renderer on that starting camera, so the two are timed under the same
+// load and their ratio survives a change of machine. The scene stays --scene (or
+// --scene-file): keys 1-6, like P, H, F5 and Esc, are the window's, and a script for the
+// headless run may not use them.
 #pragma once
 
 #include <string>
@@ -21,7 +22,8 @@ namespace raystep::live {
 
 struct Flight {
     std::string path = "still";
-    std::vector<ScriptEvent> events;  // applied from the seed's camera (path still only)
+    std::vector<ScriptEvent> events;  // applied from the start camera (path still only)
+    Camera start;  // where the still path stands, and chapter 10's frame's camera: the seed's, or a scene file's
     int passes = 64;
     bool compare = true;  // time chapter 10's frames too
 };
@@ -41,6 +43,7 @@ inline std::string window_only(Action action)
     if (action == Action::scene) return "switches the scene";
     if (action == Action::screenshot) return "takes a screenshot";
     if (action == Action::help) return "shows or hides the help line";
+    if (action == Action::reload) return "reads the scene file again";
     if (action == Action::quit) return "closes the window";
     return "";
 }
@@ -72,11 +75,15 @@ inline FlightResult fly(const Scene& scene, const Flight& flight, int frames, fa
 {
     const int width = out.width(), height = out.height();
     LiveView view(scene, width, height, settings, flight.passes);
-    const fast::Renderer chapter08(scene, Camera{.width = width, .height = height}, settings);
+    Camera start = flight.start;
+    start.width = width;
+    start.height = height;
+    const fast::Renderer chapter08(scene, start, settings);
     Image scratch(width, height);
     FlightResult result;
     std::vector<double> chapter08_ms;
     LiveState state;
+    state.camera = state.home = look_camera_of(flight.start);
     std::size_t next_event = 0;
     const Stopwatch since_start;
     for (int f = 0; f < frames; ++f) {

@@ -95,7 +95,7 @@ inline constexpr KeyName kKeys[] = {
     {SDLK_w, "w"}, {SDLK_a, "a"}, {SDLK_s, "s"}, {SDLK_d, "d"}, {SDLK_e, "e"}, {SDLK_q, "q"},
     {SDLK_UP, "up"}, {SDLK_DOWN, "down"}, {SDLK_LEFT, "left"}, {SDLK_RIGHT, "right"},
     {SDLK_PLUS, "plus"}, {SDLK_EQUALS, "plus"}, {SDLK_KP_PLUS, "plus"}, {SDLK_MINUS, "minus"},
-    {SDLK_KP_MINUS, "minus"}, {SDLK_r, "r"}, {SDLK_p, "p"}, {SDLK_h, "h"}, {SDLK_ESCAPE, "escape"},
+    {SDLK_KP_MINUS, "minus"}, {SDLK_r, "r"}, {SDLK_p, "p"}, {SDLK_h, "h"}, {SDLK_F5, "f5"}, {SDLK_ESCAPE, "escape"},
     {SDLK_1, "1"}, {SDLK_2, "2"}, {SDLK_3, "3"}, {SDLK_4, "4"}, {SDLK_5, "5"}, {SDLK_6, "6"},
 };
 

@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "chapters/10_fast/scenes.hpp"
 #include "chapters/11_live/controls.hpp"
 #include "chapters/11_live/app/events.hpp"
+#include "chapters/11_live/app/file_scene.hpp"
 #include "chapters/11_live/app/frame_clock.hpp"
 #include "chapters/11_live/live_view.hpp"
 
@@ -23,7 +25,9 @@ inline std::atomic<int> g_stop_signal{0};
 
 struct WindowSetup {
     int width = 640, height = 480;
-    int scene = 0;  // in scene_names()
+    int scene = 0;  // in scene_names(), or kFileScene
+    std::string scene_file;                // --scene-file's path ("": none), read again on F5
+    std::shared_ptr<const FileScene> file;  // what it held when the window opened
     fast::Settings settings;
     int passes = 64;
     std::vector<ScriptEvent> events;
@@ -38,6 +42,8 @@ struct WindowResult {
     int worst_input_frames = 0; // the most frames from an event to the first frame drawn with it
     int screenshots = 0;        // written
     int failed_screenshots = 0; // asked for and not written (each told on stderr)
+    int reloads = 0;            // F5: the scene file read again and drawn
+    int failed_reloads = 0;     // F5: the file refused (each told on stderr), the old scene kept
     int signal = 0;             // the signal that ended the window, or 0
 };
 
@@ -51,6 +57,7 @@ struct Shared {
     // From the event loop: the live state wanted, and its version (one more each change).
     LiveState wanted;
     std::uint64_t version = 0;
+    std::shared_ptr<const FileScene> file;  // the scene file as last read
     // From the render thread: the newest frame, which version it shows, how refined it is.
     Image front;
     std::uint64_t front_version = 0;

@@ -54,26 +54,35 @@ inline void die_of(int signal_number)
 // yet refined), draws it into `back`, and swaps it with the front buffer.
 inline void render_loop(Shared& shared, const WindowSetup& setup)
 {
-    LiveView view(scene_by_name(scene_names()[static_cast<std::size_t>(setup.scene)]), setup.width,
-                  setup.height, setup.settings, setup.passes);
+    const bool from_file = setup.scene == kFileScene;
+    LiveView view(from_file ? setup.file->scene : scene_by_name(scene_names()[static_cast<std::size_t>(setup.scene)]),
+                  setup.width, setup.height, from_file ? settings_for_file(setup.settings, *setup.file) : setup.settings,
+                  setup.passes);
     Image back(setup.width, setup.height);
     int scene = setup.scene;
+    std::shared_ptr<const FileScene> file = setup.file;  // the scene file's reading drawn
     std::uint64_t drawn = ~std::uint64_t{0};
     const Stopwatch since_start;
     for (;;) {
         LiveState wanted;
         std::uint64_t version = 0;
+        std::shared_ptr<const FileScene> wanted_file;
         {
             std::unique_lock<std::mutex> lock(shared.mutex);
             shared.wake.wait(lock, [&] { return shared.stop || shared.version != drawn || !view.converged(); });
             if (shared.stop) return;
             wanted = shared.wanted;
             version = shared.version;
+            wanted_file = shared.file;
         }
-        if (wanted.scene != scene) {
-            scene = wanted.scene;
-            view.set_scene(scene_by_name(scene_names()[static_cast<std::size_t>(scene)]));
+        // Another scene, or the scene file read again (F5): its renderer prepared anew.
+        if (wanted.scene == kFileScene && (scene != kFileScene || wanted_file != file)) {
+            file = wanted_file;
+            view.set_scene(file->scene, settings_for_file(setup.settings, *file));
+        } else if (wanted.scene != scene && wanted.scene != kFileScene) {
+            view.set_scene(scene_by_name(scene_names()[static_cast<std::size_t>(wanted.scene)]), setup.settings);
         }
+        scene = wanted.scene;
         Counters counters;
         const Stopwatch watch;
         view.frame(wanted.camera, back, counters);
@@ -102,6 +111,8 @@ inline WindowResult run_window(const WindowSetup& setup)
     Screen screen(setup.width, setup.height);        // throws IoError without a display
     Shared shared(setup.width, setup.height);
     shared.wanted.scene = setup.scene;
+    if (setup.file) shared.wanted.camera = shared.wanted.home = setup.file->start;
+    shared.file = setup.file;
     std::exception_ptr failure;
     std::thread renderer([&] {
         try {

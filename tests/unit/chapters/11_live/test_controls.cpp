@@ -67,3 +67,21 @@ TEST_CASE("event scripts: keys, drags and quit by frame, and a bad line names th
         CHECK_THROWS_WITH_AS(parse_events(in, "s.txt"), message.c_str(), UsageError);
     }
 }
+
+TEST_CASE("a scene file's camera: R goes back to it, F5 is counted, the seed's camera is LookCamera{}")
+{
+    CHECK(look_camera_of(Camera{}) == LookCamera{});
+    const LookCamera start = look_camera_of(looking_at(vec3(-250.0f, -150.0f, -450.0f), vec3(0.0f, 0.0f, 100.0f),
+                                                       vec3(0.0f, -1.0f, 0.0f), 80.0f));
+    const vec3 ahead = glm::normalize(vec3(250.0f, 150.0f, 550.0f));
+    CHECK(glm::length(forward_of(start) - ahead) < 1e-6f);
+    CHECK(start.focal == doctest::Approx(320.0 / std::tan(40.0 * 3.14159265358979 / 180.0)));
+    LiveState s;
+    s.camera = s.home = start;
+    press(s, *control_for_key("w"));
+    press(s, *control_for_key("r"));
+    CHECK(s.camera == start);
+    press(s, *control_for_key("f5"));
+    CHECK(s.reloads == 1);
+    CHECK(s.camera == start);
+}
