@@ -33,6 +33,16 @@ if(TARGET 11_live)
                        -D UNWRITABLE=${unwritable} -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_window.cmake)
       set_tests_properties(11_live.window.${kind} PROPERTIES LABELS window)
     endforeach()
+    # --scene-file and F5: a file replaced while the window runs, then read again (the new
+    # scene drawn), and a file made broken (its error on stderr, the old scene kept, exit 0).
+    foreach(mode swap broken)
+      add_test(NAME 11_live.window.reload_${mode}
+               COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch11} -D XVFB_RUN=${XVFB_RUN}
+                       -D PNG_TOOL=$<TARGET_FILE:png_tool> -D SOURCE=${PROJECT_SOURCE_DIR}
+                       -D DIR=${scratch}/11_live.reload_${mode} -D MODE=${mode}
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_reload.cmake)
+      set_tests_properties(11_live.window.reload_${mode} PROPERTIES LABELS window TIMEOUT 180)
+    endforeach()
     add_test(NAME 11_live.window.signals_end_it
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/programs/live_signal.sh ${ch11} ${XVFB_RUN}
                      ${scratch}/11_live.signals)
@@ -50,7 +60,7 @@ if(TARGET 11_live)
     # unit tests of chapter 11 keep the leak check, and every other sanitizer stays on.
     if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
       set_tests_properties(11_live.window.screenshot 11_live.window.screenshot_write_fails
-                           11_live.window.signals_end_it 11_live.window.shots_never_replaced
+                           11_live.window.reload_swap 11_live.window.reload_broken 11_live.window.signals_end_it 11_live.window.shots_never_replaced
                            11_live.window.display_lost PROPERTIES ENVIRONMENT
                            "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1")
     endif()

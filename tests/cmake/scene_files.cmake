@@ -45,5 +45,8 @@ foreach(name IN LISTS bad_scene_file_names)
   if(bad_${name}_setup MATCHES "(^|,)only:([0-9a-z_]+)")
     set(chapter ${CMAKE_MATCH_2})
   endif()
+  if(NOT TARGET ${chapter})  # 11_live without SDL2
+    continue()
+  endif()
   raystep_bad_input_test(${chapter} ${name} scene_file)
 endforeach()
