@@ -1,15 +1,19 @@
 // bench: every chapter-08 scene rendered by chapter 07's renderer, 10_fast at 1 and 2 threads,
 // and Embree 3 (rtcIntersect1 and rtcIntersect16, rtcOccluded for shadows) at 1 and 2 threads,
-// with the same shading; then the primary rays' closest hits alone ("hits only": no shading,
-// no pixels) for 10_fast and both Embree modes, so the kernels compare apart from shading.
+// with the same shading; POV-Ray 3.7 on the same scene at 1 and 2 threads, timed by its own
+// trace time (bench/povray_rows.hpp; left out when povray is not installed); then the primary
+// rays' closest hits alone ("hits only": no shading, no pixels) for 10_fast and both Embree
+// modes, so the kernels compare apart from shading.
 // The glass scene (spheres, glass and a floor plane) has chapter 09's renderer for its scalar
 // row and no Embree rows: the bench's Embree renderer draws opaque spheres only. Protocol: one
 // warm-up frame each, then --rounds rounds in which every renderer draws one frame in turn
-// (interleaved, so a slow spell on this shared machine hits them all); threads pinned to CPUs.
+// (interleaved, so a slow spell on this shared machine hits them all); our threads pinned to
+// CPUs (POV-Ray's are its own).
 // Prints median and best time, fps, Mrays/s, ns per ray-sphere pair, the ratio to Embree at
 // the same thread count, the share of the FLOP limit and the peak memory; --json PATH writes
 // the same. docs/performance.md holds its latest table.
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -40,7 +44,7 @@ struct BenchOptions {
 bool parse(int argc, char** argv, BenchOptions& o)
 {
     CommandLine cli("bench",
-                    "Times chapter 07's renderer, 10_fast and Embree 3 on the chapter-08 scenes.");
+                    "Times chapter 07's renderer, 10_fast, Embree 3 and POV-Ray 3.7 on the chapter-08 scenes.");
     cli.add_string("--scenes", &o.scenes, "LIST", "comma-separated scenes (default: bench, the three random ones and glass)");
     cli.add_int("--rounds", &o.rounds, 1, 1000, "timed rounds after the warm-up (default 7)");
     cli.add_int("--scalar-limit", &o.scalar_limit, 0, 1000000,
@@ -103,8 +107,56 @@ void print_header(const Camera& camera, const BenchOptions& o, const Peaks& peak
               << "\n";
 }
 
+// "~a / b" to `decimals`, or "-" when either time is missing (0: not run, or too short for
+// POV-Ray's statistics, which count whole milliseconds).
+std::string ratio_text(double a, double b, int decimals)
+{
+    return a > 0.0 && b > 0.0 ? approx(a / b, decimals) : std::string("-");
+}
+
+std::string json_ratio(double a, double b)
+{
+    return a > 0.0 && b > 0.0 ? fixed(a / b, 6) : std::string("null");
+}
+
+// POV-Ray's line under the table: its rays beside ours, and its trace time against chapter
+// 07's (or 09's) and 10_fast's at each thread count, from this run. Its object in the JSON.
+void print_povray(const SceneBench& b, bool installed, int max_threads, std::ostringstream& json)
+{
+    if (!installed) {
+        std::cout << "  " << pad("POV-Ray 3.7", 52, true) << "povray not installed (skipped)\n";
+        json << ",\n     \"povray\": {\"installed\": false}";
+        return;
+    }
+    const PovRayRays& r = b.povray.last[0].rays;
+    const Entry* scalar = b.entry("scalar", 1);
+    const std::string scalar_name = scalar ? scalar->name.substr(0, scalar->name.find(" (")) : "chapter 07";
+    const double scalar_ms = scalar ? median(scalar->times) : 0.0;
+    std::cout << "  POV-Ray " << b.povray.version() << ": " << Report::grouped(r.total()) << " rays a frame ("
+              << Report::grouped(r.camera()) << " camera, " << Report::grouped(r.shadow) << " shadow, "
+              << Report::grouped(r.reflected) << " reflected, " << Report::grouped(r.refracted) << " refracted"
+              << (r.transmitted ? ", " + Report::grouped(r.transmitted) + " transmitted" : std::string())
+              << "), ours " << Report::grouped(static_cast<std::uint64_t>(b.rays())) << "; its trace time is "
+              << (scalar ? ratio_text(b.median_of("povray", 1), scalar_ms, 2) + " x " + scalar_name + "'s (1 thread)"
+                         : scalar_name + " not run");
+    for (int t = 1; t <= max_threads; ++t)
+        std::cout << ", " << ratio_text(b.median_of("povray", t), b.median_of("fast", t), 1) << " x 10_fast's ("
+                  << t << (t == 1 ? " thread)" : " threads)");
+    std::cout << "\n";
+    json << ",\n     \"povray\": {\"installed\": true, \"version\": \"" << b.povray.version()
+         << "\", \"rays\": " << r.total() << ", \"camera_rays\": " << r.camera() << ", \"shadow_rays\": " << r.shadow
+         << ", \"reflected_rays\": " << r.reflected << ", \"refracted_rays\": " << r.refracted
+         << ", \"transmitted_rays\": " << r.transmitted << ", \"our_rays\": " << static_cast<std::uint64_t>(b.rays())
+         << ", \"time_over_scalar\": " << json_ratio(b.median_of("povray", 1), scalar_ms)
+         << ", \"time_over_fast\": [";
+    for (int t = 1; t <= max_threads; ++t)
+        json << (t > 1 ? ", " : "") << json_ratio(b.median_of("povray", t), b.median_of("fast", t));
+    json << "]}";
+}
+
 // The scene's table on stdout and its object in the JSON.
-void print_scene(const SceneBench& b, const Peaks& peaks, int max_threads, bool first, std::ostringstream& json)
+void print_scene(const SceneBench& b, const Peaks& peaks, int max_threads, bool povray, bool first,
+                 std::ostringstream& json)
 {
     const Counters& fc = b.fast_counters();
     const double rays = b.rays();
@@ -120,8 +172,15 @@ void print_scene(const SceneBench& b, const Peaks& peaks, int max_threads, bool 
     json << (first ? "" : ",") << "\n    {\"scene\": \"" << b.name << "\", \"spheres\": " << count_of<Sphere>(b.scene)
          << ", \"rays\": " << static_cast<std::uint64_t>(rays) << ", \"renderers\": [";
     // No Embree rows (the glass scene): no ratio to them, null in the JSON.
-    auto ratio = [&](double x) { return b.embree ? fixed(x, 6) : std::string("null"); };
-    auto versus = [&](double x) { return b.embree ? approx(x, 2) : std::string("-"); };
+    // A time of 0 (POV-Ray's, under a millisecond): no rate, no ratio.
+    auto ratio = [&](double x) { return b.embree && std::isfinite(x) ? fixed(x, 6) : std::string("null"); };
+    auto versus = [&](double x) { return b.embree && std::isfinite(x) ? approx(x, 2) : std::string("-"); };
+    auto shown = [](double x, int decimals) { return std::isfinite(x) ? approx(x, decimals) : std::string("-"); };
+    auto number = [](double x) {
+        std::ostringstream text;
+        if (std::isfinite(x)) text << x; else text << "null";
+        return text.str();
+    };
     for (std::size_t i = 0; i < b.entries.size(); ++i) {
         const Entry& e = *b.entries[i];
         const double med = median(e.times);
@@ -129,35 +188,47 @@ void print_scene(const SceneBench& b, const Peaks& peaks, int max_threads, bool 
         const double fps = 1000.0 / med;
         const std::string suffix = e.hits_only() ? "-hits" : "";
         const double primary = static_cast<double>(fc.primary_rays);
-        const double mrays = (e.hits_only() ? primary : rays) / (med * 1e3);
-        const double row_pairs = e.hits_only() ? primary * static_cast<double>(count_of<Sphere>(b.scene)) : pairs;
+        // POV-Ray's rows: the rays it counted itself.
+        const double row_rays = e.hits_only()           ? primary
+                                : e.family == "povray" ? static_cast<double>(b.povray.last[0].rays.total())
+                                                        : rays;
+        const double mrays = row_rays / (med * 1e3);
+        const double row_pairs = row_rays * static_cast<double>(count_of<Sphere>(b.scene));
         const double ns_pair = med * 1e6 / row_pairs;
         const double x1 = b.median_of("embree1" + suffix, e.threads) / med;
         const double x16 = b.median_of("embree16" + suffix, e.threads) / med;
         const double limit_ms = row_pairs * kFlopsPerTest / (peaks.at(e.threads) * 1e9) * 1e3;
         const double share = limit_ms / med;
         std::cout << "  " << pad(e.name, 52, true) << pad(std::to_string(e.threads), 4) << pad(approx(med, 2), 11)
-                  << pad(approx(best, 2), 10) << pad(approx(fps, 1), 9) << pad(approx(mrays, 1), 10)
-                  << pad(approx(ns_pair, 3), 10) << pad(versus(x1), 9) << pad(versus(x16), 9)
-                  << pad(approx(100.0 * share, 1).append("%"), 10)
-                  << pad(e.hits_only() ? "-" : std::to_string(e.against_fast.differing), 12) << "\n";
+                  << pad(approx(best, 2), 10) << pad(shown(fps, 1), 9) << pad(shown(mrays, 1), 10)
+                  << pad(shown(ns_pair, 3), 10) << pad(versus(x1), 9) << pad(versus(x16), 9)
+                  << pad(shown(100.0 * share, 1).append(std::isfinite(share) ? "%" : ""), 10)
+                  << pad(e.compared() ? std::to_string(e.against_fast.differing) : "-", 12) << "\n";
         json << (i ? "," : "") << "\n      {\"renderer\": \"" << e.name << "\", \"family\": \"" << e.family
              << "\", \"threads\": " << e.threads << ", \"median_ms\": " << med << ", \"min_ms\": " << best
-             << ", \"fps\": " << fps << ", \"mrays_per_s\": " << mrays << ", \"ns_per_pair\": " << ns_pair
-             << ", \"ratio_to_rtcIntersect1\": " << ratio(x1) << ", \"ratio_to_rtcIntersect16\": " << ratio(x16)
-             << ", \"flop_limit_ms\": " << limit_ms << ", \"flop_limit_share\": " << share
-             << ", \"setup_mb\": " << e.setup_mb << ", \"pixels_differing_from_fast\": " << e.against_fast.differing
-             << ", \"largest_difference\": " << e.against_fast.largest << ", \"times_ms\": [";
+             << ", \"fps\": " << number(fps) << ", \"mrays_per_s\": " << number(mrays)
+             << ", \"ns_per_pair\": " << number(ns_pair) << ", \"ratio_to_rtcIntersect1\": " << ratio(x1)
+             << ", \"ratio_to_rtcIntersect16\": " << ratio(x16) << ", \"flop_limit_ms\": " << limit_ms
+             << ", \"flop_limit_share\": " << number(share) << ", \"setup_mb\": " << e.setup_mb
+             << ", \"pixels_differing_from_fast\": "
+             << (e.compared() ? std::to_string(e.against_fast.differing) : std::string("null"))
+             << ", \"largest_difference\": "
+             << (e.compared() ? std::to_string(e.against_fast.largest) : std::string("null")) << ", \"times_ms\": [";
         for (std::size_t k = 0; k < e.times.size(); ++k) json << (k ? ", " : "") << e.times[k];
         json << "]}";
     }
-    json << "\n    ]}";
+    json << "\n    ]";
+    print_povray(b, povray, max_threads, json);
+    json << "}";
     std::cout << "  FLOP limit (brute force, " << max_threads << " threads): ~ "
               << fixed(pairs * kFlopsPerTest / (peaks.at(max_threads) * 1e9) * 1e3, 3)
               << " ms a frame; memory added by building: ";
-    for (std::size_t i = 0; i < b.entries.size(); ++i)
-        std::cout << (i ? ", " : "") << b.entries[i]->family << "/" << b.entries[i]->threads << "t ~ "
-                  << fixed(b.entries[i]->setup_mb, 1) << " MB";
+    bool listed = false;  // not POV-Ray's: its memory is another process's
+    for (const auto& e : b.entries) {
+        if (e->family == "povray") continue;
+        std::cout << (listed ? ", " : "") << e->family << "/" << e->threads << "t ~ " << fixed(e->setup_mb, 1) << " MB";
+        listed = true;
+    }
     std::cout << "\n";
 }
 
@@ -171,11 +242,12 @@ int run(int argc, char** argv)
     std::ostringstream json;
     print_header(camera, o, peaks, max_threads, json);
     bool first = true;
+    PovRay povray;  // its temporary folder is removed when the run ends, or an error ends it
     for (const std::string& name : split(o.scenes)) {
         SceneBench b(name, camera);
-        build_rows(b, max_threads, o.scalar_limit);
+        build_rows(b, max_threads, o.scalar_limit, povray);
         time_rows(b, o.rounds, o.quick, o.options.quiet);
-        print_scene(b, peaks, max_threads, first, json);
+        print_scene(b, peaks, max_threads, povray.installed(), first, json);
         first = false;
     }
     const double peak_mb = fast::peak_rss_mb();

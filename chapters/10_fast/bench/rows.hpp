@@ -1,6 +1,7 @@
 // The rows of one scene's bench table: every renderer built for the scene (chapter 07's or 09's,
-// 10_fast at each thread count, Embree 3 in both modes, and the hits-only rows), then timed in
-// interleaved rounds and each image compared with 10_fast's. bench.cpp prints them.
+// 10_fast at each thread count, Embree 3 in both modes, POV-Ray 3.7, and the hits-only rows),
+// then timed in interleaved rounds and each image of ours compared with 10_fast's. bench.cpp
+// prints them.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/10_fast/bench/embree_renderer.hpp"
 #include "chapters/10_fast/bench/machine.hpp"
+#include "chapters/10_fast/bench/povray_rows.hpp"
 #include "chapters/10_fast/experiments_lab.hpp"
 #include "chapters/10_fast/renderer.hpp"
 #include "chapters/10_fast/scenes.hpp"
@@ -24,9 +26,12 @@ namespace raystep::bench {
 
 struct Entry {
     std::string name;
-    std::string family;  // "scalar", "fast", "embree1", "embree16"; "-hits" after: hits only
+    std::string family;  // "scalar", "fast", "embree1", "embree16", "povray"; "-hits" after: hits only
     int threads;
     std::function<void(Image&, Counters&)> render;
+    // Set for a renderer that times itself (POV-Ray): the time of the frame just drawn as it
+    // measured it, in ms, taken instead of the wall clock around `render`.
+    std::function<double()> own_ms;
     double setup_mb = 0.0;  // resident memory the renderer added when built
     std::vector<double> times;
     Counters counters;
@@ -34,6 +39,8 @@ struct Entry {
 
     // Hits-only rows trace the primary rays alone, and compare with hits-only rows.
     bool hits_only() const { return family.size() > 5 && family.substr(family.size() - 5) == "-hits"; }
+    // POV-Ray draws its picture into its own file: it is not compared with 10_fast's.
+    bool compared() const { return !hits_only() && family != "povray"; }
 };
 
 // One scene's rows and everything they draw with. The rows' functions point into it, so it is
@@ -53,6 +60,7 @@ struct SceneBench {
     std::vector<std::unique_ptr<Entry>> entries;
     std::uint64_t refraction_rays = 0;  // chapter 09's count, not a Counters field
     std::size_t fast_index = 0;         // the first 10_fast row: the image the others are compared with
+    PovRayScene povray;                 // POV-Ray's file and runs; none when it is not installed
 
     SceneBench(const std::string& scene_name, const Camera& cam)
         : start_mb(resident_mb()), name(scene_name), scene(scene_by_name(scene_name)), camera(cam), depth(max_depth_for(scene_name)),
@@ -76,11 +84,17 @@ struct SceneBench {
             if (e->family == family && e->threads == threads) return median(e->times);
         return 0.0;
     }
+    const Entry* entry(const std::string& family, int threads) const
+    {
+        for (const auto& e : entries)
+            if (e->family == family && e->threads == threads) return e.get();
+        return nullptr;
+    }
 };
 
 // The renderers and the rows of one scene, in the table's order, each row with the memory its
-// renderer added when built.
-void build_rows(SceneBench& b, int max_threads, int scalar_limit)
+// renderer added when built. POV-Ray's rows when `povray` is installed.
+void build_rows(SceneBench& b, int max_threads, int scalar_limit, PovRay& povray)
 {
     double before = b.start_mb;
     auto add = [&](std::string label, std::string family, int threads, std::function<void(Image&, Counters&)> fn) {
@@ -120,6 +134,17 @@ void build_rows(SceneBench& b, int max_threads, int scalar_limit)
     for (int t = 1; embree && t <= max_threads; ++t)
         add("Embree rtcIntersect16", "embree16", t,
             [embree, t](Image& im, Counters& c) { embree->render16(im, c, t, true); });
+    if (povray.installed())
+        b.povray = export_for_povray(povray.folder(), b.name, b.scene, b.camera, b.glass, b.depth,
+                                     b.limits.min_weight, max_threads);
+    for (int t = 1; povray.installed() && t <= max_threads; ++t) {
+        PovRayRun* run = &b.povray.last[static_cast<std::size_t>(t - 1)];
+        add("POV-Ray 3.7 (its trace time)", "povray", t, [&b, &povray, run, t](Image&, Counters&) {
+            *run = run_povray(povray.program(), povray.folder(), b.povray.file, b.name + ".png", b.camera.width,
+                              b.camera.height, t);
+        });
+        b.entries.back()->own_ms = [run] { return 1000.0 * run->trace_seconds; };
+    }
     for (int t = 1; t <= max_threads; ++t) {
         const fast::Renderer* r = b.fast[static_cast<std::size_t>(t - 1)].get();
         add("hits only: 10_fast", "fast-hits", t, [r](Image&, Counters& c) { r->render_hits(c); });
@@ -139,7 +164,7 @@ void build_rows(SceneBench& b, int max_threads, int scalar_limit)
 }
 
 // A warm-up frame per row (not in a quick run), then `rounds` rounds in which every row draws
-// one frame in turn; then each row's last image compared with 10_fast's.
+// one frame in turn; then the last image of each of our rows compared with 10_fast's.
 void time_rows(SceneBench& b, int rounds, bool quick, bool quiet)
 {
     auto& entries = b.entries;
@@ -157,13 +182,14 @@ void time_rows(SceneBench& b, int rounds, bool quick, bool quiet)
             Counters c;
             Stopwatch watch;
             entries[i]->render(images[i], c);
-            entries[i]->times.push_back(watch.elapsed_ms());
+            const double wall_ms = watch.elapsed_ms();
+            entries[i]->times.push_back(entries[i]->own_ms ? entries[i]->own_ms() : wall_ms);
             entries[i]->counters = c;
             progress.advance();
         }
     progress.clear();
     for (std::size_t i = 0; i < entries.size(); ++i)
-        entries[i]->against_fast = compare_pixels(images[b.fast_index], images[i]);
+        if (entries[i]->compared()) entries[i]->against_fast = compare_pixels(images[b.fast_index], images[i]);
 }
 
 }  // namespace raystep::bench
