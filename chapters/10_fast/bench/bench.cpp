@@ -136,12 +136,19 @@ void print_povray(const SceneBench& b, bool installed, int max_threads, std::ost
               << Report::grouped(r.camera()) << " camera, " << Report::grouped(r.shadow) << " shadow, "
               << Report::grouped(r.reflected) << " reflected, " << Report::grouped(r.refracted) << " refracted"
               << (r.transmitted ? ", " + Report::grouped(r.transmitted) + " transmitted" : std::string())
-              << "), ours " << Report::grouped(static_cast<std::uint64_t>(b.rays())) << "; its trace time is "
-              << (scalar ? ratio_text(b.median_of("povray", 1), scalar_ms, 2) + " x " + scalar_name + "'s (1 thread)"
-                         : scalar_name + " not run");
+              << "), ours " << Report::grouped(static_cast<std::uint64_t>(b.rays())) << "\n  its trace time is "
+              << (scalar ? ratio_text(b.median_of("povray", 1), scalar_ms, 2) + " x " + scalar_name + "'s (1 thread), "
+                         : std::string());
     for (int t = 1; t <= max_threads; ++t)
-        std::cout << ", " << ratio_text(b.median_of("povray", t), b.median_of("fast", t), 1) << " x 10_fast's ("
-                  << t << (t == 1 ? " thread)" : " threads)");
+        std::cout << (t > 1 ? ", " : "") << ratio_text(b.median_of("povray", t), b.median_of("fast", t), 1)
+                  << " x 10_fast's (" << t << (t == 1 ? " thread)" : " threads)");
+    std::cout << (scalar ? "" : " (" + scalar_name + " not run)") << "; CPU time of its last trace:";
+    for (int t = 1; t <= max_threads; ++t) {
+        const PovRayRun& run = b.povray.last[static_cast<std::size_t>(t - 1)];
+        std::cout << (t > 1 ? "," : "") << " ~" << fixed(1000.0 * run.trace_cpu_seconds, 0) << " ms over "
+                  << run.trace_threads << (run.trace_threads == 1 ? " thread" : " threads") << " in ~"
+                  << fixed(1000.0 * run.trace_seconds, 0) << " ms";
+    }
     std::cout << "\n";
     json << ",\n     \"povray\": {\"installed\": true, \"version\": \"" << b.povray.version()
          << "\", \"rays\": " << r.total() << ", \"camera_rays\": " << r.camera() << ", \"shadow_rays\": " << r.shadow
@@ -151,6 +158,9 @@ void print_povray(const SceneBench& b, bool installed, int max_threads, std::ost
          << ", \"time_over_fast\": [";
     for (int t = 1; t <= max_threads; ++t)
         json << (t > 1 ? ", " : "") << json_ratio(b.median_of("povray", t), b.median_of("fast", t));
+    json << "], \"last_trace_cpu_ms\": [";
+    for (int t = 1; t <= max_threads; ++t)
+        json << (t > 1 ? ", " : "") << 1000.0 * b.povray.last[static_cast<std::size_t>(t - 1)].trace_cpu_seconds;
     json << "]}";
 }
 

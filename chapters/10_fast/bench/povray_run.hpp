@@ -125,6 +125,10 @@ struct PovRayRays {
 
 struct PovRayRun {
     double trace_seconds = 0.0;  // what POV-Ray's statistics call its trace time
+    // The threads it says traced, and the CPU time they used together (0 when not printed):
+    // less than threads x trace time when they waited.
+    int trace_threads = 0;
+    double trace_cpu_seconds = 0.0;
     PovRayRays rays;
     std::string log;             // everything it printed
 };
@@ -170,12 +174,17 @@ inline PovRayRun run_povray(const std::string& povray, const std::string& folder
                                         "+H" + std::to_string(height), "-A", "-D", "+WT" + std::to_string(threads)};
     const std::string log = folder + "/povray.log";
     const int status = run_in(folder, povray, args, log);
-    PovRayRun run{0.0, {}, read_text(log)};
+    PovRayRun run{0.0, 0, 0.0, {}, read_text(log)};
     std::smatch m;
     if (status != 0 || !std::regex_search(run.log, m, std::regex("Trace Time:[^(]*\\(([0-9.]+) seconds\\)")))
         throw IoError("povray failed on " + folder + "/" + scene + " (exit " + std::to_string(status) +
                       "); its log, " + log + ", ends: " + last_line(run.log));
     run.trace_seconds = std::stod(m[1].str());
+    if (std::regex_search(run.log, m, std::regex("Trace Time:[^(]*\\([0-9.]+ seconds\\)\\s*using ([0-9]+) thread\\(s\\) "
+                                                 "with ([0-9.]+) CPU-seconds"))) {
+        run.trace_threads = std::stoi(m[1].str());
+        run.trace_cpu_seconds = std::stod(m[2].str());
+    }
     run.rays = povray_rays(run.log);
     return run;
 }

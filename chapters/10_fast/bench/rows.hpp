@@ -140,8 +140,12 @@ void build_rows(SceneBench& b, int max_threads, int scalar_limit, PovRay& povray
     for (int t = 1; povray.installed() && t <= max_threads; ++t) {
         PovRayRun* run = &b.povray.last[static_cast<std::size_t>(t - 1)];
         add("POV-Ray 3.7 (its trace time)", "povray", t, [&b, &povray, run, t](Image&, Counters&) {
-            *run = run_povray(povray.program(), povray.folder(), b.povray.file, b.name + ".png", b.camera.width,
-                              b.camera.height, t);
+            try {
+                *run = run_povray(povray.program(), povray.folder(), b.povray.file, b.name + ".png", b.camera.width,
+                                  b.camera.height, t);
+            } catch (const IoError& e) {  // the folder goes as the error ends the run
+                throw IoError(std::string(e.what()) + " (the folder is removed as the bench stops)");
+            }
         });
         b.entries.back()->own_ms = [run] { return 1000.0 * run->trace_seconds; };
     }
