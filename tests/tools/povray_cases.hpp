@@ -1,9 +1,9 @@
-// What povray_compare compares: each case is a scene, the chapter that draws it, what that
-// chapter draws of it (common/scene/povray.hpp's settings, which its --export-pov writes too),
-// and a bound on the difference in each region. Three more cases change a scene and draw it
-// here with the chapter's renderer: chapter 09's glass gallery with one of POV-Ray's by-design
-// differences taken out (they show which difference each loose bound is for, docs/povray.md),
-// and the ground scene with a checkered sphere, which no built-in scene has.
+// What povray_compare compares: each case is a scene, the chapter that draws it, what that chapter
+// draws of it (common/scene/scene_files.hpp's PovSettings, which its --export-pov writes too), and
+// a bound on the difference in each region. Three more cases change a scene and draw it here with
+// the chapter's renderer: chapter 09's glass gallery with one of POV-Ray's by-design differences
+// taken out (they show which difference each loose bound is for, docs/povray.md), and the ground
+// scene with a checkered sphere, which no built-in scene has.
 #pragma once
 
 #include <array>

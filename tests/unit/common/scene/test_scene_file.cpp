@@ -1,5 +1,5 @@
-// The scene file's reader and writer (common/scene/scene_file.hpp, scene_writer.hpp) and the
-// reading of its bytes (common/scene/scene_input.hpp): the defaults docs/scene-files.md
+// The scene file's reader and writer (common/scene/scene_file.cpp, scene_writer.cpp) and the
+// reading of its bytes (common/scene/scene_input.cpp): the defaults docs/scene-files.md
 // states, numbers read to the float a C++ literal gives, a scene written and read back
 // unchanged, and a file that is a folder, a pipe or endless refused in one line.
 #include <doctest/doctest.h>

@@ -1,4 +1,4 @@
-// The scene file's reader (common/scene/scene_file.hpp) on malformed files: each is refused
+// The scene file's reader (common/scene/scene_file.cpp) on malformed files: each is refused
 // with one line that says where (line and column), which key (its path) and what was
 // expected, as a SettingError, the error the programs turn into exit code 2. The program
 // rows of tests/programs/bad_scene_files.txt try a few of these through 05_shading.
