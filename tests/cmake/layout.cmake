@@ -6,11 +6,13 @@
 add_test(NAME layout.shell_apart_and_header_table
          COMMAND layout_check --check --root ${PROJECT_SOURCE_DIR} --page docs/00-introduction.md)
 # The same check on a small tree that breaks each rule once (tests/programs/layout_fixture): it
-# must fail, naming each break, and must not blame a program's own files (main.cpp, a lab).
+# must fail, naming each break, and must not blame a program's own files (main.cpp, a lab) for
+# using the shell.
 foreach(rule
     "common_shell|common/scene/b.hpp includes the shell: common/scene/b.hpp -> common/scene/c.hpp -> common/shell/a.hpp"
     "chapter_shell|chapters/02_two/two.hpp includes the shell: chapters/02_two/two.hpp -> common/shell/a.hpp"
-    "forward_include|chapters/01_one/one.hpp includes a later chapter: chapters/02_two/two.hpp")
+    "forward_include|chapters/01_one/one.hpp includes a later chapter: chapters/02_two/two.hpp"
+    "program_form|chapters/01_one/main.cpp: not in the form of a chapter's program: it has no publish")
   string(REPLACE "|" ";" parts "${rule}")
   list(GET parts 0 name)
   list(GET parts 1 message)

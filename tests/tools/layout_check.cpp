@@ -21,6 +21,10 @@
 //    first, and a chapter that reads that header links it. Its code runs in the chapter's
 //    program but is not read with it; the table counts it apart, and item 3 counts the headers
 //    it includes as used by the chapter.
+// 5. One form for a chapter's program: every chapters/NN_slug/main.cpp runs its work inside
+//    run_program (one line and an exit code for every error), reads its flags with a
+//    CommandLine, checks every output with check_outputs before the work, and writes them all
+//    with publish, so that a reader who knows one chapter's main.cpp can read any other's.
 //
 // Includes are read as text: every project include is a quoted path from the repository root
 // ("common/scene/scene.hpp"), so the quoted lines are the whole include graph.
@@ -77,6 +81,31 @@ int check_reading_order(const Graph& graph)
     return failures;
 }
 
+// The steps every chapter's main.cpp takes (item 5), each with the call that shows it.
+int check_program_form(const fs::path& root, const Graph& graph)
+{
+    struct Step {
+        const char *name, *call;
+    };
+    static const Step steps[] = {
+        {"run_program", "run_program("}, {"CommandLine", "CommandLine "}, {"check_outputs", "check_outputs("},
+        {"publish", "publish("}};
+    int failures = 0;
+    for (const auto& [file, includes] : graph) {
+        if (chapter_of(file).empty() || !ends_with(file, "/main.cpp") ||
+            std::count(file.begin(), file.end(), '/') != 2)
+            continue;
+        const std::string text = read_file(root / file);
+        for (const Step& step : steps) {
+            if (text.find(step.call) != std::string::npos) continue;
+            std::cerr << "layout_check: " << file << ": not in the form of a chapter's program: it has no "
+                      << step.name << '\n';
+            ++failures;
+        }
+    }
+    return failures;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -99,11 +128,12 @@ int main(int argc, char** argv)
         int failures = check_layering(graph);
         failures += check_reading_order(graph);
         failures += check_first_comments(root, used);
+        failures += check_program_form(root, graph);
         failures += sync_table(root / page, "headers", table(used), update);
         failures += sync_table(root / page, "closures", closures_table(root, graph), update, false);
         if (failures == 0)
             std::cout << "layout_check: " << used.size()
-                      << " headers, layering, reading order and tables in order\n";
+                      << " headers, layering, reading order, the programs' form and tables in order\n";
         return failures == 0 ? 0 : 1;
     } catch (const std::exception& e) {
         std::cerr << "layout_check: " << e.what() << '\n';
