@@ -6,9 +6,9 @@
 
 #include "chapters/01_direction_table/table_lab.hpp"
 #include "common/camera/camera.hpp"
-#include "common/shell/cli.hpp"
-#include "common/scene/counters.hpp"
 #include "common/image/image.hpp"
+#include "common/scene/counters.hpp"
+#include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/progress.hpp"
 #include "common/shell/publish.hpp"

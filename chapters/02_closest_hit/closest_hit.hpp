@@ -7,9 +7,9 @@
 #include <variant>
 
 #include "common/camera/camera.hpp"
+#include "common/image/image.hpp"
 #include "common/scene/counters.hpp"
 #include "common/scene/scene.hpp"
-#include "common/image/image.hpp"
 #include "common/shapes/sphere.hpp"
 
 namespace raystep {

@@ -14,9 +14,9 @@
 #include "chapters/03_algebraic_vs_geometric/cases.hpp"
 #include "chapters/03_algebraic_vs_geometric/judging_lab.hpp"
 #include "common/camera/camera.hpp"
-#include "common/shell/progress.hpp"
 #include "common/maths/random.hpp"
 #include "common/maths/vec.hpp"
+#include "common/shell/progress.hpp"
 
 namespace raystep {
 

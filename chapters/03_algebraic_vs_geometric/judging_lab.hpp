@@ -14,8 +14,8 @@
 
 #include "chapters/03_algebraic_vs_geometric/cases.hpp"
 #include "chapters/03_algebraic_vs_geometric/reference.hpp"
-#include "common/shell/report.hpp"
 #include "common/maths/vec.hpp"
+#include "common/shell/report.hpp"
 
 namespace raystep {
 

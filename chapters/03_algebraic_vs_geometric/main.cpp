@@ -16,10 +16,10 @@
 
 #include "chapters/02_closest_hit/closest_hit.hpp"
 #include "chapters/03_algebraic_vs_geometric/cases_lab.hpp"
-#include "chapters/03_algebraic_vs_geometric/precision_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
 #include "chapters/03_algebraic_vs_geometric/pictures_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/plot_lab.hpp"
+#include "chapters/03_algebraic_vs_geometric/precision_lab.hpp"
 #include "common/shell/atomic_file.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"

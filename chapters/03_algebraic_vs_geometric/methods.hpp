@@ -8,10 +8,10 @@
 #include <string_view>
 #include <tuple>
 
-#include "chapters/03_algebraic_vs_geometric/variants.hpp"
-#include "common/shapes/sphere.hpp"
 #include "chapters/03_algebraic_vs_geometric/robust_scaled.hpp"
+#include "chapters/03_algebraic_vs_geometric/variants.hpp"
 #include "common/maths/vec.hpp"
+#include "common/shapes/sphere.hpp"
 
 namespace raystep {
 

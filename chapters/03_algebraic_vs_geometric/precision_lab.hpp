@@ -14,8 +14,8 @@
 
 #include "chapters/03_algebraic_vs_geometric/families_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/judging_lab.hpp"
-#include "chapters/03_algebraic_vs_geometric/timing_lab.hpp"
 #include "chapters/03_algebraic_vs_geometric/methods.hpp"
+#include "chapters/03_algebraic_vs_geometric/timing_lab.hpp"
 #include "common/shell/progress.hpp"
 
 namespace raystep {

@@ -32,8 +32,8 @@
 #include <optional>
 #include <type_traits>
 
-#include "common/shapes/sphere.hpp"
 #include "common/maths/vec.hpp"
+#include "common/shapes/sphere.hpp"
 
 namespace raystep {
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <optional>
 
-#include "common/shapes/sphere.hpp"
 #include "common/maths/vec.hpp"
+#include "common/shapes/sphere.hpp"
 
 namespace raystep {
 

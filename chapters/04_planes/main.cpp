@@ -1,10 +1,10 @@
 // Chapter 04: planes. Spheres on a checkered ground plane in flat colours, and the numbers
 // that show why the ground is a plane and not a huge sphere.
 #include "chapters/04_planes/ground_lab.hpp"
+#include "chapters/04_planes/ground_scene.hpp"
 #include "chapters/04_planes/planes.hpp"
 #include "common/scene/scene_files.hpp"
 #include "common/shell/cli.hpp"
-#include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/publish.hpp"
 #include "common/shell/report.hpp"

@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "common/camera/camera.hpp"
-#include "common/scene/counters.hpp"
 #include "common/image/image.hpp"
+#include "common/scene/counters.hpp"
 #include "common/scene/scene.hpp"
 
 namespace raystep {

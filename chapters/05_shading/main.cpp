@@ -3,12 +3,12 @@
 #include <cmath>
 #include <string>
 
+#include "chapters/04_planes/ground_scene.hpp"
 #include "chapters/05_shading/shading.hpp"
 #include "common/scene/scene_files.hpp"
 #include "common/shell/cli.hpp"
-#include "common/shell/publish.hpp"
-#include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/program.hpp"
+#include "common/shell/publish.hpp"
 #include "common/shell/report.hpp"
 
 using namespace raystep;

@@ -7,11 +7,11 @@
 #include <optional>
 
 #include "common/camera/camera.hpp"
-#include "common/scene/counters.hpp"
 #include "common/image/image.hpp"
+#include "common/scene/counters.hpp"
+#include "common/scene/scene.hpp"
 #include "common/shading/phong.hpp"
 #include "common/shading/surface.hpp"
-#include "common/scene/scene.hpp"
 
 namespace raystep {
 

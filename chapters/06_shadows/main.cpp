@@ -4,14 +4,14 @@
 #include <algorithm>
 #include <string>
 
+#include "chapters/04_planes/ground_scene.hpp"
 #include "chapters/06_shadows/acne_lab.hpp"
 #include "chapters/06_shadows/anyhit_lab.hpp"
 #include "chapters/06_shadows/shadows.hpp"
 #include "common/scene/scene_files.hpp"
 #include "common/shell/cli.hpp"
-#include "common/shell/publish.hpp"
-#include "chapters/04_planes/ground_scene.hpp"
 #include "common/shell/program.hpp"
+#include "common/shell/publish.hpp"
 #include "common/shell/report.hpp"
 
 using namespace raystep;

@@ -9,10 +9,10 @@
 #include <optional>
 
 #include "common/camera/camera.hpp"
-#include "common/scene/counters.hpp"
-#include "common/shading/shadows.hpp"
 #include "common/image/image.hpp"
+#include "common/scene/counters.hpp"
 #include "common/scene/scene.hpp"
+#include "common/shading/shadows.hpp"
 
 namespace raystep {
 

@@ -8,13 +8,13 @@
 #include <vector>
 
 #include "chapters/07_reflections/reflections.hpp"
-#include "chapters/07_reflections/trace_figure.hpp"
 #include "chapters/07_reflections/scenes.hpp"
+#include "chapters/07_reflections/trace_figure.hpp"
 #include "chapters/07_reflections/trace_lab.hpp"
 #include "common/scene/scene_files.hpp"
 #include "common/shell/cli.hpp"
-#include "common/shell/publish.hpp"
 #include "common/shell/program.hpp"
+#include "common/shell/publish.hpp"
 #include "common/shell/report.hpp"
 
 using namespace raystep;

@@ -18,11 +18,11 @@
 #include <string>
 
 #include "common/camera/camera.hpp"
-#include "common/scene/counters.hpp"
-#include "common/shading/shadows.hpp"
 #include "common/image/image.hpp"
-#include "common/shading/surface.hpp"
+#include "common/scene/counters.hpp"
 #include "common/scene/scene.hpp"
+#include "common/shading/shadows.hpp"
+#include "common/shading/surface.hpp"
 
 namespace raystep {
 

@@ -13,8 +13,8 @@
 
 #include "chapters/07_reflections/trace_lab.hpp"
 #include "common/camera/camera.hpp"
-#include "common/image/svg.hpp"
 #include "common/image/image.hpp"
+#include "common/image/svg.hpp"
 
 namespace raystep {
 

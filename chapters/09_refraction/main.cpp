@@ -7,14 +7,14 @@
 #include <string>
 
 #include "chapters/09_refraction/difference_map.hpp"
-#include "chapters/09_refraction/report_lab.hpp"
 #include "chapters/09_refraction/render.hpp"
+#include "chapters/09_refraction/report_lab.hpp"
 #include "chapters/09_refraction/scenes.hpp"
 #include "common/scene/scene_files.hpp"
 #include "common/shell/cli.hpp"
-#include "common/shell/publish.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/progress.hpp"
+#include "common/shell/publish.hpp"
 #include "common/shell/report.hpp"
 
 using namespace raystep;

@@ -9,8 +9,8 @@
 #include <numeric>
 #include <vector>
 
-#include "common/shapes/sphere.hpp"
 #include "common/maths/vec.hpp"
+#include "common/shapes/sphere.hpp"
 
 namespace raystep {
 

@@ -14,8 +14,8 @@
 #include <optional>
 #include <vector>
 
-#include "chapters/10_fast/hit_search.hpp"
 #include "chapters/09_refraction/refraction.hpp"
+#include "chapters/10_fast/hit_search.hpp"
 #include "common/scene/scene.hpp"
 #include "common/shading/surface.hpp"
 

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "chapters/10_fast/shade.hpp"
 #include "chapters/09_refraction/glass_shadows.hpp"
+#include "chapters/10_fast/shade.hpp"
 #include "common/scene/scene.hpp"
 
 namespace raystep::fast {

@@ -4,11 +4,11 @@
 // renderer instead (chapter 09's for glass), `--compare` runs both, `--exact` drops every shortcut.
 #include <sys/resource.h>
 
+#include "chapters/09_refraction/render.hpp"
 #include "chapters/10_fast/experiments_lab.hpp"
 #include "chapters/10_fast/memory.hpp"
 #include "chapters/10_fast/renderer.hpp"
 #include "chapters/10_fast/scenes.hpp"
-#include "chapters/09_refraction/render.hpp"
 #include "common/image/compare.hpp"
 #include "common/scene/scene_files.hpp"
 #include "common/shell/cli.hpp"

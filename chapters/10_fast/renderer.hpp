@@ -21,8 +21,8 @@
 #include "chapters/10_fast/shade.hpp"
 #include "chapters/10_fast/workers.hpp"
 #include "common/camera/camera.hpp"
-#include "common/scene/counters.hpp"
 #include "common/image/image.hpp"
+#include "common/scene/counters.hpp"
 
 namespace raystep::fast {
 

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "chapters/10_fast/hit_search.hpp"
+#include "common/scene/scene.hpp"
 #include "common/shading/phong.hpp"
 #include "common/shading/surface.hpp"
-#include "common/scene/scene.hpp"
 
 namespace raystep::fast {
 

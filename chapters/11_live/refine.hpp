@@ -14,8 +14,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "chapters/10_fast/renderer.hpp"
 #include "chapters/08_antialiasing/patterns.hpp"
+#include "chapters/10_fast/renderer.hpp"
 #include "chapters/11_live/look_camera.hpp"
 #include "common/image/image.hpp"
 

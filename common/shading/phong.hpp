@@ -8,8 +8,8 @@
 #include <cmath>
 #include <vector>
 
-#include "common/scene/scene.hpp"
 #include "common/maths/vec.hpp"
+#include "common/scene/scene.hpp"
 
 namespace raystep {
 

@@ -18,9 +18,9 @@
 #include <sstream>
 #include <string>
 
+#include "chapters/10_fast/bench/machine.hpp"
 #include "chapters/10_fast/bench/rows.hpp"
 #include "chapters/10_fast/bench/table_text.hpp"
-#include "chapters/10_fast/bench/machine.hpp"
 #include "chapters/10_fast/memory.hpp"
 #include "common/shell/atomic_file.hpp"
 #include "common/shell/cli.hpp"

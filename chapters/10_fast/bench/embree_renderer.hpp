@@ -13,8 +13,8 @@
 #include "chapters/10_fast/bench/embree_scene.hpp"
 #include "common/camera/camera.hpp"
 #include "common/image/image.hpp"
-#include "common/shading/shadows.hpp"
 #include "common/shading/phong.hpp"
+#include "common/shading/shadows.hpp"
 #include "common/shading/surface.hpp"
 
 namespace raystep::bench {

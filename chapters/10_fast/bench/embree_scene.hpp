@@ -17,8 +17,8 @@
 #include "chapters/10_fast/kernel.hpp"
 #include "chapters/10_fast/workers.hpp"
 #include "common/scene/counters.hpp"
-#include "common/shell/errors.hpp"
 #include "common/scene/scene.hpp"
+#include "common/shell/errors.hpp"
 
 namespace raystep::bench {
 

@@ -15,8 +15,8 @@
 
 #include "chapters/10_fast/bench/povray_run.hpp"
 #include "common/camera/camera.hpp"
-#include "common/scene/scene_files.hpp"
 #include "common/scene/scene.hpp"
+#include "common/scene/scene_files.hpp"
 #include "common/shell/errors.hpp"
 
 namespace raystep::bench {

@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "chapters/07_reflections/reflections.hpp"
+#include "chapters/09_refraction/render.hpp"
 #include "chapters/10_fast/bench/embree_renderer.hpp"
 #include "chapters/10_fast/bench/machine.hpp"
 #include "chapters/10_fast/bench/povray_rows.hpp"
 #include "chapters/10_fast/experiments_lab.hpp"
 #include "chapters/10_fast/renderer.hpp"
 #include "chapters/10_fast/scenes.hpp"
-#include "chapters/09_refraction/render.hpp"
 #include "common/image/compare.hpp"
 #include "common/shell/progress.hpp"
 #include "common/shell/report.hpp"

@@ -7,9 +7,9 @@
 #include <optional>
 #include <string>
 
+#include "chapters/07_reflections/scenes.hpp"
 #include "chapters/09_refraction/glass_shadows.hpp"
 #include "chapters/10_fast/renderer.hpp"
-#include "chapters/07_reflections/scenes.hpp"
 #include "chapters/11_live/look_camera.hpp"
 #include "common/scene/scene_files.hpp"
 

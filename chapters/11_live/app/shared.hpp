@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "chapters/10_fast/scenes.hpp"
-#include "chapters/11_live/controls.hpp"
 #include "chapters/11_live/app/events.hpp"
 #include "chapters/11_live/app/file_scene.hpp"
 #include "chapters/11_live/app/frame_clock.hpp"
+#include "chapters/11_live/controls.hpp"
 #include "chapters/11_live/live_view.hpp"
 
 namespace raystep::live {
