@@ -1,5 +1,5 @@
 // A JSON text as a tree that remembers where each value came from, so that a scene file's
-// reader (common/scene/scene_file.hpp) can say "line 12, column 5" about a value it refuses,
+// reader (common/scene/scene_file.cpp) can say "line 12, column 5" about a value it refuses,
 // not only that something is wrong. nlohmann-json (Debian's nlohmann-json3-dev) does the
 // parsing: its event interface (SAX) calls us for every key and value, and we build the tree,
 // noting each one's byte offset, refusing a key given twice in one object (nlohmann's own tree
