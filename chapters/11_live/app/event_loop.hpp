@@ -60,10 +60,9 @@ inline void draw_overlay(Image& image, const std::string& rate, bool help)
 class EventLoop {
 public:
     EventLoop(const WindowSetup& setup, Shared& shared, Screen& screen)
-        : setup_(setup), shared_(shared), screen_(screen), shots_(setup.shots), picture_(setup.width, setup.height),
-          shown_(setup.width, setup.height)
+        : setup_(setup), shared_(shared), screen_(screen), shots_(setup.shots), file_(setup.file),
+          picture_(setup.width, setup.height), shown_(setup.width, setup.height)
     {
-        file_ = setup.file;
         state_.scene = setup.scene;
         if (file_) state_.camera = state_.home = file_->start;
     }
