@@ -46,23 +46,9 @@ if(NOT scene_file STREQUAL "scene.json (gallery)")
   message(FATAL_ERROR "the report's scene file is '${scene_file}', expected 'scene.json (gallery)'")
 endif()
 
-# The picture of `args` headless, compared with screenshot `shot`.
-function(same_picture shot args)
-  separate_arguments(args UNIX_COMMAND "${args}")
-  execute_process(COMMAND ${PROGRAM} --size ${size} --frames 1 --passes 1 ${args} --out headless.png --quiet
-                  WORKING_DIRECTORY ${DIR} RESULT_VARIABLE code ERROR_VARIABLE err)
-  if(NOT code EQUAL 0)
-    message(FATAL_ERROR "the headless run of ${args} exited ${code}: ${err}")
-  endif()
-  execute_process(COMMAND ${PNG_TOOL} diff ${DIR}/shots/${shot} ${DIR}/headless.png 1 0.0005
-                  RESULT_VARIABLE code OUTPUT_VARIABLE diff)
-  if(NOT code EQUAL 0)
-    message(FATAL_ERROR "${shot} is not the headless picture of ${args}: ${diff}")
-  endif()
-  file(REMOVE ${DIR}/headless.png)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/same_picture.cmake)
 
-same_picture(11_live-shot-001.png "--scene-file ${SOURCE}/scenes/gallery.json")
+same_picture(11_live-shot-001.png ${size} "--scene-file ${SOURCE}/scenes/gallery.json")
 if(MODE STREQUAL "swap")
   if(NOT err STREQUAL "" OR NOT reloads EQUAL 1 OR NOT failed_reloads EQUAL 0)
     message(FATAL_ERROR "expected one reload and nothing on stderr, got ${reloads} reload(s), "
@@ -74,8 +60,8 @@ if(MODE STREQUAL "swap")
     message(FATAL_ERROR "after F5 the window still draws the first scene (did the watcher replace the file "
                         "after F5? it had 300 frames)")
   endif()
-  same_picture(11_live-shot-002.png "--scene-file ${SOURCE}/scenes/bench.json")  # the view kept: the seed's
-  same_picture(11_live-shot-003.png "--scene-file bench-with-camera.json")      # R: the file's camera
+  same_picture(11_live-shot-002.png ${size} "--scene-file ${SOURCE}/scenes/bench.json")  # the view kept: the seed's
+  same_picture(11_live-shot-003.png ${size} "--scene-file bench-with-camera.json")      # R: the file's camera
   message(STATUS "F5 drew the new file from the same view, R moved to its camera")
 else()
   # The line the command line gives for the same file, word for word.
@@ -90,7 +76,7 @@ else()
   if(NOT reloads EQUAL 0 OR NOT failed_reloads EQUAL 1)
     message(FATAL_ERROR "the report counts ${reloads} reload(s) and ${failed_reloads} refused, expected 0 and 1")
   endif()
-  same_picture(11_live-shot-002.png "--scene-file ${SOURCE}/scenes/gallery.json")  # the old scene kept
+  same_picture(11_live-shot-002.png ${size} "--scene-file ${SOURCE}/scenes/gallery.json")  # the old scene kept
   message(STATUS "F5 on a broken file: '${err}' and the gallery kept; exit 0")
 endif()
 file(GLOB left RELATIVE ${DIR} ${DIR}/* ${DIR}/.*)
