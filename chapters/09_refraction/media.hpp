@@ -30,6 +30,16 @@ struct Media {
     float index() const { return count == 0 ? kAirIndex : inside[count - 1].index; }
     vec3 absorption() const { return count == 0 ? vec3(0.0f) : inside[count - 1].absorption; }
 
+    // The index on the far side of the surface of `object`: crossed(...).index(), without
+    // building the list (the innermost medium left once `object`'s entries are gone).
+    float index_after(int object, float index, bool entering) const
+    {
+        if (entering) return count == kMost ? this->index() : index;
+        for (std::size_t i = count; i-- > 0;)
+            if (inside[i].object != object) return inside[i].index;
+        return kAirIndex;
+    }
+
     // The media after crossing the surface of `object` (refractive index `index`), entering
     // it or leaving it.
     Media crossed(int object, float index, bool entering, vec3 absorption = vec3(0.0f)) const
@@ -57,7 +67,7 @@ struct IndexPair {
 
 inline IndexPair indices_at(const Media& media, int object, float index, bool entering)
 {
-    return {media.index(), media.crossed(object, index, entering).index()};
+    return {media.index(), media.index_after(object, index, entering)};
 }
 
 }  // namespace raystep
