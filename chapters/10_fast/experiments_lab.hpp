@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "chapters/07_reflections/reflections.hpp"
+#include "chapters/09_refraction/render.hpp"
 #include "chapters/10_fast/renderer.hpp"
 #include "chapters/10_fast/scenes.hpp"
 #include "common/image/compare.hpp"
@@ -28,6 +29,7 @@ struct Step {
     std::function<void(Image&, Counters&)> render;
     std::vector<double> times;
     PixelDifferences against_first;  // its image against the first row's
+    const fast::Renderer* renderer = nullptr;  // the step's renderer, when it is 10_fast
 };
 
 inline std::string cell(const std::string& s, std::size_t width, bool left = false)
@@ -60,14 +62,20 @@ inline void time_steps(std::vector<Step>& steps, int width, int height, int roun
 }
 
 //! region steps
-// One trick more per row. The exact ones keep chapter 07's image; the shortcuts may move a
+// One trick more per row. The exact ones keep chapter 07's image (09's, with glass); the shortcuts may move a
 // pixel by a level, and the table shows how many do.
 inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Camera& camera,
                                     const DirectionTable& table,
                                     std::vector<std::unique_ptr<fast::Renderer>>& keep)
 {
     std::vector<Step> steps;
-    if (count_of<Sphere>(scene) <= 600) {  // chapter 07's renderer is affordable
+    if (has_transparent_objects(scene)) {  // chapter 09's renderer draws glass
+        const GlassSettings limits = glass_settings_for(scene, max_depth);
+        steps.push_back({"chapter 09's renderer: one ray at a time",
+                         [&scene, &camera, &table, limits](Image& im, Counters& c) {
+                             c += render_glass(scene, camera, table, limits, 1, im, [] {});
+                         }, {}, {}});
+    } else if (count_of<Sphere>(scene) <= 600) {  // chapter 07's renderer is affordable
         const TraceSettings limits = trace_settings_for(scene, max_depth);
         steps.push_back({"chapter 07's renderer: one ray at a time",
                          [&scene, &camera, &table, limits](Image& im, Counters& c) {
@@ -77,7 +85,7 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
     auto add_step = [&](std::string what, const fast::Settings& s) {
         keep.push_back(std::make_unique<fast::Renderer>(scene, camera, s));
         const fast::Renderer* r = keep.back().get();
-        steps.push_back({std::move(what), [r](Image& im, Counters& c) { r->render(im, c); }, {}, {}});
+        steps.push_back({std::move(what), [r](Image& im, Counters& c) { r->render(im, c); }, {}, {}, r});
     };
     const std::string lanes = std::to_string(simd::kLanes);  // 16 with AVX-512, 8 with AVX2
     fast::Settings s = fast::Settings::exact();
@@ -86,6 +94,7 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
     s.shading.whole_power = false;
     s.accel = fast::Accel::brute;
     s.skip_sqrt = s.direction_table = s.eye_terms = s.cones = s.packed_pixels = s.sky_bytes = false;
+    s.glass_in_packets = false;  // glass lanes to chapter 09's code, one at a time, until its own step
     add_step("+ " + lanes + " rays a packet, SoA spheres, SIMD hits and shading", s);
     s.skip_sqrt = true;
     add_step("+ no sqrt or division where no lane can hit", s);
@@ -105,6 +114,10 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
     add_step("+ x^shininess for " + lanes + " lanes at once, not lane by lane", s);
     s.shading.rsqrt = true;
     add_step("+ rsqrt and a Newton step, not sqrt and divisions", s);
+    if (fast::choose_kernel(scene, fast::Settings{}).glass) {
+        s.glass_in_packets = true;
+        add_step("+ glass rays regrouped into full packets, depth by depth", s);
+    }
     if (fast::choose_kernel(scene, fast::Settings{}).bvh) {
         s.accel = fast::Accel::automatic;
         add_step("+ BVH (more than " + std::to_string(fast::kBvhCrossover) + " spheres)", s);
@@ -135,6 +148,21 @@ inline void print_steps(const std::vector<Step>& steps, std::ostream& out)
             << fixed(first / med, 2) << "\n";
         previous = med;
     }
+}
+
+// For a scene with glass: how full the last step's packets were, regrouped and not (one frame
+// more, untimed).
+inline void print_occupancy(const std::vector<Step>& steps, int width, int height, std::ostream& out)
+{
+    const fast::Renderer* r = steps.back().renderer;
+    if (r == nullptr || !r->kernel().glass_packets) return;
+    Image image(width, height);
+    Counters c;
+    fast::LaneTally lanes;
+    r->render(image, c, &lanes);
+    out << "lanes live in the last row's secondary packets: " << fixed(100.0 * lanes.occupancy(-1), 1)
+        << " % regrouped, " << fixed(100.0 * lanes.occupancy(-1, false), 1)
+        << " % had each packet kept its own rays\n";
 }
 
 // Brute force and the BVH, 1 thread, on random scenes of `counts` spheres (plus the ground).

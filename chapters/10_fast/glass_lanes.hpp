@@ -29,13 +29,14 @@ public:
         for (const Object& o : scene.objects) transparency_.push_back(o.material.transparency);
     }
 
-    // Which of the `hit` lanes hit a transparent object.
-    maskv transparent(maskv hit, intv object) const
+    // The transparency of each `hit` lane's object (object 0's in the other lanes).
+    floatv transparency(maskv hit, intv object) const
     {
-        const floatv tau =
-            simd::gather(transparency_.data(), simd::select(hit, object, simd::splat_int(0)));
-        return hit & simd::gt(tau, 0.0f);
+        return simd::gather(transparency_.data(), simd::select(hit, object, simd::splat_int(0)));
     }
+
+    // Which of the `hit` lanes hit a transparent object.
+    maskv transparent(maskv hit, intv object) const { return hit & simd::gt(transparency(hit, object), 0.0f); }
 
     //! region finish
     // The colour of every `glass` lane at this level, chapter 09's trace_glass from air, into

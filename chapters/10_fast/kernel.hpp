@@ -35,6 +35,9 @@ struct Settings {
     // Shortcuts: a pixel here and there may differ from chapter 07's by a level.
     bool divide_once = true;      // multiply by 1/(d.d) per ray rather than divide per sphere
     ShadingShortcuts shading;
+    // Glass: the rays of a band of rows regrouped depth by depth into full packets
+    // (glass_wavefront.hpp); off, each glass lane's subtree goes to chapter 09's code alone.
+    bool glass_in_packets = true;
 
     // Every shortcut off: chapter 07's image, bit for bit.
     static Settings exact()
@@ -52,7 +55,8 @@ struct Kernel {
     bool bvh = false;
     bool skip_sqrt = true;
     bool divide_once = true;
-    bool glass = false;  // transparent objects: their lanes finished by chapter 09's code
+    bool glass = false;          // transparent objects
+    bool glass_packets = false;  // ... traced breadth first in regrouped packets, else lane by lane
 };
 
 //! region choose_kernel
@@ -64,6 +68,7 @@ inline Kernel choose_kernel(const Scene& scene, const Settings& settings)
     k.skip_sqrt = settings.skip_sqrt;
     k.divide_once = settings.divide_once;
     k.glass = has_transparent_objects(scene);
+    k.glass_packets = k.glass && settings.glass_in_packets;
     return k;
 }
 //! endregion
@@ -73,7 +78,7 @@ inline std::string describe(const Kernel& k)
     std::string s = k.bvh ? "BVH" : "brute force";
     if (!k.skip_sqrt) s += ", sqrt always";
     if (!k.divide_once) s += ", exact divisions";
-    if (k.glass) s += ", glass lanes scalar";
+    if (k.glass) s += k.glass_packets ? ", glass in regrouped packets" : ", glass lanes scalar";
     return s;
 }
 

@@ -6,6 +6,7 @@
 
 #include "chapters/09_refraction/render.hpp"
 #include "chapters/10_fast/experiments_lab.hpp"
+#include "chapters/10_fast/lanes_figure.hpp"
 #include "chapters/10_fast/memory.hpp"
 #include "chapters/10_fast/renderer.hpp"
 #include "chapters/10_fast/scenes.hpp"
@@ -45,6 +46,32 @@ std::string draw_scalar(const Scene& scene, const Camera& camera, int max_depth,
 }
 
 // How many pixels of b differ from a, and by how many levels at most.
+// How full the glass path's packets were: the mean over the secondary depths, regrouped and had
+// each primary packet kept its own rays; the same depth by depth, from the primary rays down;
+// and the most memory one thread's band held (its queues, its ray tree and its media).
+void report_lanes(Report& report, const fast::LaneTally& lanes)
+{
+    report.number("secondary_occupancy", "lanes live in secondary packets", 100.0 * lanes.occupancy(-1), "%", 3);
+    report.number("unregrouped_occupancy", "... had each packet kept its own rays", 100.0 * lanes.occupancy(-1, false),
+                  "%", 3);
+    std::string regrouped, kept;
+    for (std::size_t d = 0; d < lanes.packets.size() && lanes.packets[d] > 0; ++d) {
+        const std::string n = std::to_string(d);
+        const double live = 100.0 * lanes.occupancy(static_cast<int>(d));
+        const double alone = 100.0 * lanes.occupancy(static_cast<int>(d), false);
+        if (d > 0) regrouped += ' ', kept += ' ';
+        regrouped += Report::format(live, 3);
+        kept += Report::format(alone, 3);
+        report.json_only("rays_depth_" + n, static_cast<double>(lanes.lanes[d]));
+        report.json_only("occupancy_depth_" + n, live);
+        report.json_only("unregrouped_occupancy_depth_" + n, alone);
+    }
+    report.text("occupancy_by_depth", "% lanes live, depth 0, 1, ...", regrouped);
+    report.text("unregrouped_by_depth", "... had each packet kept its own rays", kept);
+    report.measured("band_memory_mb", "glass queues and trees, most per thread",
+                    static_cast<double>(lanes.peak_bytes) / 1e6, "MB");
+}
+
 void report_difference(Report& report, const Image& a, const Image& b)
 {
     const PixelDifferences d = compare_pixels(a, b);
@@ -88,24 +115,27 @@ int run(int argc, char** argv)
                    "time each optimisation step (--frames rounds) and print the table; no image");
     cli.add_switch("--crossover", &crossover,
                    "time brute force against the BVH on random scenes (--frames rounds); no image");
-    std::string scene_path, write_path;
+    std::string scene_path, write_path, lanes_figure;
     cli.add_string("--scene-file", &scene_path, "PATH", kSceneFileHelp);
+    cli.add_output("--lanes-figure", &lanes_figure,
+                   "also write, for a scene with glass, how full the packets were at each depth as an SVG");
     cli.add_output("--write-scene-file", &write_path,
                    "write the scene (--scene NAME or --scene-file) as a scene file to PATH, and nothing else");
     if (!cli.parse(argc, argv, options)) return 0;
     if (cli.given("--scene") && cli.given("--scene-file")) throw UsageError("--scene-file: not with --scene (one scene at a time)");
     if (!write_path.empty()) {
-        cli.refuse_in_mode("--write-scene-file", {"--out", "--json", "--steps", "--crossover", "--compare"});
+        cli.refuse_in_mode("--write-scene-file", {"--out", "--json", "--steps", "--crossover", "--compare", "--lanes-figure"});
         check_outputs(options, {.image = false});  // the scene file alone, found before the scene is made
     }
     if (compare && renderer == "scalar") throw UsageError("--compare: needs the fast renderer, not --renderer scalar");
     // The scalar renderer is chapter 07's (or 09's) on one thread, with none of the fast one's settings.
     if (renderer == "scalar")
-        for (const char* flag : {"--threads", "--accel", "--sqrt-always", "--no-table", "--exact"})
+        for (const char* flag : {"--threads", "--accel", "--sqrt-always", "--no-table", "--exact", "--lanes-figure"})
             if (cli.given(flag)) throw UsageError(std::string(flag) + ": not used by --renderer scalar");
     // The timing modes write no files and build their own renderers: refuse what they ignore.
     const std::vector<std::string> render_flags{"--out", "--json", "--quiet", "--threads", "--accel",
-                                                "--renderer", "--sqrt-always", "--no-table", "--exact", "--compare"};
+                                                "--renderer", "--sqrt-always", "--no-table", "--exact", "--compare",
+                                                "--lanes-figure"};
     if (steps) {
         cli.refuse_in_mode("--steps", {"--crossover"});
         cli.refuse_in_mode("--steps", render_flags);
@@ -153,6 +183,7 @@ int run(int argc, char** argv)
             experiments::time_steps(list, camera.width, camera.height, options.frames, progress);
             progress.clear();
             experiments::print_steps(list, std::cout);
+            experiments::print_occupancy(list, camera.width, camera.height, std::cout);
         } else {
             const std::vector<int> counts{4, 8, 16, 24, 32, 48, 64, 96, 128};
             const std::size_t pairs = counts.size() * static_cast<std::size_t>(options.frames);
@@ -170,6 +201,7 @@ int run(int argc, char** argv)
     Timing timing;
     double cpu_before = 0.0;
     bool glass_kernel = false;
+    fast::LaneTally lanes;  // the last frame's, when glass went in packets
     if (renderer == "scalar") {
         cpu_before = cpu_ms();
         timing = time_runs(options.frames, [&] { what = draw_scalar(scene, camera, settings.max_depth, image, counters); });
@@ -178,9 +210,12 @@ int run(int argc, char** argv)
         what = describe(fast_renderer.kernel()) + (exact ? ", exact" : "") + ", " + fast::lanes_and_threads_text(threads);
         cpu_before = cpu_ms();
         glass_kernel = fast_renderer.kernel().glass;
+        if (!lanes_figure.empty() && !fast_renderer.kernel().glass_packets)
+            throw UsageError("--lanes-figure: the scene has no glass, so no ray is regrouped (try --scene glass)");
         timing = time_runs(options.frames, [&] {
             counters = Counters{};
-            fast_renderer.render(image, counters);
+            lanes = {};
+            fast_renderer.render(image, counters, &lanes);
         });
     }
     const double cpu_per_frame = (cpu_ms() - cpu_before) / options.frames;
@@ -207,10 +242,11 @@ int run(int argc, char** argv)
     report.measured("ns_per_test", "time per ray-sphere test",
                     timing.median_ms * 1e6 / static_cast<double>(counters.intersection_tests), "ns");
     if (glass_kernel) {
-        report.count("glass_lanes", "glass lanes finished by chapter 09's code", counters.glass_lanes);
-        report.count("glass_shadow_lanes", "lanes relit through glass", counters.glass_shadow_lanes);
         report.count("fresnel_terms", "transparent surfaces shaded (Fresnel terms)", counters.fresnel_terms);
         report.count("refraction_rays", "refraction rays", counters.refraction_rays_total());
+        report.count("glass_shadow_lanes", "shadow rays blocked, their light through glass", counters.glass_shadow_lanes);
+        if (lanes.packets[0] > 0) report_lanes(report, lanes);
+        else report.count("glass_lanes", "glass lanes finished by chapter 09's code", counters.glass_lanes);
     }
     if (compare) {
         report.text("scalar_renderer", "scalar renderer", scalar_what);
@@ -219,7 +255,9 @@ int run(int argc, char** argv)
         report_difference(report, scalar_image, image);
     }
     report.measured("peak_rss_mb", "peak resident memory", fast::peak_rss_mb(), "MB");
-    publish(options, image, report);
+    std::vector<ExtraFile> extras;
+    if (!lanes_figure.empty()) extras.push_back({lanes_figure, fast::lanes_figure_svg(lanes)});
+    publish(options, image, report, extras);
     return 0;
 }
 

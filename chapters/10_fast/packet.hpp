@@ -80,10 +80,13 @@ RAYSTEP_HOT bool surely_missed(const Packet& p, const Offset& f, float r2, float
 // radius r2. Exact (kDivideOnce false): the same operations in the same order, so each lane's
 // t has the scalar function's bits. kDivideOnce multiplies by the packet's 1/a instead of
 // dividing by a twice per sphere: t within a rounding or two of the exact one.
-// kSkip: when no lane can hit, stop before the square root and the divisions.
+// kSkip: when no lane can hit, stop before the square root and the divisions. Given `beyond`,
+// the far root where the hit is the near one (the root a second test from t would find: a
+// shadow ray's exit from glass), in the lanes of *has_beyond.
 //! region intersect_lanes
 template <bool kSkip, bool kDivideOnce>
-RAYSTEP_HOT LaneHits intersect_lanes(const Packet& p, const Offset& f, float r2, maskv live)
+RAYSTEP_HOT LaneHits intersect_lanes(const Packet& p, const Offset& f, float r2, maskv live,
+                                     floatv* beyond = nullptr, maskv* has_beyond = nullptr)
 {
     const floatv b_half = (f.x * p.dx + f.y * p.dy) + f.z * p.dz;
     if constexpr (kSkip)
@@ -109,7 +112,10 @@ RAYSTEP_HOT LaneHits intersect_lanes(const Packet& p, const Offset& f, float r2,
     const maskv near_ok = simd::gt(t_near, 0.0f) & simd::is_finite(t_near);
     const maskv far_ok = simd::gt(t_far, 0.0f) & simd::is_finite(t_far);
     const maskv no_nan = ~(simd::is_nan(t0) | simd::is_nan(t1));
-    return {can_hit & simd::ne(q, 0.0f) & no_nan & (near_ok | far_ok), simd::select(near_ok, t_near, t_far)};
+    const maskv hit = can_hit & simd::ne(q, 0.0f) & no_nan & (near_ok | far_ok);
+    if (beyond != nullptr)
+        *beyond = t_far, *has_beyond = hit & near_ok & simd::gt(t_far, t_near) & simd::is_finite(t_far);
+    return {hit, simd::select(near_ok, t_near, t_far)};
 }
 //! endregion
 

@@ -14,6 +14,7 @@
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/10_fast/directions.hpp"
 #include "chapters/10_fast/glass_lanes.hpp"
+#include "chapters/10_fast/glass_wavefront.hpp"
 #include "chapters/10_fast/hit_search.hpp"
 #include "chapters/10_fast/kernel.hpp"
 #include "chapters/10_fast/pixels.hpp"
@@ -40,10 +41,13 @@ public:
         : scene_(scene), camera_(camera), settings_(settings), kernel_(choose_kernel(scene, settings)),
           primary_(camera, settings.direction_table, settings.cones),
           search_(scene_, camera.eye, kernel_.bvh), shader_(scene_, settings.shading),
+          glass_shader_(scene_, {settings.shading.whole_power, false}),
           glass_(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit)),
-          pixels_(settings.packed_pixels), workers_(settings.threads > 0 ? settings.threads : default_threads(), settings.pin)
+          trace_(trace_settings_for(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit))),
+          wavefront_(scene_, search_, shader_, settings.shading.rsqrt ? glass_shader_ : shader_, glass_, trace_),
+          pixels_(settings.packed_pixels), workers_(settings.threads > 0 ? settings.threads : default_threads(), settings.pin),
+          scratch_(static_cast<std::size_t>(workers_.count()))
     {
-        trace_ = trace_settings_for(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit));
         if (settings.sky_bytes) sky_ = pixels_.uniform(scene_.background);
     }
     Renderer(const Renderer&) = delete;  // the parts below hold references to scene_
@@ -65,12 +69,16 @@ public:
     static int default_threads() { return Workers::cpus(); }
 
     //! region dispatch
-    void render(Image& image, Counters& counters) const
+    // One frame; with `lanes`, how full the packets of the glass path were (added to it).
+    void render(Image& image, Counters& counters, LaneTally* lanes = nullptr) const
     {
         with_flag(kernel_.bvh, [&](auto bvh) {
             with_flag(kernel_.skip_sqrt, [&](auto skip) {
                 with_flag(kernel_.divide_once, [&](auto once) {
-                    run<decltype(bvh)::value, decltype(skip)::value, decltype(once)::value>(image, counters);
+                    constexpr bool kBvh = decltype(bvh)::value, kSkip = decltype(skip)::value;
+                    constexpr bool kOnce = decltype(once)::value;
+                    if (kernel_.glass_packets) run_bands<kBvh, kSkip, kOnce>(image, counters, lanes);
+                    else run<kBvh, kSkip, kOnce>(image, counters);
                 });
             });
         });
@@ -106,6 +114,28 @@ private:
         over_packets(counters, [&](int x0, int y, Counters& c) {
             trace_packet<kBvh, kSkip, kOnce>(x0, y, image, c);
         });
+    }
+
+    // With glass in packets: bands of settings_.rows_per_task rows, each traced breadth first
+    // in its thread's own scratch memory (kept from frame to frame).
+    template <bool kBvh, bool kSkip, bool kOnce>
+    void run_bands(Image& image, Counters& counters, LaneTally* lanes) const
+    {
+        std::atomic<int> next_row{0};
+        std::vector<Counters> per_thread(static_cast<std::size_t>(workers_.count()));
+        const int block = std::max(1, settings_.rows_per_task);
+        workers_.run([&](int id) {
+            Counters c;
+            BandScratch& w = scratch_[static_cast<std::size_t>(id)];
+            w.tally = {};
+            for (int first = next_row.fetch_add(block); first < camera_.height; first = next_row.fetch_add(block))
+                wavefront_.trace_band<kBvh, kSkip, kOnce>(primary_, settings_.eye_terms, pixels_, camera_.width, first,
+                                                          std::min(first + block, camera_.height), image, c, w);
+            per_thread[static_cast<std::size_t>(id)] = c;
+        });
+        for (const Counters& c : per_thread) counters += c;
+        if (lanes != nullptr)
+            for (const BandScratch& w : scratch_) *lanes += w.tally;
     }
 
     // packet(x0, y, counters) for every packet of the frame, rows handed out to the workers
@@ -212,14 +242,17 @@ private:
     const Camera camera_;
     const Settings settings_;
     const Kernel kernel_;
-    TraceSettings trace_;  // chapter 07's depth and path-weight limits
     PrimaryRays primary_;  // the eye, the camera-space directions, the turn and the cones
     HitSearch search_;
     const Shader shader_;
+    const Shader glass_shader_;  // without the shading shortcuts: glass surfaces' points and normals
     const GlassLanes glass_;
+    const TraceSettings trace_;  // chapter 07's depth and path-weight limits
+    const GlassWavefront wavefront_;
     const PixelWriter pixels_;
     PixelWriter::Uniform sky_;  // the bytes of a packet that sees only the background
     mutable Workers workers_;  // started with the renderer, kept for every frame
+    mutable std::vector<BandScratch> scratch_;  // one per worker: render() runs one frame at a time
 };
 
 // "16 lanes, 2 thread(s)": the packet width and the render threads (0: every core), as the

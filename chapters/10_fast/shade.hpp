@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "chapters/10_fast/hit_search.hpp"
+#include "chapters/10_fast/shadows_through_glass.hpp"
 #include "common/scene/scene.hpp"
 #include "common/shading/phong.hpp"
 #include "common/shading/surface.hpp"
@@ -63,10 +64,12 @@ public:
     inline Surface surface_at(const Packet& p, maskv hit, floatv t, intv object) const;
 
     // The light of each `hit` lane from the ambient term and every light that reaches it; the
-    // lanes with a blocked shadow ray are added to *shadowed, when given (glass_lanes.hpp).
+    // lanes with a blocked shadow ray are added to *shadowed, when given (glass_lanes.hpp). With
+    // `glass`, a blocked shadow ray brings the share of its light that glass lets through
+    // (shadows_through_glass.hpp).
     template <bool kBvh, bool kSkip, bool kDivideOnce>
     RAYSTEP_HOT V3 direct_light(const Surface& s, const V3& to_eye, maskv hit, const HitSearch& search, Counters& c,
-                                maskv* shadowed = nullptr) const
+                                maskv* shadowed = nullptr, const ShadowsThroughGlass* glass = nullptr) const
     {
         V3 sum = s.colour * s.ambient;
         for (const PointLight& light : scene_.lights) {
@@ -91,8 +94,17 @@ public:
             shadow.ox = origin.x, shadow.oy = origin.y, shadow.oz = origin.z;
             shadow.dx = to_light.x, shadow.dy = to_light.y, shadow.dz = to_light.z;
             shadow.template finish<kBvh>();
-            const maskv open = lit & ~search.occluded<kBvh, kSkip, kDivideOnce>(shadow, lit, distance, c);
-            if (shadowed != nullptr) *shadowed |= lit & ~open;
+            const maskv blocked = search.occluded<kBvh, kSkip, kDivideOnce>(shadow, lit, distance, c);
+            maskv open = lit & ~blocked;
+            if (shadowed != nullptr) *shadowed |= blocked;
+            if (glass != nullptr && simd::any(blocked)) {
+                const V3 share = glass->through(shadow, blocked, distance, c);
+                open |= blocked & (simd::gt(share.x, 0.0f) | simd::gt(share.y, 0.0f) | simd::gt(share.z, 0.0f));
+                if (!simd::any(open)) continue;
+                const V3 arriving = diffuse_and_specular(s, light, to_light, l_dot_n, to_eye, open);
+                sum = select(open, sum + share * arriving, sum);  // share is 1, exactly, where nothing blocks
+                continue;
+            }
             if (!simd::any(open)) continue;
             sum = select(open, sum + diffuse_and_specular(s, light, to_light, l_dot_n, to_eye, open), sum);
         }

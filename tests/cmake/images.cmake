@@ -67,6 +67,24 @@ if(TARGET 10_fast)
                    -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene random50 --size 203x97 --threads 1"
                    "-D B=--scene random50 --size 203x97 --threads 2"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
+  # The glass scene's rays regrouped across packets: still the same image from 1 and 2 threads.
+  add_test(NAME 10_fast.glass_threads_same_image
+           COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast> -D DIR=${scratch}/10_fast.glass_threads
+                   -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene glass --size 203x97 --threads 1"
+                   "-D B=--scene glass --size 203x97 --threads 2"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
+  # How full the glass scene's packets were, the figure of docs/10-fast.md: its numbers are those
+  # of 16-lane packets (AVX-512), so it is drawn the same only where the packets are that wide.
+  if(EXISTS /proc/cpuinfo)
+    file(READ /proc/cpuinfo cpuinfo_10)
+    if(cpuinfo_10 MATCHES " avx512f ")
+      add_test(NAME 10_fast.lanes_figure_matches_docs
+               COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast> -D DIR=${scratch}/10_fast.lanes
+                       "-D ARGS=--scene glass --lanes-figure ${scratch}/10_fast.lanes/figure.svg"
+                       -D FIGURE=${PROJECT_SOURCE_DIR}/docs/figures/10-lanes.svg
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/plot_matches_docs.cmake)
+    endif()
+  endif()
   if(TARGET 07_reflections)
     # The contract between the two: at most one level on at most 0.05 % of pixels; with
     # --exact, the same bytes; and the same counts on the bench scene and the gallery.
@@ -86,8 +104,8 @@ if(TARGET 10_fast)
                      -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene bench --exact" "-D B=--scene bench"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
     if(TARGET 09_refraction)
-      # Chapter 09's glass scene: with --exact, chapter 09's own bytes (every glass lane is drawn
-      # by its code, every other lane by chapter 07's arithmetic in SIMD).
+      # Chapter 09's glass scene: with --exact, chapter 09's own bytes (every lane, in glass or in
+      # air, by chapter 09's arithmetic in SIMD, operation for operation).
       add_test(NAME 10_fast.glass_exact_same_image_as_10
                COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast>
                        -D PROGRAM_B=$<TARGET_FILE:09_refraction> -D DIR=${scratch}/10_fast.exact10

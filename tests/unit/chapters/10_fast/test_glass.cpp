@@ -64,27 +64,61 @@ TEST_CASE("10_fast draws chapter 09's glass scene: exactly without shortcuts, wi
     REQUIRE(depth == kMaxDepthLimit);  // as chapter 09 draws it
     const Camera camera = camera_of(320, 240);
     const GlassFrame reference = render_10(scene, camera, depth);
-    for (fast::Accel accel : {fast::Accel::brute, fast::Accel::bvh})
-        for (int threads : {1, 2})
-            for (bool exact : {true, false}) {
-                fast::Settings s = exact ? fast::Settings::exact() : fast::Settings{};
-                s.accel = accel;
-                s.threads = threads;
-                const FastFrame f = render_fast(scene, camera, s, depth);
-                const Diff d = compare(reference.image, f.image);
-                INFO("BVH " << (accel == fast::Accel::bvh) << ", threads " << threads << ", exact " << exact
-                            << ": pixels that differ " << d.off << ", largest difference " << d.worst);
-                MESSAGE("BVH " << (accel == fast::Accel::bvh) << ", threads " << threads << ", exact " << exact
-                               << ": pixels that differ " << d.off << ", largest difference " << d.worst);
-                CHECK(f.counters.primary_rays == reference.tally.primary_rays);
-                CHECK(f.counters.glass_lanes > 0);
-                CHECK(f.counters.glass_shadow_lanes > 0);
-                if (exact) {
-                    CHECK(f.image.bytes() == reference.image.bytes());
-                    check_counts_of_10(f, reference.tally);
+    for (bool packets : {true, false})
+        for (fast::Accel accel : {fast::Accel::brute, fast::Accel::bvh})
+            for (int threads : {1, 2})
+                for (bool exact : {true, false}) {
+                    fast::Settings s = exact ? fast::Settings::exact() : fast::Settings{};
+                    s.accel = accel;
+                    s.threads = threads;
+                    s.glass_in_packets = packets;
+                    const FastFrame f = render_fast(scene, camera, s, depth);
+                    const Diff d = compare(reference.image, f.image);
+                    INFO("packets " << packets << ", BVH " << (accel == fast::Accel::bvh) << ", threads " << threads
+                                    << ", exact " << exact << ": pixels that differ " << d.off
+                                    << ", largest difference " << d.worst);
+                    MESSAGE("packets " << packets << ", BVH " << (accel == fast::Accel::bvh) << ", threads "
+                                       << threads << ", exact " << exact << ": pixels that differ " << d.off
+                                       << ", largest difference " << d.worst);
+                    CHECK(f.counters.primary_rays == reference.tally.primary_rays);
+                    // In packets no lane is handed to chapter 09's code; lane by lane, the glass ones are.
+                    CHECK((f.counters.glass_lanes > 0) == !packets);
+                    CHECK(f.counters.glass_shadow_lanes > 0);
+                    if (exact) {
+                        CHECK(f.image.bytes() == reference.image.bytes());
+                        check_counts_of_10(f, reference.tally);
+                        if (packets) CHECK(f.counters.per_depth == reference.tally.per_depth);
+                    }
+                    check_within_contract(reference.image, f.image);
                 }
-                check_within_contract(reference.image, f.image);
-            }
+}
+
+TEST_CASE("glass in packets: the rays of every depth regrouped into packets at least 75 % full")
+{
+    const Scene scene = scene_by_name("glass");
+    const Camera camera = camera_of(320, 240);
+    fast::Settings s;
+    s.max_depth = max_depth_for("glass");
+    const fast::Renderer renderer(scene, camera, s);
+    Image image(camera.width, camera.height);
+    Counters counters;
+    fast::LaneTally lanes;
+    renderer.render(image, counters, &lanes);
+    // Depth 0 is the rows' pixels: 320 is a whole number of packets, so every lane is live.
+    CHECK(lanes.occupancy(0) == 1.0);
+    CHECK(lanes.lanes[0] == counters.primary_rays);
+    std::uint64_t deeper = 0;
+    for (std::size_t d = 1; d < lanes.lanes.size(); ++d) {
+        INFO("depth " << d);
+        CHECK(lanes.lanes[d] == counters.per_depth[d]);  // every ray traced in some packet
+        // At most one packet per band and depth is partial: a band is 8 rows of 320 pixels.
+        CHECK(lanes.packets[d] <= (lanes.lanes[d] + simd::kLanes - 1) / simd::kLanes + 30);
+        deeper += lanes.lanes[d];
+    }
+    CHECK(deeper == counters.reflection_rays + counters.refraction_rays_total());
+    MESSAGE("mean occupancy of the secondary packets " << lanes.occupancy(-1));
+    CHECK(lanes.occupancy(-1) >= 0.75);
+    CHECK(lanes.peak_bytes > 0);
 }
 
 TEST_CASE("the glass scene's image and glass counts do not depend on the number of threads")
@@ -139,12 +173,20 @@ TEST_CASE("a packet where every lane hits glass, and one where none does")
     Scene every = scene_by_name("chapter07");
     every.add(Sphere{camera.eye + vec3(0.0f, 0.0f, 1010.0f), 1000.0f}, glass(1.5f));
     const GlassFrame every_10 = render_10(every, camera, depth);
-    for (bool exact : {true, false}) {
-        const FastFrame f = render_fast(every, camera, exact ? fast::Settings::exact() : fast::Settings{}, depth);
-        CHECK(f.counters.glass_lanes == static_cast<std::uint64_t>(camera.width * camera.height));
-        CHECK(f.counters.reflection_rays == every_10.tally.reflection_rays);
-        CHECK(f.image.bytes() == every_10.image.bytes());
-    }
+    for (bool packets : {true, false})
+        for (bool exact : {true, false}) {
+            fast::Settings s = exact ? fast::Settings::exact() : fast::Settings{};
+            s.glass_in_packets = packets;
+            const FastFrame f = render_fast(every, camera, s, depth);
+            INFO("packets " << packets << ", exact " << exact);
+            CHECK(f.counters.glass_lanes == (packets ? 0u : static_cast<std::uint64_t>(camera.width * camera.height)));
+            CHECK(f.counters.fresnel_terms >= static_cast<std::uint64_t>(camera.width * camera.height));
+            CHECK(f.counters.reflection_rays == every_10.tally.reflection_rays);
+            // Lane by lane, chapter 09's code draws every pixel, shortcuts or not; in packets the
+            // shortcuts shade the opaque surfaces seen through the glass.
+            if (exact || !packets) CHECK(f.image.bytes() == every_10.image.bytes());
+            check_within_contract(every_10.image, f.image);
+        }
     // No lane: a glass sphere behind the eye, which no ray of the frame meets. The glass path is
     // on, yet every lane stays SIMD: chapter 07's image, which chapter 09 draws too.
     Scene none = scene_by_name("chapter07");

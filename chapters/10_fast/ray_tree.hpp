@@ -1,0 +1,210 @@
+// What breadth-first glass tracing keeps between depths (glass_wavefront.hpp): the rays
+// waiting at the next depth, one array per field, so that any 16 of them load as one packet
+// however their parents were scattered; the tree of every ray traced, so that the colours are
+// added up from the leaves as chapter 09's recursion adds them; the media the rays travel in;
+// and how full the packets were, depth by depth. docs/10-fast.md, "Glass in full packets".
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "chapters/09_refraction/media.hpp"
+#include "chapters/10_fast/packet.hpp"
+#include "common/scene/counters.hpp"
+
+namespace raystep::fast {
+
+//! region ray_node
+// One traced ray. Its colour is first its own light (what its surface keeps, or the
+// background), and once its children are done, chapter 09's sum for the whole subtree:
+//     colour = own + share[0] * reflected child + share[1] * transmitted child,
+// times the medium's Beer-Lambert share when the ray crossed an absorbing medium.
+// Children are always made after their parent, so they have larger numbers.
+struct RayNode {
+    vec3 colour{0.0f};
+    vec3 absorbed{1.0f};
+    std::array<float, 2> share{};
+    std::array<std::int32_t, 2> child{-1, -1};  // reflected, transmitted; -1: not traced
+    bool absorbs = false;
+};
+
+// Every node's subtree summed, from the last node made back to the first: a child is always
+// finished before its parent reads it, and the sums are chapter 09's, in its order.
+inline void add_up(std::vector<RayNode>& nodes)
+{
+    for (std::size_t i = nodes.size(); i-- > 0;) {
+        RayNode& n = nodes[i];
+        vec3 colour = n.colour;
+        for (std::size_t k = 0; k < 2; ++k)
+            if (n.child[k] >= 0)
+                colour += n.share[k] * nodes[static_cast<std::size_t>(n.child[k])].colour;
+        n.colour = n.absorbs ? colour * n.absorbed : colour;
+    }
+}
+//! endregion
+
+// Rays waiting to be traced at one depth: origin, direction, path weight, their node in the
+// tree, their medium (an entry of MediaArena) and the primary packet they descend from. The arrays
+// only grow (a band's queue is reused for the next), and room for a packet's rays is made once per
+// packet, not per ray.
+struct RayQueue {
+    std::vector<float> ox, oy, oz, dx, dy, dz, weight;
+    std::vector<std::int32_t> node, medium, packet;
+
+    std::size_t size() const { return size_; }
+    void clear() { size_ = 0; }
+    // Room for `more` rays past the current ones.
+    void make_room(std::size_t more)
+    {
+        if (size_ + more <= node.size()) return;
+        const std::size_t n = std::max<std::size_t>(2 * node.size(), size_ + more + 1024);
+        for (auto* v : {&ox, &oy, &oz, &dx, &dy, &dz, &weight}) v->resize(n);
+        node.resize(n), medium.resize(n), packet.resize(n);
+    }
+    // After make_room: one more ray.
+    void push(const vec3& o, const vec3& d, float w, std::int32_t n, std::int32_t m,
+              std::int32_t from)
+    {
+        const std::size_t i = size_++;
+        ox[i] = o.x, oy[i] = o.y, oz[i] = o.z, dx[i] = d.x, dy[i] = d.y, dz[i] = d.z;
+        weight[i] = w, node[i] = n, medium[i] = m, packet[i] = from;
+    }
+    std::size_t bytes() const
+    {
+        return node.capacity() * (7 * sizeof(float) + 3 * sizeof(std::int32_t));
+    }
+
+    // The packets these rays would take if each primary packet traced its own rays alone: its
+    // rays are side by side here (each depth queues them in the order of the one before),
+    // and each run of them fills ceil(run / kLanes) packets.
+    std::uint64_t packets_unregrouped() const
+    {
+        std::uint64_t packets = 0;
+        for (std::size_t i = 0, run = 0; i < size_; ++i) {
+            ++run;
+            if (i + 1 == size_ || packet[i + 1] != packet[i])
+                packets += (run + kLanes - 1) / kLanes, run = 0;
+        }
+        return packets;
+    }
+
+    // Rays first .. first+kLanes-1 as one packet; past the end, lanes repeat ray `first` (they
+    // are never live, but every lane holds a real ray, so no lane computes with garbage).
+    int load(std::size_t first, Packet& p, floatv& w, intv& n, intv& m, intv& from) const
+    {
+        const int lanes = static_cast<int>(std::min<std::size_t>(kLanes, size() - first));
+        auto fill = [&](auto& lanes_out, const auto& field) {
+            for (int l = 0; l < kLanes; ++l)
+                lanes_out[l] = field[first + static_cast<std::size_t>(l < lanes ? l : 0)];
+        };
+        if (lanes == kLanes) {
+            std::memcpy(&p.ox, &ox[first], sizeof p.ox),
+                std::memcpy(&p.oy, &oy[first], sizeof p.oy);
+            std::memcpy(&p.oz, &oz[first], sizeof p.oz),
+                std::memcpy(&p.dx, &dx[first], sizeof p.dx);
+            std::memcpy(&p.dy, &dy[first], sizeof p.dy),
+                std::memcpy(&p.dz, &dz[first], sizeof p.dz);
+            std::memcpy(&w, &weight[first], sizeof w), std::memcpy(&n, &node[first], sizeof n);
+            std::memcpy(&m, &medium[first], sizeof m),
+                std::memcpy(&from, &packet[first], sizeof from);
+            return lanes;
+        }
+        fill(p.ox, ox), fill(p.oy, oy), fill(p.oz, oz), fill(p.dx, dx), fill(p.dy, dy),
+            fill(p.dz, dz);
+        fill(w, weight), fill(n, node), fill(m, medium), fill(from, packet);
+        return lanes;
+    }
+
+private:
+    std::size_t size_ = 0;
+};
+
+// The media rays are in, each stored once: entry 0 is air, where every primary ray starts; a
+// reflected ray keeps its parent's entry, a transmitted one the entry its crossing leads to.
+// A scene has few media (air, inside each glass, inside glass inside glass), and each crossing
+// from one entry through one surface, in or out, is worked out once and remembered.
+struct MediaArena {
+    std::vector<Media> media{Media{}};
+    std::vector<char> absorbs{0};  // its innermost medium absorbs: rays in it are dimmed
+
+    // A band starts with air alone; `objects` is the scene's object count.
+    void reset(std::size_t objects)
+    {
+        media.resize(1), absorbs.resize(1);
+        objects_ = objects;
+        crossings_.assign(2 * objects, -1);
+    }
+
+    // The entry after a ray in entry `from` crosses the surface of `object` (Media::crossed).
+    std::int32_t crossed(std::int32_t from, int object, const Material& m, bool entering)
+    {
+        const std::size_t at =
+            (static_cast<std::size_t>(from) * objects_ + static_cast<std::size_t>(object)) * 2 +
+            (entering ? 1 : 0);
+        if (crossings_[at] >= 0) return crossings_[at];
+        const Media after = media[static_cast<std::size_t>(from)].crossed(
+            object, m.refractive_index, entering, m.absorption);
+        media.push_back(after);
+        absorbs.push_back(after.absorption() != vec3(0.0f));
+        crossings_.resize(media.size() * objects_ * 2, -1);  // a row of crossings for the new entry
+        return crossings_[at] = static_cast<std::int32_t>(media.size() - 1);
+    }
+    std::size_t bytes() const
+    {
+        return media.capacity() * sizeof(Media) + absorbs.capacity() +
+               crossings_.capacity() * sizeof(std::int32_t);
+    }
+
+private:
+    std::size_t objects_ = 0;
+    std::vector<std::int32_t>
+        crossings_;  // [(from * objects + object) * 2 + entering]: the entry, or -1
+};
+
+//! region lane_tally
+// How full the packets were at each depth: packets traced and the lanes live in them. Depth 0
+// is a row's pixels, full but for a row's last packet; deeper, the regrouped rays. Beside them,
+// the packets the same rays would have filled had each primary packet kept its own rays.
+struct LaneTally {
+    std::array<std::uint64_t, kMaxDepthLimit + 1> packets{}, lanes{}, unregrouped{};
+    std::size_t peak_bytes = 0;  // the most one band's queues, tree and media held (per thread)
+
+    LaneTally& operator+=(const LaneTally& o)
+    {
+        for (std::size_t d = 0; d < packets.size(); ++d)
+            packets[d] += o.packets[d], lanes[d] += o.lanes[d], unregrouped[d] += o.unregrouped[d];
+        peak_bytes = std::max(peak_bytes, o.peak_bytes);
+        return *this;
+    }
+    // Live lanes over lanes there were, at `depth`, or over every depth from 1 on (depth -1);
+    // in the packets traced, or in those had the rays not been regrouped.
+    double occupancy(int depth, bool regrouped = true) const
+    {
+        const auto& traced = regrouped ? packets : unregrouped;
+        std::uint64_t p = 0, l = 0;
+        for (std::size_t d = depth < 0 ? 1 : static_cast<std::size_t>(depth);
+             d <= (depth < 0 ? packets.size() - 1 : static_cast<std::size_t>(depth)); ++d)
+            p += traced[d], l += lanes[d];
+        return p == 0 ? 0.0 : static_cast<double>(l) / (static_cast<double>(p) * kLanes);
+    }
+};
+//! endregion
+
+// One thread's working memory, kept from band to band and frame to frame.
+struct BandScratch {
+    RayQueue now, next;
+    std::vector<RayNode> nodes;
+    MediaArena media;
+    LaneTally tally;
+
+    std::size_t bytes() const
+    {
+        return now.bytes() + next.bytes() + nodes.capacity() * sizeof(RayNode) + media.bytes();
+    }
+};
+
+}  // namespace raystep::fast
