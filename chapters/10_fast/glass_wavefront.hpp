@@ -142,7 +142,7 @@ private:
         const V3 d{p.dx, p.dy, p.dz};
         maskv shadowed = simd::no_lanes();
         const V3 light =
-            shader_.direct_light<kBvh, kSkip, kOnce>(s, -d, lit, search_, c, &shadowed, &shadows_);
+            shader_.direct_light<kBvh, kSkip, kOnce, true>(s, -d, lit, search_, c, &shadowed, &shadows_);
         c.glass_shadow_lanes += lanes_in(shadowed);
 
         const Lanes at{node, weight, medium, packet};

@@ -131,9 +131,11 @@ public:
     }
     //! endregion
 
-    // Which live lanes have an object between their origin and `distance`.
+    // Which live lanes have an object between their origin and `distance`. Inlined into every
+    // kernel that calls it: out of line, its packet and masks pass through memory (on the bench
+    // scene a call costs about 3 % of the frame).
     template <bool kBvh, bool kSkip, bool kDivideOnce>
-    maskv occluded(const Packet& p, maskv live, floatv distance, Counters& c) const
+    RAYSTEP_HOT maskv occluded(const Packet& p, maskv live, floatv distance, Counters& c) const
     {
         maskv blocked = simd::no_lanes();
         const floatv a_distance = p.a * distance;
@@ -183,7 +185,7 @@ private:
     // skipping every box no live lane enters before its current t_max. `leaf` gets each
     // sphere of a leaf a lane enters, with those lanes, and returns false to stop.
     template <typename Leaf>
-    void traverse(const Packet& p, maskv live, floatv& t_max, Counters& c, Leaf&& leaf) const
+    RAYSTEP_HOT void traverse(const Packet& p, maskv live, floatv& t_max, Counters& c, Leaf&& leaf) const
     {
         int stack[64];
         int top = 0;

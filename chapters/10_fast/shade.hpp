@@ -66,8 +66,8 @@ public:
     // The light of each `hit` lane from the ambient term and every light that reaches it; the
     // lanes with a blocked shadow ray are added to *shadowed, when given (glass_lanes.hpp). With
     // `glass`, a blocked shadow ray brings the share of its light that glass lets through
-    // (shadows_through_glass.hpp).
-    template <bool kBvh, bool kSkip, bool kDivideOnce>
+    // (shadows_through_glass.hpp); kGlass compiles that in (the opaque kernels go without).
+    template <bool kBvh, bool kSkip, bool kDivideOnce, bool kGlass = false>
     RAYSTEP_HOT V3 direct_light(const Surface& s, const V3& to_eye, maskv hit, const HitSearch& search, Counters& c,
                                 maskv* shadowed = nullptr, const ShadowsThroughGlass* glass = nullptr) const
     {
@@ -97,7 +97,7 @@ public:
             const maskv blocked = search.occluded<kBvh, kSkip, kDivideOnce>(shadow, lit, distance, c);
             maskv open = lit & ~blocked;
             if (shadowed != nullptr) *shadowed |= blocked;
-            if (glass != nullptr && simd::any(blocked)) {
+            if (kGlass && simd::any(blocked)) {
                 const V3 share = glass->through(shadow, blocked, distance, c);
                 open |= blocked & (simd::gt(share.x, 0.0f) | simd::gt(share.y, 0.0f) | simd::gt(share.z, 0.0f));
                 if (!simd::any(open)) continue;
