@@ -1,6 +1,6 @@
-// A scene's spheres as Intel Embree 3 holds them (RTC_GEOMETRY_TYPE_SPHERE_POINT), the ray
-// records Embree reads, and rows spread over threads. Only the bench uses Embree; the
-// tutorial itself does not depend on it.
+// A scene's spheres as Intel Embree 3 holds them (RTC_GEOMETRY_TYPE_SPHERE_POINT), and its
+// planes when asked for (embree_planes.hpp), the ray records Embree reads, and rows spread over
+// threads. Only the bench uses Embree; the tutorial itself does not depend on it.
 #pragma once
 
 #include <embree3/rtcore.h>
@@ -11,8 +11,10 @@
 #include <memory>
 #include <stdexcept>
 #include <utility>
+#include <variant>
 #include <vector>
 
+#include "chapters/10_fast/bench/embree_planes.hpp"
 #include "chapters/10_fast/hit_search.hpp"
 #include "chapters/10_fast/kernel.hpp"
 #include "chapters/10_fast/workers.hpp"
@@ -22,28 +24,38 @@
 
 namespace raystep::bench {
 
+struct EmbreeSceneOptions {
+    // Planes too (the glass rows); else a plane is refused: the opaque rows read a hit's
+    // primID as its object, which holds only when every object is a sphere.
+    bool planes = false;
+    // Let a ray's context carry a filter callback (the glass rows' shadow rays): Embree checks
+    // for one at every hit only in a scene built to allow it.
+    bool context_filter = false;
+};
+
 class EmbreeScene {
 public:
-    explicit EmbreeScene(const Scene& scene)
+    explicit EmbreeScene(const Scene& scene, EmbreeSceneOptions options = {})
     {
-        const std::vector<Sphere> spheres = shapes_of<Sphere>(scene);
-        if (spheres.size() != scene.objects.size())
-            throw UsageError("the Embree renderer of the bench draws spheres only, not planes");
+        std::vector<Sphere> spheres;
+        for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
+            const Shape& shape = scene.objects[static_cast<std::size_t>(i)].shape;
+            if (const Sphere* s = std::get_if<Sphere>(&shape)) {
+                spheres.push_back(*s);
+                sphere_objects_.push_back(i);
+            } else if (const Plane* p = std::get_if<Plane>(&shape); p && options.planes) {
+                planes_.push_back(*p);
+                plane_objects_.push_back(i);
+            } else {
+                throw UsageError("the Embree renderer of the bench draws spheres only, not planes");
+            }
+        }
         device_ = rtcNewDevice(nullptr);
         if (!device_) throw std::runtime_error("Embree: rtcNewDevice failed");
         scene_ = rtcNewScene(device_);
-        RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-        auto* points = static_cast<float*>(rtcSetNewGeometryBuffer(
-            geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), spheres.size()));
-        for (std::size_t i = 0; i < spheres.size(); ++i) {
-            points[4 * i + 0] = spheres[i].centre.x;
-            points[4 * i + 1] = spheres[i].centre.y;
-            points[4 * i + 2] = spheres[i].centre.z;
-            points[4 * i + 3] = spheres[i].radius;
-        }
-        rtcCommitGeometry(geometry);
-        rtcAttachGeometry(scene_, geometry);
-        rtcReleaseGeometry(geometry);
+        if (options.context_filter) rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+        if (!spheres.empty()) sphere_geometry_ = attach_spheres(spheres);
+        if (!planes_.empty()) plane_geometry_ = attach_planes(device_, scene_, planes_);
         rtcCommitScene(scene_);
         if (rtcGetDeviceError(device_) != RTC_ERROR_NONE)
             throw std::runtime_error("Embree: building the scene failed");
@@ -58,9 +70,36 @@ public:
 
     RTCScene get() const { return scene_; }
 
+    // The scene object a hit belongs to (its index in Scene::objects).
+    int object(unsigned geometry, unsigned primitive) const
+    {
+        const std::vector<int>& objects = geometry == plane_geometry_ ? plane_objects_ : sphere_objects_;
+        return objects[primitive];
+    }
+
 private:
+    unsigned attach_spheres(const std::vector<Sphere>& spheres)
+    {
+        RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+        auto* points = static_cast<float*>(rtcSetNewGeometryBuffer(
+            geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), spheres.size()));
+        for (std::size_t i = 0; i < spheres.size(); ++i) {
+            points[4 * i + 0] = spheres[i].centre.x;
+            points[4 * i + 1] = spheres[i].centre.y;
+            points[4 * i + 2] = spheres[i].centre.z;
+            points[4 * i + 3] = spheres[i].radius;
+        }
+        rtcCommitGeometry(geometry);
+        const unsigned id = rtcAttachGeometry(scene_, geometry);
+        rtcReleaseGeometry(geometry);
+        return id;
+    }
+
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;
+    std::vector<Plane> planes_;  // the plane geometry's user data: filled before it is attached
+    std::vector<int> sphere_objects_, plane_objects_;  // each primitive's object
+    unsigned sphere_geometry_ = RTC_INVALID_GEOMETRY_ID, plane_geometry_ = RTC_INVALID_GEOMETRY_ID;
 };
 
 inline void set_ray(RTCRay& r, const Ray& ray, float tfar)
@@ -118,20 +157,29 @@ inline fast::Workers& workers_for(int threads, bool pin)
 
 // Rows handed out to `threads` threads (pinned to CPU i when `pin`) in blocks of consecutive
 // rows, as 10_fast's renderer hands them out (Settings::rows_per_task), each thread with its own
-// counters, summed at the end.
-template <typename Row>
-void parallel_rows(int height, int threads, bool pin, Counters& counters, Row&& row)
+// counters, summed at the end: block(first, end, counters) draws rows first to end - 1.
+template <typename Block>
+void parallel_blocks(int height, int threads, bool pin, Counters& counters, Block&& block)
 {
-    const int block = std::max(1, fast::Settings{}.rows_per_task);
+    const int rows = std::max(1, fast::Settings{}.rows_per_task);
     std::atomic<int> next{0};
     std::vector<Counters> per(static_cast<std::size_t>(threads));
     workers_for(threads, pin).run([&](int id) {
         Counters c;  // on this thread's stack: no false sharing between threads
-        for (int first = next.fetch_add(block); first < height; first = next.fetch_add(block))
-            for (int y = first; y < std::min(first + block, height); ++y) row(y, c);
+        for (int first = next.fetch_add(rows); first < height; first = next.fetch_add(rows))
+            block(first, std::min(first + rows, height), c);
         per[static_cast<std::size_t>(id)] = c;
     });
     for (const Counters& c : per) counters += c;
+}
+
+// The same, a row at a time: row(y, counters).
+template <typename Row>
+void parallel_rows(int height, int threads, bool pin, Counters& counters, Row&& row)
+{
+    parallel_blocks(height, threads, pin, counters, [&](int first, int end, Counters& c) {
+        for (int y = first; y < end; ++y) row(y, c);
+    });
 }
 
 }  // namespace raystep::bench
