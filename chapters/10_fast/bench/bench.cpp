@@ -5,7 +5,9 @@
 // rays' closest hits alone ("hits only": no shading, no pixels) for 10_fast and both Embree
 // modes, so the kernels compare apart from shading.
 // The glass scene (spheres, glass and a floor plane) has chapter 09's renderer for its scalar
-// row and no Embree rows: the bench's Embree renderer draws opaque spheres only. Protocol: one
+// row and Embree rows with chapter 09's shading (bench/embree_glass.hpp: rtcIntersect1
+// recursive, rtcIntersect16 on each depth's rays regrouped), their images and ray counts
+// checked against chapter 09's on a line under the table; no hits-only Embree rows. Protocol: one
 // warm-up frame each, then --rounds rounds in which every renderer draws one frame in turn
 // (interleaved, so a slow spell on this shared machine hits them all); our threads pinned to
 // CPUs (POV-Ray's are its own).
@@ -14,9 +16,11 @@
 // the same. docs/performance.md holds its latest table.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "chapters/10_fast/bench/machine.hpp"
 #include "chapters/10_fast/bench/rows.hpp"
@@ -164,6 +168,42 @@ void print_povray(const SceneBench& b, bool installed, int max_threads, std::ost
     json << "]}";
 }
 
+// The glass scene's line under the table: each Embree row's image against chapter 09's, and its
+// rays (primary, shadow, reflection, refraction) against chapter 09's count. Its array in the
+// JSON.
+void print_against_chapter09(const SceneBench& b, std::ostringstream& json)
+{
+    const Entry* scalar = b.entry("scalar", 1);
+    if (!scalar) return;
+    auto rays = [](const Counters& c) {
+        return std::vector<std::uint64_t>{c.primary_rays, c.shadow_rays, c.reflection_rays, c.refraction_rays_total()};
+    };
+    const std::vector<std::uint64_t> theirs = rays(scalar->counters);
+    std::cout << "  Embree against chapter 09's image and rays:";
+    json << ",\n     \"embree_against_chapter09\": [";
+    bool first = true;
+    for (const auto& e : b.entries) {
+        if (e->family != "embree1" && e->family != "embree16") continue;
+        const std::vector<std::uint64_t> ours = rays(e->counters);
+        std::cout << (first ? " " : "; ") << (e->family == "embree1" ? "rtc1/" : "rtc16/") << e->threads << "t "
+                  << e->against_scalar.differing << " px differ";
+        if (e->against_scalar.differing) std::cout << " (by up to " << e->against_scalar.largest << ")";
+        if (ours == theirs) std::cout << ", rays the same";
+        static const char* kinds[] = {"primary", "shadow", "reflection", "refraction"};
+        for (std::size_t k = 0; k < ours.size(); ++k)
+            if (ours[k] != theirs[k])
+                std::cout << ", " << kinds[k] << " " << Report::grouped(ours[k]) << " (09: "
+                          << Report::grouped(theirs[k]) << ")";
+        json << (first ? "" : ", ") << "{\"family\": \"" << e->family << "\", \"threads\": " << e->threads
+             << ", \"pixels_differing\": " << e->against_scalar.differing
+             << ", \"largest_difference\": " << e->against_scalar.largest
+             << ", \"same_rays\": " << (ours == theirs ? "true" : "false") << "}";
+        first = false;
+    }
+    std::cout << "\n";
+    json << "]";
+}
+
 // The scene's table on stdout and its object in the JSON.
 void print_scene(const SceneBench& b, const Peaks& peaks, int max_threads, bool povray, bool first,
                  std::ostringstream& json)
@@ -181,10 +221,10 @@ void print_scene(const SceneBench& b, const Peaks& peaks, int max_threads, bool 
               << pad("FLOP lim", 10) << pad("px != fast", 12) << "\n";
     json << (first ? "" : ",") << "\n    {\"scene\": \"" << b.name << "\", \"spheres\": " << count_of<Sphere>(b.scene)
          << ", \"rays\": " << static_cast<std::uint64_t>(rays) << ", \"renderers\": [";
-    // No Embree rows (the glass scene): no ratio to them, null in the JSON.
-    // A time of 0 (POV-Ray's, under a millisecond): no rate, no ratio.
-    auto ratio = [&](double x) { return b.embree && std::isfinite(x) ? fixed(x, 6) : std::string("null"); };
-    auto versus = [&](double x) { return b.embree && std::isfinite(x) ? approx(x, 2) : std::string("-"); };
+    // No Embree row to hold a row against (the glass scene's hits-only rows): x is 0, no
+    // ratio, null in the JSON. A time of 0 (POV-Ray's, under a millisecond): no rate, no ratio.
+    auto ratio = [](double x) { return x > 0.0 && std::isfinite(x) ? fixed(x, 6) : std::string("null"); };
+    auto versus = [](double x) { return x > 0.0 && std::isfinite(x) ? approx(x, 2) : std::string("-"); };
     auto shown = [](double x, int decimals) { return std::isfinite(x) ? approx(x, decimals) : std::string("-"); };
     auto number = [](double x) {
         std::ostringstream text;
@@ -228,6 +268,7 @@ void print_scene(const SceneBench& b, const Peaks& peaks, int max_threads, bool 
         json << "]}";
     }
     json << "\n    ]";
+    if (b.glass) print_against_chapter09(b, json);
     print_povray(b, povray, max_threads, json);
     json << "}";
     std::cout << "  FLOP limit (brute force, " << max_threads << " threads): ~ "

@@ -1,7 +1,7 @@
 // The rows of one scene's bench table: every renderer built for the scene (chapter 07's or 09's,
 // 10_fast at each thread count, Embree 3 in both modes, POV-Ray 3.7, and the hits-only rows),
-// then timed in interleaved rounds and each image of ours compared with 10_fast's. bench.cpp
-// prints them.
+// then timed in interleaved rounds and each image of ours compared with 10_fast's (and, on the
+// glass scene, Embree's with chapter 09's). bench.cpp prints them.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +12,7 @@
 
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/09_refraction/render.hpp"
+#include "chapters/10_fast/bench/embree_glass.hpp"
 #include "chapters/10_fast/bench/embree_renderer.hpp"
 #include "chapters/10_fast/bench/machine.hpp"
 #include "chapters/10_fast/bench/povray_rows.hpp"
@@ -36,6 +37,7 @@ struct Entry {
     std::vector<double> times;
     Counters counters;
     PixelDifferences against_fast;  // its image against 10_fast's
+    PixelDifferences against_scalar;  // the glass scene's Embree rows: against chapter 09's
 
     // Hits-only rows trace the primary rays alone, and compare with hits-only rows.
     bool hits_only() const { return family.size() > 5 && family.substr(family.size() - 5) == "-hits"; }
@@ -56,7 +58,8 @@ struct SceneBench {
     TraceSettings limits;
     GlassSettings glass_limits;
     std::vector<std::unique_ptr<fast::Renderer>> fast;  // fast[t - 1] draws with t threads
-    std::unique_ptr<EmbreeRenderer> embree;              // none for the glass scene
+    std::unique_ptr<EmbreeRenderer> embree;              // the opaque scenes'
+    std::unique_ptr<EmbreeGlassRenderer> embree_glass;   // the glass scene's
     std::vector<std::unique_ptr<Entry>> entries;
     std::uint64_t refraction_rays = 0;  // chapter 09's count, not a Counters field
     std::size_t fast_index = 0;         // the first 10_fast row: the image the others are compared with
@@ -127,7 +130,18 @@ void build_rows(SceneBench& b, int max_threads, int scalar_limit, PovRay& povray
         const fast::Renderer* r = b.fast[static_cast<std::size_t>(t - 1)].get();
         add("10_fast (" + describe(r->kernel()) + ")", "fast", t, [r](Image& im, Counters& c) { r->render(im, c); });
     }
-    if (!b.glass) b.embree = std::make_unique<EmbreeRenderer>(b.scene, b.camera, b.depth);
+    if (b.glass) {
+        b.embree_glass = std::make_unique<EmbreeGlassRenderer>(b.scene, b.camera, b.depth);
+        const EmbreeGlassRenderer* r = b.embree_glass.get();
+        for (int t = 1; t <= max_threads; ++t)
+            add("Embree rtcIntersect1 (chapter 09's shading)", "embree1", t,
+                [r, t](Image& im, Counters& c) { r->render1(im, c, t, true); });
+        for (int t = 1; t <= max_threads; ++t)
+            add("Embree rtcIntersect16, regrouped", "embree16", t,
+                [r, t](Image& im, Counters& c) { r->render16(im, c, t, true); });
+    } else {
+        b.embree = std::make_unique<EmbreeRenderer>(b.scene, b.camera, b.depth);
+    }
     EmbreeRenderer* embree = b.embree.get();
     for (int t = 1; embree && t <= max_threads; ++t)
         add("Embree rtcIntersect1", "embree1", t, [embree, t](Image& im, Counters& c) { embree->render1(im, c, t, true); });
@@ -194,6 +208,12 @@ void time_rows(SceneBench& b, int rounds, bool quick, bool quiet)
     progress.clear();
     for (std::size_t i = 0; i < entries.size(); ++i)
         if (entries[i]->compared()) entries[i]->against_fast = compare_pixels(images[b.fast_index], images[i]);
+    // The glass scene's Embree rows are chapter 09's shading with other searches: their images
+    // are held against chapter 09's too (its row is the first).
+    const bool scalar_first = !entries.empty() && entries[0]->family == "scalar";
+    for (std::size_t i = 0; b.glass && scalar_first && i < entries.size(); ++i)
+        if (entries[i]->family == "embree1" || entries[i]->family == "embree16")
+            entries[i]->against_scalar = compare_pixels(images[0], images[i]);
 }
 
 }  // namespace raystep::bench
