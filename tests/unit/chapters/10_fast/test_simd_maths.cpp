@@ -1,5 +1,5 @@
 // Chapter 10's arithmetic in lanes against the scalar answers: floor and the checker pattern,
-// the whole-power test and both whole powers, and splat.
+// the whole-power test and both whole powers, splat, and the highlights that surely underflow.
 // Built with chapter 10's own flags (-march=native), so it tests the code 10_fast runs.
 #include <doctest/doctest.h>
 
@@ -111,4 +111,26 @@ TEST_CASE("splat puts the value itself in every lane, -0 and infinities included
         for (int l = 0; l < simd::kLanes; ++l) CHECK(std::bit_cast<std::uint32_t>(s[l]) == std::bit_cast<std::uint32_t>(v));
     }
     CHECK(std::isnan(simd::splat(NAN)[simd::kLanes - 1]));
+}
+
+TEST_CASE("a highlight that surely underflows is what std::pow gives, 0, and the cut is close to where pow reaches 0")
+{
+    int said_zero = 0, pow_zero = 0;
+    for (float n : {151.5f, 257.0f, 300.0f, 300.5f, 1000.0f, 4096.5f})
+        for (int i = 1; i < 200000; ++i) {
+            const float x = static_cast<float>(i) / 200000.0f;
+            const bool surely = fast::surely_underflows(x, n);
+            const bool zero = std::pow(x, n) == 0.0f;
+            INFO("x " << x << ", n " << n);
+            if (surely) REQUIRE(zero);  // never 0 where pow is not
+            said_zero += surely;
+            pow_zero += zero;
+        }
+    CHECK_FALSE(fast::surely_underflows(0.0f, 300.0f));
+    CHECK_FALSE(fast::surely_underflows(1.0f, 300.0f));
+    CHECK_FALSE(fast::surely_underflows(0.5f, -300.0f));
+    CHECK_FALSE(fast::surely_underflows(std::nanf(""), 300.0f));
+    // The bound gives away little: nearly every x that pow takes to 0 is found without the call.
+    MESSAGE("said 0 without pow: " << said_zero << " of " << pow_zero);
+    CHECK(said_zero > pow_zero * 99 / 100);
 }
