@@ -1,4 +1,4 @@
-// bench: every chapter-08 scene rendered by chapter 07's renderer, 10_fast at 1 and 2 threads,
+// bench: every chapter-10 scene rendered by chapter 07's renderer, 10_fast at 1 and 2 threads,
 // and Embree 3 (rtcIntersect1 and rtcIntersect16, rtcOccluded for shadows) at 1 and 2 threads,
 // with the same shading; POV-Ray 3.7 on the same scene at 1 and 2 threads, timed by its own
 // trace time (bench/povray_rows.hpp; left out when povray is not installed); then the primary
@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "chapters/10_fast/bench/machine.hpp"
+#include "chapters/10_fast/bench/glass_check.hpp"
 #include "chapters/10_fast/bench/rows.hpp"
 #include "chapters/10_fast/bench/table_text.hpp"
 #include "chapters/10_fast/memory.hpp"
@@ -48,7 +49,7 @@ struct BenchOptions {
 bool parse(int argc, char** argv, BenchOptions& o)
 {
     CommandLine cli("bench",
-                    "Times chapter 07's renderer, 10_fast, Embree 3 and POV-Ray 3.7 on the chapter-08 scenes.");
+                    "Times chapter 07's (or 09's) renderer, 10_fast, Embree 3 and POV-Ray 3.7 on chapter 10's scenes.");
     cli.add_string("--scenes", &o.scenes, "LIST", "comma-separated scenes (default: bench, the three random ones and glass)");
     cli.add_int("--rounds", &o.rounds, 1, 1000, "timed rounds after the warm-up (default 7)");
     cli.add_int("--scalar-limit", &o.scalar_limit, 0, 1000000,
@@ -166,42 +167,6 @@ void print_povray(const SceneBench& b, bool installed, int max_threads, std::ost
     for (int t = 1; t <= max_threads; ++t)
         json << (t > 1 ? ", " : "") << 1000.0 * b.povray.last[static_cast<std::size_t>(t - 1)].trace_cpu_seconds;
     json << "]}";
-}
-
-// The glass scene's line under the table: each Embree row's image against chapter 09's, and its
-// rays (primary, shadow, reflection, refraction) against chapter 09's count. Its array in the
-// JSON.
-void print_against_chapter09(const SceneBench& b, std::ostringstream& json)
-{
-    const Entry* scalar = b.entry("scalar", 1);
-    if (!scalar) return;
-    auto rays = [](const Counters& c) {
-        return std::vector<std::uint64_t>{c.primary_rays, c.shadow_rays, c.reflection_rays, c.refraction_rays_total()};
-    };
-    const std::vector<std::uint64_t> theirs = rays(scalar->counters);
-    std::cout << "  Embree against chapter 09's image and rays:";
-    json << ",\n     \"embree_against_chapter09\": [";
-    bool first = true;
-    for (const auto& e : b.entries) {
-        if (e->family != "embree1" && e->family != "embree16") continue;
-        const std::vector<std::uint64_t> ours = rays(e->counters);
-        std::cout << (first ? " " : "; ") << (e->family == "embree1" ? "rtc1/" : "rtc16/") << e->threads << "t "
-                  << e->against_scalar.differing << " px differ";
-        if (e->against_scalar.differing) std::cout << " (by up to " << e->against_scalar.largest << ")";
-        if (ours == theirs) std::cout << ", rays the same";
-        static const char* kinds[] = {"primary", "shadow", "reflection", "refraction"};
-        for (std::size_t k = 0; k < ours.size(); ++k)
-            if (ours[k] != theirs[k])
-                std::cout << ", " << kinds[k] << " " << Report::grouped(ours[k]) << " (09: "
-                          << Report::grouped(theirs[k]) << ")";
-        json << (first ? "" : ", ") << "{\"family\": \"" << e->family << "\", \"threads\": " << e->threads
-             << ", \"pixels_differing\": " << e->against_scalar.differing
-             << ", \"largest_difference\": " << e->against_scalar.largest
-             << ", \"same_rays\": " << (ours == theirs ? "true" : "false") << "}";
-        first = false;
-    }
-    std::cout << "\n";
-    json << "]";
 }
 
 // The scene's table on stdout and its object in the JSON.

@@ -12,7 +12,7 @@
 
 #include "chapters/07_reflections/reflections.hpp"
 #include "chapters/09_refraction/render.hpp"
-#include "chapters/10_fast/bench/embree_glass.hpp"
+#include "chapters/10_fast/bench/embree_glass_block.hpp"
 #include "chapters/10_fast/bench/embree_renderer.hpp"
 #include "chapters/10_fast/bench/machine.hpp"
 #include "chapters/10_fast/bench/povray_rows.hpp"
