@@ -128,14 +128,9 @@ private:
 
         const maskv on_glass = glass_.transparent(hit, object);
         const maskv opaque = hit & ~on_glass;
-        Surface s = shader_.surface_at(p, hit, t, object);
-        if (simd::any(on_glass) && &glass_shader_ != &shader_) {
-            const Surface g = glass_shader_.surface_at(p, on_glass, t, object);
-            s.point = select(on_glass, g.point, s.point),
-            s.error = select(on_glass, g.error, s.error);
-            s.normal = select(on_glass, g.normal, s.normal),
-            s.above = select(on_glass, g.above, s.above);
-        }
+        // A packet with glass lanes finds all its surfaces without the shortcuts (the opaque
+        // lanes' points and normals then have chapter 09's bits too, one pass instead of two).
+        const Surface s = (simd::any(on_glass) ? glass_shader_ : shader_).surface_at(p, hit, t, object);
         // Own light for every opaque lane, and for glass that is not wholly transparent.
         const maskv lit =
             opaque | (on_glass & simd::lt(glass_.transparency(on_glass, object), 1.0f));

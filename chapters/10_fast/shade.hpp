@@ -83,7 +83,8 @@ public:
     // The light of each `hit` lane from the ambient term and every light that reaches it; the
     // lanes with a blocked shadow ray are added to *shadowed, when given (glass_lanes.hpp). With
     // `glass`, a blocked shadow ray brings the share of its light that glass lets through
-    // (shadows_through_glass.hpp); kGlass compiles that in (the opaque kernels go without).
+    // (shadows_through_glass.hpp); kGlass compiles that in (the opaque kernels go without). By
+    // brute force the share is the whole test; through a BVH, only the blocked lanes need it.
     template <bool kBvh, bool kSkip, bool kDivideOnce, bool kGlass = false>
     RAYSTEP_HOT V3 direct_light(const Surface& s, const V3& to_eye, maskv hit, const HitSearch& search, Counters& c,
                                 maskv* shadowed = nullptr, const ShadowsThroughGlass* glass = nullptr) const
@@ -111,6 +112,19 @@ public:
             shadow.ox = origin.x, shadow.oy = origin.y, shadow.oz = origin.z;
             shadow.dx = to_light.x, shadow.dy = to_light.y, shadow.dz = to_light.z;
             shadow.template finish<kBvh>();
+            if constexpr (kGlass && !kBvh) {
+                // Brute force with glass: one pass over the objects says both whether and how
+                // much of the light each lane keeps, counted as chapter 09 counts it.
+                const V3 share = glass->through(shadow, lit, distance, c);
+                const maskv dimmed = simd::ne(share.x, 1.0f) | simd::ne(share.y, 1.0f) | simd::ne(share.z, 1.0f);
+                c.hits += lanes_in(lit & dimmed);
+                if (shadowed != nullptr) *shadowed |= lit & dimmed;
+                const maskv open = lit & (simd::gt(share.x, 0.0f) | simd::gt(share.y, 0.0f) | simd::gt(share.z, 0.0f));
+                if (!simd::any(open)) continue;
+                const V3 arriving = diffuse_and_specular(s, light, to_light, l_dot_n, to_eye, open);
+                sum = select(open, sum + share * arriving, sum);  // share is 1, exactly, where nothing blocks
+                continue;
+            }
             const maskv blocked = search.occluded<kBvh, kSkip, kDivideOnce>(shadow, lit, distance, c);
             maskv open = lit & ~blocked;
             if (shadowed != nullptr) *shadowed |= blocked;

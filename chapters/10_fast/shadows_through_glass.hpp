@@ -33,12 +33,12 @@ public:
     }
 
     //! region through
-    // The share of light each `blocked` lane (one the hit search found something in the way of)
-    // keeps over `distance`: 0 behind an opaque object, chapter 09's product behind glass.
-    V3 through(const Packet& p, maskv blocked, floatv distance, Counters& c) const
+    // The share of light each `live` lane keeps over `distance`: 1 with nothing in the way, 0
+    // behind an opaque object, chapter 09's product behind glass.
+    V3 through(const Packet& p, maskv live, floatv distance, Counters& c) const
     {
         V3 share = splat(vec3(1.0f));
-        maskv open = blocked;  // lanes some light still reaches
+        maskv open = live;  // lanes some light still reaches
         std::uint64_t tests = 0;
         for (std::size_t i = 0; i < scene_.objects.size() && simd::any(open); ++i) {
             const Object& o = scene_.objects[i];
@@ -50,7 +50,7 @@ public:
                            share);
             open &= simd::gt(share.x, 0.0f) | simd::gt(share.y, 0.0f) | simd::gt(share.z, 0.0f);
         }
-        c.intersection_tests += tests;  // the search done a second time: only its work counted
+        c.intersection_tests += tests;
         return share;
     }
     //! endregion

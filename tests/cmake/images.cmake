@@ -111,6 +111,12 @@ if(TARGET 10_fast)
                        -D PROGRAM_B=$<TARGET_FILE:09_refraction> -D DIR=${scratch}/10_fast.exact10
                        -D PNG_TOOL=$<TARGET_FILE:png_tool> "-D A=--scene glass --exact --size 160x120"
                        "-D B=--scene glass --size 160x120" -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_image.cmake)
+      # ... and chapter 09's counts: every ray, test and hit, the glass regrouped or not.
+      add_test(NAME 10_fast.glass_same_counts_as_09
+               COMMAND ${CMAKE_COMMAND} -D PROGRAM=$<TARGET_FILE:10_fast>
+                       -D PROGRAM_B=$<TARGET_FILE:09_refraction> -D DIR=${scratch}/10_fast.counts09
+                       "-D A=--scene glass --size 160x120 --exact --accel brute" "-D B=--scene glass --size 160x120"
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/same_counts.cmake)
       # With the shortcuts, the contract: no pixel more than one level off, at most 0.05 % off.
       foreach(rule levels:1:0 share:0:0.0005)
         string(REPLACE ":" ";" parts ${rule})

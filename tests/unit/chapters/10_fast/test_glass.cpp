@@ -88,6 +88,9 @@ TEST_CASE("10_fast draws chapter 09's glass scene: exactly without shortcuts, wi
                         CHECK(f.image.bytes() == reference.image.bytes());
                         check_counts_of_10(f, reference.tally);
                         if (packets) CHECK(f.counters.per_depth == reference.tally.per_depth);
+                        // Brute force tests what chapter 09 tests, shadow rays through glass too.
+                        if (packets && accel == fast::Accel::brute)
+                            CHECK(f.counters.intersection_tests == reference.tally.intersection_tests);
                     }
                     check_within_contract(reference.image, f.image);
                 }
