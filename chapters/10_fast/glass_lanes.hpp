@@ -1,12 +1,12 @@
-// Chapter 10 with chapter 09's glass: the lanes the SIMD kernel hands over to chapter 09's scalar
-// code, one lane at a time. Every ray a packet traces travels in air: primary rays start at the
-// eye, reflection rays leave opaque surfaces, and in chapter 09 neither changes the medium. So a
-// lane stays SIMD until its closest hit is a transparent object; there chapter 09's trace_glass
-// takes over with air as the medium, the lane's depth and path weight, and works out the whole
-// glass subtree (Fresnel, refraction, total internal reflection, absorption) with its own
-// arithmetic. The other job: with glass in the scene a blocked shadow ray may still let light
-// through (chapter 09's glass_shadows.hpp), so a lane whose SIMD shadow ray was blocked gets its
-// direct light from chapter 09's direct_light_through_glass instead. docs/10-fast.md, "Glass".
+// Chapter 10 with chapter 09's glass, lane by lane: which lanes hit glass, and the simple way
+// to draw them that the regrouping (glass_wavefront.hpp) is measured against (the --steps rows
+// before it; Settings::glass_in_packets off). There every ray a packet traces travels in air:
+// primary rays start at the eye, reflection rays leave opaque surfaces. So a lane stays SIMD
+// until its closest hit is a transparent object; there chapter 09's trace_glass takes over with
+// air as the medium, the lane's depth and path weight, and works out the whole glass subtree
+// with its own arithmetic, one lane at a time. And with glass in the scene a blocked shadow ray
+// may still let light through, so a lane whose SIMD shadow ray was blocked gets its direct light
+// from chapter 09's direct_light_through_glass. docs/10-fast.md, "Glass".
 #pragma once
 
 #include <bit>

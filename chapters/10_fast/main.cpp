@@ -1,5 +1,5 @@
 // Chapter 10: the fast renderer. Spheres, planes, point lights and mirrors, one SIMD register of
-// rays at a time (16 with AVX-512, 8 with AVX2) over every core, and glass by chapter 09's code,
+// rays at a time (16 with AVX-512, 8 with AVX2) over every core, and glass in regrouped packets,
 // with the kernel chosen from the scene and settings; `--renderer scalar` runs chapter 07's
 // renderer instead (chapter 09's for glass), `--compare` runs both, `--exact` drops every shortcut.
 #include <sys/resource.h>

@@ -1,6 +1,7 @@
 // Chapter 10's renderer: packets of kLanes pixels of one row (16 or 8, simd.hpp), each traced level by level (the
 // primary rays, then the reflection rays of the lanes still going), rows spread over workers,
-// and the kernel's template parameters chosen from the scene and settings once per frame.
+// and the kernel's template parameters chosen from the scene and settings once per frame. A
+// scene with glass goes by bands of rows instead, breadth first (glass_wavefront.hpp).
 // docs/10-fast.md walks through this file and the ones it includes.
 #pragma once
 
