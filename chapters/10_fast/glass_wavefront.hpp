@@ -172,10 +172,7 @@ private:
         // As in renderer.hpp: only a grazing ray's reflection needs its own push off the surface.
         const bool grazing = simd::any(more & simd::lt(dot(r, s.normal), 0.0f));
         const V3 origin = grazing ? offset_origin(s.point, s.error, s.normal, r) : s.above;
-        const floatv child_weight = weight * k;
-        for_lanes(more, [&](int l) {
-            send_on(w, at, l, 0, k[l], lane(origin, l), lane(r, l), child_weight[l], at.medium[l]);
-        });
+        send_on(w, at, more, 0, k, origin, r, weight * k, at.medium);
         c.reflection_rays += lanes_in(more);
     }
 
@@ -219,10 +216,7 @@ private:
         if (simd::any(reflects)) {
             const V3 r = reflect(d, s.normal);
             const V3 origin = offset_origin(s.point, s.error, s.normal, r);
-            for_lanes(reflects, [&](int l) {
-                send_on(w, at, l, 0, reflected_share[l], lane(origin, l), lane(r, l),
-                        reflected_weight[l], medium[l]);
-            });
+            send_on(w, at, reflects, 0, reflected_share, origin, r, reflected_weight, medium);
             c.reflection_rays += lanes_in(reflects);
         }
         const maskv transmits = on_glass & split.transmitted & simd::gt(transmitted_share, 0.0f) &
@@ -230,28 +224,32 @@ private:
         if (!simd::any(transmits)) return;
         // The far side of the surface: offset_origin pushes against n, since t . n < 0.
         const V3 origin = offset_origin(s.point, s.error, s.normal, split.direction);
+        intv beyond = medium;
         for_lanes(transmits, [&](int l) {
             const Material& m = scene_.objects[static_cast<std::size_t>(object[l])].material;
-            const std::int32_t beyond =
-                w.media.crossed(medium[l], object[l], m, ((entering >> l) & 1u) != 0);
-            send_on(w, at, l, 1, transmitted_share[l], lane(origin, l), lane(split.direction, l),
-                    transmitted_weight[l], beyond);
+            beyond[l] = w.media.crossed(medium[l], object[l], m, ((entering >> l) & 1u) != 0);
         });
+        send_on(w, at, transmits, 1, transmitted_share, origin, split.direction, transmitted_weight,
+                beyond);
         c.refraction_rays[static_cast<std::size_t>(depth + 1)] += lanes_in(transmits);
     }
     //! endregion
 
-    // A child of lane l's ray (branch 0: reflected, 1: transmitted) queued for the next depth.
-    static void send_on(BandScratch& w, const Lanes& at, int l, int branch, float share,
-                        const vec3& origin, const vec3& direction, float weight,
-                        std::int32_t medium)
+    // The rays of lanes m (branch 0: reflected, 1: transmitted) queued for the next depth,
+    // packed together (RayQueue::push_lanes): their nodes made in lane order, and each lane's
+    // node linked to its child.
+    static void send_on(BandScratch& w, const Lanes& at, maskv m, int branch, floatv share,
+                        const V3& origin, const V3& direction, floatv weight, intv medium)
     {
-        const auto child = static_cast<std::int32_t>(w.nodes.size());
-        w.nodes.emplace_back();
-        RayNode& n = w.nodes[static_cast<std::size_t>(at.node[l])];
-        n.child[static_cast<std::size_t>(branch)] = child;
-        n.share[static_cast<std::size_t>(branch)] = share;
-        w.next.push(origin, direction, weight, child, medium, at.packet[l]);
+        const auto first = static_cast<std::int32_t>(w.nodes.size());
+        w.nodes.resize(w.nodes.size() + lanes_in(m));
+        std::int32_t child = first;
+        for_lanes(m, [&](int l) {
+            RayNode& n = w.nodes[static_cast<std::size_t>(at.node[l])];
+            n.child[static_cast<std::size_t>(branch)] = child++;
+            n.share[static_cast<std::size_t>(branch)] = share[l];
+        });
+        w.next.push_lanes(m, origin, direction, weight, medium, at.packet, first);
     }
 
     template <typename F>

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -57,21 +58,31 @@ struct RayQueue {
 
     std::size_t size() const { return size_; }
     void clear() { size_ = 0; }
-    // Room for `more` rays past the current ones.
+    // Room for `more` rays past the current ones, and a register's lanes beyond them for
+    // push_lanes' whole-register stores.
     void make_room(std::size_t more)
     {
-        if (size_ + more <= node.size()) return;
-        const std::size_t n = std::max<std::size_t>(2 * node.size(), size_ + more + 1024);
+        if (size_ + more + kLanes <= node.size()) return;
+        const std::size_t n = std::max<std::size_t>(2 * node.size(), size_ + more + kLanes + 1024);
         for (auto* v : {&ox, &oy, &oz, &dx, &dy, &dz, &weight}) v->resize(n);
         node.resize(n), medium.resize(n), packet.resize(n);
     }
-    // After make_room: one more ray.
-    void push(const vec3& o, const vec3& d, float w, std::int32_t n, std::int32_t m,
-              std::int32_t from)
+    // After make_room: the rays of lanes m, packed after the current ones in lane order, their
+    // nodes first_node, first_node + 1, ... Each field is compressed (simd::compress) and stored
+    // a whole register at once; its lanes past the last ray are overwritten by the next push.
+    void push_lanes(maskv m, const V3& o, const V3& d, floatv w, intv med, intv from,
+                    std::int32_t first_node)
     {
-        const std::size_t i = size_++;
-        ox[i] = o.x, oy[i] = o.y, oz[i] = o.z, dx[i] = d.x, dy[i] = d.y, dz[i] = d.z;
-        weight[i] = w, node[i] = n, medium[i] = m, packet[i] = from;
+        auto put = [&](auto& field, auto lanes) {
+            const auto packed = simd::compress(m, lanes);
+            std::memcpy(&field[size_], &packed, sizeof packed);
+        };
+        put(ox, o.x), put(oy, o.y), put(oz, o.z), put(dx, d.x), put(dy, d.y), put(dz, d.z);
+        put(weight, w), put(medium, med), put(packet, from);
+        intv nodes;
+        for (int l = 0; l < kLanes; ++l) nodes[l] = first_node + l;
+        std::memcpy(&node[size_], &nodes, sizeof nodes);
+        size_ += static_cast<std::size_t>(std::popcount(simd::movemask(m)));
     }
     std::size_t bytes() const
     {

@@ -26,6 +26,23 @@ inline floatv sqrt(floatv v)
 #endif
 }
 
+// The lanes of v that m selects, packed to the front in lane order (stream compaction: how the
+// rays a packet sends on are queued without a gap); the other lanes are 0. AVX-512 has it as one
+// instruction; elsewhere, a loop.
+inline floatv compress(maskv m, floatv v)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<floatv>(_mm512_maskz_compress_ps(m.bits, reinterpret_cast<__m512>(v)));
+#else
+    floatv r{};
+    int k = 0;
+    for (int i = 0; i < kLanes; ++i)
+        if (lane_set(m, i)) r[k++] = v[i];
+    return r;
+#endif
+}
+inline intv compress(maskv m, intv v) { return bits(compress(m, from_bits(v))); }
+
 // base[index[i]] in lane i; every index must be valid.
 inline floatv gather(const float* base, intv index)
 {

@@ -75,8 +75,8 @@ TEST_CASE(
             const bool leaving = n2[l] == 1.0f;
             const Split s = split_at(media, leaving ? 3 : 7, glass(leaving ? n1[l] : n2[l]),
                                      !leaving, ds[l], ns[l], FresnelModel::exact);
-            REQUIRE(s.indices.n1 == n1[l]);
-            REQUIRE(s.indices.n2 == n2[l]);
+            REQUIRE(s.indices.n1 == static_cast<float>(n1[l]));  // (a lane is no reference)
+            REQUIRE(s.indices.n2 == static_cast<float>(n2[l]));
             ++compared;
             total_internal += !s.transmitted;
             bool same = s.transmitted.has_value() == simd::lane_set(lanes.transmitted, l) &&
@@ -191,23 +191,39 @@ TEST_CASE(
     CHECK_FALSE(arena.absorbs[static_cast<std::size_t>(out)]);
 }
 
-TEST_CASE("a queue's last packet is partial: its lanes past the end repeat a real ray")
+TEST_CASE("rays pushed lane by lane are packed in lane order; a queue's last packet repeats a real ray")
 {
+    // Lanes 1, 4 and 6 (of those there are) send a ray on, twice: the queue holds them side by side,
+    // in lane order, with the nodes 10, 11, ... they were given.
     RayQueue q;
-    q.make_room(3);
-    for (int i = 0; i < 3; ++i)
-        q.push(vec3(static_cast<float>(i)), vec3(0.0f, 0.0f, 1.0f), 0.5f, 10 + i, i, 4);
+    const maskv m = simd::from_bitmask(0b1010010u & simd::kAllLanes);
+    const int sent = std::popcount(simd::movemask(m));
+    floatv x, weight;
+    intv medium, from;
+    for (int l = 0; l < simd::kLanes; ++l)
+        x[l] = static_cast<float>(l), weight[l] = 0.5f, medium[l] = l, from[l] = 4;
+    const V3 origin{x, x, x}, direction{simd::splat(0.0f), simd::splat(0.0f), simd::splat(1.0f)};
+    for (int round = 0; round < 2; ++round) {
+        q.make_room(2 * simd::kLanes);
+        q.push_lanes(m, origin, direction, weight, medium, from, 10 + round * sent);
+    }
+    REQUIRE(q.size() == static_cast<std::size_t>(2 * sent));
+    const int expected[] = {1, 4, 6};
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        CHECK(q.ox[i] == static_cast<float>(expected[i % static_cast<std::size_t>(sent)]));
+        CHECK(q.medium[i] == expected[i % static_cast<std::size_t>(sent)]);
+        CHECK(q.node[i] == 10 + static_cast<int>(i));
+    }
     Packet p;
     floatv w;
-    intv node, medium, from;
-    const int lanes = q.load(0, p, w, node, medium, from);
+    intv node, med, packet;
+    const int lanes = q.load(0, p, w, node, med, packet);
     CHECK(q.packets_unregrouped() == 1);
-    CHECK(lanes == std::min(3, simd::kLanes));
+    CHECK(lanes == std::min(2 * sent, simd::kLanes));
     for (int l = 0; l < simd::kLanes; ++l) {
         const int ray = l < lanes ? l : 0;
-        CHECK(node[l] == 10 + ray);
-        CHECK(from[l] == 4);
-        CHECK(p.ox[l] == static_cast<float>(ray));
-        CHECK(p.dz[l] == 1.0f);
+        CHECK(static_cast<int>(node[l]) == 10 + ray);  // lanes copied out: a lane is no reference
+        CHECK(static_cast<int>(packet[l]) == 4);
+        CHECK(static_cast<float>(p.dz[l]) == 1.0f);
     }
 }
