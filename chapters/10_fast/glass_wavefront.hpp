@@ -83,7 +83,7 @@ public:
         add_up(w.nodes);
         for (int y = y0; y < y1; ++y)
             for (int x0 = 0; x0 < width; x0 += kLanes) {
-                V3 colour;
+                V3 colour{};  // every lane set below
                 for (int l = 0; l < kLanes; ++l) {
                     const vec3& v = w.nodes[static_cast<std::size_t>((y - y0) * width +
                                                                      std::min(x0 + l, width - 1))]
@@ -113,7 +113,7 @@ private:
     {
         const maskv live =
             simd::from_bitmask(lanes == kLanes ? simd::kAllLanes : (1u << lanes) - 1u);
-        w.next.make_room(2 * kLanes);  // each lane sends at most two rays on
+        w.next.make_room(2 * static_cast<std::size_t>(kLanes));  // each lane sends at most two rays on
         ++w.tally.packets[static_cast<std::size_t>(depth)];
         w.tally.lanes[static_cast<std::size_t>(depth)] += static_cast<std::uint64_t>(lanes);
         c.per_depth[static_cast<std::size_t>(depth)] += static_cast<std::uint64_t>(lanes);

@@ -195,7 +195,7 @@ struct LaneTally {
     // in the packets traced, or in those had the rays not been regrouped.
     double occupancy(int depth, bool regrouped = true) const
     {
-        const auto& traced = regrouped ? packets : unregrouped;
+        const std::array<std::uint64_t, kMaxDepthLimit + 1>& traced = regrouped ? packets : unregrouped;
         std::uint64_t p = 0, l = 0;
         for (std::size_t d = depth < 0 ? 1 : static_cast<std::size_t>(depth);
              d <= (depth < 0 ? packets.size() - 1 : static_cast<std::size_t>(depth)); ++d)

@@ -39,14 +39,14 @@ void with_flag(bool flag, F&& f)
 class Renderer {
 public:
     Renderer(const Scene& scene, const Camera& camera, Settings settings = {})
-        : scene_(scene), camera_(camera), settings_(settings), kernel_(choose_kernel(scene, settings)),
+        : pixels_(settings.packed_pixels), scene_(scene), camera_(camera), settings_(settings), kernel_(choose_kernel(scene, settings)),
+          trace_(trace_settings_for(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit))),
           primary_(camera, settings.direction_table, settings.cones),
           search_(scene_, camera.eye, kernel_.bvh), shader_(scene_, settings.shading),
           glass_shader_(scene_, {settings.shading.whole_power, false}),
           glass_(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit)),
-          trace_(trace_settings_for(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit))),
           wavefront_(scene_, search_, shader_, settings.shading.rsqrt ? glass_shader_ : shader_, glass_, trace_),
-          pixels_(settings.packed_pixels), workers_(settings.threads > 0 ? settings.threads : default_threads(), settings.pin),
+          workers_(settings.threads > 0 ? settings.threads : default_threads(), settings.pin),
           scratch_(static_cast<std::size_t>(workers_.count()))
     {
         if (settings.sky_bytes) sky_ = pixels_.uniform(scene_.background);
@@ -239,18 +239,18 @@ private:
     }
     //! endregion
 
+    const PixelWriter pixels_;  // first: its table is 64-byte aligned, and later it would leave a gap
     const Scene scene_;
     const Camera camera_;
     const Settings settings_;
     const Kernel kernel_;
+    const TraceSettings trace_;  // chapter 07's depth and path-weight limits
     PrimaryRays primary_;  // the eye, the camera-space directions, the turn and the cones
     HitSearch search_;
     const Shader shader_;
     const Shader glass_shader_;  // without the shading shortcuts: glass surfaces' points and normals
     const GlassLanes glass_;
-    const TraceSettings trace_;  // chapter 07's depth and path-weight limits
     const GlassWavefront wavefront_;
-    const PixelWriter pixels_;
     PixelWriter::Uniform sky_;  // the bytes of a packet that sees only the background
     mutable Workers workers_;  // started with the renderer, kept for every frame
     mutable std::vector<BandScratch> scratch_;  // one per worker: render() runs one frame at a time

@@ -83,10 +83,10 @@ private:
             simd::lt(leave, distance);  // the ray leaves the sphere before the light
         const maskv two = has_b & short_of_light;
         const maskv one = (has_b & ~short_of_light) | (~has_b & short_of_light);
-        const auto& power = powers_[i];
+        const auto& tau_to = powers_[i];  // tau^0, tau^1, tau^2
         const floatv kept =
-            simd::select(two, simd::splat(power[2]),
-                         simd::select(one, simd::splat(power[1]), simd::splat(power[0])));
+            simd::select(two, simd::splat(tau_to[2]),
+                         simd::select(one, simd::splat(tau_to[1]), simd::splat(tau_to[0])));
         if (m.absorption == vec3(0.0f)) {  // Beer-Lambert's exp(-0) is 1: kept * 1, bit for bit
             share = select(crossing, share * kept, share);
             return;

@@ -44,10 +44,10 @@ inline SplitLanes split_lanes(const V3& d, const V3& n, floatv n1, floatv n2)
     const floatv cf = simd::sqrt(simd::select(simd::ge(kf, 0.0f), kf, simd::splat(0.0f)));
     const floatv r_s = (n1 * cos_i - n2 * cf) / (n1 * cos_i + n2 * cf);
     const floatv r_p = (n1 * cf - n2 * cos_i) / (n1 * cf + n2 * cos_i);
-    floatv fresnel = 0.5f * (r_s * r_s + r_p * r_p);
-    fresnel = simd::select(simd::lt(kf, 0.0f), simd::splat(1.0f), fresnel);
-    fresnel = simd::select(simd::eq(n1, n2), simd::splat(0.0f), fresnel);
-    split.reflectance = simd::select(split.transmitted, fresnel, simd::splat(1.0f));
+    floatv reflected = 0.5f * (r_s * r_s + r_p * r_p);
+    reflected = simd::select(simd::lt(kf, 0.0f), simd::splat(1.0f), reflected);
+    reflected = simd::select(simd::eq(n1, n2), simd::splat(0.0f), reflected);
+    split.reflectance = simd::select(split.transmitted, reflected, simd::splat(1.0f));
     return split;
 }
 //! endregion
