@@ -36,23 +36,6 @@ inline maskv squares_to(floatv n)
     return simd::ge(n, 0.0f) & simd::lt(n, 256.0f) & simd::eq(__builtin_convertvector(simd::to_int(n), floatv), n);
 }
 
-//! region surely_underflows
-// Whether x^n (0 < x < 1, n > 0) is so small that std::pow returns 0: a float rounds anything
-// below 2^-150 to 0, so n log2(x) <= -151 is enough, with room for pow's own rounding. With
-// x = m 2^e (m in [0.5, 1)), log2(x) <= e + 2 (m - 1) / ((m + 1) ln 2), since ln(m) <=
-// 2 (m - 1) / (m + 1) for m <= 1 (the two are equal at 1, and ln grows faster below it). A
-// shininess of 300 puts the cut at x ~ 0.705: a highlight's tail, where pow takes its slow path
-// for results that underflow.
-inline bool surely_underflows(float x, float n)
-{
-    if (!(x > 0.0f && x < 1.0f && n > 0.0f)) return false;
-    int e = 0;
-    const double m = std::frexp(static_cast<double>(x), &e);
-    const double log2_above = e + 2.0 * (m - 1.0) / ((m + 1.0) * 0.69314718055994530942);
-    return static_cast<double>(n) * log2_above <= -151.0;
-}
-//! endregion
-
 // A hit surface seen by 16 lanes: the point and its error bound, the normal facing the ray,
 // and the material there (lanes that missed hold object 0's values, and are masked out).
 struct Surface {
@@ -169,7 +152,7 @@ private:
         for (std::uint32_t m = simd::movemask(by_lane); m != 0; m &= m - 1) {
             const int l = std::countr_zero(m);
             // chapter 07's, lane by lane; 0 without the call where its answer is surely 0
-            highlight[l] = surely_underflows(r_dot_e[l], s.shininess[l]) ? 0.0f : raystep::power(r_dot_e[l], s.shininess[l]);
+            highlight[l] = simd::surely_underflows(r_dot_e[l], s.shininess[l]) ? 0.0f : raystep::power(r_dot_e[l], s.shininess[l]);
         }
         return select(shiny, diffuse + intensity * (s.specular * highlight), diffuse);
     }

@@ -1,9 +1,10 @@
 // The arithmetic on packets that chapter 10 needs and the vector extensions lack or do slowly
 // (simd.hpp has the types, the masks and the comparisons): square roots and the estimate of
-// 1/sqrt, gathers and permutes, fused multiply-adds, whole powers, rounding down, min and max,
+// 1/sqrt, gathers and permutes, fused multiply-adds, whole powers and when a power surely underflows, rounding down, min and max,
 // each with an intrinsic where the target has one and a plain loop elsewhere.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "chapters/10_fast/simd.hpp"
@@ -122,6 +123,23 @@ inline floatv rsqrt(floatv v)
     return 1.0f / sqrt(v);
 #endif
 }
+
+//! region surely_underflows
+// Whether x^n (0 < x < 1, n > 0) is so small that std::pow returns 0: a float rounds anything
+// below 2^-150 to 0, so n log2(x) <= -151 is enough, with room for pow's own rounding. With
+// x = m 2^e (m in [0.5, 1)), log2(x) <= e + 2 (m - 1) / ((m + 1) ln 2), since ln(m) <=
+// 2 (m - 1) / (m + 1) for m <= 1 (the two are equal at 1, and ln grows faster below it). A
+// shininess of 300 puts the cut at x ~ 0.705: a highlight's tail, where pow takes its slow path
+// for results that underflow.
+inline bool surely_underflows(float x, float n)
+{
+    if (!(x > 0.0f && x < 1.0f && n > 0.0f)) return false;
+    int e = 0;
+    const double m = std::frexp(static_cast<double>(x), &e);
+    const double log2_above = e + 2.0 * (m - 1.0) / ((m + 1.0) * 0.69314718055994530942);
+    return static_cast<double>(n) * log2_above <= -151.0;
+}
+//! endregion
 
 // x^n for a whole number n >= 0 per lane, by squaring: x^32 is five multiplies where std::pow
 // works through a logarithm and an exponential. Its rounding differs from std::pow's by a few

@@ -119,17 +119,17 @@ TEST_CASE("a highlight that surely underflows is what std::pow gives, 0, and the
     for (float n : {151.5f, 257.0f, 300.0f, 300.5f, 1000.0f, 4096.5f})
         for (int i = 1; i < 200000; ++i) {
             const float x = static_cast<float>(i) / 200000.0f;
-            const bool surely = fast::surely_underflows(x, n);
+            const bool surely = simd::surely_underflows(x, n);
             const bool zero = std::pow(x, n) == 0.0f;
             INFO("x " << x << ", n " << n);
             if (surely) REQUIRE(zero);  // never 0 where pow is not
             said_zero += surely;
             pow_zero += zero;
         }
-    CHECK_FALSE(fast::surely_underflows(0.0f, 300.0f));
-    CHECK_FALSE(fast::surely_underflows(1.0f, 300.0f));
-    CHECK_FALSE(fast::surely_underflows(0.5f, -300.0f));
-    CHECK_FALSE(fast::surely_underflows(std::nanf(""), 300.0f));
+    CHECK_FALSE(simd::surely_underflows(0.0f, 300.0f));
+    CHECK_FALSE(simd::surely_underflows(1.0f, 300.0f));
+    CHECK_FALSE(simd::surely_underflows(0.5f, -300.0f));
+    CHECK_FALSE(simd::surely_underflows(std::nanf(""), 300.0f));
     // The bound gives away little: nearly every x that pow takes to 0 is found without the call.
     MESSAGE("said 0 without pow: " << said_zero << " of " << pow_zero);
     CHECK(said_zero > pow_zero * 99 / 100);
