@@ -1,0 +1,135 @@
+// Introduced in chapter 12 (triangles).
+// Closed triangle meshes made by a program: an icosphere (an icosahedron whose faces are split
+// into four, again and again, with the new corners pushed out onto the sphere) and a cube.
+// Each corner is stored once and the triangles refer to it by index, so two triangles that
+// share an edge share its two corners bit for bit: the meshes have no cracks of their own, and
+// a ray that slips between two triangles shows a crack in the intersection test, not the mesh.
+// Every triangle runs counter-clockwise seen from outside, so its geometric normal points out.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "common/maths/vec.hpp"
+#include "common/shapes/triangle.hpp"
+
+namespace raystep {
+
+struct Mesh {
+    std::vector<vec3> vertices;
+    std::vector<std::array<int, 3>> triangles;  // indices into vertices, counter-clockwise
+};
+
+inline Triangle triangle_of(const Mesh& mesh, std::size_t i)
+{
+    const std::array<int, 3>& k = mesh.triangles[i];
+    return {mesh.vertices[static_cast<std::size_t>(k[0])],
+            mesh.vertices[static_cast<std::size_t>(k[1])],
+            mesh.vertices[static_cast<std::size_t>(k[2])]};
+}
+
+inline std::vector<Triangle> triangles_of(const Mesh& mesh)
+{
+    std::vector<Triangle> out;
+    out.reserve(mesh.triangles.size());
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) out.push_back(triangle_of(mesh, i));
+    return out;
+}
+
+// The corners are built on the unit sphere in double, then scaled, moved and rounded to float
+// once each: a corner's float value is decided in one place and every triangle uses it.
+inline std::vector<vec3> placed(const std::vector<dvec3>& unit, const dvec3& centre, double size)
+{
+    std::vector<vec3> out;
+    out.reserve(unit.size());
+    for (const dvec3& p : unit) out.push_back(vec3(centre + size * p));
+    return out;
+}
+
+// The twelve corners of an icosahedron are the cyclic permutations of (0, +-1, +-phi): three
+// golden rectangles at right angles. Its twenty faces, counter-clockwise from outside.
+inline void icosahedron(std::vector<dvec3>& corners, std::vector<std::array<int, 3>>& faces)
+{
+    const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
+    corners = {{-1, phi, 0}, {1, phi, 0},  {-1, -phi, 0}, {1, -phi, 0},
+               {0, -1, phi}, {0, 1, phi},  {0, -1, -phi}, {0, 1, -phi},
+               {phi, 0, -1}, {phi, 0, 1},  {-phi, 0, -1}, {-phi, 0, 1}};
+    for (dvec3& c : corners) c = glm::normalize(c);
+    faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+             {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+             {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+             {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+}
+
+// The corner halfway along the edge (i, j), pushed onto the unit sphere: made once per edge
+// (the map remembers it), so the two triangles on either side of the edge share it.
+inline int midpoint(std::vector<dvec3>& corners, std::map<std::pair<int, int>, int>& made, int i,
+                    int j)
+{
+    const std::pair<int, int> edge = i < j ? std::pair(i, j) : std::pair(j, i);
+    const auto found = made.find(edge);
+    if (found != made.end()) return found->second;
+    const dvec3 m = glm::normalize(corners[static_cast<std::size_t>(i)] +
+                                   corners[static_cast<std::size_t>(j)]);
+    corners.push_back(m);
+    const int index = static_cast<int>(corners.size()) - 1;
+    made.emplace(edge, index);
+    return index;
+}
+
+// Each face (a, b, c) becomes four: one at each corner and one in the middle, all keeping the
+// counter-clockwise order.
+inline std::vector<std::array<int, 3>> subdivide(std::vector<dvec3>& corners,
+                                                 const std::vector<std::array<int, 3>>& faces)
+{
+    std::map<std::pair<int, int>, int> made;
+    std::vector<std::array<int, 3>> out;
+    out.reserve(4 * faces.size());
+    for (const std::array<int, 3>& f : faces) {
+        const int ab = midpoint(corners, made, f[0], f[1]);
+        const int bc = midpoint(corners, made, f[1], f[2]);
+        const int ca = midpoint(corners, made, f[2], f[0]);
+        out.push_back({f[0], ab, ca});
+        out.push_back({f[1], bc, ab});
+        out.push_back({f[2], ca, bc});
+        out.push_back({ab, bc, ca});
+    }
+    return out;
+}
+
+// An icosphere of `level` subdivisions: 10 * 4^level + 2 corners and 20 * 4^level triangles,
+// all corners at `radius` from `centre` (before rounding to float).
+inline Mesh icosphere(int level, const dvec3& centre = dvec3(0.0), double radius = 1.0)
+{
+    std::vector<dvec3> corners;
+    std::vector<std::array<int, 3>> faces;
+    icosahedron(corners, faces);
+    for (int i = 0; i < level; ++i) faces = subdivide(corners, faces);
+    return {placed(corners, centre, radius), faces};
+}
+
+// An axis-aligned cube of half-width `half`: eight corners, each face two triangles that share
+// its diagonal from corner 0 of the face to corner 2.
+inline Mesh cube(const dvec3& centre = dvec3(0.0), double half = 1.0)
+{
+    // Corner i has x = +1 if bit 0 of i is set, y if bit 1, z if bit 2 (else -1).
+    std::vector<dvec3> corners;
+    for (int i = 0; i < 8; ++i)
+        corners.emplace_back((i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0);
+    // Each face's four corners, counter-clockwise seen from outside.
+    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6},   // -z, +z
+                             {0, 1, 5, 4}, {2, 6, 7, 3},   // -y, +y
+                             {0, 4, 6, 2}, {1, 3, 7, 5}};  // -x, +x
+    std::vector<std::array<int, 3>> triangles;
+    for (const auto& f : faces) {
+        triangles.push_back({f[0], f[1], f[2]});
+        triangles.push_back({f[0], f[2], f[3]});
+    }
+    return {placed(corners, centre, half), triangles};
+}
+
+}  // namespace raystep
