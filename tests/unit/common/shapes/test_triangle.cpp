@@ -1,0 +1,404 @@
+// The triangle (common/shapes/triangle.hpp) and the generated meshes (mesh_shapes.hpp): the
+// two intersection tests against the binary128 reference (tests/unit/support/
+// triangle_reference.hpp). The lesson in numbers: rays aimed at the shared edges and corners of
+// closed meshes slip through Moeller-Trumbore's cracks and never through the watertight test's;
+// and on ordinary rays both find t within a few ulps. Seeded (common/maths/random.hpp), so the
+// counts are the same on every run.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/maths/random.hpp"
+#include "common/shapes/mesh_shapes.hpp"
+#include "common/shapes/triangle.hpp"
+#include "tests/unit/support/triangle_reference.hpp"
+
+using namespace raystep;
+using raystep::reference::reference_intersect;
+using raystep::reference::TriangleReference;
+
+namespace {
+
+constexpr int kMethods = 2;
+const std::string kMethodNames[kMethods] = {"Moeller-Trumbore", "watertight"};
+
+std::optional<TriangleHit> hit_by(int method, const Triangle& tri, const vec3& o, const vec3& d,
+                                  float tmin = 0.0f)
+{
+    if (method == 0) return intersect_moller_trumbore<float>(tri, o, d, tmin);
+    return intersect_watertight(tri, o, d, tmin);
+}
+
+vec3 random_in_ball(Random& random, double radius) { return vec3(random.in_ball(radius)); }
+
+// ---- Rays aimed at shared edges and corners of a closed mesh.
+
+struct Tally {
+    int rays = 0, leaks = 0, multiple = 0;
+};
+
+// One ray from `origin` aimed at `target` on the mesh's surface (so that t = 1 there): how many
+// triangles claim a hit near t = 1. The meshes are convex, so no other crossing is near it: 0
+// is a leak (the ray goes through the surface there unseen: from inside it escapes, from
+// outside it goes on to the far side), 2 or more a double hit (harmless for a closest hit).
+int hits_at_target(int method, const std::vector<Triangle>& tris, const vec3& origin, const vec3& target)
+{
+    const vec3 d = target - origin;
+    int n = 0;
+    for (const Triangle& tri : tris) {
+        const std::optional<TriangleHit> h = hit_by(method, tri, origin, d);
+        if (h && std::abs(h->t - 1.0f) < 1e-3f) ++n;
+    }
+    return n;
+}
+
+void count(Tally& tally, int hits)
+{
+    ++tally.rays;
+    tally.leaks += hits == 0;
+    tally.multiple += hits >= 2;
+}
+
+// The targets: every corner, and three points along every edge (its midpoint and two random
+// ones), each computed in float, so as close to the edge as float can put them.
+std::vector<vec3> edge_and_corner_targets(const Mesh& mesh, Random& random)
+{
+    std::vector<vec3> targets(mesh.vertices);
+    std::map<std::pair<int, int>, bool> seen;
+    for (const auto& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) {
+            const int i = std::min(t[k], t[(k + 1) % 3]), j = std::max(t[k], t[(k + 1) % 3]);
+            if (!seen.emplace(std::pair(i, j), true).second) continue;
+            const vec3 p = mesh.vertices[static_cast<std::size_t>(i)];
+            const vec3 q = mesh.vertices[static_cast<std::size_t>(j)];
+            const float s1 = random.uniform_float(0.0f, 1.0f);
+            const float s2 = random.uniform_float(0.0f, 1.0f);
+            for (float s : {0.5f, s1, s2}) targets.push_back(p + s * (q - p));
+        }
+    return targets;
+}
+
+struct MeshTally {
+    Tally inside[kMethods], outside[kMethods];
+};
+
+// From inside: an origin near the centre. From outside: an origin beyond the target, away
+// from the centre, in a cone of about 17 degrees (so the ray enters there, never grazes).
+MeshTally tally_mesh(const Mesh& mesh, const dvec3& centre, double size, std::uint64_t seed)
+{
+    Random random(seed);
+    const std::vector<Triangle> tris = triangles_of(mesh);
+    MeshTally tally;
+    for (const vec3& target : edge_and_corner_targets(mesh, random)) {
+        const vec3 inner = vec3(centre + dvec3(random_in_ball(random, 0.3 * size)));
+        const dvec3 out = glm::normalize(dvec3(target) - centre) + 0.3 * random.in_ball(1.0);
+        const vec3 outer = vec3(dvec3(target) + size * random.uniform(0.5, 3.0) * glm::normalize(out));
+        for (int m = 0; m < kMethods; ++m) {
+            count(tally.inside[m], hits_at_target(m, tris, inner, target));
+            count(tally.outside[m], hits_at_target(m, tris, outer, target));
+        }
+    }
+    return tally;
+}
+
+std::string describe(const Tally& t)
+{
+    return std::to_string(t.leaks) + " leaks, " + std::to_string(t.multiple) + " double hits in " +
+           std::to_string(t.rays) + " rays";
+}
+
+// ---- Random rays and their t error.
+
+struct ErrorStats {
+    std::vector<double> ulps;
+    int hits = 0, both_hit = 0, wrong_side = 0;  // wrong_side: disagrees with the reference ...
+    int wrong_far_from_edge = 0;                 // ... where the hit is not within tolerance of an edge
+    double worst_wrong_distance = 0;             // the largest such distance, over the tolerance
+
+    double quantile(double q)
+    {
+        if (ulps.empty()) return 0;
+        std::sort(ulps.begin(), ulps.end());
+        return ulps[static_cast<std::size_t>(q * static_cast<double>(ulps.size() - 1))];
+    }
+};
+
+// The distance from the reference's crossing point to the nearest of the triangle's edge lines:
+// a barycentric weight times the height over that weight's opposite edge (2 area / edge length).
+double distance_to_edges(const Triangle& tri, const TriangleReference& ref)
+{
+    const double twice_area = glm::length(doubled_area_vector(tri));
+    const double la = glm::length(dvec3(tri.c) - dvec3(tri.b));
+    const double lb = glm::length(dvec3(tri.a) - dvec3(tri.c));
+    const double lc = glm::length(dvec3(tri.b) - dvec3(tri.a));
+    const double da = std::abs(static_cast<double>(ref.wa)) * twice_area / la;
+    const double db = std::abs(static_cast<double>(ref.wb)) * twice_area / lb;
+    const double dc = std::abs(static_cast<double>(ref.wc)) * twice_area / lc;
+    return std::min({da, db, dc});
+}
+
+// The size of the numbers both tests compute with: the corners' distances from the origin.
+double scene_size(const Triangle& tri, const vec3& o)
+{
+    const dvec3 od(o);
+    return std::max({glm::length(dvec3(tri.a) - od), glm::length(dvec3(tri.b) - od),
+                     glm::length(dvec3(tri.c) - od)});
+}
+
+// One ray, both methods, against the reference. A method may disagree with the reference on
+// inside/outside only for a ray within `edge_tolerance` of an edge: its answer is then the
+// right one for a ray moved by a few roundings of the scene's coordinates.
+void judge(ErrorStats stats[kMethods], const Triangle& tri, const vec3& o, const vec3& d,
+           double edge_tolerance)
+{
+    const TriangleReference ref = reference_intersect(tri, o, d);
+    const double distance = ref.meets_plane ? distance_to_edges(tri, ref) : 0.0;
+    for (int m = 0; m < kMethods; ++m) {
+        const std::optional<TriangleHit> h = hit_by(m, tri, o, d);
+        stats[m].hits += h.has_value();
+        if (h.has_value() != ref.hit()) {
+            ++stats[m].wrong_side;
+            if (distance > edge_tolerance) {
+                ++stats[m].wrong_far_from_edge;
+                stats[m].worst_wrong_distance = std::max(stats[m].worst_wrong_distance, distance / edge_tolerance);
+            }
+        }
+        if (h && ref.hit()) {
+            ++stats[m].both_hit;
+            stats[m].ulps.push_back(reference::ulps(h->t, ref.t));
+        }
+    }
+}
+
+std::string describe(ErrorStats& s)
+{
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "t error in ulps: median %.2f, 99%% %.2f, max %.2f over %d hits; %d wrong side "
+                  "(%d beyond the edge tolerance)",
+                  s.quantile(0.5), s.quantile(0.99), s.quantile(1.0), s.both_hit, s.wrong_side,
+                  s.wrong_far_from_edge);
+    return line;
+}
+
+// A random triangle of size about `size` around `centre`, no thinner than 1 : 20, and a ray
+// from 1 to 10 sizes away aimed at a point drawn from a region a quarter bigger than the
+// triangle (so some rays miss, some pass near the edges), at least `min_angle` radians off the
+// triangle's plane.
+struct RandomRay {
+    Triangle tri;
+    vec3 origin, direction;
+};
+
+RandomRay random_ray(Random& random, const dvec3& centre, double size, double min_angle)
+{
+    while (true) {
+        Triangle tri{vec3(centre + dvec3(random_in_ball(random, size))),
+                     vec3(centre + dvec3(random_in_ball(random, size))),
+                     vec3(centre + dvec3(random_in_ball(random, size)))};
+        const dvec3 n2 = doubled_area_vector(tri);
+        const double longest = std::max({glm::length(dvec3(tri.b - tri.a)), glm::length(dvec3(tri.c - tri.b)),
+                                         glm::length(dvec3(tri.a - tri.c))});
+        if (glm::length(n2) < longest * longest / 20.0) continue;  // too thin for this test
+        const double u = random.uniform(-0.25, 1.25);
+        const double v = random.uniform(-0.25, 1.25 - u);
+        const dvec3 aim = dvec3(tri.a) + u * (dvec3(tri.b) - dvec3(tri.a)) + v * (dvec3(tri.c) - dvec3(tri.a));
+        const dvec3 from = random.unit_vector();
+        const double sine = std::abs(glm::dot(from, glm::normalize(n2)));
+        if (sine < std::sin(min_angle)) continue;
+        const vec3 origin = vec3(aim + size * random.uniform(1.0, 10.0) * from);
+        const double length = std::exp2(random.uniform(-4, 4));
+        const vec3 direction = vec3(length * glm::normalize(aim - dvec3(origin)));
+        return {tri, origin, direction};
+    }
+}
+
+// The tolerance for inside/outside: 16 roundings of the scene's size.
+constexpr double kEdgeRoundings = 16.0 * 0x1p-24;
+
+void random_rays(ErrorStats stats[kMethods], std::uint64_t seed, int n, const dvec3& centre, double size)
+{
+    Random random(seed);
+    for (int i = 0; i < n; ++i) {
+        const RandomRay r = random_ray(random, centre, size, 0.2);
+        judge(stats, r.tri, r.origin, r.direction, kEdgeRoundings * scene_size(r.tri, r.origin));
+    }
+}
+
+// The bounds for ordinary rays (1 : 20 at worst, 11 degrees or more off the plane), about twice
+// the worst measured over 100000 rays at five scales (Moeller-Trumbore 32 ulps, watertight 5;
+// medians under 1). Moeller-Trumbore's t is a ratio of two triple products, each rounded in
+// the corners' offsets from a and its own cross products; the watertight test's t is the
+// corners' z averaged with weights that round only in the shear. A bug in either (a wrong
+// corner, a lost term) moves t by far more.
+constexpr double kMaxUlps[kMethods] = {64.0, 10.0};
+constexpr double kMedianUlps = 2.0;
+
+void check_ordinary(ErrorStats stats[kMethods])
+{
+    for (int m = 0; m < kMethods; ++m) {
+        CAPTURE(kMethodNames[m]);
+        MESSAGE(kMethodNames[m], ": ", describe(stats[m]));
+        CHECK(stats[m].both_hit > 1000);  // the rays do hit, and are compared
+        CHECK(stats[m].wrong_far_from_edge == 0);
+        CHECK(stats[m].quantile(0.5) <= kMedianUlps);
+        CHECK(stats[m].quantile(1.0) <= kMaxUlps[m]);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("triangle: the textbook cases, both methods")
+{
+    const Triangle tri{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    CHECK(geometric_normal(tri) == vec3(0, 0, 1));
+    for (int m = 0; m < kMethods; ++m) {
+        CAPTURE(kMethodNames[m]);
+        // Every value is a small binary fraction: the answers are exact.
+        const std::optional<TriangleHit> down = hit_by(m, tri, {0.25f, 0.25f, 1}, {0, 0, -1});
+        REQUIRE(down);
+        CHECK(down->t == 1.0f);
+        CHECK(down->barycentric == vec3(0.5f, 0.25f, 0.25f));
+        const std::optional<TriangleHit> up = hit_by(m, tri, {0.5f, 0.25f, -2}, {0, 0, 4});
+        REQUIRE(up);  // from behind too: both forms accept either side
+        CHECK(up->t == 0.5f);
+        CHECK(up->barycentric == vec3(0.25f, 0.5f, 0.25f));
+        CHECK_FALSE(hit_by(m, tri, {0.75f, 0.75f, 1}, {0, 0, -1}));  // beyond the long edge
+        CHECK_FALSE(hit_by(m, tri, {-0.25f, 0.5f, 1}, {0, 0, -1}));  // beside a
+        CHECK_FALSE(hit_by(m, tri, {0.25f, 0.25f, 1}, {0, 0, 1}));   // behind the origin
+        CHECK_FALSE(hit_by(m, tri, {0.25f, 0.25f, 1}, {0, 0, -1}, 1.0f));  // not beyond tmin
+        CHECK_FALSE(hit_by(m, tri, {0.25f, 0.25f, 1}, {1, 0, 0}));   // parallel to the plane
+        CHECK_FALSE(hit_by(m, tri, {0.25f, 0.25f, 1}, {0, 0, 0}));   // no direction
+    }
+}
+
+TEST_CASE("triangle: the reference agrees with the textbook cases")
+{
+    const Triangle tri{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    const TriangleReference r = reference_intersect(tri, {0.25f, 0.25f, 1}, {0, 0, -1});
+    CHECK(r.hit());
+    CHECK(r.where == reference::Where::inside);
+    CHECK(static_cast<double>(r.t) == 1.0);
+    CHECK(static_cast<double>(r.wa) == 0.5);
+    CHECK(static_cast<double>(r.wb) == 0.25);
+    const TriangleReference edge = reference_intersect(tri, {0.5f, 0.5f, 1}, {0, 0, -1});
+    CHECK(edge.where == reference::Where::edge);
+    CHECK(edge.hit());
+    CHECK_FALSE(reference_intersect(tri, {0.75f, 0.75f, 1}, {0, 0, -1}).hit());
+    CHECK_FALSE(reference_intersect(tri, {0.25f, 0.25f, 1}, {1, 0, 0}).meets_plane);
+    CHECK(reference::ulps(1.0f, 1.0) == 0.0);
+    CHECK(reference::ulps(std::nextafter(1.0f, 2.0f), 1.0) == 1.0);
+}
+
+TEST_CASE("triangle: validate refuses non-finite corners and zero area, and accepts a thin one")
+{
+    const float nan = std::nanf("");
+    CHECK_THROWS_AS(validate(Triangle{{nan, 0, 0}, {1, 0, 0}, {0, 1, 0}}, "triangle 0"), SceneError);
+    CHECK_THROWS_AS(validate(Triangle{{0, 0, 0}, {INFINITY, 0, 0}, {0, 1, 0}}, "triangle 0"), SceneError);
+    CHECK_THROWS_AS(validate(Triangle{{1, 2, 3}, {1, 2, 3}, {1, 2, 3}}, "triangle 0"), SceneError);
+    CHECK_THROWS_AS(validate(Triangle{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}, "triangle 0"), SceneError);
+    CHECK_NOTHROW(validate(Triangle{{0, 0, 0}, {1, 0, 0}, {0.5f, 1e-7f, 0}}, "triangle 0"));
+    CHECK_NOTHROW(validate(Triangle{{1e6f, 1e6f, 1e6f}, {1e6f + 1, 1e6f, 1e6f}, {1e6f, 1e6f + 0.0625f, 1e6f}}, "triangle 0"));
+}
+
+TEST_CASE("triangle meshes: closed, outward, and the expected sizes")
+{
+    for (int level = 0; level <= 3; ++level) {
+        const Mesh m = icosphere(level);
+        CAPTURE(level);
+        CHECK(m.vertices.size() == 10u * (1u << (2 * level)) + 2u);
+        CHECK(m.triangles.size() == 20u * (1u << (2 * level)));
+    }
+    CHECK(cube().triangles.size() == 12u);
+    CHECK(cube().vertices.size() == 8u);
+    for (const Mesh& m : {icosphere(0), icosphere(2), cube(), icosphere(1, dvec3(1e6), 100.0)}) {
+        // Closed: every edge is used once in each direction (so by exactly two triangles, which
+        // run along it in opposite senses: consistently wound).
+        std::map<std::pair<int, int>, int> directed;
+        for (const auto& t : m.triangles)
+            for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+        int bad = 0;
+        for (const auto& [edge, n] : directed) {
+            const auto reverse = directed.find({edge.second, edge.first});
+            bad += n != 1 || reverse == directed.end() || reverse->second != 1;
+        }
+        CHECK(bad == 0);
+        // Outward: each normal points away from the centre (the mean of the corners).
+        dvec3 centre(0.0);
+        for (const vec3& v : m.vertices) centre += dvec3(v);
+        centre /= static_cast<double>(m.vertices.size());
+        int inward = 0;
+        for (const Triangle& t : triangles_of(m)) {
+            validate(t, "mesh triangle");
+            const dvec3 middle = (dvec3(t.a) + dvec3(t.b) + dvec3(t.c)) / 3.0;
+            inward += glm::dot(dvec3(geometric_normal(t)), middle - centre) <= 0.0;
+        }
+        CHECK(inward == 0);
+    }
+}
+
+TEST_CASE("triangle: rays at the shared edges and corners of closed meshes never leak through the watertight test")
+{
+    struct Case {
+        std::string name;
+        Mesh mesh;
+        dvec3 centre;
+        double size;
+    };
+    const dvec3 far(1e6, -1e6, 1e6);
+    const std::vector<Case> cases = {
+        {"icosphere 0", icosphere(0), dvec3(0.0), 1.0},
+        {"icosphere 1", icosphere(1), dvec3(0.0), 1.0},
+        {"icosphere 2", icosphere(2), dvec3(0.0), 1.0},
+        {"icosphere 3", icosphere(3), dvec3(0.0), 1.0},
+        {"cube", cube(), dvec3(0.0), 1.0},
+        {"icosphere 2 at 1e6", icosphere(2, far, 100.0), far, 100.0},
+        {"cube at 1e6", cube(far, 10.0), far, 10.0},
+        {"icosphere 2, r 1e-6", icosphere(2, dvec3(0.0), 1e-6), dvec3(0.0), 1e-6},
+    };
+    int mt_leaks = 0;
+    std::uint64_t seed = 1;
+    for (const Case& c : cases) {
+        CAPTURE(c.name);
+        const MeshTally t = tally_mesh(c.mesh, c.centre, c.size, seed++);
+        for (int m = 0; m < kMethods; ++m) {
+            MESSAGE(c.name, ", ", kMethodNames[m], ": from inside ", describe(t.inside[m]),
+                    "; from outside ", describe(t.outside[m]));
+        }
+        CHECK(t.inside[1].leaks == 0);
+        CHECK(t.outside[1].leaks == 0);
+        mt_leaks += t.inside[0].leaks + t.outside[0].leaks;
+    }
+    // The lesson needs a crack to show: if Moeller-Trumbore never leaked here, the comparison
+    // would show nothing, and the chapter's claim would need another look.
+    CHECK(mt_leaks > 0);
+}
+
+TEST_CASE("triangle: t within a few ulps of the reference on random rays, at every scale")
+{
+    const struct {
+        std::string name;
+        dvec3 centre;
+        double size;
+    } scales[] = {{"size 1", dvec3(0.0), 1.0},
+                  {"size 1e6", dvec3(0.0), 1e6},
+                  {"size 1e-6", dvec3(0.0), 1e-6},
+                  {"size 1 at 1e6", dvec3(1e6, 2e6, -1e6), 1.0},
+                  {"size 1e-6 at 1", dvec3(1.0, 0.5, -0.75), 1e-6}};
+    std::uint64_t seed = 100;
+    for (const auto& s : scales) {
+        CAPTURE(s.name);
+        MESSAGE("random rays, ", s.name, ":");
+        ErrorStats stats[kMethods];
+        random_rays(stats, seed++, 20000, s.centre, s.size);
+        check_ordinary(stats);
+    }
+}
