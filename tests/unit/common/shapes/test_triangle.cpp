@@ -121,7 +121,7 @@ struct ErrorStats {
     std::vector<double> ulps;
     int hits = 0, both_hit = 0, wrong_side = 0;  // wrong_side: disagrees with the reference ...
     int wrong_far_from_edge = 0;                 // ... where the hit is not within tolerance of an edge
-    double worst_wrong_distance = 0;             // the largest such distance, over the tolerance
+    double worst_wrong_distance = 0;             // the largest distance of a wrong answer, over the tolerance
 
     double quantile(double q)
     {
@@ -166,10 +166,8 @@ void judge(ErrorStats stats[kMethods], const Triangle& tri, const vec3& o, const
         stats[m].hits += h.has_value();
         if (h.has_value() != ref.hit()) {
             ++stats[m].wrong_side;
-            if (distance > edge_tolerance) {
-                ++stats[m].wrong_far_from_edge;
-                stats[m].worst_wrong_distance = std::max(stats[m].worst_wrong_distance, distance / edge_tolerance);
-            }
+            stats[m].wrong_far_from_edge += distance > edge_tolerance;
+            stats[m].worst_wrong_distance = std::max(stats[m].worst_wrong_distance, distance / edge_tolerance);
         }
         if (h && ref.hit()) {
             ++stats[m].both_hit;
@@ -183,9 +181,9 @@ std::string describe(ErrorStats& s)
     char line[256];
     std::snprintf(line, sizeof line,
                   "t error in ulps: median %.2f, 99%% %.2f, max %.2f over %d hits; %d wrong side "
-                  "(%d beyond the edge tolerance)",
+                  "(%d beyond the edge tolerance; the farthest at %.3g times it)",
                   s.quantile(0.5), s.quantile(0.99), s.quantile(1.0), s.both_hit, s.wrong_side,
-                  s.wrong_far_from_edge);
+                  s.wrong_far_from_edge, s.worst_wrong_distance);
     return line;
 }
 
@@ -400,5 +398,165 @@ TEST_CASE("triangle: t within a few ulps of the reference on random rays, at eve
         ErrorStats stats[kMethods];
         random_rays(stats, seed++, 20000, s.centre, s.size);
         check_ordinary(stats);
+    }
+}
+
+namespace {
+
+// A triangle given in its own plane (z = 0), turned by a random rotation and moved to `centre`,
+// in double, and rounded to float once per corner.
+Triangle placed_triangle(Random& random, const dvec3& centre, const dvec3& a, const dvec3& b, const dvec3& c)
+{
+    const dvec3 x = random.unit_vector();
+    const dvec3 y = glm::normalize(glm::cross(x, random.unit_vector()));
+    const dvec3 z = glm::cross(x, y);
+    auto place = [&](const dvec3& p) { return vec3(centre + p.x * x + p.y * y + p.z * z); };
+    return {place(a), place(b), place(c)};
+}
+
+// A ray at `angle` radians off the triangle's plane (from either side), from 1 to 3 sizes away,
+// aimed at a point drawn from a region a quarter bigger than the triangle.
+RandomRay ray_at_angle(Random& random, const Triangle& tri, double angle, double size)
+{
+    const dvec3 n = dvec3(geometric_normal(tri));
+    const double u = random.uniform(-0.25, 1.25);
+    const double v = random.uniform(-0.25, 1.25 - u);
+    const dvec3 aim = dvec3(tri.a) + u * (dvec3(tri.b) - dvec3(tri.a)) + v * (dvec3(tri.c) - dvec3(tri.a));
+    const dvec3 along = glm::normalize(glm::cross(n, random.unit_vector()));  // in the plane
+    const double side = random.uniform() < 0.5 ? -1.0 : 1.0;
+    const dvec3 from = std::cos(angle) * along + side * std::sin(angle) * n;
+    const vec3 origin = vec3(aim + size * random.uniform(1.0, 3.0) * from);
+    return {tri, origin, vec3(glm::normalize(aim - dvec3(origin)))};
+}
+
+}  // namespace
+
+TEST_CASE("triangle: slivers and needles, 1 : 100 to 1 : 1e6")
+{
+    // A thin triangle's plane is ill-determined by its corners: nudge a corner off the plane by
+    // one rounding and the plane tilts by that over the triangle's height. Both forms round the
+    // corners' offsets from the origin, so t's error grows with the thinness
+    //   kappa = (longest edge)^2 / (2 area)   (1 / h for these: base 1, height h),
+    // and is bounded by a constant times kappa: about twice the worst measured (Moeller-Trumbore
+    // 2.4 kappa, watertight 0.19 kappa). Inside/outside is where the two forms part: the
+    // watertight test's decision is the signs of 2D edge functions of the rounded corners, so
+    // it is right up to a few roundings of the corners whatever the shape; Moeller-Trumbore's
+    // u and v are divided by det, itself a small difference for a thin triangle, so its
+    // decision is right only up to kappa times that.
+    constexpr double kThinUlps[kMethods] = {5.0, 0.5};
+    Random random(7);
+    for (double h : {1e-2, 1e-4, 1e-6}) {
+        for (bool needle : {false, true}) {
+            const std::string name = std::string(needle ? "needle" : "sliver") + " 1 : " + describe(1.0 / h);
+            CAPTURE(name);
+            const double kappa = 1.0 / h;
+            ErrorStats stats[kMethods];
+            for (int i = 0; i < 20000; ++i) {
+                const Triangle tri = placed_triangle(random, dvec3(0.3, -0.2, 0.1), dvec3(0, 0, 0), dvec3(1, 0, 0),
+                                                     needle ? dvec3(1, h, 0) : dvec3(0.5, h, 0));
+                const RandomRay r = ray_at_angle(random, tri, random.uniform(0.5, 1.5), 1.0);
+                judge(stats, r.tri, r.origin, r.direction, kEdgeRoundings * scene_size(r.tri, r.origin));
+            }
+            for (int m = 0; m < kMethods; ++m) {
+                CAPTURE(kMethodNames[m]);
+                MESSAGE(name, ", ", kMethodNames[m], ": ", describe(stats[m]));
+                CHECK(stats[m].both_hit > 1000);
+                CHECK(stats[m].quantile(1.0) <= kThinUlps[m] * kappa);
+            }
+            CHECK(stats[1].worst_wrong_distance <= 1.0);
+            CHECK(stats[0].worst_wrong_distance <= kappa);
+        }
+    }
+}
+
+TEST_CASE("triangle: rays nearly in the triangle's plane")
+{
+    // t's sensitivity to a rounding of the corners grows as 1 / sin(angle): a ray nearly in the
+    // plane meets it far from where a nudged plane would be met. So the error in ulps times
+    // sin(angle) is what stays bounded, and the inside/outside tolerance grows the same way.
+    // The bounds are about twice the worst measured (Moeller-Trumbore 4.7, watertight 0.85).
+    constexpr double kGrazingUlps[kMethods] = {10.0, 2.0};
+    Random random(11);
+    for (double angle : {1e-1, 1e-2, 1e-3, 1e-4, 1e-5}) {
+        CAPTURE(angle);
+        ErrorStats stats[kMethods];
+        double worst_scaled[kMethods] = {0, 0};
+        int non_finite = 0;
+        for (int i = 0; i < 20000; ++i) {
+            const Triangle tri = placed_triangle(random, dvec3(-0.4, 0.2, 0.7), dvec3(0, 0, 0), dvec3(1, 0, 0),
+                                                 dvec3(random.uniform(0, 1), random.uniform(0.3, 1), 0));
+            const RandomRay r = ray_at_angle(random, tri, angle, 1.0);
+            const double tolerance = kEdgeRoundings * scene_size(r.tri, r.origin) / std::sin(angle);
+            judge(stats, r.tri, r.origin, r.direction, tolerance);
+            for (int m = 0; m < kMethods; ++m) {
+                const std::optional<TriangleHit> h = hit_by(m, r.tri, r.origin, r.direction);
+                if (h) non_finite += !all_finite(h->t, h->barycentric);
+            }
+        }
+        for (int m = 0; m < kMethods; ++m) {
+            for (double u : stats[m].ulps) worst_scaled[m] = std::max(worst_scaled[m], u * std::sin(angle));
+            CAPTURE(kMethodNames[m]);
+            MESSAGE("angle ", angle, ", ", kMethodNames[m], ": ", describe(stats[m]),
+                    "; worst ulps x sin(angle) ", worst_scaled[m]);
+            CHECK(stats[m].both_hit > 1000);
+            CHECK(stats[m].wrong_far_from_edge == 0);
+            CHECK(worst_scaled[m] <= kGrazingUlps[m]);
+        }
+        CHECK(non_finite == 0);
+    }
+}
+
+TEST_CASE("triangle: a zero-area triangle is refused by validate and never hit")
+{
+    const vec3 p(0.1f, 0.2f, 0.3f);
+    const vec3 far(1e6f, -1e6f, 1e6f);
+    const std::vector<Triangle> degenerate = {
+        {p, p, p},                                   // one point
+        {p, p, vec3(1, 2, 3)},                       // two corners the same
+        {vec3(0), vec3(1, 1, 1), vec3(2, 2, 2)},     // on one line, c beyond b
+        {vec3(0), vec3(2, 2, 2), vec3(1, 1, 1)},     // on one line, c between
+        {p, 2.0f * p, 4.0f * p},                     // on a line through 0, in binary fractions
+        {far, far + vec3(1, 2, 3), far + vec3(2, 4, 6)},  // on one line, far from the origin
+    };
+    Random random(13);
+    int hits[kMethods] = {0, 0};
+    for (const Triangle& tri : degenerate) {
+        CAPTURE(describe(tri.a));
+        CHECK_THROWS_AS(validate(tri, "triangle 0"), SceneError);
+        const dvec3 a(tri.a), span = dvec3(tri.c) - dvec3(tri.a), other = dvec3(tri.b) - dvec3(tri.a);
+        for (int i = 0; i < 20000; ++i) {
+            // Aimed at a point of the segment (the one the corners span), from anywhere around,
+            // some from along its line.
+            const double s = random.uniform(-0.1, 1.1);
+            const dvec3 aim = a + s * (glm::length(span) >= glm::length(other) ? span : other);
+            const dvec3 from = i % 10 == 0 && glm::length(span) > 0 ? glm::normalize(span) : random.unit_vector();
+            const vec3 origin = vec3(aim + random.uniform(0.5, 5.0) * from);
+            const vec3 direction = vec3(aim) - origin;
+            for (int m = 0; m < kMethods; ++m) hits[m] += hit_by(m, tri, origin, direction).has_value();
+        }
+    }
+    for (int m = 0; m < kMethods; ++m) {
+        CAPTURE(kMethodNames[m]);
+        CHECK(hits[m] == 0);
+    }
+}
+
+TEST_CASE("triangle: far below float's range, a hit is finite or not reported")
+{
+    // Corners 1e-30 apart: the cross products are below float's smallest number (1e-45 at
+    // best) and come out 0 or subnormal. Nothing may come out NaN.
+    Random random(17);
+    int bad[kMethods] = {0, 0}, found[kMethods] = {0, 0};
+    for (int i = 0; i < 20000; ++i) {
+        const RandomRay r = random_ray(random, dvec3(0.0), 1e-30, 0.2);
+        for (int m = 0; m < kMethods; ++m) {
+            const std::optional<TriangleHit> h = hit_by(m, r.tri, r.origin, r.direction);
+            found[m] += h.has_value();
+            if (h) bad[m] += !all_finite(h->t, h->barycentric) || !(h->t > 0.0f);
+        }
+    }
+    for (int m = 0; m < kMethods; ++m) {
+        MESSAGE(kMethodNames[m], " at size 1e-30: ", found[m], " hits of 20000 rays");
+        CHECK(bad[m] == 0);
     }
 }
