@@ -560,3 +560,76 @@ TEST_CASE("triangle: far below float's range, a hit is finite or not reported")
         CHECK(bad[m] == 0);
     }
 }
+
+namespace {
+
+// The time per test of `test` over the rays, in nanoseconds: the best of five passes, the one
+// least disturbed by whatever else the machine runs. `sum` keeps the compiler from dropping
+// the work.
+template <typename Test>
+double nanoseconds_per_test(const std::vector<RandomRay>& rays, int passes_of_rays, Test test)
+{
+    double best = 1e300;
+    volatile float sink = 0.0f;
+    for (int trial = 0; trial < 5; ++trial) {
+        float sum = 0.0f;
+        const auto start = std::chrono::steady_clock::now();
+        for (int p = 0; p < passes_of_rays; ++p)
+            for (const RandomRay& r : rays) sum += test(r);
+        const auto stop = std::chrono::steady_clock::now();
+        sink = sink + sum;
+        const double ns = std::chrono::duration<double, std::nano>(stop - start).count();
+        best = std::min(best, ns / (static_cast<double>(passes_of_rays) * static_cast<double>(rays.size())));
+    }
+    return best;
+}
+
+}  // namespace
+
+TEST_CASE("triangle: timing lab, the time of a test against its error (reported, not asserted)")
+{
+    // Timings depend on the machine and on what else it runs: they are printed, never checked.
+    // Each form's error on the same rays is the ordinary-ray statistics above.
+    Random random(19);
+    std::vector<RandomRay> rays;
+    for (int i = 0; i < 4096; ++i) rays.push_back(random_ray(random, dvec3(0.0), 1.0, 0.2));
+    ErrorStats stats[kMethods];
+    for (const RandomRay& r : rays) judge(stats, r.tri, r.origin, r.direction, kEdgeRoundings * scene_size(r.tri, r.origin));
+
+    const double mt = nanoseconds_per_test(rays, 50, [](const RandomRay& r) {
+        const auto h = intersect_moller_trumbore<float>(r.tri, r.origin, r.direction);
+        return h ? h->t : 0.0f;
+    });
+    const double mt_double = nanoseconds_per_test(rays, 50, [](const RandomRay& r) {
+        const auto h = intersect_moller_trumbore<double>(r.tri, dvec3(r.origin), dvec3(r.direction));
+        return h ? static_cast<float>(h->t) : 0.0f;
+    });
+    const double wt = nanoseconds_per_test(rays, 50, [](const RandomRay& r) {
+        const auto h = intersect_watertight(r.tri, r.origin, r.direction);
+        return h ? h->t : 0.0f;
+    });
+    // In a mesh the per-ray part (axes and shear) is made once and shared by every triangle.
+    std::vector<WatertightRay> prepared;
+    for (const RandomRay& r : rays) prepared.push_back(make_watertight_ray(r.origin, r.direction));
+    std::size_t next = 0;
+    const double wt_shared = nanoseconds_per_test(rays, 50, [&](const RandomRay& r) {
+        const auto h = intersect_watertight(r.tri, prepared[next]);
+        next = next + 1 == prepared.size() ? 0 : next + 1;
+        return h ? h->t : 0.0f;
+    });
+    const double quad = nanoseconds_per_test(rays, 2, [](const RandomRay& r) {
+        return static_cast<float>(reference_intersect(r.tri, r.origin, r.direction).t);
+    });
+    char table[1024];
+    std::snprintf(table, sizeof table,
+                  "ns per test (best of 5) and t error in ulps on %zu ordinary rays:\n"
+                  "  Moeller-Trumbore, float    %6.1f ns   median %.2f, max %.2f ulps\n"
+                  "  Moeller-Trumbore, double   %6.1f ns\n"
+                  "  watertight, float          %6.1f ns   median %.2f, max %.2f ulps\n"
+                  "  watertight, shared per ray %6.1f ns\n"
+                  "  binary128 reference        %6.1f ns   (the answer)",
+                  rays.size(), mt, stats[0].quantile(0.5), stats[0].quantile(1.0), mt_double, wt,
+                  stats[1].quantile(0.5), stats[1].quantile(1.0), wt_shared, quad);
+    MESSAGE(table);
+    CHECK(stats[0].both_hit > 100);  // the rays hit, so the table compares something
+}
