@@ -32,9 +32,11 @@ struct Triangle {
 inline const char* shape_name(const Triangle&) { return "triangle"; }
 
 // Twice the triangle's area as a vector, (b - a) x (c - a), in double. Each difference of two
-// floats is exact in double (for coordinates within 2^29 of each other), and so is each product
-// of two floats' worth of bits; so for exactly collinear corners the two products in each
-// component are the same number and the cross product is exactly zero.
+// floats is exact in double (for coordinates within 2^29 of each other). For corners exactly on
+// one line the two products in each component are then the same real number, so they round to
+// the same double and the component is exactly zero, whatever the scale. (A triangle thinner
+// than double can tell from a line, about 2^-53 of its size, also comes out zero, and is
+// refused with the lines.)
 inline dvec3 doubled_area_vector(const Triangle& t)
 {
     const dvec3 a(t.a);
@@ -83,7 +85,7 @@ bool all_finite(T t, const vec3_t<T>& w)
     return std::isfinite(t) && std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z);
 }
 
-// Moeller and Trumbore 1997 (their Figure 1, the version that accepts both sides). Solve
+// Moeller and Trumbore 1997 (the paper's code without its back-face culling branch). Solve
 //   o + t d = a + u e1 + v e2,   e1 = b - a, e2 = c - a
 // for (t, u, v) by Cramer's rule: three determinants, each a triple product, sharing the two
 // cross products p and q. The hit is inside when u >= 0, v >= 0 and u + v <= 1.
@@ -99,9 +101,10 @@ std::optional<TriangleHitT<T>> intersect_moller_trumbore(const Triangle& tri,
     const vec3_t<T> e2 = vec3_t<T>(tri.c) - a;
 
     // The system's determinant, det = e1 . (d x e2): zero when the ray runs parallel to the
-    // plane. The paper refuses |det| < EPSILON = 1e-6, an absolute size: it would refuse every
-    // triangle a few thousandths across, so only an exact zero is refused here (a tiny det that
-    // is pure rounding gives u or v far outside [0, 1], or a NaN, refused below).
+    // plane. The paper refuses |det| < EPSILON = 1e-6, an absolute size: for a unit direction
+    // det is about the triangle's size squared, so that would refuse every triangle a thousandth
+    // across or smaller. Only an exact zero is refused here (a tiny det that is pure rounding
+    // gives u or v far outside [0, 1], or a NaN, refused below).
     const vec3_t<T> p = glm::cross(direction, e2);
     const T det = glm::dot(e1, p);
     if (det == T(0)) return std::nullopt;
@@ -128,8 +131,9 @@ std::optional<TriangleHitT<T>> intersect_moller_trumbore(const Triangle& tri,
 }
 //! endregion
 
-// Woop, Benthin and Wald 2013, in two parts: what depends on the ray only (their Section 3,
-// computed once per ray), and the test of one triangle (their Figure 4's code, both sides).
+// Woop, Benthin and Wald 2013, in two parts: what depends on the ray only (computed once per
+// ray, and shared by every triangle it is tested against), and the test of one triangle (the
+// paper's code, accepting both sides).
 //
 // The idea: move the ray's origin to 0 and shear space so that the ray becomes the +z axis.
 // Then "does the ray hit the triangle" is "is the point (0, 0) inside the triangle's 2D
@@ -193,8 +197,9 @@ inline float edge_function(const ShearedCorner& p, const ShearedCorner& q)
 }
 
 // The same value in double, for when float rounded it to exactly 0 (the paper's fallback): the
-// products of two floats are exact in double, so the sign is the true one. Rounding the result
-// back to float keeps it non-zero unless it is below float's smallest subnormal (2^-149).
+// products of two floats are exact in double, so the sign is the true one for these (already
+// rounded) sheared corners. Rounding the result back to float, as the paper does, keeps it
+// non-zero unless it is below float's smallest subnormal (2^-149).
 inline float edge_function_in_double(const ShearedCorner& p, const ShearedCorner& q)
 {
     return static_cast<float>(static_cast<double>(p.x) * q.y - static_cast<double>(p.y) * q.x);
@@ -215,7 +220,11 @@ inline std::optional<TriangleHit> intersect_watertight(const Triangle& tri, cons
     float V = edge_function(A, C);
     float W = edge_function(B, A);
     // An exact 0 says the ray passes over an edge or a corner, as far as float can tell; the
-    // true sign decides which neighbour takes the ray, so recompute in double.
+    // true sign decides which neighbour takes the ray, so recompute in double. This is not what
+    // makes the test watertight (edge_function's symmetry is: a 0 counts as inside for both
+    // neighbours, a double hit but no leak); it makes the choice exact, and so rarer double
+    // hits (measured in tests/unit/common/shapes/test_triangle.cpp: without it the icosphere's
+    // edge rays had no more leaks, and 5 to 15% more double hits).
     if (U == 0.0f || V == 0.0f || W == 0.0f) {
         U = edge_function_in_double(C, B);
         V = edge_function_in_double(A, C);

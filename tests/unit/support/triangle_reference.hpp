@@ -8,11 +8,15 @@
 // and the barycentric weights of a, b, c are the three volumes
 //   wa = d . (B x C),  wb = d . (C x A),  wc = d . (A x B)
 // divided by their sum d . N. Each difference of two floats is exact in 113 bits (for
-// coordinates within 2^89 of each other); a product of three such differences needs at most
-// 3 x 37 bits when the coordinates span 2^13 of each other (37 = 24 + 13), and so for every
-// scene in the tests the volumes, and so the inside/outside decision, are exact; t is rounded
-// only by its final division, at 2^-113. Where the spans are wider, each step rounds at 2^-113,
-// some 2^89 times finer than float's rounding.
+// coordinates within 2^89 of each other). A volume is a sum of six products of a float (24
+// bits) and two such differences (24 + k bits each, when the coordinates span 2^k): for k up to
+// 44 each product is exact, and only the five additions round, each at 2^-113 of its result.
+// So a volume's sign is wrong only if the volume is below about 2^-110 of its largest term; a
+// float ray aimed at an edge misses it by some 2^-24 of the scene, far above that. (An exact
+// zero volume may come out a tiny non-zero one, so Where::edge is reported only where the
+// additions happen to be exact, as they are for the small binary fractions of the textbook
+// cases.) t and the weights carry a relative error of a few 2^-113: some 2^89 times finer than
+// float's rounding.
 #pragma once
 
 #include <cmath>
