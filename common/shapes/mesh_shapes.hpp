@@ -9,36 +9,14 @@
 
 #include <array>
 #include <cmath>
-#include <cstddef>
 #include <map>
 #include <utility>
 #include <vector>
 
 #include "common/maths/vec.hpp"
-#include "common/shapes/triangle.hpp"
+#include "common/shapes/mesh.hpp"
 
 namespace raystep {
-
-struct Mesh {
-    std::vector<vec3> vertices;
-    std::vector<std::array<int, 3>> triangles;  // indices into vertices, counter-clockwise
-};
-
-inline Triangle triangle_of(const Mesh& mesh, std::size_t i)
-{
-    const std::array<int, 3>& k = mesh.triangles[i];
-    return {mesh.vertices[static_cast<std::size_t>(k[0])],
-            mesh.vertices[static_cast<std::size_t>(k[1])],
-            mesh.vertices[static_cast<std::size_t>(k[2])]};
-}
-
-inline std::vector<Triangle> triangles_of(const Mesh& mesh)
-{
-    std::vector<Triangle> out;
-    out.reserve(mesh.triangles.size());
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) out.push_back(triangle_of(mesh, i));
-    return out;
-}
 
 // The corners are built on the unit sphere in double, then scaled, moved and rounded to float
 // once each: a corner's float value is decided in one place and every triangle uses it.
@@ -109,7 +87,10 @@ inline Mesh icosphere(int level, const dvec3& centre = dvec3(0.0), double radius
     std::vector<std::array<int, 3>> faces;
     icosahedron(corners, faces);
     for (int i = 0; i < level; ++i) faces = subdivide(corners, faces);
-    return {placed(corners, centre, radius), faces};
+    Mesh mesh;
+    mesh.vertices = placed(corners, centre, radius);
+    mesh.triangles = std::move(faces);
+    return mesh;
 }
 
 // An axis-aligned cube of half-width `half`: eight corners, each face two triangles that share
@@ -129,7 +110,10 @@ inline Mesh cube(const dvec3& centre = dvec3(0.0), double half = 1.0)
         triangles.push_back({f[0], f[1], f[2]});
         triangles.push_back({f[0], f[2], f[3]});
     }
-    return {placed(corners, centre, half), triangles};
+    Mesh mesh;
+    mesh.vertices = placed(corners, centre, half);
+    mesh.triangles = std::move(triangles);
+    return mesh;
 }
 
 }  // namespace raystep

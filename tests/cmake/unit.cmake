@@ -1,5 +1,5 @@
 # The unit tests: each TEST_CASE a CTest test (doctest_discover_tests), in one binary for
-# common/ and chapters 01 to 09 and in binaries of their own for chapters 10 and 11, which are
+# common/ and chapters 01 to 09 and 12 on, and in binaries of their own for chapters 10 and 11, which are
 # built with chapter 10's flags. And every common/ header compiled on its own.
 
 # ---- Unit tests: one doctest binary, each TEST_CASE a CTest test. tests/unit/ mirrors the
@@ -7,6 +7,7 @@
 # exercises; chapters 10 and 11 have binaries of their own, built with chapter 10's flags.
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/common/*/test_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/unit/chapters/0[1-9]_*/test_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/unit/chapters/1[2-9]_*/test_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/unit/exercises/test_*.cpp)
 add_executable(raystep_tests unit/support/main.cpp ${unit_sources})
 target_link_libraries(raystep_tests PRIVATE raystep_common raystep_scene_files doctest::doctest)
