@@ -18,6 +18,7 @@
 #include "common/shading/shadows.hpp"
 #include "common/shapes/plane.hpp"
 #include "common/shapes/sphere.hpp"
+#include "common/shapes/triangle.hpp"
 
 namespace raystep {
 
@@ -33,6 +34,15 @@ inline bool has_transparent_objects(const Scene& scene)
 inline vec3 beer_lambert(const vec3& absorption, float length)
 {
     return glm::exp(-absorption * length);
+}
+
+// A triangle (chapter 12) in the way keeps its transparency's share, as a plane does below: one
+// triangle has no inside. (Absorption inside a closed glass mesh would need the ray's two
+// crossings of it paired up; chapter 12's meshes are opaque.)
+inline vec3 share_through(const Triangle& t, const Material& m, const Ray& ray, float distance)
+{
+    const std::optional<TriangleHit> hit = intersect_watertight(t, ray.origin, ray.direction);
+    return hit && hit->t < distance ? vec3(m.transparency) : vec3(1.0f);
 }
 
 //! region transmittance

@@ -61,6 +61,9 @@ public:
                 numbers.push_back(static_cast<int>(i));
             } else if (const Plane* p = std::get_if<Plane>(&shape)) {
                 planes_.push_back({*p, static_cast<std::int32_t>(i)});
+            } else {
+                throw SceneError("the fast path draws spheres and planes, not " +
+                                 object_name(scene, static_cast<int>(i)) + " (triangles are chapter 12's)");
             }
         }
         if (use_bvh) bvh_ = build_bvh(spheres);

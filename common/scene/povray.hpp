@@ -159,6 +159,13 @@ inline std::string pov_checker(const Plane& plane, const Checker& checker, const
     return joined({"checker ", first, " ", second, " ", pov_matrix(checker_frame(plane, checker))});
 }
 
+// A triangle's squares are those of its plane (common/shapes/triangle.hpp).
+inline std::string pov_checker(const Triangle& triangle, const Checker& checker, const std::string& first,
+                               const std::string& second)
+{
+    return pov_checker(plane_of(triangle), checker, first, second);
+}
+
 // On a sphere our squares are measured in arcs: radius x longitude (atan2(x, -z)) and radius x
 // latitude (toward -y, which is POV-Ray's +y). POV-Ray's checker has no such layout, so the
 // same parity is written as a function of the point relative to the centre.
@@ -185,6 +192,11 @@ inline std::string pov_pigment(const Object& o, PovLighting lighting, float tran
 inline std::string pov_shape(const Sphere& s)
 {
     return joined({"sphere { ", pov_point(s.centre), ", ", pov_number(s.radius)});
+}
+
+inline std::string pov_shape(const Triangle& t)
+{
+    return joined({"triangle { ", pov_point(t.a), ", ", pov_point(t.b), ", ", pov_point(t.c)});
 }
 
 // POV-Ray's plane is every point p with dot(p, normal) = offset.

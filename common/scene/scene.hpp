@@ -1,11 +1,12 @@
-// A scene: a list of objects, each a shape (a sphere or a plane) with its material and its
-// texture; the point lights; and the colour of rays that miss everything. And the first
+// A scene: a list of objects, each a shape (a sphere, a plane or a triangle) with its material
+// and its texture; the point lights; and the colour of rays that miss everything. And the first
 // question every chapter asks of it: what does a ray hit first (chapter 02's loop, over every
 // kind of shape)? Chapters 02 to 11 draw scenes of this shape, each using what it has learned so
-// far (02 and 04 only the colours, 05 the lights, 07 reflectivity, 09 transparency).
+// far (02 and 04 only the colours, 05 the lights, 07 reflectivity, 09 transparency); chapter 12
+// adds triangles, and meshes made of them.
 //
-// A shape is one file (common/shapes/sphere.hpp, plane.hpp) that gives the same few functions:
-// shape_name, validate, intersect, outward_normal, enters, surface_point and
+// A shape is one file (common/shapes/sphere.hpp, plane.hpp, triangle.hpp) that gives the same
+// few functions: shape_name, validate, intersect, outward_normal, enters, surface_point and
 // surface_coordinates. `Shape` below lists the kinds; a new kind of shape is its file and one
 // more entry in that list, and every loop here and in common/shading/surface.hpp takes it.
 // The materials come first.
@@ -24,6 +25,7 @@
 #include "common/scene/counters.hpp"
 #include "common/shapes/plane.hpp"
 #include "common/shapes/sphere.hpp"
+#include "common/shapes/triangle.hpp"
 
 namespace raystep {
 
@@ -112,7 +114,7 @@ inline vec3 checker_colour(const Checker& checker, const vec3& colour, const glm
 //! endregion
 
 //! region object
-using Shape = std::variant<Sphere, Plane>;
+using Shape = std::variant<Sphere, Plane, Triangle>;
 
 struct Object {
     Shape shape;

@@ -79,9 +79,11 @@ inline std::string object(const Object& o, const std::string& material_name)
     std::string out = "{";
     if (const Sphere* s = std::get_if<Sphere>(&o.shape)) {
         out += "\"shape\": \"sphere\", \"centre\": " + triple(s->centre) + ", \"radius\": " + number(s->radius);
+    } else if (const Plane* p = std::get_if<Plane>(&o.shape)) {
+        out += "\"shape\": \"plane\", \"point\": " + triple(p->point) + ", \"normal\": " + triple(p->normal);
     } else {
-        const Plane& p = std::get<Plane>(o.shape);
-        out += "\"shape\": \"plane\", \"point\": " + triple(p.point) + ", \"normal\": " + triple(p.normal);
+        // The files describe spheres and planes; meshes come from their own files (OBJ).
+        throw SceneError("a scene file holds spheres and planes, not triangles");
     }
     out += ", \"material\": " + string(material_name);
     if (has_pattern(o.checker))

@@ -11,7 +11,9 @@
 //     the shared edge's value from the same numbers in the same order, and so get the same
 //     answer, opposite in sign. No ray slips between them.
 // Both are tested against a binary128 reference in tests/unit/common/shapes/test_triangle.cpp.
-// Not yet a kind of Shape (common/scene/scene.hpp): the chapter that adds it comes later.
+// The scene's closest-hit loop (common/scene/scene.hpp) uses the watertight one. Seen from a
+// hit point, a triangle is a piece of a plane: its normal, its surface point and its texture
+// coordinates are the plane's (common/shapes/plane.hpp).
 #pragma once
 
 #include <cmath>
@@ -22,6 +24,7 @@
 
 #include "common/maths/checks.hpp"
 #include "common/maths/vec.hpp"
+#include "common/shapes/plane.hpp"
 
 namespace raystep {
 
@@ -254,6 +257,41 @@ inline std::optional<TriangleHit> intersect_watertight(const Triangle& tri, cons
                                                        const vec3& direction, float tmin = 0.0f)
 {
     return intersect_watertight(tri, make_watertight_ray(origin, direction), tmin);
+}
+
+// What a scene's closest-hit loop asks of a triangle: the watertight test, its per-ray part made
+// here for the one triangle (a loop over a mesh makes it once and calls the form above). `a`
+// is a sphere's business.
+//! region intersect_triangle
+inline std::optional<float> intersect(const Triangle& tri, const Ray& ray, float /*a*/, float tmin)
+{
+    const std::optional<TriangleHit> hit = intersect_watertight(tri, ray.origin, ray.direction, tmin);
+    if (!hit) return std::nullopt;
+    return hit->t;
+}
+//! endregion
+
+// A triangle's outward side is the one its corners run counter-clockwise on (a mesh made or
+// read here is wound so that this is outside).
+inline vec3 outward_normal(const Triangle& tri, const vec3& /*point*/) { return geometric_normal(tri); }
+
+inline bool enters(const Triangle& tri, const vec3& /*point*/, const vec3& d)
+{
+    return glm::dot(geometric_normal(tri), d) < 0.0f;
+}
+
+// The triangle's plane, through its first corner: the rough hit point goes back onto it as onto
+// a plane, with the plane's error bound, and its texture is laid out in the plane's axes.
+inline Plane plane_of(const Triangle& tri) { return {tri.a, geometric_normal(tri)}; }
+
+inline SurfacePoint surface_point(const Triangle& tri, const vec3& rough)
+{
+    return surface_point(plane_of(tri), rough);
+}
+
+inline glm::vec2 surface_coordinates(const Triangle& tri, const vec3& p)
+{
+    return surface_coordinates(plane_of(tri), p);
 }
 
 }  // namespace raystep

@@ -47,7 +47,8 @@ public:
                 planes_.push_back(*p);
                 plane_objects_.push_back(i);
             } else {
-                throw UsageError("the Embree renderer of the bench draws spheres only, not planes");
+                throw UsageError("the Embree renderer of the bench draws spheres (and planes where asked), not " +
+                                 object_name(scene, i));
             }
         }
         device_ = rtcNewDevice(nullptr);
