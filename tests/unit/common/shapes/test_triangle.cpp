@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "chapters/12_triangles/leak_lab.hpp"
 #include "common/maths/random.hpp"
 #include "common/shapes/mesh_shapes.hpp"
 #include "common/shapes/triangle.hpp"
@@ -33,85 +34,16 @@ const std::string kMethodNames[kMethods] = {"Moeller-Trumbore", "watertight"};
 std::optional<TriangleHit> hit_by(int method, const Triangle& tri, const vec3& o, const vec3& d,
                                   float tmin = 0.0f)
 {
-    if (method == 0) return intersect_moller_trumbore<float>(tri, o, d, tmin);
-    return intersect_watertight(tri, o, d, tmin);
+    return hit_by(kTriangleMethods[static_cast<std::size_t>(method)], tri, o, d, tmin);
 }
 
 vec3 random_in_ball(Random& random, double radius) { return vec3(random.in_ball(radius)); }
 
-// ---- Rays aimed at shared edges and corners of a closed mesh.
+// ---- Rays aimed at shared edges and corners of a closed mesh: chapter 12's leak lab.
 
-struct Tally {
-    int rays = 0, leaks = 0, multiple = 0;
-};
-
-// One ray from `origin` aimed at `target` on the mesh's surface (so that t = 1 there): how many
-// triangles claim a hit near t = 1. The meshes are convex, so no other crossing is near it: 0
-// is a leak (the ray goes through the surface there unseen: from inside it escapes, from
-// outside it goes on to the far side), 2 or more a double hit (harmless for a closest hit).
-int hits_at_target(int method, const std::vector<Triangle>& tris, const vec3& origin, const vec3& target)
+std::string describe(const LeakTally& t)
 {
-    const vec3 d = target - origin;
-    int n = 0;
-    for (const Triangle& tri : tris) {
-        const std::optional<TriangleHit> h = hit_by(method, tri, origin, d);
-        if (h && std::abs(h->t - 1.0f) < 1e-3f) ++n;
-    }
-    return n;
-}
-
-void count(Tally& tally, int hits)
-{
-    ++tally.rays;
-    tally.leaks += hits == 0;
-    tally.multiple += hits >= 2;
-}
-
-// The targets: every corner, and three points along every edge (its midpoint and two random
-// ones), each computed in float, so as close to the edge as float can put them.
-std::vector<vec3> edge_and_corner_targets(const Mesh& mesh, Random& random)
-{
-    std::vector<vec3> targets(mesh.vertices);
-    std::map<std::pair<int, int>, bool> seen;
-    for (const auto& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) {
-            const int i = std::min(t[k], t[(k + 1) % 3]), j = std::max(t[k], t[(k + 1) % 3]);
-            if (!seen.emplace(std::pair(i, j), true).second) continue;
-            const vec3 p = mesh.vertices[static_cast<std::size_t>(i)];
-            const vec3 q = mesh.vertices[static_cast<std::size_t>(j)];
-            const float s1 = random.uniform_float(0.0f, 1.0f);
-            const float s2 = random.uniform_float(0.0f, 1.0f);
-            for (float s : {0.5f, s1, s2}) targets.push_back(p + s * (q - p));
-        }
-    return targets;
-}
-
-struct MeshTally {
-    Tally inside[kMethods], outside[kMethods];
-};
-
-// From inside: an origin near the centre. From outside: an origin beyond the target, away
-// from the centre, in a cone of about 17 degrees (so the ray enters there, never grazes).
-MeshTally tally_mesh(const Mesh& mesh, const dvec3& centre, double size, std::uint64_t seed)
-{
-    Random random(seed);
-    const std::vector<Triangle> tris = triangles_of(mesh);
-    MeshTally tally;
-    for (const vec3& target : edge_and_corner_targets(mesh, random)) {
-        const vec3 inner = vec3(centre + dvec3(random_in_ball(random, 0.3 * size)));
-        const dvec3 out = glm::normalize(dvec3(target) - centre) + 0.3 * random.in_ball(1.0);
-        const vec3 outer = vec3(dvec3(target) + size * random.uniform(0.5, 3.0) * glm::normalize(out));
-        for (int m = 0; m < kMethods; ++m) {
-            count(tally.inside[m], hits_at_target(m, tris, inner, target));
-            count(tally.outside[m], hits_at_target(m, tris, outer, target));
-        }
-    }
-    return tally;
-}
-
-std::string describe(const Tally& t)
-{
-    return std::to_string(t.leaks) + " leaks, " + std::to_string(t.multiple) + " double hits in " +
+    return std::to_string(t.leaks) + " leaks, " + std::to_string(t.double_hits) + " double hits in " +
            std::to_string(t.rays) + " rays";
 }
 
@@ -366,7 +298,7 @@ TEST_CASE("triangle: rays at the shared edges and corners of closed meshes never
     std::uint64_t seed = 1;
     for (const Case& c : cases) {
         CAPTURE(c.name);
-        const MeshTally t = tally_mesh(c.mesh, c.centre, c.size, seed++);
+        const MeshLeaks t = tally_leaks(c.mesh, c.centre, c.size, seed++);
         for (int m = 0; m < kMethods; ++m) {
             MESSAGE(c.name, ", ", kMethodNames[m], ": from inside ", describe(t.inside[m]),
                     "; from outside ", describe(t.outside[m]));
