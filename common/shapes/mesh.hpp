@@ -8,8 +8,11 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
+#include <string>
 #include <vector>
 
+#include "common/maths/checks.hpp"
 #include "common/maths/vec.hpp"
 #include "common/shapes/triangle.hpp"
 
@@ -37,6 +40,62 @@ inline std::vector<Triangle> triangles_of(const Mesh& mesh)
     std::vector<Triangle> out;
     out.reserve(mesh.triangles.size());
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) out.push_back(triangle_of(mesh, i));
+    return out;
+}
+
+// An axis-aligned box, lo its smallest corner and hi its largest. Empty when lo > hi in some
+// axis: the box of nothing, which any point enlarges to that point.
+struct Box {
+    vec3 lo{std::numeric_limits<float>::infinity()};
+    vec3 hi{-std::numeric_limits<float>::infinity()};
+};
+
+inline bool is_empty(const Box& box)
+{
+    return !(box.lo.x <= box.hi.x && box.lo.y <= box.hi.y && box.lo.z <= box.hi.z);
+}
+
+// The box around the corners the triangles use. A vertex that no triangle uses (a file may
+// have them, for its lines or its points) does not count: it is not part of the surface.
+// Min and max of floats are exact, so the box's corners are vertices' coordinates.
+inline Box mesh_bounds(const Mesh& mesh)
+{
+    Box box;
+    for (const std::array<int, 3>& k : mesh.triangles)
+        for (const int i : k) {
+            const vec3& p = mesh.vertices[static_cast<std::size_t>(i)];
+            box.lo = glm::min(box.lo, p);
+            box.hi = glm::max(box.hi, p);
+        }
+    return box;
+}
+
+// The mesh scaled and moved, the same factor in every axis, so that its box's largest side is
+// `size` and its box's centre is `centre`: a model of any units, anywhere, put where a scene
+// wants it without editing its file. Each vertex is computed in double from the file's float
+// and rounded to float once. Normals are unchanged (a uniform positive scale keeps
+// directions), and so are the triangles and their winding. Unused vertices move with the rest.
+inline Mesh placed_in_box(const Mesh& mesh, vec3 centre, float size)
+{
+    require_finite(centre, "placed_in_box: centre");
+    require_positive(size, "placed_in_box: size");
+    const Box box = mesh_bounds(mesh);
+    if (is_empty(box)) throw SceneError("placed_in_box: the mesh has no triangles to place");
+    const dvec3 lo(box.lo), hi(box.hi);
+    const dvec3 extent = hi - lo;
+    const double largest = glm::max(extent.x, glm::max(extent.y, extent.z));
+    if (!(largest > 0.0))
+        throw SceneError("placed_in_box: the mesh's corners are all one point " + describe(box.lo) +
+                         ", which no scale makes " + describe(size) + " across");
+    const double scale = double(size) / largest;
+    const dvec3 from = (lo + hi) * 0.5;
+    Mesh out = mesh;
+    for (std::size_t i = 0; i < out.vertices.size(); ++i) {
+        vec3& p = out.vertices[i];
+        p = vec3(dvec3(centre) + (dvec3(p) - from) * scale);
+        // A used vertex lands within size of centre; an unused one far from the others may not.
+        require_finite(p, "placed_in_box: vertex " + std::to_string(i + 1));
+    }
     return out;
 }
 
