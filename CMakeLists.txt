@@ -37,6 +37,14 @@ target_link_libraries(raystep_stb INTERFACE ${STB_LIBRARY})
 find_package(nlohmann_json 3 CONFIG QUIET)
 raystep_require(nlohmann_json_FOUND "nlohmann-json 3 (the scene files' JSON reader)" nlohmann-json3-dev)
 
+# Chapter 12's meshes come from Wavefront OBJ files, read with tinyobjloader (header only:
+# common/scene/obj_file.cpp says why it is compiled there rather than linked).
+find_path(TINYOBJLOADER_INCLUDE_DIR tiny_obj_loader.h)
+if(TINYOBJLOADER_INCLUDE_DIR)
+  set(tinyobjloader_FOUND TRUE)
+endif()
+raystep_require(tinyobjloader_FOUND "tinyobjloader (tiny_obj_loader.h, the OBJ meshes' reader)" libtinyobjloader-dev)
+
 if(RAYSTEP_TESTS)
   find_package(doctest CONFIG QUIET)
   raystep_require(doctest_FOUND "doctest" doctest-dev)
@@ -64,6 +72,16 @@ set(RAYSTEP_SCENE_FILE_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/common/scene/povray.cpp)
 add_library(raystep_scene_files STATIC ${RAYSTEP_SCENE_FILE_SOURCES})
 target_link_libraries(raystep_scene_files PUBLIC raystep_common PRIVATE nlohmann_json::nlohmann_json)
+
+# ---- The OBJ library: triangle meshes from Wavefront OBJ files (chapter 12 on), behind one
+# header (common/scene/obj_file.hpp). obj_text.cpp checks the text, obj_mesh.cpp makes the
+# faces triangles; obj_file.cpp is the one file that includes tinyobjloader's code.
+add_library(raystep_obj_files STATIC
+    ${CMAKE_CURRENT_SOURCE_DIR}/common/scene/obj_text.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/common/scene/obj_mesh.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/common/scene/obj_file.cpp)
+target_link_libraries(raystep_obj_files PUBLIC raystep_common)
+target_include_directories(raystep_obj_files SYSTEM PRIVATE ${TINYOBJLOADER_INCLUDE_DIR})
 
 # ---- Chapters: every folder chapters/NN_slug builds the executable NN_slug.
 # Every preset builds in build/<preset>; the images of all of them land in one place,

@@ -10,7 +10,7 @@ file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/common
      ${CMAKE_CURRENT_SOURCE_DIR}/unit/chapters/1[2-9]_*/test_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/unit/exercises/test_*.cpp)
 add_executable(raystep_tests unit/support/main.cpp ${unit_sources})
-target_link_libraries(raystep_tests PRIVATE raystep_common raystep_scene_files doctest::doctest)
+target_link_libraries(raystep_tests PRIVATE raystep_common raystep_scene_files raystep_obj_files doctest::doctest)
 # test_intersection.cpp: chapter 03's binary128 reference takes its square root from libquadmath.
 target_link_libraries(raystep_tests PRIVATE quadmath)
 target_compile_definitions(raystep_tests PRIVATE RAYSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
