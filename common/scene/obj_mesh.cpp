@@ -141,6 +141,9 @@ void assign_materials(Read& read, ObjFile& out)
     };
     for (const auto& [name, number] : read.used)
         index_of[static_cast<std::size_t>(number) + 1] = defined(name);
+    // "usemtl" with no name and no "usemtl" yet both say no material: one entry serves both.
+    if (const auto unnamed = read.used.find(""); unnamed != read.used.end())
+        index_of[0] = index_of[static_cast<std::size_t>(unnamed->second) + 1];
     for (int& m : read.mesh.material_of) {
         int& index = index_of[static_cast<std::size_t>(m + 1)];
         if (index < 0) {  // faces before the first "usemtl"

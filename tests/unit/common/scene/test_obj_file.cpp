@@ -182,7 +182,9 @@ TEST_CASE("obj file: every coordinate of assimp's files is the float nearest its
     CHECK(compared > 15000);
 }
 
-TEST_CASE("obj file: a quad is two triangles of its winding, relative indices work, normals are made unit")
+TEST_CASE(
+    "obj file: a quad is two triangles of its winding, relative indices work, normals are made "
+    "unit")
 {
     const fs::path dir = scratch::fresh_folder("obj-good");
     const std::string square = "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\n";
@@ -219,7 +221,8 @@ TEST_CASE("obj file: a quad is two triangles of its winding, relative indices wo
     fs::remove_all(dir);
 }
 
-TEST_CASE("obj file: triangles of zero area are dropped and counted, a concave face is warned about")
+TEST_CASE(
+    "obj file: triangles of zero area are dropped and counted, a concave face is warned about")
 {
     const fs::path dir = scratch::fresh_folder("obj-fans");
     const ObjFile line =
@@ -272,6 +275,10 @@ TEST_CASE("obj file: materials from the .mtl, clamped into raystep's ranges")
     for (const int m : file.mesh.material_of)
         names.push_back(file.materials[static_cast<std::size_t>(m)].name);
     CHECK(names == std::vector<std::string>{"", "shiny", "wild", "nowhere"});
+    const ObjFile unnamed =
+        load(write(dir, "unnamed.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nusemtl \nf 1 2 3\n"));
+    CHECK(unnamed.materials.size() == 1);  // no "usemtl" yet, and one without a name: the same
+    CHECK(unnamed.mesh.material_of == std::vector{0, 0});
     // The same file by another name is read again (tinyobjloader knows files by name), and
     // counts against the limit.
     ObjLimits one;
