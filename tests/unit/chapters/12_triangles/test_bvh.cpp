@@ -1,0 +1,541 @@
+// Chapter 12's BVH (chapters/12_triangles/bvh.hpp) and its box test (box.hpp). The promise
+// under test: through the tree, a ray finds exactly what a loop over every triangle finds, the
+// same t and the same triangle, and the same yes or no for "any hit below tmax"; only faster.
+// Both sides use the watertight test (common/shapes/triangle.hpp) with one WatertightRay per
+// ray, so a triangle's t is the same bits either way, and ties are resolved by one rule: of
+// equal t, the lowest triangle index. Seeded (common/maths/random.hpp): the same rays every run.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "chapters/12_triangles/bvh.hpp"
+#include "common/maths/random.hpp"
+#include "common/shapes/mesh_shapes.hpp"
+#include "common/shapes/triangle.hpp"
+
+using namespace raystep;
+using namespace raystep::triangles;
+
+namespace {
+
+std::vector<Box> boxes_of(const std::vector<Triangle>& triangles)
+{
+    std::vector<Box> boxes;
+    boxes.reserve(triangles.size());
+    for (const Triangle& t : triangles) boxes.push_back(box_of(t));
+    return boxes;
+}
+
+struct Scene {
+    std::vector<Triangle> triangles;
+    Bvh bvh;
+    explicit Scene(std::vector<Triangle> tris, int max_depth = Bvh::kMaxDepth)
+        : triangles(std::move(tris)), bvh(build_bvh(boxes_of(triangles), max_depth))
+    {
+    }
+};
+
+struct TestRay {
+    vec3 origin, direction;
+};
+
+std::optional<float> watertight_t(const Triangle& triangle, const WatertightRay& ray)
+{
+    const std::optional<TriangleHit> h = intersect_watertight(triangle, ray);
+    return h ? std::optional<float>(h->t) : std::nullopt;
+}
+
+// ---- Brute force: every triangle, in index order. A later triangle replaces the best only
+// when strictly nearer, so of equal t the lowest index wins: the BVH's rule.
+
+struct BruteHit {
+    std::optional<BvhHit> hit;
+    bool tie = false;  // another triangle has exactly the same t
+};
+
+BruteHit brute_closest(const std::vector<Triangle>& triangles, const TestRay& r, float tmax)
+{
+    const WatertightRay ray = make_watertight_ray(r.origin, r.direction);
+    BruteHit out;
+    for (int i = 0; i < static_cast<int>(triangles.size()); ++i) {
+        const std::optional<float> t = watertight_t(triangles[static_cast<std::size_t>(i)], ray);
+        if (!t || !(*t < tmax)) continue;
+        if (out.hit && *t == out.hit->t) out.tie = true;
+        if (!out.hit || *t < out.hit->t) out = {BvhHit{*t, i}, false};
+    }
+    return out;
+}
+
+bool brute_any(const std::vector<Triangle>& triangles, const TestRay& r, float tmax)
+{
+    const WatertightRay ray = make_watertight_ray(r.origin, r.direction);
+    for (const Triangle& triangle : triangles) {
+        const std::optional<float> t = watertight_t(triangle, ray);
+        if (t && *t < tmax) return true;
+    }
+    return false;
+}
+
+// ---- The same questions through the tree.
+
+std::optional<BvhHit> bvh_closest(const Scene& s, const TestRay& r, float tmax,
+                                  TraversalCounters& c)
+{
+    const WatertightRay ray = make_watertight_ray(r.origin, r.direction);
+    return closest(s.bvh, make_box_ray(r.origin, r.direction), tmax, c, [&](int p, float) {
+        return watertight_t(s.triangles[static_cast<std::size_t>(p)], ray);
+    });
+}
+
+bool bvh_any(const Scene& s, const TestRay& r, float tmax, TraversalCounters& c)
+{
+    const WatertightRay ray = make_watertight_ray(r.origin, r.direction);
+    return any(s.bvh, make_box_ray(r.origin, r.direction), tmax, c, [&](int p, float) {
+        return watertight_t(s.triangles[static_cast<std::size_t>(p)], ray);
+    });
+}
+
+bool same(const std::optional<BvhHit>& a, const std::optional<BvhHit>& b)
+{
+    if (!a || !b) return a.has_value() == b.has_value();
+    return a->t == b->t && a->primitive == b->primitive;
+}
+
+struct Agreement {
+    int rays = 0, hits = 0, ties = 0, closest_wrong = 0, any_wrong = 0;
+};
+
+// One ray: the closest hit with no limit and with a random tmax; any hit below tmax for no
+// limit, a random tmax, and tmax at the closest hit's t and one float either side of it (a
+// hit exactly at tmax is not below it).
+void compare(const Scene& s, const TestRay& r, Random& random, Agreement& a)
+{
+    TraversalCounters c;
+    ++a.rays;
+    const BruteHit brute = brute_closest(s.triangles, r, INFINITY);
+    a.closest_wrong += !same(brute.hit, bvh_closest(s, r, INFINITY, c));
+    a.hits += brute.hit.has_value();
+    a.ties += brute.tie;
+    const float scale = brute.hit ? 2.0f * brute.hit->t : 10.0f;
+    const float limit = random.uniform_float(0.0f, scale);
+    a.closest_wrong += !same(brute_closest(s.triangles, r, limit).hit, bvh_closest(s, r, limit, c));
+    std::vector<float> limits = {INFINITY, limit};
+    if (brute.hit) {
+        const float t = brute.hit->t;
+        limits.insert(limits.end(), {t, next_float_down(t), next_float_up(t)});
+    }
+    for (float tmax : limits)
+        a.any_wrong += brute_any(s.triangles, r, tmax) != bvh_any(s, r, tmax, c);
+}
+
+void check(const Agreement& a, const std::string& what, int min_hits)
+{
+    MESSAGE(what, ": ", a.rays, " rays, ", a.hits, " hits, ", a.ties,
+            " ties at the closest t; wrong: ", a.closest_wrong, " closest, ", a.any_wrong, " any");
+    CAPTURE(what);
+    CHECK(a.closest_wrong == 0);
+    CHECK(a.any_wrong == 0);
+    CHECK(a.hits >= min_hits);  // the rays do hit, so the comparison means something
+}
+
+// ---- Rays. Direction lengths from 1/16 to 16: neither test may assume a unit direction.
+
+vec3 scaled_direction(Random& random, const dvec3& d)
+{
+    const double length = std::exp2(random.uniform(-4, 4));
+    return vec3(length * glm::normalize(d));
+}
+
+// From 1.5 to 4 sizes from the centre, aimed within 1.2 sizes of it (some miss).
+TestRay ray_from_outside(Random& random, const dvec3& centre, double size)
+{
+    const dvec3 from = random.unit_vector();
+    const double distance = size * random.uniform(1.5, 4.0);
+    const dvec3 origin = centre + distance * from;
+    const dvec3 aim = centre + random.in_ball(1.2 * size);
+    return {vec3(origin), scaled_direction(random, aim - origin)};
+}
+
+TestRay ray_from_inside(Random& random, const dvec3& centre, double radius)
+{
+    const dvec3 origin = centre + random.in_ball(radius);
+    return {vec3(origin), scaled_direction(random, random.unit_vector())};
+}
+
+TestRay ray_from_far(Random& random, const dvec3& centre, double size, double distance)
+{
+    const dvec3 origin = centre + distance * random.unit_vector();
+    const dvec3 aim = centre + random.in_ball(size);
+    return {vec3(origin), scaled_direction(random, aim - origin)};
+}
+
+// Along +-x, +-y or +-z, through a random point of the ball: two components of the direction
+// are zero (with either sign, as 1 / -0 = -inf), so two reciprocals are infinite.
+TestRay axis_parallel_ray(Random& random, const dvec3& centre, double size)
+{
+    const int axis = random.below(3);
+    const float sign = random.below(2) ? 1.0f : -1.0f;
+    vec3 direction(random.below(2) ? 0.0f : -0.0f, random.below(2) ? 0.0f : -0.0f, 0.0f);
+    direction[axis] = sign * std::exp2(static_cast<float>(random.below(9) - 4));
+    const vec3 through = vec3(centre + random.in_ball(size));
+    vec3 origin = through;
+    origin[axis] -= sign * static_cast<float>(3.0 * size);
+    return {origin, direction};
+}
+
+// Aimed at a target on the surface, from inside (near the centre) or from outside.
+TestRay ray_at(Random& random, const vec3& target, const dvec3& centre, double size, bool inside)
+{
+    const dvec3 out = glm::normalize(dvec3(target) - centre) + 0.3 * random.in_ball(1.0);
+    const dvec3 origin =
+        inside ? centre + random.in_ball(0.3 * size)
+               : dvec3(target) + size * random.uniform(0.5, 3.0) * glm::normalize(out);
+    return {vec3(origin), scaled_direction(random, dvec3(target) - origin)};
+}
+
+// Grazing a triangle of the list: through a random point of it, at 1e-1 to 1e-5 radians to its
+// plane, from its outer side (or its inner one, for a mesh seen from inside), so the ray meets
+// it, and its neighbours on a curved mesh, nearly edge-on.
+TestRay grazing_ray(Random& random, const std::vector<Triangle>& triangles)
+{
+    const Triangle& t =
+        triangles[static_cast<std::size_t>(random.below(static_cast<int>(triangles.size())))];
+    const double u = random.uniform();
+    const double v = random.uniform() * (1.0 - u);
+    const dvec3 through = dvec3(t.a) + u * dvec3(t.b - t.a) + v * dvec3(t.c - t.a);
+    const dvec3 normal = dvec3(geometric_normal(t));
+    const dvec3 tangent = glm::normalize(glm::cross(normal, random.unit_vector()));
+    const double angle = random.log_uniform(1e-5, 1e-1);
+    const double side = random.below(2) ? 1.0 : -1.0;
+    const dvec3 direction = std::cos(angle) * tangent - side * std::sin(angle) * normal;
+    const double size = glm::length(dvec3(t.b - t.a));
+    const dvec3 origin = through - size * random.uniform(0.5, 20.0) * direction;
+    return {vec3(origin), scaled_direction(random, direction)};
+}
+
+// Every corner, and every edge's midpoint and a random point on it: where the leaves' boxes
+// have their faces, and where two or more triangles meet (ties).
+std::vector<vec3> corner_and_edge_targets(const Mesh& mesh, Random& random)
+{
+    std::vector<vec3> targets(mesh.vertices);
+    for (const auto& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) {
+            if (t[k] > t[(k + 1) % 3]) continue;  // each edge once (closed meshes: once each way)
+            const vec3 p = mesh.vertices[static_cast<std::size_t>(t[k])];
+            const vec3 q = mesh.vertices[static_cast<std::size_t>(t[(k + 1) % 3])];
+            const float s = random.uniform_float(0.0f, 1.0f);
+            targets.push_back(p + 0.5f * (q - p));
+            targets.push_back(p + s * (q - p));
+        }
+    return targets;
+}
+
+// Thin random triangles in a cube 2 across: each 0.1 to 0.6 long and 5 to 100 times thinner,
+// at all orientations, so that their boxes overlap everywhere.
+std::vector<Triangle> thin_soup(Random& random, int n)
+{
+    std::vector<Triangle> soup;
+    while (static_cast<int>(soup.size()) < n) {
+        const float x = random.uniform_float(-1, 1);
+        const float y = random.uniform_float(-1, 1);
+        const float z = random.uniform_float(-1, 1);
+        const vec3 p(x, y, z);
+        const double length = random.uniform(0.1, 0.6);
+        const double width = length / random.uniform(5, 100);
+        const dvec3 along = length * random.unit_vector();
+        const dvec3 across = width * random.unit_vector();
+        const Triangle t{p, vec3(dvec3(p) + along), vec3(dvec3(p) + 0.5 * along + across)};
+        if (!has_zero_area(t)) soup.push_back(t);
+    }
+    return soup;
+}
+
+}  // namespace
+
+// ---- Brute force and the tree agree.
+
+TEST_CASE("bvh: closest and any agree with brute force on the level-4 icosphere")
+{
+    const Scene s(triangles_of(icosphere(4)));
+    Random random(1);
+    Agreement outside, inside, far;
+    for (int i = 0; i < 3000; ++i)
+        compare(s, ray_from_outside(random, dvec3(0.0), 1.0), random, outside);
+    for (int i = 0; i < 3000; ++i)
+        compare(s, ray_from_inside(random, dvec3(0.0), 0.9), random, inside);
+    for (int i = 0; i < 1000; ++i)
+        compare(s, ray_from_far(random, dvec3(0.0), 1.0, 1e6), random, far);
+    Agreement grazing;
+    for (int i = 0; i < 3000; ++i) compare(s, grazing_ray(random, s.triangles), random, grazing);
+    check(outside, "icosphere 4, from outside", 1500);
+    check(grazing, "icosphere 4, grazing", 1500);
+    check(inside, "icosphere 4, from inside", 3000);
+    check(far, "icosphere 4, from 1e6 away", 500);
+}
+
+TEST_CASE("bvh: closest and any agree with brute force on the level-6 icosphere")
+{
+    const Scene s(triangles_of(icosphere(6, dvec3(3, -2, 5), 2.0)));
+    Random random(2);
+    Agreement outside, inside;
+    for (int i = 0; i < 300; ++i)
+        compare(s, ray_from_outside(random, dvec3(3, -2, 5), 2.0), random, outside);
+    for (int i = 0; i < 300; ++i)
+        compare(s, ray_from_inside(random, dvec3(3, -2, 5), 1.8), random, inside);
+    check(outside, "icosphere 6, from outside", 150);
+    check(inside, "icosphere 6, from inside", 300);
+}
+
+TEST_CASE("bvh: closest and any agree with brute force on 5000 thin random triangles")
+{
+    Random random(3);
+    const Scene s(thin_soup(random, 5000));
+    Agreement outside, inside;
+    for (int i = 0; i < 3000; ++i)
+        compare(s, ray_from_outside(random, dvec3(0.0), 1.8), random, outside);
+    for (int i = 0; i < 3000; ++i)
+        compare(s, ray_from_inside(random, dvec3(0.0), 1.0), random, inside);
+    check(outside, "thin soup, from outside", 500);
+    check(inside, "thin soup, from inside", 500);
+}
+
+TEST_CASE("bvh: closest and any agree with brute force on a cube (boxes of zero thickness)")
+{
+    // Each face's two triangles lie in one plane x, y or z = +-1: their boxes are flat.
+    const Scene s(triangles_of(cube(dvec3(0.5, 0.25, -0.125), 1.0)));
+    Random random(4);
+    Agreement outside, inside, axis;
+    for (int i = 0; i < 3000; ++i)
+        compare(s, ray_from_outside(random, dvec3(0.5, 0.25, -0.125), 1.0), random, outside);
+    for (int i = 0; i < 3000; ++i)
+        compare(s, ray_from_inside(random, dvec3(0.5, 0.25, -0.125), 0.9), random, inside);
+    for (int i = 0; i < 3000; ++i)
+        compare(s, axis_parallel_ray(random, dvec3(0.5, 0.25, -0.125), 1.2), random, axis);
+    check(outside, "cube, from outside", 1000);
+    check(inside, "cube, from inside", 3000);
+    check(axis, "cube, axis-parallel", 1000);
+}
+
+TEST_CASE("bvh: rays at corners and edges, where boxes have their faces and triangles tie")
+{
+    int ties = 0;
+    for (const Mesh& mesh : {icosphere(3), cube(dvec3(0.0), 1.0), icosphere(2, dvec3(1e3), 10.0)}) {
+        const Scene s(triangles_of(mesh));
+        const Box& root = s.bvh.nodes[0].box;
+        const dvec3 centre(centroid(root));
+        const double size = 0.5 * static_cast<double>(root.hi.x - root.lo.x);
+        Random random(5);
+        Agreement inside, outside;
+        for (const vec3& target : corner_and_edge_targets(mesh, random)) {
+            compare(s, ray_at(random, target, centre, size, true), random, inside);
+            compare(s, ray_at(random, target, centre, size, false), random, outside);
+        }
+        const std::string name =
+            std::to_string(mesh.triangles.size()) + " triangles, at corners and edges";
+        check(inside, name + ", from inside", inside.rays / 2);
+        check(outside, name + ", from outside", outside.rays / 2);
+        ties += inside.ties + outside.ties;
+    }
+    CHECK(ties > 0);  // the tie rule is exercised
+}
+
+TEST_CASE("bvh: axis-parallel rays on the icosphere and the soup")
+{
+    Random random(6);
+    const Scene sphere(triangles_of(icosphere(4)));
+    const Scene soup(thin_soup(random, 2000));
+    Agreement a, b;
+    for (int i = 0; i < 3000; ++i)
+        compare(sphere, axis_parallel_ray(random, dvec3(0.0), 1.0), random, a);
+    for (int i = 0; i < 3000; ++i)
+        compare(soup, axis_parallel_ray(random, dvec3(0.0), 1.0), random, b);
+    check(a, "icosphere 4, axis-parallel", 1500);
+    check(b, "thin soup, axis-parallel", 500);
+}
+
+// ---- The box test on its own: rays that lie in a face's plane, or along an edge's line, have
+// a zero direction component and an origin exactly on a face: (face - origin) * inf is NaN.
+
+TEST_CASE("box: rays in a face's plane or along an edge's line get in; one float outside does not")
+{
+    const Box box{vec3(0.0f), vec3(1.0f)};
+    int cases = 0, let_in = 0, kept_out = 0;
+    for (int a = 0; a < 3; ++a)  // the face's normal axis
+        for (float face : {0.0f, 1.0f})
+            for (int b = 0; b < 3; ++b)  // the direction of travel
+                for (float sign : {1.0f, -1.0f})
+                    for (float zero : {0.0f, -0.0f})
+                        for (int along_edge = 0; along_edge < 2; ++along_edge) {
+                            if (b == a) continue;
+                            const int c =
+                                3 - a - b;  // the third axis: in the middle, or on a face too
+                            vec3 origin(0.5f), direction(zero);
+                            origin[a] = face;
+                            origin[b] = sign > 0 ? -1.0f : 2.0f;
+                            if (along_edge) origin[c] = face;
+                            direction[b] = sign;
+                            ++cases;
+                            const std::optional<float> t =
+                                slab_entry(box, make_box_ray(origin, direction), INFINITY);
+                            let_in += t.has_value() && *t == 1.0f;  // it enters at 1, exactly
+                            vec3 outside = origin;
+                            outside[a] = face == 0.0f ? next_float_down(0.0f) : next_float_up(1.0f);
+                            kept_out +=
+                                !slab_entry(box, make_box_ray(outside, direction), INFINITY);
+                        }
+    CHECK(cases == 96);
+    CHECK(let_in == cases);
+    CHECK(kept_out == cases);
+}
+
+TEST_CASE("box: a box of zero thickness is entered where the ray crosses its plane")
+{
+    const Box flat{vec3(0.0f, 0.0f, 0.5f), vec3(1.0f, 1.0f, 0.5f)};
+    const std::optional<float> down =
+        slab_entry(flat, make_box_ray(vec3(0.25f, 0.25f, 1.5f), vec3(0, 0, -1)), INFINITY);
+    REQUIRE(down);
+    CHECK(*down == 1.0f);
+    CHECK(slab_entry(flat, make_box_ray(vec3(0.25f, 0.25f, 1.5f), vec3(0, 0, -1)),
+                     1.0f));  // at tmax: in
+    CHECK_FALSE(slab_entry(flat, make_box_ray(vec3(0.25f, 0.25f, 1.5f), vec3(0, 0, -1)), 0.5f));
+    CHECK_FALSE(slab_entry(flat, make_box_ray(vec3(0.25f, 0.25f, 1.5f), vec3(0, 0, 1)),
+                           INFINITY));  // behind
+    CHECK(slab_entry(flat, make_box_ray(vec3(-1.0f, 0.5f, 0.5f), vec3(1, 0, 0)),
+                     INFINITY));  // in its plane
+    CHECK(slab_entry(flat, make_box_ray(vec3(-1.0f, 0.5f, 0.5f), vec3(1, 0, -0.0f)), INFINITY));
+    CHECK_FALSE(slab_entry(
+        flat, make_box_ray(vec3(-1.0f, 0.5f, next_float_up(0.5f)), vec3(1, 0, 0)), INFINITY));
+    // Inside the box (on its plane), whatever the direction: entered at 0.
+    const std::optional<float> inside =
+        slab_entry(flat, make_box_ray(vec3(0.5f), vec3(0.3f, -0.2f, 0.9f)), INFINITY);
+    REQUIRE(inside);
+    CHECK(*inside == 0.0f);
+}
+
+// ---- Inputs at the edges of what the build and the traversal must handle.
+
+TEST_CASE("bvh: rays in the plane of the boxes' faces find the triangles whose edges lie there")
+{
+    // Triangle k has its edge ab on the lines y = 0, z = 0 and its corner c at y = z = 1: every
+    // box, leaf or inner, has faces in the planes y = 0, z = 0 and z = 1.
+    std::vector<Triangle> triangles;
+    for (int k = 0; k < 64; ++k) {
+        const float x = 2.0f * static_cast<float>(k);
+        triangles.push_back({vec3(x, 0, 0), vec3(x + 1, 0, 0), vec3(x, 1, 1)});
+    }
+    const Scene s(triangles);
+    REQUIRE(s.bvh.nodes.size() > 1);
+    // Across each edge ab, in the plane z = 0: the watertight test counts the edge as inside.
+    TraversalCounters c;
+    for (int k = 0; k < 64; ++k) {
+        const TestRay r{vec3(2.0f * static_cast<float>(k) + 0.25f, -1, 0), vec3(0, 1, 0)};
+        const BruteHit brute = brute_closest(s.triangles, r, INFINITY);
+        REQUIRE(brute.hit);
+        CHECK(brute.hit->primitive == k);
+        CHECK(same(brute.hit, bvh_closest(s, r, INFINITY, c)));
+        CHECK(bvh_any(s, r, INFINITY, c));
+    }
+    // Random rays in those planes (and through the corners' line), all directions within them.
+    Random random(7);
+    Agreement a;
+    for (int i = 0; i < 4000; ++i) {
+        const int plane = random.below(3);  // y = 0, z = 0, or z = 1
+        const float x = random.uniform_float(-4, 132);
+        const float u = random.uniform_float(-1, 2);
+        const double angle = random.uniform(0, 2 * std::numbers::pi);
+        const float cx = static_cast<float>(std::cos(angle)),
+                    cu = static_cast<float>(std::sin(angle));
+        const float zero = random.below(2) ? 0.0f : -0.0f;
+        TestRay r;
+        if (plane == 0)
+            r = {vec3(x, 0, u), vec3(cx, zero, cu)};
+        else
+            r = {vec3(x, u, plane == 1 ? 0.0f : 1.0f), vec3(cx, cu, zero)};
+        compare(s, r, random, a);
+    }
+    check(a, "in the planes of the boxes' faces", 500);
+}
+
+TEST_CASE("bvh: a flat scene, every box of zero thickness")
+{
+    Random random(8);
+    std::vector<Triangle> triangles;
+    while (triangles.size() < 2000) {
+        const float x = random.uniform_float(-1, 1);
+        const float y = random.uniform_float(-1, 1);
+        const float dx = random.uniform_float(-0.1f, 0.1f), dy = random.uniform_float(-0.1f, 0.1f);
+        const float ex = random.uniform_float(-0.1f, 0.1f), ey = random.uniform_float(-0.1f, 0.1f);
+        const Triangle t{vec3(x, y, 0.25f), vec3(x + dx, y + dy, 0.25f),
+                         vec3(x + ex, y + ey, 0.25f)};
+        if (!has_zero_area(t)) triangles.push_back(t);
+    }
+    const Scene s(triangles);
+    CHECK(s.bvh.nodes[0].box.lo.z == s.bvh.nodes[0].box.hi.z);
+    Agreement across, in_plane;
+    for (int i = 0; i < 3000; ++i)
+        compare(s, ray_from_outside(random, dvec3(0, 0, 0.25), 1.2), random, across);
+    for (int i = 0; i < 1000; ++i) {
+        const dvec3 d = random.unit_vector();
+        const float x = random.uniform_float(-2, 2), y = random.uniform_float(-2, 2);
+        compare(s,
+                {vec3(x, y, 0.25f), vec3(static_cast<float>(d.x), static_cast<float>(d.y), 0.0f)},
+                random, in_plane);
+    }
+    check(across, "flat scene, from outside", 500);
+    check(in_plane, "flat scene, in its plane (edge-on: no hits)", 0);
+}
+
+TEST_CASE("bvh: a single triangle, and no triangles at all")
+{
+    const Scene one({Triangle{vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0)}});
+    REQUIRE(one.bvh.nodes.size() == 1);
+    CHECK(one.bvh.nodes[0].count == 1);
+    TraversalCounters c;
+    const std::optional<BvhHit> hit =
+        bvh_closest(one, {vec3(0.25f, 0.25f, 1), vec3(0, 0, -1)}, INFINITY, c);
+    REQUIRE(hit);
+    CHECK(hit->t == 1.0f);
+    CHECK(hit->primitive == 0);
+    CHECK(c.nodes_visited == 1);
+    CHECK(c.primitives_tested == 1);
+    CHECK_FALSE(bvh_closest(one, {vec3(0.75f, 0.75f, 1), vec3(0, 0, -1)}, INFINITY, c));
+    CHECK_FALSE(
+        bvh_any(one, {vec3(0.25f, 0.25f, 1), vec3(0, 0, -1)}, 1.0f, c));  // at tmax: not below
+    CHECK(bvh_any(one, {vec3(0.25f, 0.25f, 1), vec3(0, 0, -1)}, next_float_up(1.0f), c));
+
+    const Scene none({});
+    CHECK(none.bvh.nodes.empty());
+    CHECK(none.bvh.order.empty());
+    TraversalCounters d;
+    CHECK_FALSE(bvh_closest(none, {vec3(0), vec3(0, 0, 1)}, INFINITY, d));
+    CHECK_FALSE(bvh_any(none, {vec3(0), vec3(0, 0, 1)}, INFINITY, d));
+    CHECK(d.nodes_visited == 0);
+    const BvhStats stats = statistics(none.bvh);
+    CHECK(stats.nodes == 0);
+    CHECK(stats.leaves == 0);
+    CHECK(stats.bytes == 0);
+}
+
+TEST_CASE("bvh: the build refuses boxes it cannot order, and a depth it cannot keep")
+{
+    const Box good{vec3(0), vec3(1)};
+    CHECK_THROWS_AS(build_bvh({good, Box{}}), std::invalid_argument);  // empty
+    CHECK_THROWS_AS(build_bvh({Box{vec3(0), vec3(NAN, 1, 1)}}), std::invalid_argument);
+    CHECK_THROWS_AS(build_bvh({Box{vec3(-INFINITY), vec3(1)}}), std::invalid_argument);
+    CHECK_THROWS_AS(build_bvh({good, good}, Bvh::kMaxDepth + 1), std::invalid_argument);
+    CHECK_THROWS_AS(build_bvh(std::vector<Box>(9, good), 3), std::invalid_argument);  // 9 needs 4
+    CHECK_NOTHROW(build_bvh(std::vector<Box>(8, good), 3));
+    CHECK_NOTHROW(build_bvh({Box{vec3(2), vec3(2)}}));  // a point is a box
+}
+
