@@ -539,3 +539,294 @@ TEST_CASE("bvh: the build refuses boxes it cannot order, and a depth it cannot k
     CHECK_NOTHROW(build_bvh({Box{vec3(2), vec3(2)}}));  // a point is a box
 }
 
+// ---- The tree's shape.
+
+namespace {
+
+// Triangles (-p, p, q) with |q| <= |p| in each coordinate: every box is [-|p|, |p|], so every
+// centre is exactly 0 and binning cannot separate any two. The median fallback must.
+std::vector<Triangle> same_centre(Random& random, int n)
+{
+    std::vector<Triangle> out;
+    while (static_cast<int>(out.size()) < n) {
+        const vec3 p(random.uniform_float(-1, 1), random.uniform_float(-1, 1),
+                     random.uniform_float(-1, 1));
+        const vec3 q(0.5f * random.uniform_float(-1, 1) * p.x,
+                     0.5f * random.uniform_float(-1, 1) * p.y,
+                     0.5f * random.uniform_float(-1, 1) * p.z);
+        const Triangle t{-p, p, q};
+        if (!has_zero_area(t)) out.push_back(t);
+    }
+    return out;
+}
+
+struct Shape {
+    int bad_boxes = 0;  // a node's box is not exactly the bounds of what is below it
+    int outside_parent = 0;
+    int bad_leaves = 0;  // count out of 1..kMaxLeafSize, or a range outside order
+    int bad_links = 0;   // a child index out of range, or a node reached twice or never
+    int max_depth = 0;
+    std::vector<int> seen;  // per primitive, how many leaves hold it
+};
+
+void inspect(const Bvh& bvh, const std::vector<Box>& boxes, int index, int depth, Shape& s,
+             std::vector<int>& reached)
+{
+    const BvhNode& node = bvh.nodes[static_cast<std::size_t>(index)];
+    ++reached[static_cast<std::size_t>(index)];
+    s.max_depth = std::max(s.max_depth, depth);
+    Box below;
+    if (node.count > 0) {
+        const bool in_range = node.count <= Bvh::kMaxLeafSize && node.index >= 0 &&
+                              node.index + node.count <= static_cast<int>(bvh.order.size());
+        if (!in_range) return void(++s.bad_leaves);
+        for (int i = node.index; i < node.index + node.count; ++i) {
+            const int p = bvh.order[static_cast<std::size_t>(i)];
+            ++s.seen[static_cast<std::size_t>(p)];
+            below = merged(below, boxes[static_cast<std::size_t>(p)]);
+        }
+    } else {
+        const int first = node.index;
+        if (first < 1 || first + 1 >= static_cast<int>(bvh.nodes.size()) || node.axis > 2)
+            return void(++s.bad_links);
+        for (int child = first; child <= first + 1; ++child) {
+            const Box& b = bvh.nodes[static_cast<std::size_t>(child)].box;
+            s.outside_parent += !contains(node.box, b);
+            below = merged(below, b);
+            inspect(bvh, boxes, child, depth + 1, s, reached);
+        }
+    }
+    s.bad_boxes += !(below.lo == node.box.lo && below.hi == node.box.hi);
+}
+
+Shape shape_of(const Bvh& bvh, const std::vector<Box>& boxes)
+{
+    Shape s;
+    s.seen.assign(boxes.size(), 0);
+    std::vector<int> reached(bvh.nodes.size(), 0);
+    if (!bvh.nodes.empty()) inspect(bvh, boxes, 0, 0, s, reached);
+    for (int r : reached) s.bad_links += r != 1;
+    return s;
+}
+
+void check_shape(const Bvh& bvh, const std::vector<Box>& boxes, const std::string& what,
+                 int max_depth = Bvh::kMaxDepth)
+{
+    CAPTURE(what);
+    const Shape s = shape_of(bvh, boxes);
+    CHECK(bvh.order.size() == boxes.size());
+    CHECK(std::count(s.seen.begin(), s.seen.end(), 1) ==
+          static_cast<long>(boxes.size()));  // each once
+    CHECK(s.bad_boxes == 0);
+    CHECK(s.outside_parent == 0);
+    CHECK(s.bad_leaves == 0);
+    CHECK(s.bad_links == 0);
+    CHECK(s.max_depth <= max_depth);
+    CHECK(statistics(bvh).max_depth == s.max_depth);
+}
+
+// FNV-1a over every field of every node and the order, bit patterns as integers (so the same
+// on machines of either byte order).
+std::uint64_t fingerprint(const Bvh& bvh)
+{
+    std::uint64_t h = 14695981039346656037ull;
+    const auto mix = [&](std::uint32_t v) { h = (h ^ v) * 1099511628211ull; };
+    for (const BvhNode& n : bvh.nodes) {
+        for (int k = 0; k < 3; ++k) mix(std::bit_cast<std::uint32_t>(n.box.lo[k]));
+        for (int k = 0; k < 3; ++k) mix(std::bit_cast<std::uint32_t>(n.box.hi[k]));
+        mix(static_cast<std::uint32_t>(n.index));
+        mix(n.count);
+        mix(n.axis);
+    }
+    for (int p : bvh.order) mix(static_cast<std::uint32_t>(p));
+    return h;
+}
+
+// Boxes whose every coordinate is a multiple of 1/1024 below 8, from integer draws: exact in
+// float on every machine, so the tree built from them must be too.
+std::vector<Box> dyadic_boxes(std::uint64_t seed, int n)
+{
+    Random random(seed);
+    std::vector<Box> boxes;
+    for (int i = 0; i < n; ++i) {
+        Box b;
+        for (int k = 0; k < 3; ++k) {
+            b.lo[k] = static_cast<float>(random.below(6144)) / 1024.0f;
+            b.hi[k] = b.lo[k] + static_cast<float>(random.below(2048)) / 1024.0f;
+        }
+        boxes.push_back(b);
+    }
+    return boxes;
+}
+
+}  // namespace
+
+TEST_CASE("bvh: structure: each primitive once, children inside parents, depth within the stack")
+{
+    Random random(9);
+    const std::vector<Box> sphere = boxes_of(triangles_of(icosphere(4)));
+    const std::vector<Box> soup = boxes_of(thin_soup(random, 5000));
+    const std::vector<Box> cube_boxes = boxes_of(triangles_of(cube()));
+    const std::vector<Box> centred = boxes_of(same_centre(random, 200));
+    // Centres at 2^i: the SAH peels a few off the top at every level, the deepest input we know.
+    std::vector<Box> geometric;
+    for (int i = 0; i < 250; ++i) {
+        const float x = std::ldexp(1.0f, i - 125);
+        geometric.push_back({vec3(x, 0, 0), vec3(x, 1, 1)});
+    }
+    const std::vector<Box> dyadic = dyadic_boxes(10, 3000);
+    const std::pair<const std::vector<Box>*, const char*> inputs[] = {
+        {&sphere, "icosphere 4"}, {&soup, "thin soup"},           {&cube_boxes, "cube"},
+        {&centred, "one centre"}, {&geometric, "centres at 2^i"}, {&dyadic, "dyadic boxes"}};
+    for (const auto& [boxes, name] : inputs) {
+        const Bvh bvh = build_bvh(*boxes);
+        check_shape(bvh, *boxes, name);
+        MESSAGE(std::string(name), ": ", boxes->size(), " boxes, ", bvh.nodes.size(),
+                " nodes, depth ", statistics(bvh).max_depth);
+        // Built again: the very same bytes (no padding in a node: 24 + 4 + 2 + 2).
+        const Bvh again = build_bvh(*boxes);
+        CHECK(again.nodes.size() == bvh.nodes.size());
+        CHECK(std::memcmp(again.nodes.data(), bvh.nodes.data(),
+                          bvh.nodes.size() * sizeof(BvhNode)) == 0);
+        CHECK(again.order == bvh.order);
+    }
+}
+
+TEST_CASE("bvh: the same tree on every machine: a fingerprint of the dyadic boxes' tree")
+{
+    // Every coordinate, centre and area of these boxes is exact, and every SAH cost is computed
+    // so that fused multiply-adds cannot change it (bvh.hpp, sah_cost): a compiler, a standard
+    // library or a processor that built another tree would change this number. When the build
+    // is changed on purpose, the new value goes in with the change.
+    const Bvh bvh = build_bvh(dyadic_boxes(10, 3000));
+    const std::uint64_t f = fingerprint(bvh);
+    MESSAGE("fingerprint of the dyadic boxes' tree: ", f);
+    CHECK(f == 11219526241559474008ull);
+}
+
+TEST_CASE("bvh: all centres the same: the median fallback splits by index")
+{
+    Random random(11);
+    const Scene s(same_centre(random, 200));
+    // 200 -> 100 -> 50 -> 25 -> 12 or 13 -> 6 or 7: depth 5, every leaf of 6 or 7.
+    const BvhStats stats = statistics(s.bvh);
+    CHECK(stats.max_depth == 5);
+    CHECK(stats.leaves == 32);
+    for (const BvhNode& n : s.bvh.nodes) {
+        if (n.count == 0) continue;
+        CHECK(n.count >= 6);
+        CHECK(n.count <= 7);
+    }
+    for (int i = 0; i < 200; ++i)
+        CHECK(s.bvh.order[static_cast<std::size_t>(i)] == i);  // halves by index
+    check_shape(s.bvh, boxes_of(s.triangles), "one centre");
+    Agreement a;
+    for (int i = 0; i < 2000; ++i) compare(s, ray_from_outside(random, dvec3(0.0), 1.0), random, a);
+    check(a, "one centre", 500);
+}
+
+TEST_CASE("bvh: a depth limit the SAH would break is kept by median splits")
+{
+    Random random(12);
+    const std::vector<Triangle> triangles = thin_soup(random, 5000);
+    const int free_depth = statistics(build_bvh(boxes_of(triangles))).max_depth;
+    const int limit = 13;         // ceil(log2(5000)): the least the build accepts (leaves of one)
+    REQUIRE(free_depth > limit);  // so the limit binds
+    const Scene s(triangles, limit);
+    check_shape(s.bvh, boxes_of(triangles), "thin soup, depth limited", limit);
+    CHECK(statistics(s.bvh).max_depth <= limit);
+    Agreement a;
+    for (int i = 0; i < 2000; ++i) compare(s, ray_from_inside(random, dvec3(0.0), 1.0), random, a);
+    check(a, "thin soup, depth limited", 500);
+    MESSAGE("depth ", free_depth, " free, ", statistics(s.bvh).max_depth, " limited to ", limit,
+            "; SAH cost ", statistics(build_bvh(boxes_of(triangles))).sah_cost, " free, ",
+            statistics(s.bvh).sah_cost, " limited");
+}
+
+// ---- The work per ray.
+
+namespace {
+
+// Means per ray, or per hitting ray (0 when none hit).
+struct Work {
+    int rays = 0, hits = 0;
+    TraversalCounters all, hitting;  // summed over all rays, and over those that hit
+    static double mean(std::int64_t sum, int n)
+    {
+        return n > 0 ? static_cast<double>(sum) / n : 0.0;
+    }
+    double mean_nodes(bool of_hits) const
+    {
+        return of_hits ? mean(hitting.nodes_visited, hits) : mean(all.nodes_visited, rays);
+    }
+    double mean_primitives(bool of_hits) const
+    {
+        return of_hits ? mean(hitting.primitives_tested, hits) : mean(all.primitives_tested, rays);
+    }
+};
+
+template <typename Closest>
+Work work_of(const std::vector<TestRay>& rays, Closest closest_hit)
+{
+    Work w;
+    for (const TestRay& r : rays) {
+        TraversalCounters c;
+        const bool hit = closest_hit(r, c).has_value();
+        ++w.rays;
+        w.hits += hit;
+        w.all.nodes_visited += c.nodes_visited;
+        w.all.primitives_tested += c.primitives_tested;
+        if (hit) {
+            w.hitting.nodes_visited += c.nodes_visited;
+            w.hitting.primitives_tested += c.primitives_tested;
+        }
+    }
+    return w;
+}
+
+}  // namespace
+
+TEST_CASE("bvh counters: a ray that misses the root box visits one node and tests nothing")
+{
+    const Scene s(triangles_of(icosphere(4)));
+    for (const TestRay& r :
+         {TestRay{vec3(3, 0, 0), vec3(1, 0, 0)}, TestRay{vec3(3, 3, 3), vec3(0, 0, -1)},
+          TestRay{vec3(0, 0, 5), vec3(0.1f, 0.2f, 1)}}) {
+        TraversalCounters c;
+        CHECK_FALSE(bvh_closest(s, r, INFINITY, c));
+        CHECK(c.nodes_visited == 1);
+        CHECK(c.primitives_tested == 0);
+        TraversalCounters d;
+        CHECK_FALSE(bvh_any(s, r, INFINITY, d));
+        CHECK(d.nodes_visited == 1);
+        CHECK(d.primitives_tested == 0);
+    }
+    // And one that hits the box but stops before it (tmax) does the same.
+    TraversalCounters e;
+    CHECK_FALSE(bvh_closest(s, {vec3(0, 0, 5), vec3(0, 0, -1)}, 3.9f, e));
+    CHECK(e.nodes_visited == 1);
+    CHECK(e.primitives_tested == 0);
+}
+
+TEST_CASE("bvh counters: few triangles tested per ray on the level-6 icosphere (81,920 triangles)")
+{
+    const Scene s(triangles_of(icosphere(6)));
+    Random random(13);
+    std::vector<TestRay> rays;
+    rays.reserve(4000);
+    for (int i = 0; i < 4000; ++i)
+        rays.push_back(i % 2 ? ray_from_outside(random, dvec3(0.0), 1.0)
+                             : ray_from_inside(random, dvec3(0.0), 0.9));
+    const Work w = work_of(rays, [&](const TestRay& r, TraversalCounters& c) {
+        return bvh_closest(s, r, INFINITY, c);
+    });
+    MESSAGE("level-6 icosphere, closest hit: per hitting ray ", w.mean_nodes(true), " nodes, ",
+            w.mean_primitives(true), " triangles; per ray ", w.mean_nodes(false), " nodes, ",
+            w.mean_primitives(false), " triangles (", w.hits, " of ", w.rays, " rays hit)");
+    CHECK(w.hits > 3000);
+    // Counts, not times: the same on every machine. Measured 3.6 triangles and 48 nodes per
+    // hitting ray; brute force tests 81,920. Visiting the farther child first gives 6.3 and 81.
+    CHECK(w.mean_primitives(true) < 8);
+    CHECK(w.mean_nodes(true) < 64);
+}
+
