@@ -830,3 +830,172 @@ TEST_CASE("bvh counters: few triangles tested per ray on the level-6 icosphere (
     CHECK(w.mean_nodes(true) < 64);
 }
 
+// ---- The report: what the tree costs and saves on the level-6 icosphere. Timings depend on
+// the machine and what else it runs: printed, never asserted.
+
+namespace {
+
+// The other way to choose the nearer child, for comparison: test both children's boxes at the
+// parent and go first into the one the ray enters first (pushing the entry distance with it,
+// so a box entered beyond a hit found meanwhile is dropped unopened). Costs a box test per
+// child instead of per visit, and a compare; saves visiting a far child the ray misses.
+template <typename Test>
+std::optional<BvhHit> closest_by_entry(const Bvh& bvh, const BoxRay& ray,
+                                       TraversalCounters& counters, Test&& test)
+{
+    std::optional<BvhHit> best;
+    float bound = INFINITY;
+    if (bvh.nodes.empty()) return best;
+    ++counters.nodes_visited;
+    const std::optional<float> root = slab_entry(bvh.nodes[0].box, ray, bound);
+    if (!root) return best;
+    struct Pending {
+        int node;
+        float entry;
+    };
+    Pending stack[Bvh::kStackSize];
+    int top = 0;
+    stack[top++] = {0, *root};
+    while (top > 0) {
+        const Pending p = stack[--top];
+        if (p.entry > bound * kTmaxScale) continue;
+        const BvhNode& node = bvh.nodes[static_cast<std::size_t>(p.node)];
+        if (node.count > 0) {
+            for (int i = node.index; i < node.index + node.count; ++i) {
+                ++counters.primitives_tested;
+                const int primitive = bvh.order[static_cast<std::size_t>(i)];
+                const std::optional<float> t = test(primitive);
+                if (t &&
+                    (!best || *t < best->t || (*t == best->t && primitive < best->primitive))) {
+                    best = BvhHit{*t, primitive};
+                    bound = *t;
+                }
+            }
+            continue;
+        }
+        counters.nodes_visited += 2;
+        Pending first{node.index, 0}, second{node.index + 1, 0};
+        const std::optional<float> a =
+            slab_entry(bvh.nodes[static_cast<std::size_t>(first.node)].box, ray, bound);
+        const std::optional<float> b =
+            slab_entry(bvh.nodes[static_cast<std::size_t>(second.node)].box, ray, bound);
+        if (a) first.entry = *a;
+        if (b) second.entry = *b;
+        if (a && b && *b < *a) std::swap(first, second);
+        if (a && b) stack[top++] = second;
+        if (a || b) stack[top++] = a ? first : second;
+    }
+    return best;
+}
+
+template <typename F>
+double best_ms(int trials, F f)
+{
+    double best = 1e300;
+    for (int i = 0; i < trials; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        f();
+        const auto stop = std::chrono::steady_clock::now();
+        best = std::min(best, std::chrono::duration<double, std::milli>(stop - start).count());
+    }
+    return best;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "bvh report: the level-6 icosphere's tree, its build time and its work per ray (printed, not "
+    "asserted)")
+{
+    const std::vector<Triangle> triangles = triangles_of(icosphere(6));
+    const std::vector<Box> boxes = boxes_of(triangles);
+    Bvh bvh;
+    const double build = best_ms(3, [&] { bvh = build_bvh(boxes); });
+    const BvhStats st = statistics(bvh);
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "level-6 icosphere, %zu triangles: build %.1f ms (best of 3); %d nodes, %d "
+                  "leaves, depth %d, "
+                  "%.2f triangles per leaf, %zu bytes (%.1f per triangle), SAH cost %.2f",
+                  triangles.size(), build, st.nodes, st.leaves, st.max_depth, st.mean_leaf_size,
+                  st.bytes, static_cast<double>(st.bytes) / static_cast<double>(triangles.size()),
+                  st.sah_cost);
+    MESSAGE(line);
+
+    // Camera-like rays from outside (most hit), rays from inside (all hit), and shadow rays
+    // from points just off the surface outward (any hit: none, the sphere is convex) and
+    // inward (any hit: the far side).
+    Random random(14);
+    std::vector<TestRay> outside, far, inside, shadow_out, shadow_in;
+    for (int i = 0; i < 10000; ++i) outside.push_back(ray_from_outside(random, dvec3(0.0), 1.0));
+    for (int i = 0; i < 10000; ++i) far.push_back(ray_from_far(random, dvec3(0.0), 1.0, 1e6));
+    for (int i = 0; i < 10000; ++i) inside.push_back(ray_from_inside(random, dvec3(0.0), 0.9));
+    for (int i = 0; i < 10000; ++i) {
+        const dvec3 n = random.unit_vector();
+        shadow_out.push_back({vec3(1.001 * n), vec3(n + 0.5 * random.in_ball(1.0))});
+        shadow_in.push_back({vec3(0.99 * n), vec3(-n + 0.5 * random.in_ball(1.0))});
+    }
+    const Scene s(triangles);
+    const auto by_sign = [&](const TestRay& r, TraversalCounters& c) {
+        return bvh_closest(s, r, INFINITY, c);
+    };
+    const auto by_entry = [&](const TestRay& r, TraversalCounters& c) {
+        const WatertightRay w = make_watertight_ray(r.origin, r.direction);
+        return closest_by_entry(s.bvh, make_box_ray(r.origin, r.direction), c, [&](int p) {
+            return watertight_t(s.triangles[static_cast<std::size_t>(p)], w);
+        });
+    };
+    const auto shadow = [&](const TestRay& r, TraversalCounters& c) {
+        return bvh_any(s, r, INFINITY, c) ? std::optional<int>(1) : std::nullopt;
+    };
+    struct Row {
+        const char* name;
+        const std::vector<TestRay>* rays;
+        Work work;
+        double ns;
+    };
+    std::vector<Row> rows;
+    const auto run = [&](const char* name, const std::vector<TestRay>& rays, auto query) {
+        const Work w = work_of(rays, query);
+        volatile int sink = 0;
+        const double ms = best_ms(3, [&] {
+            int hits = 0;
+            for (const TestRay& r : rays) {
+                TraversalCounters c;
+                hits += query(r, c).has_value();
+            }
+            sink = sink + hits;
+        });
+        rows.push_back({name, &rays, w, 1e6 * ms / static_cast<double>(rays.size())});
+    };
+    run("closest, outside, nearer child by sign", outside, by_sign);
+    run("closest, outside, nearer child by entry", outside, by_entry);
+    run("closest, from 1e6 away, by sign", far, by_sign);
+    run("closest, inside, nearer child by sign", inside, by_sign);
+    run("closest, inside, nearer child by entry", inside, by_entry);
+    run("any, shadow rays outward (no hits)", shadow_out, shadow);
+    run("any, shadow rays inward (all hit)", shadow_in, shadow);
+    std::string table = "per ray on the level-6 icosphere (nodes = boxes tested):";
+    for (const Row& r : rows) {
+        std::snprintf(line, sizeof line,
+                      "\n  %-42s %6.1f nodes %6.2f triangles per ray (%5.1f, %5.2f per hitting "
+                      "ray, %d of %d hit) %7.0f ns",
+                      r.name, r.work.mean_nodes(false), r.work.mean_primitives(false),
+                      r.work.mean_nodes(true), r.work.mean_primitives(true), r.work.hits,
+                      r.work.rays, r.ns);
+        table += line;
+    }
+    // Brute force, on a few rays: every triangle for every ray.
+    const std::vector<TestRay> few(outside.begin(), outside.begin() + 100);
+    volatile int sink = 0;
+    const double brute = best_ms(1, [&] {
+        for (const TestRay& r : few)
+            sink = sink + brute_closest(triangles, r, INFINITY).hit.has_value();
+    });
+    std::snprintf(line, sizeof line, "\n  %-42s %6d nodes %6zu triangles per ray %55.0f ns",
+                  "brute force, outside", 0, triangles.size(),
+                  1e6 * brute / static_cast<double>(few.size()));
+    table += line;
+    MESSAGE(table);
+    CHECK(st.leaves > 0);  // the report ran
+}
