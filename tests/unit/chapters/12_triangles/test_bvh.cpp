@@ -367,7 +367,7 @@ TEST_CASE("bvh: axis-parallel rays on the icosphere and the soup")
 // ---- The box test on its own: rays that lie in a face's plane, or along an edge's line, have
 // a zero direction component and an origin exactly on a face: (face - origin) * inf is NaN.
 
-TEST_CASE("box: rays in a face's plane or along an edge's line get in; one float outside does not")
+TEST_CASE("box: rays in a face's plane or along an edge's line get in, and one float outside them do not")
 {
     const Box box{vec3(0.0f), vec3(1.0f)};
     int cases = 0, let_in = 0, kept_out = 0;
