@@ -15,19 +15,15 @@
 #include <optional>
 
 #include "common/maths/vec.hpp"
+#include "common/shapes/mesh.hpp"
 #include "common/shapes/sphere.hpp"
 #include "common/shapes/triangle.hpp"
 
 namespace raystep::triangles {
 
-// The default box is empty: lo above hi on every axis, so merging it with anything gives that
-// thing, and every point is outside it.
-struct Box {
-    vec3 lo{INFINITY};
-    vec3 hi{-INFINITY};
-};
-
-inline bool is_empty(const Box& b) { return b.lo.x > b.hi.x || b.lo.y > b.hi.y || b.lo.z > b.hi.z; }
+// The box itself, and is_empty, are the mesh's (common/shapes/mesh.hpp): the default box is
+// empty, lo above hi on every axis, so merging it with anything gives that thing.
+using raystep::Box;
 
 inline bool is_finite(const Box& b)
 {

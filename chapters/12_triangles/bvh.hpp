@@ -95,6 +95,7 @@ inline int bin_of(float c, float lo, float scale)
 struct Split { int axis = -1, bin = 0, left = 0; double cost = HUGE_VAL; };
 
 struct Bin { Box box; int count = 0; };  // the primitives whose centres fall in one slice
+using triangles::merged;  // the boxes' (box.hpp), beside the bins' below
 inline Bin merged(const Bin& a, const Bin& b) { return {merged(a.box, b.box), a.count + b.count}; }
 
 // Builds one node over order[first, first + count), then its children, depth first.

@@ -1,0 +1,1 @@
+raystep_add_chapter(12_triangles LIBRARIES raystep_obj_files)

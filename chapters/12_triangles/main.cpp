@@ -1,0 +1,177 @@
+// Chapter 12: triangles. A model read from an OBJ file (Debian's assimp-testmodels' Wuson by
+// default), an icosphere and the true sphere beside it, on chapter 04's ground, shaded and
+// shadowed as in chapter 06, every ray through a bounding volume hierarchy. The report gives
+// the verdict on the two triangle tests first (rays aimed at the shared edges of closed meshes:
+// how many slip through), then the model, the tree and the render.
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "chapters/06_shadows/shadows.hpp"
+#include "chapters/12_triangles/leak_lab.hpp"
+#include "chapters/12_triangles/leak_picture.hpp"
+#include "chapters/12_triangles/render.hpp"
+#include "chapters/12_triangles/scene_bvh.hpp"
+#include "chapters/12_triangles/triangle_scene.hpp"
+#include "common/scene/obj_file.hpp"
+#include "common/shell/cli.hpp"
+#include "common/shell/program.hpp"
+#include "common/shell/publish.hpp"
+#include "common/shell/report.hpp"
+
+using namespace raystep;
+
+namespace {
+
+const std::string kDefaultModel = "/usr/share/assimp/models/OBJ/WusonOBJ.obj";
+constexpr double kModelYaw = 2.4;  // radians: Wuson three-quarters toward the eye
+
+// The verdict: on closed meshes, rays aimed at every corner and along every edge, from inside
+// and outside; each test's leaks and double hits.
+void report_leaks(Report& report)
+{
+    report.heading("rays aimed at the shared edges and corners of closed meshes");
+    struct Case {
+        const char* key;
+        const char* name;
+        Mesh mesh;
+        dvec3 centre;
+        double size;
+    };
+    const dvec3 far(1e6, -1e6, 1e6);
+    const Case cases[] = {{"ico1", "icosphere 1", icosphere(1), dvec3(0.0), 1.0},
+                          {"ico3", "icosphere 3", icosphere(3), dvec3(0.0), 1.0},
+                          {"cube", "cube", cube(), dvec3(0.0), 1.0},
+                          {"ico2_far", "icosphere 2 at 1e6", icosphere(2, far, 100.0), far, 100.0}};
+    std::uint64_t seed = 1;
+    for (const Case& c : cases) {
+        const MeshLeaks leaks = tally_leaks(c.mesh, c.centre, c.size, seed++);
+        const std::string tag = std::string(c.name) + ": ";
+        report.count(std::string(c.key) + "_rays", tag + "rays", static_cast<std::uint64_t>(leaks.rays()));
+        for (const TriangleMethod m : kTriangleMethods) {
+            const std::string key = std::string(c.key) + (m == TriangleMethod::watertight ? "_wt" : "_mt");
+            report.text(key, tag + method_name(m),
+                        std::to_string(leaks.leaks(m)) + " leaks, " + std::to_string(leaks.double_hits(m)) +
+                            " double hits");
+        }
+    }
+}
+
+// What the tree buys: the same scene drawn small by chapter 06's loop, every object for every
+// ray, and through the tree; the same bytes, the tests and the times side by side.
+void report_loop_against_tree(Report& report, const Scene& scene, const SceneBvh& bvh)
+{
+    Camera small;
+    small.width = 64;
+    small.height = 48;
+    const DirectionTable table(small);
+    Image loop(small.width, small.height), tree_image(small.width, small.height);
+    Counters loop_counters, tree_counters;
+    TreeCounters tree;
+    const Timing loop_time = time_runs(1, [&] { render_shadowed(scene, small, table, loop, loop_counters); });
+    const Timing tree_time =
+        time_runs(1, [&] { render_with_bvh(scene, bvh, small, table, tree_image, tree_counters, tree); });
+    report.heading("the same scene at 64x48: chapter 06's loop over every object, and the tree");
+    report.count("loop_tests", "loop: intersection tests", loop_counters.intersection_tests);
+    report.count("tree_tests", "tree: intersection tests", tree_counters.intersection_tests);
+    report.text("loop_same_image", "the same image", loop.bytes() == tree_image.bytes() ? "yes" : "no");
+    report.measured("loop_ms", "loop: render time", loop_time.median_ms, "ms");
+    report.measured("tree_ms", "tree: render time", tree_time.median_ms, "ms");
+    report.measured("loop_over_tree", "loop / tree time", loop_time.median_ms / tree_time.median_ms, "x");
+}
+
+struct Model {
+    Mesh mesh;
+    std::string line;  // for the report: what was read
+    double load_ms = 0.0;
+};
+
+Model read_model(const std::string& path)
+{
+    const ObjFile file = read_obj_file(path);
+    Model model{turned_upright(file.mesh, kModelYaw), {}, file.stats.load_seconds * 1e3};
+    model.line = std::to_string(file.stats.faces) + " faces, " + std::to_string(file.stats.triangles) +
+                 " triangles, " + std::to_string(file.stats.vertices) + " vertices";
+    return model;
+}
+
+int run(int argc, char** argv)
+{
+    CommandLine cli(RAYSTEP_CHAPTER,
+                    "Draws a model from an OBJ file, an icosphere and a sphere on the ground, through a "
+                    "bounding volume hierarchy; measures how many rays slip through closed meshes with "
+                    "each triangle test.");
+    Options options;
+    std::string model_path = kDefaultModel;
+    cli.add_string("--model", &model_path, "PATH", "the OBJ file to draw (default: " + kDefaultModel + ")");
+    if (!cli.parse(argc, argv, options)) return 0;
+    check_outputs(options, {.beside = {"leaks.png"}});
+
+    const Model model = read_model(model_path);
+    const Scene scene = triangle_scene(model.mesh);
+    validate(scene);
+    Camera camera;  // the seed's: at (0, 0, -600), looking down +z
+    camera.width = options.width;
+    camera.height = options.height;
+    const DirectionTable table(camera);
+
+    const auto start = std::chrono::steady_clock::now();
+    const SceneBvh bvh(scene);
+    const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+    Image image(camera.width, camera.height);
+    Counters counters;
+    TreeCounters tree;
+    const Timing timing = time_runs(options.frames, [&] {
+        counters = Counters{};
+        tree = TreeCounters{};
+        render_with_bvh(scene, bvh, camera, table, image, counters, tree);
+    });
+
+    Report report = start_report(RAYSTEP_CHAPTER,
+                                 std::to_string(count_of<Triangle>(scene)) + " triangles, " +
+                                     std::to_string(count_of<Sphere>(scene)) + " sphere, " +
+                                     std::to_string(count_of<Plane>(scene)) + " plane, shadows, a BVH",
+                                 options);
+    report_leaks(report);
+    Image leak_image(camera.width, camera.height);
+    const LeakPicture picture = draw_leak_picture(camera, leak_image);
+    report.heading("the leak picture: rays from the eye along the edges of an icosphere of level " +
+                   std::to_string(kLeakPictureLevel));
+    report.count("picture_rays", "rays", static_cast<std::uint64_t>(picture.rays));
+    for (const TriangleMethod m : kTriangleMethods) {
+        const int i = static_cast<int>(m);
+        report.text(std::string("picture_") + (i ? "wt" : "mt"), method_name(m),
+                    std::to_string(picture.leaks[i]) + " leaks, " + std::to_string(picture.double_hits[i]) +
+                        " double hits");
+    }
+    report.heading("the model");
+    report.text("model", "file", printable(model_path));
+    report.text("model_size", "read", model.line);
+    report.measured("model_load_ms", "read in", model.load_ms, "ms");
+    report.heading("the tree");
+    const triangles::BvhStats stats = triangles::statistics(bvh.tree());
+    report.count("bvh_nodes", "nodes", static_cast<std::uint64_t>(stats.nodes));
+    report.count("bvh_leaves", "leaves", static_cast<std::uint64_t>(stats.leaves));
+    report.count("bvh_depth", "deepest leaf", static_cast<std::uint64_t>(stats.max_depth));
+    report.count("bvh_bytes", "memory", static_cast<std::uint64_t>(stats.bytes));
+    report.number("bvh_sah", "SAH cost (tests per ray through the root)", stats.sah_cost, "", 4);
+    report.measured("bvh_build_ms", "built in", build_ms, "ms");
+    report.heading("the render");
+    counters.add_to(report);
+    const std::uint64_t rays = counters.primary_rays + counters.shadow_rays;
+    report.number("nodes_per_ray", "boxes tested per ray", rays ? double(tree.nodes_visited) / double(rays) : 0.0, "", 4);
+    report.number("tests_per_ray", "objects tested per ray",
+                  rays ? double(counters.intersection_tests) / double(rays) : 0.0, "", 4);
+    report_render_time(report, timing);
+    report_loop_against_tree(report, scene, bvh);
+    publish(options, image, report, {extra_png(options.out, "leaks", leak_image)});
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    return run_program(RAYSTEP_CHAPTER, [&] { return run(argc, argv); });
+}
