@@ -130,6 +130,7 @@ inline constexpr float kTmaxScale = 1.0f + 0x1p-19f;
 // comparison below is written "new < old ? new : old", which keeps the old bound when the new
 // is NaN (every comparison with NaN is false): the NaN face constrains nothing, and the other
 // face of the same slab (an infinity, or NaN too for a flat box) decides.
+//! region slab_entry
 inline std::optional<float> slab_entry(const Box& box, const BoxRay& ray, float tmax)
 {
     float t_enter = 0.0f;
@@ -147,5 +148,6 @@ inline std::optional<float> slab_entry(const Box& box, const BoxRay& ray, float 
     if (!(t_enter <= t_exit)) return std::nullopt;
     return t_enter;
 }
+//! endregion
 
 }  // namespace raystep::triangles

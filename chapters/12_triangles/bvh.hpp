@@ -74,11 +74,13 @@ inline int ceil_log2(int n) { return static_cast<int>(std::bit_width(unsigned(n)
 // The SAH cost of a split times the parent's area (which every candidate shares). Areas are
 // floats and counts below 2^29, so each product is exact in double and a fused multiply-add
 // could not round differently: the same split wins on every machine.
+//! region sah_cost
 inline double sah_cost(float area, float left_area, int left, float right_area, int right)
 {
     return kTraversalCost * area + static_cast<double>(left_area) * left +
            static_cast<double>(right_area) * right;
 }
+//! endregion
 
 // The slice a centre c falls in, of the kBins slices that start at lo, each 1 / scale wide. NaN
 // (0 * inf, for a spread so small that scale overflowed) goes to slice 0, where lo belongs.

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -118,6 +119,25 @@ inline MeshLeaks tally_leaks(const Mesh& mesh, const dvec3& centre, double size,
         }
     }
     return tally;
+}
+
+// The time of one test: rays from `origin` to every target of the mesh, each tested against
+// every triangle, by method m, in nanoseconds per ray-triangle test. The hits are counted so
+// that the compiler cannot drop the work.
+inline double ns_per_test(TriangleMethod m, const Mesh& mesh, const vec3& origin, std::uint64_t seed,
+                          int& hits)
+{
+    Random random(seed);
+    const std::vector<Triangle> tris = triangles_of(mesh);
+    const std::vector<vec3> targets = edge_and_corner_targets(mesh, random);
+    const auto start = std::chrono::steady_clock::now();
+    hits = 0;
+    for (const vec3& target : targets) {
+        const vec3 d = target - origin;
+        for (const Triangle& tri : tris) hits += hit_by(m, tri, origin, d).has_value() ? 1 : 0;
+    }
+    const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+    return ns / (double(targets.size()) * double(tris.size()));
 }
 
 }  // namespace raystep

@@ -16,6 +16,7 @@
 #include "common/scene/obj_file.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
+#include "common/shell/progress.hpp"
 #include "common/shell/publish.hpp"
 #include "common/shell/report.hpp"
 
@@ -40,7 +41,7 @@ void report_leaks(Report& report)
     };
     const dvec3 far(1e6, -1e6, 1e6);
     const Case cases[] = {{"ico1", "icosphere 1", icosphere(1), dvec3(0.0), 1.0},
-                          {"ico3", "icosphere 3", icosphere(3), dvec3(0.0), 1.0},
+                          {"ico2", "icosphere 2", icosphere(2), dvec3(0.0), 1.0},
                           {"cube", "cube", cube(), dvec3(0.0), 1.0},
                           {"ico2_far", "icosphere 2 at 1e6", icosphere(2, far, 100.0), far, 100.0}};
     std::uint64_t seed = 1;
@@ -55,6 +56,16 @@ void report_leaks(Report& report)
                             " double hits");
         }
     }
+    // And what each costs: the same kind of rays (from near the centre of an icosphere of level
+    // 2 to its edges and corners), every triangle tested.
+    for (const TriangleMethod m : kTriangleMethods) {
+        int hits = 0;
+        const double ns = ns_per_test(m, icosphere(2), vec3(0.01f, -0.02f, 0.03f), 7, hits);
+        const std::string key = m == TriangleMethod::watertight ? "wt" : "mt";
+        report.count(key + "_timed_hits", std::string(method_name(m)) + ": hits among the timed tests",
+                     static_cast<std::uint64_t>(hits));
+        report.measured(key + "_ns", std::string(method_name(m)) + ": time per test", ns, "ns");
+    }
 }
 
 // What the tree buys: the same scene drawn small by chapter 06's loop, every object for every
@@ -62,8 +73,8 @@ void report_leaks(Report& report)
 void report_loop_against_tree(Report& report, const Scene& scene, const SceneBvh& bvh)
 {
     Camera small;
-    small.width = 64;
-    small.height = 48;
+    small.width = 32;
+    small.height = 24;
     const DirectionTable table(small);
     Image loop(small.width, small.height), tree_image(small.width, small.height);
     Counters loop_counters, tree_counters;
@@ -71,7 +82,7 @@ void report_loop_against_tree(Report& report, const Scene& scene, const SceneBvh
     const Timing loop_time = time_runs(1, [&] { render_shadowed(scene, small, table, loop, loop_counters); });
     const Timing tree_time =
         time_runs(1, [&] { render_with_bvh(scene, bvh, small, table, tree_image, tree_counters, tree); });
-    report.heading("the same scene at 64x48: chapter 06's loop over every object, and the tree");
+    report.heading("the same scene at 32x24: chapter 06's loop over every object, and the tree");
     report.count("loop_tests", "loop: intersection tests", loop_counters.intersection_tests);
     report.count("tree_tests", "tree: intersection tests", tree_counters.intersection_tests);
     report.text("loop_same_image", "the same image", loop.bytes() == tree_image.bytes() ? "yes" : "no");
@@ -88,11 +99,30 @@ struct Model {
 
 Model read_model(const std::string& path)
 {
-    const ObjFile file = read_obj_file(path);
+    ObjFile file;
+    try {
+        file = read_obj_file(path);
+    } catch (const SceneError& e) {
+        throw UsageError(e.what());  // it names the file, and the line
+    }
     Model model{turned_upright(file.mesh, kModelYaw), {}, file.stats.load_seconds * 1e3};
     model.line = std::to_string(file.stats.faces) + " faces, " + std::to_string(file.stats.triangles) +
                  " triangles, " + std::to_string(file.stats.vertices) + " vertices";
     return model;
+}
+
+// The scene with the model placed in it, checked. A file the command line names is the user's
+// input: what is wrong with it (SceneError, which elsewhere means a bug in a built-in scene)
+// is one line and exit status 2, as for a scene file.
+Scene scene_around(const Model& model, const std::string& path)
+{
+    try {
+        Scene scene = triangle_scene(model.mesh);
+        validate(scene);
+        return scene;
+    } catch (const SceneError& e) {
+        throw UsageError(printable(path) + ": " + e.what());
+    }
 }
 
 int run(int argc, char** argv)
@@ -108,8 +138,7 @@ int run(int argc, char** argv)
     check_outputs(options, {.beside = {"leaks.png"}});
 
     const Model model = read_model(model_path);
-    const Scene scene = triangle_scene(model.mesh);
-    validate(scene);
+    const Scene scene = scene_around(model, model_path);
     Camera camera;  // the seed's: at (0, 0, -600), looking down +z
     camera.width = options.width;
     camera.height = options.height;
@@ -122,11 +151,15 @@ int run(int argc, char** argv)
     Image image(camera.width, camera.height);
     Counters counters;
     TreeCounters tree;
+    Progress progress(RAYSTEP_CHAPTER, "frame", static_cast<std::uint64_t>(options.frames), options.quiet);
+    progress.phase("the image", "frame", static_cast<std::uint64_t>(options.frames));
     const Timing timing = time_runs(options.frames, [&] {
         counters = Counters{};
         tree = TreeCounters{};
         render_with_bvh(scene, bvh, camera, table, image, counters, tree);
+        progress.advance();
     });
+    progress.phase("the labs", "step", 3);
 
     Report report = start_report(RAYSTEP_CHAPTER,
                                  std::to_string(count_of<Triangle>(scene)) + " triangles, " +
@@ -134,6 +167,7 @@ int run(int argc, char** argv)
                                      std::to_string(count_of<Plane>(scene)) + " plane, shadows, a BVH",
                                  options);
     report_leaks(report);
+    progress.advance();
     Image leak_image(camera.width, camera.height);
     const LeakPicture picture = draw_leak_picture(camera, leak_image);
     report.heading("the leak picture: rays from the eye along the edges of an icosphere of level " +
@@ -145,6 +179,7 @@ int run(int argc, char** argv)
                     std::to_string(picture.leaks[i]) + " leaks, " + std::to_string(picture.double_hits[i]) +
                         " double hits");
     }
+    progress.advance();
     report.heading("the model");
     report.text("model", "file", printable(model_path));
     report.text("model_size", "read", model.line);
@@ -154,7 +189,7 @@ int run(int argc, char** argv)
     report.count("bvh_nodes", "nodes", static_cast<std::uint64_t>(stats.nodes));
     report.count("bvh_leaves", "leaves", static_cast<std::uint64_t>(stats.leaves));
     report.count("bvh_depth", "deepest leaf", static_cast<std::uint64_t>(stats.max_depth));
-    report.count("bvh_bytes", "memory", static_cast<std::uint64_t>(stats.bytes));
+    report.count("bvh_bytes", "memory, bytes", static_cast<std::uint64_t>(stats.bytes));
     report.number("bvh_sah", "SAH cost (tests per ray through the root)", stats.sah_cost, "", 4);
     report.measured("bvh_build_ms", "built in", build_ms, "ms");
     report.heading("the render");
@@ -165,6 +200,7 @@ int run(int argc, char** argv)
                   rays ? double(counters.intersection_tests) / double(rays) : 0.0, "", 4);
     report_render_time(report, timing);
     report_loop_against_tree(report, scene, bvh);
+    progress.clear();
     publish(options, image, report, {extra_png(options.out, "leaks", leak_image)});
     return 0;
 }

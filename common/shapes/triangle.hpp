@@ -1,4 +1,5 @@
-// Introduced in chapter 12 (triangles).
+// Explained in chapter 12 (triangles); in the scene's list of shapes (common/scene/scene.hpp)
+// from chapter 02 on, so every chapter's loops take a triangle.
 // A triangle: the points a + u (b - a) + v (c - a) with u, v >= 0 and u + v <= 1. What the
 // tracer knows about triangles is here, as common/shapes/sphere.hpp has it for spheres: the
 // checks of its values, two ways to intersect one, and its normal.
