@@ -99,6 +99,7 @@ inline Mesh cube(const dvec3& centre = dvec3(0.0), double half = 1.0)
 {
     // Corner i has x = +1 if bit 0 of i is set, y if bit 1, z if bit 2 (else -1).
     std::vector<dvec3> corners;
+    corners.reserve(8);
     for (int i = 0; i < 8; ++i)
         corners.emplace_back((i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0);
     // Each face's four corners, counter-clockwise seen from outside.
