@@ -184,3 +184,22 @@ if(TARGET 11_live)
                    -D ABSENT=${scratch}/ch11-bad.png -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake --
                    ${ch11} --size 16x12 --out ${scratch}/ch11-bad.png --events ${scratch}/ch11-bad-events.txt)
 endif()
+
+# ---- Chapter 12: the model's file. Each bad file is one line naming it (and the line where it
+# applies), exit 2, and no image: assimp-testmodels' own bad files, and some of ours.
+if(TARGET 12_triangles)
+  set(ch12 $<TARGET_FILE:12_triangles>)
+  set(obj_models /usr/share/assimp/models/OBJ)
+  file(WRITE ${scratch}/ch12-nan.obj "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n")
+  file(WRITE ${scratch}/ch12-index.obj "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n")
+  set(ch12_bad
+      "model_missing|--model ${scratch}/no-such-model.obj|.*no-such-model.obj: cannot read it: No such file or directory"
+      "model_folder|--model ${scratch}|.*scratch: .*"
+      "model_endless|--model /dev/zero|/dev/zero: .*"
+      "model_points_only|--model ${obj_models}/testpoints.obj|.*testpoints.obj: no triangles: .*points.*"
+      "model_bad_number|--model ${obj_models}/number_formats.obj|.*number_formats.obj: line 11.*not a number"
+      "model_utf16|--model ${obj_models}/box_UTF16BE.obj|.*box_UTF16BE.obj: UTF-16 .*"
+      "model_nan|--model ${scratch}/ch12-nan.obj|.*ch12-nan.obj: line 3.*"
+      "model_index_out_of_range|--model ${scratch}/ch12-index.obj|.*ch12-index.obj: line 4.*")
+  raystep_bad_flags(12_triangles ${ch12} "${ch12_bad}")
+endif()
