@@ -3,9 +3,12 @@
 // scene's tree (scene_bvh.hpp) instead of a loop over every object.
 #pragma once
 
+#include <array>
 #include <optional>
+#include <variant>
 
 #include "chapters/12_triangles/scene_bvh.hpp"
+#include "chapters/12_triangles/smooth.hpp"
 #include "common/camera/camera.hpp"
 #include "common/image/image.hpp"
 #include "common/scene/counters.hpp"
@@ -16,12 +19,12 @@
 
 namespace raystep {
 
-// Chapter 06's direct_light (common/shading/shadows.hpp), its shadow query asked of the tree.
-inline vec3 direct_light(const SceneBvh& bvh, const Scene& scene, const Surface& s, Counters& counters,
-                         TreeCounters& tree)
+// Chapter 06's direct_light (common/shading/shadows.hpp), its shadow query asked of the tree,
+// its shadow rays from `origin`.
+inline vec3 direct_light(const SceneBvh& bvh, const Scene& scene, const Surface& s, const vec3& origin,
+                         Counters& counters, TreeCounters& tree)
 {
     vec3 light = ambient_term(s.material);
-    const vec3 origin = shadow_origin(s);
     for (const PointLight& l : scene.lights) {
         ShadowRay shadow;
         if (!shadow_ray_toward(s, origin, l, shadow)) continue;
@@ -32,15 +35,38 @@ inline vec3 direct_light(const SceneBvh& bvh, const Scene& scene, const Surface&
     return light;
 }
 
+//! region shade_smooth
+// The light at a hit. A triangle with corner normals (smooth.hpp) is shaded with the blended
+// normal, turned to the side the flat one faces; its shadow rays still leave the flat triangle,
+// off it by the rounding error along the flat normal, from the lifted point where asked.
+inline vec3 shade(const Scene& scene, const SceneBvh& bvh, const CornerNormals* normals, const Ray& ray,
+                  const Hit& hit, Counters& counters, TreeCounters& tree)
+{
+    Surface s = surface_at(scene, ray, hit);
+    const std::array<vec3, 3>* corner = normals ? normals->of(hit.object) : nullptr;
+    if (corner == nullptr) return direct_light(bvh, scene, s, shadow_origin(s), counters, tree);
+    const Triangle& t = std::get<Triangle>(scene.objects[static_cast<std::size_t>(hit.object)].shape);
+    const vec3 flat = s.normal;
+    const vec3 blended = smooth_normal(t, *corner, s.point);
+    s.normal = glm::dot(blended, flat) < 0.0f ? -blended : blended;
+    // The lifted point is above the flat triangle; its own rounding is one more step of it.
+    const bool lift = s.entering && normals->lifts(hit.object);
+    const vec3 start = lift ? lifted_point(t, *corner, s.point) : s.point;
+    const vec3 error = lift ? s.error + gamma(1) * glm::abs(start) : s.error;
+    return direct_light(bvh, scene, s, offset_ray_origin(start, error, flat, flat), counters, tree);
+}
+//! endregion
+
 inline void render_with_bvh(const Scene& scene, const SceneBvh& bvh, const Camera& camera,
-                            const DirectionTable& table, Image& image, Counters& counters, TreeCounters& tree)
+                            const DirectionTable& table, Image& image, Counters& counters, TreeCounters& tree,
+                            const CornerNormals* normals = nullptr)
 {
     for (int y = 0; y < camera.height; ++y) {
         for (int x = 0; x < camera.width; ++x) {
             const Ray ray{camera.eye, table.at(x, y)};
             ++counters.primary_rays;
             const std::optional<Hit> hit = bvh.closest_hit(ray, counters, tree);
-            image.set(x, y, encode_srgb(hit ? direct_light(bvh, scene, surface_at(scene, ray, *hit), counters, tree)
+            image.set(x, y, encode_srgb(hit ? shade(scene, bvh, normals, ray, *hit, counters, tree)
                                             : scene.background));
         }
     }
