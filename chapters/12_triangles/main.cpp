@@ -2,7 +2,9 @@
 // default), an icosphere and the true sphere beside it, on chapter 04's ground, shaded and
 // shadowed as in chapter 06, every ray through a bounding volume hierarchy. The report gives
 // the verdict on the two triangle tests first (rays aimed at the shared edges of closed meshes:
-// how many slip through), then the model, the tree and the render.
+// how many slip through), then the model, the tree and the render. With --tessellation, the
+// tessellation lab follows: icospheres of level 0 to 7 against the exact sphere, error against
+// time (tessellation_lab.hpp), and --tessellation-plot PATH draws it.
 #include <chrono>
 #include <cstdint>
 #include <string>
@@ -12,10 +14,13 @@
 #include "chapters/12_triangles/leak_picture.hpp"
 #include "chapters/12_triangles/render.hpp"
 #include "chapters/12_triangles/scene_bvh.hpp"
+#include "chapters/12_triangles/tessellation_lab.hpp"
+#include "chapters/12_triangles/tessellation_plot.hpp"
 #include "chapters/12_triangles/triangle_scene.hpp"
 #include "common/scene/obj_file.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
+#include "common/shell/progress.hpp"
 #include "common/shell/publish.hpp"
 #include "common/shell/report.hpp"
 
@@ -80,6 +85,19 @@ void report_loop_against_tree(Report& report, const Scene& scene, const SceneBvh
     report.measured("loop_over_tree", "loop / tree time", loop_time.median_ms / tree_time.median_ms, "x");
 }
 
+// The tessellation lab (--tessellation): its rows after all the others, and its figure when
+// --tessellation-plot asks for it. Seconds of work, so a progress line on a terminal.
+void add_tessellation_lab(Report& report, const Camera& camera, const Options& options, const std::string& plot,
+                          std::vector<ExtraFile>& extras)
+{
+    const int first = 0, last = kTessellationLastLevel;
+    Progress progress(RAYSTEP_CHAPTER, "tessellation lab: scene", tessellation_scenes(first, last), options.quiet);
+    const TessellationLab lab = run_tessellation_lab(camera, first, last, options.frames, progress);
+    progress.clear();
+    report_tessellation(report, lab);
+    if (!plot.empty()) extras.push_back({plot, tessellation_svg(tessellation_curve(lab))});
+}
+
 struct Model {
     Mesh mesh;
     std::string line;  // for the report: what was read
@@ -104,7 +122,17 @@ int run(int argc, char** argv)
     Options options;
     std::string model_path = kDefaultModel;
     cli.add_string("--model", &model_path, "PATH", "the OBJ file to draw (default: " + kDefaultModel + ")");
+    bool tessellation = false;
+    std::string tessellation_plot;
+    cli.add_switch("--tessellation", &tessellation,
+                   "also draw a sphere exactly and as icospheres of level 0 to " +
+                       std::to_string(kTessellationLastLevel) +
+                       " (--frames runs each) and report error against time");
+    cli.add_output("--tessellation-plot", &tessellation_plot,
+                   "also write the tessellation lab's error against time as an SVG (needs --tessellation)");
     if (!cli.parse(argc, argv, options)) return 0;
+    if (!tessellation_plot.empty() && !tessellation)
+        throw UsageError("--tessellation-plot: needs --tessellation (the lab it draws)");
     check_outputs(options, {.beside = {"leaks.png"}});
 
     const Model model = read_model(model_path);
@@ -165,7 +193,9 @@ int run(int argc, char** argv)
                   rays ? double(counters.intersection_tests) / double(rays) : 0.0, "", 4);
     report_render_time(report, timing);
     report_loop_against_tree(report, scene, bvh);
-    publish(options, image, report, {extra_png(options.out, "leaks", leak_image)});
+    std::vector<ExtraFile> extras{extra_png(options.out, "leaks", leak_image)};
+    if (tessellation) add_tessellation_lab(report, camera, options, tessellation_plot, extras);
+    publish(options, image, report, extras);
     return 0;
 }
 

@@ -77,6 +77,10 @@ raystep_progress_test(image 09_refraction "--size 1280x960 --frames 2 --threads 
                       "the image: row [0-9]+ of 1920"
                       SMALL "--size 640x480 --frames 2 --threads 1 --out p.png"
                       SMALL_LINE "the image: row [0-9]+ of 960")
+raystep_progress_test(tessellation 12_triangles "--tessellation --out p.png"
+                      "tessellation lab: scene [0-9]+ of 9"
+                      SMALL "--size 320x240 --tessellation --out p.png"
+                      SMALL_LINE "tessellation lab: scene [0-9]+ of 9")
 # ---- ./raystep deps, render and test refuse a word after them before doing anything (no
 # install, no build): one line and exit 2.
 foreach(command deps render test)
