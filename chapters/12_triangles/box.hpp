@@ -23,9 +23,9 @@ namespace raystep::triangles {
 
 // The box itself, and is_empty, are the mesh's (common/shapes/mesh.hpp): the default box is
 // empty, lo above hi on every axis, so merging it with anything gives that thing.
-using raystep::Box;
+using raystep::BoundingBox;
 
-inline bool is_finite(const Box& b)
+inline bool is_finite(const BoundingBox& b)
 {
     for (int axis = 0; axis < 3; ++axis)
         if (!std::isfinite(b.lo[axis]) || !std::isfinite(b.hi[axis])) return false;
@@ -34,19 +34,19 @@ inline bool is_finite(const Box& b)
 
 // min and max are exact in float: a merged box holds its parts bit for bit, so a parent's box
 // is exactly the union of its children's.
-inline Box merged(const Box& a, const Box& b)
+inline BoundingBox merged(const BoundingBox& a, const BoundingBox& b)
 {
     return {glm::min(a.lo, b.lo), glm::max(a.hi, b.hi)};
 }
-inline Box merged(const Box& a, const vec3& p) { return {glm::min(a.lo, p), glm::max(a.hi, p)}; }
+inline BoundingBox merged(const BoundingBox& a, const vec3& p) { return {glm::min(a.lo, p), glm::max(a.hi, p)}; }
 
-inline bool contains(const Box& outer, const Box& inner)
+inline bool contains(const BoundingBox& outer, const BoundingBox& inner)
 {
     return glm::all(glm::lessThanEqual(outer.lo, inner.lo)) &&
            glm::all(glm::lessThanEqual(inner.hi, outer.hi));
 }
 
-inline int longest_axis(const Box& b)
+inline int longest_axis(const BoundingBox& b)
 {
     const vec3 e = b.hi - b.lo;
     return e.x >= e.y && e.x >= e.z ? 0 : (e.y >= e.z ? 1 : 2);  // ties: the lower axis
@@ -56,13 +56,13 @@ inline int longest_axis(const Box& b)
 // that coordinates near float's largest do not overflow (lo + hi would), and so that a
 // compiler fusing the multiply into the add (FMA) gets the same bits: each half is exact (for
 // all but subnormal coordinates).
-inline vec3 centroid(const Box& b) { return 0.5f * b.lo + 0.5f * b.hi; }
+inline vec3 centroid(const BoundingBox& b) { return 0.5f * b.lo + 0.5f * b.hi; }
 
 // Half the surface area, xy + yz + zx (the SAH uses only ratios of areas, so the factor 2 is
 // dropped). Computed in double: each product of two floats is exact there, so the sum is the
 // same with or without fused multiply-adds, and rounding it to float gives the same bits on
 // every machine, which keeps the BVH build deterministic (bvh.hpp).
-inline float half_area(const Box& b)
+inline float half_area(const BoundingBox& b)
 {
     if (is_empty(b)) return 0.0f;
     const dvec3 e(b.hi - b.lo);
@@ -71,13 +71,13 @@ inline float half_area(const Box& b)
 
 // A triangle's box is its corners' minimum and maximum: exact. An axis-aligned triangle gets a
 // box of zero thickness, which the slab test below must still let rays into.
-inline Box box_of(const Triangle& t) { return merged(merged(Box{t.a, t.a}, t.b), t.c); }
+inline BoundingBox box_of(const Triangle& t) { return merged(merged(BoundingBox{t.a, t.a}, t.b), t.c); }
 
 // A sphere's box: centre -+ radius rounds to the nearest float, which may be inside the true
 // bound by half a step, so each side is moved out by one more step.
-inline Box box_of(const Sphere& s)
+inline BoundingBox box_of(const Sphere& s)
 {
-    Box b{s.centre - vec3(s.radius), s.centre + vec3(s.radius)};
+    BoundingBox b{s.centre - vec3(s.radius), s.centre + vec3(s.radius)};
     for (int axis = 0; axis < 3; ++axis) {
         b.lo[axis] = next_float_down(b.lo[axis]);
         b.hi[axis] = next_float_up(b.hi[axis]);
@@ -131,7 +131,7 @@ inline constexpr float kTmaxScale = 1.0f + 0x1p-19f;
 // is NaN (every comparison with NaN is false): the NaN face constrains nothing, and the other
 // face of the same slab (an infinity, or NaN too for a flat box) decides.
 //! region slab_entry
-inline std::optional<float> slab_entry(const Box& box, const BoxRay& ray, float tmax)
+inline std::optional<float> slab_entry(const BoundingBox& box, const BoxRay& ray, float tmax)
 {
     float t_enter = 0.0f;
     float t_exit = tmax * kTmaxScale;

@@ -30,7 +30,7 @@ namespace raystep::triangles {
 // 32 bytes. Two siblings are stored side by side, so a node's children are 64 contiguous bytes
 // (one or two cache lines), where chapter 10's right child could be anywhere.
 struct BvhNode {
-    Box box;              // exactly the bounds of the primitives below: no padding (box.hpp)
+    BoundingBox box;              // exactly the bounds of the primitives below: no padding (box.hpp)
     std::int32_t index;   // leaf: first entry in Bvh::order; inner: the first of its two children
     std::uint16_t count;  // leaf: how many primitives, 1 to kMaxLeafSize; inner: 0
     std::uint16_t axis;   // inner: the split's axis; the first child holds the lower centres
@@ -84,7 +84,7 @@ inline double sah_cost(float area, float left_area, int left, float right_area, 
 
 // The slice a centre c falls in, of the kBins slices that start at lo, each 1 / scale wide. NaN
 // (0 * inf, for a spread so small that scale overflowed) goes to slice 0, where lo belongs.
-inline float bin_scale(const Box& s, int axis) { return Bvh::kBins / (s.hi[axis] - s.lo[axis]); }
+inline float bin_scale(const BoundingBox& s, int axis) { return Bvh::kBins / (s.hi[axis] - s.lo[axis]); }
 inline int bin_of(float c, float lo, float scale)
 {
     const float f = (c - lo) * scale;
@@ -96,31 +96,31 @@ inline int bin_of(float c, float lo, float scale)
 // axis -1: no plane at all (the centres coincide).
 struct Split { int axis = -1, bin = 0, left = 0; double cost = HUGE_VAL; };
 
-struct Bin { Box box; int count = 0; };  // the primitives whose centres fall in one slice
+struct Bin { BoundingBox box; int count = 0; };  // the primitives whose centres fall in one slice
 using triangles::merged;  // the boxes' (box.hpp), beside the bins' below
 inline Bin merged(const Bin& a, const Bin& b) { return {merged(a.box, b.box), a.count + b.count}; }
 
 // Builds one node over order[first, first + count), then its children, depth first.
 struct Builder {
-    const std::vector<Box>& boxes;
+    const std::vector<BoundingBox>& boxes;
     Bvh& bvh;
     int max_depth;
     std::vector<vec3> centres;  // of the boxes
 
-    template <typename T>  // T: Box or vec3
-    Box bounds(const std::vector<T>& things, int first, int count) const
+    template <typename T>  // T: BoundingBox or vec3
+    BoundingBox bounds(const std::vector<T>& things, int first, int count) const
     {
-        Box b;
+        BoundingBox b;
         for (int i = first; i < first + count; ++i) b = merged(b, things[bvh.order[i]]);
         return b;
     }
 
     void build_node(int node, int first, int count, int depth)
     {
-        const Box box = bounds(boxes, first, count);
+        const BoundingBox box = bounds(boxes, first, count);
         bvh.nodes[node] = {box, first, static_cast<std::uint16_t>(count), 0};
         if (count == 1) return;
-        const Box spread = bounds(centres, first, count);
+        const BoundingBox spread = bounds(centres, first, count);
         const float area = half_area(box);
         const Split split = best_split(first, count, spread, area);
         const bool pays = split.axis >= 0 && split.cost < static_cast<double>(area) * count;
@@ -149,7 +149,7 @@ struct Builder {
     // The cheapest plane between slices, over the axes along which the centres spread. Ties go
     // to the lower axis, then the lower plane (only a strictly cheaper one replaces the best).
     // No side is ever empty: the lowest centre is in slice 0, the highest in slice kBins - 1.
-    Split best_split(int first, int count, const Box& spread, float area) const
+    Split best_split(int first, int count, const BoundingBox& spread, float area) const
     {
         Split best;
         for (int axis = 0; axis < 3; ++axis) {
@@ -219,7 +219,7 @@ void walk(const Bvh& bvh, const BoxRay& ray, const float& bound, TraversalCounte
 
 // Boxes must be finite, with lo <= hi on every axis (a zero thickness is fine). A max_depth
 // below kMaxDepth is for the tests, to make the depth fallback happen on ordinary input.
-inline Bvh build_bvh(const std::vector<Box>& boxes, int max_depth = Bvh::kMaxDepth)
+inline Bvh build_bvh(const std::vector<BoundingBox>& boxes, int max_depth = Bvh::kMaxDepth)
 {
     const int n = static_cast<int>(std::min<std::size_t>(boxes.size(), Bvh::kMaxPrimitives + 1u));
     if (n > Bvh::kMaxPrimitives || max_depth > Bvh::kMaxDepth ||
@@ -227,7 +227,7 @@ inline Bvh build_bvh(const std::vector<Box>& boxes, int max_depth = Bvh::kMaxDep
         throw std::invalid_argument("build_bvh: over 2^29 boxes, or max_depth out of range");
     Bvh bvh;
     detail::Builder builder{boxes, bvh, max_depth, {}};
-    for (const Box& b : boxes) {
+    for (const BoundingBox& b : boxes) {
         if (is_empty(b) || !is_finite(b)) throw std::invalid_argument("build_bvh: a bad box");
         builder.centres.push_back(centroid(b));
         bvh.order.push_back(static_cast<int>(bvh.order.size()));

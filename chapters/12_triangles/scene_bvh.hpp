@@ -32,7 +32,7 @@ class SceneBvh {
 public:
     explicit SceneBvh(const Scene& scene) : scene_(scene)
     {
-        std::vector<triangles::Box> boxes;
+        std::vector<triangles::BoundingBox> boxes;
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const Shape& shape = scene.objects[i].shape;
             if (std::holds_alternative<Plane>(shape)) {
@@ -116,9 +116,9 @@ private:
         float a;
     };
 
-    static triangles::Box box_of_bounded(const Triangle& t) { return triangles::box_of(t); }
-    static triangles::Box box_of_bounded(const Sphere& s) { return triangles::box_of(s); }
-    static triangles::Box box_of_bounded(const Plane&) { return {}; }  // never: planes stay out
+    static triangles::BoundingBox box_of_bounded(const Triangle& t) { return triangles::box_of(t); }
+    static triangles::BoundingBox box_of_bounded(const Sphere& s) { return triangles::box_of(s); }
+    static triangles::BoundingBox box_of_bounded(const Plane&) { return {}; }  // never: planes stay out
 
     std::optional<float> test(const RayForms& forms, int object, float tmin) const
     {

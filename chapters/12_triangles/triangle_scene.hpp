@@ -54,7 +54,7 @@ inline Mesh turned_upright(Mesh mesh, double yaw)
 // side is `size`, its middle above (x, z) and its bottom (its largest y) on the ground.
 inline Mesh standing_on_ground(const Mesh& mesh, float x, float z, float size)
 {
-    const Box box = mesh_bounds(mesh);
+    const BoundingBox box = mesh_bounds(mesh);
     const vec3 extent = box.hi - box.lo;
     const float half_height = 0.5f * size * extent.y / std::max({extent.x, extent.y, extent.z});
     return placed_in_box(mesh, {x, kGroundY - half_height, z}, size);

@@ -73,7 +73,7 @@ struct ObjStats {
     std::size_t points_ignored = 0;       // "p" lines (points, likewise)
     std::size_t vertices = 0;             // "v" lines: mesh.vertices.size()
     std::size_t normals = 0;              // "vn" lines (mesh.normals: those the triangles use)
-    Box bounds;                           // mesh_bounds(mesh): the corners the triangles use
+    BoundingBox bounds;                           // mesh_bounds(mesh): the corners the triangles use
     double load_seconds = 0.0;            // reading, checking and building, wall clock
     std::vector<std::string> warnings;    // one line each: a .mtl file not found, a material
                                           // not defined, normals left out (and why)

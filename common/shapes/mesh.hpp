@@ -45,12 +45,12 @@ inline std::vector<Triangle> triangles_of(const Mesh& mesh)
 
 // An axis-aligned box, lo its smallest corner and hi its largest. Empty when lo > hi in some
 // axis: the box of nothing, which any point enlarges to that point.
-struct Box {
+struct BoundingBox {
     vec3 lo{std::numeric_limits<float>::infinity()};
     vec3 hi{-std::numeric_limits<float>::infinity()};
 };
 
-inline bool is_empty(const Box& box)
+inline bool is_empty(const BoundingBox& box)
 {
     return !(box.lo.x <= box.hi.x && box.lo.y <= box.hi.y && box.lo.z <= box.hi.z);
 }
@@ -58,9 +58,9 @@ inline bool is_empty(const Box& box)
 // The box around the corners the triangles use. A vertex that no triangle uses (a file may
 // have them, for its lines or its points) does not count: it is not part of the surface.
 // Min and max of floats are exact, so the box's corners are vertices' coordinates.
-inline Box mesh_bounds(const Mesh& mesh)
+inline BoundingBox mesh_bounds(const Mesh& mesh)
 {
-    Box box;
+    BoundingBox box;
     for (const std::array<int, 3>& k : mesh.triangles)
         for (const int i : k) {
             const vec3& p = mesh.vertices[static_cast<std::size_t>(i)];
@@ -79,7 +79,7 @@ inline Mesh placed_in_box(const Mesh& mesh, vec3 centre, float size)
 {
     require_finite(centre, "placed_in_box: centre");
     require_positive(size, "placed_in_box: size");
-    const Box box = mesh_bounds(mesh);
+    const BoundingBox box = mesh_bounds(mesh);
     if (is_empty(box)) throw SceneError("placed_in_box: the mesh has no triangles to place");
     const dvec3 lo(box.lo), hi(box.hi);
     const dvec3 extent = hi - lo;

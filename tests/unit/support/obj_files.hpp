@@ -102,7 +102,7 @@ inline void check_mesh(const ObjFile& file)
     for (const int i : m.material_of) REQUIRE(in_range(i, file.materials.size()));
     for (const ObjMaterial& material : file.materials)
         CHECK_NOTHROW(validate(material.material, material.name));
-    const Box box = mesh_bounds(m);
+    const BoundingBox box = mesh_bounds(m);
     CHECK(file.stats.bounds.lo == box.lo);
     CHECK(file.stats.bounds.hi == box.hi);
     for (const std::string& w : file.stats.warnings)

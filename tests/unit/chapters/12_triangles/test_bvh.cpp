@@ -29,9 +29,9 @@ using namespace raystep::triangles;
 
 namespace {
 
-std::vector<Box> boxes_of(const std::vector<Triangle>& triangles)
+std::vector<BoundingBox> boxes_of(const std::vector<Triangle>& triangles)
 {
-    std::vector<Box> boxes;
+    std::vector<BoundingBox> boxes;
     boxes.reserve(triangles.size());
     for (const Triangle& t : triangles) boxes.push_back(box_of(t));
     return boxes;
@@ -332,7 +332,7 @@ TEST_CASE("bvh: rays at corners and edges, where boxes have their faces and tria
     int ties = 0;
     for (const Mesh& mesh : {icosphere(3), cube(dvec3(0.0), 1.0), icosphere(2, dvec3(1e3), 10.0)}) {
         const Scene s(triangles_of(mesh));
-        const Box& root = s.bvh.nodes[0].box;
+        const BoundingBox& root = s.bvh.nodes[0].box;
         const dvec3 centre(centroid(root));
         const double size = 0.5 * static_cast<double>(root.hi.x - root.lo.x);
         Random random(5);
@@ -369,7 +369,7 @@ TEST_CASE("bvh: axis-parallel rays on the icosphere and the soup")
 
 TEST_CASE("box: rays in a face's plane or along an edge's line get in, and one float outside them do not")
 {
-    const Box box{vec3(0.0f), vec3(1.0f)};
+    const BoundingBox box{vec3(0.0f), vec3(1.0f)};
     int cases = 0, let_in = 0, kept_out = 0;
     for (int a = 0; a < 3; ++a)  // the face's normal axis
         for (float face : {0.0f, 1.0f})
@@ -401,7 +401,7 @@ TEST_CASE("box: rays in a face's plane or along an edge's line get in, and one f
 
 TEST_CASE("box: a box of zero thickness is entered where the ray crosses its plane")
 {
-    const Box flat{vec3(0.0f, 0.0f, 0.5f), vec3(1.0f, 1.0f, 0.5f)};
+    const BoundingBox flat{vec3(0.0f, 0.0f, 0.5f), vec3(1.0f, 1.0f, 0.5f)};
     const std::optional<float> down =
         slab_entry(flat, make_box_ray(vec3(0.25f, 0.25f, 1.5f), vec3(0, 0, -1)), INFINITY);
     REQUIRE(down);
@@ -529,14 +529,14 @@ TEST_CASE("bvh: a single triangle, and no triangles at all")
 
 TEST_CASE("bvh: the build refuses boxes it cannot order, and a depth it cannot keep")
 {
-    const Box good{vec3(0), vec3(1)};
-    CHECK_THROWS_AS(build_bvh({good, Box{}}), std::invalid_argument);  // empty
-    CHECK_THROWS_AS(build_bvh({Box{vec3(0), vec3(NAN, 1, 1)}}), std::invalid_argument);
-    CHECK_THROWS_AS(build_bvh({Box{vec3(-INFINITY), vec3(1)}}), std::invalid_argument);
+    const BoundingBox good{vec3(0), vec3(1)};
+    CHECK_THROWS_AS(build_bvh({good, BoundingBox{}}), std::invalid_argument);  // empty
+    CHECK_THROWS_AS(build_bvh({BoundingBox{vec3(0), vec3(NAN, 1, 1)}}), std::invalid_argument);
+    CHECK_THROWS_AS(build_bvh({BoundingBox{vec3(-INFINITY), vec3(1)}}), std::invalid_argument);
     CHECK_THROWS_AS(build_bvh({good, good}, Bvh::kMaxDepth + 1), std::invalid_argument);
-    CHECK_THROWS_AS(build_bvh(std::vector<Box>(9, good), 3), std::invalid_argument);  // 9 needs 4
-    CHECK_NOTHROW(build_bvh(std::vector<Box>(8, good), 3));
-    CHECK_NOTHROW(build_bvh({Box{vec3(2), vec3(2)}}));  // a point is a box
+    CHECK_THROWS_AS(build_bvh(std::vector<BoundingBox>(9, good), 3), std::invalid_argument);  // 9 needs 4
+    CHECK_NOTHROW(build_bvh(std::vector<BoundingBox>(8, good), 3));
+    CHECK_NOTHROW(build_bvh({BoundingBox{vec3(2), vec3(2)}}));  // a point is a box
 }
 
 // ---- The tree's shape.
@@ -569,13 +569,13 @@ struct Shape {
     std::vector<int> seen;  // per primitive, how many leaves hold it
 };
 
-void inspect(const Bvh& bvh, const std::vector<Box>& boxes, int index, int depth, Shape& s,
+void inspect(const Bvh& bvh, const std::vector<BoundingBox>& boxes, int index, int depth, Shape& s,
              std::vector<int>& reached)
 {
     const BvhNode& node = bvh.nodes[static_cast<std::size_t>(index)];
     ++reached[static_cast<std::size_t>(index)];
     s.max_depth = std::max(s.max_depth, depth);
-    Box below;
+    BoundingBox below;
     if (node.count > 0) {
         const bool in_range = node.count <= Bvh::kMaxLeafSize && node.index >= 0 &&
                               node.index + node.count <= static_cast<int>(bvh.order.size());
@@ -590,7 +590,7 @@ void inspect(const Bvh& bvh, const std::vector<Box>& boxes, int index, int depth
         if (first < 1 || first + 1 >= static_cast<int>(bvh.nodes.size()) || node.axis > 2)
             return void(++s.bad_links);
         for (int child = first; child <= first + 1; ++child) {
-            const Box& b = bvh.nodes[static_cast<std::size_t>(child)].box;
+            const BoundingBox& b = bvh.nodes[static_cast<std::size_t>(child)].box;
             s.outside_parent += !contains(node.box, b);
             below = merged(below, b);
             inspect(bvh, boxes, child, depth + 1, s, reached);
@@ -599,7 +599,7 @@ void inspect(const Bvh& bvh, const std::vector<Box>& boxes, int index, int depth
     s.bad_boxes += !(below.lo == node.box.lo && below.hi == node.box.hi);
 }
 
-Shape shape_of(const Bvh& bvh, const std::vector<Box>& boxes)
+Shape shape_of(const Bvh& bvh, const std::vector<BoundingBox>& boxes)
 {
     Shape s;
     s.seen.assign(boxes.size(), 0);
@@ -609,7 +609,7 @@ Shape shape_of(const Bvh& bvh, const std::vector<Box>& boxes)
     return s;
 }
 
-void check_shape(const Bvh& bvh, const std::vector<Box>& boxes, const std::string& what,
+void check_shape(const Bvh& bvh, const std::vector<BoundingBox>& boxes, const std::string& what,
                  int max_depth = Bvh::kMaxDepth)
 {
     CAPTURE(what);
@@ -644,12 +644,12 @@ std::uint64_t fingerprint(const Bvh& bvh)
 
 // Boxes whose every coordinate is a multiple of 1/1024 below 8, from integer draws: exact in
 // float on every machine, so the tree built from them must be too.
-std::vector<Box> dyadic_boxes(std::uint64_t seed, int n)
+std::vector<BoundingBox> dyadic_boxes(std::uint64_t seed, int n)
 {
     Random random(seed);
-    std::vector<Box> boxes;
+    std::vector<BoundingBox> boxes;
     for (int i = 0; i < n; ++i) {
-        Box b;
+        BoundingBox b;
         for (int k = 0; k < 3; ++k) {
             b.lo[k] = static_cast<float>(random.below(6144)) / 1024.0f;
             b.hi[k] = b.lo[k] + static_cast<float>(random.below(2048)) / 1024.0f;
@@ -664,18 +664,18 @@ std::vector<Box> dyadic_boxes(std::uint64_t seed, int n)
 TEST_CASE("bvh: structure: each primitive once, children inside parents, depth within the stack")
 {
     Random random(9);
-    const std::vector<Box> sphere = boxes_of(triangles_of(icosphere(4)));
-    const std::vector<Box> soup = boxes_of(thin_soup(random, 5000));
-    const std::vector<Box> cube_boxes = boxes_of(triangles_of(cube()));
-    const std::vector<Box> centred = boxes_of(same_centre(random, 200));
+    const std::vector<BoundingBox> sphere = boxes_of(triangles_of(icosphere(4)));
+    const std::vector<BoundingBox> soup = boxes_of(thin_soup(random, 5000));
+    const std::vector<BoundingBox> cube_boxes = boxes_of(triangles_of(cube()));
+    const std::vector<BoundingBox> centred = boxes_of(same_centre(random, 200));
     // Centres at 2^i: the SAH peels a few off the top at every level, the deepest input we know.
-    std::vector<Box> geometric;
+    std::vector<BoundingBox> geometric;
     for (int i = 0; i < 250; ++i) {
         const float x = std::ldexp(1.0f, i - 125);
         geometric.push_back({vec3(x, 0, 0), vec3(x, 1, 1)});
     }
-    const std::vector<Box> dyadic = dyadic_boxes(10, 3000);
-    const std::pair<const std::vector<Box>*, const char*> inputs[] = {
+    const std::vector<BoundingBox> dyadic = dyadic_boxes(10, 3000);
+    const std::pair<const std::vector<BoundingBox>*, const char*> inputs[] = {
         {&sphere, "icosphere 4"}, {&soup, "thin soup"},           {&cube_boxes, "cube"},
         {&centred, "one centre"}, {&geometric, "centres at 2^i"}, {&dyadic, "dyadic boxes"}};
     for (const auto& [boxes, name] : inputs) {
@@ -908,7 +908,7 @@ TEST_CASE(
     "asserted)")
 {
     const std::vector<Triangle> triangles = triangles_of(icosphere(6));
-    const std::vector<Box> boxes = boxes_of(triangles);
+    const std::vector<BoundingBox> boxes = boxes_of(triangles);
     Bvh bvh;
     const double build = best_ms(3, [&] { bvh = build_bvh(boxes); });
     const BvhStats st = statistics(bvh);

@@ -28,7 +28,7 @@ Mesh two_triangles()
 
 TEST_CASE("mesh: mesh_bounds is the box of the triangles' corners, not of every vertex")
 {
-    const Box box = mesh_bounds(two_triangles());
+    const BoundingBox box = mesh_bounds(two_triangles());
     CHECK(box.lo == vec3(0, 0, 0));
     CHECK(box.hi == vec3(2, 1, 4));
     CHECK(is_empty(mesh_bounds(Mesh{})));
@@ -38,7 +38,7 @@ TEST_CASE("mesh: mesh_bounds is the box of the triangles' corners, not of every 
 TEST_CASE("mesh: placed_in_box gives the box its centre and largest side, the same scale each way")
 {
     const Mesh placed = placed_in_box(two_triangles(), vec3(10, 0, -3), 2.0f);
-    const Box box = mesh_bounds(placed);
+    const BoundingBox box = mesh_bounds(placed);
     // Scale 2 / 4 = 0.5 about the centre (1, 0.5, 2): every number here is exact in float.
     CHECK(box.lo == vec3(9.5f, -0.25f, -4.0f));
     CHECK(box.hi == vec3(10.5f, 0.25f, -2.0f));
