@@ -14,6 +14,7 @@
 #include "chapters/12_triangles/leak_picture.hpp"
 #include "chapters/12_triangles/render.hpp"
 #include "chapters/12_triangles/scene_bvh.hpp"
+#include "chapters/12_triangles/terminator_lab.hpp"
 #include "chapters/12_triangles/tessellation_lab.hpp"
 #include "chapters/12_triangles/tessellation_plot.hpp"
 #include "chapters/12_triangles/triangle_scene.hpp"
@@ -108,6 +109,23 @@ void add_tessellation_lab(Report& report, const Camera& camera, const Options& o
     if (!plot.empty()) extras.push_back({plot, tessellation_svg(tessellation_curve(lab))});
 }
 
+// The terminator picture's counts: shadow rays toward a light the blended normal faces, and of
+// them the ones the point's own sphere stops, from the flat triangle and from the lifted point.
+void report_terminator(Report& report, const TerminatorCounts& counts)
+{
+    report.heading("smooth shading: shadow rays toward a light the blended normal faces, icospheres of level " +
+                   std::to_string(kTerminatorLevel));
+    const char* starts[2] = {"from the flat triangle", "from the lifted point"};
+    const char* keys[2] = {"flat", "lifted"};
+    for (int i = 0; i < 2; ++i) {
+        report.count(std::string("terminator_") + keys[i] + "_rays", std::string(starts[i]) + ": rays",
+                     static_cast<std::uint64_t>(counts.lit_by_blended[i]));
+        report.count(std::string("terminator_") + keys[i] + "_blocked",
+                     std::string(starts[i]) + ": stopped by its own sphere",
+                     static_cast<std::uint64_t>(counts.self_shadowed[i]));
+    }
+}
+
 struct Model {
     Mesh mesh;
     std::string line;  // for the report: what was read
@@ -131,10 +149,10 @@ Model read_model(const std::string& path)
 // The scene with the model placed in it, checked. A file the command line names is the user's
 // input: what is wrong with it (SceneError, which elsewhere means a bug in a built-in scene)
 // is one line and exit status 2, as for a scene file.
-Scene scene_around(const Model& model, const std::string& path)
+Scene scene_around(const Model& model, const std::string& path, CornerNormals& normals)
 {
     try {
-        Scene scene = triangle_scene(model.mesh);
+        Scene scene = triangle_scene(model.mesh, &normals);
         validate(scene);
         return scene;
     } catch (const SceneError& e) {
@@ -162,10 +180,11 @@ int run(int argc, char** argv)
     if (!cli.parse(argc, argv, options)) return 0;
     if (!tessellation_plot.empty() && !tessellation)
         throw UsageError("--tessellation-plot: needs --tessellation (the lab it draws)");
-    check_outputs(options, {.beside = {"leaks.png"}});
+    check_outputs(options, {.beside = {"leaks.png", "terminator.png"}});
 
     const Model model = read_model(model_path);
-    const Scene scene = scene_around(model, model_path);
+    CornerNormals normals;  // the model's, if its file has them: smooth shading
+    const Scene scene = scene_around(model, model_path, normals);
     Camera camera;  // the seed's: at (0, 0, -600), looking down +z
     camera.width = options.width;
     camera.height = options.height;
@@ -183,10 +202,10 @@ int run(int argc, char** argv)
     const Timing timing = time_runs(options.frames, [&] {
         counters = Counters{};
         tree = TreeCounters{};
-        render_with_bvh(scene, bvh, camera, table, image, counters, tree);
+        render_with_bvh(scene, bvh, camera, table, image, counters, tree, &normals);
         progress.advance();
     });
-    progress.phase("the labs", "step", 3);
+    progress.phase("the labs", "step", 4);
 
     Report report = start_report(RAYSTEP_CHAPTER,
                                  std::to_string(count_of<Triangle>(scene)) + " triangles, " +
@@ -194,6 +213,9 @@ int run(int argc, char** argv)
                                      std::to_string(count_of<Plane>(scene)) + " plane, shadows, a BVH",
                                  options);
     report_leaks(report);
+    progress.advance();
+    Image terminator_image(camera.width, camera.height);
+    report_terminator(report, draw_terminator_picture(camera, terminator_image));
     progress.advance();
     Image leak_image(camera.width, camera.height);
     const LeakPicture picture = draw_leak_picture(camera, leak_image);
@@ -228,7 +250,8 @@ int run(int argc, char** argv)
     report_render_time(report, timing);
     report_loop_against_tree(report, scene, bvh);
     progress.clear();
-    std::vector<ExtraFile> extras{extra_png(options.out, "leaks", leak_image)};
+    std::vector<ExtraFile> extras{extra_png(options.out, "leaks", leak_image),
+                                  extra_png(options.out, "terminator", terminator_image)};
     if (tessellation) add_tessellation_lab(report, camera, options, tessellation_plot, extras);
     publish(options, image, report, extras);
     return 0;

@@ -35,16 +35,22 @@ inline vec3 direct_light(const SceneBvh& bvh, const Scene& scene, const Surface&
     return light;
 }
 
-//! region shade_smooth
-// The light at a hit. A triangle with corner normals (smooth.hpp) is shaded with the blended
-// normal, turned to the side the flat one faces; its shadow rays still leave the flat triangle,
-// off it by the rounding error along the flat normal, from the lifted point where asked.
-inline vec3 shade(const Scene& scene, const SceneBvh& bvh, const CornerNormals* normals, const Ray& ray,
-                  const Hit& hit, Counters& counters, TreeCounters& tree)
+//! region shaded_surface
+// The surface shading sees, and where its shadow rays start. A triangle with corner normals
+// (smooth.hpp) is shaded with the blended normal, turned to the side the flat one faces; its
+// shadow rays still leave the flat triangle, off it by the rounding error along the flat normal,
+// from the lifted point where asked.
+struct ShadedSurface {
+    Surface surface;
+    vec3 shadow_origin;
+};
+
+inline ShadedSurface shaded_surface(const Scene& scene, const CornerNormals* normals, const Ray& ray,
+                                    const Hit& hit)
 {
     Surface s = surface_at(scene, ray, hit);
     const std::array<vec3, 3>* corner = normals ? normals->of(hit.object) : nullptr;
-    if (corner == nullptr) return direct_light(bvh, scene, s, shadow_origin(s), counters, tree);
+    if (corner == nullptr) return {s, shadow_origin(s)};
     const Triangle& t = std::get<Triangle>(scene.objects[static_cast<std::size_t>(hit.object)].shape);
     const vec3 flat = s.normal;
     const vec3 blended = smooth_normal(t, *corner, s.point);
@@ -53,9 +59,16 @@ inline vec3 shade(const Scene& scene, const SceneBvh& bvh, const CornerNormals* 
     const bool lift = s.entering && normals->lifts(hit.object);
     const vec3 start = lift ? lifted_point(t, *corner, s.point) : s.point;
     const vec3 error = lift ? s.error + gamma(1) * glm::abs(start) : s.error;
-    return direct_light(bvh, scene, s, offset_ray_origin(start, error, flat, flat), counters, tree);
+    return {s, offset_ray_origin(start, error, flat, flat)};
 }
 //! endregion
+
+inline vec3 shade(const Scene& scene, const SceneBvh& bvh, const CornerNormals* normals, const Ray& ray,
+                  const Hit& hit, Counters& counters, TreeCounters& tree)
+{
+    const ShadedSurface s = shaded_surface(scene, normals, ray, hit);
+    return direct_light(bvh, scene, s.surface, s.shadow_origin, counters, tree);
+}
 
 inline void render_with_bvh(const Scene& scene, const SceneBvh& bvh, const Camera& camera,
                             const DirectionTable& table, Image& image, Counters& counters, TreeCounters& tree,

@@ -95,15 +95,18 @@ inline vec3 lifted_point(const Triangle& t, const std::array<vec3, 3>& n, const 
 
 // The corner normals of a mesh (if its file gave them) for the scene's objects first_object on,
 // one per triangle in order, as add_mesh made them; a triangle add_mesh left out (zero area)
-// is skipped in the same way.
-inline void add_corner_normals(CornerNormals& normals, const Mesh& mesh, int first_object)
+// is skipped in the same way. With `lift`, their shadow rays start from the lifted point.
+inline void add_corner_normals(CornerNormals& normals, const Mesh& mesh, int first_object, bool lift)
 {
     if (mesh.normal_indices.size() != mesh.triangles.size()) return;
     int object = first_object;
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
         if (has_zero_area(triangle_of(mesh, i))) continue;
-        if (normals.normals_of.size() <= static_cast<std::size_t>(object))
+        if (normals.normals_of.size() <= static_cast<std::size_t>(object)) {
             normals.normals_of.resize(static_cast<std::size_t>(object) + 1, -1);
+            normals.lifted.resize(static_cast<std::size_t>(object) + 1, false);
+        }
+        normals.lifted[static_cast<std::size_t>(object)] = lift;
         const std::array<int, 3>& k = mesh.normal_indices[i];
         normals.corners.push_back({mesh.normals[static_cast<std::size_t>(k[0])],
                                    mesh.normals[static_cast<std::size_t>(k[1])],
