@@ -44,6 +44,13 @@ if(TINYOBJLOADER_INCLUDE_DIR)
   set(tinyobjloader_FOUND TRUE)
 endif()
 raystep_require(tinyobjloader_FOUND "tinyobjloader (tiny_obj_loader.h, the OBJ meshes' reader)" libtinyobjloader-dev)
+# The model chapter 12 draws, and the real and broken OBJ files its tests read, are Debian's
+# assimp-testmodels: data, but the chapter's picture needs it as much as any library.
+set(RAYSTEP_OBJ_MODELS /usr/share/assimp/models/OBJ CACHE PATH "Where assimp-testmodels' OBJ files are")
+if(EXISTS ${RAYSTEP_OBJ_MODELS}/WusonOBJ.obj)
+  set(assimp_models_FOUND TRUE)
+endif()
+raystep_require(assimp_models_FOUND "assimp's test models (${RAYSTEP_OBJ_MODELS}/WusonOBJ.obj)" assimp-testmodels)
 
 if(RAYSTEP_TESTS)
   find_package(doctest CONFIG QUIET)

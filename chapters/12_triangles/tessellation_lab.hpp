@@ -45,20 +45,6 @@ inline constexpr float kLabZ = -200.0f;
 // 8-bit image's own step, the rounding every render already has.
 inline constexpr double kGoodEnoughLevels = 1.0;
 
-// The scene around the sphere: chapter 04's ground and its two lights, as triangle_scene has
-// them. The ground is object 0; whatever is added after it is the sphere, in either form.
-inline Scene lab_ground()
-{
-    Scene scene;
-    scene.background = vec3(0.03f, 0.05f, 0.12f);
-    scene.add(make_plane({0.0f, kGroundY, 0.0f}, {0.0f, -1.0f, 0.0f}, "ground"),
-              make_material({0.48f, 0.46f, 0.42f}, 0.9f, 0.15f, 10.0f),
-              Checker{{0.05f, 0.05f, 0.065f}, 120.0f});
-    scene.lights.push_back({{-450.0f, -550.0f, -150.0f}, vec3(0.85f)});
-    scene.lights.push_back({{600.0f, -350.0f, 50.0f}, vec3(0.45f, 0.42f, 0.38f)});
-    return scene;
-}
-
 // Chapter 04's red sphere's material: a bright highlight shows a facet's tilt best.
 inline Material lab_material()
 {
@@ -72,7 +58,7 @@ inline Sphere lab_sphere()
 
 inline Scene exact_scene()
 {
-    Scene scene = lab_ground();
+    Scene scene = ground_and_lights();
     scene.add(lab_sphere(), lab_material());
     return scene;
 }
@@ -81,7 +67,7 @@ inline Scene exact_scene()
 // each an object of the scene (add_mesh), so level 7's 327,680 are as many objects in the tree.
 inline Scene tessellation_scene(int level)
 {
-    Scene scene = lab_ground();
+    Scene scene = ground_and_lights();
     const Sphere s = lab_sphere();
     add_mesh(scene, icosphere(level, dvec3(s.centre), double(s.radius)), lab_material());
     return scene;

@@ -63,14 +63,23 @@ inline Mesh standing_on_ground(const Mesh& mesh, float x, float z, float size)
 
 inline constexpr int kSceneIcosphereLevel = 2;  // 320 triangles: facets the eye can count
 
-// With `normals`, the model's corner normals go there (if its file has them), its shadow rays
-// from the lifted point (smooth.hpp); without, or for a file without normals, it is flat.
-inline Scene triangle_scene(const Mesh& model, CornerNormals* normals = nullptr)
+// Chapter 04's ground and its two lights, and nothing on the ground yet: the ground is object 0.
+inline Scene ground_and_lights()
 {
     Scene scene;
     scene.background = vec3(0.03f, 0.05f, 0.12f);
     scene.add(make_plane({0.0f, kGroundY, 0.0f}, {0.0f, -1.0f, 0.0f}, "ground"),
               make_material({0.48f, 0.46f, 0.42f}, 0.9f, 0.15f, 10.0f), Checker{{0.05f, 0.05f, 0.065f}, 120.0f});
+    scene.lights.push_back({{-450.0f, -550.0f, -150.0f}, vec3(0.85f)});
+    scene.lights.push_back({{600.0f, -350.0f, 50.0f}, vec3(0.45f, 0.42f, 0.38f)});
+    return scene;
+}
+
+// With `normals`, the model's corner normals go there (if its file has them), its shadow rays
+// from the lifted point (smooth.hpp); without, or for a file without normals, it is flat.
+inline Scene triangle_scene(const Mesh& model, CornerNormals* normals = nullptr)
+{
+    Scene scene = ground_and_lights();
     const Mesh placed = standing_on_ground(model, -230.0f, -80.0f, 420.0f);
     const int first = static_cast<int>(scene.objects.size());
     add_mesh(scene, placed, make_material({0.80f, 0.55f, 0.30f}, 0.9f, 0.5f, 40.0f));
@@ -79,8 +88,6 @@ inline Scene triangle_scene(const Mesh& model, CornerNormals* normals = nullptr)
     add_mesh(scene, icosphere(kSceneIcosphereLevel, dvec3(120.0, kGroundY - r, -40.0), r),
              make_material({0.20f, 0.65f, 0.25f}, 0.9f, 0.5f, 40.0f));
     scene.add(resting_on_plane(kGroundY, 400.0f, -40.0f, r), make_material({0.20f, 0.65f, 0.25f}, 0.9f, 0.5f, 40.0f));
-    scene.lights.push_back({{-450.0f, -550.0f, -150.0f}, vec3(0.85f)});
-    scene.lights.push_back({{600.0f, -350.0f, 50.0f}, vec3(0.45f, 0.42f, 0.38f)});
     return scene;
 }
 
