@@ -76,10 +76,13 @@ target_link_libraries(raystep_scene_files PUBLIC raystep_common PRIVATE nlohmann
 # ---- The OBJ library: triangle meshes from Wavefront OBJ files (chapter 12 on), behind one
 # header (common/scene/obj_file.hpp). obj_text.cpp checks the text, obj_mesh.cpp makes the
 # faces triangles; obj_file.cpp is the one file that includes tinyobjloader's code.
-add_library(raystep_obj_files STATIC
+# The sources are listed in a variable so that the OBJ fuzz target (tests/fuzz/) can compile
+# them itself, as it does the scene files' (libFuzzer sees the coverage of what it compiles).
+set(RAYSTEP_OBJ_FILE_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/common/scene/obj_text.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/common/scene/obj_mesh.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/common/scene/obj_file.cpp)
+add_library(raystep_obj_files STATIC ${RAYSTEP_OBJ_FILE_SOURCES})
 target_link_libraries(raystep_obj_files PUBLIC raystep_common)
 target_include_directories(raystep_obj_files SYSTEM PRIVATE ${TINYOBJLOADER_INCLUDE_DIR})
 
