@@ -29,3 +29,9 @@ target_link_libraries(fuzz_render PRIVATE quadmath)  # chapter 03's binary128 re
 # library's sources compiled into the target, so that libFuzzer sees their coverage.
 raystep_add_fuzzer(fuzz_scene fuzz_scene.cpp ${RAYSTEP_SCENE_FILE_SOURCES})
 target_link_libraries(fuzz_scene PRIVATE nlohmann_json::nlohmann_json)
+
+# The OBJ mesh reader (common/scene/obj_*.cpp, with tinyobjloader's code compiled in
+# obj_file.cpp), then placed_in_box and rays on what it reads: the library's sources compiled
+# into the target, as for fuzz_scene, tinyobjloader's included.
+raystep_add_fuzzer(fuzz_obj fuzz_obj.cpp ${RAYSTEP_OBJ_FILE_SOURCES})
+target_include_directories(fuzz_obj SYSTEM PRIVATE ${TINYOBJLOADER_INCLUDE_DIR})
