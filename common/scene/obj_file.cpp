@@ -78,6 +78,11 @@ public:
                     " .mtl files an OBJ file may read (ObjLimits::max_material_files)");
             --files_left_;
             bytes = obj_detail::read_bytes((folder_ / name).string(), bytes_left_);
+            try {  // a number tinyobjloader would read wrong (obj_text.hpp): not read
+                obj_detail::check_exponents(bytes);
+            } catch (const SceneError& e) {
+                throw SceneError(obj_detail::shown(name) + ": " + e.what());
+            }
         } catch (const SceneError& e) {
             if (warn != nullptr)
                 *warn += std::string(

@@ -12,6 +12,8 @@
 //   - UTF-16 or UTF-32 text (a byte order mark, or NUL bytes, which text never has);
 //   - a coordinate or normal that is not a finite float, or whose digits tinyobjloader would not
 //     read whole ("1,5" is 1 to it, "nan" is 0);
+//   - a number, on any line, with an exponent that overflows tinyobjloader's int (one starting
+//     2147483648 or 2147483649: obj_text.hpp); a .mtl file with one is not read (a warning);
 //   - an index to a vertex or normal the file does not have, and a face of fewer than 3 corners;
 //   - a file with no triangles at all (only points or lines, which a ray cannot hit).
 // Not refused: triangles of zero area (corners on one line: real files have them) are dropped
@@ -51,9 +53,9 @@ struct ObjLimits {
 //                               refracts and reflects; in OBJ, only how much shows through)
 //   Ni (index of refraction) -> refractive_index (so 0, which exporters write for "unset", is 1)
 // each clamped into the range validate(Material) accepts. The .mtl is not checked line by line
-// as the .obj is (a wrong number there changes a colour, not the shape): tinyobjloader reads a
-// word that is not a number as 0, which stays, and 1e999 as infinity, which becomes raystep's
-// default.
+// as the .obj is (a wrong number there changes a colour, not the shape; only the exponents
+// that overflow tinyobjloader's int are looked for, above): tinyobjloader reads a word that is
+// not a number as 0, which stays, and 1e999 as infinity, which becomes raystep's default.
 // Ignored, having no place in raystep's Material: Ka (the ambient weight stays raystep's
 // default), Ke, Tf, illum (so no mirror: reflectivity 0), and every texture map.
 struct ObjMaterial {

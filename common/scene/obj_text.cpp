@@ -243,6 +243,7 @@ Counts scan(std::string_view text, const ObjLimits& limits)
 {
     Counts c;
     for_each_line(text, [&](std::size_t number, std::string_view line) {
+        check_exponents(number, line);
         std::string_view values = after_spaces(line);
         next_word(values);  // the keyword
         switch (kind_of(line)) {

@@ -7,10 +7,12 @@
 // library raystep_obj_files, behind common/scene/obj_file.hpp.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <string_view>
 
+#include "common/scene/json_text.hpp"
 #include "common/scene/obj_file.hpp"
 
 namespace raystep::obj_detail {
@@ -48,6 +50,51 @@ void for_each_line(std::string_view text, Visit visit)
         if (!visit(++number, text.substr(start, stop - start))) return;
         start = stop + (stop < text.size() && text.compare(stop, 2, "\r\n") == 0 ? 2 : 1);
     }
+}
+
+// Where in a line tinyobjloader's number reader (tryParseDouble, for every number of a .obj or
+// a .mtl) would overflow an int, or npos. It reads an exponent digit by digit, the int so far
+// times 10 plus the digit, and gives up once the int passes 214748364; but it checks that
+// before the step and not after, so an exponent whose digits (past its leading zeros) start
+// 2147483648 or 2147483649 takes the int past its largest value, 2147483647: undefined
+// behaviour, whatever comes next (tests/fuzz/fuzz_obj.cpp found "Ka .e2147483648" in a .mtl).
+// It reads an exponent after a digit or a '.'.
+inline std::size_t overflowing_exponent(std::string_view line)
+{
+    for (std::size_t i = 1; i + 1 < line.size(); ++i) {
+        const char before = line[i - 1];
+        if ((line[i] != 'e' && line[i] != 'E') ||
+            !((before >= '0' && before <= '9') || before == '.'))
+            continue;
+        std::size_t digits = i + (line[i + 1] == '+' || line[i + 1] == '-' ? 2 : 1);
+        while (digits < line.size() && line[digits] == '0') ++digits;
+        const std::string_view start = line.substr(std::min(digits, line.size()), 10);
+        if (start == "2147483648" || start == "2147483649") return i;
+    }
+    return std::string_view::npos;
+}
+
+// Refuses a line with such a number. Every line, of the .obj (scan) and of the .mtl
+// (obj_file.cpp), names and comments too: simpler than following which of tinyobjloader's
+// keywords read numbers, and no file meant to be drawn has such an exponent. Throws
+// SceneError "line N: why".
+inline void check_exponents(std::size_t number, std::string_view line)
+{
+    const std::size_t at = overflowing_exponent(line);
+    if (at == std::string_view::npos) return;
+    const std::size_t start = line.find_last_of(" \t", at) + 1;  // npos + 1: the line's start
+    const std::string_view word = line.substr(start, line.find_first_of(" \t", at) - start);
+    throw SceneError("line " + std::to_string(number) + ": the exponent of " +
+                     json_detail::quoted(word) + " overflows tinyobjloader's int");
+}
+
+// The same for every line of a text: a .mtl's, which is not scanned otherwise (obj_file.hpp).
+inline void check_exponents(std::string_view text)
+{
+    for_each_line(text, [](std::size_t number, std::string_view line) {
+        check_exponents(number, line);
+        return true;
+    });
 }
 
 // What the scan counted.

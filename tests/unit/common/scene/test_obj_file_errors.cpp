@@ -38,6 +38,25 @@ TEST_CASE("obj file errors: numbers that are not finite floats, with their line"
     // Digits the scan accepts but tinyobjloader's arithmetic does not: 0 times 5^999.
     CHECK(refusal_of_text(dir, "v 1 1 1\r\nv 0e999 0 0\r\n") ==
           "line 2 ('v 0e999 0 0'): tinyobjloader reads it as (nan, 0, 0), not three finite floats");
+    // An exponent that overflows tinyobjloader's int, undefined behaviour (found by
+    // tests/fuzz/fuzz_obj.cpp): on any line, and in a .mtl, where the file is not read. Its
+    // neighbours 2147483647 and 2147483650 are read without overflow, as infinity and as no
+    // number.
+    const std::string overflows = "' overflows tinyobjloader's int";
+    CHECK(refusal_of_text(dir, "v 0e2147483648 0 0\n") ==
+          "line 1: the exponent of '0e2147483648" + overflows);
+    CHECK(refusal_of_text(dir, kTriangle + "v 1 1 1 1E+0002147483649\n") ==
+          "line 4: the exponent of '1E+0002147483649" + overflows);
+    CHECK(refusal_of_text(dir, kTriangle + "vt 0.5 -.e-21474836480\n") ==
+          "line 4: the exponent of '-.e-21474836480" + overflows);
+    CHECK(refusal_of_text(dir, kTriangle + "vt 1e2147483647 1e2147483650\nf 1 2 3\n") == "loads");
+    write(dir, "x.mtl", "newmtl m\nKa .e2147483648\n");
+    const ObjFile mtl =
+        read_obj_file(write(dir, "m.obj", "mtllib x.mtl\n" + kTriangle + "f 1 2 3\n").string());
+    CHECK(mtl.stats.warnings.at(0) ==
+          "material file not read, so its materials are raystep's default: x.mtl: line 2: the "
+          "exponent of '.e2147483648" +
+              overflows);
     fs::remove_all(dir);
 }
 
