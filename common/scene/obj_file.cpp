@@ -77,6 +77,9 @@ public:
                     obj_detail::shown(name) + ": one more than the " + std::to_string(files_) +
                     " .mtl files an OBJ file may read (ObjLimits::max_material_files)");
             --files_left_;
+            if (!inside_the_folder(name))
+                throw SceneError(obj_detail::shown(name) +
+                                 ": not below the OBJ file's folder (an absolute path or '..')");
             bytes = obj_detail::read_bytes((folder_ / name).string(), bytes_left_);
             try {  // a number tinyobjloader would read wrong (obj_text.hpp): not read
                 obj_detail::check_exponents(bytes);
@@ -100,6 +103,18 @@ public:
     }
 
 private:
+    // A model's materials sit beside it, or in a folder below it. A name that leaves the folder
+    // (an absolute path, or a '..') could make a model read any file: as root, /proc/kmsg,
+    // which is a regular file of size 0 that blocks, and takes the kernel's messages with it.
+    static bool inside_the_folder(const std::string& name)
+    {
+        const std::filesystem::path path(name);
+        if (path.empty() || path.is_absolute() || path.has_root_name()) return false;
+        for (const std::filesystem::path& part : path)
+            if (part == "..") return false;
+        return true;
+    }
+
     std::filesystem::path folder_;
     std::size_t bytes_left_, files_, files_left_;
 };

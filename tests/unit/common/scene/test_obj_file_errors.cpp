@@ -126,13 +126,22 @@ TEST_CASE("obj file errors: paths that are not a readable file")
     const std::string line_feed = (dir / "a\nb.obj").string();  // still one line
     CHECK(refusal(line_feed) ==
           dir.string() + "/a\\x0ab.obj: cannot read it: No such file or directory");
-    // A .mtl that cannot be read is a warning: here one that would never end.
+    // A .mtl that cannot be read is a warning: here one that would never end, beside the OBJ
+    // file by a link (a name that leaves the folder is not even opened).
+    REQUIRE(::symlink("/dev/zero", (dir / "zero.mtl").c_str()) == 0);
     const ObjFile endless = read_obj_file(
-        write(dir, "endless.obj", "mtllib /dev/zero\n" + kTriangle + "f 1 2 3\n").string());
+        write(dir, "endless.obj", "mtllib zero.mtl\n" + kTriangle + "f 1 2 3\n").string());
     CHECK(endless.stats.warnings.at(0) ==
-          "material file not read, so its materials are raystep's default: /dev/zero: it is not a "
-          "regular file (a pipe, "
-          "a socket or a device?)");
+          "material file not read, so its materials are raystep's default: " + (dir / "zero.mtl").string() +
+              ": it is not a regular file (a pipe, a socket or a device?)");
+    for (const std::string name : {"/dev/zero", "/proc/kmsg", "../x.mtl", "a/../../x.mtl"}) {
+        CAPTURE(name);
+        const ObjFile outside =
+            read_obj_file(write(dir, "outside.obj", "mtllib " + name + "\n" + kTriangle + "f 1 2 3\n").string());
+        CHECK(outside.stats.warnings.at(0) ==
+              "material file not read, so its materials are raystep's default: " + name +
+                  ": not below the OBJ file's folder (an absolute path or '..')");
+    }
     fs::remove_all(dir);
 }
 
