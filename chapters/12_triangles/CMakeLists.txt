@@ -1,1 +1,1 @@
-raystep_add_chapter(12_triangles SOURCES main.cpp tessellation_plot.cpp LIBRARIES raystep_obj_files)
+raystep_add_chapter(12_triangles LIBRARIES raystep_obj_files)

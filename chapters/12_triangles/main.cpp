@@ -16,7 +16,7 @@
 #include "chapters/12_triangles/scene_bvh.hpp"
 #include "chapters/12_triangles/terminator_lab.hpp"
 #include "chapters/12_triangles/tessellation_lab.hpp"
-#include "chapters/12_triangles/tessellation_plot.hpp"
+#include "chapters/12_triangles/tessellation_plot_lab.hpp"
 #include "chapters/12_triangles/triangle_scene.hpp"
 #include "common/scene/obj_file.hpp"
 #include "common/shell/cli.hpp"

@@ -28,7 +28,7 @@
 #include "chapters/08_antialiasing/image_error.hpp"
 #include "chapters/12_triangles/render.hpp"
 #include "chapters/12_triangles/scene_bvh.hpp"
-#include "chapters/12_triangles/tessellation_plot.hpp"
+#include "chapters/12_triangles/tessellation_plot_lab.hpp"
 #include "chapters/12_triangles/triangle_scene.hpp"
 #include "common/image/compare.hpp"
 #include "common/shapes/mesh_shapes.hpp"
@@ -232,7 +232,7 @@ inline void report_tessellation(Report& report, const TessellationLab& lab)
                     good->render_ms / lab.exact.render_ms, "x");
 }
 
-// The numbers the figure draws (tessellation_plot.hpp).
+// The numbers the figure draws (tessellation_plot_lab.hpp).
 inline TessellationCurve tessellation_curve(const TessellationLab& lab)
 {
     TessellationCurve curve{lab.exact.render_ms, kGoodEnoughLevels, {}};

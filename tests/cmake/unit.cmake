@@ -13,9 +13,6 @@ add_executable(raystep_tests unit/support/main.cpp ${unit_sources})
 target_link_libraries(raystep_tests PRIVATE raystep_common raystep_scene_files raystep_obj_files doctest::doctest)
 # test_intersection.cpp: chapter 03's binary128 reference takes its square root from libquadmath.
 target_link_libraries(raystep_tests PRIVATE quadmath)
-# Chapter 12's tessellation figure is drawn in a file of its own (its plot boxes and the mesh's
-# box share a name): its tests need it compiled in.
-target_sources(raystep_tests PRIVATE ${PROJECT_SOURCE_DIR}/chapters/12_triangles/tessellation_plot.cpp)
 target_compile_definitions(raystep_tests PRIVATE RAYSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(raystep_tests ADD_LABELS 1 PROPERTIES FIXTURES_REQUIRED outside_writes)
 

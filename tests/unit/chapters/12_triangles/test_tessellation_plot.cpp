@@ -1,11 +1,11 @@
-// Chapter 12's tessellation figure (tessellation_plot.cpp): a dot per level on each of the two
+// Chapter 12's tessellation figure (tessellation_plot_lab.hpp): a dot per level on each of the two
 // lines, a name per level, the exact sphere's time and the threshold marked; an error of 0 has
 // no place on a log scale and is left out rather than drawn at minus infinity.
 #include <doctest/doctest.h>
 
 #include <string>
 
-#include "chapters/12_triangles/tessellation_plot.hpp"
+#include "chapters/12_triangles/tessellation_plot_lab.hpp"
 
 using namespace raystep;
 

@@ -1,8 +1,11 @@
-// The tessellation lab's figure, drawn (tessellation_plot.hpp says what it shows). A file of
-// its own because the plot writer's label boxes (common/image/svg.hpp) and the mesh's bounding
-// box (common/shapes/mesh.hpp, which the lab's scene needs) are both raystep::Box: one
-// translation unit cannot include both, so the figure takes the lab's numbers, not the lab.
-#include "chapters/12_triangles/tessellation_plot.hpp"
+// The tessellation lab as a picture: error against render time, both on log scales, one point
+// per icosphere level, joined in order of level; the RMSE over the sphere's pixels (the figure
+// the verdict reads) and, lighter, over the whole image. A vertical line marks the exact
+// sphere's render time (its error is 0, which a log scale cannot show) and a horizontal one the
+// verdict's threshold: a mesh is as good as the sphere below that line, and costs more than
+// the sphere right of the other. The times are measured, so the picture differs from run to
+// run. Drawn with the book's plot writer (common/image/svg.hpp).
+#pragma once
 
 #include <algorithm>
 #include <cstdint>
@@ -16,7 +19,22 @@
 
 namespace raystep {
 
-namespace {
+// What the figure needs of each level (tessellation_curve in tessellation_lab.hpp fills it).
+struct TessellationPoint {
+    int level = 0;
+    int triangles = 0;
+    double render_ms = 0.0;
+    double sphere_rmse = 0.0;  // sRGB levels, over the sphere's pixels
+    double whole_rmse = 0.0;   // over the whole image
+};
+
+struct TessellationCurve {
+    double exact_ms = 0.0;   // the exact sphere's render time
+    double threshold = 0.0;  // the verdict's RMSE, in levels
+    std::vector<TessellationPoint> points;
+};
+
+namespace tessellation_plot_detail {
 
 constexpr std::string_view kSphereColour = "#b03a2e", kWholeColour = "#8fa9c8",
                            kExactColour = "#3c9a4a";
@@ -27,7 +45,7 @@ struct Frame {
 };
 
 // Axes wide enough for every point, the exact sphere's time and the threshold.
-Frame frame_for(const TessellationCurve& lab)
+inline Frame frame_for(const TessellationCurve& lab)
 {
     double t_lo = lab.exact_ms, t_hi = lab.exact_ms, e_lo = lab.threshold, e_hi = lab.threshold;
     for (const TessellationPoint& r : lab.points) {
@@ -41,7 +59,7 @@ Frame frame_for(const TessellationCurve& lab)
     return f;
 }
 
-void draw_axes(Svg& svg, const Frame& f)
+inline void draw_axes(Svg& svg, const Frame& f)
 {
     for (const double v : log_ticks(f.x)) {
         svg.element("line", {{"x1", f.x.at(v)},
@@ -69,7 +87,7 @@ void draw_axes(Svg& svg, const Frame& f)
 }
 
 // The exact sphere's time and the threshold, each labelled at its end.
-void draw_marks(Svg& svg, const Frame& f, const TessellationCurve& lab, LabelSpace& space)
+inline void draw_marks(Svg& svg, const Frame& f, const TessellationCurve& lab, LabelSpace& space)
 {
     const double tx = f.x.at(lab.exact_ms), ty = f.y.at(lab.threshold);
     svg.element("line", {{"x1", tx},
@@ -119,10 +137,12 @@ std::vector<Point2> draw_series(Svg& svg, const Frame& f, const TessellationCurv
     return points;
 }
 
-}  // namespace
+}  // namespace tessellation_plot_detail
 
-std::string tessellation_svg(const TessellationCurve& lab)
+// The SVG text.
+inline std::string tessellation_svg(const TessellationCurve& lab)
 {
+    using namespace tessellation_plot_detail;
     const Frame f = frame_for(lab);
     Svg svg(static_cast<int>(f.w), static_cast<int>(f.h), 12);
     svg.title("Icospheres of level " +
