@@ -210,9 +210,9 @@ inline void report_tessellation(Report& report, const TessellationLab& lab)
 {
     report.heading("the tessellation lab: icospheres against the exact sphere (radius " +
                    Report::format(kLabRadius, 4) + "), errors in sRGB levels");
-    std::uint64_t sphere_pixels = 0;
-    for (const bool on : lab.exact.on_sphere) sphere_pixels += on ? 1 : 0;
-    report.count("tess_exact_pixels", "exact sphere: its pixels", sphere_pixels);
+    std::uint64_t exact_pixels = 0;
+    for (const bool on : lab.exact.on_sphere) exact_pixels += on ? 1 : 0;
+    report.count("tess_exact_pixels", "exact sphere: its pixels", exact_pixels);
     report.measured("tess_exact_build_ms", "exact sphere: tree built in", lab.exact.build_ms, "ms");
     report.measured("tess_exact_render_ms", "exact sphere: render time", lab.exact.render_ms, "ms");
     for (const TessellationRow& r : lab.rows) report_tessellation_level(report, r);

@@ -47,7 +47,10 @@ struct Frame {
 // Axes wide enough for every point, the exact sphere's time and the threshold.
 inline Frame frame_for(const TessellationCurve& lab)
 {
-    double t_lo = lab.exact_ms, t_hi = lab.exact_ms, e_lo = lab.threshold, e_hi = lab.threshold;
+    double t_lo = lab.exact_ms;
+    double t_hi = t_lo;
+    double e_lo = lab.threshold;
+    double e_hi = e_lo;
     for (const TessellationPoint& r : lab.points) {
         t_lo = std::min(t_lo, r.render_ms), t_hi = std::max(t_hi, r.render_ms);
         for (const double e : {r.sphere_rmse, r.whole_rmse})

@@ -80,10 +80,10 @@ inline Scene ground_and_lights()
 inline Scene triangle_scene(const Mesh& model, CornerNormals* normals = nullptr)
 {
     Scene scene = ground_and_lights();
-    const Mesh placed = standing_on_ground(model, -230.0f, -80.0f, 420.0f);
+    const Mesh standing = standing_on_ground(model, -230.0f, -80.0f, 420.0f);
     const int first = static_cast<int>(scene.objects.size());
-    add_mesh(scene, placed, make_material({0.80f, 0.55f, 0.30f}, 0.9f, 0.5f, 40.0f));
-    if (normals != nullptr) add_corner_normals(*normals, placed, first, true);
+    add_mesh(scene, standing, make_material({0.80f, 0.55f, 0.30f}, 0.9f, 0.5f, 40.0f));
+    if (normals != nullptr) add_corner_normals(*normals, standing, first, true);
     const float r = 120.0f;
     add_mesh(scene, icosphere(kSceneIcosphereLevel, dvec3(120.0, kGroundY - r, -40.0), r),
              make_material({0.20f, 0.65f, 0.25f}, 0.9f, 0.5f, 40.0f));
