@@ -32,6 +32,13 @@ namespace {
 const std::string kDefaultModel = "/usr/share/assimp/models/OBJ/WusonOBJ.obj";
 constexpr double kModelYaw = 2.4;  // radians: Wuson three-quarters toward the eye
 
+// "55 leaks, 1 double hit": a tally in words.
+std::string leaks_and_double_hits(int leaks, int double_hits)
+{
+    return std::to_string(leaks) + (leaks == 1 ? " leak, " : " leaks, ") + std::to_string(double_hits) +
+           (double_hits == 1 ? " double hit" : " double hits");
+}
+
 // The verdict: on closed meshes, rays aimed at every corner and along every edge, from inside
 // and outside; each test's leaks and double hits.
 void report_leaks(Report& report)
@@ -56,9 +63,7 @@ void report_leaks(Report& report)
         report.count(std::string(c.key) + "_rays", tag + "rays", static_cast<std::uint64_t>(leaks.rays()));
         for (const TriangleMethod m : kTriangleMethods) {
             const std::string key = std::string(c.key) + (m == TriangleMethod::watertight ? "_wt" : "_mt");
-            report.text(key, tag + method_name(m),
-                        std::to_string(leaks.leaks(m)) + " leaks, " + std::to_string(leaks.double_hits(m)) +
-                            " double hits");
+            report.text(key, tag + method_name(m), leaks_and_double_hits(leaks.leaks(m), leaks.double_hits(m)));
         }
     }
     // And what each costs: the same kind of rays (from near the centre of an icosphere of level
@@ -225,8 +230,7 @@ int run(int argc, char** argv)
     for (const TriangleMethod m : kTriangleMethods) {
         const int i = static_cast<int>(m);
         report.text(std::string("picture_") + (i ? "wt" : "mt"), method_name(m),
-                    std::to_string(picture.leaks[i]) + " leaks, " + std::to_string(picture.double_hits[i]) +
-                        " double hits");
+                    leaks_and_double_hits(picture.leaks[i], picture.double_hits[i]));
     }
     progress.advance();
     report.heading("the model");
