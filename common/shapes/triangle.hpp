@@ -283,7 +283,9 @@ inline bool enters(const Triangle& tri, const vec3& /*point*/, const vec3& d)
 
 // The triangle's plane, through its first corner: the rough hit point goes back onto it as onto
 // a plane, with the plane's error bound, and its texture is laid out in the plane's axes.
+//! region plane_of
 inline Plane plane_of(const Triangle& tri) { return {tri.a, geometric_normal(tri)}; }
+//! endregion
 
 inline SurfacePoint surface_point(const Triangle& tri, const vec3& rough)
 {
