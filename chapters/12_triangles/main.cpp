@@ -1,10 +1,11 @@
 // Chapter 12: triangles. A model read from an OBJ file (Debian's assimp-testmodels' Wuson by
 // default), an icosphere and the true sphere beside it, on chapter 04's ground, shaded and
-// shadowed as in chapter 06, every ray through a bounding volume hierarchy. The report gives
-// the verdict on the two triangle tests first (rays aimed at the shared edges of closed meshes:
-// how many slip through), then the model, the tree and the render. With --tessellation, the
-// tessellation lab follows: icospheres of level 0 to 7 against the exact sphere, error against
-// time (tessellation_lab.hpp), and --tessellation-plot PATH draws it.
+// shadowed as in chapter 06 (the model smooth-shaded with its file's normals), every ray
+// through a bounding volume hierarchy. The report gives the verdict on the two triangle tests
+// first (rays aimed at the shared edges of closed meshes: how many slip through), then the
+// terminator and leak pictures' counts, the model, the tree and the render. With
+// --tessellation, the tessellation lab follows: icospheres of level 0 to 7 against the exact
+// sphere, error against time (tessellation_lab.hpp), and --tessellation-plot PATH draws it.
 #include <chrono>
 #include <cstdint>
 #include <string>
@@ -168,9 +169,10 @@ Scene scene_around(const Model& model, const std::string& path, CornerNormals& n
 int run(int argc, char** argv)
 {
     CommandLine cli(RAYSTEP_CHAPTER,
-                    "Draws a model from an OBJ file, an icosphere and a sphere on the ground, through a "
-                    "bounding volume hierarchy; measures how many rays slip through closed meshes with "
-                    "each triangle test.");
+                    "Draws a model from an OBJ file (smooth-shaded when the file has normals), an "
+                    "icosphere and a sphere on the ground, through a bounding volume hierarchy; also "
+                    "writes NAME-leaks.png (the rays one triangle test lets through a closed mesh) and "
+                    "NAME-terminator.png (the shadow terminator of smooth shading, and its remedy).");
     Options options;
     std::string model_path = kDefaultModel;
     cli.add_string("--model", &model_path, "PATH", "the OBJ file to draw (default: " + kDefaultModel + ")");
