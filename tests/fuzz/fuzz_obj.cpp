@@ -152,7 +152,7 @@ void check_mesh(const raystep::ObjFile& file)
         fail("stats.triangles is not the triangles' count", std::to_string(s.triangles));
     if (s.vertices != m.vertices.size())
         fail("stats.vertices is not the vertices' count", std::to_string(s.vertices));
-    const raystep::Box box = raystep::mesh_bounds(m);
+    const raystep::BoundingBox box = raystep::mesh_bounds(m);
     if (s.bounds.lo != box.lo || s.bounds.hi != box.hi)
         fail("stats.bounds is not the mesh's box", "");
     if (s.warnings.size() > 11)
@@ -191,7 +191,7 @@ void check_mesh_path(const raystep::Mesh& mesh)
         return;
     }
     ++tally.placed;
-    const raystep::Box box = raystep::mesh_bounds(placed);
+    const raystep::BoundingBox box = raystep::mesh_bounds(placed);
     const vec3 side = box.hi - box.lo;
     if (!in_box(box.lo) || !in_box(box.hi) ||
         std::abs(glm::max(side.x, glm::max(side.y, side.z)) - 2.0f * kHalf) > kSlack)
