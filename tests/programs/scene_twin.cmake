@@ -34,7 +34,7 @@ if(NOT png_a STREQUAL png_b)
 endif()
 
 # Keys that differ between two runs of one command, or name the run's files.
-set(not_compared "_ms$|^fps$|per_second|^image$|^scene_file$|^reference$")
+set(not_compared "_ms$|_mb$|^fps$|per_second|^image$|^scene_file$|^reference$")
 string(JSON count_a LENGTH "${json_a}")
 string(JSON count_b LENGTH "${json_b}")
 math(EXPR last_a "${count_a} - 1")
