@@ -1,6 +1,7 @@
 // Introduced in chapter 12 (triangles).
-// Closed triangle meshes made by a program: an icosphere (an icosahedron whose faces are split
-// into four, again and again, with the new corners pushed out onto the sphere) and a cube.
+// Triangle meshes made by a program: two closed ones, an icosphere (an icosahedron whose faces
+// are split into four, again and again, with the new corners pushed out onto the sphere) and a
+// cube, and an open one, a terrain (a height field over a square grid), as large as asked.
 // Each corner is stored once and the triangles refer to it by index, so two triangles that
 // share an edge share its two corners bit for bit: the meshes have no cracks of their own, and
 // a ray that slips between two triangles shows a crack in the intersection test, not the mesh.
@@ -9,7 +10,9 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -113,6 +116,77 @@ inline Mesh cube(const dvec3& centre = dvec3(0.0), double half = 1.0)
     }
     Mesh mesh;
     mesh.vertices = placed(corners, centre, half);
+    mesh.triangles = std::move(triangles);
+    return mesh;
+}
+
+// ---- A terrain: heights over a square grid of cells x cells squares, each two triangles.
+// The heights are value noise (Perlin, "An image synthesizer", SIGGRAPH 1985, in its simplest
+// form): a pseudo-random height at every point of a coarse lattice, blended smoothly between
+// them, at six scales, each half the size and half the height of the one before. Deterministic:
+// the same mesh on every machine, and no table to store.
+
+// A number in [0, 1) for the lattice point (i, j) at octave o: an integer hash (the "lowbias32"
+// mixing function of C. Wellons, 2018), nothing more random than the picture needs.
+inline double lattice_height(std::int64_t i, std::int64_t j, int octave)
+{
+    std::uint32_t h = static_cast<std::uint32_t>(i) * 0x9E3779B1u ^ static_cast<std::uint32_t>(j) * 0x85EBCA77u ^
+                      static_cast<std::uint32_t>(octave) * 0xC2B2AE3Du;
+    h ^= h >> 16;
+    h *= 0x7FEB352Du;
+    h ^= h >> 15;
+    h *= 0x846CA68Bu;
+    h ^= h >> 16;
+    return h / 4294967296.0;
+}
+
+// The height at (u, v) in [0, 1]^2, in [0, 1]: the octaves' blended lattice heights, weighted
+// 1, 1/2, 1/4, ... and divided by the weights' sum.
+inline double terrain_height(double u, double v)
+{
+    double sum = 0.0, weights = 0.0, weight = 1.0, cells = 4.0;
+    for (int octave = 0; octave < 6; ++octave, weight *= 0.5, cells *= 2.0) {
+        const double x = u * cells, y = v * cells;
+        const double fx = std::floor(x), fy = std::floor(y);
+        const auto i = static_cast<std::int64_t>(fx), j = static_cast<std::int64_t>(fy);
+        auto smooth = [](double f) { return f * f * (3.0 - 2.0 * f); };  // flat at both ends
+        const double sx = smooth(x - fx), sy = smooth(y - fy);
+        const double below = lattice_height(i, j, octave) + sx * (lattice_height(i + 1, j, octave) - lattice_height(i, j, octave));
+        const double above = lattice_height(i, j + 1, octave) +
+                             sx * (lattice_height(i + 1, j + 1, octave) - lattice_height(i, j + 1, octave));
+        sum += weight * (below + sy * (above - below));
+        weights += weight;
+    }
+    return sum / weights;
+}
+
+// A terrain of 2 * cells^2 triangles over the square of side `size` centred on `centre`, in its
+// xz plane, heights from 0 to `height` above it. Above is -y, as in every scene here (y points
+// down: common/scene/scene.hpp), and every triangle's geometric normal points up, to -y. cells from 1 to 4096 (33.5 million triangles).
+inline Mesh terrain(int cells, const dvec3& centre = dvec3(0.0), double size = 1.0, double height = 0.25)
+{
+    if (cells < 1 || cells > 4096) throw std::invalid_argument("terrain: cells must be 1 to 4096");
+    const int side = cells + 1;  // corners along one edge
+    std::vector<dvec3> corners;
+    corners.reserve(static_cast<std::size_t>(side) * side);
+    for (int row = 0; row < side; ++row)
+        for (int column = 0; column < side; ++column) {
+            const double u = static_cast<double>(column) / cells, v = static_cast<double>(row) / cells;
+            corners.emplace_back((u - 0.5) * size, -height * terrain_height(u, v), (v - 0.5) * size);
+        }
+    std::vector<std::array<int, 3>> triangles;
+    triangles.reserve(2 * static_cast<std::size_t>(cells) * cells);
+    for (int row = 0; row < cells; ++row)
+        for (int column = 0; column < cells; ++column) {
+            const int near_left = row * side + column, near_right = near_left + 1;
+            const int far_left = near_left + side, far_right = far_left + 1;
+            // "Far" is toward +z, "right" toward +x: (dx, 0, dz) x (0, 0, dz) = (0, -dx dz, 0),
+            // so both triangles' normals point up (-y).
+            triangles.push_back({near_left, far_right, far_left});
+            triangles.push_back({near_left, near_right, far_right});
+        }
+    Mesh mesh;
+    mesh.vertices = placed(corners, centre, 1.0);
     mesh.triangles = std::move(triangles);
     return mesh;
 }
