@@ -12,6 +12,7 @@
 #include <functional>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -159,7 +160,7 @@ void bench_mesh(const BenchMesh& m, const Camera& camera, const BenchOptions& o,
                               e->commit();
                           }, {}});
     Progress progress("mesh_bench: " + m.name, "step",
-                      static_cast<std::uint64_t>(o.rounds + (o.quick ? 0 : 1)) * (builds.size() + 6u * max_threads),
+                      static_cast<std::uint64_t>(o.rounds + (o.quick ? 0 : 1)) * (builds.size() + 8u * max_threads),
                       o.options.quiet);
     time_rows(builds, o.rounds, o.quick, progress);
     const double embree1 = median_of(builds, "embree", 1);
@@ -180,18 +181,21 @@ void bench_mesh(const BenchMesh& m, const Camera& camera, const BenchOptions& o,
     triangles::TraversalCounters work;
     ours_closest(ours, camera_set, mine, 1, &work);
     const RaySet shadow_set = shadow_rays(camera_set, mine, mesh, m.light);
-    ClosestHits theirs1 = mine, theirs16 = mine;
-    std::vector<char> blocked(shadow_set.rays.size()), blocked1 = blocked, blocked16 = blocked;
+    ClosestHits theirs1 = mine, theirs16 = mine, packets = mine;
+    std::vector<char> blocked(shadow_set.rays.size()), blocked1 = blocked, blocked16 = blocked, blocked_packets = blocked;
+    const std::string lanes = std::to_string(simd::kLanes) + "-ray packets";
     const EmbreeMesh& e = *embree[0];
     std::vector<Row> rows;
     for (int t = 1; t <= max_threads; ++t) {
         rows.push_back({"ours, closest hit", "ours", t, [&, t] { ours_closest(ours, camera_set, mine, t); }, {}});
+        rows.push_back({"ours, " + lanes, "packets", t, [&, t] { ours_closest_packets(ours, camera_set, packets, t); }, {}});
         rows.push_back({"rtcIntersect1", "rtc1", t, [&, t] { embree_closest(e, camera_set, theirs1, t, false); }, {}});
         rows.push_back({"rtcIntersect16", "rtc16", t, [&, t] { embree_closest(e, camera_set, theirs16, t, true); }, {}});
     }
     std::vector<Row> shadow_rows;
     for (int t = 1; t <= max_threads; ++t) {
         shadow_rows.push_back({"ours, anything in the way", "ours", t, [&, t] { ours_occluded(ours, shadow_set, blocked, t); }, {}});
+        shadow_rows.push_back({"ours, " + lanes, "packets", t, [&, t] { ours_occluded_packets(ours, shadow_set, blocked_packets, t); }, {}});
         shadow_rows.push_back({"rtcOccluded1", "rtc1", t, [&, t] { embree_occluded(e, shadow_set, blocked1, t, false); }, {}});
         shadow_rows.push_back({"rtcOccluded16", "rtc16", t, [&, t] { embree_occluded(e, shadow_set, blocked16, t, true); }, {}});
     }
@@ -236,6 +240,12 @@ void bench_mesh(const BenchMesh& m, const Camera& camera, const BenchOptions& o,
     print_rows(shadow_rows, "shadow", static_cast<double>(hits));
     const Agreement a1 = compare(mine, theirs1), a16 = compare(mine, theirs16);
     const Agreement s1 = compare(blocked, blocked1), s16 = compare(blocked, blocked16);
+    // The packets must give the scalar walk's answers exactly (mesh_packets.hpp): any
+    // difference is a bug, and the bench says so and fails.
+    const Agreement ap = compare(mine, packets), sp = compare(blocked, blocked_packets);
+    if (ap.hit_or_miss || ap.other_triangle || ap.largest_t_difference > 0.0 || sp.blocked_differently)
+        throw std::logic_error(m.name + ": the packets' answers differ from the scalar walk's");
+    std::cout << "  ours in packets: the same answers as one ray at a time, every ray\n";
     std::cout << "  Embree against ours: rtcIntersect16 " << a16.hit_or_miss << " hit where the other missed, "
               << a16.other_triangle << " another triangle (a shared edge), t within "
               << fixed(a16.largest_t_difference * 1e6, 3) << "e-6 of ours; rtcIntersect1 " << a1.hit_or_miss << " and "

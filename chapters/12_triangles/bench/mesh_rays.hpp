@@ -11,6 +11,7 @@
 #include "chapters/10_fast/bench/embree_scene.hpp"
 #include "chapters/12_triangles/bench/embree_mesh.hpp"
 #include "chapters/12_triangles/mesh_bvh.hpp"
+#include "chapters/12_triangles/mesh_packets.hpp"
 #include "common/camera/camera.hpp"
 #include "common/shading/surface.hpp"
 
@@ -96,6 +97,46 @@ inline void ours_occluded(const triangles::MeshBvh& m, const RaySet& s, std::vec
             const std::size_t i = s.at(x, y);
             blocked[i] = s.tmax[i] > 0.0f &&
                          triangles::occluded(m, s.rays[i].origin, s.rays[i].direction, s.tmax[i], c);
+        }
+    });
+}
+
+// ---- Ours in packets (mesh_packets.hpp): kLanes neighbours of a row at a time.
+inline triangles::RayPacket packet_at(const RaySet& s, int x0, int y)
+{
+    triangles::RayPacket p;
+    for (int l = 0; l < simd::kLanes; ++l) {
+        const int x = std::min(x0 + l, s.width - 1);
+        const std::size_t i = s.at(x, y);
+        p.origin[l] = s.rays[i].origin, p.direction[l] = s.rays[i].direction, p.tmax[l] = s.tmax[i];
+        if (x0 + l < s.width && s.tmax[i] > 0.0f) p.live |= 1u << l;
+    }
+    return p;
+}
+
+inline void ours_closest_packets(const triangles::MeshBvh& m, const RaySet& s, ClosestHits& out, int threads)
+{
+    Counters unused;
+    parallel_rows(s.height, threads, true, unused, [&](int y, Counters&) {
+        triangles::TraversalCounters c;
+        for (int x0 = 0; x0 < s.width; x0 += simd::kLanes) {
+            const triangles::PacketHits h = triangles::closest_hits(m, packet_at(s, x0, y), c);
+            for (int l = 0; l < simd::kLanes && x0 + l < s.width; ++l) {
+                out.t[s.at(x0 + l, y)] = h.t[l];
+                out.triangle[s.at(x0 + l, y)] = h.triangle[l];
+            }
+        }
+    });
+}
+
+inline void ours_occluded_packets(const triangles::MeshBvh& m, const RaySet& s, std::vector<char>& blocked, int threads)
+{
+    Counters unused;
+    parallel_rows(s.height, threads, true, unused, [&](int y, Counters&) {
+        triangles::TraversalCounters c;
+        for (int x0 = 0; x0 < s.width; x0 += simd::kLanes) {
+            const std::uint32_t b = triangles::occluded_lanes(m, packet_at(s, x0, y), c);
+            for (int l = 0; l < simd::kLanes && x0 + l < s.width; ++l) blocked[s.at(x0 + l, y)] = (b >> l) & 1u;
         }
     });
 }

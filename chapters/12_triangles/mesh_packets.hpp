@@ -1,0 +1,254 @@
+// Chapter 12's mesh tree (mesh_bvh.hpp) walked by a packet of rays at once, as chapter 10 walks
+// its spheres: kLanes neighbouring rays (16 with AVX-512) go down the tree together, each box
+// and each triangle is read once for all of them and tested against every lane in one SIMD
+// operation, and a lane whose ray has left the box simply stops counting. Neighbouring camera
+// rays (and the shadow rays from where they hit) visit nearly the same boxes, so the packet
+// pays for few more boxes than one ray and shares every fetch among kLanes rays.
+//
+// The answers are the scalar walk's, bit for bit: the slab test and the watertight test below
+// are mesh_bvh.hpp's, the same operations in the same order in every lane (chapter 10's
+// wrapper, with -ffp-contract=off), and the closest hit keeps the same tie rule, which makes
+// the answer independent of the order the boxes are visited in. Two cases go to the scalar
+// test, lane by lane: an edge function that rounds to exactly 0 (decided again in double), and
+// a packet whose rays do not all have the same largest axis (the watertight shear permutes the
+// axes by it; one permutation for the packet keeps the lanes' arithmetic identical).
+#pragma once
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+#include "chapters/10_fast/lanes3.hpp"
+#include "chapters/12_triangles/mesh_bvh.hpp"
+
+namespace raystep::triangles {
+
+using fast::V3;
+using simd::floatv;
+using simd::intv;
+using simd::kLanes;
+using simd::maskv;
+
+// Up to kLanes rays; the lanes without a ray are not live.
+struct RayPacket {
+    vec3 origin[kLanes], direction[kLanes];
+    float tmax[kLanes];
+    std::uint32_t live = 0;  // one bit per lane
+};
+
+struct PacketHits {
+    float t[kLanes];
+    int triangle[kLanes];  // the mesh's index; -1: no hit
+};
+
+namespace detail {
+
+// A packet's rays in lanes: the box test's origin and reciprocal, and the watertight shear.
+struct PacketRays {
+    V3 origin, reciprocal;
+    maskv backwards[3];  // the reciprocal's sign bit, per axis: which face is met first
+    int kx = 0, ky = 1, kz = 2;  // the packet's one permutation (make_watertight_ray's)
+    floatv sx, sy, sz;
+    bool uniform = true;  // every live lane has the same permutation
+};
+
+inline floatv lanes_of(const float* v) { floatv x; std::memcpy(&x, v, sizeof x); return x; }
+
+inline PacketRays packet_rays(const RayPacket& p)
+{
+    PacketRays r;
+    alignas(64) float o[3][kLanes], inv[3][kLanes], s[3][kLanes];
+    int first = -1;
+    for (int l = 0; l < kLanes; ++l) {
+        const bool live = (p.live >> l) & 1u;
+        const vec3 origin = live ? p.origin[l] : vec3(0.0f);
+        const vec3 d = live ? p.direction[l] : vec3(0.0f, 0.0f, 1.0f);
+        const BoxRay box = make_box_ray(origin, d);
+        const WatertightRay w = make_watertight_ray(origin, d);
+        if (live && first < 0) {
+            first = l;
+            r.kx = w.kx, r.ky = w.ky, r.kz = w.kz;
+        }
+        r.uniform &= !live || (w.valid && w.kx == r.kx && w.ky == r.ky && w.kz == r.kz);
+        for (int k = 0; k < 3; ++k) o[k][l] = origin[k], inv[k][l] = box.reciprocal[k];
+        s[0][l] = w.sx, s[1][l] = w.sy, s[2][l] = w.sz;
+    }
+    r.origin = {lanes_of(o[0]), lanes_of(o[1]), lanes_of(o[2])};
+    r.reciprocal = {lanes_of(inv[0]), lanes_of(inv[1]), lanes_of(inv[2])};
+    for (int k = 0; k < 3; ++k) r.backwards[k] = simd::lt(simd::bits((&r.reciprocal.x)[k]), 0);
+    r.sx = lanes_of(s[0]), r.sy = lanes_of(s[1]), r.sz = lanes_of(s[2]);
+    return r;
+}
+
+// slab_entry (box.hpp) in every lane: which lanes enter the box before their bound.
+RAYSTEP_HOT maskv lanes_entering(const BoundingBox& box, const PacketRays& r, floatv bound)
+{
+    floatv t_enter = simd::splat(0.0f);
+    floatv t_exit = bound * simd::splat(kTmaxScale);
+    for (int axis = 0; axis < 3; ++axis) {
+        const floatv lo = simd::splat(box.lo[axis]), hi = simd::splat(box.hi[axis]);
+        const floatv o = (&r.origin.x)[axis], inv = (&r.reciprocal.x)[axis];
+        const floatv t_near = (simd::select(r.backwards[axis], hi, lo) - o) * inv;
+        const floatv t_far = (simd::select(r.backwards[axis], lo, hi) - o) * inv * simd::splat(kFarScale);
+        t_enter = simd::select(simd::gt(t_near, t_enter), t_near, t_enter);
+        t_exit = simd::select(simd::lt(t_far, t_exit), t_far, t_exit);
+    }
+    return simd::le(t_enter, t_exit);
+}
+
+struct Sheared { floatv x, y, z; };
+
+// shear (triangle.hpp) in every lane, with the packet's one permutation.
+RAYSTEP_HOT Sheared sheared(const PacketRays& r, const vec3& corner)
+{
+    const V3 p = fast::splat(corner) - r.origin;
+    const floatv* c = &p.x;
+    const floatv pz = c[r.kz];
+    return {c[r.kx] - r.sx * pz, c[r.ky] - r.sy * pz, r.sz * pz};
+}
+
+RAYSTEP_HOT floatv edge_function(const Sheared& p, const Sheared& q) { return p.x * q.y - p.y * q.x; }
+
+// intersect_watertight (triangle.hpp) in every lane of `lanes`: the lanes it hits, their t in
+// `t`; `exact` gets the lanes the scalar test must decide (an edge function of exactly 0).
+RAYSTEP_HOT maskv watertight_lanes(const Triangle& tri, const PacketRays& r, maskv lanes, floatv& t, maskv& exact)
+{
+    const Sheared A = sheared(r, tri.a), B = sheared(r, tri.b), C = sheared(r, tri.c);
+    const floatv U = edge_function(C, B), V = edge_function(A, C), W = edge_function(B, A);
+    const floatv zero = simd::splat(0.0f);
+    exact = lanes & (simd::eq(U, zero) | simd::eq(V, zero) | simd::eq(W, zero));
+    const maskv negative = simd::lt(U, zero) | simd::lt(V, zero) | simd::lt(W, zero);
+    const maskv positive = simd::gt(U, zero) | simd::gt(V, zero) | simd::gt(W, zero);
+    const floatv det = U + V + W;
+    const floatv T = U * A.z + V * B.z + W * C.z;
+    const floatv inv_det = simd::splat(1.0f) / det;
+    t = T * inv_det;
+    const maskv finite = simd::is_finite(t) & simd::is_finite(U * inv_det) & simd::is_finite(V * inv_det) &
+                         simd::is_finite(W * inv_det);
+    return lanes & ~exact & ~(negative & positive) & simd::ne(det, zero) & simd::gt(t, zero) & finite;
+}
+
+}  // namespace detail
+
+// The closest hit of every live lane below its tmax: closest_hit (mesh_bvh.hpp) for each ray.
+inline PacketHits closest_hits(const MeshBvh& m, const RayPacket& packet, TraversalCounters& counters)
+{
+    PacketHits out;
+    for (int l = 0; l < kLanes; ++l) out.t[l] = INFINITY, out.triangle[l] = -1;
+    const detail::PacketRays r = detail::packet_rays(packet);
+    if (!r.uniform || m.bvh.nodes.empty()) {  // the scalar walk, ray by ray
+        for (int l = 0; l < kLanes; ++l)
+            if ((packet.live >> l) & 1u)
+                if (const auto h = closest_hit(m, packet.origin[l], packet.direction[l], packet.tmax[l], counters))
+                    out.t[l] = h->t, out.triangle[l] = h->triangle;
+        return out;
+    }
+    floatv best = detail::lanes_of(packet.tmax);
+    intv best_index = simd::splat_int(std::numeric_limits<std::int32_t>::max());
+    maskv found = simd::no_lanes();
+    const maskv live = simd::from_bitmask(packet.live);
+    std::int32_t stack[Bvh::kStackSize] = {0};
+    int top = 1;
+    // The children's order: by the first live lane's direction, as the scalar walk orders by
+    // its one ray's (any order gives the same answers; this one suits the packet's rays).
+    const int first = std::countr_zero(packet.live);
+    while (top > 0) {
+        const BvhNode& node = m.bvh.nodes[static_cast<std::size_t>(stack[--top])];
+        ++counters.nodes_visited;
+        const maskv entering = live & detail::lanes_entering(node.box, r, best);
+        if (!simd::any(entering)) continue;
+        if (node.count == 0) {
+            const bool backwards = std::signbit(packet.direction[first][node.axis]);
+            stack[top++] = node.index + (backwards ? 0 : 1);
+            stack[top++] = node.index + (backwards ? 1 : 0);
+            continue;
+        }
+        for (int i = node.index; i < node.index + node.count; ++i) {
+            ++counters.primitives_tested;
+            const Triangle& tri = m.triangles[static_cast<std::size_t>(i)];
+            floatv t;
+            maskv exact;
+            maskv hit = detail::watertight_lanes(tri, r, entering, t, exact);
+            for (std::uint32_t e = simd::movemask(exact); e != 0; e &= e - 1) {  // rare: decide in double
+                const int l = std::countr_zero(e);
+                const auto h = intersect_watertight(tri, packet.origin[l], packet.direction[l]);
+                if (!h) continue;
+                alignas(64) float lanes_t[kLanes];
+                std::memcpy(lanes_t, &t, sizeof t);
+                lanes_t[l] = h->t;
+                t = detail::lanes_of(lanes_t);
+                hit |= simd::from_bitmask(1u << l);
+            }
+            if (!simd::any(hit) || has_zero_area(tri)) continue;
+            const intv index = simd::splat_int(i);
+            const maskv nearer = hit & (simd::lt(t, best) | (found & simd::eq(t, best) & simd::lt(index, best_index)));
+            best = simd::select(nearer, t, best);
+            best_index = simd::select(nearer, index, best_index);
+            found |= nearer;
+        }
+    }
+    alignas(64) float t_out[kLanes];
+    alignas(64) std::int32_t index_out[kLanes];
+    std::memcpy(t_out, &best, sizeof best);
+    std::memcpy(index_out, &best_index, sizeof best_index);
+    for (std::uint32_t f = simd::movemask(found); f != 0; f &= f - 1) {
+        const int l = std::countr_zero(f);
+        out.t[l] = t_out[l];
+        out.triangle[l] = m.mesh_index[static_cast<std::size_t>(index_out[l])];
+    }
+    return out;
+}
+
+// Which live lanes have anything below their tmax: occluded (mesh_bvh.hpp) for each ray. A lane
+// stops at its first hit; the packet, when every lane has stopped.
+inline std::uint32_t occluded_lanes(const MeshBvh& m, const RayPacket& packet, TraversalCounters& counters)
+{
+    const detail::PacketRays r = detail::packet_rays(packet);
+    std::uint32_t blocked = 0;
+    if (!r.uniform || m.bvh.nodes.empty()) {
+        for (int l = 0; l < kLanes; ++l)
+            if (((packet.live >> l) & 1u) &&
+                occluded(m, packet.origin[l], packet.direction[l], packet.tmax[l], counters))
+                blocked |= 1u << l;
+        return blocked;
+    }
+    const floatv bound = detail::lanes_of(packet.tmax);
+    maskv going = simd::from_bitmask(packet.live);
+    std::int32_t stack[Bvh::kStackSize] = {0};
+    int top = 1;
+    const int first = std::countr_zero(packet.live);
+    while (top > 0 && simd::any(going)) {
+        const BvhNode& node = m.bvh.nodes[static_cast<std::size_t>(stack[--top])];
+        ++counters.nodes_visited;
+        const maskv entering = going & detail::lanes_entering(node.box, r, bound);
+        if (!simd::any(entering)) continue;
+        if (node.count == 0) {
+            const bool backwards = std::signbit(packet.direction[first][node.axis]);
+            stack[top++] = node.index + (backwards ? 0 : 1);
+            stack[top++] = node.index + (backwards ? 1 : 0);
+            continue;
+        }
+        for (int i = node.index; i < node.index + node.count; ++i) {
+            ++counters.primitives_tested;
+            const Triangle& tri = m.triangles[static_cast<std::size_t>(i)];
+            floatv t;
+            maskv exact;
+            const maskv lanes = going & entering;
+            const maskv hits = detail::watertight_lanes(tri, r, lanes, t, exact);
+            std::uint32_t hit = simd::movemask(hits & simd::lt(t, bound));
+            for (std::uint32_t e = simd::movemask(exact); e != 0; e &= e - 1) {
+                const int l = std::countr_zero(e);
+                const auto h = intersect_watertight(tri, packet.origin[l], packet.direction[l]);
+                if (h && h->t < packet.tmax[l]) hit |= 1u << l;
+            }
+            if (hit == 0 || has_zero_area(tri)) continue;
+            blocked |= hit;
+            going = going & ~simd::from_bitmask(hit);
+        }
+    }
+    return blocked;
+}
+
+}  // namespace raystep::triangles
