@@ -15,6 +15,7 @@
 #pragma once
 
 #include <bit>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -48,37 +49,53 @@ namespace detail {
 // A packet's rays in lanes: the box test's origin and reciprocal, and the watertight shear.
 struct PacketRays {
     V3 origin, reciprocal;
+    floatv sx, sy, sz;
     maskv backwards[3];  // the reciprocal's sign bit, per axis: which face is met first
     int kx = 0, ky = 1, kz = 2;  // the packet's one permutation (make_watertight_ray's)
-    floatv sx, sy, sz;
     bool uniform = true;  // every live lane has the same permutation
 };
 
 inline floatv lanes_of(const float* v) { floatv x; std::memcpy(&x, v, sizeof x); return x; }
 
+// make_box_ray and make_watertight_ray (box.hpp, triangle.hpp) for every lane at once: the
+// same divisions, lane by lane, so the same bits. The permutation is the first live lane's; the
+// packet is uniform when every live lane would have chosen it too (the same largest axis, the
+// same sign along it) and has a valid shear. (Set up one lane at a time, this took a third of
+// the time of a Wuson frame, where most packets miss the model's box.)
 inline PacketRays packet_rays(const RayPacket& p)
 {
     PacketRays r;
-    alignas(64) float o[3][kLanes], inv[3][kLanes], s[3][kLanes];
-    int first = -1;
+    alignas(64) float o[3][kLanes], d[3][kLanes];
     for (int l = 0; l < kLanes; ++l) {
         const bool live = (p.live >> l) & 1u;
-        const vec3 origin = live ? p.origin[l] : vec3(0.0f);
-        const vec3 d = live ? p.direction[l] : vec3(0.0f, 0.0f, 1.0f);
-        const BoxRay box = make_box_ray(origin, d);
-        const WatertightRay w = make_watertight_ray(origin, d);
-        if (live && first < 0) {
-            first = l;
-            r.kx = w.kx, r.ky = w.ky, r.kz = w.kz;
+        for (int k = 0; k < 3; ++k) {
+            o[k][l] = live ? p.origin[l][k] : 0.0f;
+            d[k][l] = live ? p.direction[l][k] : (k == 2 ? 1.0f : 0.0f);
         }
-        r.uniform &= !live || (w.valid && w.kx == r.kx && w.ky == r.ky && w.kz == r.kz);
-        for (int k = 0; k < 3; ++k) o[k][l] = origin[k], inv[k][l] = box.reciprocal[k];
-        s[0][l] = w.sx, s[1][l] = w.sy, s[2][l] = w.sz;
     }
     r.origin = {lanes_of(o[0]), lanes_of(o[1]), lanes_of(o[2])};
-    r.reciprocal = {lanes_of(inv[0]), lanes_of(inv[1]), lanes_of(inv[2])};
+    const V3 dir{lanes_of(d[0]), lanes_of(d[1]), lanes_of(d[2])};
+    const floatv one = simd::splat(1.0f);
+    r.reciprocal = {one / dir.x, one / dir.y, one / dir.z};
     for (int k = 0; k < 3; ++k) r.backwards[k] = simd::lt(simd::bits((&r.reciprocal.x)[k]), 0);
-    r.sx = lanes_of(s[0]), r.sy = lanes_of(s[1]), r.sz = lanes_of(s[2]);
+    if (p.live == 0) return r;
+    const int first = std::countr_zero(p.live);
+    const WatertightRay w = make_watertight_ray(p.origin[first], p.direction[first]);
+    r.kx = w.kx, r.ky = w.ky, r.kz = w.kz;
+    // Which lanes would choose the same largest axis (make_watertight_ray's comparisons).
+    const V3 m = fast::abs(dir);
+    const maskv x_over_y = simd::ge(m.x, m.y);
+    const maskv same_axis = r.kz == 0   ? x_over_y & simd::ge(m.x, m.z)
+                            : r.kz == 1 ? ~x_over_y & simd::ge(m.y, m.z)
+                                        : ~((x_over_y & simd::ge(m.x, m.z)) | (~x_over_y & simd::ge(m.y, m.z)));
+    const floatv* c = &dir.x;
+    const floatv dz = c[r.kz];
+    const maskv same_sign = w.kx == (w.kz + 1) % 3 ? ~simd::lt(dz, 0.0f) : simd::lt(dz, 0.0f);
+    r.sx = c[r.kx] / dz, r.sy = c[r.ky] / dz, r.sz = one / dz;
+    const maskv valid = simd::gt(fast::abs(dz), 0.0f) & simd::is_finite(dz) & simd::is_finite(r.sx) &
+                        simd::is_finite(r.sy) & simd::is_finite(r.sz);
+    const std::uint32_t good = simd::movemask(same_axis & same_sign & valid);
+    r.uniform = (good & p.live) == p.live;
     return r;
 }
 
@@ -130,6 +147,52 @@ RAYSTEP_HOT maskv watertight_lanes(const Triangle& tri, const PacketRays& r, mas
     return lanes & ~exact & ~(negative & positive) & simd::ne(det, zero) & simd::gt(t, zero) & finite;
 }
 
+// Depth first, as the scalar walk: each box is tested when it is taken, against every lane
+// still searching, with each lane's bound as it is then, so a lane's nearest hit so far prunes
+// the boxes behind it. The children's order is the first live lane's direction, as the scalar
+// walk orders by its one ray's (any order gives the same answers). `leaf(node, lanes)` tests a
+// leaf's triangles for the lanes that reach it; `going` are the lanes still searching and
+// `bound` their limits, both read at every box. (Testing both children when their parent is
+// taken, and pushing only those entered, measured about 1.15 times as long on Wuson.)
+template <typename Leaf>
+RAYSTEP_HOT void walk_packet(const Bvh& bvh, const PacketRays& r, const vec3& first_direction, const maskv& going,
+                 const floatv& bound, TraversalCounters& counters, Leaf&& leaf)
+{
+    std::int32_t stack[Bvh::kStackSize] = {0};  // the root first
+    int top = 1;
+    while (top > 0 && simd::any(going)) {
+        const BvhNode& node = bvh.nodes[static_cast<std::size_t>(stack[--top])];
+        ++counters.nodes_visited;
+        const maskv lanes = going & lanes_entering(node.box, r, bound);
+        if (!simd::any(lanes)) continue;
+        if (node.count > 0) {
+            leaf(node, lanes);
+            continue;
+        }
+        assert(top + 2 <= Bvh::kStackSize);  // depth <= kMaxDepth, by build_node
+        const bool backwards = std::signbit(first_direction[node.axis]);
+        stack[top++] = node.index + (backwards ? 0 : 1);  // the farther child, for later
+        stack[top++] = node.index + (backwards ? 1 : 0);
+    }
+}
+
+// The lanes of `hit` (the triangle's lanes hit in float) and of `exact` (to be decided in
+// double, by the scalar test), with each one's t.
+RAYSTEP_HOT maskv with_exact_lanes(const Triangle& tri, const RayPacket& p, maskv hit, maskv exact, floatv& t)
+{
+    for (std::uint32_t e = simd::movemask(exact); e != 0; e &= e - 1) {  // rare
+        const int l = std::countr_zero(e);
+        const auto h = intersect_watertight(tri, p.origin[l], p.direction[l]);
+        if (!h) continue;
+        alignas(64) float lanes_t[kLanes];
+        std::memcpy(lanes_t, &t, sizeof t);
+        lanes_t[l] = h->t;
+        t = lanes_of(lanes_t);
+        hit |= simd::from_bitmask(1u << l);
+    }
+    return hit;
+}
+
 }  // namespace detail
 
 // The closest hit of every live lane below its tmax: closest_hit (mesh_bvh.hpp) for each ray.
@@ -149,46 +212,25 @@ inline PacketHits closest_hits(const MeshBvh& m, const RayPacket& packet, Traver
     intv best_index = simd::splat_int(std::numeric_limits<std::int32_t>::max());
     maskv found = simd::no_lanes();
     const maskv live = simd::from_bitmask(packet.live);
-    std::int32_t stack[Bvh::kStackSize] = {0};
-    int top = 1;
-    // The children's order: by the first live lane's direction, as the scalar walk orders by
-    // its one ray's (any order gives the same answers; this one suits the packet's rays).
-    const int first = std::countr_zero(packet.live);
-    while (top > 0) {
-        const BvhNode& node = m.bvh.nodes[static_cast<std::size_t>(stack[--top])];
-        ++counters.nodes_visited;
-        const maskv entering = live & detail::lanes_entering(node.box, r, best);
-        if (!simd::any(entering)) continue;
-        if (node.count == 0) {
-            const bool backwards = std::signbit(packet.direction[first][node.axis]);
-            stack[top++] = node.index + (backwards ? 0 : 1);
-            stack[top++] = node.index + (backwards ? 1 : 0);
-            continue;
-        }
+    const vec3& first = packet.direction[std::countr_zero(packet.live)];
+    detail::walk_packet(m.bvh, r, first, live, best, counters, [&](const BvhNode& node, maskv lanes) {
         for (int i = node.index; i < node.index + node.count; ++i) {
             ++counters.primitives_tested;
             const Triangle& tri = m.triangles[static_cast<std::size_t>(i)];
             floatv t;
             maskv exact;
-            maskv hit = detail::watertight_lanes(tri, r, entering, t, exact);
-            for (std::uint32_t e = simd::movemask(exact); e != 0; e &= e - 1) {  // rare: decide in double
-                const int l = std::countr_zero(e);
-                const auto h = intersect_watertight(tri, packet.origin[l], packet.direction[l]);
-                if (!h) continue;
-                alignas(64) float lanes_t[kLanes];
-                std::memcpy(lanes_t, &t, sizeof t);
-                lanes_t[l] = h->t;
-                t = detail::lanes_of(lanes_t);
-                hit |= simd::from_bitmask(1u << l);
-            }
+            maskv hit = detail::watertight_lanes(tri, r, lanes, t, exact);
+            hit = detail::with_exact_lanes(tri, packet, hit, exact, t);
             if (!simd::any(hit) || has_zero_area(tri)) continue;
+            // The scalar walk's rule: nearer, or as near and earlier in the tree's order.
             const intv index = simd::splat_int(i);
             const maskv nearer = hit & (simd::lt(t, best) | (found & simd::eq(t, best) & simd::lt(index, best_index)));
+            if (!simd::any(nearer)) continue;
             best = simd::select(nearer, t, best);
             best_index = simd::select(nearer, index, best_index);
             found |= nearer;
         }
-    }
+    });
     alignas(64) float t_out[kLanes];
     alignas(64) std::int32_t index_out[kLanes];
     std::memcpy(t_out, &best, sizeof best);
@@ -216,38 +258,22 @@ inline std::uint32_t occluded_lanes(const MeshBvh& m, const RayPacket& packet, T
     }
     const floatv bound = detail::lanes_of(packet.tmax);
     maskv going = simd::from_bitmask(packet.live);
-    std::int32_t stack[Bvh::kStackSize] = {0};
-    int top = 1;
-    const int first = std::countr_zero(packet.live);
-    while (top > 0 && simd::any(going)) {
-        const BvhNode& node = m.bvh.nodes[static_cast<std::size_t>(stack[--top])];
-        ++counters.nodes_visited;
-        const maskv entering = going & detail::lanes_entering(node.box, r, bound);
-        if (!simd::any(entering)) continue;
-        if (node.count == 0) {
-            const bool backwards = std::signbit(packet.direction[first][node.axis]);
-            stack[top++] = node.index + (backwards ? 0 : 1);
-            stack[top++] = node.index + (backwards ? 1 : 0);
-            continue;
-        }
-        for (int i = node.index; i < node.index + node.count; ++i) {
+    const vec3& first = packet.direction[std::countr_zero(packet.live)];
+    detail::walk_packet(m.bvh, r, first, going, bound, counters, [&](const BvhNode& node, maskv lanes) {
+        for (int i = node.index; i < node.index + node.count && simd::any(lanes); ++i) {
             ++counters.primitives_tested;
             const Triangle& tri = m.triangles[static_cast<std::size_t>(i)];
             floatv t;
             maskv exact;
-            const maskv lanes = going & entering;
-            const maskv hits = detail::watertight_lanes(tri, r, lanes, t, exact);
-            std::uint32_t hit = simd::movemask(hits & simd::lt(t, bound));
-            for (std::uint32_t e = simd::movemask(exact); e != 0; e &= e - 1) {
-                const int l = std::countr_zero(e);
-                const auto h = intersect_watertight(tri, packet.origin[l], packet.direction[l]);
-                if (h && h->t < packet.tmax[l]) hit |= 1u << l;
-            }
-            if (hit == 0 || has_zero_area(tri)) continue;
-            blocked |= hit;
-            going = going & ~simd::from_bitmask(hit);
+            maskv hit = detail::watertight_lanes(tri, r, lanes, t, exact);
+            hit = detail::with_exact_lanes(tri, packet, hit, exact, t);  // t too: then compare it
+            hit = hit & simd::lt(t, bound);
+            if (!simd::any(hit) || has_zero_area(tri)) continue;
+            blocked |= simd::movemask(hit);
+            going = going & ~hit;
+            lanes = lanes & ~hit;
         }
-    }
+    });
     return blocked;
 }
 

@@ -160,7 +160,7 @@ void bench_mesh(const BenchMesh& m, const Camera& camera, const BenchOptions& o,
                               e->commit();
                           }, {}});
     Progress progress("mesh_bench: " + m.name, "step",
-                      static_cast<std::uint64_t>(o.rounds + (o.quick ? 0 : 1)) * (builds.size() + 8u * max_threads),
+                      static_cast<std::uint64_t>(o.rounds + (o.quick ? 0 : 1)) * (builds.size() + 8u * static_cast<std::size_t>(max_threads)),
                       o.options.quiet);
     time_rows(builds, o.rounds, o.quick, progress);
     const double embree1 = median_of(builds, "embree", 1);
