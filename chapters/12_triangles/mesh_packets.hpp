@@ -60,8 +60,8 @@ inline floatv lanes_of(const float* v) { floatv x; std::memcpy(&x, v, sizeof x);
 // make_box_ray and make_watertight_ray (box.hpp, triangle.hpp) for every lane at once: the
 // same divisions, lane by lane, so the same bits. The permutation is the first live lane's; the
 // packet is uniform when every live lane would have chosen it too (the same largest axis, the
-// same sign along it) and has a valid shear. (Set up one lane at a time, this took a third of
-// the time of a Wuson frame, where most packets miss the model's box.)
+// same sign along it) and has a valid shear. (Set up one lane at a time, the camera rays of a
+// Wuson frame, where most packets miss the model's box, took 5.7 ms against 4.8 in one run.)
 inline PacketRays packet_rays(const RayPacket& p)
 {
     PacketRays r;
@@ -153,7 +153,7 @@ RAYSTEP_HOT maskv watertight_lanes(const Triangle& tri, const PacketRays& r, mas
 // walk orders by its one ray's (any order gives the same answers). `leaf(node, lanes)` tests a
 // leaf's triangles for the lanes that reach it; `going` are the lanes still searching and
 // `bound` their limits, both read at every box. (Testing both children when their parent is
-// taken, and pushing only those entered, measured about 1.15 times as long on Wuson.)
+// taken, and pushing only those entered, was slower on Wuson's camera rays, not faster.)
 template <typename Leaf>
 RAYSTEP_HOT void walk_packet(const Bvh& bvh, const PacketRays& r, const vec3& first_direction, const maskv& going,
                  const floatv& bound, TraversalCounters& counters, Leaf&& leaf)
