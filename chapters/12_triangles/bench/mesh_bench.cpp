@@ -19,6 +19,7 @@
 #include "chapters/10_fast/bench/machine.hpp"
 #include "chapters/10_fast/bench/table_text.hpp"
 #include "chapters/10_fast/memory.hpp"
+#include "chapters/12_triangles/bench/crossover.hpp"
 #include "chapters/12_triangles/bench/mesh_rays.hpp"
 #include "chapters/12_triangles/triangle_scene.hpp"
 #include "common/scene/obj_file.hpp"
@@ -275,9 +276,11 @@ int run(int argc, char** argv)
     json << "{\n  \"program\": \"mesh_bench\",\n  \"width\": " << camera.width << ",\n  \"height\": " << camera.height
          << ",\n  \"rounds\": " << o.rounds << ",\n  \"meshes\": [";
     for (std::size_t i = 0; i < names.size(); ++i) bench_mesh(mesh_named(names[i]), camera, o, max_threads, json, i == 0);
+    json << "\n  ]";
+    print_crossover(Camera{.width = std::min(camera.width, 160), .height = std::min(camera.height, 120)}, o.rounds, json);
     const double peak_mb = fast::peak_rss_mb();
     std::cout << "\npeak resident memory of the whole run: ~ " << fixed(peak_mb, 1) << " MB\n";
-    json << "\n  ],\n  \"peak_rss_mb\": " << peak_mb << "\n}\n";
+    json << ",\n  \"peak_rss_mb\": " << peak_mb << "\n}\n";
     if (!o.options.json.empty()) write_file_atomically(o.options.json, json.str());
     return 0;
 }

@@ -3,13 +3,15 @@
 // same triangle for closest hits, the same yes or no for shadow rays. Packets of neighbouring
 // camera rays (one permutation for all lanes: the SIMD path), of rays in every direction (the
 // scalar fallback), of rays aimed at corners (edge functions of exactly 0: decided in double),
-// and packets with lanes left out. This binary is built without -march=native, so it tests the
+// and packets with lanes left out. The loops over every triangle (mesh_loop.hpp) are held to
+// the same answers. This binary is built without -march=native, so it tests the
 // lane count of plain x86-64 (4, SSE2); the mesh bench checks the same on its machine's width.
 #include <doctest/doctest.h>
 
 #include <cstdint>
 #include <vector>
 
+#include "chapters/12_triangles/mesh_loop.hpp"
 #include "chapters/12_triangles/mesh_packets.hpp"
 #include "common/camera/camera.hpp"
 #include "common/maths/random.hpp"
@@ -21,7 +23,7 @@ using namespace raystep::triangles;
 namespace {
 
 struct Differences {
-    int packets = 0, rays = 0, hits = 0, closest = 0, occluded = 0;
+    int packets = 0, rays = 0, hits = 0, closest = 0, occluded = 0, loops = 0;
 };
 
 // One packet against the scalar walk: closest hits, then shadow questions with a tmax at, just
@@ -40,6 +42,13 @@ void compare_packet(const MeshBvh& m, RayPacket p, Differences& d)
         const auto s = closest_hit(m, p.origin[l], p.direction[l], p.tmax[l], c);
         d.hits += s.has_value();
         d.closest += s ? !(h.triangle[l] == s->triangle && h.t[l] == s->t) : h.triangle[l] != -1;
+        // And the loops over every triangle (mesh_loop.hpp), the same answers without the tree.
+        const auto by_loop = closest_hit_by_loop(m, p.origin[l], p.direction[l], p.tmax[l], c);
+        d.loops += s ? !(by_loop && by_loop->triangle == s->triangle && by_loop->t == s->t) : by_loop.has_value();
+        if (m.triangles.size() <= 2000) {
+            const PacketHits hl = closest_hits_by_loop(m, p, c);
+            d.loops += s ? !(hl.triangle[l] == s->triangle && hl.t[l] == s->t) : hl.triangle[l] != -1;
+        }
     }
     for (const float scale : {1.0f, 1.0f + 0x1p-20f, 0.5f}) {
         RayPacket q = p;
@@ -144,5 +153,6 @@ TEST_CASE("mesh packets: every lane's answer is the scalar walk's, bit for bit")
         CHECK(d.hits > 200);  // the rays meet the mesh
         CHECK(d.closest == 0);
         CHECK(d.occluded == 0);
+        CHECK(d.loops == 0);
     }
 }
