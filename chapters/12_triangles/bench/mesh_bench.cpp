@@ -146,8 +146,11 @@ void bench_mesh(const BenchMesh& m, const Camera& camera, const BenchOptions& o,
                 std::ostringstream& json, bool first)
 {
     const Mesh& mesh = m.mesh;
+    const BoundingBox box = mesh_bounds(mesh);
     std::cout << "\nmesh " << m.name << ": " << Report::grouped(mesh.triangles.size()) << " triangles, "
-              << Report::grouped(mesh.vertices.size()) << " corners, made in " << approx(m.made_ms, 0) << " ms\n";
+              << Report::grouped(mesh.vertices.size()) << " corners, made in " << approx(m.made_ms, 0)
+              << " ms, box (" << fixed(box.lo.x, 0) << ", " << fixed(box.lo.y, 0) << ", " << fixed(box.lo.z, 0)
+              << ") to (" << fixed(box.hi.x, 0) << ", " << fixed(box.hi.y, 0) << ", " << fixed(box.hi.z, 0) << ")\n";
     // The builds, each a fresh tree every round.
     triangles::MeshBvh ours;
     std::vector<std::unique_ptr<EmbreeMesh>> embree(static_cast<std::size_t>(max_threads));
