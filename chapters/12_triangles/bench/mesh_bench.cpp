@@ -250,6 +250,16 @@ void bench_mesh(const BenchMesh& m, const Camera& camera, const BenchOptions& o,
     if (ap.hit_or_miss || ap.other_triangle || ap.largest_t_difference > 0.0 || sp.blocked_differently)
         throw std::logic_error(m.name + ": the packets' answers differ from the scalar walk's");
     std::cout << "  ours in packets: the same answers as one ray at a time, every ray\n";
+    // The comparison in one line: our time over Embree's at the same thread count (above 1:
+    // Embree is faster), packets against 16-ray packets, one ray against one ray, and the builds.
+    std::cout << "  ours over Embree's time:";
+    for (int t = 1; t <= max_threads; ++t)
+        std::cout << (t > 1 ? ";" : "") << " " << t << (t == 1 ? " thread" : " threads") << ": camera rays "
+                  << approx(median_of(rows, "packets", t) / median_of(rows, "rtc16", t), 2) << " (packets), "
+                  << approx(median_of(rows, "ours", t) / median_of(rows, "rtc1", t), 2) << " (one ray), shadow rays "
+                  << approx(median_of(shadow_rows, "packets", t) / median_of(shadow_rows, "rtc16", t), 2) << " and "
+                  << approx(median_of(shadow_rows, "ours", t) / median_of(shadow_rows, "rtc1", t), 2);
+    std::cout << "; build (1 thread) " << approx(median_of(builds, "ours", 1) / embree1, 2) << "\n";
     std::cout << "  Embree against ours: rtcIntersect16 " << a16.hit_or_miss << " hit where the other missed, "
               << a16.other_triangle << " another triangle (a shared edge), t within "
               << fixed(a16.largest_t_difference * 1e6, 3) << "e-6 of ours; rtcIntersect1 " << a1.hit_or_miss << " and "
