@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -70,17 +69,13 @@ inline void count_claims(LeakTally& tally, int claims)
 inline std::vector<vec3> edge_and_corner_targets(const Mesh& mesh, Random& random)
 {
     std::vector<vec3> targets(mesh.vertices);
-    std::map<std::pair<int, int>, bool> seen;
-    for (const auto& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) {
-            const int i = std::min(t[k], t[(k + 1) % 3]), j = std::max(t[k], t[(k + 1) % 3]);
-            if (!seen.emplace(std::pair(i, j), true).second) continue;
-            const vec3 p = mesh.vertices[static_cast<std::size_t>(i)];
-            const vec3 q = mesh.vertices[static_cast<std::size_t>(j)];
-            const float s1 = random.uniform_float(0.0f, 1.0f);
-            const float s2 = random.uniform_float(0.0f, 1.0f);
-            for (float s : {0.5f, s1, s2}) targets.push_back(p + s * (q - p));
-        }
+    for (const MeshEdge& e : edges_of(mesh)) {
+        const vec3 p = mesh.vertices[static_cast<std::size_t>(e.a)];
+        const vec3 q = mesh.vertices[static_cast<std::size_t>(e.b)];
+        const float s1 = random.uniform_float(0.0f, 1.0f);
+        const float s2 = random.uniform_float(0.0f, 1.0f);
+        for (float s : {0.5f, s1, s2}) targets.push_back(p + s * (q - p));
+    }
     return targets;
 }
 

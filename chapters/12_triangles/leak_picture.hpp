@@ -5,7 +5,6 @@
 #pragma once
 
 #include <cmath>
-#include <map>
 #include <utility>
 #include <vector>
 
@@ -34,19 +33,15 @@ inline constexpr int kPointsPerEdge = 24;
 // out: a ray along the outline only grazes the mesh, and may miss it rightly by a rounding.
 inline std::vector<vec3> points_along_facing_edges(const Mesh& mesh, const vec3& eye, int per_edge)
 {
-    std::map<std::pair<int, int>, int> facing_eye;  // per edge, how many of its triangles face the eye
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-        const Triangle tri = triangle_of(mesh, i);
-        const bool faces_eye = glm::dot(geometric_normal(tri), tri.a - eye) < 0.0f;
-        const auto& t = mesh.triangles[i];
-        for (int k = 0; k < 3; ++k)
-            facing_eye[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}] += faces_eye ? 1 : 0;
-    }
+    auto faces_eye = [&](int i) {
+        const Triangle tri = triangle_of(mesh, static_cast<std::size_t>(i));
+        return glm::dot(geometric_normal(tri), tri.a - eye) < 0.0f;
+    };
     std::vector<vec3> points;
-    for (const auto& [edge, n] : facing_eye) {
-        if (n != 2) continue;
-        const vec3 p = mesh.vertices[static_cast<std::size_t>(edge.first)];
-        const vec3 q = mesh.vertices[static_cast<std::size_t>(edge.second)];
+    for (const MeshEdge& e : edges_of(mesh)) {
+        if (e.triangles.size() != 2 || !faces_eye(e.triangles[0]) || !faces_eye(e.triangles[1])) continue;
+        const vec3 p = mesh.vertices[static_cast<std::size_t>(e.a)];
+        const vec3 q = mesh.vertices[static_cast<std::size_t>(e.b)];
         for (int s = 0; s < per_edge; ++s) points.push_back(p + (float(s) + 0.5f) / float(per_edge) * (q - p));
     }
     return points;

@@ -6,10 +6,13 @@
 // (common/shapes/mesh_shapes.hpp) or from a file (common/scene/obj_file.hpp).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/maths/checks.hpp"
@@ -41,6 +44,32 @@ inline std::vector<Triangle> triangles_of(const Mesh& mesh)
     out.reserve(mesh.triangles.size());
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) out.push_back(triangle_of(mesh, i));
     return out;
+}
+
+// An edge of a mesh, between corners a < b, and the triangles that have it (two on a closed
+// mesh, one on an open mesh's border).
+struct MeshEdge {
+    int a, b;
+    std::vector<int> triangles;
+};
+
+// Every edge once, in the order the triangles first meet it (triangle by triangle, each one's
+// edges in its own order), so that a lab drawing random points along them draws the same ones
+// every run.
+inline std::vector<MeshEdge> edges_of(const Mesh& mesh)
+{
+    std::vector<MeshEdge> edges;
+    std::map<std::pair<int, int>, std::size_t> index;  // (a, b) -> its place in edges
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+        const std::array<int, 3>& t = mesh.triangles[i];
+        for (int k = 0; k < 3; ++k) {
+            const int a = std::min(t[k], t[(k + 1) % 3]), b = std::max(t[k], t[(k + 1) % 3]);
+            const auto [at, added] = index.emplace(std::pair(a, b), edges.size());
+            if (added) edges.push_back({a, b, {}});
+            edges[at->second].triangles.push_back(static_cast<int>(i));
+        }
+    }
+    return edges;
 }
 
 // An axis-aligned box, lo its smallest corner and hi its largest. Empty when lo > hi in some

@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -250,15 +249,17 @@ TEST_CASE("triangle meshes: closed, outward, and the expected sizes")
     CHECK(cube().triangles.size() == 12u);
     CHECK(cube().vertices.size() == 8u);
     for (const Mesh& m : {icosphere(0), icosphere(2), cube(), icosphere(1, dvec3(1e6), 100.0)}) {
-        // Closed: every edge is used once in each direction (so by exactly two triangles, which
-        // run along it in opposite senses: consistently wound).
-        std::map<std::pair<int, int>, int> directed;
-        for (const auto& t : m.triangles)
-            for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
+        // Closed: every edge has exactly two triangles, which run along it in opposite senses
+        // (consistently wound): one goes from a to b, the other from b to a.
         int bad = 0;
-        for (const auto& [edge, n] : directed) {
-            const auto reverse = directed.find({edge.second, edge.first});
-            bad += n != 1 || reverse == directed.end() || reverse->second != 1;
+        for (const MeshEdge& e : edges_of(m)) {
+            int forward = 0;
+            for (const int i : e.triangles)
+                for (int k = 0; k < 3; ++k) {
+                    const auto& t = m.triangles[static_cast<std::size_t>(i)];
+                    forward += t[k] == e.a && t[(k + 1) % 3] == e.b;
+                }
+            bad += e.triangles.size() != 2 || forward != 1;
         }
         CHECK(bad == 0);
         // Outward: each normal points away from the centre (the mean of the corners).
