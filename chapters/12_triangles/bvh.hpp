@@ -19,8 +19,6 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
-#include <stdexcept>
-#include <utility>
 #include <vector>
 
 #include "chapters/12_triangles/box.hpp"
@@ -82,112 +80,6 @@ inline double sah_cost(float area, float left_area, int left, float right_area, 
 }
 //! endregion
 
-// The slice a centre c falls in, of the kBins slices that start at lo, each 1 / scale wide. NaN
-// (0 * inf, for a spread so small that scale overflowed) goes to slice 0, where lo belongs.
-inline float bin_scale(const BoundingBox& s, int axis) { return Bvh::kBins / (s.hi[axis] - s.lo[axis]); }
-inline int bin_of(float c, float lo, float scale)
-{
-    const float f = (c - lo) * scale;
-    if (!(f > 0.0f)) return 0;
-    return f < static_cast<float>(Bvh::kBins) ? static_cast<int>(f) : Bvh::kBins - 1;
-}
-
-// A plane between slices: bin is the first slice on its right, left the count on its left.
-// axis -1: no plane at all (the centres coincide).
-struct Split { int axis = -1, bin = 0, left = 0; double cost = HUGE_VAL; };
-
-struct Bin { BoundingBox box; int count = 0; };  // the primitives whose centres fall in one slice
-using triangles::merged;  // the boxes' (box.hpp), beside the bins' below
-inline Bin merged(const Bin& a, const Bin& b) { return {merged(a.box, b.box), a.count + b.count}; }
-
-// Builds one node over order[first, first + count), then its children, depth first.
-struct Builder {
-    const std::vector<BoundingBox>& boxes;
-    Bvh& bvh;
-    int max_depth;
-    std::vector<vec3> centres;  // of the boxes
-
-    template <typename T>  // T: BoundingBox or vec3
-    BoundingBox bounds(const std::vector<T>& things, int first, int count) const
-    {
-        BoundingBox b;
-        for (int i = first; i < first + count; ++i) b = merged(b, things[bvh.order[i]]);
-        return b;
-    }
-
-    void build_node(int node, int first, int count, int depth)
-    {
-        const BoundingBox box = bounds(boxes, first, count);
-        bvh.nodes[node] = {box, first, static_cast<std::uint16_t>(count), 0};
-        if (count == 1) return;
-        const BoundingBox spread = bounds(centres, first, count);
-        const float area = half_area(box);
-        const Split split = best_split(first, count, spread, area);
-        const bool pays = split.axis >= 0 && split.cost < static_cast<double>(area) * count;
-        if (count <= Bvh::kMaxLeafSize && !pays) return;  // a leaf: the SAH says so
-        // The depth bound: a node at `depth` with n primitives can always be finished within
-        // depth + ceil_log2(n) levels by median splits. Take the SAH split only if its larger
-        // side keeps that promise; the root starts within it (build_bvh checks). stable_partition
-        // keeps each side's order, so its result is unique: the same tree with any library.
-        int axis = split.axis, left = split.left;
-        if (axis >= 0 && depth + 1 + ceil_log2(std::max(left, count - left)) <= max_depth) {
-            const float lo = spread.lo[axis], scale = bin_scale(spread, axis);
-            std::stable_partition(
-                bvh.order.begin() + first, bvh.order.begin() + first + count,
-                [&](int p) { return bin_of(centres[p][axis], lo, scale) < split.bin; });
-        } else {  // no SAH split (the centres coincide), or it would go too deep
-            axis = longest_axis(spread);
-            left = partition_at_median(first, count, axis);
-        }
-        const int children = static_cast<int>(bvh.nodes.size());
-        bvh.nodes.resize(bvh.nodes.size() + 2);
-        bvh.nodes[node] = {box, children, 0, static_cast<std::uint16_t>(axis)};
-        build_node(children, first, left, depth + 1);
-        build_node(children + 1, first + left, count - left, depth + 1);
-    }
-
-    // The cheapest plane between slices, over the axes along which the centres spread. Ties go
-    // to the lower axis, then the lower plane (only a strictly cheaper one replaces the best).
-    // No side is ever empty: the lowest centre is in slice 0, the highest in slice kBins - 1.
-    Split best_split(int first, int count, const BoundingBox& spread, float area) const
-    {
-        Split best;
-        for (int axis = 0; axis < 3; ++axis) {
-            if (!(spread.hi[axis] > spread.lo[axis])) continue;
-            Bin bins[Bvh::kBins];
-            const float scale = bin_scale(spread, axis);
-            for (int i = first; i < first + count; ++i) {
-                const int p = bvh.order[i];
-                Bin& bin = bins[bin_of(centres[p][axis], spread.lo[axis], scale)];
-                bin = merged(bin, Bin{boxes[p], 1});
-            }
-            // Sweep from the right, keeping each plane's right side; then from the left.
-            Bin right[Bvh::kBins];
-            for (int b = Bvh::kBins - 1; b > 0; --b)
-                right[b] = merged(b + 1 < Bvh::kBins ? right[b + 1] : Bin{}, bins[b]);
-            Bin left;
-            for (int b = 1; b < Bvh::kBins; ++b) {
-                left = merged(left, bins[b - 1]);
-                const double cost = sah_cost(area, half_area(left.box), left.count,
-                                             half_area(right[b].box), right[b].count);
-                if (cost < best.cost) best = {axis, b, left.count, cost};
-            }
-        }
-        return best;
-    }
-
-    // The fallback, an object split: the lower half by centre along `axis`, ties by index (all
-    // centres the same: by index). A strict order, so the sort's result is unique everywhere.
-    int partition_at_median(int first, int count, int axis)
-    {
-        const auto begin = bvh.order.begin() + first;
-        std::sort(begin, begin + count, [&](int a, int b) {
-            return std::pair(centres[a][axis], a) < std::pair(centres[b][axis], b);
-        });
-        return count / 2;
-    }
-};
-
 // Depth first, nearer child first: the first child holds the lower centres on the node's axis,
 // so a ray going toward +axis tends to meet it first. `bound` is read at every node, so the
 // closest-hit search prunes with its nearest hit so far. `leaf` returns true to stop.
@@ -216,29 +108,6 @@ void walk(const Bvh& bvh, const BoxRay& ray, const float& bound, TraversalCounte
 }
 
 }  // namespace detail
-
-// Boxes must be finite, with lo <= hi on every axis (a zero thickness is fine). A max_depth
-// below kMaxDepth is for the tests, to make the depth fallback happen on ordinary input.
-inline Bvh build_bvh(const std::vector<BoundingBox>& boxes, int max_depth = Bvh::kMaxDepth)
-{
-    const int n = static_cast<int>(std::min<std::size_t>(boxes.size(), Bvh::kMaxPrimitives + 1u));
-    if (n > Bvh::kMaxPrimitives || max_depth > Bvh::kMaxDepth ||
-        (n > 0 && max_depth < detail::ceil_log2(n)))
-        throw std::invalid_argument("build_bvh: over 2^29 boxes, or max_depth out of range");
-    Bvh bvh;
-    detail::Builder builder{boxes, bvh, max_depth, {}};
-    for (const BoundingBox& b : boxes) {
-        if (is_empty(b) || !is_finite(b)) throw std::invalid_argument("build_bvh: a bad box");
-        builder.centres.push_back(centroid(b));
-        bvh.order.push_back(static_cast<int>(bvh.order.size()));
-    }
-    if (n == 0) return bvh;
-    bvh.nodes.reserve(2 * boxes.size());  // a binary tree of n leaves or fewer has < 2n nodes
-    bvh.nodes.resize(1);
-    builder.build_node(0, 0, n, 0);
-    bvh.nodes.shrink_to_fit();
-    return bvh;
-}
 
 // ---- Traversal. The caller owns the ray and its primitives: test(primitive, tmax) returns the
 // primitive's hit t, or nothing; it may leave out a hit beyond tmax, never one at or below it.
@@ -299,3 +168,7 @@ inline BvhStats statistics(const Bvh& bvh)
 }
 
 }  // namespace raystep::triangles
+
+// The build, build_bvh(boxes, max_depth): in its own file for its length. It needs everything
+// above, and every caller of the tree needs it, so it is included here, at the end.
+#include "chapters/12_triangles/bvh_build.hpp"

@@ -1,0 +1,274 @@
+// Introduced in chapter 12 (triangles).
+// The build of bvh.hpp's tree (build_bvh), in a file of its own for its length: bvh.hpp
+// includes it at its end, after the tree's types and the rules every split keeps (ceil_log2,
+// sah_cost). Include bvh.hpp, not this file.
+//
+// The rules alone decide the tree, so this file could only make the build faster, never change
+// the tree: its nodes and order are bit for bit those of the plain build it replaced (a pass per
+// bound and per axis, reading the boxes through the order, then std::stable_partition), checked
+// on icospheres, a terrain, a model and odd boxes. What made it faster is in the comments, each
+// with what it measured: one thread, the level-8 icosphere (1,310,720 triangles), a program that
+// times build_bvh alone (g++ -O3), on a shared machine, so within about 5%. The plain build took
+// about 1400 ms there.
+#pragma once
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <cstdint>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace raystep::triangles {
+namespace detail {
+
+inline float bin_scale(const BoundingBox& s, int axis) { return Bvh::kBins / (s.hi[axis] - s.lo[axis]); }
+
+// A plane between slices: bin is the first slice on its right, left the count on its left.
+// axis -1: no plane at all (the centres coincide).
+struct Split { int axis = -1, bin = 0, left = 0; double cost = HUGE_VAL; };
+
+// A primitive as the build carries it: its centre, its box, and which one it is. The build
+// moves these themselves, not indices into the caller's boxes, so that each pass over a node
+// reads its primitives one after another in memory; and it makes one pass to bin a node on all
+// three axes, one to partition it, which also gathers both children's bounds. The plain build
+// made six, through an index. By itself this was no faster (1400 -> 1500 ms): the passes were
+// not where the time went (the sweep and the memory were, below), and these 40 bytes a
+// primitive are more memory than the 16 of a centre and an index. The centre is computed once,
+// as before, so every pass bins exactly the same float.
+struct Primitive {
+    vec3 centre;  // first: read as four lanes (below), its fourth is box.lo.x, a float like it
+    BoundingBox box;
+    int index;
+};
+
+// Four floats in one SSE register (GCC's and clang's vector extensions, as in chapter 10's
+// simd.hpp): a corner's x, y, z and the float after it in the Primitive, carried along and
+// never read. One min instruction then merges a corner, where glm's vec3 took three.
+typedef float Lanes __attribute__((vector_size(16)));
+inline Lanes lanes_of(const Primitive& p, std::size_t offset)  // the 16 bytes from `offset` on
+{
+    Lanes v;
+    std::memcpy(&v, reinterpret_cast<const char*>(&p) + offset, sizeof v);
+    return v;
+}
+inline Lanes lo_of(const Primitive& p) { return lanes_of(p, offsetof(Primitive, box)); }
+inline Lanes hi_of(const Primitive& p) { return lanes_of(p, offsetof(Primitive, box.hi)); }
+inline Lanes centre_of(const Primitive& p) { return lanes_of(p, offsetof(Primitive, centre)); }
+inline Lanes lanes_of(const vec3& v) { return Lanes{v.x, v.y, v.z, 0.0f}; }
+
+// The slice a centre falls in, of the kBins slices that start at lo, each 1 / scale wide, on the
+// three axes at once (1075 -> 1016 ms). f > 0 ? f : 0 sends NaN (0 * inf, for a spread so small
+// that scale overflowed) to slice 0, where lo belongs; slice kBins - 1 takes f >= kBins - 1.
+typedef std::int32_t IntLanes __attribute__((vector_size(16)));
+inline IntLanes slices_of(Lanes c, Lanes lo, Lanes scale)
+{
+    const Lanes f = (c - lo) * scale, zero{}, last = zero + static_cast<float>(Bvh::kBins - 1);
+    const Lanes positive = f > zero ? f : zero;
+    return __builtin_convertvector(positive < last ? positive : last, IntLanes);
+}
+
+// A box in lanes, merged with glm's min and max lane by lane (min(a, b) = b < a ? b : a, max(a,
+// b) = a < b ? b : a), so that of two equal corners, 0 and -0, the first is kept, as
+// merged(BoundingBox, ...) keeps it: the same bits. (1170 -> 1075 ms.)
+struct LaneBox {
+    Lanes lo = Lanes{} + HUGE_VALF, hi = Lanes{} - HUGE_VALF;  // empty, like BoundingBox{}
+    BoundingBox bounding_box() const
+    {
+        return {vec3(lo[0], lo[1], lo[2]), vec3(hi[0], hi[1], hi[2])};
+    }
+};
+inline LaneBox merged(const LaneBox& a, Lanes lo, Lanes hi)
+{
+    return {lo < a.lo ? lo : a.lo, a.hi < hi ? hi : a.hi};
+}
+inline LaneBox merged(const LaneBox& a, const LaneBox& b) { return merged(a, b.lo, b.hi); }
+
+struct Bin { LaneBox box; int count = 0; };  // the primitives whose centres fall in one slice
+inline Bin merged(const Bin& a, const Bin& b) { return {merged(a.box, b.box), a.count + b.count}; }
+
+// What a node needs to know of its primitives: their box (the node's) and their centres' box
+// (the spread the slices divide).
+struct Bounds { LaneBox box, spread; };
+inline Bounds merged(const Bounds& b, const Primitive& p)
+{
+    const Lanes c = centre_of(p);
+    return {merged(b.box, lo_of(p), hi_of(p)), merged(b.spread, c, c)};
+}
+
+// Builds one node over primitives[first, first + count), whose bounds are given, then its
+// children, depth first.
+struct Builder {
+    Bvh& bvh;
+    int max_depth;
+    std::vector<Primitive> primitives;  // in the tree's order, so far
+    std::vector<Primitive> scratch;     // the right side of a partition, allocated once
+
+    // In the primitives' order, as the plain build merged them: of two equal corners (0 and -0)
+    // the first is kept, so the order decides the bits of a zero. (A child's box merged from
+    // its slices' boxes would have the same values, but not always the same zeros.)
+    Bounds bounds(int first, int count) const
+    {
+        Bounds b;
+        for (int i = first; i < first + count; ++i) b = merged(b, primitives[i]);
+        return b;
+    }
+
+    void build_node(int node, int first, int count, int depth, const Bounds& bounds)
+    {
+        const BoundingBox box = bounds.box.bounding_box(), spread = bounds.spread.bounding_box();
+        bvh.nodes[node] = {box, first, static_cast<std::uint16_t>(count), 0};
+        if (count == 1) return;
+        const float area = half_area(box);
+        const Split split = best_split(first, count, spread, area);
+        const bool pays = split.axis >= 0 && split.cost < static_cast<double>(area) * count;
+        if (count <= Bvh::kMaxLeafSize && !pays) return;  // a leaf: the SAH says so
+        // The depth bound: a node at `depth` with n primitives can always be finished within
+        // depth + ceil_log2(n) levels by median splits. Take the SAH split only if its larger
+        // side keeps that promise; the root starts within it (build_bvh checks). The partition
+        // is stable, each side keeps its order, so its result is unique: the same tree with any
+        // library.
+        int axis = split.axis, left_count = split.left;
+        Bounds left, right;
+        const int larger = std::max(left_count, count - left_count);
+        if (axis >= 0 && depth + 1 + ceil_log2(larger) <= max_depth) {
+            partition_by_bin(first, count, split, spread, left, right);
+        } else {  // no SAH split (the centres coincide), or it would go too deep
+            axis = longest_axis(spread);
+            left_count = partition_at_median(first, count, axis);
+            left = this->bounds(first, left_count);
+            right = this->bounds(first + left_count, count - left_count);
+        }
+        const int children = static_cast<int>(bvh.nodes.size());
+        bvh.nodes.resize(bvh.nodes.size() + 2);
+        bvh.nodes[node] = {box, children, 0, static_cast<std::uint16_t>(axis)};
+        build_node(children, first, left_count, depth + 1, left);
+        build_node(children + 1, first + left_count, count - left_count, depth + 1, right);
+    }
+
+    // The cheapest plane between slices, over the axes along which the centres spread. Ties go
+    // to the lower axis, then the lower plane (only a strictly cheaper one replaces the best).
+    // No side is ever empty: the lowest centre is in slice 0, the highest in slice kBins - 1.
+    //
+    // A slice's box is only ever measured (half_area), so the order its boxes are merged in,
+    // which can decide the sign of a zero corner, cannot change a cost.
+    Split best_split(int first, int count, const BoundingBox& spread, float area) const
+    {
+        vec3 scale(0.0f);  // 0 on an axis without spread: everything to slice 0, never swept
+        for (int axis = 0; axis < 3; ++axis)
+            if (spread.hi[axis] > spread.lo[axis]) scale[axis] = bin_scale(spread, axis);
+        const Lanes lo = lanes_of(spread.lo), scales = lanes_of(scale);
+        Bin bins[3][Bvh::kBins];
+        for (int i = first; i < first + count; ++i) {
+            const Primitive& p = primitives[i];
+            const IntLanes slice = slices_of(centre_of(p), lo, scales);
+            for (int axis = 0; axis < 3; ++axis) {
+                Bin& bin = bins[axis][slice[axis]];
+                bin.box = merged(bin.box, lo_of(p), hi_of(p));
+                ++bin.count;
+            }
+        }
+        Split best;
+        for (int axis = 0; axis < 3; ++axis)
+            if (spread.hi[axis] > spread.lo[axis]) sweep(bins[axis], axis, area, best);
+        return best;
+    }
+
+    // The planes of one axis, left to right, against the best so far. First from the right,
+    // keeping each plane's right side as its area and count; then from the left. A plane whose
+    // slice on its left is empty has the sides of the plane before it, bit for bit, so the same
+    // cost: it cannot be strictly cheaper, and is skipped: most nodes are small, and one of 8
+    // primitives has at most 7 of each axis's 15 planes to try (1500 -> 1270 ms). Keeping the
+    // right sides as areas, not boxes, took it to 1170.
+    static void sweep(const Bin (&bins)[Bvh::kBins], int axis, float area, Split& best)
+    {
+        float right_area[Bvh::kBins];
+        int right_count[Bvh::kBins];
+        Bin right;
+        for (int b = Bvh::kBins - 1; b > 0; --b) {
+            right = merged(right, bins[b]);
+            right_count[b] = right.count;
+            if (bins[b - 1].count > 0) right_area[b] = half_area(right.box.bounding_box());
+        }
+        Bin left;
+        for (int b = 1; b < Bvh::kBins; ++b) {
+            if (bins[b - 1].count == 0) continue;
+            left = merged(left, bins[b - 1]);
+            const float left_area = half_area(left.box.bounding_box());
+            const double cost = sah_cost(area, left_area, left.count, right_area[b], right_count[b]);
+            if (cost < best.cost) best = {axis, b, left.count, cost};
+        }
+    }
+
+    // The SAH split: the primitives left of the plane first, then the others, each side in its
+    // order (stable). The left side is written over the node's own range, never ahead of the
+    // reading, the right side into the scratch buffer and then copied back behind it, as
+    // std::stable_partition does, but with one buffer for the whole build where it allocated
+    // one per node. The same pass gathers both children's bounds, in the children's order.
+    void partition_by_bin(int first, int count, const Split& split, const BoundingBox& spread,
+                          Bounds& left, Bounds& right)
+    {
+        const int axis = split.axis;
+        const Lanes lo = lanes_of(spread.lo), scale = lanes_of(vec3(bin_scale(spread, axis)));
+        Primitive* const range = primitives.data() + first;
+        int l = 0, r = 0;
+        for (int i = 0; i < count; ++i) {
+            const Primitive p = range[i];
+            if (slices_of(centre_of(p), lo, scale)[axis] < split.bin) {  // as best_split binned it
+                left = merged(left, p);
+                range[l++] = p;
+            } else {
+                right = merged(right, p);
+                scratch[r++] = p;
+            }
+        }
+        assert(l == split.left);
+        std::copy(scratch.begin(), scratch.begin() + r, range + l);
+    }
+
+    // The fallback, an object split: the lower half by centre along `axis`, ties by index (all
+    // centres the same: by index). A strict order, so the sort's result is unique everywhere.
+    int partition_at_median(int first, int count, int axis)
+    {
+        const auto begin = primitives.begin() + first;
+        std::sort(begin, begin + count, [&](const Primitive& a, const Primitive& b) {
+            return std::pair(a.centre[axis], a.index) < std::pair(b.centre[axis], b.index);
+        });
+        return count / 2;
+    }
+};
+
+}  // namespace detail
+
+// Boxes must be finite, with lo <= hi on every axis (a zero thickness is fine). A max_depth
+// below kMaxDepth is for the tests, to make the depth fallback happen on ordinary input.
+inline Bvh build_bvh(const std::vector<BoundingBox>& boxes, int max_depth = Bvh::kMaxDepth)
+{
+    const int n = static_cast<int>(std::min<std::size_t>(boxes.size(), Bvh::kMaxPrimitives + 1u));
+    if (n > Bvh::kMaxPrimitives || max_depth > Bvh::kMaxDepth ||
+        (n > 0 && max_depth < detail::ceil_log2(n)))
+        throw std::invalid_argument("build_bvh: over 2^29 boxes, or max_depth out of range");
+    Bvh bvh;
+    detail::Builder builder{bvh, max_depth, {}, {}};
+    builder.primitives.reserve(boxes.size());
+    for (const BoundingBox& b : boxes) {
+        if (is_empty(b) || !is_finite(b)) throw std::invalid_argument("build_bvh: a bad box");
+        builder.primitives.push_back({centroid(b), b, static_cast<int>(builder.primitives.size())});
+    }
+    if (n == 0) return bvh;
+    builder.scratch.resize(boxes.size());
+    // A binary tree of n leaves or fewer has < 2n nodes. The room left over is not given back
+    // (shrink_to_fit): that copied the nodes into new memory, 50 MB of first writes for the
+    // icosphere (1016 -> 885 ms), where the part never written costs address space, not memory.
+    bvh.nodes.reserve(2 * boxes.size());
+    bvh.nodes.resize(1);
+    builder.build_node(0, 0, n, 0, builder.bounds(0, n));
+    bvh.order.reserve(boxes.size());
+    for (const detail::Primitive& p : builder.primitives) bvh.order.push_back(p.index);
+    return bvh;
+}
+
+}  // namespace raystep::triangles
