@@ -22,6 +22,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace raystep::triangles {
 namespace detail {
 
@@ -97,6 +101,21 @@ inline Bounds merged(const Bounds& b, const Primitive& p)
 {
     const Lanes c = centre_of(p);
     return {merged(b.box, lo_of(p), hi_of(p)), merged(b.spread, c, c)};
+}
+
+// The build writes some 150 MB for a mesh of a million triangles, and the first write to each
+// 4 KB page of it stops for the kernel to find the page: here, a fresh 200 MB took 480 ms to
+// write in 4 KB pages and 20 ms in 2 MB ones. So the build asks Linux for 2 MB pages where its
+// arrays hold whole ones (885 -> 560 ms; the first build of a process, while the kernel gathers
+// free 2 MB pages, took 830). Elsewhere, or where the kernel says no, nothing changes.
+inline void prefer_huge_pages(const void* data, std::size_t bytes)
+{
+#if defined(MADV_HUGEPAGE)
+    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+    const auto at = reinterpret_cast<std::uintptr_t>(data);
+    const std::uintptr_t begin = (at + kHuge - 1) & ~(kHuge - 1), end = (at + bytes) & ~(kHuge - 1);
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
 }
 
 // Builds one node over primitives[first, first + count), whose bounds are given, then its
@@ -254,16 +273,20 @@ inline Bvh build_bvh(const std::vector<BoundingBox>& boxes, int max_depth = Bvh:
     Bvh bvh;
     detail::Builder builder{bvh, max_depth, {}, {}};
     builder.primitives.reserve(boxes.size());
+    detail::prefer_huge_pages(builder.primitives.data(), boxes.size() * sizeof(detail::Primitive));
     for (const BoundingBox& b : boxes) {
         if (is_empty(b) || !is_finite(b)) throw std::invalid_argument("build_bvh: a bad box");
         builder.primitives.push_back({centroid(b), b, static_cast<int>(builder.primitives.size())});
     }
     if (n == 0) return bvh;
+    builder.scratch.reserve(boxes.size());
+    detail::prefer_huge_pages(builder.scratch.data(), boxes.size() * sizeof(detail::Primitive));
     builder.scratch.resize(boxes.size());
     // A binary tree of n leaves or fewer has < 2n nodes. The room left over is not given back
     // (shrink_to_fit): that copied the nodes into new memory, 50 MB of first writes for the
     // icosphere (1016 -> 885 ms), where the part never written costs address space, not memory.
     bvh.nodes.reserve(2 * boxes.size());
+    detail::prefer_huge_pages(bvh.nodes.data(), 2 * boxes.size() * sizeof(BvhNode));
     bvh.nodes.resize(1);
     builder.build_node(0, 0, n, 0, builder.bounds(0, n));
     bvh.order.reserve(boxes.size());
