@@ -31,13 +31,18 @@ struct MeshHit {
 // The tree over every triangle of the mesh, zero-area ones too (their test never hits).
 inline MeshBvh build_mesh_bvh(const Mesh& mesh)
 {
+    // In 2 MB pages where Linux gives them, as the build's own arrays (bvh_build.hpp): the boxes
+    // and the copy of the triangles are 78 MB of first writes for the level-8 icosphere's 1.3
+    // million (its whole build here: about 620 ms in 4 KB pages, 520 in 2 MB ones, one run).
     std::vector<BoundingBox> boxes;
     boxes.reserve(mesh.triangles.size());
+    detail::prefer_huge_pages(boxes.data(), mesh.triangles.size() * sizeof(BoundingBox));
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) boxes.push_back(box_of(triangle_of(mesh, i)));
     MeshBvh m;
     m.bvh = build_bvh(boxes);
     m.mesh_index = m.bvh.order;
     m.triangles.reserve(m.mesh_index.size());
+    detail::prefer_huge_pages(m.triangles.data(), m.mesh_index.size() * sizeof(Triangle));
     for (const int i : m.mesh_index) m.triangles.push_back(triangle_of(mesh, static_cast<std::size_t>(i)));
     std::iota(m.bvh.order.begin(), m.bvh.order.end(), 0);
     return m;
