@@ -69,6 +69,17 @@ inline RaySet shadow_rays(const RaySet& camera, const ClosestHits& hits, const M
     return s;
 }
 
+// Rows shared among `threads` pinned threads (chapter 10's bench's parallel_rows), each row in
+// blocks of `size` neighbours: block(x0, y, lanes), lanes = the block's rays (fewer at a row's end).
+template <typename Block>
+void in_blocks(const RaySet& s, int size, int threads, Block&& block)
+{
+    Counters unused;
+    parallel_rows(s.height, threads, true, unused, [&](int y, Counters&) {
+        for (int x0 = 0; x0 < s.width; x0 += size) block(x0, y, std::min(size, s.width - x0));
+    });
+}
+
 // ---- Ours: one ray at a time through the tree, rows shared among `threads` pinned threads.
 inline void ours_closest(const triangles::MeshBvh& m, const RaySet& s, ClosestHits& out, int threads,
                          triangles::TraversalCounters* work = nullptr)
@@ -116,28 +127,22 @@ inline triangles::RayPacket packet_at(const RaySet& s, int x0, int y)
 
 inline void ours_closest_packets(const triangles::MeshBvh& m, const RaySet& s, ClosestHits& out, int threads)
 {
-    Counters unused;
-    parallel_rows(s.height, threads, true, unused, [&](int y, Counters&) {
+    in_blocks(s, simd::kLanes, threads, [&](int x0, int y, int lanes) {
         triangles::TraversalCounters c;
-        for (int x0 = 0; x0 < s.width; x0 += simd::kLanes) {
-            const triangles::PacketHits h = triangles::closest_hits(m, packet_at(s, x0, y), c);
-            for (int l = 0; l < simd::kLanes && x0 + l < s.width; ++l) {
-                out.t[s.at(x0 + l, y)] = h.t[l];
-                out.triangle[s.at(x0 + l, y)] = h.triangle[l];
-            }
+        const triangles::PacketHits h = triangles::closest_hits(m, packet_at(s, x0, y), c);
+        for (int l = 0; l < lanes; ++l) {
+            out.t[s.at(x0 + l, y)] = h.t[l];
+            out.triangle[s.at(x0 + l, y)] = h.triangle[l];
         }
     });
 }
 
 inline void ours_occluded_packets(const triangles::MeshBvh& m, const RaySet& s, std::vector<char>& blocked, int threads)
 {
-    Counters unused;
-    parallel_rows(s.height, threads, true, unused, [&](int y, Counters&) {
+    in_blocks(s, simd::kLanes, threads, [&](int x0, int y, int lanes) {
         triangles::TraversalCounters c;
-        for (int x0 = 0; x0 < s.width; x0 += simd::kLanes) {
-            const std::uint32_t b = triangles::occluded_lanes(m, packet_at(s, x0, y), c);
-            for (int l = 0; l < simd::kLanes && x0 + l < s.width; ++l) blocked[s.at(x0 + l, y)] = (b >> l) & 1u;
-        }
+        const std::uint32_t b = triangles::occluded_lanes(m, packet_at(s, x0, y), c);
+        for (int l = 0; l < lanes; ++l) blocked[s.at(x0 + l, y)] = (b >> l) & 1u;
     });
 }
 
@@ -145,42 +150,38 @@ inline void ours_occluded_packets(const triangles::MeshBvh& m, const RaySet& s, 
 // time (rtcIntersect16 / rtcOccluded16, marked coherent), the lanes without a ray left out.
 inline void embree_closest(const EmbreeMesh& e, const RaySet& s, ClosestHits& out, int threads, bool packets)
 {
-    Counters unused;
-    parallel_rows(s.height, threads, true, unused, [&](int y, Counters&) {
+    in_blocks(s, 16, threads, [&](int x0, int y, int lanes) {
         RTCIntersectContext context;
-        for (int x0 = 0; x0 < s.width; x0 += 16) {
-            const int lanes = std::min(16, s.width - x0);
-            if (!packets) {
-                for (int l = 0; l < lanes; ++l) {
-                    const std::size_t i = s.at(x0 + l, y);
-                    rtcInitIntersectContext(&context);
-                    RTCRayHit rh{};
-                    set_ray(rh.ray, s.rays[i], s.tmax[i]);
-                    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                    rtcIntersect1(e.get(), &context, &rh);
-                    const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-                    out.t[i] = hit ? rh.ray.tfar : INFINITY;
-                    out.triangle[i] = hit ? static_cast<int>(rh.hit.primID) : -1;
-                }
-                continue;
-            }
-            alignas(64) RTCRayHit16 rh;
-            alignas(64) int valid[16];
-            for (int l = 0; l < 16; ++l) {
-                valid[l] = l < lanes ? -1 : 0;
-                if (l < lanes) set_lane(rh.ray, l, s.rays[s.at(x0 + l, y)], s.tmax[s.at(x0 + l, y)]);
-                else set_idle_lane(rh.ray, l);
-                rh.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
-            }
-            rtcInitIntersectContext(&context);
-            context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-            rtcIntersect16(valid, e.get(), &context, &rh);
+        if (!packets) {
             for (int l = 0; l < lanes; ++l) {
                 const std::size_t i = s.at(x0 + l, y);
-                const bool hit = rh.hit.geomID[l] != RTC_INVALID_GEOMETRY_ID;
-                out.t[i] = hit ? rh.ray.tfar[l] : INFINITY;
-                out.triangle[i] = hit ? static_cast<int>(rh.hit.primID[l]) : -1;
+                rtcInitIntersectContext(&context);
+                RTCRayHit rh{};
+                set_ray(rh.ray, s.rays[i], s.tmax[i]);
+                rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                rtcIntersect1(e.get(), &context, &rh);
+                const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+                out.t[i] = hit ? rh.ray.tfar : INFINITY;
+                out.triangle[i] = hit ? static_cast<int>(rh.hit.primID) : -1;
             }
+            return;
+        }
+        alignas(64) RTCRayHit16 rh;
+        alignas(64) int valid[16];
+        for (int l = 0; l < 16; ++l) {
+            valid[l] = l < lanes ? -1 : 0;
+            if (l < lanes) set_lane(rh.ray, l, s.rays[s.at(x0 + l, y)], s.tmax[s.at(x0 + l, y)]);
+            else set_idle_lane(rh.ray, l);
+            rh.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcInitIntersectContext(&context);
+        context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        rtcIntersect16(valid, e.get(), &context, &rh);
+        for (int l = 0; l < lanes; ++l) {
+            const std::size_t i = s.at(x0 + l, y);
+            const bool hit = rh.hit.geomID[l] != RTC_INVALID_GEOMETRY_ID;
+            out.t[i] = hit ? rh.ray.tfar[l] : INFINITY;
+            out.triangle[i] = hit ? static_cast<int>(rh.hit.primID[l]) : -1;
         }
     });
 }
@@ -189,39 +190,33 @@ inline void embree_closest(const EmbreeMesh& e, const RaySet& s, ClosestHits& ou
 inline void embree_occluded(const EmbreeMesh& e, const RaySet& s, std::vector<char>& blocked, int threads,
                             bool packets)
 {
-    Counters unused;
-    parallel_rows(s.height, threads, true, unused, [&](int y, Counters&) {
+    in_blocks(s, 16, threads, [&](int x0, int y, int lanes) {
         RTCIntersectContext context;
-        for (int x0 = 0; x0 < s.width; x0 += 16) {
-            const int lanes = std::min(16, s.width - x0);
-            if (!packets) {
-                for (int l = 0; l < lanes; ++l) {
-                    const std::size_t i = s.at(x0 + l, y);
-                    if (!(s.tmax[i] > 0.0f)) {
-                        blocked[i] = false;
-                        continue;
-                    }
-                    rtcInitIntersectContext(&context);
-                    RTCRay r{};
-                    set_ray(r, s.rays[i], s.tmax[i]);
-                    rtcOccluded1(e.get(), &context, &r);
-                    blocked[i] = r.tfar < 0.0f;
-                }
-                continue;
+        if (!packets) {
+            for (int l = 0; l < lanes; ++l) {
+                const std::size_t i = s.at(x0 + l, y);
+                blocked[i] = false;
+                if (!(s.tmax[i] > 0.0f)) continue;
+                rtcInitIntersectContext(&context);
+                RTCRay r{};
+                set_ray(r, s.rays[i], s.tmax[i]);
+                rtcOccluded1(e.get(), &context, &r);
+                blocked[i] = r.tfar < 0.0f;
             }
-            alignas(64) RTCRay16 r;
-            alignas(64) int valid[16];
-            for (int l = 0; l < 16; ++l) {
-                const bool live = l < lanes && s.tmax[s.at(x0 + l, y)] > 0.0f;
-                valid[l] = live ? -1 : 0;
-                if (live) set_lane(r, l, s.rays[s.at(x0 + l, y)], s.tmax[s.at(x0 + l, y)]);
-                else set_idle_lane(r, l);
-            }
-            rtcInitIntersectContext(&context);
-            context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-            rtcOccluded16(valid, e.get(), &context, &r);
-            for (int l = 0; l < lanes; ++l) blocked[s.at(x0 + l, y)] = valid[l] != 0 && r.tfar[l] < 0.0f;
+            return;
         }
+        alignas(64) RTCRay16 r;
+        alignas(64) int valid[16];
+        for (int l = 0; l < 16; ++l) {
+            const bool live = l < lanes && s.tmax[s.at(x0 + l, y)] > 0.0f;
+            valid[l] = live ? -1 : 0;
+            if (live) set_lane(r, l, s.rays[s.at(x0 + l, y)], s.tmax[s.at(x0 + l, y)]);
+            else set_idle_lane(r, l);
+        }
+        rtcInitIntersectContext(&context);
+        context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        rtcOccluded16(valid, e.get(), &context, &r);
+        for (int l = 0; l < lanes; ++l) blocked[s.at(x0 + l, y)] = valid[l] != 0 && r.tfar[l] < 0.0f;
     });
 }
 
