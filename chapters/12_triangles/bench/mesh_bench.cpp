@@ -185,21 +185,30 @@ void bench_mesh(const BenchMesh& m, const Camera& camera, const BenchOptions& o,
     triangles::TraversalCounters work;
     ours_closest(ours, camera_set, mine, 1, &work);
     const RaySet shadow_set = shadow_rays(camera_set, mine, mesh, m.light);
-    ClosestHits theirs1 = mine, theirs16 = mine, packets = mine;
-    std::vector<char> blocked(shadow_set.rays.size()), blocked1 = blocked, blocked16 = blocked, blocked_packets = blocked;
+    ClosestHits theirs1 = mine, theirs16 = mine;
+    std::vector<char> blocked1(shadow_set.rays.size()), blocked16 = blocked1;
+    // Our rows keep their answers apart for each thread count, to be held against each other.
+    const auto threads = static_cast<std::size_t>(max_threads);
+    std::vector<ClosestHits> ours_by(threads, mine), packets_by(threads, mine);
+    std::vector<std::vector<char>> blocked_by(threads, blocked1), blocked_packets_by(threads, blocked1);
     const std::string lanes = std::to_string(simd::kLanes) + "-ray packets";
     const EmbreeMesh& e = *embree[0];
     std::vector<Row> rows;
     for (int t = 1; t <= max_threads; ++t) {
-        rows.push_back({"ours, closest hit", "ours", t, [&, t] { ours_closest(ours, camera_set, mine, t); }, {}});
-        rows.push_back({"ours, " + lanes, "packets", t, [&, t] { ours_closest_packets(ours, camera_set, packets, t); }, {}});
+        const auto k = static_cast<std::size_t>(t - 1);
+        rows.push_back({"ours, closest hit", "ours", t, [&, t, k] { ours_closest(ours, camera_set, ours_by[k], t); }, {}});
+        rows.push_back({"ours, " + lanes, "packets", t,
+                        [&, t, k] { ours_closest_packets(ours, camera_set, packets_by[k], t); }, {}});
         rows.push_back({"rtcIntersect1", "rtc1", t, [&, t] { embree_closest(e, camera_set, theirs1, t, false); }, {}});
         rows.push_back({"rtcIntersect16", "rtc16", t, [&, t] { embree_closest(e, camera_set, theirs16, t, true); }, {}});
     }
     std::vector<Row> shadow_rows;
     for (int t = 1; t <= max_threads; ++t) {
-        shadow_rows.push_back({"ours, anything in the way", "ours", t, [&, t] { ours_occluded(ours, shadow_set, blocked, t); }, {}});
-        shadow_rows.push_back({"ours, " + lanes, "packets", t, [&, t] { ours_occluded_packets(ours, shadow_set, blocked_packets, t); }, {}});
+        const auto k = static_cast<std::size_t>(t - 1);
+        shadow_rows.push_back({"ours, anything in the way", "ours", t,
+                               [&, t, k] { ours_occluded(ours, shadow_set, blocked_by[k], t); }, {}});
+        shadow_rows.push_back({"ours, " + lanes, "packets", t,
+                               [&, t, k] { ours_occluded_packets(ours, shadow_set, blocked_packets_by[k], t); }, {}});
         shadow_rows.push_back({"rtcOccluded1", "rtc1", t, [&, t] { embree_occluded(e, shadow_set, blocked1, t, false); }, {}});
         shadow_rows.push_back({"rtcOccluded16", "rtc16", t, [&, t] { embree_occluded(e, shadow_set, blocked16, t, true); }, {}});
     }
@@ -209,7 +218,7 @@ void bench_mesh(const BenchMesh& m, const Camera& camera, const BenchOptions& o,
 
     const std::int64_t hits = shadow_set.live();
     std::int64_t in_shadow = 0;
-    for (const char b : blocked) in_shadow += b;
+    for (const char b : blocked_by[0]) in_shadow += b;
     const double rays = static_cast<double>(camera_set.rays.size());
     std::cout << "  our tree: " << Report::grouped(static_cast<std::uint64_t>(stats.nodes)) << " nodes, depth "
               << stats.max_depth << ", SAH cost " << fixed(stats.sah_cost, 2) << "; per camera ray "
@@ -243,13 +252,19 @@ void bench_mesh(const BenchMesh& m, const Camera& camera, const BenchOptions& o,
     print_rows(rows, "camera", rays);
     print_rows(shadow_rows, "shadow", static_cast<double>(hits));
     const Agreement a1 = compare(mine, theirs1), a16 = compare(mine, theirs16);
-    const Agreement s1 = compare(blocked, blocked1), s16 = compare(blocked, blocked16);
-    // The packets must give the scalar walk's answers exactly (mesh_packets.hpp): any
-    // difference is a bug, and the bench says so and fails.
-    const Agreement ap = compare(mine, packets), sp = compare(blocked, blocked_packets);
-    if (ap.hit_or_miss || ap.other_triangle || ap.largest_t_difference > 0.0 || sp.blocked_differently)
-        throw std::logic_error(m.name + ": the packets' answers differ from the scalar walk's");
-    std::cout << "  ours in packets: the same answers as one ray at a time, every ray\n";
+    const Agreement s1 = compare(blocked_by[0], blocked1), s16 = compare(blocked_by[0], blocked16);
+    // Ours must give the same answers on every row: in packets as one ray at a time
+    // (mesh_packets.hpp), and on 2 threads as on 1. Any difference is a bug, and the bench says
+    // so and fails.
+    auto differ = [](const Agreement& a) {
+        return a.hit_or_miss || a.other_triangle || a.largest_t_difference > 0.0 || a.blocked_differently;
+    };
+    for (std::size_t k = 0; k < threads; ++k)
+        if (differ(compare(mine, ours_by[k])) || differ(compare(mine, packets_by[k])) ||
+            differ(compare(blocked_by[0], blocked_by[k])) || differ(compare(blocked_by[0], blocked_packets_by[k])))
+            throw std::logic_error(m.name + ": our answers differ between rows");
+    std::cout << "  ours: the same answers in packets as one ray at a time, and on " << max_threads
+              << (max_threads == 1 ? " thread" : " threads as on 1") << ", every ray\n";
     // The comparison in one line: our time over Embree's at the same thread count (above 1:
     // Embree is faster), packets against 16-ray packets, one ray against one ray, and the builds.
     std::cout << "  ours over Embree's time:";
