@@ -42,7 +42,7 @@ inline PacketHits closest_hits_by_loop(const MeshBvh& m, const RayPacket& packet
                     out.t[l] = h->t, out.triangle[l] = h->triangle;
         return out;
     }
-    floatv best = detail::lanes_of(packet.tmax);
+    floatv best = detail::packet_lanes(packet.tmax);
     intv best_index = simd::splat_int(-1);
     const maskv live = simd::from_bitmask(packet.live);
     for (std::size_t i = 0; i < m.triangles.size(); ++i) {

@@ -55,7 +55,8 @@ struct PacketRays {
     bool uniform = true;  // every live lane has the same permutation
 };
 
-inline floatv lanes_of(const float* v) { floatv x; std::memcpy(&x, v, sizeof x); return x; }
+// kLanes floats from memory, one vector.
+inline floatv packet_lanes(const float* v) { floatv x; std::memcpy(&x, v, sizeof x); return x; }
 
 // make_box_ray and make_watertight_ray (box.hpp, triangle.hpp) for every lane at once: the
 // same divisions, lane by lane, so the same bits. The permutation is the first live lane's; the
@@ -73,8 +74,8 @@ inline PacketRays packet_rays(const RayPacket& p)
             d[k][l] = live ? p.direction[l][k] : (k == 2 ? 1.0f : 0.0f);
         }
     }
-    r.origin = {lanes_of(o[0]), lanes_of(o[1]), lanes_of(o[2])};
-    const V3 dir{lanes_of(d[0]), lanes_of(d[1]), lanes_of(d[2])};
+    r.origin = {packet_lanes(o[0]), packet_lanes(o[1]), packet_lanes(o[2])};
+    const V3 dir{packet_lanes(d[0]), packet_lanes(d[1]), packet_lanes(d[2])};
     const floatv one = simd::splat(1.0f);
     r.reciprocal = {one / dir.x, one / dir.y, one / dir.z};
     for (int k = 0; k < 3; ++k) r.backwards[k] = simd::lt(simd::bits((&r.reciprocal.x)[k]), 0);
@@ -187,7 +188,7 @@ RAYSTEP_HOT maskv with_exact_lanes(const Triangle& tri, const RayPacket& p, mask
         alignas(64) float lanes_t[kLanes];
         std::memcpy(lanes_t, &t, sizeof t);
         lanes_t[l] = h->t;
-        t = lanes_of(lanes_t);
+        t = packet_lanes(lanes_t);
         hit |= simd::from_bitmask(1u << l);
     }
     return hit;
@@ -208,7 +209,7 @@ inline PacketHits closest_hits(const MeshBvh& m, const RayPacket& packet, Traver
                     out.t[l] = h->t, out.triangle[l] = h->triangle;
         return out;
     }
-    floatv best = detail::lanes_of(packet.tmax);
+    floatv best = detail::packet_lanes(packet.tmax);
     intv best_index = simd::splat_int(std::numeric_limits<std::int32_t>::max());
     maskv found = simd::no_lanes();
     const maskv live = simd::from_bitmask(packet.live);
@@ -256,7 +257,7 @@ inline std::uint32_t occluded_lanes(const MeshBvh& m, const RayPacket& packet, T
                 blocked |= 1u << l;
         return blocked;
     }
-    const floatv bound = detail::lanes_of(packet.tmax);
+    const floatv bound = detail::packet_lanes(packet.tmax);
     maskv going = simd::from_bitmask(packet.live);
     const vec3& first = packet.direction[std::countr_zero(packet.live)];
     detail::walk_packet(m.bvh, r, first, going, bound, counters, [&](const BvhNode& node, maskv lanes) {
