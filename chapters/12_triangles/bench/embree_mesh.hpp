@@ -1,6 +1,6 @@
-// A mesh as Intel Embree 3 holds it (RTC_GEOMETRY_TYPE_TRIANGLE over our corners and index
-// triples, shared, not copied), built by a device of a given number of threads, with the bytes
-// Embree allocated for it counted by its memory monitor. Only the bench uses Embree.
+// A mesh as Intel Embree 3 holds it (RTC_GEOMETRY_TYPE_TRIANGLE over our index triples, shared,
+// and a padded copy of our corners), built by a device of a given number of threads, with the
+// bytes Embree allocated for it counted by its memory monitor. Only the bench uses Embree.
 #pragma once
 
 #include <embree3/rtcore.h>

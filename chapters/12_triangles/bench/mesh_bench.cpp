@@ -1,13 +1,14 @@
 // mesh_bench: chapter 12's tree over a mesh (mesh_bvh.hpp) beside Intel Embree 3's on the same
 // mesh and the same rays: the build (ours against rtcCommitScene, at 1 thread and at 2), the
-// memory each holds, and the trace of the camera rays (closest hits: ours, rtcIntersect1,
-// rtcIntersect16) and of the shadow rays from those hits to a light (ours, rtcOccluded1,
-// rtcOccluded16), at 1 and 2 threads. Only the search is timed: shading costs every row the
+// memory each holds, and the trace of the camera rays (closest hits: ours one ray at a time and
+// in packets, rtcIntersect1, rtcIntersect16) and of the shadow rays from those hits to a light
+// (ours both ways, rtcOccluded1, rtcOccluded16), at 1 and 2 threads; then the crossover table
+// of small meshes, loop against tree (bench/crossover.hpp). Only the search is timed: shading costs every row the
 // same. Protocol as chapter 10's bench: a warm-up, then --rounds rounds in which every row runs
 // once in turn (interleaved, so a slow spell on a shared machine hits them all), threads
 // pinned; the median is printed, and each Embree answer is held against ours.
-// The meshes: wuson (assimp-testmodels' WusonOBJ.obj), icosphereN (level N, 20 * 4^N
-// triangles), terrainN (N x N squares, 2 N^2 triangles). docs/performance.md holds a table.
+// The meshes, by name (bench/bench_meshes.hpp): wuson, icosphereN, terrainN.
+// docs/performance.md holds a table.
 #include <algorithm>
 #include <functional>
 #include <iostream>
