@@ -88,7 +88,7 @@ inline LookCamera dragged(const LookCamera& c, int dx, int dy)
 struct LiveState {
     LookCamera camera;
     LookCamera home;  // where R goes: the seed's camera, or the scene file's
-    int scene = 0;    // in scene_names(), or kFileScene
+    int scene = 0;    // in the window's menu (chapter 10's scene_names()), or kFileScene
     bool help = true;  // the help line on screen
     bool quit = false;
     int screenshots = 0;  // asked for so far

@@ -1,12 +1,14 @@
-// One live frame: chapter 10's renderer pointed along the camera, and while the camera rests,
-// the frames averaged (chapters/11_live/refine.hpp). The window's render thread and the
-// headless run both draw through this class.
+// One live frame: chapter 10's renderer (or a later chapter's, frame_renderer.hpp) pointed
+// along the camera, and while the camera rests, the frames averaged
+// (chapters/11_live/refine.hpp). The window's render thread and the headless run both draw
+// through this class.
 #pragma once
 
 #include <algorithm>
 #include <memory>
+#include <utility>
 
-#include "chapters/10_fast/renderer.hpp"
+#include "chapters/11_live/frame_renderer.hpp"
 #include "chapters/11_live/look_camera.hpp"
 #include "chapters/11_live/refine.hpp"
 
@@ -14,10 +16,11 @@ namespace raystep::live {
 
 class LiveView {
 public:
-    // `passes`: how many frames a still view averages (1: no refinement).
-    LiveView(const Scene& scene, int width, int height, const fast::Settings& settings, int passes)
-        : width_(width), height_(height), settings_(settings), passes_(passes), frame_(width, height),
-          sum_(width, height)
+    // `passes`: how many frames a still view averages (1: no refinement); `make`: the renderer.
+    LiveView(const Scene& scene, int width, int height, const fast::Settings& settings, int passes,
+             MakeRenderer make = chapter10_frames)
+        : width_(width), height_(height), settings_(settings), passes_(passes), make_(std::move(make)),
+          frame_(width, height), sum_(width, height)
     {
         set_scene(scene);
     }
@@ -32,7 +35,7 @@ public:
 
     void set_scene(const Scene& scene)
     {
-        renderer_ = std::make_unique<fast::Renderer>(scene, Camera{.width = width_, .height = height_}, settings_);
+        renderer_ = make_(scene, Camera{.width = width_, .height = height_}, settings_);
         table_focal_ = kSeedFocal;  // the renderer's own table: the seed's, through the corners
         table_pass_ = 0;
         first_ = true;
@@ -70,13 +73,13 @@ public:
     // The still view has all its passes: a new frame would add nothing.
     bool converged() const { return pass_ >= passes_; }
     int passes_done() const { return std::min(pass_, passes_); }
-    const fast::Renderer& renderer() const { return *renderer_; }
 
 private:
     int width_, height_;
     fast::Settings settings_;
     int passes_;
-    std::unique_ptr<fast::Renderer> renderer_;
+    MakeRenderer make_;
+    std::unique_ptr<FrameRenderer> renderer_;
     Image frame_;  // a refinement frame, before it is averaged in
     Accumulator sum_;
     LookCamera last_;

@@ -117,6 +117,7 @@ private:
             state_.quit = true;
         } else if (event.type == SDL_KEYDOWN) {
             if (const auto control = control_for_key(key_name(event.key.keysym.sym))) press(state_, *control);
+            if (state_.scene >= static_cast<int>(setup_.menu.names.size())) state_.scene = before.scene;  // no such scene
         } else if (event.type == SDL_MOUSEMOTION && (event.motion.state & SDL_BUTTON_LMASK) != 0) {
             state_.camera = dragged(state_.camera, event.motion.xrel, event.motion.yrel);
         }
@@ -177,7 +178,7 @@ private:
             rate_ = rate_text(shared_.clock, shared_.front_passes,
                               shared_.wanted.scene == kFileScene
                                   ? shared_.file->name
-                                  : scene_names()[static_cast<std::size_t>(shared_.wanted.scene)]);
+                                  : setup_.menu.names[static_cast<std::size_t>(shared_.wanted.scene)]);
             measure_inputs();
         }
         return true;

@@ -1,8 +1,9 @@
 // The headless run: the camera flies a scripted path (chapters/11_live/paths.hpp, or an event
 // script from the seed's camera or a scene file's) for --frames frames with no window and no
 // display, and the report says how fast: the benchmark. Each live frame is followed by one
-// frame of chapter 10's renderer on that starting camera, so the two are timed under the same
-// load and their ratio survives a change of machine. The scene stays --scene (or
+// frame of the same renderer (chapter 10's, unless a later chapter gives its own) on that
+// starting camera, so the two are timed under the same load and their ratio survives a change
+// of machine. The scene stays --scene (or
 // --scene-file): keys 1-6, like P, H, F5 and Esc, are the window's, and a script for the
 // headless run may not use them.
 #pragma once
@@ -10,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "chapters/10_fast/renderer.hpp"
 #include "chapters/11_live/app/events.hpp"
 #include "chapters/11_live/app/frame_clock.hpp"
 #include "chapters/11_live/live_view.hpp"
@@ -26,6 +26,7 @@ struct Flight {
     Camera start;  // where the still path stands, and chapter 10's frame's camera: the seed's, or a scene file's
     int passes = 64;
     bool compare = true;  // time chapter 10's frames too
+    MakeRenderer renderer = chapter10_frames;  // what draws the frames
 };
 
 struct FlightResult {
@@ -74,11 +75,11 @@ inline FlightResult fly(const Scene& scene, const Flight& flight, int frames, fa
                         Image& out, Progress& progress)
 {
     const int width = out.width(), height = out.height();
-    LiveView view(scene, width, height, settings, flight.passes);
+    LiveView view(scene, width, height, settings, flight.passes, flight.renderer);
     Camera start = flight.start;
     start.width = width;
     start.height = height;
-    const fast::Renderer chapter08(scene, start, settings);
+    const std::unique_ptr<FrameRenderer> chapter08 = flight.renderer(scene, start, settings);
     Image scratch(width, height);
     FlightResult result;
     std::vector<double> chapter08_ms;
@@ -105,7 +106,7 @@ inline FlightResult fly(const Scene& scene, const Flight& flight, int frames, fa
         if (flight.compare) {
             Counters ignored;
             const Stopwatch watch08;
-            chapter08.render(scratch, ignored);
+            chapter08->render(scratch, ignored);
             chapter08_ms.push_back(watch08.elapsed_ms());
         }
         progress.advance();

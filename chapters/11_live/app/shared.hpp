@@ -15,6 +15,7 @@
 #include "chapters/11_live/app/file_scene.hpp"
 #include "chapters/11_live/app/frame_clock.hpp"
 #include "chapters/11_live/controls.hpp"
+#include "chapters/11_live/frame_renderer.hpp"
 #include "chapters/11_live/live_view.hpp"
 
 namespace raystep::live {
@@ -25,7 +26,8 @@ inline std::atomic<int> g_stop_signal{0};
 
 struct WindowSetup {
     int width = 640, height = 480;
-    int scene = 0;  // in scene_names(), or kFileScene
+    SceneMenu menu = chapter10_menu();
+    int scene = 0;  // in menu.names, or kFileScene
     std::string scene_file;                // --scene-file's path ("": none), read again on F5
     std::shared_ptr<const FileScene> file;  // what it held when the window opened
     fast::Settings settings;

@@ -1,8 +1,9 @@
 // The window: SDL2 (Debian's libsdl2-dev), a streaming texture, and two threads. The render
-// thread draws frame after frame into a back buffer with chapter 10's renderer (and its own
-// threads) and swaps it with the front buffer under the mutex; the main thread handles the
-// events, shows the newest front buffer with the overlay drawn into its pixels, and never
-// waits for a frame. docs/11-live.md draws the picture of the two threads.
+// thread draws frame after frame into a back buffer with chapter 10's renderer and its own
+// threads (or a later chapter's renderer: frame_renderer.hpp) and swaps it with the front
+// buffer under the mutex; the main thread handles the events, shows the newest front buffer
+// with the overlay drawn into its pixels, and never waits for a frame. docs/11-live.md draws
+// the picture of the two threads.
 #pragma once
 
 #include <SDL.h>
@@ -54,10 +55,11 @@ inline void die_of(int signal_number)
 // yet refined), draws it into `back`, and swaps it with the front buffer.
 inline void render_loop(Shared& shared, const WindowSetup& setup)
 {
+    const SceneMenu& menu = setup.menu;
     const bool from_file = setup.scene == kFileScene;
-    LiveView view(from_file ? setup.file->scene : scene_by_name(scene_names()[static_cast<std::size_t>(setup.scene)]),
+    LiveView view(from_file ? setup.file->scene : menu.scene(menu.names[static_cast<std::size_t>(setup.scene)]),
                   setup.width, setup.height, from_file ? settings_for_file(setup.settings, *setup.file) : setup.settings,
-                  setup.passes);
+                  setup.passes, menu.renderer);
     Image back(setup.width, setup.height);
     int scene = setup.scene;
     std::shared_ptr<const FileScene> file = setup.file;  // the scene file's reading drawn
@@ -80,7 +82,7 @@ inline void render_loop(Shared& shared, const WindowSetup& setup)
             file = wanted_file;
             view.set_scene(file->scene, settings_for_file(setup.settings, *file));
         } else if (wanted.scene != scene && wanted.scene != kFileScene) {
-            view.set_scene(scene_by_name(scene_names()[static_cast<std::size_t>(wanted.scene)]), setup.settings);
+            view.set_scene(menu.scene(menu.names[static_cast<std::size_t>(wanted.scene)]), setup.settings);
         }
         scene = wanted.scene;
         Counters counters;
