@@ -3,9 +3,11 @@
 // shadowed as in chapter 06 (the model smooth-shaded with its file's normals), every ray
 // through a bounding volume hierarchy. The report gives the verdict on the two triangle tests
 // first (rays aimed at the shared edges of closed meshes: how many slip through), then the
-// terminator and leak pictures' counts, the model, the tree and the render. With
-// --tessellation, the tessellation lab follows: icospheres of level 0 to 7 against the exact
-// sphere, error against time (tessellation_lab.hpp), and --tessellation-plot PATH draws it.
+// terminator and leak pictures' counts, the model, the tree, the render, and the same frame
+// in packets of rays (packet_render.hpp). With --tessellation, the tessellation lab follows:
+// icospheres of level 0 to 7 against the exact sphere, error against time
+// (tessellation_lab.hpp), and --tessellation-plot PATH draws it. With --window, the scene is
+// flown in chapter 11's window instead, drawn in packets (live_triangles.hpp).
 #include <chrono>
 #include <cstdint>
 #include <string>
@@ -13,18 +15,25 @@
 #include "chapters/06_shadows/shadows.hpp"
 #include "chapters/12_triangles/leak_lab.hpp"
 #include "chapters/12_triangles/leak_picture.hpp"
+#include "chapters/12_triangles/live_triangles.hpp"
+#include "chapters/12_triangles/packet_render.hpp"
 #include "chapters/12_triangles/render.hpp"
 #include "chapters/12_triangles/scene_bvh.hpp"
 #include "chapters/12_triangles/terminator_lab.hpp"
 #include "chapters/12_triangles/tessellation_lab.hpp"
 #include "chapters/12_triangles/tessellation_plot_lab.hpp"
 #include "chapters/12_triangles/triangle_scene.hpp"
+#include "common/image/compare.hpp"
 #include "common/scene/obj_file.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
 #include "common/shell/progress.hpp"
 #include "common/shell/publish.hpp"
 #include "common/shell/report.hpp"
+
+#ifdef RAYSTEP_HAVE_WINDOW  // SDL2 was found (chapters/12_triangles/CMakeLists.txt)
+#include "chapters/11_live/app/window.hpp"
+#endif
 
 using namespace raystep;
 
@@ -102,6 +111,44 @@ void report_loop_against_tree(Report& report, const Scene& scene, const SceneBvh
     report.measured("loop_over_tree", "loop / tree time", loop_time.median_ms / tree_time.median_ms, "x");
 }
 
+// The same frame in packets (packet_render.hpp), one thread and every core, against the one
+// drawn a ray at a time: its time, the rays it traced and the pixels where the two differ.
+void report_packets(Report& report, const Scene& scene, const Camera& camera, const CornerNormals& normals,
+                    const Image& one_ray, const Counters& one_ray_counts, const Timing& one_ray_time, int frames)
+{
+    report.heading("the same frame in packets, " + std::to_string(simd::kLanes) + " lanes");
+    for (const int threads : {1, 0}) {
+        const auto start = std::chrono::steady_clock::now();
+        const PacketRenderer packets(scene, camera, threads, &normals);
+        const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        Image image(camera.width, camera.height);
+        Counters counters;
+        const Timing timing = time_runs(frames, [&] {
+            counters = Counters{};
+            packets.render(image, counters);
+        });
+        // "every core", not their number: the page's report is compared on other machines.
+        const std::string tag = threads == 1 ? "1 thread" : "every core";
+        const std::string key = threads == 1 ? "packets_1" : "packets_all";
+        if (threads != 1) report.json_only("packets_threads", packets.threads());
+        if (threads == 1) {
+            report.json_only("packets_build_ms", build_ms);
+            const PixelDifferences d = compare_pixels(image, one_ray);
+            report.count("packets_differing", "pixels unlike one ray at a time's", d.differing);
+            report.json_only("packets_levels", d.largest);
+            report.text("packets_same_rays", "the same camera and shadow rays",
+                        counters.primary_rays == one_ray_counts.primary_rays &&
+                                counters.shadow_rays == one_ray_counts.shadow_rays
+                            ? "yes"
+                            : "no");
+        }
+        report.measured(key + "_ms", tag + ": render time", timing.median_ms, "ms");
+        if (threads == 1)
+            report.measured(key + "_speedup", tag + ": one ray at a time / packets",
+                            one_ray_time.median_ms / timing.median_ms, "x");
+    }
+}
+
 // The tessellation lab (--tessellation): its rows after all the others, and its figure when
 // --tessellation-plot asks for it. Seconds of work, so a progress line on a terminal.
 void add_tessellation_lab(Report& report, const Camera& camera, const Options& options, const std::string& plot,
@@ -166,6 +213,51 @@ Scene scene_around(const Model& model, const std::string& path, CornerNormals& n
     }
 }
 
+// --window's choices: chapter 11's.
+struct WindowChoices {
+    bool window = false;
+    std::string events;  // the script's path
+    std::string shots = ".";
+    int passes = 64;
+};
+
+// The scene flown in chapter 11's window, drawn in packets; on quit, the window's report.
+int run_window(Options& options, const WindowChoices& w, const std::string& model_path)
+{
+#ifdef RAYSTEP_HAVE_WINDOW
+    live::check_shot_folder(w.shots);
+    live::WindowSetup setup;
+    if (!w.events.empty()) setup.events = live::read_events(w.events);
+    check_outputs(options, {.image = false});
+    const Model model = read_model(model_path);
+    auto normals = std::make_shared<CornerNormals>();
+    const Scene scene = scene_around(model, model_path, *normals);
+    setup.width = options.width;
+    setup.height = options.height;
+    setup.menu = triangle_menu(scene, normals);
+    setup.passes = w.passes;
+    setup.shots = w.shots;
+    setup.quiet = options.quiet;
+    const live::WindowResult r = live::run_window(setup);
+    if (r.signal != 0) {  // killed: no report, no JSON
+        live::die_of(r.signal);
+        return 128 + r.signal;
+    }
+    // The frames drawn depend on when the quit came: "~", as the times.
+    Report report = start_report(RAYSTEP_CHAPTER, "the window, the scene drawn in packets", options);
+    report.text("", "frames rendered", "~ " + Report::grouped(static_cast<std::uint64_t>(r.frames)));
+    report.json_only("frames", r.frames);
+    report.measured("median_ms", "render time, median", r.timing.median_ms, "ms");
+    report.measured("fps", "frames per second, median", 1000.0 / r.timing.median_ms, "");
+    report.count("screenshots", "screenshots written", static_cast<std::uint64_t>(r.screenshots));
+    publish_report(options, report);
+    return r.failed_screenshots > 0 ? 1 : 0;  // each failure was told on stderr as it came
+#else
+    (void)options, (void)w, (void)model_path;
+    throw UsageError("--window: this build has no window (SDL2 was not found: apt-get install libsdl2-dev)");
+#endif
+}
+
 int run(int argc, char** argv)
 {
     CommandLine cli(RAYSTEP_CHAPTER,
@@ -184,9 +276,19 @@ int run(int argc, char** argv)
                        " (--frames runs each) and report error against time");
     cli.add_output("--tessellation-plot", &tessellation_plot,
                    "also write the tessellation lab's error against time as an SVG (needs --tessellation)");
+    WindowChoices w;
+    cli.add_switch("--window", &w.window,
+                   "fly the scene in chapter 11's window (its keys), drawn in packets; no image, no labs");
+    cli.add_string("--events", &w.events, "FILE", "the window's event script, as chapter 11's (needs --window)");
+    cli.add_string("--shots", &w.shots, "DIR", "the window's screenshot folder (default: here)");
+    cli.add_int("--passes", &w.passes, 1, 256, "frames a still view averages in the window (default 64)");
     if (!cli.parse(argc, argv, options)) return 0;
     if (!tessellation_plot.empty() && !tessellation)
         throw UsageError("--tessellation-plot: needs --tessellation (the lab it draws)");
+    if (w.window) cli.refuse_in_mode("--window", {"--out", "--frames", "--tessellation", "--tessellation-plot"});
+    for (const char* flag : {"--events", "--shots", "--passes"})
+        if (!w.window && cli.given(flag)) throw UsageError(std::string(flag) + ": needs --window");
+    if (w.window) return run_window(options, w, model_path);
     check_outputs(options, {.beside = {"leaks.png", "terminator.png"}});
 
     const Model model = read_model(model_path);
@@ -254,6 +356,7 @@ int run(int argc, char** argv)
     report.number("tests_per_ray", "objects tested per ray",
                   rays ? double(counters.intersection_tests) / double(rays) : 0.0, "", 4);
     report_render_time(report, timing);
+    report_packets(report, scene, camera, normals, image, counters, timing, options.frames);
     report_loop_against_tree(report, scene, bvh);
     progress.clear();
     std::vector<ExtraFile> extras{extra_png(options.out, "leaks", leak_image),

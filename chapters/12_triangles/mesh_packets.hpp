@@ -49,7 +49,8 @@ namespace detail {
 // A packet's rays in lanes: the box test's origin and reciprocal, and the watertight shear.
 struct PacketRays {
     V3 origin, reciprocal;
-    floatv sx, sy, sz;
+    V3 permuted_origin{};  // the origin's components in the order kx, ky, kz
+    floatv sx{}, sy{}, sz{};
     maskv backwards[3];  // the reciprocal's sign bit, per axis: which face is met first
     int kx = 0, ky = 1, kz = 2;  // the packet's one permutation (make_watertight_ray's)
     bool uniform = true;  // every live lane has the same permutation
@@ -57,6 +58,9 @@ struct PacketRays {
 
 // kLanes floats from memory, one vector.
 inline floatv packet_lanes(const float* v) { floatv x; std::memcpy(&x, v, sizeof x); return x; }
+
+// Component k of a vector of lanes (by name: indexing from &v.x past x is undefined).
+inline const floatv& component(const V3& v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); }
 
 // make_box_ray and make_watertight_ray (box.hpp, triangle.hpp) for every lane at once: the
 // same divisions, lane by lane, so the same bits. The permutation is the first live lane's; the
@@ -78,21 +82,21 @@ inline PacketRays packet_rays(const RayPacket& p)
     const V3 dir{packet_lanes(d[0]), packet_lanes(d[1]), packet_lanes(d[2])};
     const floatv one = simd::splat(1.0f);
     r.reciprocal = {one / dir.x, one / dir.y, one / dir.z};
-    for (int k = 0; k < 3; ++k) r.backwards[k] = simd::lt(simd::bits((&r.reciprocal.x)[k]), 0);
+    for (int k = 0; k < 3; ++k) r.backwards[k] = simd::lt(simd::bits(component(r.reciprocal, k)), 0);
     if (p.live == 0) return r;
     const int first = std::countr_zero(p.live);
     const WatertightRay w = make_watertight_ray(p.origin[first], p.direction[first]);
     r.kx = w.kx, r.ky = w.ky, r.kz = w.kz;
+    r.permuted_origin = {component(r.origin, r.kx), component(r.origin, r.ky), component(r.origin, r.kz)};
     // Which lanes would choose the same largest axis (make_watertight_ray's comparisons).
     const V3 m = fast::abs(dir);
     const maskv x_over_y = simd::ge(m.x, m.y);
     const maskv same_axis = r.kz == 0   ? x_over_y & simd::ge(m.x, m.z)
                             : r.kz == 1 ? ~x_over_y & simd::ge(m.y, m.z)
                                         : ~((x_over_y & simd::ge(m.x, m.z)) | (~x_over_y & simd::ge(m.y, m.z)));
-    const floatv* c = &dir.x;
-    const floatv dz = c[r.kz];
+    const floatv dz = component(dir, r.kz);
     const maskv same_sign = w.kx == (w.kz + 1) % 3 ? ~simd::lt(dz, 0.0f) : simd::lt(dz, 0.0f);
-    r.sx = c[r.kx] / dz, r.sy = c[r.ky] / dz, r.sz = one / dz;
+    r.sx = component(dir, r.kx) / dz, r.sy = component(dir, r.ky) / dz, r.sz = one / dz;
     const maskv valid = simd::gt(fast::abs(dz), 0.0f) & simd::is_finite(dz) & simd::is_finite(r.sx) &
                         simd::is_finite(r.sy) & simd::is_finite(r.sz);
     const std::uint32_t good = simd::movemask(same_axis & same_sign & valid);
@@ -107,7 +111,7 @@ RAYSTEP_HOT maskv lanes_entering(const BoundingBox& box, const PacketRays& r, fl
     floatv t_exit = bound * simd::splat(kTmaxScale);
     for (int axis = 0; axis < 3; ++axis) {
         const floatv lo = simd::splat(box.lo[axis]), hi = simd::splat(box.hi[axis]);
-        const floatv o = (&r.origin.x)[axis], inv = (&r.reciprocal.x)[axis];
+        const floatv o = component(r.origin, axis), inv = component(r.reciprocal, axis);
         const floatv t_near = (simd::select(r.backwards[axis], hi, lo) - o) * inv;
         const floatv t_far = (simd::select(r.backwards[axis], lo, hi) - o) * inv * simd::splat(kFarScale);
         t_enter = simd::select(simd::gt(t_near, t_enter), t_near, t_enter);
@@ -118,13 +122,14 @@ RAYSTEP_HOT maskv lanes_entering(const BoundingBox& box, const PacketRays& r, fl
 
 struct Sheared { floatv x, y, z; };
 
-// shear (triangle.hpp) in every lane, with the packet's one permutation.
+// shear (triangle.hpp) in every lane, with the packet's one permutation: the corner's
+// components in that order, less the origin's, as the scalar shear subtracts them.
 RAYSTEP_HOT Sheared sheared(const PacketRays& r, const vec3& corner)
 {
-    const V3 p = fast::splat(corner) - r.origin;
-    const floatv* c = &p.x;
-    const floatv pz = c[r.kz];
-    return {c[r.kx] - r.sx * pz, c[r.ky] - r.sy * pz, r.sz * pz};
+    const floatv px = simd::splat(corner[r.kx]) - r.permuted_origin.x;
+    const floatv py = simd::splat(corner[r.ky]) - r.permuted_origin.y;
+    const floatv pz = simd::splat(corner[r.kz]) - r.permuted_origin.z;
+    return {px - r.sx * pz, py - r.sy * pz, r.sz * pz};
 }
 
 RAYSTEP_HOT floatv edge_function(const Sheared& p, const Sheared& q) { return p.x * q.y - p.y * q.x; }
@@ -201,6 +206,7 @@ inline PacketHits closest_hits(const MeshBvh& m, const RayPacket& packet, Traver
 {
     PacketHits out;
     for (int l = 0; l < kLanes; ++l) out.t[l] = INFINITY, out.triangle[l] = -1;
+    if (packet.live == 0) return out;  // no first lane to order the walk by
     const detail::PacketRays r = detail::packet_rays(packet);
     if (!r.uniform || m.bvh.nodes.empty()) {  // the scalar walk, ray by ray
         for (int l = 0; l < kLanes; ++l)
@@ -250,6 +256,7 @@ inline std::uint32_t occluded_lanes(const MeshBvh& m, const RayPacket& packet, T
 {
     const detail::PacketRays r = detail::packet_rays(packet);
     std::uint32_t blocked = 0;
+    if (packet.live == 0) return blocked;  // no first lane to order the walk by
     if (!r.uniform || m.bvh.nodes.empty()) {
         for (int l = 0; l < kLanes; ++l)
             if (((packet.live >> l) & 1u) &&

@@ -200,6 +200,10 @@ if(TARGET 12_triangles)
       "model_bad_number|--model ${obj_models}/number_formats.obj|.*number_formats.obj: line 11.*not a number"
       "model_utf16|--model ${obj_models}/box_UTF16BE.obj|.*box_UTF16BE.obj: UTF-16 .*"
       "model_nan|--model ${scratch}/ch12-nan.obj|.*ch12-nan.obj: line 3.*"
-      "model_index_out_of_range|--model ${scratch}/ch12-index.obj|.*ch12-index.obj: line 4.*")
+      "model_index_out_of_range|--model ${scratch}/ch12-index.obj|.*ch12-index.obj: line 4.*"
+      "events_without_window|--events x|--events: needs --window"
+      "passes_without_window|--passes 4|--passes: needs --window"
+      "window_with_out|--window|--out: not used in --window mode"
+      "shots_without_window|--shots .|--shots: needs --window")
   raystep_bad_flags(12_triangles ${ch12} "${ch12_bad}")
 endif()

@@ -1,5 +1,6 @@
 # Chapter 11's window: without a display one line and exit 1, and, under Xvfb, the real window
-# driven by pushed events (screenshots, signals, a display that goes away).
+# driven by pushed events (screenshots, signals, a display that goes away). At the end, chapter
+# 12's --window, which is chapter 11's window drawing triangles in packets.
 
 if(TARGET 11_live)
   set(ch11 $<TARGET_FILE:11_live>)
@@ -67,5 +68,29 @@ if(TARGET 11_live)
   else()
     message(STATUS "raystep: 11_live's window tests skipped: xvfb-run not found; install the Debian "
                    "packages 'xvfb' and 'xauth' (sudo apt-get install xvfb xauth)")
+  endif()
+endif()
+
+# Chapter 12's --window (built where SDL2 is): no display, one line and exit 1; under Xvfb, its
+# first screenshot is the chapter's own picture, byte for byte.
+if(TARGET 12_triangles AND TARGET 11_live)
+  set(ch12 $<TARGET_FILE:12_triangles>)
+  add_test(NAME 12_triangles.window_without_display
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY --unset=SDL_VIDEODRIVER
+                   ${CMAKE_COMMAND} -D EXIT=1 -D STDERR_LINES=1
+                   "-D STDERR=^12_triangles: error: cannot open a window: no display" -D WORKDIR=${scratch}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/expect.cmake -- ${ch12} --window --size 64x48)
+  set_tests_properties(12_triangles.window_without_display PROPERTIES TIMEOUT 30)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME 12_triangles.window.screenshot_is_the_picture
+             COMMAND ${CMAKE_COMMAND} -D PROGRAM=${ch12} -D XVFB_RUN=${XVFB_RUN}
+                     -D PNG_TOOL=$<TARGET_FILE:png_tool> -D DIR=${scratch}/12_triangles.window
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/programs/triangles_window.cmake)
+    set_tests_properties(12_triangles.window.screenshot_is_the_picture PROPERTIES LABELS window TIMEOUT 180)
+    if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")  # as for chapter 11's window runs, above
+      set_tests_properties(12_triangles.window.screenshot_is_the_picture PROPERTIES ENVIRONMENT
+                           "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1")
+    endif()
   endif()
 endif()

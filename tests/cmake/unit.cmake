@@ -1,6 +1,7 @@
 # The unit tests: each TEST_CASE a CTest test (doctest_discover_tests), in one binary for
-# common/ and chapters 01 to 09 and 12 on, and in binaries of their own for chapters 10 and 11, which are
-# built with chapter 10's flags. And every common/ header compiled on its own.
+# common/ and chapters 01 to 09 and 12 on, and in binaries of their own for chapters 10 and 11
+# and for chapter 12's packets, which are built with chapter 10's flags. And every common/
+# header compiled on its own.
 
 # ---- Unit tests: one doctest binary, each TEST_CASE a CTest test. tests/unit/ mirrors the
 # source: common/DIR/ tests common/DIR, chapters/NN_name/ a chapter, exercises/ the pages'
@@ -9,6 +10,7 @@ file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/common
      ${CMAKE_CURRENT_SOURCE_DIR}/unit/chapters/0[1-9]_*/test_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/unit/chapters/1[2-9]_*/test_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/unit/exercises/test_*.cpp)
+list(FILTER unit_sources EXCLUDE REGEX "/12_triangles/test_.*packet.*\\.cpp$")  # with chapter 10's: below
 add_executable(raystep_tests unit/support/main.cpp ${unit_sources})
 target_link_libraries(raystep_tests PRIVATE raystep_common raystep_scene_files raystep_obj_files doctest::doctest)
 # test_intersection.cpp: chapter 03's binary128 reference takes its square root from libquadmath.
@@ -16,11 +18,12 @@ target_link_libraries(raystep_tests PRIVATE quadmath)
 target_compile_definitions(raystep_tests PRIVATE RAYSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(raystep_tests ADD_LABELS 1 PROPERTIES FIXTURES_REQUIRED outside_writes)
 
-# ---- Chapter 10's unit tests, compiled with chapter 10's flags (-march=native,
-# -ffp-contract=off) so they test the SIMD code 10_fast runs.
+# ---- Chapter 10's unit tests, and chapter 12's of its packets, compiled with chapter 10's
+# flags (-march=native, -ffp-contract=off) so they test the SIMD code 10_fast and 12_triangles run.
 if(TARGET raystep_fast_flags)
   file(GLOB fast_unit_sources CONFIGURE_DEPENDS
-       ${CMAKE_CURRENT_SOURCE_DIR}/unit/chapters/10_fast/test_*.cpp)
+       ${CMAKE_CURRENT_SOURCE_DIR}/unit/chapters/10_fast/test_*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/unit/chapters/12_triangles/test_*packet*.cpp)
   add_executable(raystep_fast_tests unit/support/main.cpp ${fast_unit_sources})
   target_link_libraries(raystep_fast_tests PRIVATE raystep_common raystep_fast_flags doctest::doctest)
   doctest_discover_tests(raystep_fast_tests TEST_PREFIX "fast: " ADD_LABELS 1
