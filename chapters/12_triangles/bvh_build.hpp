@@ -27,15 +27,10 @@
 #endif
 
 #include "chapters/12_triangles/bvh_lanes.hpp"
+#include "chapters/12_triangles/bvh_split.hpp"
 
 namespace raystep::triangles {
 namespace detail {
-
-inline float bin_scale(const BoundingBox& s, int axis) { return Bvh::kBins / (s.hi[axis] - s.lo[axis]); }
-
-// A plane between slices: bin is the first slice on its right, left the count on its left.
-// axis -1: no plane at all (the centres coincide).
-struct Split { int axis = -1, bin = 0, left = 0; double cost = HUGE_VAL; };
 
 // The build writes some 150 MB for a mesh of a million triangles, and the first write to each
 // 4 KB page of it stops for the kernel to find the page: here, a fresh 200 MB took 480 ms to
@@ -76,7 +71,7 @@ struct Builder {
         bvh.nodes[node] = {box, first, static_cast<std::uint16_t>(count), 0};
         if (count == 1) return;
         const float area = half_area(box);
-        const Split split = best_split(first, count, spread, area);
+        const Split split = best_split(primitives.data() + first, count, spread, area);
         const bool pays = split.axis >= 0 && split.cost < static_cast<double>(area) * count;
         if (count <= Bvh::kMaxLeafSize && !pays) return;  // a leaf: the SAH says so
         // The depth bound: a node at `depth` with n primitives can always be finished within
@@ -100,60 +95,6 @@ struct Builder {
         bvh.nodes[node] = {box, children, 0, static_cast<std::uint16_t>(axis)};
         build_node(children, first, left_count, depth + 1, left);
         build_node(children + 1, first + left_count, count - left_count, depth + 1, right);
-    }
-
-    // The cheapest plane between slices, over the axes along which the centres spread. Ties go
-    // to the lower axis, then the lower plane (only a strictly cheaper one replaces the best).
-    // No side is ever empty: the lowest centre is in slice 0, the highest in slice kBins - 1.
-    //
-    // A slice's box is only ever measured (half_area), so the order its boxes are merged in,
-    // which can decide the sign of a zero corner, cannot change a cost.
-    Split best_split(int first, int count, const BoundingBox& spread, float area) const
-    {
-        vec3 scale(0.0f);  // 0 on an axis without spread: everything to slice 0, never swept
-        for (int axis = 0; axis < 3; ++axis)
-            if (spread.hi[axis] > spread.lo[axis]) scale[axis] = bin_scale(spread, axis);
-        const Lanes lo = lanes_of(spread.lo), scales = lanes_of(scale);
-        Bin bins[3][Bvh::kBins];
-        for (int i = first; i < first + count; ++i) {
-            const Primitive& p = primitives[i];
-            const IntLanes slice = slices_of(centre_of(p), lo, scales);
-            for (int axis = 0; axis < 3; ++axis) {
-                Bin& bin = bins[axis][slice[axis]];
-                bin.box = merged(bin.box, lo_of(p), hi_of(p));
-                ++bin.count;
-            }
-        }
-        Split best;
-        for (int axis = 0; axis < 3; ++axis)
-            if (spread.hi[axis] > spread.lo[axis]) sweep(bins[axis], axis, area, best);
-        return best;
-    }
-
-    // The planes of one axis, left to right, against the best so far. First from the right,
-    // keeping each plane's right side as its area and count; then from the left. A plane whose
-    // slice on its left is empty has the sides of the plane before it, bit for bit, so the same
-    // cost: it cannot be strictly cheaper, and is skipped: most nodes are small, and one of 8
-    // primitives has at most 7 of each axis's 15 planes to try (1500 -> 1270 ms). Keeping the
-    // right sides as areas, not boxes, took it to 1170.
-    static void sweep(const Bin (&bins)[Bvh::kBins], int axis, float area, Split& best)
-    {
-        float right_area[Bvh::kBins];
-        int right_count[Bvh::kBins];
-        Bin right;
-        for (int b = Bvh::kBins - 1; b > 0; --b) {
-            right = merged(right, bins[b]);
-            right_count[b] = right.count;
-            if (bins[b - 1].count > 0) right_area[b] = half_area(right.box.bounding_box());
-        }
-        Bin left;
-        for (int b = 1; b < Bvh::kBins; ++b) {
-            if (bins[b - 1].count == 0) continue;
-            left = merged(left, bins[b - 1]);
-            const float left_area = half_area(left.box.bounding_box());
-            const double cost = sah_cost(area, left_area, left.count, right_area[b], right_count[b]);
-            if (cost < best.cost) best = {axis, b, left.count, cost};
-        }
     }
 
     // The SAH split: the primitives left of the plane first, then the others, each side in its

@@ -69,9 +69,6 @@ inline LaneBox merged(const LaneBox& a, Lanes lo, Lanes hi)
 }
 inline LaneBox merged(const LaneBox& a, const LaneBox& b) { return merged(a, b.lo, b.hi); }
 
-struct Bin { LaneBox box; int count = 0; };  // the primitives whose centres fall in one slice
-inline Bin merged(const Bin& a, const Bin& b) { return {merged(a.box, b.box), a.count + b.count}; }
-
 // What a node needs to know of its primitives: their box (the node's) and their centres' box
 // (the spread the slices divide).
 struct Bounds { LaneBox box, spread; };
