@@ -102,15 +102,22 @@ struct Builder {
     // reading, the right side into the scratch buffer and then copied back behind it, as
     // std::stable_partition does, but with one buffer for the whole build where it allocated
     // one per node. The same pass gathers both children's bounds, in the children's order.
+    //
+    // The bounds are gathered in locals, not in the caller's, which the compiler must assume the
+    // primitives' stores may change, so it kept them in memory, each merge waiting on the last
+    // one's store; and each primitive is copied from where it is, not from a copy of it on the
+    // stack, which g++ read back in pieces straddling its stores (the partition's cycles on the
+    // icosphere 333 -> 195 million, the build 468 -> 405 ms).
     void partition_by_bin(int first, int count, const Split& split, const BoundingBox& spread,
-                          Bounds& left, Bounds& right)
+                          Bounds& left_bounds, Bounds& right_bounds)
     {
         const int axis = split.axis;
         const Lanes lo = lanes_of(spread.lo), scale = lanes_of(vec3(bin_scale(spread, axis)));
         Primitive* const range = primitives.data() + first;
+        Bounds left, right;
         int l = 0, r = 0;
         for (int i = 0; i < count; ++i) {
-            const Primitive p = range[i];
+            const Primitive& p = range[i];
             if (slices_of(centre_of(p), lo, scale)[axis] < split.bin) {  // as best_split binned it
                 left = merged(left, p);
                 range[l++] = p;
@@ -121,6 +128,8 @@ struct Builder {
         }
         assert(l == split.left);
         std::copy(scratch.begin(), scratch.begin() + r, range + l);
+        left_bounds = left;
+        right_bounds = right;
     }
 
     // The fallback, an object split: the lower half by centre along `axis`, ties by index (all
