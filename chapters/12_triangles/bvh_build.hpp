@@ -47,33 +47,44 @@ inline void prefer_huge_pages(const void* data, std::size_t bytes)
 #endif
 }
 
-// Builds one node over primitives[first, first + count), whose bounds are given, then its
-// children, depth first.
+// Builds one node over the primitives [first, first + count) of buffer `in`, whose bounds are
+// given, then its children, depth first.
 struct Builder {
     Bvh& bvh;
     int max_depth;
-    std::vector<Primitive> primitives;  // in the tree's order, so far
-    std::vector<Primitive> scratch;     // the right side of a partition, allocated once
+    // The primitives in the tree's order so far, in one of two buffers: a node's partition reads
+    // its range of one and writes its children's into the same range of the other, where they
+    // are read next. Each primitive is moved once a level; copying the right side back, as
+    // std::stable_partition does, moved half of them twice (the partitions' cycles on the
+    // icosphere 195 -> 168 million, the build 405 -> 395 ms, one run).
+    std::vector<Primitive> buffer[2];
 
     // In the primitives' order, as the plain build merged them: of two equal corners (0 and -0)
     // the first is kept, so the order decides the bits of a zero. (A child's box merged from
     // its slices' boxes would have the same values, but not always the same zeros.)
-    Bounds bounds(int first, int count) const
+    static Bounds bounds(const Primitive* p, int count)
     {
         Bounds b;
-        for (int i = first; i < first + count; ++i) b = merged(b, primitives[i]);
+        for (int i = 0; i < count; ++i) b = merged(b, p[i]);
         return b;
     }
 
-    void build_node(int node, int first, int count, int depth, const Bounds& bounds)
+    // A leaf's primitives are where they end: their indices go straight into the order.
+    void make_leaf(const Primitive* p, int first, int count)
+    {
+        for (int i = 0; i < count; ++i) bvh.order[first + i] = p[i].index;
+    }
+
+    void build_node(int node, int first, int count, int depth, const Bounds& bounds, int in)
     {
         const BoundingBox box = bounds.box.bounding_box(), spread = bounds.spread.bounding_box();
+        Primitive* const here = buffer[in].data() + first;
         bvh.nodes[node] = {box, first, static_cast<std::uint16_t>(count), 0};
-        if (count == 1) return;
+        if (count == 1) return make_leaf(here, first, count);
         const float area = half_area(box);
-        const Split split = best_split(primitives.data() + first, count, spread, area);
+        const Split split = best_split(here, count, spread, area);
         const bool pays = split.axis >= 0 && split.cost < static_cast<double>(area) * count;
-        if (count <= Bvh::kMaxLeafSize && !pays) return;  // a leaf: the SAH says so
+        if (count <= Bvh::kMaxLeafSize && !pays) return make_leaf(here, first, count);  // the SAH says so
         // The depth bound: a node at `depth` with n primitives can always be finished within
         // depth + ceil_log2(n) levels by median splits. Take the SAH split only if its larger
         // side keeps that promise; the root starts within it (build_bvh checks). The partition
@@ -82,61 +93,59 @@ struct Builder {
         int axis = split.axis, left_count = split.left;
         Bounds left, right;
         const int larger = std::max(left_count, count - left_count);
+        int children_in = in;
         if (axis >= 0 && depth + 1 + ceil_log2(larger) <= max_depth) {
-            partition_by_bin(first, count, split, spread, left, right);
+            children_in = 1 - in;
+            partition_by_bin(here, buffer[children_in].data() + first, count, split, spread, left, right);
         } else {  // no SAH split (the centres coincide), or it would go too deep
             axis = longest_axis(spread);
-            left_count = partition_at_median(first, count, axis);
-            left = this->bounds(first, left_count);
-            right = this->bounds(first + left_count, count - left_count);
+            left_count = partition_at_median(here, count, axis);
+            left = this->bounds(here, left_count);
+            right = this->bounds(here + left_count, count - left_count);
         }
         const int children = static_cast<int>(bvh.nodes.size());
         bvh.nodes.resize(bvh.nodes.size() + 2);
         bvh.nodes[node] = {box, children, 0, static_cast<std::uint16_t>(axis)};
-        build_node(children, first, left_count, depth + 1, left);
-        build_node(children + 1, first + left_count, count - left_count, depth + 1, right);
+        build_node(children, first, left_count, depth + 1, left, children_in);
+        build_node(children + 1, first + left_count, count - left_count, depth + 1, right, children_in);
     }
 
-    // The SAH split: the primitives left of the plane first, then the others, each side in its
-    // order (stable). The left side is written over the node's own range, never ahead of the
-    // reading, the right side into the scratch buffer and then copied back behind it, as
-    // std::stable_partition does, but with one buffer for the whole build where it allocated
-    // one per node. The same pass gathers both children's bounds, in the children's order.
+    // The SAH split, from one buffer into the other: the primitives left of the plane first,
+    // then the others, each side in its order (stable), as std::stable_partition would leave
+    // them. The same pass gathers both children's bounds, in the children's order.
     //
     // The bounds are gathered in locals, not in the caller's, which the compiler must assume the
     // primitives' stores may change, so it kept them in memory, each merge waiting on the last
     // one's store; and each primitive is copied from where it is, not from a copy of it on the
     // stack, which g++ read back in pieces straddling its stores (the partition's cycles on the
     // icosphere 333 -> 195 million, the build 468 -> 405 ms).
-    void partition_by_bin(int first, int count, const Split& split, const BoundingBox& spread,
-                          Bounds& left_bounds, Bounds& right_bounds)
+    static void partition_by_bin(const Primitive* from, Primitive* to, int count, const Split& split,
+                                 const BoundingBox& spread, Bounds& left_bounds, Bounds& right_bounds)
     {
         const int axis = split.axis;
         const Lanes lo = lanes_of(spread.lo), scale = lanes_of(vec3(bin_scale(spread, axis)));
-        Primitive* const range = primitives.data() + first;
+        Primitive* const to_right = to + split.left;
         Bounds left, right;
         int l = 0, r = 0;
         for (int i = 0; i < count; ++i) {
-            const Primitive& p = range[i];
+            const Primitive& p = from[i];
             if (slices_of(centre_of(p), lo, scale)[axis] < split.bin) {  // as best_split binned it
                 left = merged(left, p);
-                range[l++] = p;
+                to[l++] = p;
             } else {
                 right = merged(right, p);
-                scratch[r++] = p;
+                to_right[r++] = p;
             }
         }
         assert(l == split.left);
-        std::copy(scratch.begin(), scratch.begin() + r, range + l);
         left_bounds = left;
         right_bounds = right;
     }
 
     // The fallback, an object split: the lower half by centre along `axis`, ties by index (all
     // centres the same: by index). A strict order, so the sort's result is unique everywhere.
-    int partition_at_median(int first, int count, int axis)
+    static int partition_at_median(Primitive* begin, int count, int axis)
     {
-        const auto begin = primitives.begin() + first;
         std::sort(begin, begin + count, [&](const Primitive& a, const Primitive& b) {
             return std::pair(a.centre[axis], a.index) < std::pair(b.centre[axis], b.index);
         });
@@ -155,26 +164,28 @@ inline Bvh build_bvh(const std::vector<BoundingBox>& boxes, int max_depth = Bvh:
         (n > 0 && max_depth < detail::ceil_log2(n)))
         throw std::invalid_argument("build_bvh: over 2^29 boxes, or max_depth out of range");
     Bvh bvh;
-    detail::Builder builder{bvh, max_depth, {}, {}};
-    builder.primitives.reserve(boxes.size());
-    detail::prefer_huge_pages(builder.primitives.data(), boxes.size() * sizeof(detail::Primitive));
+    detail::Builder builder{bvh, max_depth, {}};
+    std::vector<detail::Primitive>& primitives = builder.buffer[0];
+    primitives.reserve(boxes.size());
+    detail::prefer_huge_pages(primitives.data(), boxes.size() * sizeof(detail::Primitive));
     for (const BoundingBox& b : boxes) {
         if (is_empty(b) || !is_finite(b)) throw std::invalid_argument("build_bvh: a bad box");
-        builder.primitives.push_back({centroid(b), b, static_cast<int>(builder.primitives.size())});
+        primitives.push_back({centroid(b), b, static_cast<int>(primitives.size())});
     }
     if (n == 0) return bvh;
-    builder.scratch.reserve(boxes.size());
-    detail::prefer_huge_pages(builder.scratch.data(), boxes.size() * sizeof(detail::Primitive));
-    builder.scratch.resize(boxes.size());
+    builder.buffer[1].reserve(boxes.size());
+    detail::prefer_huge_pages(builder.buffer[1].data(), boxes.size() * sizeof(detail::Primitive));
+    builder.buffer[1].resize(boxes.size());
+    bvh.order.reserve(boxes.size());
+    detail::prefer_huge_pages(bvh.order.data(), boxes.size() * sizeof(int));
+    bvh.order.resize(boxes.size());
     // A binary tree of n leaves or fewer has < 2n nodes. The room left over is not given back
     // (shrink_to_fit): that copied the nodes into new memory, 50 MB of first writes for the
     // icosphere (1016 -> 885 ms), where the part never written costs address space, not memory.
     bvh.nodes.reserve(2 * boxes.size());
     detail::prefer_huge_pages(bvh.nodes.data(), 2 * boxes.size() * sizeof(BvhNode));
     bvh.nodes.resize(1);
-    builder.build_node(0, 0, n, 0, builder.bounds(0, n));
-    bvh.order.reserve(boxes.size());
-    for (const detail::Primitive& p : builder.primitives) bvh.order.push_back(p.index);
+    builder.build_node(0, 0, n, 0, builder.bounds(primitives.data(), n), 0);
     return bvh;
 }
 
