@@ -105,17 +105,37 @@ inline Bins bins_of_few(const Primitive* p, int count, const BoundingBox& spread
     return bins;
 }
 
-// A larger node: every bin emptied, then one pass over the primitives.
+// A larger node: every bin emptied, then one pass over the primitives, into two sets of bins
+// in turn, added up at the end. Two primitives in a row often fall in the same slice, and with
+// one set the second's merge waited for the first's to be stored; the sums are the same values
+// (a count, a box only measured). One set against two, whole runs of 6 builds of the
+// icosphere, 12 pairs: 0.97 of the time (0.91 to 1.03); a threshold of 256 primitives for the
+// second set made no difference.
 inline Bins bins_of_many(const Primitive* p, int count, const BoundingBox& spread)
 {
     const Lanes lo = lanes_of(spread.lo), scales = bin_scales(spread);
-    Bins bins;
+    Bins bins, odd;
     for (auto& axis : bins.slice)
         for (Bin& bin : axis) bin = empty_bin();
-    for (int i = 0; i < count; ++i) {
-        const IntLanes slice = slices_of(centre_of(p[i]), lo, scales);
-        for (int axis = 0; axis < 3; ++axis) add(bins.slice[axis][slice[axis]], p[i]);
+    for (auto& axis : odd.slice)
+        for (Bin& bin : axis) bin = empty_bin();
+    auto drop = [&](Bins& into, const Primitive& q) {
+        const IntLanes slice = slices_of(centre_of(q), lo, scales);
+        for (int axis = 0; axis < 3; ++axis) add(into.slice[axis][slice[axis]], q);
+    };
+    int i = 0;
+    for (; i + 1 < count; i += 2) {
+        drop(bins, p[i]);
+        drop(odd, p[i + 1]);
     }
+    if (i < count) drop(bins, p[i]);
+    for (int axis = 0; axis < 3; ++axis)
+        for (int b = 0; b < Bvh::kBins; ++b) {
+            Bin& bin = bins.slice[axis][b];
+            const Bin& other = odd.slice[axis][b];
+            const LaneBox box = merged(LaneBox{bin.lo, bin.hi}, other.lo, other.hi);
+            bin = {box.lo, box.hi, bin.count + other.count};
+        }
     for (int axis = 0; axis < 3; ++axis) {
         bins.occupied[axis] = 0;
         for (int b = 0; b < Bvh::kBins; ++b) bins.occupied[axis] |= unsigned(bins.slice[axis][b].count > 0) << b;
