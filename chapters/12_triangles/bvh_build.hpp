@@ -9,7 +9,11 @@
 // on icospheres, a terrain, a model and odd boxes. What made it faster is in the comments, each
 // with what it measured: one thread, the level-8 icosphere (1,310,720 triangles), a program that
 // times build_bvh alone (g++ -O3), on a shared machine, so within about 5%. The plain build took
-// about 1400 ms there.
+// about 1400 ms there. The later ones (the small nodes' bins, the partition's locals, the two
+// buffers, the two sets of bins) were timed on build_mesh_bvh, with the bench's flags (-O3
+// -march=native -ffp-contract=off), their parts counted in cycles of the time-stamp counter
+// around best_split and the partitions; the build then took 529 ms, a run to run spread of
+// about 10%, so each also gives whole runs of the new build against the old, taken in turns.
 #pragma once
 
 #include <algorithm>
@@ -84,7 +88,7 @@ struct Builder {
         const float area = half_area(box);
         const Split split = best_split(here, count, spread, area);
         const bool pays = split.axis >= 0 && split.cost < static_cast<double>(area) * count;
-        if (count <= Bvh::kMaxLeafSize && !pays) return make_leaf(here, first, count);  // the SAH says so
+        if (count <= Bvh::kMaxLeafSize && !pays) return make_leaf(here, first, count);  // a leaf
         // The depth bound: a node at `depth` with n primitives can always be finished within
         // depth + ceil_log2(n) levels by median splits. Take the SAH split only if its larger
         // side keeps that promise; the root starts within it (build_bvh checks). The partition
@@ -93,10 +97,11 @@ struct Builder {
         int axis = split.axis, left_count = split.left;
         Bounds left, right;
         const int larger = std::max(left_count, count - left_count);
-        int children_in = in;
+        int children_in = in;  // the buffer that holds the children's primitives
         if (axis >= 0 && depth + 1 + ceil_log2(larger) <= max_depth) {
             children_in = 1 - in;
-            partition_by_bin(here, buffer[children_in].data() + first, count, split, spread, left, right);
+            Primitive* const there = buffer[children_in].data() + first;
+            partition_by_bin(here, there, count, split, spread, left, right);
         } else {  // no SAH split (the centres coincide), or it would go too deep
             axis = longest_axis(spread);
             left_count = partition_at_median(here, count, axis);
@@ -107,7 +112,8 @@ struct Builder {
         bvh.nodes.resize(bvh.nodes.size() + 2);
         bvh.nodes[node] = {box, children, 0, static_cast<std::uint16_t>(axis)};
         build_node(children, first, left_count, depth + 1, left, children_in);
-        build_node(children + 1, first + left_count, count - left_count, depth + 1, right, children_in);
+        build_node(children + 1, first + left_count, count - left_count, depth + 1, right,
+                   children_in);
     }
 
     // The SAH split, from one buffer into the other: the primitives left of the plane first,
@@ -119,8 +125,9 @@ struct Builder {
     // one's store; and each primitive is copied from where it is, not from a copy of it on the
     // stack, which g++ read back in pieces straddling its stores (the partition's cycles on the
     // icosphere 333 -> 195 million, the build 468 -> 405 ms).
-    static void partition_by_bin(const Primitive* from, Primitive* to, int count, const Split& split,
-                                 const BoundingBox& spread, Bounds& left_bounds, Bounds& right_bounds)
+    static void partition_by_bin(const Primitive* from, Primitive* to, int count,
+                                 const Split& split, const BoundingBox& spread,
+                                 Bounds& left_bounds, Bounds& right_bounds)
     {
         const int axis = split.axis;
         const Lanes lo = lanes_of(spread.lo), scale = lanes_of(vec3(bin_scale(spread, axis)));

@@ -5,12 +5,16 @@
 // file's are. Include bvh.hpp, not this file.
 #pragma once
 
+#include <bit>
 #include <cmath>
 
 namespace raystep::triangles {
 namespace detail {
 
-inline float bin_scale(const BoundingBox& s, int axis) { return Bvh::kBins / (s.hi[axis] - s.lo[axis]); }
+inline float bin_scale(const BoundingBox& s, int axis)
+{
+    return Bvh::kBins / (s.hi[axis] - s.lo[axis]);
+}
 
 // A plane between slices: bin is the first slice on its right, left the count on its left.
 // axis -1: no plane at all (the centres coincide).
@@ -42,7 +46,8 @@ struct Bins {
 //
 // A slice's box is only ever measured (half_area), so the order its boxes are merged in, which
 // can decide the sign of a zero corner, cannot change a cost.
-inline void sweep(const Bin (&bins)[Bvh::kBins], unsigned occupied, int axis, float area, Split& best)
+inline void sweep(const Bin (&bins)[Bvh::kBins], unsigned occupied, int axis, float area,
+                  Split& best)
 {
     constexpr int kLast = Bvh::kBins - 1;
     float right_area[Bvh::kBins];  // [b]: of the plane b, for b just right of an occupied slice
@@ -50,7 +55,7 @@ inline void sweep(const Bin (&bins)[Bvh::kBins], unsigned occupied, int axis, fl
     LaneBox right;
     int count = 0;
     for (unsigned rest = occupied; rest != 0;) {  // the occupied slices, from the right
-        const int b = 31 - __builtin_clz(rest);
+        const int b = static_cast<int>(std::bit_width(rest)) - 1;
         rest &= ~(1u << b);
         if (b < kLast) {
             right_area[b + 1] = half_area(right.bounding_box());
@@ -62,10 +67,11 @@ inline void sweep(const Bin (&bins)[Bvh::kBins], unsigned occupied, int axis, fl
     LaneBox left;
     count = 0;
     for (unsigned rest = occupied & ~(1u << kLast); rest != 0; rest &= rest - 1) {  // from the left
-        const int b = __builtin_ctz(rest);
+        const int b = std::countr_zero(rest);
         left = merged(left, bins[b].lo, bins[b].hi);
         count += bins[b].count;
-        const double cost = sah_cost(area, half_area(left.bounding_box()), count, right_area[b + 1], right_count[b + 1]);
+        const float left_area = half_area(left.bounding_box());
+        const double cost = sah_cost(area, left_area, count, right_area[b + 1], right_count[b + 1]);
         if (cost < best.cost) best = {axis, b + 1, count, cost};
     }
 }
@@ -138,7 +144,8 @@ inline Bins bins_of_many(const Primitive* p, int count, const BoundingBox& sprea
         }
     for (int axis = 0; axis < 3; ++axis) {
         bins.occupied[axis] = 0;
-        for (int b = 0; b < Bvh::kBins; ++b) bins.occupied[axis] |= unsigned(bins.slice[axis][b].count > 0) << b;
+        for (int b = 0; b < Bvh::kBins; ++b)
+            if (bins.slice[axis][b].count > 0) bins.occupied[axis] |= 1u << b;
     }
     return bins;
 }
@@ -148,10 +155,12 @@ inline Bins bins_of_many(const Primitive* p, int count, const BoundingBox& sprea
 // is ever empty: the lowest centre is in slice 0, the highest in slice kBins - 1.
 inline Split best_split(const Primitive* p, int count, const BoundingBox& spread, float area)
 {
-    const Bins bins = count <= kFew ? bins_of_few(p, count, spread) : bins_of_many(p, count, spread);
+    const Bins bins =
+        count <= kFew ? bins_of_few(p, count, spread) : bins_of_many(p, count, spread);
     Split best;
     for (int axis = 0; axis < 3; ++axis)
-        if (spread.hi[axis] > spread.lo[axis]) sweep(bins.slice[axis], bins.occupied[axis], axis, area, best);
+        if (spread.hi[axis] > spread.lo[axis])
+            sweep(bins.slice[axis], bins.occupied[axis], axis, area, best);
     return best;
 }
 
