@@ -8,22 +8,19 @@
 // icospheres of level 0 to 7 against the exact sphere, error against time
 // (tessellation_lab.hpp), and --tessellation-plot PATH draws it. With --window, the scene is
 // flown in chapter 11's window instead, drawn in packets (live_triangles.hpp).
-#include <chrono>
 #include <cstdint>
 #include <string>
 
-#include "chapters/06_shadows/shadows.hpp"
 #include "chapters/12_triangles/leak_lab.hpp"
 #include "chapters/12_triangles/leak_picture.hpp"
 #include "chapters/12_triangles/live_triangles.hpp"
-#include "chapters/12_triangles/packet_render.hpp"
 #include "chapters/12_triangles/render.hpp"
+#include "chapters/12_triangles/render_lab.hpp"
 #include "chapters/12_triangles/scene_bvh.hpp"
 #include "chapters/12_triangles/terminator_lab.hpp"
 #include "chapters/12_triangles/tessellation_lab.hpp"
 #include "chapters/12_triangles/tessellation_plot_lab.hpp"
 #include "chapters/12_triangles/triangle_scene.hpp"
-#include "common/image/compare.hpp"
 #include "common/scene/obj_file.hpp"
 #include "common/shell/cli.hpp"
 #include "common/shell/program.hpp"
@@ -88,67 +85,6 @@ void report_leaks(Report& report)
     }
 }
 
-// What the tree buys: the same scene drawn small by chapter 06's loop, every object for every
-// ray, and through the tree; the same bytes, the tests and the times side by side.
-void report_loop_against_tree(Report& report, const Scene& scene, const SceneBvh& bvh)
-{
-    Camera small;
-    small.width = 32;
-    small.height = 24;
-    const DirectionTable table(small);
-    Image loop(small.width, small.height), tree_image(small.width, small.height);
-    Counters loop_counters, tree_counters;
-    TreeCounters tree;
-    const Timing loop_time = time_runs(1, [&] { render_shadowed(scene, small, table, loop, loop_counters); });
-    const Timing tree_time =
-        time_runs(1, [&] { render_with_bvh(scene, bvh, small, table, tree_image, tree_counters, tree); });
-    report.heading("the same scene at 32x24: chapter 06's loop over every object, and the tree");
-    report.count("loop_tests", "loop: intersection tests", loop_counters.intersection_tests);
-    report.count("tree_tests", "tree: intersection tests", tree_counters.intersection_tests);
-    report.text("loop_same_image", "the same image", loop.bytes() == tree_image.bytes() ? "yes" : "no");
-    report.measured("loop_ms", "loop: render time", loop_time.median_ms, "ms");
-    report.measured("tree_ms", "tree: render time", tree_time.median_ms, "ms");
-    report.measured("loop_over_tree", "loop / tree time", loop_time.median_ms / tree_time.median_ms, "x");
-}
-
-// The same frame in packets (packet_render.hpp), one thread and every core, against the one
-// drawn a ray at a time: its time, the rays it traced and the pixels where the two differ.
-void report_packets(Report& report, const Scene& scene, const Camera& camera, const CornerNormals& normals,
-                    const Image& one_ray, const Counters& one_ray_counts, const Timing& one_ray_time, int frames)
-{
-    report.heading("the same frame in packets, " + std::to_string(simd::kLanes) + " lanes");
-    for (const int threads : {1, 0}) {
-        const auto start = std::chrono::steady_clock::now();
-        const PacketRenderer packets(scene, camera, threads, &normals);
-        const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        Image image(camera.width, camera.height);
-        Counters counters;
-        const Timing timing = time_runs(frames, [&] {
-            counters = Counters{};
-            packets.render(image, counters);
-        });
-        // "every core", not their number: the page's report is compared on other machines.
-        const std::string tag = threads == 1 ? "1 thread" : "every core";
-        const std::string key = threads == 1 ? "packets_1" : "packets_all";
-        if (threads != 1) report.json_only("packets_threads", packets.threads());
-        if (threads == 1) {
-            report.json_only("packets_build_ms", build_ms);
-            const PixelDifferences d = compare_pixels(image, one_ray);
-            report.count("packets_differing", "pixels unlike one ray at a time's", d.differing);
-            report.json_only("packets_levels", d.largest);
-            report.text("packets_same_rays", "the same camera and shadow rays",
-                        counters.primary_rays == one_ray_counts.primary_rays &&
-                                counters.shadow_rays == one_ray_counts.shadow_rays
-                            ? "yes"
-                            : "no");
-        }
-        report.measured(key + "_ms", tag + ": render time", timing.median_ms, "ms");
-        if (threads == 1)
-            report.measured(key + "_speedup", tag + ": one ray at a time / packets",
-                            one_ray_time.median_ms / timing.median_ms, "x");
-    }
-}
-
 // The tessellation lab (--tessellation): its rows after all the others, and its figure when
 // --tessellation-plot asks for it. Seconds of work, so a progress line on a terminal.
 void add_tessellation_lab(Report& report, const Camera& camera, const Options& options, const std::string& plot,
@@ -160,23 +96,6 @@ void add_tessellation_lab(Report& report, const Camera& camera, const Options& o
     progress.clear();
     report_tessellation(report, lab);
     if (!plot.empty()) extras.push_back({plot, tessellation_svg(tessellation_curve(lab))});
-}
-
-// The terminator picture's counts: shadow rays toward a light the blended normal faces, and of
-// them the ones the point's own sphere stops, from the flat triangle and from the lifted point.
-void report_terminator(Report& report, const TerminatorCounts& counts)
-{
-    report.heading("smooth shading: shadow rays toward a light the blended normal faces, icospheres of level " +
-                   std::to_string(kTerminatorLevel));
-    const char* starts[2] = {"from the flat triangle", "from the lifted point"};
-    const char* keys[2] = {"flat", "lifted"};
-    for (int i = 0; i < 2; ++i) {
-        report.count(std::string("terminator_") + keys[i] + "_rays", std::string(starts[i]) + ": rays",
-                     static_cast<std::uint64_t>(counts.lit_by_blended[i]));
-        report.count(std::string("terminator_") + keys[i] + "_blocked",
-                     std::string(starts[i]) + ": stopped by its own sphere",
-                     static_cast<std::uint64_t>(counts.self_shadowed[i]));
-    }
 }
 
 struct Model {
@@ -299,9 +218,9 @@ int run(int argc, char** argv)
     camera.height = options.height;
     const DirectionTable table(camera);
 
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch build;
     const SceneBvh bvh(scene);
-    const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double build_ms = build.elapsed_ms();
 
     Image image(camera.width, camera.height);
     Counters counters;

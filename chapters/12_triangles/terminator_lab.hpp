@@ -8,6 +8,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "chapters/12_triangles/render.hpp"
 #include "chapters/12_triangles/scene_bvh.hpp"
@@ -16,6 +17,7 @@
 #include "common/camera/camera.hpp"
 #include "common/image/image.hpp"
 #include "common/shapes/mesh_shapes.hpp"
+#include "common/shell/report.hpp"
 
 namespace raystep {
 
@@ -80,6 +82,23 @@ inline TerminatorCounts draw_terminator_picture(const Camera& camera, Image& ima
             image.set(x, y, encode_srgb(direct_light(bvh, t.scene, s.surface, s.shadow_origin, counters, tree)));
         }
     return counts;
+}
+
+// The terminator picture's counts: shadow rays toward a light the blended normal faces, and of
+// them the ones the point's own sphere stops, from the flat triangle and from the lifted point.
+inline void report_terminator(Report& report, const TerminatorCounts& counts)
+{
+    report.heading("smooth shading: shadow rays toward a light the blended normal faces, icospheres of level " +
+                   std::to_string(kTerminatorLevel));
+    const char* starts[2] = {"from the flat triangle", "from the lifted point"};
+    const char* keys[2] = {"flat", "lifted"};
+    for (int i = 0; i < 2; ++i) {
+        report.count(std::string("terminator_") + keys[i] + "_rays", std::string(starts[i]) + ": rays",
+                     static_cast<std::uint64_t>(counts.lit_by_blended[i]));
+        report.count(std::string("terminator_") + keys[i] + "_blocked",
+                     std::string(starts[i]) + ": stopped by its own sphere",
+                     static_cast<std::uint64_t>(counts.self_shadowed[i]));
+    }
 }
 
 }  // namespace raystep
