@@ -81,7 +81,6 @@ public:
     void set_view(const vec3& eye, const glm::mat3& turn) { primary_.set_view(eye, turn); }
     void set_camera_table(fast::DirectionTableSoA table) { primary_.set_table(std::move(table)); }
 
-    const triangles::MeshBvh& tree() const { return tree_; }
     int threads() const { return workers_.count(); }
 
     // One frame; `tree` gets the boxes the packets tested (each box once for all its lanes).
