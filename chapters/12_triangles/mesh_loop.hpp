@@ -30,21 +30,13 @@ inline std::optional<MeshHit> closest_hit_by_loop(const MeshBvh& m, const vec3& 
     return best;
 }
 
-inline PacketHits closest_hits_by_loop(const MeshBvh& m, const RayPacket& packet, TraversalCounters& counters)
+// closest_hits_by_loop for the lanes of `lanes`, which share r's shear.
+inline void closest_in_lanes_by_loop(const MeshBvh& m, const RayPacket& packet, const detail::PacketRays& r,
+                                     std::uint32_t lanes, PacketHits& out, TraversalCounters& counters)
 {
-    PacketHits out;
-    for (int l = 0; l < kLanes; ++l) out.t[l] = INFINITY, out.triangle[l] = -1;
-    const detail::PacketRays r = detail::packet_rays(packet);
-    if (!r.uniform) {  // one ray at a time, as closest_hits does
-        for (int l = 0; l < kLanes; ++l)
-            if ((packet.live >> l) & 1u)
-                if (const auto h = closest_hit_by_loop(m, packet.origin[l], packet.direction[l], packet.tmax[l], counters))
-                    out.t[l] = h->t, out.triangle[l] = h->triangle;
-        return out;
-    }
     floatv best = detail::packet_lanes(packet.tmax);
     intv best_index = simd::splat_int(-1);
-    const maskv live = simd::from_bitmask(packet.live);
+    const maskv live = simd::from_bitmask(lanes);
     for (std::size_t i = 0; i < m.triangles.size(); ++i) {
         ++counters.primitives_tested;
         const Triangle& tri = m.triangles[i];
@@ -63,6 +55,19 @@ inline PacketHits closest_hits_by_loop(const MeshBvh& m, const RayPacket& packet
     std::memcpy(index_out, &best_index, sizeof best_index);
     for (int l = 0; l < kLanes; ++l)
         if (index_out[l] >= 0) out.t[l] = t_out[l], out.triangle[l] = m.mesh_index[static_cast<std::size_t>(index_out[l])];
+}
+
+inline PacketHits closest_hits_by_loop(const MeshBvh& m, const RayPacket& packet, TraversalCounters& counters)
+{
+    PacketHits out;
+    for (int l = 0; l < kLanes; ++l) out.t[l] = INFINITY, out.triangle[l] = -1;
+    detail::PacketRays r = detail::packet_rays(packet);
+    detail::for_each_shear(
+        packet, r, [&](std::uint32_t lanes) { closest_in_lanes_by_loop(m, packet, r, lanes, out, counters); },
+        [&](int l) {  // one ray at a time, as closest_hits does
+            if (const auto h = closest_hit_by_loop(m, packet.origin[l], packet.direction[l], packet.tmax[l], counters))
+                out.t[l] = h->t, out.triangle[l] = h->triangle;
+        });
     return out;
 }
 

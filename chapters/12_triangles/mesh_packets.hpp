@@ -8,10 +8,11 @@
 // The answers are the scalar walk's, bit for bit: the slab test and the watertight test below
 // are mesh_bvh.hpp's, the same operations in the same order in every lane (chapter 10's
 // wrapper, with -ffp-contract=off), and the closest hit keeps the same tie rule, which makes
-// the answer independent of the order the boxes are visited in. Two cases go to the scalar
-// test, lane by lane: an edge function that rounds to exactly 0 (decided again in double), and
-// a packet whose rays do not all have the same largest axis (the watertight shear permutes the
-// axes by it; one permutation for the packet keeps the lanes' arithmetic identical).
+// the answer independent of the order the boxes are visited in. The watertight shear permutes
+// the axes by each ray's largest one, and a walk uses one permutation for all its lanes, which
+// keeps their arithmetic identical: a packet whose rays differ there is walked once for each
+// (choose_shear). Two cases go to the scalar test, lane by lane: an edge function that rounds
+// to exactly 0 (decided again in double), and a ray with no valid shear.
 #pragma once
 
 #include <bit>
@@ -46,14 +47,16 @@ struct PacketHits {
 
 namespace detail {
 
-// A packet's rays in lanes: the box test's origin and reciprocal, and the watertight shear.
+// A packet's rays in lanes: the box test's origin and reciprocal, and the watertight shear of
+// the lanes that share one permutation of the axes (choose_shear).
 struct PacketRays {
-    V3 origin, reciprocal;
+    V3 origin, direction, reciprocal;
+    maskv backwards[3];  // the reciprocal's sign bit, per axis: which face is met first
+    enum Way : std::uint8_t { kForwards, kBackwards, kBothWays };
+    Way one_way[3] = {kBothWays, kBothWays, kBothWays};  // per axis: the live lanes' one way, if one
+    int kx = 0, ky = 1, kz = 2;  // one permutation (make_watertight_ray's), chosen by choose_shear
     V3 permuted_origin{};  // the origin's components in the order kx, ky, kz
     floatv sx{}, sy{}, sz{};
-    maskv backwards[3];  // the reciprocal's sign bit, per axis: which face is met first
-    int kx = 0, ky = 1, kz = 2;  // the packet's one permutation (make_watertight_ray's)
-    bool uniform = true;  // every live lane has the same permutation
 };
 
 // kLanes floats from memory, one vector.
@@ -62,11 +65,8 @@ inline floatv packet_lanes(const float* v) { floatv x; std::memcpy(&x, v, sizeof
 // Component k of a vector of lanes (by name: indexing from &v.x past x is undefined).
 inline const floatv& component(const V3& v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); }
 
-// make_box_ray and make_watertight_ray (box.hpp, triangle.hpp) for every lane at once: the
-// same divisions, lane by lane, so the same bits. The permutation is the first live lane's; the
-// packet is uniform when every live lane would have chosen it too (the same largest axis, the
-// same sign along it) and has a valid shear. (Set up one lane at a time, the camera rays of a
-// Wuson frame, where most packets miss the model's box, took 5.7 ms against 4.8 in one run.)
+// make_box_ray (box.hpp) for every lane at once: the same divisions, lane by lane, so the same
+// bits. The lanes without a ray get the direction (0, 0, 1), which divides safely.
 inline PacketRays packet_rays(const RayPacket& p)
 {
     PacketRays r;
@@ -79,43 +79,71 @@ inline PacketRays packet_rays(const RayPacket& p)
         }
     }
     r.origin = {packet_lanes(o[0]), packet_lanes(o[1]), packet_lanes(o[2])};
-    const V3 dir{packet_lanes(d[0]), packet_lanes(d[1]), packet_lanes(d[2])};
+    r.direction = {packet_lanes(d[0]), packet_lanes(d[1]), packet_lanes(d[2])};
     const floatv one = simd::splat(1.0f);
-    r.reciprocal = {one / dir.x, one / dir.y, one / dir.z};
-    for (int k = 0; k < 3; ++k) r.backwards[k] = simd::lt(simd::bits(component(r.reciprocal, k)), 0);
-    if (p.live == 0) return r;
-    const int first = std::countr_zero(p.live);
+    r.reciprocal = {one / r.direction.x, one / r.direction.y, one / r.direction.z};
+    for (int k = 0; k < 3; ++k) {
+        r.backwards[k] = simd::lt(simd::bits(component(r.reciprocal, k)), 0);
+        const std::uint32_t backwards = simd::movemask(r.backwards[k]) & p.live;
+        r.one_way[k] = backwards == 0 ? PacketRays::kForwards
+                       : backwards == p.live ? PacketRays::kBackwards : PacketRays::kBothWays;
+    }
+    return r;
+}
+
+// make_watertight_ray (triangle.hpp) for the lanes of `lanes` that would choose the same
+// permutation as the first of them (the same largest axis, the same sign along it) and have a
+// valid shear: those lanes are returned, and r holds their shear, the same bits as the scalar
+// one's. The triangle test runs one permutation for all its lanes, so that every lane does the
+// same arithmetic; a packet whose rays straddle a diagonal |x| = |z| (5 % of a 640x480 frame's
+// packets) is walked once per permutation. 0 when the first lane has no valid shear.
+inline std::uint32_t choose_shear(PacketRays& r, const RayPacket& p, std::uint32_t lanes)
+{
+    const int first = std::countr_zero(lanes);
     const WatertightRay w = make_watertight_ray(p.origin[first], p.direction[first]);
+    if (!w.valid) return 0;
     r.kx = w.kx, r.ky = w.ky, r.kz = w.kz;
     r.permuted_origin = {component(r.origin, r.kx), component(r.origin, r.ky), component(r.origin, r.kz)};
-    // Which lanes would choose the same largest axis (make_watertight_ray's comparisons).
+    const V3& dir = r.direction;
     const V3 m = fast::abs(dir);
-    const maskv x_over_y = simd::ge(m.x, m.y);
+    const maskv x_over_y = simd::ge(m.x, m.y);  // make_watertight_ray's comparisons
     const maskv same_axis = r.kz == 0   ? x_over_y & simd::ge(m.x, m.z)
                             : r.kz == 1 ? ~x_over_y & simd::ge(m.y, m.z)
                                         : ~((x_over_y & simd::ge(m.x, m.z)) | (~x_over_y & simd::ge(m.y, m.z)));
     const floatv dz = component(dir, r.kz);
     const maskv same_sign = w.kx == (w.kz + 1) % 3 ? ~simd::lt(dz, 0.0f) : simd::lt(dz, 0.0f);
+    const floatv one = simd::splat(1.0f);
     r.sx = component(dir, r.kx) / dz, r.sy = component(dir, r.ky) / dz, r.sz = one / dz;
     const maskv valid = simd::gt(fast::abs(dz), 0.0f) & simd::is_finite(dz) & simd::is_finite(r.sx) &
                         simd::is_finite(r.sy) & simd::is_finite(r.sz);
-    const std::uint32_t good = simd::movemask(same_axis & same_sign & valid);
-    r.uniform = (good & p.live) == p.live;
-    return r;
+    return simd::movemask(same_axis & same_sign & valid) & lanes;
 }
 
-// slab_entry (box.hpp) in every lane: which lanes enter the box before their bound.
+// slab_entry (box.hpp) in every lane: which lanes enter the box before their bound. Its two
+// comparisons, "t_near > t_enter ? t_near : t_enter" and the like, are x86's max and min
+// instructions exactly (NaN and equal zeros included): one operation each instead of a compare
+// and a blend in a row. Where every lane travels the same way along an axis (all of a camera
+// packet's, nearly always), the packet picks that axis's near and far face once for all lanes.
 RAYSTEP_HOT maskv lanes_entering(const BoundingBox& box, const PacketRays& r, floatv bound)
 {
     floatv t_enter = simd::splat(0.0f);
     floatv t_exit = bound * simd::splat(kTmaxScale);
     for (int axis = 0; axis < 3; ++axis) {
-        const floatv lo = simd::splat(box.lo[axis]), hi = simd::splat(box.hi[axis]);
+        floatv near_face, far_face;
+        if (r.one_way[axis] != PacketRays::kBothWays) {
+            const bool backwards = r.one_way[axis] == PacketRays::kBackwards;
+            near_face = simd::splat(backwards ? box.hi[axis] : box.lo[axis]);
+            far_face = simd::splat(backwards ? box.lo[axis] : box.hi[axis]);
+        } else {
+            const floatv lo = simd::splat(box.lo[axis]), hi = simd::splat(box.hi[axis]);
+            near_face = simd::select(r.backwards[axis], hi, lo);
+            far_face = simd::select(r.backwards[axis], lo, hi);
+        }
         const floatv o = component(r.origin, axis), inv = component(r.reciprocal, axis);
-        const floatv t_near = (simd::select(r.backwards[axis], hi, lo) - o) * inv;
-        const floatv t_far = (simd::select(r.backwards[axis], lo, hi) - o) * inv * simd::splat(kFarScale);
-        t_enter = simd::select(simd::gt(t_near, t_enter), t_near, t_enter);
-        t_exit = simd::select(simd::lt(t_far, t_exit), t_far, t_exit);
+        const floatv t_near = (near_face - o) * inv;
+        const floatv t_far = (far_face - o) * inv * simd::splat(kFarScale);
+        t_enter = simd::std_max(t_enter, t_near);
+        t_exit = simd::std_min(t_exit, t_far);
     }
     return simd::le(t_enter, t_exit);
 }
@@ -144,13 +172,16 @@ RAYSTEP_HOT maskv watertight_lanes(const Triangle& tri, const PacketRays& r, mas
     exact = lanes & (simd::eq(U, zero) | simd::eq(V, zero) | simd::eq(W, zero));
     const maskv negative = simd::lt(U, zero) | simd::lt(V, zero) | simd::lt(W, zero);
     const maskv positive = simd::gt(U, zero) | simd::gt(V, zero) | simd::gt(W, zero);
+    const maskv inside = lanes & ~exact & ~(negative & positive);  // on no edge's outer side
+    t = zero;
+    if (!simd::any(inside)) return inside;  // most of a leaf's triangles, for most packets
     const floatv det = U + V + W;
     const floatv T = U * A.z + V * B.z + W * C.z;
     const floatv inv_det = simd::splat(1.0f) / det;
     t = T * inv_det;
     const maskv finite = simd::is_finite(t) & simd::is_finite(U * inv_det) & simd::is_finite(V * inv_det) &
                          simd::is_finite(W * inv_det);
-    return lanes & ~exact & ~(negative & positive) & simd::ne(det, zero) & simd::gt(t, zero) & finite;
+    return inside & simd::ne(det, zero) & simd::gt(t, zero) & finite;
 }
 
 // Depth first, as the scalar walk: each box is tested when it is taken, against every lane
@@ -199,35 +230,40 @@ RAYSTEP_HOT maskv with_exact_lanes(const Triangle& tri, const RayPacket& p, mask
     return hit;
 }
 
-}  // namespace detail
-
-// The closest hit of every live lane below its tmax: closest_hit (mesh_bvh.hpp) for each ray.
-inline PacketHits closest_hits(const MeshBvh& m, const RayPacket& packet, TraversalCounters& counters)
+// Every live lane of p, in sets that share one shear: group(lanes) with r set up for them
+// (choose_shear), and one_ray(lane) for a lane with no valid shear, which the scalar test
+// decides.
+template <typename Group, typename OneRay>
+void for_each_shear(const RayPacket& p, PacketRays& r, Group&& group, OneRay&& one_ray)
 {
-    PacketHits out;
-    for (int l = 0; l < kLanes; ++l) out.t[l] = INFINITY, out.triangle[l] = -1;
-    if (packet.live == 0) return out;  // no first lane to order the walk by
-    const detail::PacketRays r = detail::packet_rays(packet);
-    if (!r.uniform || m.bvh.nodes.empty()) {  // the scalar walk, ray by ray
-        for (int l = 0; l < kLanes; ++l)
-            if ((packet.live >> l) & 1u)
-                if (const auto h = closest_hit(m, packet.origin[l], packet.direction[l], packet.tmax[l], counters))
-                    out.t[l] = h->t, out.triangle[l] = h->triangle;
-        return out;
+    for (std::uint32_t left = p.live; left != 0;) {
+        const std::uint32_t lanes = choose_shear(r, p, left);
+        if (lanes == 0) {
+            one_ray(std::countr_zero(left));
+            left &= left - 1;
+            continue;
+        }
+        group(lanes);
+        left &= ~lanes;
     }
-    floatv best = detail::packet_lanes(packet.tmax);
+}
+
+// closest_hits for the lanes of `lanes`, which share r's shear.
+inline void closest_in_lanes(const MeshBvh& m, const RayPacket& packet, const PacketRays& r, std::uint32_t lanes,
+                             PacketHits& out, TraversalCounters& counters)
+{
+    floatv best = packet_lanes(packet.tmax);
     intv best_index = simd::splat_int(std::numeric_limits<std::int32_t>::max());
     maskv found = simd::no_lanes();
-    const maskv live = simd::from_bitmask(packet.live);
-    const vec3& first = packet.direction[std::countr_zero(packet.live)];
-    detail::walk_packet(m.bvh, r, first, live, best, counters, [&](const BvhNode& node, maskv lanes) {
+    const vec3& first = packet.direction[std::countr_zero(lanes)];
+    walk_packet(m.bvh, r, first, simd::from_bitmask(lanes), best, counters, [&](const BvhNode& node, maskv going) {
         for (int i = node.index; i < node.index + node.count; ++i) {
             ++counters.primitives_tested;
             const Triangle& tri = m.triangles[static_cast<std::size_t>(i)];
             floatv t;
             maskv exact;
-            maskv hit = detail::watertight_lanes(tri, r, lanes, t, exact);
-            hit = detail::with_exact_lanes(tri, packet, hit, exact, t);
+            maskv hit = watertight_lanes(tri, r, going, t, exact);
+            hit = with_exact_lanes(tri, packet, hit, exact, t);
             if (!simd::any(hit) || has_zero_area(tri)) continue;
             // The scalar walk's rule: nearer, or as near and earlier in the tree's order.
             const intv index = simd::splat_int(i);
@@ -247,6 +283,49 @@ inline PacketHits closest_hits(const MeshBvh& m, const RayPacket& packet, Traver
         out.t[l] = t_out[l];
         out.triangle[l] = m.mesh_index[static_cast<std::size_t>(index_out[l])];
     }
+}
+
+// occluded_lanes for the lanes of `lanes`, which share r's shear: the lanes blocked.
+inline std::uint32_t occluded_in_lanes(const MeshBvh& m, const RayPacket& packet, const PacketRays& r,
+                                       std::uint32_t lanes, TraversalCounters& counters)
+{
+    const floatv bound = packet_lanes(packet.tmax);
+    maskv going = simd::from_bitmask(lanes);
+    std::uint32_t blocked = 0;
+    const vec3& first = packet.direction[std::countr_zero(lanes)];
+    walk_packet(m.bvh, r, first, going, bound, counters, [&](const BvhNode& node, maskv entering) {
+        for (int i = node.index; i < node.index + node.count && simd::any(entering); ++i) {
+            ++counters.primitives_tested;
+            const Triangle& tri = m.triangles[static_cast<std::size_t>(i)];
+            floatv t;
+            maskv exact;
+            maskv hit = watertight_lanes(tri, r, entering, t, exact);
+            hit = with_exact_lanes(tri, packet, hit, exact, t);  // t too: then compare it
+            hit = hit & simd::lt(t, bound);
+            if (!simd::any(hit) || has_zero_area(tri)) continue;
+            blocked |= simd::movemask(hit);
+            going = going & ~hit;
+            entering = entering & ~hit;
+        }
+    });
+    return blocked;
+}
+
+}  // namespace detail
+
+// The closest hit of every live lane below its tmax: closest_hit (mesh_bvh.hpp) for each ray.
+inline PacketHits closest_hits(const MeshBvh& m, const RayPacket& packet, TraversalCounters& counters)
+{
+    PacketHits out;
+    for (int l = 0; l < kLanes; ++l) out.t[l] = INFINITY, out.triangle[l] = -1;
+    if (packet.live == 0 || m.bvh.nodes.empty()) return out;
+    detail::PacketRays r = detail::packet_rays(packet);
+    detail::for_each_shear(
+        packet, r, [&](std::uint32_t lanes) { detail::closest_in_lanes(m, packet, r, lanes, out, counters); },
+        [&](int l) {
+            if (const auto h = closest_hit(m, packet.origin[l], packet.direction[l], packet.tmax[l], counters))
+                out.t[l] = h->t, out.triangle[l] = h->triangle;
+        });
     return out;
 }
 
@@ -254,34 +333,14 @@ inline PacketHits closest_hits(const MeshBvh& m, const RayPacket& packet, Traver
 // stops at its first hit; the packet, when every lane has stopped.
 inline std::uint32_t occluded_lanes(const MeshBvh& m, const RayPacket& packet, TraversalCounters& counters)
 {
-    const detail::PacketRays r = detail::packet_rays(packet);
     std::uint32_t blocked = 0;
-    if (packet.live == 0) return blocked;  // no first lane to order the walk by
-    if (!r.uniform || m.bvh.nodes.empty()) {
-        for (int l = 0; l < kLanes; ++l)
-            if (((packet.live >> l) & 1u) &&
-                occluded(m, packet.origin[l], packet.direction[l], packet.tmax[l], counters))
-                blocked |= 1u << l;
-        return blocked;
-    }
-    const floatv bound = detail::packet_lanes(packet.tmax);
-    maskv going = simd::from_bitmask(packet.live);
-    const vec3& first = packet.direction[std::countr_zero(packet.live)];
-    detail::walk_packet(m.bvh, r, first, going, bound, counters, [&](const BvhNode& node, maskv lanes) {
-        for (int i = node.index; i < node.index + node.count && simd::any(lanes); ++i) {
-            ++counters.primitives_tested;
-            const Triangle& tri = m.triangles[static_cast<std::size_t>(i)];
-            floatv t;
-            maskv exact;
-            maskv hit = detail::watertight_lanes(tri, r, lanes, t, exact);
-            hit = detail::with_exact_lanes(tri, packet, hit, exact, t);  // t too: then compare it
-            hit = hit & simd::lt(t, bound);
-            if (!simd::any(hit) || has_zero_area(tri)) continue;
-            blocked |= simd::movemask(hit);
-            going = going & ~hit;
-            lanes = lanes & ~hit;
-        }
-    });
+    if (packet.live == 0 || m.bvh.nodes.empty()) return blocked;
+    detail::PacketRays r = detail::packet_rays(packet);
+    detail::for_each_shear(
+        packet, r, [&](std::uint32_t lanes) { blocked |= detail::occluded_in_lanes(m, packet, r, lanes, counters); },
+        [&](int l) {
+            if (occluded(m, packet.origin[l], packet.direction[l], packet.tmax[l], counters)) blocked |= 1u << l;
+        });
     return blocked;
 }
 

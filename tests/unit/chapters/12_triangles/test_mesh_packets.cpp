@@ -1,13 +1,15 @@
 // Chapter 12's mesh tree walked in packets (chapters/12_triangles/mesh_packets.hpp) must answer
 // exactly as the scalar walk (mesh_bvh.hpp) does, ray by ray: the same t bit for bit and the
 // same triangle for closest hits, the same yes or no for shadow rays. Packets of neighbouring
-// camera rays (one permutation for all lanes: the SIMD path), of rays in every direction (the
-// scalar fallback), of rays aimed at corners (edge functions of exactly 0: decided in double),
-// and packets with lanes left out. The loops over every triangle (mesh_loop.hpp) are held to
+// camera rays (one permutation for all lanes), of rays in every direction (walked once per
+// permutation, each way along each axis), of rays aimed at corners (edge functions of exactly
+// 0: decided in double), with lanes left out, and with lanes of no valid direction (the scalar
+// test). The loops over every triangle (mesh_loop.hpp) are held to
 // the same answers. This binary is built without -march=native, so it tests the
 // lane count of plain x86-64 (4, SSE2); the mesh bench checks the same on its machine's width.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -24,7 +26,22 @@ namespace {
 
 struct Differences {
     int packets = 0, rays = 0, hits = 0, closest = 0, occluded = 0, loops = 0;
+    int mixed = 0;  // packets whose live lanes have more than one shear permutation
 };
+
+// Whether the live lanes of p would choose more than one permutation of the axes.
+bool mixed_permutations(const RayPacket& p)
+{
+    int first = -1;
+    for (int l = 0; l < kLanes; ++l) {
+        if (!((p.live >> l) & 1u)) continue;
+        const WatertightRay w = make_watertight_ray(p.origin[l], p.direction[l]);
+        const int key = w.kx * 9 + w.ky * 3 + w.kz;
+        if (first < 0) first = key;
+        if (key != first) return true;
+    }
+    return false;
+}
 
 // One packet against the scalar walk: closest hits, then shadow questions with a tmax at, just
 // above and short of each lane's hit.
@@ -33,6 +50,7 @@ void compare_packet(const MeshBvh& m, RayPacket p, Differences& d)
     TraversalCounters c;
     const PacketHits h = closest_hits(m, p, c);
     ++d.packets;
+    d.mixed += mixed_permutations(p);
     for (int l = 0; l < kLanes; ++l) {
         if (!((p.live >> l) & 1u)) {
             d.closest += h.triangle[l] != -1;  // a lane left out has no hit
@@ -131,6 +149,25 @@ void grid_packets(const MeshBvh& m, float half, Differences& d)
     }
 }
 
+// Camera packets with a lane of no direction and one of a direction with a NaN: make_watertight_ray
+// finds no valid shear for them, so the scalar test decides them, first lane or not.
+void invalid_lane_packets(const MeshBvh& m, const Camera& camera, Differences& d)
+{
+    const DirectionTable table(camera);
+    for (const int odd : {0, 1, kLanes - 1}) {
+        RayPacket p;
+        p.live = (1u << kLanes) - 1u;
+        for (int l = 0; l < kLanes; ++l) {
+            p.origin[l] = camera.eye;
+            p.direction[l] = table.at(camera.width / 2 - kLanes / 2 + l, camera.height / 2);
+            p.tmax[l] = INFINITY;
+        }
+        p.direction[odd] = vec3(0.0f);
+        p.direction[(odd + 2) % kLanes] = vec3(0.0f, NAN, 1.0f);
+        compare_packet(m, p, d);
+    }
+}
+
 }  // namespace
 
 TEST_CASE("mesh packets: every lane's answer is the scalar walk's, bit for bit")
@@ -148,8 +185,10 @@ TEST_CASE("mesh packets: every lane's answer is the scalar walk's, bit for bit")
         scattered_packets(m, mesh, false, d);
         scattered_packets(m, mesh, true, d);
         grid_packets(m, 200.0f, d);
+        invalid_lane_packets(m, camera, d);
         CAPTURE(mesh.triangles.size());
         CHECK(d.rays > 1000);
+        CHECK(d.mixed > 200);  // the walk once per permutation is tested
         CHECK(d.hits > 200);  // the rays meet the mesh
         CHECK(d.closest == 0);
         CHECK(d.occluded == 0);
