@@ -3,8 +3,10 @@
 // from outside, and each of the two tests of common/shapes/triangle.hpp answers, for every
 // triangle, whether the ray hits it there. No triangle claiming the ray is a leak: the ray
 // passes through the surface unseen (from inside it escapes, from outside it goes on to the far
-// side). Two or more claiming it is a double hit, harmless for a closest hit. The meshes are
-// convex, so no other crossing lies near the aimed-at point. Seeded: the same counts each run.
+// side). Two or more claiming it is a double hit: harmless for a closest hit, but whatever
+// counts crossings (is a point inside the mesh? which medium is a glass ray in?) counts two.
+// The watertight test's tie rule leaves none. The meshes are convex, so no other crossing lies
+// near the aimed-at point. Seeded: the same counts each run.
 #pragma once
 
 #include <algorithm>

@@ -33,7 +33,8 @@ inline MeshBvh build_mesh_bvh(const Mesh& mesh)
 {
     // In 2 MB pages where Linux gives them, as the build's own arrays (bvh_build.hpp): the boxes
     // and the copy of the triangles are 78 MB of first writes for the level-8 icosphere's 1.3
-    // million (its whole build here: about 620 ms in 4 KB pages, 520 in 2 MB ones, one run).
+    // million triangles, which cost about 2.4 ms a MB in 4 KB pages on the machine of
+    // docs/performance.md.
     std::vector<BoundingBox> boxes;
     boxes.reserve(mesh.triangles.size());
     detail::prefer_huge_pages(boxes.data(), mesh.triangles.size() * sizeof(BoundingBox));
@@ -54,9 +55,9 @@ inline std::size_t bytes_of(const MeshBvh& m)
            m.triangles.size() * sizeof(Triangle) + m.mesh_index.size() * sizeof(int);
 }
 
-// The nearest hit below tmax, by the watertight test. Of two hits at the same t (a ray through a
-// shared edge) the one earlier in the tree's order wins, which is the same answer on every
-// machine for the same tree.
+// The nearest hit below tmax, by the watertight test. Of two hits at the same t (triangles that
+// overlap: a ray over a shared edge hits only one of its two) the one earlier in the tree's
+// order wins, which is the same answer on every machine for the same tree.
 inline std::optional<MeshHit> closest_hit(const MeshBvh& m, const vec3& origin, const vec3& direction,
                                           float tmax, TraversalCounters& counters)
 {

@@ -5,11 +5,11 @@
 // and its shadow rays go through the tree in packets too, one light at a time.
 //
 // The picture is render_with_bvh's, and the same bytes for any number of threads. The two
-// share every rule but one: of two triangles hit at the same t (a ray exactly through a shared
-// edge, where the watertight test hits both), the mesh tree keeps the one earlier in its own
-// order, the scene's tree the one earlier in the scene. It is the same point either way, but
-// the two triangles' normals differ, so such a pixel could differ. The report counts the
-// pixels that do (none, at the seed's 640x480), and
+// share every rule but one: of two triangles hit at the same t, the mesh tree keeps the one
+// earlier in its own order, the scene's tree the one earlier in the scene. A ray exactly over a
+// shared edge does not make such a tie (the watertight test's tie rule gives it to one of the
+// two triangles); triangles that overlap, or touch at one point from different sides, can. The
+// report counts the pixels that differ (none, at the seed's 640x480), and
 // tests/unit/chapters/12_triangles/test_packet_render.cpp holds its scenes to the same bytes.
 #pragma once
 

@@ -10,7 +10,8 @@
 //   - Woop, Benthin and Wald, "Watertight Ray/Triangle Intersection", Journal of Computer
 //     Graphics Techniques 2(1), 2013: the same question asked so that both triangles compute
 //     the shared edge's value from the same numbers in the same order, and so get the same
-//     answer, opposite in sign. No ray slips between them.
+//     answer, opposite in sign. No ray slips between them; with a tie rule for a ray exactly
+//     on the edge (tie_break), none hits both.
 // Both are tested against a binary128 reference in tests/unit/common/shapes/test_triangle.cpp.
 // The scene's closest-hit loop (common/scene/scene.hpp) uses the watertight one. Seen from a
 // hit point, a triangle is a piece of a plane: its normal, its surface point and its texture
@@ -19,6 +20,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -144,7 +146,8 @@ std::optional<TriangleHitT<T>> intersect_moller_trumbore(const Triangle& tri,
 // shadow on the xy plane", answered by the signs of three 2D edge functions. Each corner's
 // sheared coordinates depend only on that corner and the ray, and each edge function only on
 // its two corners, so two triangles sharing an edge compute the very same numbers for it: a
-// ray passing exactly over it is inside one or the other (or both), never neither.
+// ray passing exactly over it is inside one or the other, never neither, and the tie rule
+// below makes it exactly one.
 //! region watertight_ray
 struct WatertightRay {
     vec3 origin;
@@ -202,11 +205,30 @@ inline float edge_function(const ShearedCorner& p, const ShearedCorner& q)
 
 // The same value in double, for when float rounded it to exactly 0 (the paper's fallback): the
 // products of two floats are exact in double, so the sign is the true one for these (already
-// rounded) sheared corners. Rounding the result back to float, as the paper does, keeps it
-// non-zero unless it is below float's smallest subnormal (2^-149).
+// rounded) sheared corners, and 0 means the ray is exactly on the edge's line. A value too
+// small for a float keeps its sign as float's smallest subnormal (2^-149).
 inline float edge_function_in_double(const ShearedCorner& p, const ShearedCorner& q)
 {
-    return static_cast<float>(static_cast<double>(p.x) * q.y - static_cast<double>(p.y) * q.x);
+    const double e = static_cast<double>(p.x) * q.y - static_cast<double>(p.y) * q.x;
+    const float f = static_cast<float>(e);
+    if (f != 0.0f || e == 0.0) return f;
+    return e < 0.0 ? -std::numeric_limits<float>::denorm_min() : std::numeric_limits<float>::denorm_min();
+}
+
+// The tie rule, for an edge function that is exactly 0 (the ray is on the edge's line): the
+// sign it would have if the ray moved off the line by a vanishing step, first along x, then
+// along y (the point (eps, eps^2) as eps goes to 0). The edge function of the edge from q to p
+// at that point is its value plus eps (p.y - q.y) plus eps^2 (q.x - p.x). The neighbour across
+// the edge computes it with p and q swapped, the opposite sign, so exactly one of the two takes
+// the ray; around a shared corner, exactly one of the triangles does. This is the idea of
+// rasterisers' top-left rule (each pixel centre on an edge is drawn once), and of "simulation
+// of simplicity" (Edelsbrunner and Muecke, ACM Transactions on Graphics 9(1), 1990). 0: p and q
+// coincide in the shadow, where no step leads inside.
+inline float tie_break(const ShearedCorner& p, const ShearedCorner& q)
+{
+    if (p.y != q.y) return p.y > q.y ? 1.0f : -1.0f;
+    if (p.x != q.x) return q.x > p.x ? 1.0f : -1.0f;
+    return 0.0f;
 }
 
 //! region intersect_watertight
@@ -223,20 +245,20 @@ inline std::optional<TriangleHit> intersect_watertight(const Triangle& tri, cons
     float U = edge_function(C, B);
     float V = edge_function(A, C);
     float W = edge_function(B, A);
-    // An exact 0 says the ray passes over an edge or a corner, as far as float can tell; the
-    // true sign decides which neighbour takes the ray, so recompute in double. This is not what
-    // makes the test watertight (edge_function's symmetry is: a 0 counts as inside for both
-    // neighbours, a double hit but no leak); it makes the choice exact, and so rarer double
-    // hits (measured in tests/unit/common/shapes/test_triangle.cpp: without it the icosphere's
-    // edge rays had no more leaks, and 5 to 15% more double hits).
+    // The signs that decide. For an exact 0 (the ray over an edge or a corner, as far as float
+    // can tell): the weights in double, and for a weight still 0, the tie rule's sign.
+    float su = U, sv = V, sw = W;
     if (U == 0.0f || V == 0.0f || W == 0.0f) {
         U = edge_function_in_double(C, B);
         V = edge_function_in_double(A, C);
         W = edge_function_in_double(B, A);
+        su = U != 0.0f ? U : tie_break(C, B);
+        sv = V != 0.0f ? V : tie_break(A, C);
+        sw = W != 0.0f ? W : tie_break(B, A);
+        if (su == 0.0f || sv == 0.0f || sw == 0.0f) return std::nullopt;
     }
-    // Inside: no two weights of opposite signs (zeros are on the edge, and count as inside).
-    if ((U < 0.0f || V < 0.0f || W < 0.0f) && (U > 0.0f || V > 0.0f || W > 0.0f))
-        return std::nullopt;
+    // Inside: no two signs opposite.
+    if ((su < 0.0f || sv < 0.0f || sw < 0.0f) && (su > 0.0f || sv > 0.0f || sw > 0.0f)) return std::nullopt;
     const float det = U + V + W;  // twice the shadow's signed area; 0: seen edge-on
     if (det == 0.0f) return std::nullopt;
 

@@ -225,7 +225,7 @@ TestRay grazing_ray(Random& random, const std::vector<Triangle>& triangles)
 }
 
 // Every corner, and every edge's midpoint and a random point on it: where the leaves' boxes
-// have their faces, and where two or more triangles meet (ties).
+// have their faces, and where two or more triangles meet.
 std::vector<vec3> corner_and_edge_targets(const Mesh& mesh, Random& random)
 {
     std::vector<vec3> targets(mesh.vertices);
@@ -327,11 +327,24 @@ TEST_CASE("bvh: closest and any agree with brute force on a cube (boxes of zero 
     check(axis, "cube, axis-parallel", 1000);
 }
 
-TEST_CASE("bvh: rays at corners and edges, where boxes have their faces and triangles tie")
+// The mesh twice over, the second copy wound the other way: each triangle and its copy give
+// the same t for every ray (the weights and det change sign together), a tie on every hit.
+std::vector<Triangle> twice_over(const Mesh& mesh)
+{
+    std::vector<Triangle> tris = triangles_of(mesh);
+    const std::size_t n = tris.size();
+    for (std::size_t i = 0; i < n; ++i) tris.push_back({tris[i].a, tris[i].c, tris[i].b});
+    return tris;
+}
+
+TEST_CASE("bvh: rays at corners and edges, where boxes have their faces, and on coincident triangles, which tie")
 {
     int ties = 0;
-    for (const Mesh& mesh : {icosphere(3), cube(dvec3(0.0), 1.0), icosphere(2, dvec3(1e3), 10.0)}) {
-        const Scene s(triangles_of(mesh));
+    const std::vector<Mesh> meshes = {icosphere(3), cube(dvec3(0.0), 1.0), icosphere(2, dvec3(1e3), 10.0)};
+    for (std::size_t k = 0; k < 2 * meshes.size(); ++k) {
+        const Mesh& mesh = meshes[k % meshes.size()];
+        const bool doubled = k >= meshes.size();
+        const Scene s(doubled ? twice_over(mesh) : triangles_of(mesh));
         const BoundingBox& root = s.bvh.nodes[0].box;
         const dvec3 centre(centroid(root));
         const double size = 0.5 * static_cast<double>(root.hi.x - root.lo.x);
@@ -341,13 +354,13 @@ TEST_CASE("bvh: rays at corners and edges, where boxes have their faces and tria
             compare(s, ray_at(random, target, centre, size, true), random, inside);
             compare(s, ray_at(random, target, centre, size, false), random, outside);
         }
-        const std::string name =
-            std::to_string(mesh.triangles.size()) + " triangles, at corners and edges";
+        const std::string name = std::to_string(mesh.triangles.size()) + " triangles" +
+                                 (doubled ? " twice over" : "") + ", at corners and edges";
         check(inside, name + ", from inside", inside.rays / 2);
         check(outside, name + ", from outside", outside.rays / 2);
         ties += inside.ties + outside.ties;
     }
-    CHECK(ties > 0);  // the tie rule is exercised
+    CHECK(ties > 1000);  // the tree's rule for equal t is exercised
 }
 
 TEST_CASE("bvh: axis-parallel rays on the icosphere and the soup")

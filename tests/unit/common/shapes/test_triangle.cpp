@@ -276,7 +276,7 @@ TEST_CASE("triangle meshes: closed, outward, and the expected sizes")
     }
 }
 
-TEST_CASE("triangle: rays at the shared edges and corners of closed meshes never leak through the watertight test")
+TEST_CASE("triangle: rays at the shared edges and corners of closed meshes hit exactly one triangle by the watertight test")
 {
     struct Case {
         std::string name;
@@ -306,11 +306,57 @@ TEST_CASE("triangle: rays at the shared edges and corners of closed meshes never
         }
         CHECK(t.inside[1].leaks == 0);
         CHECK(t.outside[1].leaks == 0);
+        CHECK(t.inside[1].double_hits == 0);  // the tie rule (tie_break)
+        CHECK(t.outside[1].double_hits == 0);
         mt_leaks += t.inside[0].leaks + t.outside[0].leaks;
     }
     // The lesson needs a crack to show: if Moeller-Trumbore never leaked here, the comparison
     // would show nothing, and the chapter's claim would need another look.
     CHECK(mt_leaks > 0);
+}
+
+// Six triangles around a corner at the origin, in the plane z = 0, every coordinate a small
+// whole number, so the sheared corners of a ray along z are exact and a ray over an edge or
+// the corner has edge functions of exactly 0: only the tie rule decides which triangle takes it.
+std::vector<Triangle> fan_around_origin(bool reversed)
+{
+    const vec3 ring[6] = {{2, 0, 0}, {1, 2, 0}, {-1, 2, 0}, {-2, 0, 0}, {-1, -2, 0}, {1, -2, 0}};
+    std::vector<Triangle> fan;
+    for (int i = 0; i < 6; ++i) {
+        const vec3 p = ring[i], q = ring[(i + 1) % 6];
+        fan.push_back(reversed ? Triangle{vec3(0.0f), q, p} : Triangle{vec3(0.0f), p, q});
+    }
+    return fan;
+}
+
+TEST_CASE("triangle: a ray exactly over a shared edge or corner is taken by exactly one triangle (the tie rule)")
+{
+    // The corner, a point on each of the six inner edges, and on either side of each.
+    std::vector<glm::vec2> points = {{0, 0}};
+    const glm::vec2 ring[6] = {{2, 0}, {1, 2}, {-1, 2}, {-2, 0}, {-1, -2}, {1, -2}};
+    for (const glm::vec2& r : ring) points.push_back(0.5f * r);
+    for (int i = 0; i < 6; ++i) points.push_back(0.25f * (ring[i] + ring[(i + 1) % 6]));
+    int tested = 0;
+    for (const bool reversed : {false, true})
+        for (const float dz : {1.0f, -1.0f})
+            for (const glm::vec2& xy : points) {
+                const vec3 origin(xy.x, xy.y, -4.0f * dz);
+                int claims = 0;
+                for (const Triangle& tri : fan_around_origin(reversed))
+                    claims += intersect_watertight(tri, origin, vec3(0.0f, 0.0f, dz)).has_value();
+                CAPTURE(reversed);
+                CAPTURE(dz);
+                CAPTURE(xy.x);
+                CAPTURE(xy.y);
+                CHECK(claims == 1);
+                ++tested;
+            }
+    CHECK(tested == 4 * 13);
+    // And the tie rule's own signs: swapping an edge's ends gives the opposite sign.
+    const ShearedCorner p{1.0f, 2.0f, 0.0f}, q{-1.0f, 2.0f, 0.0f}, r{3.0f, 5.0f, 0.0f};
+    CHECK(tie_break(p, q) == -tie_break(q, p));
+    CHECK(tie_break(p, r) == -tie_break(r, p));
+    CHECK(tie_break(p, p) == 0.0f);
 }
 
 TEST_CASE("triangle: t within a few ulps of the reference on random rays, at every scale")
