@@ -71,16 +71,14 @@ inline PacketRays packet_rays(const RayPacket& p)
 {
     PacketRays r;
     alignas(64) float o[3][kLanes], d[3][kLanes];
-    for (int l = 0; l < kLanes; ++l) {
-        const bool live = (p.live >> l) & 1u;
-        for (int k = 0; k < 3; ++k) {
-            o[k][l] = live ? p.origin[l][k] : 0.0f;
-            d[k][l] = live ? p.direction[l][k] : (k == 2 ? 1.0f : 0.0f);
-        }
-    }
-    r.origin = {packet_lanes(o[0]), packet_lanes(o[1]), packet_lanes(o[2])};
-    r.direction = {packet_lanes(d[0]), packet_lanes(d[1]), packet_lanes(d[2])};
-    const floatv one = simd::splat(1.0f);
+    for (int l = 0; l < kLanes; ++l)
+        for (int k = 0; k < 3; ++k) o[k][l] = p.origin[l][k], d[k][l] = p.direction[l][k];
+    const maskv live = simd::from_bitmask(p.live);
+    const floatv zero = simd::splat(0.0f), one = simd::splat(1.0f);
+    r.origin = {simd::select(live, packet_lanes(o[0]), zero), simd::select(live, packet_lanes(o[1]), zero),
+                simd::select(live, packet_lanes(o[2]), zero)};
+    r.direction = {simd::select(live, packet_lanes(d[0]), zero), simd::select(live, packet_lanes(d[1]), zero),
+                   simd::select(live, packet_lanes(d[2]), one)};
     r.reciprocal = {one / r.direction.x, one / r.direction.y, one / r.direction.z};
     for (int k = 0; k < 3; ++k) {
         r.backwards[k] = simd::lt(simd::bits(component(r.reciprocal, k)), 0);
@@ -100,9 +98,8 @@ inline PacketRays packet_rays(const RayPacket& p)
 inline std::uint32_t choose_shear(PacketRays& r, const RayPacket& p, std::uint32_t lanes)
 {
     const int first = std::countr_zero(lanes);
-    const WatertightRay w = make_watertight_ray(p.origin[first], p.direction[first]);
-    if (!w.valid) return 0;
-    r.kx = w.kx, r.ky = w.ky, r.kz = w.kz;
+    const ShearAxes k = shear_axes(p.direction[first]);
+    r.kx = k.kx, r.ky = k.ky, r.kz = k.kz;
     r.permuted_origin = {component(r.origin, r.kx), component(r.origin, r.ky), component(r.origin, r.kz)};
     const V3& dir = r.direction;
     const V3 m = fast::abs(dir);
@@ -111,12 +108,13 @@ inline std::uint32_t choose_shear(PacketRays& r, const RayPacket& p, std::uint32
                             : r.kz == 1 ? ~x_over_y & simd::ge(m.y, m.z)
                                         : ~((x_over_y & simd::ge(m.x, m.z)) | (~x_over_y & simd::ge(m.y, m.z)));
     const floatv dz = component(dir, r.kz);
-    const maskv same_sign = w.kx == (w.kz + 1) % 3 ? ~simd::lt(dz, 0.0f) : simd::lt(dz, 0.0f);
+    const maskv same_sign = k.kx == (k.kz + 1) % 3 ? ~simd::lt(dz, 0.0f) : simd::lt(dz, 0.0f);
     const floatv one = simd::splat(1.0f);
     r.sx = component(dir, r.kx) / dz, r.sy = component(dir, r.ky) / dz, r.sz = one / dz;
     const maskv valid = simd::gt(fast::abs(dz), 0.0f) & simd::is_finite(dz) & simd::is_finite(r.sx) &
                         simd::is_finite(r.sy) & simd::is_finite(r.sz);
-    return simd::movemask(same_axis & same_sign & valid) & lanes;
+    const std::uint32_t same = simd::movemask(same_axis & same_sign & valid) & lanes;
+    return (same >> first) & 1u ? same : 0;  // the first lane's own shear is invalid: none
 }
 
 // slab_entry (box.hpp) in every lane: which lanes enter the box before their bound. Its two

@@ -156,20 +156,32 @@ struct WatertightRay {
     bool valid = false;            // false for a zero or non-finite direction: no ray
 };
 
+struct ShearAxes {
+    int kx = 0, ky = 1, kz = 2;
+};
+
+inline ShearAxes shear_axes(const vec3& direction)
+{
+    ShearAxes k;
+    // The largest component becomes z, so the divisions by d_z below are by the largest
+    // number available: the shear stays small (|sx|, |sy| <= 1) and never divides by zero.
+    const vec3 m = glm::abs(direction);
+    k.kz = m.x >= m.y ? (m.x >= m.z ? 0 : 2) : (m.y >= m.z ? 1 : 2);
+    k.kx = (k.kz + 1) % 3;
+    k.ky = (k.kx + 1) % 3;
+    // Looking down -z instead of +z mirrors the 2D picture; swapping x and y mirrors it back,
+    // so a triangle's edge functions have the same sign for both directions of travel (the
+    // paper uses that sign for back-face culling; here it keeps the winding meaningful).
+    if (direction[k.kz] < 0.0f) std::swap(k.kx, k.ky);
+    return k;
+}
+
 inline WatertightRay make_watertight_ray(const vec3& origin, const vec3& direction)
 {
     WatertightRay r;
     r.origin = origin;
-    // The largest component becomes z, so the divisions by d_z below are by the largest
-    // number available: the shear stays small (|sx|, |sy| <= 1) and never divides by zero.
-    const vec3 m = glm::abs(direction);
-    r.kz = m.x >= m.y ? (m.x >= m.z ? 0 : 2) : (m.y >= m.z ? 1 : 2);
-    r.kx = (r.kz + 1) % 3;
-    r.ky = (r.kx + 1) % 3;
-    // Looking down -z instead of +z mirrors the 2D picture; swapping x and y mirrors it back,
-    // so a triangle's edge functions have the same sign for both directions of travel (the
-    // paper uses that sign for back-face culling; here it keeps the winding meaningful).
-    if (direction[r.kz] < 0.0f) std::swap(r.kx, r.ky);
+    const ShearAxes k = shear_axes(direction);
+    r.kx = k.kx, r.ky = k.ky, r.kz = k.kz;
     const float dz = direction[r.kz];
     if (!(std::abs(dz) > 0.0f) || !std::isfinite(dz)) return r;
     r.sx = direction[r.kx] / dz;
