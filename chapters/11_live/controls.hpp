@@ -1,5 +1,5 @@
 // What the keys and the mouse do to the camera, apart from the window that reports them, so
-// a test can press the keys without one. --help prints kKeyHelp.
+// a test can press the keys without one. --help prints key_help(6, true).
 #pragma once
 
 #include <algorithm>
@@ -18,10 +18,18 @@ inline constexpr float kTurnPerPixel = 0.004f;  // radians a pixel of mouse drag
 inline constexpr float kZoom = 1.1f;            // focal length factor of a + or - press
 inline constexpr float kMinFocal = 60.0f, kMaxFocal = 2000.0f;  // 158 to 18 degrees across
 
-inline constexpr const char* kKeyHelp =
-    "keys: W/S or Up/Down move ahead/back, A/D or Left/Right move sideways, E/Q up/down,\n"
-    "      drag with the mouse to turn, +/- field of view, R the first view again,\n"
-    "      P screenshot, 1-6 scene, F5 read the scene file again, H help line on/off, Esc quit";
+// The keys a window answers, in three lines: the scene keys 1 to `scenes` where there is more
+// than one scene, F5 where the window can read a scene file. (A window's help line lists no key
+// that does nothing there.)
+inline std::string key_help(int scenes, bool scene_file)
+{
+    std::string help = "keys: W/S or Up/Down move ahead/back, A/D or Left/Right move sideways, E/Q up/down,\n"
+                       "      drag with the mouse to turn, +/- field of view, R the first view again,\n"
+                       "      P screenshot, ";
+    if (scenes > 1) help += "1-" + std::to_string(scenes) + " scene, ";
+    if (scene_file) help += "F5 read the scene file again, ";
+    return help + "H help line on/off, Esc quit";
+}
 
 struct Control {
     Action action;

@@ -181,7 +181,7 @@ int run_lab(const Options& options, const Choices& c, const Scene& scene)
 int run(int argc, char** argv)
 {
     CommandLine cli(RAYSTEP_CHAPTER, std::string("Renders chapter 10's scenes live in a window (--window), or "
-                                                 "headless along a camera path.\n") + live::kKeyHelp);
+                                                 "headless along a camera path.\n") + live::key_help(6, true));
     Options options;
     Choices c;
     cli.add_switch("--window", &c.window, "open the window (else: draw --frames frames headless, no display needed)");

@@ -1,7 +1,7 @@
 // Chapter 12's scene in chapter 11's window (--window): the window and its keys are chapter
 // 11's, the frames are drawn by the packet renderer (packet_render.hpp), handed to the window
-// through chapter 11's FrameRenderer. The window has one scene here, this chapter's, so of the
-// scene keys only 1 does anything.
+// through chapter 11's FrameRenderer. The window has one scene here, this chapter's, and no
+// scene file: its help line leaves out the scene keys and F5, which do nothing.
 #pragma once
 
 #include <memory>

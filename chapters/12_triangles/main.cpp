@@ -154,6 +154,7 @@ int run_window(Options& options, const WindowChoices& w, const std::string& mode
     setup.width = options.width;
     setup.height = options.height;
     setup.menu = triangle_menu(scene, normals);
+    setup.scene_files = false;
     setup.passes = w.passes;
     setup.shots = w.shots;
     setup.quiet = options.quiet;

@@ -46,15 +46,16 @@ inline std::string rate_text(const FrameClock& clock, int passes, const std::str
     return text;
 }
 
-inline void draw_overlay(Image& image, const std::string& rate, bool help)
+// The frame rate at the top; the help line (empty: hidden) at the bottom.
+inline void draw_overlay(Image& image, const std::string& rate, const std::string& help)
 {
     const vec3 ink{1.0f, 1.0f, 0.85f}, backing{0.0f, 0.0f, 0.0f};
     fill_rect(image, 0, 0, label_width(rate, 1) + 8, kLabelLineHeight + 4, backing);
     draw_label(image, 4, 3, rate, 1, ink);
-    if (!help) return;
+    if (help.empty()) return;
     const int lines = 3, top = image.height() - lines * kLabelLineHeight - 6;
-    fill_rect(image, 0, top, label_width(kKeyHelp, 1) + 8, image.height(), backing);
-    draw_label(image, 4, top + 3, kKeyHelp, 1, ink);
+    fill_rect(image, 0, top, label_width(help, 1) + 8, image.height(), backing);
+    draw_label(image, 4, top + 3, help, 1, ink);
 }
 
 class EventLoop {
@@ -118,6 +119,7 @@ private:
         } else if (event.type == SDL_KEYDOWN) {
             if (const auto control = control_for_key(key_name(event.key.keysym.sym))) press(state_, *control);
             if (state_.scene >= static_cast<int>(setup_.menu.names.size())) state_.scene = before.scene;  // no such scene
+            if (!setup_.scene_files) state_.reloads = before.reloads;  // F5 does nothing here
         } else if (event.type == SDL_MOUSEMOTION && (event.motion.state & SDL_BUTTON_LMASK) != 0) {
             state_.camera = dragged(state_.camera, event.motion.xrel, event.motion.yrel);
         }
@@ -232,7 +234,7 @@ private:
     void present()
     {
         shown_ = picture_;
-        draw_overlay(shown_, rate_, state_.help);
+        draw_overlay(shown_, rate_, state_.help ? help_ : std::string());
         screen_.show(shown_);
         ++presented_;
         redraw_ = false;
@@ -257,6 +259,7 @@ private:
     std::uint64_t picture_version_ = 0;
     bool have_picture_ = false;  // a frame has come
     std::string rate_;
+    std::string help_ = key_help(static_cast<int>(setup_.menu.names.size()), setup_.scene_files);
     int presented_ = 0;
     std::size_t next_event_ = 0;
     bool redraw_ = false;

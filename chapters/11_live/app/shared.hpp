@@ -29,6 +29,7 @@ struct WindowSetup {
     SceneMenu menu = chapter10_menu();
     int scene = 0;  // in menu.names, or kFileScene
     std::string scene_file;                // --scene-file's path ("": none), read again on F5
+    bool scene_files = true;               // the program takes --scene-file (chapter 12's does not): F5 is a key
     std::shared_ptr<const FileScene> file;  // what it held when the window opened
     fast::Settings settings;
     int passes = 64;

@@ -43,6 +43,18 @@ TEST_CASE("keys: each moves the camera its way, R resets, the field of view stay
     CHECK_FALSE(control_for_key("7"));
 }
 
+TEST_CASE("keys: the help line lists the scene keys and F5 only where they do something")
+{
+    const std::string all = key_help(static_cast<int>(scene_names().size()), true);  // chapter 11's
+    CHECK(all.find("1-6 scene") != std::string::npos);
+    CHECK(all.find("F5") != std::string::npos);
+    const std::string one = key_help(1, false);  // chapter 12's: one scene, no scene file
+    CHECK(one.find("scene") == std::string::npos);
+    CHECK(one.find("F5") == std::string::npos);
+    CHECK(one.find("P screenshot, H help line on/off, Esc quit") != std::string::npos);
+    CHECK(key_help(3, false).find("1-3 scene, H") != std::string::npos);
+}
+
 TEST_CASE("event scripts: keys, drags and quit by frame, and a bad line names the file and the line")
 {
     std::istringstream good("# a comment\n\n2 key w\n2 drag 5 -3  # turn\n9 quit\n");
