@@ -12,6 +12,7 @@
 #include <string>
 
 #include "chapters/12_triangles/leak_lab.hpp"
+#include "chapters/12_triangles/boxes_picture.hpp"
 #include "chapters/12_triangles/leak_picture.hpp"
 #include "chapters/12_triangles/live_triangles.hpp"
 #include "chapters/12_triangles/render.hpp"
@@ -183,8 +184,9 @@ int run(int argc, char** argv)
     CommandLine cli(RAYSTEP_CHAPTER,
                     "Draws a model from an OBJ file (smooth-shaded when the file has normals), an "
                     "icosphere and a sphere on the ground, through a bounding volume hierarchy; also "
-                    "writes NAME-leaks.png (the rays one triangle test lets through a closed mesh) and "
-                    "NAME-terminator.png (the shadow terminator of smooth shading, and its remedy).");
+                    "writes NAME-leaks.png (the rays one triangle test lets through a closed mesh), "
+                    "NAME-terminator.png (the shadow terminator of smooth shading, and its remedy) and "
+                    "NAME-boxes.png (the tree's boxes each camera ray tests).");
     Options options;
     std::string model_path = kDefaultModel;
     cli.add_string("--model", &model_path, "PATH", "the OBJ file to draw (default: " + kDefaultModel + ")");
@@ -209,7 +211,7 @@ int run(int argc, char** argv)
     for (const char* flag : {"--events", "--shots", "--passes"})
         if (!w.window && cli.given(flag)) throw UsageError(std::string(flag) + ": needs --window");
     if (w.window) return run_window(options, w, model_path);
-    check_outputs(options, {.beside = {"leaks.png", "terminator.png"}});
+    check_outputs(options, {.beside = {"leaks.png", "terminator.png", "boxes.png"}});
 
     const Model model = read_model(model_path);
     CornerNormals normals;  // the model's, if its file has them: smooth shading
@@ -275,12 +277,15 @@ int run(int argc, char** argv)
     report.number("nodes_per_ray", "boxes tested per ray", rays ? double(tree.nodes_visited) / double(rays) : 0.0, "", 4);
     report.number("tests_per_ray", "objects tested per ray",
                   rays ? double(counters.intersection_tests) / double(rays) : 0.0, "", 4);
+    Image boxes_image(camera.width, camera.height);
+    report_boxes_picture(report, draw_boxes_picture(bvh, camera, table, boxes_image));
     report_render_time(report, timing);
     report_packets(report, scene, camera, normals, image, counters, timing, options.frames);
     report_loop_against_tree(report, scene, bvh);
     progress.clear();
     std::vector<ExtraFile> extras{extra_png(options.out, "leaks", leak_image),
-                                  extra_png(options.out, "terminator", terminator_image)};
+                                  extra_png(options.out, "terminator", terminator_image),
+                                  extra_png(options.out, "boxes", boxes_image)};
     if (tessellation) add_tessellation_lab(report, camera, options, tessellation_plot, extras);
     publish(options, image, report, extras);
     return 0;

@@ -1,12 +1,13 @@
 // The chapter's frame drawn two other ways beside the tree's one ray at a time, each with its
 // tests, its time and whether it drew the same picture: chapter 06's loop over every object
 // (what the tree buys), and the packets of packet_render.hpp (what a register's width of rays
-// at once buys).
+// at once buys); and the boxes picture's figures.
 #pragma once
 
 #include <string>
 
 #include "chapters/06_shadows/shadows.hpp"
+#include "chapters/12_triangles/boxes_picture.hpp"
 #include "chapters/12_triangles/packet_render.hpp"
 #include "chapters/12_triangles/render.hpp"
 #include "chapters/12_triangles/scene_bvh.hpp"
@@ -79,6 +80,14 @@ inline void report_packets(Report& report, const Scene& scene, const Camera& cam
     // "every core", not their number: the page's report is compared on other machines.
     report.measured("packets_all_ms", "every core: render time", all.timing.median_ms, "ms");
     report.json_only("packets_threads", all.threads);
+}
+
+// The boxes picture's figures (boxes_picture.hpp), under the render's lines.
+inline void report_boxes_picture(Report& report, const BoxesPicture& p)
+{
+    report.number("camera_boxes_per_ray", "camera rays: boxes tested per ray",
+                  p.rays ? static_cast<double>(p.boxes) / static_cast<double>(p.rays) : 0.0, "", 4);
+    report.count("camera_boxes_most", "camera rays: the most one tested", p.most);
 }
 
 }  // namespace raystep

@@ -35,7 +35,7 @@ execute_process(COMMAND ${PNG_TOOL} diff ${DIR}/shots/12_triangles-shot-002.png 
 if(same EQUAL 0)
   message(FATAL_ERROR "the drag left the picture unchanged")
 endif()
-file(REMOVE ${DIR}/still.png ${DIR}/still-leaks.png ${DIR}/still-terminator.png)
+file(REMOVE ${DIR}/still.png ${DIR}/still-leaks.png ${DIR}/still-terminator.png ${DIR}/still-boxes.png)
 file(GLOB left RELATIVE ${DIR} ${DIR}/* ${DIR}/.*)
 list(SORT left)
 if(NOT left STREQUAL "events.txt;shots;window.json")

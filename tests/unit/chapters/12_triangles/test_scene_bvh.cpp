@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "chapters/06_shadows/shadows.hpp"
+#include "chapters/12_triangles/boxes_picture.hpp"
 #include "chapters/12_triangles/leak_picture.hpp"
 #include "chapters/12_triangles/render.hpp"
 #include "chapters/12_triangles/scene_bvh.hpp"
@@ -88,5 +89,37 @@ TEST_CASE("the leak picture: Moeller-Trumbore lets rays through the edges, the w
             picture.double_hits[1], " double hits");
     CHECK(picture.rays > 1000);
     CHECK(picture.leaks[1] == 0);
+    CHECK(picture.double_hits[1] == 0);
     CHECK(picture.leaks[0] > 0);
+}
+
+TEST_CASE("the boxes picture: one box where a ray misses the root box, more where it meets the objects")
+{
+    CHECK(box_step(1) == 0);
+    CHECK(box_step(2) == 1);
+    CHECK(box_step(8) == 1);
+    CHECK(box_step(9) == 2);
+    CHECK(box_step(32) == 3);
+    CHECK(box_step(33) == 4);
+    const Scene scene = small_scene();
+    const SceneBvh bvh(scene);
+    Camera camera;
+    camera.width = 160;
+    camera.height = 120;
+    const DirectionTable table(camera);
+    Image image(camera.width, camera.height);
+    const BoxesPicture picture = draw_boxes_picture(bvh, camera, table, image);
+    CHECK(picture.rays == 160u * 120u);
+    // The ray of the bottom row's middle pixel passes below every object: the root box alone.
+    Counters counters;
+    TreeCounters tree;
+    bvh.closest_hit(Ray{camera.eye, table.at(80, 119)}, counters, tree);
+    CHECK(tree.nodes_visited == 1);
+    Image one(1, 1);
+    one.set(0, 0, heat_colour(0));
+    CHECK(std::memcmp(image.pixel(80, 119), one.pixel(0, 0), 3) == 0);
+    // Some rays go down the tree: more boxes than the root, and the mean over one.
+    CHECK(picture.most > 8);
+    CHECK(picture.boxes > picture.rays);
+    CHECK(picture.boxes < picture.rays * static_cast<std::uint64_t>(bvh.tree().nodes.size()));
 }
