@@ -94,3 +94,12 @@ if(TARGET 12_triangles AND TARGET 11_live)
     endif()
   endif()
 endif()
+
+# Under Xvfb, SDL's window draws through Mesa, which keeps a shader cache in $XDG_CACHE_HOME
+# (~/.cache when unset): the window tests keep theirs in the build folder.
+get_property(live_tests DIRECTORY PROPERTY TESTS)
+foreach(test IN LISTS live_tests)
+  if(test MATCHES "\\.window\\.")
+    set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT "XDG_CACHE_HOME=${scratch}/xdg-cache")
+  endif()
+endforeach()
