@@ -1,11 +1,13 @@
 // Chapter 10 with glass at SIMD speed: a band of rows traced breadth first. Where a packet's
 // lanes part (one lane's ray reflects, its neighbour's refracts, a third stops), the rays they
 // send on go into one queue for the next depth, whatever packet they came from; the next depth
-// takes them from the queue sixteen at a time, so its packets are full again. Every ray is a
-// node of a tree (ray_tree.hpp); when the deepest depth is done, the colours are added up from
-// the leaves, in chapter 09's order. What is lane by lane is only what is per ray and cheap:
-// Fresnel's split at a glass surface, chapter 09's own functions, so that every lane has chapter
-// 09's bits. docs/10-fast.md, "Glass in full packets".
+// takes them from the queue sixteen at a time, so its packets are full again. Every ray is one
+// of a tree (ray_tree.hpp), numbered so that a packet's lanes are consecutive rays; when the
+// deepest depth is done, the colours are added up from the leaves, in chapter 09's order. Each
+// step is chapter 09's, operation for operation, for 16 lanes at once (Fresnel's split in
+// snell_lanes.hpp, the indices from the media's tables), so that every lane has chapter 09's
+// bits; what stays lane by lane is a crossing met for the first time and Beer-Lambert's
+// exponential. docs/10-fast.md, "Glass".
 #pragma once
 
 #include <bit>
@@ -17,7 +19,7 @@
 #include "chapters/10_fast/hit_search.hpp"
 #include "chapters/10_fast/pixels.hpp"
 #include "chapters/10_fast/primary_rays.hpp"
-#include "chapters/10_fast/ray_tree.hpp"
+#include "chapters/10_fast/band_scratch.hpp"
 #include "chapters/10_fast/shade.hpp"
 #include "chapters/10_fast/shadows_through_glass.hpp"
 #include "chapters/10_fast/snell_lanes.hpp"
@@ -49,8 +51,10 @@ public:
                     int width, int y0, int y1, Image& image, Counters& c, BandScratch& w) const
     {
         const int rows = y1 - y0;
-        w.nodes.assign(static_cast<std::size_t>(rows * width),
-                       RayNode{});  // node y*width+x: pixel (x, y0+y)
+        w.tree.clear();
+        w.tree.begin_depth();
+        w.tree.grow(static_cast<std::size_t>(rows * width));  // ray y*width+x: pixel (x, y0+y)
+        w.tree.begin_depth();  // the rays depth 0 sends on
         w.media.reset(scene_.objects.size());
         w.next.clear();
         std::int32_t packet = 0;
@@ -60,59 +64,57 @@ public:
                 c.primary_rays += static_cast<std::uint64_t>(lanes);
                 Packet p = primary.packet(x0, y);
                 Cone turned;
-                const intv first = simd::splat_int((y - y0) * width + x0);
                 ++w.tally.unregrouped[0];
                 trace_level<kBvh, kSkip, kOnce>(
-                    p, lanes, 0, first + lane_numbers(), simd::splat(1.0f), simd::splat_int(0),
+                    p, lanes, 0, (y - y0) * width + x0, simd::splat(1.0f), simd::splat_int(0),
                     simd::splat_int(packet), eye_terms, primary.cone(x0, y, turned), w, c);
             }
         for (int depth = 1; w.next.size() > 0; ++depth) {
             std::swap(w.now, w.next);
             w.next.clear();
             w.tally.unregrouped[static_cast<std::size_t>(depth)] += w.now.packets_unregrouped();
+            const std::size_t first = w.tree.size() - w.now.size();  // this depth's first ray
+            w.tree.begin_depth();  // the rays this depth sends on
             for (std::size_t i = 0; i < w.now.size(); i += kLanes) {
                 Packet p;
                 floatv weight;
-                intv node, medium, from;
-                const int lanes = w.now.load(i, p, weight, node, medium, from);
-                trace_level<kBvh, kSkip, kOnce>(p, lanes, depth, node, weight, medium, from, false,
-                                                nullptr, w, c);
+                intv medium, from;
+                const int lanes = w.now.load(i, p, weight, medium, from);
+                trace_level<kBvh, kSkip, kOnce>(p, lanes, depth, static_cast<std::int32_t>(first + i),
+                                                weight, medium, from, false, nullptr, w, c);
             }
         }
         w.tally.peak_bytes = std::max(w.tally.peak_bytes, w.bytes());
-        add_up(w.nodes);
+        w.tree.add_up();
         for (int y = y0; y < y1; ++y)
             for (int x0 = 0; x0 < width; x0 += kLanes) {
-                V3 colour{};  // every lane set below
-                for (int l = 0; l < kLanes; ++l) {
-                    const vec3& v = w.nodes[static_cast<std::size_t>((y - y0) * width +
-                                                                     std::min(x0 + l, width - 1))]
-                                        .colour;
-                    colour.x[l] = v.x, colour.y[l] = v.y, colour.z[l] = v.z;
-                }
-                pixels.write(x0, y, std::min(kLanes, width - x0), colour, image);
+                const int lanes = std::min(kLanes, width - x0);
+                V3 colour = w.tree.colours((y - y0) * width + x0);
+                if (lanes < kLanes)  // past the row's end, lanes repeat its first pixel
+                    colour = select(live_lanes(lanes), colour, V3{simd::splat(colour.x[0]), simd::splat(colour.y[0]), simd::splat(colour.z[0])});
+                pixels.write(x0, y, lanes, colour, image);
             }
     }
     //! endregion
 
 private:
-    // What each lane carries besides its ray: its node, path weight, medium and primary packet.
+    // What each lane carries besides its ray: its path weight, medium and primary packet; the
+    // packet's lanes are rays first, first + 1, ... of the tree.
     struct Lanes {
-        intv node;
+        std::int32_t first;
         floatv weight;
         intv medium, packet;
     };
 
     //! region trace_level
-    // The first `lanes` lanes of p at `depth`: their closest hits, each lane's own light into its
-    // node, and the rays they send on queued for depth + 1.
+    // The first `lanes` lanes of p at `depth` (rays first, first + 1, ... of the tree): their
+    // closest hits, each lane's own light, and the rays they send on queued for depth + 1.
     template <bool kBvh, bool kSkip, bool kOnce>
-    void trace_level(Packet& p, int lanes, int depth, intv node, floatv weight, intv medium,
-                     intv packet, bool from_eye, const Cone* cone, BandScratch& w,
+    void trace_level(Packet& p, int lanes, int depth, std::int32_t first, floatv weight,
+                     intv medium, intv packet, bool from_eye, const Cone* cone, BandScratch& w,
                      Counters& c) const
     {
-        const maskv live =
-            simd::from_bitmask(lanes == kLanes ? simd::kAllLanes : (1u << lanes) - 1u);
+        const maskv live = live_lanes(lanes);
         w.next.make_room(2 * static_cast<std::size_t>(kLanes));  // each lane sends at most two rays on
         ++w.tally.packets[static_cast<std::size_t>(depth)];
         w.tally.lanes[static_cast<std::size_t>(depth)] += static_cast<std::uint64_t>(lanes);
@@ -123,7 +125,7 @@ private:
         // Exact divisions: a t one rounding off would be amplified by refraction.
         search_.closest<kBvh, kSkip, false>(p, live, from_eye, t, object, c, cone);
         const maskv hit = live & simd::ge(object, 0);
-        for_lanes(live & ~hit, [&](int l) { node_of(w, node, l).colour = scene_.background; });
+        w.tree.set_colour(first, live & ~hit, splat(scene_.background));
         if (!simd::any(hit)) return;
 
         const maskv on_glass = glass_.transparent(hit, object);
@@ -140,16 +142,14 @@ private:
             shader_.direct_light<kBvh, kSkip, kOnce, true>(s, -d, lit, search_, c, &shadowed, &shadows_);
         c.glass_shadow_lanes += lanes_in(shadowed);
 
-        const Lanes at{node, weight, medium, packet};
+        const Lanes at{first, weight, medium, packet};
         if (simd::any(opaque)) opaque_lanes(p, opaque, depth, at, s, light, w, c);
         if (simd::any(on_glass)) glass_lanes(p, on_glass, object, depth, at, s, light, w, c);
-        for_lanes(hit, [&](int l) {
-            if (!w.media.absorbs[static_cast<std::size_t>(medium[l])]) return;
-            RayNode& n = node_of(w, node, l);
-            n.absorbs = true;
+        const maskv absorbing = hit & simd::ne(simd::gather(w.media.absorbs.data(), medium), 0);
+        for_lanes(absorbing, [&](int l) {
             const float length = glm::length(vec3(p.dx[l], p.dy[l], p.dz[l]));
-            n.absorbed = beer_lambert(
-                w.media.media[static_cast<std::size_t>(medium[l])].absorption(), t[l] * length);
+            w.tree.set_absorbed(first + l, beer_lambert(w.media.media[static_cast<std::size_t>(medium[l])].absorption(),
+                                                        t[l] * length));
         });
     }
     //! endregion
@@ -159,11 +159,9 @@ private:
     void opaque_lanes(const Packet& p, maskv opaque, int depth, const Lanes& at, const Surface& s,
                       const V3& light, BandScratch& w, Counters& c) const
     {
-        const intv node = at.node;
         const floatv weight = at.weight;
         const floatv k = s.reflectivity;
-        const V3 own = select(simd::eq(k, 0.0f), light, (1.0f - k) * light);
-        for_lanes(opaque, [&](int l) { node_of(w, node, l).colour = lane(own, l); });
+        w.tree.set_colour(at.first, opaque, select(simd::eq(k, 0.0f), light, (1.0f - k) * light));
         if (depth >= trace_.max_depth) return;
         const maskv more = opaque & simd::gt(k, 0.0f) & simd::ge(weight * k, trace_.min_weight);
         if (!simd::any(more)) return;
@@ -183,21 +181,19 @@ private:
     void glass_lanes(const Packet& p, maskv on_glass, intv object, int depth, const Lanes& at,
                      const Surface& s, const V3& light, BandScratch& w, Counters& c) const
     {
-        const intv node = at.node, medium = at.medium;
+        const intv medium = at.medium;
         const floatv weight = at.weight;
-        floatv n1 = simd::splat(1.0f), n2 = simd::splat(1.0f);
-        std::uint32_t entering = 0;
-        for_lanes(on_glass, [&](int l) {
-            const Object& o = scene_.objects[static_cast<std::size_t>(object[l])];
-            const vec3 d(p.dx[l], p.dy[l], p.dz[l]), point = lane(s.point, l);
-            const bool in =
-                std::visit([&](const auto& shape) { return enters(shape, point, d); }, o.shape);
-            entering |= static_cast<std::uint32_t>(in) << l;
-            const IndexPair ni = indices_at(w.media.media[static_cast<std::size_t>(medium[l])],
-                                            object[l], o.material.refractive_index, in);
-            n1[l] = ni.n1, n2[l] = ni.n2;
-        });
         const V3 d{p.dx, p.dy, p.dz};
+        // chapter 09's indices_at: n1 is the medium's, n2 the one past the surface, the entry
+        // that crossing it leads to (worked out lane by lane the first time a band meets it).
+        const maskv entering = on_glass & glass_shader_.entering(s.point, d, object);
+        intv beyond = w.media.known_crossings(on_glass, medium, object, entering);
+        for_lanes(on_glass & simd::lt(beyond, 0), [&](int l) {
+            const Material& m = scene_.objects[static_cast<std::size_t>(object[l])].material;
+            beyond[l] = w.media.crossed(medium[l], object[l], m, simd::lane_set(entering, l));
+        });
+        const intv from = simd::select(on_glass, medium, simd::splat_int(0));
+        const floatv n1 = simd::gather(w.media.index.data(), from), n2 = simd::gather(w.media.index.data(), beyond);
         const SplitLanes split = split_lanes(d, s.normal, n1, n2);
         c.fresnel_terms += lanes_in(on_glass);
         c.total_internal_reflections += lanes_in(on_glass & ~split.transmitted);
@@ -206,7 +202,7 @@ private:
         const floatv transmitted_share = tau * (1.0f - split.reflectance);
         const V3 own =
             select(simd::lt(tau, 1.0f), ((1.0f - tau) * (1.0f - k)) * light, splat(vec3(0.0f)));
-        for_lanes(on_glass, [&](int l) { node_of(w, node, l).colour = lane(own, l); });
+        w.tree.set_colour(at.first, on_glass, own);
         if (depth >= trace_.max_depth) return;
 
         const floatv reflected_weight = weight * reflected_share,
@@ -224,11 +220,6 @@ private:
         if (!simd::any(transmits)) return;
         // The far side of the surface: offset_origin pushes against n, since t . n < 0.
         const V3 origin = offset_origin(s.point, s.error, s.normal, split.direction);
-        intv beyond = medium;
-        for_lanes(transmits, [&](int l) {
-            const Material& m = scene_.objects[static_cast<std::size_t>(object[l])].material;
-            beyond[l] = w.media.crossed(medium[l], object[l], m, ((entering >> l) & 1u) != 0);
-        });
         send_on(w, at, transmits, 1, transmitted_share, origin, split.direction, transmitted_weight,
                 beyond);
         c.refraction_rays[static_cast<std::size_t>(depth + 1)] += lanes_in(transmits);
@@ -236,20 +227,14 @@ private:
     //! endregion
 
     // The rays of lanes m (branch 0: reflected, 1: transmitted) queued for the next depth,
-    // packed together (RayQueue::push_lanes): their nodes made in lane order, and each lane's
-    // node linked to its child.
+    // packed together (RayQueue::push_lanes): made in the tree in lane order, each lane linked
+    // to its child (the child numbers spread to their lanes by simd::expand).
     static void send_on(BandScratch& w, const Lanes& at, maskv m, int branch, floatv share,
                         const V3& origin, const V3& direction, floatv weight, intv medium)
     {
-        const auto first = static_cast<std::int32_t>(w.nodes.size());
-        w.nodes.resize(w.nodes.size() + lanes_in(m));
-        std::int32_t child = first;
-        for_lanes(m, [&](int l) {
-            RayNode& n = w.nodes[static_cast<std::size_t>(at.node[l])];
-            n.child[static_cast<std::size_t>(branch)] = child++;
-            n.share[static_cast<std::size_t>(branch)] = share[l];
-        });
-        w.next.push_lanes(m, origin, direction, weight, medium, at.packet, first);
+        const std::int32_t first_child = w.tree.grow(lanes_in(m));
+        w.tree.link(at.first, m, branch, simd::splat_int(first_child) + simd::expand(m, lane_numbers()), share);
+        w.next.push_lanes(m, origin, direction, weight, medium, at.packet);
     }
 
     template <typename F>
@@ -258,11 +243,11 @@ private:
         for (std::uint32_t bits = simd::movemask(m); bits != 0; bits &= bits - 1)
             f(std::countr_zero(bits));
     }
-    static RayNode& node_of(BandScratch& w, intv node, int l)
-    {
-        return w.nodes[static_cast<std::size_t>(node[l])];
-    }
     static vec3 lane(const V3& v, int l) { return {v.x[l], v.y[l], v.z[l]}; }
+    static maskv live_lanes(int lanes)
+    {
+        return simd::from_bitmask(lanes == kLanes ? simd::kAllLanes : (1u << lanes) - 1u);
+    }
     static intv lane_numbers()
     {
         intv n;

@@ -1,4 +1,4 @@
-// The figure of docs/10-fast.md's "Glass in full packets": at each depth, the share of a
+// The figure of docs/10-fast.md's "Glass": at each depth, the share of a
 // packet's 16 lanes that hold a ray, had every primary packet kept its own rays (grey), and
 // with the rays of a band regrouped (blue), from one frame's LaneTally.
 #pragma once
@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string>
 
-#include "chapters/10_fast/ray_tree.hpp"
+#include "chapters/10_fast/band_scratch.hpp"
 #include "common/image/svg.hpp"
 
 namespace raystep::fast {

@@ -1,221 +1,137 @@
-// What breadth-first glass tracing keeps between depths (glass_wavefront.hpp): the rays
-// waiting at the next depth, one array per field, so that any 16 of them load as one packet
-// however their parents were scattered; the tree of every ray traced, so that the colours are
-// added up from the leaves as chapter 09's recursion adds them; the media the rays travel in;
-// and how full the packets were, depth by depth. docs/10-fast.md, "Glass in full packets".
+// The tree of every ray breadth-first glass tracing traces (glass_wavefront.hpp), one array
+// per field, so that a packet writes its rays' light and links a register at a time, and the
+// colours are added up from the leaves as chapter 09's recursion adds them. docs/10-fast.md,
+// "Glass".
 #pragma once
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <vector>
 
-#include "chapters/09_refraction/media.hpp"
-#include "chapters/10_fast/packet.hpp"
-#include "common/scene/counters.hpp"
+#include "chapters/10_fast/lanes3.hpp"
 
 namespace raystep::fast {
 
-//! region ray_node
-// One traced ray. Its colour is first its own light (what its surface keeps, or the
-// background), and once its children are done, chapter 09's sum for the whole subtree:
+//! region ray_tree
+// Every ray traced, numbered, one array per field. A ray's colour is first its own light (what
+// its surface keeps, or the background), and once its children are done, chapter 09's sum for
+// the whole subtree:
 //     colour = own + share[0] * reflected child + share[1] * transmitted child,
-// times the medium's Beer-Lambert share when the ray crossed an absorbing medium.
-// Children are always made after their parent, so they have larger numbers.
-struct RayNode {
-    vec3 colour{0.0f};
-    vec3 absorbed{1.0f};
-    std::array<float, 2> share{};
-    std::array<std::int32_t, 2> child{-1, -1};  // reflected, transmitted; -1: not traced
-    bool absorbs = false;
-};
-
-// Every node's subtree summed, from the last node made back to the first: a child is always
-// finished before its parent reads it, and the sums are chapter 09's, in its order.
-inline void add_up(std::vector<RayNode>& nodes)
-{
-    for (std::size_t i = nodes.size(); i-- > 0;) {
-        RayNode& n = nodes[i];
-        vec3 colour = n.colour;
-        for (std::size_t k = 0; k < 2; ++k)
-            if (n.child[k] >= 0)
-                colour += n.share[k] * nodes[static_cast<std::size_t>(n.child[k])].colour;
-        n.colour = n.absorbs ? colour * n.absorbed : colour;
-    }
-}
-//! endregion
-
-// Rays waiting to be traced at one depth: origin, direction, path weight, their node in the
-// tree, their medium (an entry of MediaArena) and the primary packet they descend from. The arrays
-// only grow (a band's queue is reused for the next), and room for a packet's rays is made once per
-// packet, not per ray.
-struct RayQueue {
-    std::vector<float> ox, oy, oz, dx, dy, dz, weight;
-    std::vector<std::int32_t> node, medium, packet;
+// times the Beer-Lambert share its medium lets through (1 where it absorbs nothing, which
+// changes no bit). Children are made after their parent, at the next depth, and a depth's rays
+// are numbered in the order its queue holds them: a packet's lanes are rays first, first + 1,
+// ..., so what a packet writes is one masked store per field.
+struct RayTree {
+    std::array<std::vector<float>, 3> colour, absorbed;  // red, green, blue
+    std::array<std::vector<float>, 2> share;             // reflected, transmitted
+    std::array<std::vector<std::int32_t>, 2> child;      // -1: not traced
 
     std::size_t size() const { return size_; }
-    void clear() { size_ = 0; }
-    // Room for `more` rays past the current ones, and a register's lanes beyond them for
-    // push_lanes' whole-register stores.
-    void make_room(std::size_t more)
+    void clear() { size_ = 0, depth_starts_.clear(); }
+
+    // The rays of the next depth start here (the first depth's at 0).
+    void begin_depth() { depth_starts_.push_back(size_); }
+
+    // n new rays, with no children and nothing absorbed yet; returns the first one's number.
+    // Every field keeps a register's lanes past the last ray, for whole-register loads and
+    // stores (a store writes back what it read in the lanes it does not set).
+    std::int32_t grow(std::size_t n)
     {
-        if (size_ + more + kLanes <= node.size()) return;
-        const std::size_t n = std::max<std::size_t>(2 * node.size(), size_ + more + kLanes + 1024);
-        for (auto* v : {&ox, &oy, &oz, &dx, &dy, &dz, &weight}) v->resize(n);
-        node.resize(n), medium.resize(n), packet.resize(n);
+        const std::size_t first = size_, end = size_ + n + kLanes;
+        if (colour[0].size() < end) {
+            const std::size_t room = std::max(end, 2 * colour[0].size());
+            for (auto* f : {&colour[0], &colour[1], &colour[2], &absorbed[0], &absorbed[1],
+                            &absorbed[2], &share[0], &share[1]})
+                f->resize(room);
+            child[0].resize(room), child[1].resize(room);
+        }
+        size_ += n;
+        for (auto& f : absorbed) std::fill(&f[first], &f[size_], 1.0f);
+        for (auto& f : child) std::fill(&f[first], &f[size_], -1);
+        return static_cast<std::int32_t>(first);
     }
-    // After make_room: the rays of lanes m, packed after the current ones in lane order, their
-    // nodes first_node, first_node + 1, ... Each field is compressed (simd::compress) and stored
-    // a whole register at once; its lanes past the last ray are overwritten by the next push.
-    void push_lanes(maskv m, const V3& o, const V3& d, floatv w, intv med, intv from,
-                    std::int32_t first_node)
+
+    // Rays first .. first + kLanes - 1, in the lanes of m: their own light, and their links to
+    // the children they send on (branch 0: reflected, 1: transmitted) with those children's shares.
+    void set_colour(std::int32_t first, maskv m, const V3& c)
     {
-        auto put = [&](auto& field, auto lanes) {
-            const auto packed = simd::compress(m, lanes);
-            std::memcpy(&field[size_], &packed, sizeof packed);
-        };
-        put(ox, o.x), put(oy, o.y), put(oz, o.z), put(dx, d.x), put(dy, d.y), put(dz, d.z);
-        put(weight, w), put(medium, med), put(packet, from);
-        intv nodes;
-        for (int l = 0; l < kLanes; ++l) nodes[l] = first_node + l;
-        std::memcpy(&node[size_], &nodes, sizeof nodes);
-        size_ += static_cast<std::size_t>(std::popcount(simd::movemask(m)));
+        store(colour[0], first, m, c.x), store(colour[1], first, m, c.y), store(colour[2], first, m, c.z);
+    }
+    void link(std::int32_t first, maskv m, int branch, intv children, floatv shares)
+    {
+        const auto b = static_cast<std::size_t>(branch);
+        store(child[b], first, m, children), store(share[b], first, m, shares);
+    }
+    void set_absorbed(std::int32_t ray, const vec3& kept)
+    {
+        const auto i = static_cast<std::size_t>(ray);
+        absorbed[0][i] = kept.x, absorbed[1][i] = kept.y, absorbed[2][i] = kept.z;
+    }
+    // The colours of rays first .. first + kLanes - 1.
+    V3 colours(std::int32_t first) const
+    {
+        return {load(colour[0], first), load(colour[1], first), load(colour[2], first)};
+    }
+
+    // Every ray's subtree summed, from the deepest depth back to the first, kLanes rays at a
+    // time: a depth's children are all at the next, finished before their parents read them,
+    // and each lane's sums are chapter 09's, in its order.
+    void add_up()
+    {
+        for (std::size_t d = depth_starts_.size(); d-- > 0;) {
+            const std::size_t begin = depth_starts_[d], end = d + 1 < depth_starts_.size() ? depth_starts_[d + 1] : size_;
+            for (std::size_t i = begin; i < end; i += kLanes) {
+                const auto first = static_cast<std::int32_t>(i);
+                const std::size_t n = std::min<std::size_t>(kLanes, end - i);
+                const maskv live = simd::from_bitmask(n == kLanes ? simd::kAllLanes : (1u << n) - 1u);
+                V3 sum = colours(first);
+                for (std::size_t k = 0; k < 2; ++k) {
+                    const intv c = load(child[k], first);
+                    const maskv traced = live & simd::ge(c, 0);
+                    if (!simd::any(traced)) continue;
+                    const intv at = simd::select(traced, c, simd::splat_int(0));
+                    const floatv s = load(share[k], first);
+                    const V3 below{simd::gather(colour[0].data(), at), simd::gather(colour[1].data(), at),
+                                   simd::gather(colour[2].data(), at)};
+                    sum = select(traced, sum + s * below, sum);
+                }
+                const V3 kept{load(absorbed[0], first), load(absorbed[1], first), load(absorbed[2], first)};
+                set_colour(first, live, sum * kept);
+            }
+        }
     }
     std::size_t bytes() const
     {
-        return node.capacity() * (7 * sizeof(float) + 3 * sizeof(std::int32_t));
-    }
-
-    // The packets these rays would take if each primary packet traced its own rays alone: its
-    // rays are side by side here (each depth queues them in the order of the one before),
-    // and each run of them fills ceil(run / kLanes) packets.
-    std::uint64_t packets_unregrouped() const
-    {
-        std::uint64_t packets = 0;
-        for (std::size_t i = 0, run = 0; i < size_; ++i) {
-            ++run;
-            if (i + 1 == size_ || packet[i + 1] != packet[i])
-                packets += (run + kLanes - 1) / kLanes, run = 0;
-        }
-        return packets;
-    }
-
-    // Rays first .. first+kLanes-1 as one packet; past the end, lanes repeat ray `first` (they
-    // are never live, but every lane holds a real ray, so no lane computes with garbage).
-    int load(std::size_t first, Packet& p, floatv& w, intv& n, intv& m, intv& from) const
-    {
-        const int lanes = static_cast<int>(std::min<std::size_t>(kLanes, size() - first));
-        auto fill = [&](auto& lanes_out, const auto& field) {
-            for (int l = 0; l < kLanes; ++l)
-                lanes_out[l] = field[first + static_cast<std::size_t>(l < lanes ? l : 0)];
-        };
-        if (lanes == kLanes) {
-            std::memcpy(&p.ox, &ox[first], sizeof p.ox),
-                std::memcpy(&p.oy, &oy[first], sizeof p.oy);
-            std::memcpy(&p.oz, &oz[first], sizeof p.oz),
-                std::memcpy(&p.dx, &dx[first], sizeof p.dx);
-            std::memcpy(&p.dy, &dy[first], sizeof p.dy),
-                std::memcpy(&p.dz, &dz[first], sizeof p.dz);
-            std::memcpy(&w, &weight[first], sizeof w), std::memcpy(&n, &node[first], sizeof n);
-            std::memcpy(&m, &medium[first], sizeof m),
-                std::memcpy(&from, &packet[first], sizeof from);
-            return lanes;
-        }
-        fill(p.ox, ox), fill(p.oy, oy), fill(p.oz, oz), fill(p.dx, dx), fill(p.dy, dy),
-            fill(p.dz, dz);
-        fill(w, weight), fill(n, node), fill(m, medium), fill(from, packet);
-        return lanes;
+        return colour[0].capacity() * (8 * sizeof(float) + 2 * sizeof(std::int32_t)) +
+               depth_starts_.capacity() * sizeof(std::size_t);
     }
 
 private:
+    template <typename T, typename V>
+    static void store(std::vector<T>& field, std::int32_t first, maskv m, V v)
+    {
+        T* at = &field[static_cast<std::size_t>(first)];
+        V old;
+        std::memcpy(&old, at, sizeof old);
+        old = simd::select(m, v, old);
+        std::memcpy(at, &old, sizeof old);
+    }
+    template <typename V, typename T>
+    static V load(const std::vector<T>& field, std::int32_t first)
+    {
+        V v;
+        std::memcpy(&v, &field[static_cast<std::size_t>(first)], sizeof v);
+        return v;
+    }
+    static floatv load(const std::vector<float>& field, std::int32_t first) { return load<floatv>(field, first); }
+    static intv load(const std::vector<std::int32_t>& field, std::int32_t first) { return load<intv>(field, first); }
+
     std::size_t size_ = 0;
-};
-
-// The media rays are in, each stored once: entry 0 is air, where every primary ray starts; a
-// reflected ray keeps its parent's entry, a transmitted one the entry its crossing leads to.
-// A scene has few media (air, inside each glass, inside glass inside glass), and each crossing
-// from one entry through one surface, in or out, is worked out once and remembered.
-struct MediaArena {
-    std::vector<Media> media{Media{}};
-    std::vector<char> absorbs{0};  // its innermost medium absorbs: rays in it are dimmed
-
-    // A band starts with air alone; `objects` is the scene's object count.
-    void reset(std::size_t objects)
-    {
-        media.resize(1), absorbs.resize(1);
-        objects_ = objects;
-        crossings_.assign(2 * objects, -1);
-    }
-
-    // The entry after a ray in entry `from` crosses the surface of `object` (Media::crossed).
-    std::int32_t crossed(std::int32_t from, int object, const Material& m, bool entering)
-    {
-        const std::size_t at =
-            (static_cast<std::size_t>(from) * objects_ + static_cast<std::size_t>(object)) * 2 +
-            (entering ? 1 : 0);
-        if (crossings_[at] >= 0) return crossings_[at];
-        const Media after = media[static_cast<std::size_t>(from)].crossed(
-            object, m.refractive_index, entering, m.absorption);
-        media.push_back(after);
-        absorbs.push_back(after.absorption() != vec3(0.0f));
-        crossings_.resize(media.size() * objects_ * 2, -1);  // a row of crossings for the new entry
-        return crossings_[at] = static_cast<std::int32_t>(media.size() - 1);
-    }
-    std::size_t bytes() const
-    {
-        return media.capacity() * sizeof(Media) + absorbs.capacity() +
-               crossings_.capacity() * sizeof(std::int32_t);
-    }
-
-private:
-    std::size_t objects_ = 0;
-    std::vector<std::int32_t>
-        crossings_;  // [(from * objects + object) * 2 + entering]: the entry, or -1
-};
-
-//! region lane_tally
-// How full the packets were at each depth: packets traced and the lanes live in them. Depth 0
-// is a row's pixels, full but for a row's last packet; deeper, the regrouped rays. Beside them,
-// the packets the same rays would have filled had each primary packet kept its own rays.
-struct LaneTally {
-    std::array<std::uint64_t, kMaxDepthLimit + 1> packets{}, lanes{}, unregrouped{};
-    std::size_t peak_bytes = 0;  // the most one band's queues, tree and media held (per thread)
-
-    LaneTally& operator+=(const LaneTally& o)
-    {
-        for (std::size_t d = 0; d < packets.size(); ++d)
-            packets[d] += o.packets[d], lanes[d] += o.lanes[d], unregrouped[d] += o.unregrouped[d];
-        peak_bytes = std::max(peak_bytes, o.peak_bytes);
-        return *this;
-    }
-    // Live lanes over lanes there were, at `depth`, or over every depth from 1 on (depth -1);
-    // in the packets traced, or in those had the rays not been regrouped.
-    double occupancy(int depth, bool regrouped = true) const
-    {
-        const std::array<std::uint64_t, kMaxDepthLimit + 1>& traced = regrouped ? packets : unregrouped;
-        std::uint64_t p = 0, l = 0;
-        for (std::size_t d = depth < 0 ? 1 : static_cast<std::size_t>(depth);
-             d <= (depth < 0 ? packets.size() - 1 : static_cast<std::size_t>(depth)); ++d)
-            p += traced[d], l += lanes[d];
-        return p == 0 ? 0.0 : static_cast<double>(l) / (static_cast<double>(p) * kLanes);
-    }
+    std::vector<std::size_t> depth_starts_;
 };
 //! endregion
-
-// One thread's working memory, kept from band to band and frame to frame.
-struct BandScratch {
-    RayQueue now, next;
-    std::vector<RayNode> nodes;
-    MediaArena media;
-    LaneTally tally;
-
-    std::size_t bytes() const
-    {
-        return now.bytes() + next.bytes() + nodes.capacity() * sizeof(RayNode) + media.bytes();
-    }
-};
 
 }  // namespace raystep::fast

@@ -63,6 +63,16 @@ public:
 
     inline Surface surface_at(const Packet& p, maskv hit, floatv t, intv object) const;
 
+    // common/shapes' enters() for 16 lanes: whether each ray going along d, at `point` on its
+    // object, goes in: (point - centre) . d < 0 on a sphere, normal . d < 0 on a plane.
+    maskv entering(const V3& point, const V3& d, intv object) const
+    {
+        const V3 centre{field(Field::cx, object), field(Field::cy, object), field(Field::cz, object)};
+        const V3 normal{field(Field::nx, object), field(Field::ny, object), field(Field::nz, object)};
+        const maskv plane = simd::gt(field(Field::is_plane, object), 0.5f);
+        return simd::lt(simd::select(plane, dot(normal, d), dot(point - centre, d)), 0.0f);
+    }
+
     // The light of each `hit` lane from the ambient term and every light that reaches it; the
     // lanes with a blocked shadow ray are added to *shadowed, when given (glass_lanes.hpp). With
     // `glass`, a blocked shadow ray brings the share of its light that glass lets through

@@ -1,6 +1,6 @@
 // The arithmetic on packets that chapter 10 needs and the vector extensions lack or do slowly
 // (simd.hpp has the types, the masks and the comparisons): square roots and the estimate of
-// 1/sqrt, gathers and permutes, fused multiply-adds, whole powers and when a power surely underflows, rounding down, min and max,
+// 1/sqrt, compress and expand, gathers and permutes, fused multiply-adds, whole powers and when a power surely underflows, rounding down, min and max,
 // each with an intrinsic where the target has one and a plain loop elsewhere.
 #pragma once
 
@@ -44,6 +44,21 @@ inline floatv compress(maskv m, floatv v)
 }
 inline intv compress(maskv m, intv v) { return bits(compress(m, from_bits(v))); }
 
+// compress undone: the first lanes of v spread out, in lane order, to the lanes m selects; the
+// other lanes are 0. AVX-512's vpexpandd; elsewhere, a loop.
+inline intv expand(maskv m, intv v)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<intv>(_mm512_maskz_expand_epi32(m.bits, reinterpret_cast<__m512i>(v)));
+#else
+    intv r{};
+    int k = 0;
+    for (int i = 0; i < kLanes; ++i)
+        if (lane_set(m, i)) r[i] = v[k++];
+    return r;
+#endif
+}
+
 // base[index[i]] in lane i; every index must be valid.
 inline floatv gather(const float* base, intv index)
 {
@@ -54,6 +69,21 @@ inline floatv gather(const float* base, intv index)
     return reinterpret_cast<floatv>(_mm256_i32gather_ps(base, reinterpret_cast<__m256i>(index), 4));
 #else
     floatv r{};  // (cppcheck cannot see the loop fill every lane)
+    for (int i = 0; i < kLanes; ++i) r[i] = base[index[i]];
+    return r;
+#endif
+}
+
+// The same for a table of whole numbers.
+inline intv gather(const std::int32_t* base, intv index)
+{
+#if defined(__AVX512F__)
+    return reinterpret_cast<intv>(_mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xFFFF,
+                                                              reinterpret_cast<__m512i>(index), base, 4));
+#elif defined(__AVX2__)
+    return reinterpret_cast<intv>(_mm256_i32gather_epi32(base, reinterpret_cast<__m256i>(index), 4));
+#else
+    intv r{};
     for (int i = 0; i < kLanes; ++i) r[i] = base[index[i]];
     return r;
 #endif

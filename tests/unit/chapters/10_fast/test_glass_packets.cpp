@@ -1,7 +1,8 @@
 // The pieces of glass in packets, each against chapter 09's scalar code bit for bit: Fresnel's
 // split for 16 lanes (on random rays and at the stiff places: the critical angle, head on,
-// grazing, equal indices), shadow rays through glass, the tree's sums against the recursion,
-// the media a crossing leads to, and a queue's last, partial packet.
+// grazing, equal indices), shadow rays through glass, whether a ray enters its surface, the
+// tree's sums against the recursion, the media a crossing leads to, and a queue's last, partial
+// packet.
 // Built with chapter 10's own flags (-march=native), so it tests the code 10_fast runs.
 #include <doctest/doctest.h>
 
@@ -12,7 +13,8 @@
 
 #include "chapters/09_refraction/refraction.hpp"
 #include "chapters/09_refraction/scenes.hpp"
-#include "chapters/10_fast/ray_tree.hpp"
+#include "chapters/10_fast/band_scratch.hpp"
+#include "chapters/10_fast/shade.hpp"
 #include "chapters/10_fast/shadows_through_glass.hpp"
 #include "chapters/10_fast/snell_lanes.hpp"
 
@@ -138,31 +140,88 @@ TEST_CASE("shadow rays through glass in lanes keep chapter 09's share of the lig
     CHECK(mismatches == 0);
 }
 
+TEST_CASE("whether a ray enters its surface, 16 lanes at once, is enters() of every shape, also on the rim")
+{
+    // Points on the gallery's spheres and plane, and directions from every side: random ones, and
+    // ones rounded to lie along the surface, where the dot product is a rounding from 0.
+    const Scene scene = glass_gallery_scene();
+    const Shader shader(scene, ShadingShortcuts{});
+    std::mt19937 gen(31);
+    int mismatches = 0, in = 0, out = 0;
+    for (int round = 0; round < 200; ++round) {
+        V3 point{}, d{};
+        simd::intv object{};
+        bool expected[simd::kLanes] = {};
+        for (int l = 0; l < simd::kLanes; ++l) {
+            const auto i = static_cast<std::size_t>((round * simd::kLanes + l) % static_cast<int>(scene.objects.size()));
+            const Object& o = scene.objects[i];
+            vec3 at, dir = random_unit(gen);
+            if (const Sphere* sp = std::get_if<Sphere>(&o.shape)) {
+                const vec3 out_normal = random_unit(gen);
+                at = sp->centre + sp->radius * out_normal;
+                if (round % 2 == 1) dir = glm::normalize(glm::cross(out_normal, dir));  // along the surface
+            } else {
+                const Plane& pl = std::get<Plane>(o.shape);
+                at = pl.point + vec3(dir.x, 0.0f, dir.z) * 100.0f;
+                if (round % 2 == 1) dir = glm::normalize(glm::cross(pl.normal, dir));
+            }
+            object[l] = static_cast<std::int32_t>(i);
+            point.x[l] = at.x, point.y[l] = at.y, point.z[l] = at.z;
+            d.x[l] = dir.x, d.y[l] = dir.y, d.z[l] = dir.z;
+            expected[l] = std::visit([&](const auto& shape) { return enters(shape, at, dir); }, o.shape);
+        }
+        const maskv got = shader.entering(point, d, object);
+        for (int l = 0; l < simd::kLanes; ++l) {
+            mismatches += simd::lane_set(got, l) != expected[l];
+            (expected[l] ? in : out) += 1;
+        }
+    }
+    CHECK(mismatches == 0);
+    CHECK(in > 100);
+    CHECK(out > 100);
+}
+
 TEST_CASE(
     "a ray tree adds up as chapter 09's recursion: own light, the two shares, then absorption")
 {
-    // A glass surface (node 0) whose reflected ray hits a mirror (node 1, its reflection the
-    // sky: node 3) and whose transmitted ray crosses absorbing glass to a matte surface (node 2).
-    std::vector<RayNode> nodes(4);
-    nodes[0].colour = vec3(0.01f, 0.02f, 0.03f);
-    nodes[0].child = {1, 2};
-    nodes[0].share = {0.08f, 0.87f};
-    nodes[1].colour = vec3(0.3f, 0.1f, 0.2f);
-    nodes[1].child = {3, -1};
-    nodes[1].share = {0.4f, 0.0f};
-    nodes[2].colour = vec3(0.5f, 0.6f, 0.7f);
-    nodes[2].absorbs = true;
-    nodes[2].absorbed = vec3(0.9f, 0.99f, 0.95f);
-    nodes[3].colour = vec3(0.2f, 0.3f, 0.9f);
-    add_up(nodes);
+    // A glass surface (ray 0, depth 0) whose reflected ray hits a mirror (ray 1) and whose
+    // transmitted ray crosses absorbing glass to a matte surface (ray 2), both at depth 1; the
+    // mirror's reflection is the sky (ray 3, depth 2). Each is written as a packet writes it:
+    // lane 0 of a packet whose first ray it is.
+    RayTree tree;
+    tree.begin_depth();
+    REQUIRE(tree.grow(1) == 0);
+    tree.begin_depth();
+    const maskv one = simd::from_bitmask(1u);
+    auto colour = [](vec3 c) { return V3{simd::splat(c.x), simd::splat(c.y), simd::splat(c.z)}; };
+    tree.set_colour(0, one, colour(vec3(0.01f, 0.02f, 0.03f)));
+    REQUIRE(tree.grow(1) == 1);
+    tree.link(0, one, 0, simd::splat_int(1), simd::splat(0.08f));
+    REQUIRE(tree.grow(1) == 2);
+    tree.link(0, one, 1, simd::splat_int(2), simd::splat(0.87f));
+    tree.begin_depth();
+    tree.set_colour(1, one, colour(vec3(0.3f, 0.1f, 0.2f)));
+    REQUIRE(tree.grow(1) == 3);
+    tree.link(1, one, 0, simd::splat_int(3), simd::splat(0.4f));
+    tree.set_colour(2, one, colour(vec3(0.5f, 0.6f, 0.7f)));
+    tree.set_absorbed(2, vec3(0.9f, 0.99f, 0.95f));
+    tree.begin_depth();
+    tree.set_colour(3, one, colour(vec3(0.2f, 0.3f, 0.9f)));
+    tree.add_up();
     vec3 mirror = vec3(0.3f, 0.1f, 0.2f);
     mirror += 0.4f * vec3(0.2f, 0.3f, 0.9f);
     const vec3 matte = vec3(0.5f, 0.6f, 0.7f) * vec3(0.9f, 0.99f, 0.95f);
     vec3 glass_colour = vec3(0.01f, 0.02f, 0.03f);
     glass_colour += 0.08f * mirror;
     glass_colour += 0.87f * matte;
-    CHECK(nodes[0].colour == glass_colour);
-    CHECK(nodes[2].colour == matte);
+    auto at = [&](std::int32_t ray) {
+        const V3 c = tree.colours(ray);
+        return vec3(c.x[0], c.y[0], c.z[0]);
+    };
+    CHECK(at(0) == glass_colour);
+    CHECK(at(1) == mirror);
+    CHECK(at(2) == matte);
+    CHECK(at(3) == vec3(0.2f, 0.3f, 0.9f));
 }
 
 TEST_CASE(
@@ -194,7 +253,7 @@ TEST_CASE(
 TEST_CASE("rays pushed lane by lane are packed in lane order; a queue's last packet repeats a real ray")
 {
     // Lanes 1, 4 and 6 (of those there are) send a ray on, twice: the queue holds them side by side,
-    // in lane order, with the nodes 10, 11, ... they were given.
+    // in lane order.
     RayQueue q;
     const maskv m = simd::from_bitmask(0b1010010u & simd::kAllLanes);
     const int sent = std::popcount(simd::movemask(m));
@@ -205,24 +264,23 @@ TEST_CASE("rays pushed lane by lane are packed in lane order; a queue's last pac
     const V3 origin{x, x, x}, direction{simd::splat(0.0f), simd::splat(0.0f), simd::splat(1.0f)};
     for (int round = 0; round < 2; ++round) {
         q.make_room(2 * simd::kLanes);
-        q.push_lanes(m, origin, direction, weight, medium, from, 10 + round * sent);
+        q.push_lanes(m, origin, direction, weight, medium, from);
     }
     REQUIRE(q.size() == static_cast<std::size_t>(2 * sent));
     const int expected[] = {1, 4, 6};
     for (std::size_t i = 0; i < q.size(); ++i) {
         CHECK(q.ox[i] == static_cast<float>(expected[i % static_cast<std::size_t>(sent)]));
         CHECK(q.medium[i] == expected[i % static_cast<std::size_t>(sent)]);
-        CHECK(q.node[i] == 10 + static_cast<int>(i));
     }
     Packet p;
     floatv w;
-    intv node, med, packet;
-    const int lanes = q.load(0, p, w, node, med, packet);
+    intv med, packet;
+    const int lanes = q.load(0, p, w, med, packet);
     CHECK(q.packets_unregrouped() == 1);
     CHECK(lanes == std::min(2 * sent, simd::kLanes));
     for (int l = 0; l < simd::kLanes; ++l) {
         const int ray = l < lanes ? l : 0;
-        CHECK(static_cast<int>(node[l]) == 10 + ray);  // lanes copied out: a lane is no reference
+        CHECK(static_cast<float>(p.ox[l]) == static_cast<float>(expected[ray % sent]));  // lanes copied out: a lane is no reference
         CHECK(static_cast<int>(packet[l]) == 4);
         CHECK(static_cast<float>(p.dz[l]) == 1.0f);
     }

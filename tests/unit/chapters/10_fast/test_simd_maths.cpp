@@ -134,3 +134,31 @@ TEST_CASE("a highlight that surely underflows is what std::pow gives, 0, and the
     MESSAGE("said 0 without pow: " << said_zero << " of " << pow_zero);
     CHECK(said_zero > pow_zero * 99 / 100);
 }
+
+TEST_CASE("expand undoes compress for every mask of a packet's lanes, and a gather of whole numbers fetches them")
+{
+    using simd::intv;
+    intv lanes{};
+    for (int l = 0; l < simd::kLanes; ++l) lanes[l] = 100 + l;
+    // Every mask for 4 and 8 lanes; for 16 a spread of them (all 65,536 would be slow in debug).
+    const std::uint32_t step = simd::kLanes == 16 ? 97u : 1u;
+    for (std::uint32_t bits = 0; bits <= simd::kAllLanes; bits += step) {
+        const maskv m = simd::from_bitmask(bits);
+        const intv packed = simd::compress(m, lanes), spread = simd::expand(m, packed);
+        int k = 0;
+        for (int l = 0; l < simd::kLanes; ++l) {
+            if (simd::lane_set(m, l)) {
+                CHECK(packed[k++] == 100 + l);
+                CHECK(spread[l] == 100 + l);
+            } else {
+                CHECK(spread[l] == 0);
+            }
+        }
+        for (; k < simd::kLanes; ++k) CHECK(packed[k] == 0);
+    }
+    const std::int32_t table[] = {7, -1, 42, 5, 9, 11, -8, 3};
+    intv at{};
+    for (int l = 0; l < simd::kLanes; ++l) at[l] = (5 * l + 3) % 8;
+    const intv got = simd::gather(table, at);
+    for (int l = 0; l < simd::kLanes; ++l) CHECK(got[l] == table[(5 * l + 3) % 8]);
+}
