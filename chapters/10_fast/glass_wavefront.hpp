@@ -115,6 +115,7 @@ private:
                      Counters& c) const
     {
         const maskv live = live_lanes(lanes);
+        w.tree.start(first, live);
         w.next.make_room(2 * static_cast<std::size_t>(kLanes));  // each lane sends at most two rays on
         ++w.tally.packets[static_cast<std::size_t>(depth)];
         w.tally.lanes[static_cast<std::size_t>(depth)] += static_cast<std::uint64_t>(lanes);

@@ -35,9 +35,9 @@ struct RayTree {
     // The rays of the next depth start here (the first depth's at 0).
     void begin_depth() { depth_starts_.push_back(size_); }
 
-    // n new rays, with no children and nothing absorbed yet; returns the first one's number.
-    // Every field keeps a register's lanes past the last ray, for whole-register loads and
-    // stores (a store writes back what it read in the lanes it does not set).
+    // Room for n new rays; returns the first one's number. Every field keeps a register's lanes
+    // past the last ray, for whole-register loads and stores (a store writes back what it read
+    // in the lanes it does not set).
     std::int32_t grow(std::size_t n)
     {
         const std::size_t first = size_, end = size_ + n + kLanes;
@@ -49,9 +49,15 @@ struct RayTree {
             child[0].resize(room), child[1].resize(room);
         }
         size_ += n;
-        for (auto& f : absorbed) std::fill(&f[first], &f[size_], 1.0f);
-        for (auto& f : child) std::fill(&f[first], &f[size_], -1);
         return static_cast<std::int32_t>(first);
+    }
+
+    // Rays first .. first + kLanes - 1, in the lanes of m, as they start to be traced: no
+    // children, nothing absorbed.
+    void start(std::int32_t first, maskv m)
+    {
+        for (auto& f : absorbed) store(f, first, m, simd::splat(1.0f));
+        for (auto& f : child) store(f, first, m, simd::splat_int(-1));
     }
 
     // Rays first .. first + kLanes - 1, in the lanes of m: their own light, and their links to
