@@ -90,7 +90,7 @@ public:
             for (int x0 = 0; x0 < width; x0 += kLanes) {
                 const int lanes = std::min(kLanes, width - x0);
                 V3 colour = w.tree.colours((y - y0) * width + x0);
-                if (lanes < kLanes)  // past the row's end, lanes repeat its first pixel
+                if (lanes < kLanes)  // past the row's end, lanes repeat the packet's first pixel
                     colour = select(live_lanes(lanes), colour, V3{simd::splat(colour.x[0]), simd::splat(colour.y[0]), simd::splat(colour.z[0])});
                 pixels.write(x0, y, lanes, colour, image);
             }

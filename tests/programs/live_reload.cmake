@@ -12,6 +12,9 @@
 #   cmake -D PROGRAM=... -D XVFB_RUN=... -D PNG_TOOL=... -D SOURCE=... -D DIR=... -D MODE=swap|broken
 #         -P live_reload.cmake
 file(REMOVE_RECURSE ${DIR})
+# xvfb-run keeps its display's cookie in a file of ours beside DIR (-f), not in a temporary
+# folder of its own, whose removal can fail after the program has ended (exit 5).
+file(REMOVE ${DIR}.Xauthority)
 file(MAKE_DIRECTORY ${DIR}/shots)
 file(COPY_FILE ${SOURCE}/scenes/gallery.json ${DIR}/scene.json)
 set(size 160x120)
@@ -31,7 +34,7 @@ endif()
 # it to the end so that both finish together.
 set(watch "n=0; while [ ! -e shots/11_live-shot-001.png ] && [ $n -lt 3000 ]; do sleep 0.02; n=$((n+1)); done; \
 mv next.json scene.json; cat >/dev/null")
-execute_process(COMMAND ${XVFB_RUN} -a ${PROGRAM} --window --size ${size} --passes 1 --scene-file scene.json
+execute_process(COMMAND ${XVFB_RUN} -a -f ${DIR}.Xauthority ${PROGRAM} --window --size ${size} --passes 1 --scene-file scene.json
                         --events events.txt --shots shots --json window.json
                 COMMAND sh -c "${watch}"
                 WORKING_DIRECTORY ${DIR} RESULTS_VARIABLE codes ERROR_VARIABLE err TIMEOUT 120)

@@ -8,12 +8,15 @@
 # 0.05 % of pixels, as live_window.cmake).
 #   cmake -D PROGRAM=... -D XVFB_RUN=... -D PNG_TOOL=... -D DIR=... -P live_shots.cmake
 file(REMOVE_RECURSE ${DIR})
+# xvfb-run keeps its display's cookie in a file of ours beside DIR (-f), not in a temporary
+# folder of its own, whose removal can fail after the program has ended (exit 5).
+file(REMOVE ${DIR}.Xauthority)
 file(MAKE_DIRECTORY ${DIR}/shots)
 file(WRITE ${DIR}/first.events "0 key p\n2 key 6\n4 key p\n6 quit\n")
 file(WRITE ${DIR}/second.events "1 key p\n3 quit\n")
 
 function(window events out_var)
-  execute_process(COMMAND ${XVFB_RUN} -a ${PROGRAM} --window --size 160x120 --passes 1 --events ${DIR}/${events}
+  execute_process(COMMAND ${XVFB_RUN} -a -f ${DIR}.Xauthority ${PROGRAM} --window --size 160x120 --passes 1 --events ${DIR}/${events}
                           --shots ${DIR}/shots
                   WORKING_DIRECTORY ${DIR} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
   if(NOT code EQUAL 0 OR NOT err STREQUAL "")

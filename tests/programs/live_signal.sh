@@ -7,7 +7,7 @@ set -u
 program=$1
 xvfb=$2
 dir=$3
-rm -rf "$dir"
+rm -rf "$dir" "$dir.Xauthority"
 mkdir -p "$dir"
 cd "$dir" || exit 1
 status=0
@@ -16,7 +16,9 @@ for pair in INT:2 TERM:15 HUP:1; do
     # xvfb-run stays the parent; the signal goes to the program itself, found by its pid file.
     # A job started with & has SIGINT ignored (as nohup would have SIGHUP), and the program
     # keeps a signal ignored: env gives it SIGINT as a terminal's foreground job has it.
-    "$xvfb" -a env --default-signal=INT sh -c 'echo $$ >pid; exec "$0" --window --size 160x120' "$program" \
+    # xvfb-run keeps its display's cookie in a file of ours (-f), not in a temporary folder of
+    # its own, whose removal can fail after the program has ended (exit 5).
+    "$xvfb" -a -f "$dir.Xauthority" env --default-signal=INT sh -c 'echo $$ >pid; exec "$0" --window --size 160x120' "$program" \
         >out 2>err &
     runner=$!
     tries=0

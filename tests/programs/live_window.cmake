@@ -7,6 +7,9 @@
 # nothing is left in the folder, and the run ends with exit code 1.
 #   cmake -D PROGRAM=... -D XVFB_RUN=... -D PNG_TOOL=... -D DIR=... [-D UNWRITABLE=ON] -P live_window.cmake
 file(REMOVE_RECURSE ${DIR})
+# xvfb-run keeps its display's cookie in a file of ours beside DIR (-f), not in a temporary
+# folder of its own, whose removal can fail after the program has ended (exit 5).
+file(REMOVE ${DIR}.Xauthority)
 file(MAKE_DIRECTORY ${DIR}/shots)
 # Two steps ahead, a turn right and up, a step right, a wider view (the headless run replays
 # these), then, in the window only, a screenshot.
@@ -25,7 +28,7 @@ if(UNWRITABLE)
   set(limit bash -c "trap '' XFSZ && ulimit -f 8 && exec \"$0\" \"$@\"")
   set(expected_code 1)
 endif()
-execute_process(COMMAND ${XVFB_RUN} -a ${limit} ${PROGRAM} --window --size 320x240 --events ${DIR}/events.txt
+execute_process(COMMAND ${XVFB_RUN} -a -f ${DIR}.Xauthority ${limit} ${PROGRAM} --window --size 320x240 --events ${DIR}/events.txt
                         --passes 1 --shots ${DIR}/shots --json ${DIR}/window.json
                 WORKING_DIRECTORY ${DIR} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err
                 TIMEOUT 120)

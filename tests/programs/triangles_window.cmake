@@ -5,9 +5,12 @@
 # scripted quit, with two screenshots, and leave nothing else.
 #   cmake -D PROGRAM=... -D XVFB_RUN=... -D PNG_TOOL=... -D DIR=... -P triangles_window.cmake
 file(REMOVE_RECURSE ${DIR})
+# xvfb-run keeps its display's cookie in a file of ours beside DIR (-f), not in a temporary
+# folder of its own, whose removal can fail after the program has ended (exit 5).
+file(REMOVE ${DIR}.Xauthority)
 file(MAKE_DIRECTORY ${DIR}/shots)
 file(WRITE ${DIR}/events.txt "2 key p\n4 drag 80 0\n6 key p\n10 quit\n")
-execute_process(COMMAND ${XVFB_RUN} -a ${PROGRAM} --window --size 160x120 --events ${DIR}/events.txt --passes 1
+execute_process(COMMAND ${XVFB_RUN} -a -f ${DIR}.Xauthority ${PROGRAM} --window --size 160x120 --events ${DIR}/events.txt --passes 1
                         --shots ${DIR}/shots --json ${DIR}/window.json --quiet
                 WORKING_DIRECTORY ${DIR} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
 if(NOT code EQUAL 0)
