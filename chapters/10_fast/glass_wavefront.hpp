@@ -244,7 +244,6 @@ private:
         for (std::uint32_t bits = simd::movemask(m); bits != 0; bits &= bits - 1)
             f(std::countr_zero(bits));
     }
-    static vec3 lane(const V3& v, int l) { return {v.x[l], v.y[l], v.z[l]}; }
     static maskv live_lanes(int lanes)
     {
         return simd::from_bitmask(lanes == kLanes ? simd::kAllLanes : (1u << lanes) - 1u);
