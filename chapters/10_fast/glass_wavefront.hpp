@@ -12,14 +12,13 @@
 
 #include <bit>
 #include <cstdint>
-#include <variant>
 
 #include "chapters/09_refraction/refraction.hpp"
+#include "chapters/10_fast/band_scratch.hpp"
 #include "chapters/10_fast/glass_lanes.hpp"
 #include "chapters/10_fast/hit_search.hpp"
 #include "chapters/10_fast/pixels.hpp"
 #include "chapters/10_fast/primary_rays.hpp"
-#include "chapters/10_fast/band_scratch.hpp"
 #include "chapters/10_fast/shade.hpp"
 #include "chapters/10_fast/shadows_through_glass.hpp"
 #include "chapters/10_fast/snell_lanes.hpp"
