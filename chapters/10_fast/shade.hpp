@@ -42,6 +42,7 @@ struct Surface {
     V3 point, error, normal, colour;
     V3 above;  // the point pushed off the surface on the normal's side (offset_origin)
     floatv ambient, diffuse, specular, shininess, reflectivity;
+    intv object;  // which object each lane hit (object 0 for a lane that missed)
 };
 
 class Shader {
@@ -159,6 +160,13 @@ private:
                 by_lane = shiny & ~whole;
             }
         }
+        // Far down a highlight's tail (r.e at or below the material's cut) the power is 0: one
+        // compare for 16 lanes instead of a look and a call each.
+        if (simd::any(by_lane)) {
+            const maskv tail = by_lane & simd::le(r_dot_e, field(Field::underflow_cut, s.object));
+            highlight = simd::select(tail, simd::splat(0.0f), highlight);
+            by_lane = by_lane & ~tail;
+        }
         for (std::uint32_t m = simd::movemask(by_lane); m != 0; m &= m - 1) {
             const int l = std::countr_zero(m);
             // chapter 07's, lane by lane; 0 without the call where its answer is surely 0
@@ -169,7 +177,7 @@ private:
 
     // What shading fetches per lane, one array per field, in the scene's object order.
     enum class Field { cx, cy, cz, radius, inverse_radius, nx, ny, nz, px, py, pz, r, g, b,
-                       ambient, diffuse, specular, shininess, reflectivity, is_plane, count };
+                       ambient, diffuse, specular, shininess, reflectivity, is_plane, underflow_cut, count };
 
     void build_fields();
     RAYSTEP_HOT floatv field(Field f, intv object) const
@@ -213,7 +221,9 @@ inline void Shader::build_fields()
         const float values[] = {sp.centre.x, sp.centre.y, sp.centre.z, sp.radius, 1.0f / sp.radius,
                                 pl.normal.x, pl.normal.y, pl.normal.z, pl.point.x, pl.point.y, pl.point.z,
                                 m.colour.r, m.colour.g, m.colour.b, m.ambient, m.diffuse,
-                                m.specular, m.shininess, m.reflectivity, plane ? 1.0f : 0.0f};
+                                m.specular, m.shininess, m.reflectivity, plane ? 1.0f : 0.0f,
+                                // where chapter 07's power() squares, nothing is cut
+                                raystep::squares_to(m.shininess) ? 0.0f : simd::underflow_cut(m.shininess)};
         for (std::size_t f = 0; f < std::size(values); ++f) fields_[f * stride_ + i] = values[f];
     }
 }
@@ -273,6 +283,7 @@ RAYSTEP_HOT Surface Shader::surface_at(const Packet& p, maskv hit, floatv t, int
     const V3 d{p.dx, p.dy, p.dz};
     const V3 rough = V3{p.ox, p.oy, p.oz} + d * t;
     Surface s;
+    s.object = object;
     // Lanes that missed get a harmless point one unit off object 0's centre.
     const V3 centre{field(Field::cx, object), field(Field::cy, object), field(Field::cz, object)};
     on_spheres(select(hit, rough, centre + V3{simd::splat(1.0f), {}, {}}), object, s);

@@ -169,6 +169,17 @@ inline bool surely_underflows(float x, float n)
     const double log2_above = e + 2.0 * (m - 1.0) / ((m + 1.0) * 0.69314718055994530942);
     return static_cast<double>(n) * log2_above <= -151.0;
 }
+
+// The same question for 16 lanes at once, as one compare: x^n (n > 0) is at most 2^-152, so
+// std::pow's 0 by surely_underflows's reasoning, for every x at or below this cut, the largest
+// float not above 2^(-152 / n). 0 (no x in (0, 1) is cut) for n <= 0 or a NaN.
+inline float underflow_cut(float n)
+{
+    if (!(n > 0.0f)) return 0.0f;
+    const double cut = std::exp2(-152.0 / static_cast<double>(n));
+    const float rounded = static_cast<float>(cut);
+    return static_cast<double>(rounded) > cut ? std::nextafter(rounded, 0.0f) : rounded;
+}
 //! endregion
 
 // x^n for a whole number n >= 0 per lane, by squaring: x^32 is five multiplies where std::pow

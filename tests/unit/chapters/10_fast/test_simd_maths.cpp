@@ -5,6 +5,7 @@
 
 #include <bit>
 #include <cmath>
+#include <algorithm>
 #include <iterator>
 #include <random>
 
@@ -111,6 +112,24 @@ TEST_CASE("splat puts the value itself in every lane, -0 and infinities included
         for (int l = 0; l < simd::kLanes; ++l) CHECK(std::bit_cast<std::uint32_t>(s[l]) == std::bit_cast<std::uint32_t>(v));
     }
     CHECK(std::isnan(simd::splat(NAN)[simd::kLanes - 1]));
+}
+
+TEST_CASE("at or below underflow_cut(n), std::pow(x, n) is 0; a little above it, it is not")
+{
+    for (float n : {151.5f, 257.0f, 300.0f, 300.5f, 1000.0f, 4096.5f}) {
+        const float cut = simd::underflow_cut(n);
+        INFO("n " << n << ", cut " << cut);
+        REQUIRE(cut > 0.0f);
+        REQUIRE(cut < 1.0f);
+        for (int i = 0; i <= 100000; ++i) {
+            const float x = cut * static_cast<float>(i) / 100000.0f;  // (rounded: at most cut)
+            REQUIRE(std::pow(std::min(x, cut), n) == 0.0f);
+        }
+        CHECK(std::pow(cut * 1.02f, n) > 0.0f);  // the cut gives away little of the tail
+    }
+    CHECK(simd::underflow_cut(0.0f) == 0.0f);
+    CHECK(simd::underflow_cut(-300.0f) == 0.0f);
+    CHECK(simd::underflow_cut(std::nanf("")) == 0.0f);
 }
 
 TEST_CASE("a highlight that surely underflows is what std::pow gives, 0, and the cut is close to where pow reaches 0")
