@@ -233,7 +233,7 @@ private:
                         const V3& origin, const V3& direction, floatv weight, intv medium)
     {
         const std::int32_t first_child = w.tree.grow(lanes_in(m));
-        w.tree.link(at.first, m, branch, simd::splat_int(first_child) + simd::expand(m, lane_numbers()), share);
+        w.tree.link(at.first, m, branch, simd::splat_int(first_child) + simd::expand(m, simd::lane_numbers()), share);
         w.next.push_lanes(m, origin, direction, weight, medium, at.packet);
     }
 
@@ -246,12 +246,6 @@ private:
     static maskv live_lanes(int lanes)
     {
         return simd::from_bitmask(lanes == kLanes ? simd::kAllLanes : (1u << lanes) - 1u);
-    }
-    static intv lane_numbers()
-    {
-        intv n;
-        for (int l = 0; l < kLanes; ++l) n[l] = l;
-        return n;
     }
 
     const Scene& scene_;

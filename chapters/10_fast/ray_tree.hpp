@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -98,11 +99,8 @@ struct RayTree {
                     const intv c = load(child[k], first);
                     const maskv traced = live & simd::ge(c, 0);
                     if (!simd::any(traced)) continue;
-                    const intv at = simd::select(traced, c, simd::splat_int(0));
                     const floatv s = load(share[k], first);
-                    const V3 below{simd::gather(colour[0].data(), at), simd::gather(colour[1].data(), at),
-                                   simd::gather(colour[2].data(), at)};
-                    sum = select(traced, sum + s * below, sum);
+                    sum = select(traced, sum + s * children(c, traced), sum);
                 }
                 const V3 kept{load(absorbed[0], first), load(absorbed[1], first), load(absorbed[2], first)};
                 set_colour(first, live, sum * kept);
@@ -116,6 +114,21 @@ struct RayTree {
     }
 
 private:
+    // The colours of children c in the lanes of `traced`. A packet numbers the children it sends
+    // on one branch consecutively, in lane order (glass_wavefront.hpp's send_on), so where these
+    // 16 rays were one packet the children are one run: a load and an expand. Where they were
+    // not (a row whose end is not a packet's shifts the blocks), a gather per colour.
+    V3 children(intv c, maskv traced) const
+    {
+        const std::int32_t run = c[std::countr_zero(simd::movemask(traced))];
+        if (!simd::any(traced & simd::ne(c, simd::splat_int(run) + simd::expand(traced, simd::lane_numbers()))))
+            return {simd::expand(traced, load(colour[0], run)), simd::expand(traced, load(colour[1], run)),
+                    simd::expand(traced, load(colour[2], run))};
+        const intv at = simd::select(traced, c, simd::splat_int(0));
+        return {simd::gather(colour[0].data(), at), simd::gather(colour[1].data(), at),
+                simd::gather(colour[2].data(), at)};
+    }
+
     template <typename T, typename V>
     static void store(std::vector<T>& field, std::int32_t first, maskv m, V v)
     {

@@ -59,6 +59,16 @@ inline intv expand(maskv m, intv v)
 #endif
 }
 
+inline floatv expand(maskv m, floatv v) { return from_bits(expand(m, bits(v))); }
+
+// 0, 1, ..., kLanes - 1: each lane's own number.
+inline intv lane_numbers()
+{
+    intv n;
+    for (int l = 0; l < kLanes; ++l) n[l] = l;
+    return n;
+}
+
 // base[index[i]] in lane i; every index must be valid.
 inline floatv gather(const float* base, intv index)
 {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "chapters/09_refraction/refraction.hpp"
 #include "chapters/09_refraction/scenes.hpp"
@@ -226,6 +227,63 @@ TEST_CASE(
     CHECK(at(1) == mirror);
     CHECK(at(2) == matte);
     CHECK(at(3) == vec3(0.2f, 0.3f, 0.9f));
+}
+
+TEST_CASE("a ray tree reads a packet's children as one run, and children in any order by gathers")
+{
+    // Two packets of 16 rays at depth 0. The first sends a reflected ray on from every other
+    // lane, numbered in lane order as send_on numbers them (one run); the second from every
+    // lane, numbered backwards (no run: the gathers). Each sum is own + share * child.
+    RayTree tree;
+    tree.begin_depth();
+    REQUIRE(tree.grow(2 * simd::kLanes) == 0);
+    tree.begin_depth();
+    const maskv all = simd::all_lanes();
+    auto shade = [](int ray) { return vec3(0.01f * ray, 0.5f - 0.003f * ray, 0.2f + 0.007f * ray); };
+    auto lanes_of = [](auto f) {
+        V3 v;
+        for (int l = 0; l < simd::kLanes; ++l) v.x[l] = f(l).x, v.y[l] = f(l).y, v.z[l] = f(l).z;
+        return v;
+    };
+    floatv shares;
+    for (int l = 0; l < simd::kLanes; ++l) shares[l] = 0.25f + 0.01f * l;
+    std::vector<int> child_of(2 * simd::kLanes, -1);
+    for (int packet = 0; packet < 2; ++packet) {
+        const std::int32_t first = packet * simd::kLanes;
+        tree.start(first, all);
+        tree.set_colour(first, all, lanes_of([&](int l) { return shade(first + l); }));
+        std::uint32_t bits = 0;
+        for (int l = 0; l < simd::kLanes; l += packet == 0 ? 2 : 1) bits |= 1u << l;
+        const maskv m = simd::from_bitmask(bits);
+        const std::int32_t start = tree.grow(static_cast<std::size_t>(std::popcount(bits)));
+        intv children = simd::splat_int(-1);
+        int k = 0;
+        for (int l = 0; l < simd::kLanes; ++l)
+            if ((bits >> l) & 1u) {
+                children[l] = packet == 0 ? start + k : start + simd::kLanes - 1 - k;
+                child_of[static_cast<std::size_t>(first + l)] = children[l];
+                ++k;
+            }
+        tree.link(first, m, 0, children, shares);
+    }
+    tree.begin_depth();
+    const auto depth_1 = static_cast<std::int32_t>(2 * simd::kLanes);
+    for (std::int32_t first = depth_1; first < static_cast<std::int32_t>(tree.size()); first += simd::kLanes) {
+        tree.start(first, all);
+        tree.set_colour(first, all, lanes_of([&](int l) { return shade(first + l); }));
+    }
+    tree.add_up();
+    int compared = 0;
+    for (int ray = 0; ray < 2 * simd::kLanes; ++ray) {
+        const V3 c = tree.colours(ray);
+        const int l = ray % simd::kLanes;
+        vec3 expected = shade(ray);
+        if (child_of[static_cast<std::size_t>(ray)] >= 0)
+            expected += shares[l] * shade(child_of[static_cast<std::size_t>(ray)]);
+        CHECK(vec3(c.x[0], c.y[0], c.z[0]) == expected);
+        ++compared;
+    }
+    CHECK(compared == 2 * simd::kLanes);
 }
 
 TEST_CASE(
