@@ -24,6 +24,10 @@ struct Settings {
     // the hardware prefetches; rows one at a time break its stream at every row (measured in
     // docs/10-fast.md, "Threads").
     int rows_per_task = 8;
+    // Rows in a band of glass traced breadth first (glass_wavefront.hpp): a band's queues and
+    // tree grow with it, about 4 MB a thread at 4 rows and 8 MB at 8, and at 4 rows they stay
+    // nearer the core (two threads drew the glass scene about 2 % faster than at 8).
+    int band_rows = 4;
     Accel accel = Accel::automatic;
     // Exact tricks: the image stays chapter 07's, bit for bit.
     bool skip_sqrt = true;        // no square root or division for a sphere no lane can hit

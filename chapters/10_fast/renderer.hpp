@@ -117,14 +117,14 @@ private:
         });
     }
 
-    // With glass in packets: bands of settings_.rows_per_task rows, each traced breadth first
+    // With glass in packets: bands of settings_.band_rows rows, each traced breadth first
     // in its thread's own scratch memory (kept from frame to frame).
     template <bool kBvh, bool kSkip, bool kOnce>
     void run_bands(Image& image, Counters& counters, LaneTally* lanes) const
     {
         std::atomic<int> next_row{0};
         std::vector<Counters> per_thread(static_cast<std::size_t>(workers_.count()));
-        const int block = std::max(1, settings_.rows_per_task);
+        const int block = std::max(1, settings_.band_rows);
         workers_.run([&](int id) {
             Counters c;
             BandScratch& w = scratch_[static_cast<std::size_t>(id)];

@@ -157,12 +157,12 @@ inline fast::Workers& workers_for(int threads, bool pin)
 }
 
 // Rows handed out to `threads` threads (pinned to CPU i when `pin`) in blocks of consecutive
-// rows, as 10_fast's renderer hands them out (Settings::rows_per_task), each thread with its own
+// rows, as 10_fast hands out its glass bands (Settings::band_rows), each thread with its own
 // counters, summed at the end: block(first, end, counters) draws rows first to end - 1.
 template <typename Block>
 void parallel_blocks(int height, int threads, bool pin, Counters& counters, Block&& block)
 {
-    const int rows = std::max(1, fast::Settings{}.rows_per_task);
+    const int rows = std::max(1, fast::Settings{}.band_rows);
     std::atomic<int> next{0};
     std::vector<Counters> per(static_cast<std::size_t>(threads));
     workers_for(threads, pin).run([&](int id) {

@@ -140,6 +140,28 @@ TEST_CASE("the glass scene's image and glass counts do not depend on the number 
     CHECK(one.counters.shadow_rays == two.counters.shadow_rays);
 }
 
+TEST_CASE("the glass scene's image and counts do not depend on how many rows a band holds")
+{
+    // 97 rows: no band size below divides it evenly, so the last band is always short.
+    const Scene scene = scene_by_name("glass");
+    const Camera camera = camera_of(203, 97);
+    fast::Settings s;
+    s.threads = 1;
+    const FastFrame reference = render_fast(scene, camera, s, max_depth_for("glass"));
+    for (int rows : {0, 1, 3, 8, 200}) {  // 0: taken as 1; 200: the whole image in one band
+        CAPTURE(rows);
+        s.threads = 2;
+        s.band_rows = rows;
+        const FastFrame f = render_fast(scene, camera, s, max_depth_for("glass"));
+        CHECK(f.image.bytes() == reference.image.bytes());
+        CHECK(f.counters.shadow_rays == reference.counters.shadow_rays);
+        CHECK(f.counters.reflection_rays == reference.counters.reflection_rays);
+        CHECK(f.counters.refraction_rays_total() == reference.counters.refraction_rays_total());
+        CHECK(f.counters.intersection_tests == reference.counters.intersection_tests);
+        CHECK(f.counters.hits == reference.counters.hits);
+    }
+}
+
 TEST_CASE("scenes without glass take none of the glass path: chapter 07's image, and no glass work")
 {
     const Camera camera = camera_of(320, 240);
