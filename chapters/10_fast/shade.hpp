@@ -109,7 +109,7 @@ public:
             if constexpr (kGlass && !kBvh) {
                 // Brute force with glass: one pass over the objects says both whether and how
                 // much of the light each lane keeps, counted as chapter 09 counts it.
-                const V3 share = glass->through(shadow, lit, distance, c);
+                const V3 share = glass->template through<kDivideOnce>(shadow, lit, distance, c);
                 const maskv dimmed = simd::ne(share.x, 1.0f) | simd::ne(share.y, 1.0f) | simd::ne(share.z, 1.0f);
                 c.hits += lanes_in(lit & dimmed);
                 if (shadowed != nullptr) *shadowed |= lit & dimmed;
@@ -123,7 +123,7 @@ public:
             maskv open = lit & ~blocked;
             if (shadowed != nullptr) *shadowed |= blocked;
             if (kGlass && simd::any(blocked)) {
-                const V3 share = glass->through(shadow, blocked, distance, c);
+                const V3 share = glass->template through<kDivideOnce>(shadow, blocked, distance, c);
                 open |= blocked & (simd::gt(share.x, 0.0f) | simd::gt(share.y, 0.0f) | simd::gt(share.z, 0.0f));
                 if (!simd::any(open)) continue;
                 const V3 arriving = diffuse_and_specular(s, light, to_light, l_dot_n, to_eye, open);

@@ -2,9 +2,11 @@
 // lane's shadow ray keeps past the objects in its way. Chapter 09's transmittance multiplies
 // every object's share in the scene's order; an object the ray does not cross has share 1,
 // which changes no bit, so only the objects a lane crosses are multiplied in, still in the
-// scene's order. Which lanes cross an object is a SIMD test (the robust test with exact
-// divisions: chapter 09's t, bit for bit); the share of a crossing, its transparency per
-// surface and Beer-Lambert inside, is chapter 09's share_through, lane by lane.
+// scene's order. Which lanes cross an object is a SIMD test, the robust one: with exact
+// divisions, chapter 09's t, bit for bit; with kDivideOnce (the shortcuts), the packet's 1/(d.d)
+// for two of the three, as in the opaque kernels (a shadow ray's t is only compared with the
+// light's distance and measures the length inside glass). The share of a crossing, its
+// transparency per surface and Beer-Lambert inside, is chapter 09's share_through, lane by lane.
 #pragma once
 
 #include <array>
@@ -35,6 +37,7 @@ public:
     //! region through
     // The share of light each `live` lane keeps over `distance`: 1 with nothing in the way, 0
     // behind an opaque object, chapter 09's product behind glass.
+    template <bool kDivideOnce = false>
     V3 through(const Packet& p, maskv live, floatv distance, Counters& c) const
     {
         V3 share = splat(vec3(1.0f));
@@ -44,7 +47,7 @@ public:
             const Object& o = scene_.objects[i];
             tests += lanes_in(open);
             if (const Sphere* s = std::get_if<Sphere>(&o.shape))
-                past_sphere(p, *s, i, distance, open, share);
+                past_sphere<kDivideOnce>(p, *s, i, distance, open, share);
             else
                 past_plane(p, std::get<Plane>(o.shape), o.material.transparency, distance, open,
                            share);
@@ -60,13 +63,14 @@ private:
     // Chapter 09's share_through for the open lanes and sphere i: the first root t_a (the hit)
     // and, from outside, the far root t_b; the length inside is from max(t_a or 0) to
     // min(t_b or t_a, distance); one surface crossed for each end inside the shadow ray.
+    template <bool kDivideOnce>
     void past_sphere(const Packet& p, const Sphere& s, std::size_t i, floatv distance, maskv open,
                      V3& share) const
     {
         floatv t_b = simd::splat(0.0f);  // set by the test only where it gets that far
         maskv has_b = simd::no_lanes();
         const LaneHits h =
-            intersect_lanes<true, false>(p, offset_from(p, s.centre.x, s.centre.y, s.centre.z),
+            intersect_lanes<true, kDivideOnce>(p, offset_from(p, s.centre.x, s.centre.y, s.centre.z),
                                          s.radius * s.radius, open, &t_b, &has_b);
         const maskv crossing = h.hit & simd::lt(h.t, distance);
         if (!simd::any(crossing)) return;
