@@ -71,7 +71,7 @@ private:
         maskv has_b = simd::no_lanes();
         const LaneHits h =
             intersect_lanes<true, kDivideOnce>(p, offset_from(p, s.centre.x, s.centre.y, s.centre.z),
-                                         s.radius * s.radius, open, &t_b, &has_b);
+                                               s.radius * s.radius, open, &t_b, &has_b);
         const maskv crossing = h.hit & simd::lt(h.t, distance);
         if (!simd::any(crossing)) return;
         const Material& m = scene_.objects[i].material;
