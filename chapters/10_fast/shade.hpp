@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "chapters/10_fast/highlights.hpp"
 #include "chapters/10_fast/hit_search.hpp"
 #include "chapters/10_fast/shadows_through_glass.hpp"
 #include "common/scene/scene.hpp"
@@ -28,13 +29,6 @@ struct ShadingShortcuts {
     bool whole_power = true;
     bool rsqrt = true;  // a shortcut: 1/sqrt by estimate and Newton step, not sqrt and divisions
 };
-
-// common/shading/phong.hpp's squares_to for 16 lanes: where chapter 07's power() squares (a
-// whole shininess below 256) rather than calling std::pow.
-inline maskv squares_to(floatv n)
-{
-    return simd::ge(n, 0.0f) & simd::lt(n, 256.0f) & simd::eq(__builtin_convertvector(simd::to_int(n), floatv), n);
-}
 
 // A hit surface seen by 16 lanes: the point and its error bound, the normal facing the ray,
 // and the material there (lanes that missed hold object 0's values, and are masked out).
@@ -146,32 +140,9 @@ private:
         const floatv r_dot_e = dot(reflect(-to_light, s.normal), to_eye);
         const maskv shiny = open & simd::gt(r_dot_e, 0.0f);
         if (!simd::any(shiny)) return diffuse;
-        floatv highlight = simd::splat(0.0f);  // (r.e)^shininess
-        maskv by_lane = shiny;                 // the lanes left to chapter 07's power(), one at a time
-        if (shortcuts_.whole_power) {
-            if (one_shininess_ >= 0) {
-                const floatv x = simd::select(shiny, r_dot_e, simd::splat(0.0f));
-                highlight = simd::pow_whole(x, static_cast<unsigned>(one_shininess_));
-                by_lane = simd::no_lanes();
-            } else {
-                const maskv whole = shiny & squares_to(s.shininess);
-                const floatv x = simd::select(whole, r_dot_e, simd::splat(0.0f));
-                highlight = simd::pow_whole(x, simd::select(whole, simd::to_int(s.shininess), simd::splat_int(0)));
-                by_lane = shiny & ~whole;
-            }
-        }
-        // Far down a highlight's tail (r.e at or below the material's cut) the power is 0: one
-        // compare for 16 lanes instead of a look and a call each.
-        if (simd::any(by_lane)) {
-            const maskv tail = by_lane & simd::le(r_dot_e, field(Field::underflow_cut, s.object));
-            highlight = simd::select(tail, simd::splat(0.0f), highlight);
-            by_lane = by_lane & ~tail;
-        }
-        for (std::uint32_t m = simd::movemask(by_lane); m != 0; m &= m - 1) {
-            const int l = std::countr_zero(m);
-            // chapter 07's, lane by lane; 0 without the call where its answer is surely 0
-            highlight[l] = simd::surely_underflows(r_dot_e[l], s.shininess[l]) ? 0.0f : raystep::power(r_dot_e[l], s.shininess[l]);
-        }
+        const floatv highlight =
+            highlight_power(r_dot_e, s.shininess, shiny, shortcuts_.whole_power, one_shininess_,
+                            [&] { return field(Field::underflow_cut, s.object); });
         return select(shiny, diffuse + intensity * (s.specular * highlight), diffuse);
     }
 

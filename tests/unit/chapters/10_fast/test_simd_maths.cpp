@@ -3,12 +3,13 @@
 // Built with chapter 10's own flags (-march=native), so it tests the code 10_fast runs.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
-#include <algorithm>
 #include <iterator>
 #include <random>
 
+#include "chapters/10_fast/highlights.hpp"
 #include "chapters/10_fast/shade.hpp"
 #include "common/shading/surface.hpp"
 

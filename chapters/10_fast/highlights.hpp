@@ -1,0 +1,53 @@
+// The highlight's power, (r.e)^shininess, for 16 lanes, with chapter 07's bits
+// (common/shading/phong.hpp's power()): by the same squarings where the shininess is whole and
+// below 256, all lanes at once; by std::pow lane by lane elsewhere, as chapter 07 calls it,
+// except far down a highlight's tail, where that power is surely 0.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+
+#include "chapters/10_fast/lanes3.hpp"
+#include "common/shading/phong.hpp"
+
+namespace raystep::fast {
+
+// common/shading/phong.hpp's squares_to for 16 lanes: where chapter 07's power() squares (a
+// whole shininess below 256) rather than calling std::pow.
+inline maskv squares_to(floatv n)
+{
+    return simd::ge(n, 0.0f) & simd::lt(n, 256.0f) & simd::eq(__builtin_convertvector(simd::to_int(n), floatv), n);
+}
+
+// x^n in the `shiny` lanes (x > 0 there), 0 elsewhere. With `squarings`, whole exponents below
+// 256 are squared for all lanes at once, unrolled when the whole scene has one (`one_n`, or
+// -1). The other lanes call std::pow, but not where x is at or below cut(), the lanes'
+// underflow_cut (simd_maths.hpp): there the power is 0, one compare for 16 lanes.
+template <typename Cut>
+RAYSTEP_HOT floatv highlight_power(floatv x, floatv n, maskv shiny, bool squarings, int one_n, Cut&& cut)
+{
+    floatv power = simd::splat(0.0f);
+    maskv by_lane = shiny;  // the lanes left to chapter 07's power(), one at a time
+    if (squarings) {
+        if (one_n >= 0) {
+            power = simd::pow_whole(simd::select(shiny, x, simd::splat(0.0f)), static_cast<unsigned>(one_n));
+            by_lane = simd::no_lanes();
+        } else {
+            const maskv whole = shiny & squares_to(n);
+            power = simd::pow_whole(simd::select(whole, x, simd::splat(0.0f)),
+                                    simd::select(whole, simd::to_int(n), simd::splat_int(0)));
+            by_lane = shiny & ~whole;
+        }
+    }
+    if (!simd::any(by_lane)) return power;
+    const maskv tail = by_lane & simd::le(x, cut());
+    power = simd::select(tail, simd::splat(0.0f), power);
+    for (std::uint32_t m = simd::movemask(by_lane & ~tail); m != 0; m &= m - 1) {
+        const int l = std::countr_zero(m);
+        // chapter 07's, lane by lane; 0 without the call where its answer is surely 0
+        power[l] = simd::surely_underflows(x[l], n[l]) ? 0.0f : raystep::power(x[l], n[l]);
+    }
+    return power;
+}
+
+}  // namespace raystep::fast
