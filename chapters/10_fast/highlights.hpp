@@ -26,28 +26,28 @@ inline maskv squares_to(floatv n)
 template <typename Cut>
 RAYSTEP_HOT floatv highlight_power(floatv x, floatv n, maskv shiny, bool squarings, int one_n, Cut&& cut)
 {
-    floatv power = simd::splat(0.0f);
+    floatv result = simd::splat(0.0f);
     maskv by_lane = shiny;  // the lanes left to chapter 07's power(), one at a time
     if (squarings) {
         if (one_n >= 0) {
-            power = simd::pow_whole(simd::select(shiny, x, simd::splat(0.0f)), static_cast<unsigned>(one_n));
+            result = simd::pow_whole(simd::select(shiny, x, simd::splat(0.0f)), static_cast<unsigned>(one_n));
             by_lane = simd::no_lanes();
         } else {
             const maskv whole = shiny & squares_to(n);
-            power = simd::pow_whole(simd::select(whole, x, simd::splat(0.0f)),
-                                    simd::select(whole, simd::to_int(n), simd::splat_int(0)));
+            result = simd::pow_whole(simd::select(whole, x, simd::splat(0.0f)),
+                                     simd::select(whole, simd::to_int(n), simd::splat_int(0)));
             by_lane = shiny & ~whole;
         }
     }
-    if (!simd::any(by_lane)) return power;
+    if (!simd::any(by_lane)) return result;
     const maskv tail = by_lane & simd::le(x, cut());
-    power = simd::select(tail, simd::splat(0.0f), power);
+    result = simd::select(tail, simd::splat(0.0f), result);
     for (std::uint32_t m = simd::movemask(by_lane & ~tail); m != 0; m &= m - 1) {
         const int l = std::countr_zero(m);
         // chapter 07's, lane by lane; 0 without the call where its answer is surely 0
-        power[l] = simd::surely_underflows(x[l], n[l]) ? 0.0f : raystep::power(x[l], n[l]);
+        result[l] = simd::surely_underflows(x[l], n[l]) ? 0.0f : raystep::power(x[l], n[l]);
     }
-    return power;
+    return result;
 }
 
 }  // namespace raystep::fast
