@@ -42,7 +42,8 @@ inline std::size_t edit_distance(std::string_view a, std::string_view b)
 
 }  // namespace json_detail
 
-// ", did you mean 'radius'?" when one of `choices` is within two edits of `given`.
+// ", did you mean 'radius'?" when one of `choices` is within two edits of `given`. A choice may
+// be a name from the file (a material's), so it is quoted as the file's text is: escaped and cut.
 inline std::string did_you_mean(std::string_view given, const std::vector<std::string>& choices)
 {
     const std::string* best = nullptr;
@@ -54,13 +55,17 @@ inline std::string did_you_mean(std::string_view given, const std::vector<std::s
             best_distance = d;
         }
     }
-    return best ? ", did you mean '" + *best + "'?" : "";
+    return best ? ", did you mean " + json_detail::quoted(*best) + "?" : "";
 }
 
-inline std::string joined(const std::vector<std::string>& words)
+// "chrome, floor, red": the words escaped and cut as the file's text is (they may be names from
+// the file), and after the first `most` of them "and 9 more", so that a message stays one line
+// a person reads however many materials a file has.
+inline std::string joined(const std::vector<std::string>& words, std::size_t most = 12)
 {
     std::string out;
-    for (const std::string& w : words) out += (out.empty() ? "" : ", ") + w;
+    for (std::size_t i = 0; i < words.size() && i < most; ++i) out += (i == 0 ? "" : ", ") + json_detail::escaped(words[i]);
+    if (words.size() > most) out += " and " + std::to_string(words.size() - most) + " more";
     return out;
 }
 

@@ -111,6 +111,23 @@ TEST_CASE("scene file errors: a key twice, a material name twice, a material tha
           "line 1, column 80: objects[0].material: no material named 'red' (the file has no \"materials\")");
 }
 
+TEST_CASE("scene file errors: the names a refusal suggests and lists are escaped, and a long list is cut")
+{
+    // A material's name may hold any character JSON can escape; the message shows it as \xNN,
+    // the nearest name included, so that the message stays one printable line.
+    CHECK(refusal("{\n  \"materials\": {\"yel\\u0001lw\": {}},\n  \"objects\": [\n" + kSphereAt +
+                  R"([0, 0, 0], "radius": 100, "material": "yellow"})" + "\n  ]\n}\n") ==
+          "line 4, column 73: objects[0].material: no material named 'yellow', did you mean 'yel\\x01lw'? "
+          "(the materials are yel\\x01lw)");
+    // Twenty materials m00 to m19: the list names the first twelve and counts the rest.
+    std::string materials;
+    for (int i = 0; i < 20; ++i) materials += std::string(i ? ", " : "") + "\"m" + (i < 10 ? "0" : "") + std::to_string(i) + "\": {}";
+    CHECK(refusal("{\"materials\": {" + materials + "}, \"objects\": [" + kSphereAt +
+                  R"([0, 0, 0], "radius": 100, "material": "red"}]})") ==
+          "line 1, column 321: objects[0].material: no material named 'red' (the materials are m00, m01, m02, "
+          "m03, m04, m05, m06, m07, m08, m09, m10, m11 and 8 more)");
+}
+
 TEST_CASE("scene file errors: values out of range, with the range")
 {
     CHECK(refusal(with_red(kSphereAt + R"([0, 0, 0], "radius": -100, "material": "red"})")) ==
