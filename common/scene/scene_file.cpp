@@ -206,8 +206,8 @@ std::optional<std::string> beyond_chapter(const SceneFile& file, int chapter, co
 {
     for (std::size_t i = 0; i < file.scene.objects.size(); ++i) {
         const Material& m = file.scene.objects[i].material;
-        std::string what = file.object_at[i] + ": objects[" + std::to_string(i) + "] has material '" +
-                           file.material_of[i] + "', ";
+        std::string what = file.object_at[i] + ": objects[" + std::to_string(i) + "] has material " +
+                           json_detail::quoted(file.material_of[i]) + ", ";
         if (m.transparency > 0.0f && chapter < 9)
             return what.append("which is glass (transparency ").append(describe(m.transparency)).append("): ")
                 .append(program).append(" draws no glass (09_refraction and later do)");

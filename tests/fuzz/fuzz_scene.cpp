@@ -2,8 +2,9 @@
 // Bytes -> the file's text. Properties: the reader returns a scene that passes validate(), or
 // throws SettingError with one non-empty printable line that starts "line L, column C: " with
 // L a line of the input; nothing else is thrown (anything else escapes and libFuzzer reports
-// it). A scene it returns, written by scene_file_text and read again, gives the same text:
-// the writer and the reader agree on every value the reader accepts.
+// it). What chapters 04 and 08 cannot draw of a scene it returns is a message of that form.
+// A scene it returns, written by scene_file_text and read again, gives the same text: the
+// writer and the reader agree on every value the reader accepts.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -75,7 +76,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         fail("a scene read that does not validate", e.what());
     }
     if (file.material_of.size() != file.scene.objects.size()) fail("a material name missing", "");
-    (void)raystep::beyond_chapter(file, 4, "04_planes");
+    // What chapters 04 and 08 cannot draw (a mirror, glass) is a message of the same form.
+    for (const int chapter : {4, 8})
+        if (const auto beyond = raystep::beyond_chapter(file, chapter, "a chapter")) check_message(*beyond, text);
     const std::string written = raystep::scene_file_text(file);
     const std::string again = raystep::scene_file_text(raystep::read_scene_text(written));
     if (again != written) fail("written, read and written again, the text changed", written + "\n---\n" + again);

@@ -191,6 +191,13 @@ TEST_CASE("scene file errors: what a chapter cannot draw names the chapter that 
           "line 2, column 25: objects[0] has material 'glass', which is glass (transparency 0.95): 08_antialiasing "
           "draws no glass (09_refraction and later do)");
     CHECK_FALSE(beyond_chapter(glass, 9, "09_refraction"));
+    // The material's name is the file's text, shown as in every other message: cut after 40 bytes.
+    const std::string name = "glass of a name longer than forty characters";
+    const SceneFile named = read_scene_text(R"({"materials": {")" + name + R"(": {"transparency": 0.95}},
+            "objects": [{"shape": "sphere", "centre": [0, 0, 0], "radius": 100, "material": ")" + name + "\"}]}");
+    CHECK(beyond_chapter(named, 8, "08_antialiasing").value_or("") ==
+          "line 2, column 25: objects[0] has material 'glass of a name longer than forty charac...', which is glass "
+          "(transparency 0.95): 08_antialiasing draws no glass (09_refraction and later do)");
 }
 
 TEST_CASE("scene file errors: every refusal is one line")
