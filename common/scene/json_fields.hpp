@@ -59,12 +59,14 @@ inline std::string did_you_mean(std::string_view given, const std::vector<std::s
 }
 
 // "chrome, floor, red": the words escaped and cut as the file's text is (they may be names from
-// the file), and after the first `most` of them "and 9 more", so that a message stays one line
-// a person reads however many materials a file has.
-inline std::string joined(const std::vector<std::string>& words, std::size_t most = 12)
+// the file); given `most`, only the first `most` of them and "and 9 more", so that a list of
+// the file's names stays one line a person reads however many the file has.
+inline std::string joined(const std::vector<std::string>& words,
+                          std::size_t most = std::numeric_limits<std::size_t>::max())
 {
     std::string out;
-    for (std::size_t i = 0; i < words.size() && i < most; ++i) out += (i == 0 ? "" : ", ") + json_detail::escaped(words[i]);
+    for (std::size_t i = 0; i < words.size() && i < most; ++i)
+        out += (i == 0 ? "" : ", ") + json_detail::escaped(words[i]);
     if (words.size() > most) out += " and " + std::to_string(words.size() - most) + " more";
     return out;
 }

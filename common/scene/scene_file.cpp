@@ -127,7 +127,7 @@ inline void read_object(const JsonDocument& doc, const JsonNode& node, const std
         for (const auto& [n, m] : materials) names.push_back(n);
         doc.fail(material_node.at, o.member_path("material") + ": no material named " + json_detail::quoted(name) +
                                        (names.empty() ? " (the file has no \"materials\")"
-                                                      : did_you_mean(name, names) + " (the materials are " + joined(names) + ")"));
+                                                      : did_you_mean(name, names) + " (the materials are " + joined(names, 12) + ")"));
     }
     Checker checker{};  // none: a plain surface (vec3 has no default value of its own)
     if (const JsonNode* c = o.find("checker")) checker = read_checker(doc, JsonObject(doc, *c, o.member_path("checker"), {"other_colour", "size"}));
