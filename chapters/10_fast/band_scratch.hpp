@@ -1,6 +1,7 @@
 // What breadth-first glass tracing keeps between depths (glass_wavefront.hpp): the rays
 // waiting at the next depth, one array per field, so that any 16 of them load as one packet
-// however their parents were scattered; the tree of every ray traced (ray_tree.hpp); the media
+// however their parents were scattered; the shadow rays waiting for the depth's end, by light
+// (shadow_queue.hpp); the tree of every ray traced (ray_tree.hpp); the media
 // the rays travel in; and how full the packets were, depth by depth. docs/10-fast.md, "Glass".
 #pragma once
 
@@ -15,6 +16,7 @@
 #include "chapters/09_refraction/media.hpp"
 #include "chapters/10_fast/packet.hpp"
 #include "chapters/10_fast/ray_tree.hpp"
+#include "chapters/10_fast/shadow_queue.hpp"
 #include "common/scene/counters.hpp"
 
 namespace raystep::fast {
@@ -170,12 +172,16 @@ private:
 // the packets the same rays would have filled had each primary packet kept its own rays.
 struct LaneTally {
     std::array<std::uint64_t, kMaxDepthLimit + 1> packets{}, lanes{}, unregrouped{};
+    // The shadow packets traced and their live lanes; the packets each surface's packet would
+    // have sent to its lights alone.
+    std::uint64_t shadow_packets = 0, shadow_lanes = 0, shadow_unregrouped = 0;
     std::size_t peak_bytes = 0;  // the most one band's queues, tree and media held (per thread)
 
     LaneTally& operator+=(const LaneTally& o)
     {
         for (std::size_t d = 0; d < packets.size(); ++d)
             packets[d] += o.packets[d], lanes[d] += o.lanes[d], unregrouped[d] += o.unregrouped[d];
+        shadow_packets += o.shadow_packets, shadow_lanes += o.shadow_lanes, shadow_unregrouped += o.shadow_unregrouped;
         peak_bytes = std::max(peak_bytes, o.peak_bytes);
         return *this;
     }
@@ -190,6 +196,12 @@ struct LaneTally {
             p += traced[d], l += lanes[d];
         return p == 0 ? 0.0 : static_cast<double>(l) / (static_cast<double>(p) * kLanes);
     }
+    // Live lanes of the shadow packets, regrouped or as each surface's packet would send them.
+    double shadow_occupancy(bool regrouped = true) const
+    {
+        const std::uint64_t p = regrouped ? shadow_packets : shadow_unregrouped;
+        return p == 0 ? 0.0 : static_cast<double>(shadow_lanes) / (static_cast<double>(p) * kLanes);
+    }
 };
 //! endregion
 
@@ -198,11 +210,12 @@ struct BandScratch {
     RayQueue now, next;
     RayTree tree;
     MediaArena media;
+    LightQueues lights;
     LaneTally tally;
 
     std::size_t bytes() const
     {
-        return now.bytes() + next.bytes() + tree.bytes() + media.bytes();
+        return now.bytes() + next.bytes() + tree.bytes() + media.bytes() + lights.bytes();
     }
 };
 

@@ -17,10 +17,10 @@
 #include "chapters/10_fast/band_scratch.hpp"
 #include "chapters/10_fast/glass_lanes.hpp"
 #include "chapters/10_fast/hit_search.hpp"
+#include "chapters/10_fast/light_queues.hpp"
 #include "chapters/10_fast/pixels.hpp"
 #include "chapters/10_fast/primary_rays.hpp"
 #include "chapters/10_fast/shade.hpp"
-#include "chapters/10_fast/shadows_through_glass.hpp"
 #include "chapters/10_fast/snell_lanes.hpp"
 #include "common/scene/scene.hpp"
 
@@ -38,13 +38,14 @@ public:
           glass_shader_(glass_shader),
           glass_(glass),
           trace_(trace),
-          shadows_(scene)
+          lights_(scene, shader, search)
     {
     }
 
     //! region trace_band
     // Rows y0 .. y1-1: their primary rays packet by packet, then each depth's queue in full
-    // packets until no ray is left, then the trees added up and the pixels written.
+    // packets until no ray is left, each depth's shadow rays after it, then the trees added
+    // up and the pixels written.
     template <bool kBvh, bool kSkip, bool kOnce>
     void trace_band(const PrimaryRays& primary, bool eye_terms, const PixelWriter& pixels,
                     int width, int y0, int y1, Image& image, Counters& c, BandScratch& w) const
@@ -56,6 +57,7 @@ public:
         w.tree.begin_depth();  // the rays depth 0 sends on
         w.media.reset(scene_.objects.size());
         w.next.clear();
+        w.lights.begin_depth(0, static_cast<std::size_t>(rows * width));
         std::int32_t packet = 0;
         for (int y = y0; y < y1; ++y)
             for (int x0 = 0; x0 < width; x0 += kLanes, ++packet) {
@@ -68,12 +70,14 @@ public:
                     p, lanes, 0, (y - y0) * width + x0, simd::splat(1.0f), simd::splat_int(0),
                     simd::splat_int(packet), eye_terms, primary.cone(x0, y, turned), w, c);
             }
+        lights_.template trace<kBvh, kSkip, kOnce>(w, c);
         for (int depth = 1; w.next.size() > 0; ++depth) {
             std::swap(w.now, w.next);
             w.next.clear();
             w.tally.unregrouped[static_cast<std::size_t>(depth)] += w.now.packets_unregrouped();
             const std::size_t first = w.tree.size() - w.now.size();  // this depth's first ray
             w.tree.begin_depth();  // the rays this depth sends on
+            w.lights.begin_depth(static_cast<std::int32_t>(first), w.now.size());
             for (std::size_t i = 0; i < w.now.size(); i += kLanes) {
                 Packet p;
                 floatv weight;
@@ -82,6 +86,7 @@ public:
                 trace_level<kBvh, kSkip, kOnce>(p, lanes, depth, static_cast<std::int32_t>(first + i),
                                                 weight, medium, from, false, nullptr, w, c);
             }
+            lights_.template trace<kBvh, kSkip, kOnce>(w, c);
         }
         w.tally.peak_bytes = std::max(w.tally.peak_bytes, w.bytes());
         w.tree.add_up();
@@ -107,7 +112,8 @@ private:
 
     //! region trace_level
     // The first `lanes` lanes of p at `depth` (rays first, first + 1, ... of the tree): their
-    // closest hits, each lane's own light, and the rays they send on queued for depth + 1.
+    // closest hits, each lane's own light (its shadow rays queued for the depth's end), and the
+    // rays they send on queued for depth + 1.
     template <bool kBvh, bool kSkip, bool kOnce>
     void trace_level(Packet& p, int lanes, int depth, std::int32_t first, floatv weight,
                      intv medium, intv packet, bool from_eye, const Cone* cone, BandScratch& w,
@@ -137,14 +143,11 @@ private:
         const maskv lit =
             opaque | (on_glass & simd::lt(glass_.transparency(on_glass, object), 1.0f));
         const V3 d{p.dx, p.dy, p.dz};
-        maskv shadowed = simd::no_lanes();
-        const V3 light =
-            shader_.direct_light<kBvh, kSkip, kOnce, true>(s, -d, lit, search_, c, &shadowed, &shadows_);
-        c.glass_shadow_lanes += lanes_in(shadowed);
+        lights_.template queue<kBvh, kSkip, kOnce>(s, -d, lit, first, w, c);
 
         const Lanes at{first, weight, medium, packet};
-        if (simd::any(opaque)) opaque_lanes(p, opaque, depth, at, s, light, w, c);
-        if (simd::any(on_glass)) glass_lanes(p, on_glass, object, depth, at, s, light, w, c);
+        if (simd::any(opaque)) opaque_lanes(p, opaque, depth, at, s, w, c);
+        if (simd::any(on_glass)) glass_lanes(p, on_glass, object, depth, at, s, w, c);
         const maskv absorbing = hit & simd::ne(simd::gather(w.media.absorbs.data(), medium), 0);
         for_lanes(absorbing, [&](int l) {
             const float length = glm::length(vec3(p.dx[l], p.dy[l], p.dz[l]));
@@ -157,11 +160,11 @@ private:
     // Chapter 07's mirror rule for 16 lanes: each keeps (1 - k) of its light, and sends a
     // reflection ray on while the depth and the path weight allow.
     void opaque_lanes(const Packet& p, maskv opaque, int depth, const Lanes& at, const Surface& s,
-                      const V3& light, BandScratch& w, Counters& c) const
+                      BandScratch& w, Counters& c) const
     {
         const floatv weight = at.weight;
         const floatv k = s.reflectivity;
-        w.tree.set_colour(at.first, opaque, select(simd::eq(k, 0.0f), light, (1.0f - k) * light));
+        w.tree.set_keeps(at.first, opaque, 1.0f - k);  // 1 - 0 is 1: a plain surface keeps it all
         if (depth >= trace_.max_depth) return;
         const maskv more = opaque & simd::gt(k, 0.0f) & simd::ge(weight * k, trace_.min_weight);
         if (!simd::any(more)) return;
@@ -179,7 +182,7 @@ private:
     // (lane by lane: each ray has its own media), Fresnel's split for all lanes at once, what
     // each surface keeps of its own light, and the reflected and transmitted rays queued.
     void glass_lanes(const Packet& p, maskv on_glass, intv object, int depth, const Lanes& at,
-                     const Surface& s, const V3& light, BandScratch& w, Counters& c) const
+                     const Surface& s, BandScratch& w, Counters& c) const
     {
         const intv medium = at.medium;
         const floatv weight = at.weight;
@@ -200,9 +203,10 @@ private:
         const floatv tau = glass_.transparency(on_glass, object), k = s.reflectivity;
         const floatv reflected_share = (1.0f - tau) * k + tau * split.reflectance;
         const floatv transmitted_share = tau * (1.0f - split.reflectance);
-        const V3 own =
-            select(simd::lt(tau, 1.0f), ((1.0f - tau) * (1.0f - k)) * light, splat(vec3(0.0f)));
-        w.tree.set_colour(at.first, on_glass, own);
+        // Glass wholly transparent has no light of its own (and sent no shadow ray).
+        const maskv clear = on_glass & simd::ge(tau, 1.0f);
+        w.tree.set_colour(at.first, clear, splat(vec3(0.0f)));
+        w.tree.set_keeps(at.first, on_glass & ~clear, (1.0f - tau) * (1.0f - k));
         if (depth >= trace_.max_depth) return;
 
         const floatv reflected_weight = weight * reflected_share,
@@ -254,7 +258,7 @@ private:
     const Shader& glass_shader_;
     const GlassLanes& glass_;
     TraceSettings trace_;
-    ShadowsThroughGlass shadows_;
+    DeferredLights lights_;
 };
 
 }  // namespace raystep::fast

@@ -48,7 +48,8 @@ std::string draw_scalar(const Scene& scene, const Camera& camera, int max_depth,
 // How many pixels of b differ from a, and by how many levels at most.
 // How full the glass path's packets were: the mean over the secondary depths, regrouped and had
 // each primary packet kept its own rays; the same depth by depth, from the primary rays down;
-// and the most memory one thread's band held (its queues, its ray tree and its media).
+// the shadow packets, regrouped by light and had each packet sent its own; and the most memory
+// one thread's band held (its queues, its ray tree and its media).
 void report_lanes(Report& report, const fast::LaneTally& lanes)
 {
     report.number("secondary_occupancy", "lanes live in secondary packets", 100.0 * lanes.occupancy(-1), "%", 3);
@@ -68,6 +69,9 @@ void report_lanes(Report& report, const fast::LaneTally& lanes)
     }
     report.text("occupancy_by_depth", "% lanes live, depth 0, 1, ...", regrouped);
     report.text("unregrouped_by_depth", "... had each packet kept its own rays", kept);
+    report.number("shadow_occupancy", "lanes live in shadow packets", 100.0 * lanes.shadow_occupancy(), "%", 3);
+    report.number("unregrouped_shadow_occupancy", "... had each packet sent its own", 100.0 * lanes.shadow_occupancy(false),
+                  "%", 3);
     report.measured("band_memory_mb", "glass queues and trees, most per thread",
                     static_cast<double>(lanes.peak_bytes) / 1e6, "MB");
 }

@@ -17,10 +17,11 @@
 namespace raystep::fast {
 
 //! region ray_tree
-// Every ray traced, numbered, one array per field. A ray's colour is first its own light (what
-// its surface keeps, or the background), and once its children are done, chapter 09's sum for
+// Every ray traced, numbered, one array per field. A ray's colour is first its own light (the
+// light at its surface, or the background), of which it keeps a share (1 - k behind a mirror,
+// (1 - tau)(1 - k) on glass, 1 elsewhere), and once its children are done, chapter 09's sum for
 // the whole subtree:
-//     colour = own + share[0] * reflected child + share[1] * transmitted child,
+//     colour = keeps * own + share[0] * reflected child + share[1] * transmitted child,
 // times the Beer-Lambert share its medium lets through (1 where it absorbs nothing, which
 // changes no bit). Children are made after their parent, at the next depth, and a depth's rays
 // are numbered in the order its queue holds them: a packet's lanes are rays first, first + 1,
@@ -28,6 +29,7 @@ namespace raystep::fast {
 struct RayTree {
     std::array<std::vector<float>, 3> colour, absorbed;  // red, green, blue
     std::array<std::vector<float>, 2> share;             // reflected, transmitted
+    std::vector<float> keeps;                            // the share of its own light it keeps
     std::array<std::vector<std::int32_t>, 2> child;      // -1: not traced
 
     std::size_t size() const { return size_; }
@@ -45,7 +47,7 @@ struct RayTree {
         if (colour[0].size() < end) {
             const std::size_t room = std::max(end, 2 * colour[0].size());
             for (auto* f : {&colour[0], &colour[1], &colour[2], &absorbed[0], &absorbed[1],
-                            &absorbed[2], &share[0], &share[1]})
+                            &absorbed[2], &share[0], &share[1], &keeps})
                 f->resize(room);
             child[0].resize(room), child[1].resize(room);
         }
@@ -54,10 +56,11 @@ struct RayTree {
     }
 
     // Rays first .. first + kLanes - 1, in the lanes of m, as they start to be traced: no
-    // children, nothing absorbed.
+    // children, nothing absorbed, all their own light kept.
     void start(std::int32_t first, maskv m)
     {
         for (auto& f : absorbed) store(f, first, m, simd::splat(1.0f));
+        store(keeps, first, m, simd::splat(1.0f));
         for (auto& f : child) store(f, first, m, simd::splat_int(-1));
     }
 
@@ -66,6 +69,17 @@ struct RayTree {
     void set_colour(std::int32_t first, maskv m, const V3& c)
     {
         store(colour[0], first, m, c.x), store(colour[1], first, m, c.y), store(colour[2], first, m, c.z);
+    }
+    void set_keeps(std::int32_t first, maskv m, floatv k) { store(keeps, first, m, k); }
+    // Adds `light` to the colours of rays `at`, in the lanes of m (no two of them the same ray):
+    // a light's share, reaching rays a shadow packet gathered from several packets.
+    void add_light(intv at, maskv m, const V3& light)
+    {
+        const intv i = simd::select(m, at, simd::splat_int(0));
+        for (std::size_t k = 0; k < 3; ++k) {
+            const floatv sum = simd::gather(colour[k].data(), i) + (k == 0 ? light.x : k == 1 ? light.y : light.z);
+            simd::scatter(colour[k].data(), i, m, sum);
+        }
     }
     void link(std::int32_t first, maskv m, int branch, intv children, floatv shares)
     {
@@ -94,7 +108,7 @@ struct RayTree {
                 const auto first = static_cast<std::int32_t>(i);
                 const std::size_t n = std::min<std::size_t>(kLanes, end - i);
                 const maskv live = simd::from_bitmask(n == kLanes ? simd::kAllLanes : (1u << n) - 1u);
-                V3 sum = colours(first);
+                V3 sum = colours(first) * load(keeps, first);
                 for (std::size_t k = 0; k < 2; ++k) {
                     const intv c = load(child[k], first);
                     const maskv traced = live & simd::ge(c, 0);
@@ -109,7 +123,7 @@ struct RayTree {
     }
     std::size_t bytes() const
     {
-        return colour[0].capacity() * (8 * sizeof(float) + 2 * sizeof(std::int32_t)) +
+        return colour[0].capacity() * (9 * sizeof(float) + 2 * sizeof(std::int32_t)) +
                depth_starts_.capacity() * sizeof(std::size_t);
     }
 

@@ -14,7 +14,6 @@
 
 #include "chapters/10_fast/highlights.hpp"
 #include "chapters/10_fast/hit_search.hpp"
-#include "chapters/10_fast/shadows_through_glass.hpp"
 #include "common/scene/scene.hpp"
 #include "common/shading/phong.hpp"
 #include "common/shading/surface.hpp"
@@ -68,84 +67,93 @@ public:
         return simd::lt(simd::select(plane, dot(normal, d), dot(point - centre, d)), 0.0f);
     }
 
-    // The light of each `hit` lane from the ambient term and every light that reaches it; the
-    // lanes with a blocked shadow ray are added to *shadowed, when given (glass_lanes.hpp). With
-    // `glass`, a blocked shadow ray brings the share of its light that glass lets through
-    // (shadows_through_glass.hpp); kGlass compiles that in (the opaque kernels go without). By
-    // brute force the share is the whole test; through a BVH, only the blocked lanes need it.
-    template <bool kBvh, bool kSkip, bool kDivideOnce, bool kGlass = false>
+    // The way from each `hit` lane to one light: the unit direction, the distance and the
+    // cosine at the surface; `lit` are the lanes in front of the surface, which send a shadow ray.
+    struct TowardsLight {
+        V3 to_light;
+        floatv distance, l_dot_n;
+        maskv lit;
+    };
+    RAYSTEP_HOT TowardsLight towards(const Surface& s, const PointLight& light, maskv hit) const
+    {
+        const V3 towards = splat(light.position) - s.point;
+        const floatv dd = dot(towards, towards);
+        TowardsLight w;
+        if (shortcuts_.rsqrt) {
+            const floatv inverse = simd::rsqrt(dd);
+            w.distance = dd * inverse;
+            w.to_light = towards * inverse;
+        } else {
+            w.distance = simd::sqrt(dd);
+            w.to_light = {towards.x / w.distance, towards.y / w.distance, towards.z / w.distance};
+        }
+        w.l_dot_n = dot(w.to_light, s.normal);
+        w.lit = hit & simd::gt(w.l_dot_n, 0.0f);  // behind the surface: no light, no shadow ray
+        return w;
+    }
+
+    // The light of each `hit` lane from the ambient term and every light whose shadow ray is
+    // open; the lanes with a blocked shadow ray are added to *shadowed, when given (glass_lanes.hpp).
+    // The opaque kernels' (breadth-first glass defers its lights: light_queues.hpp).
+    template <bool kBvh, bool kSkip, bool kDivideOnce>
     RAYSTEP_HOT V3 direct_light(const Surface& s, const V3& to_eye, maskv hit, const HitSearch& search, Counters& c,
-                                maskv* shadowed = nullptr, const ShadowsThroughGlass* glass = nullptr) const
+                                maskv* shadowed = nullptr) const
     {
         V3 sum = s.colour * s.ambient;
         for (const PointLight& light : scene_.lights) {
-            const V3 towards = splat(light.position) - s.point;
-            const floatv dd = dot(towards, towards);
-            floatv distance;
-            V3 to_light;
-            if (shortcuts_.rsqrt) {
-                const floatv inverse = simd::rsqrt(dd);
-                distance = dd * inverse;
-                to_light = towards * inverse;
-            } else {
-                distance = simd::sqrt(dd);
-                to_light = {towards.x / distance, towards.y / distance, towards.z / distance};
-            }
-            const floatv l_dot_n = dot(to_light, s.normal);
-            const maskv lit = hit & simd::gt(l_dot_n, 0.0f);  // behind the surface: no light, no shadow ray
-            if (!simd::any(lit)) continue;
-            c.shadow_rays += lanes_in(lit);
+            const TowardsLight w = towards(s, light, hit);
+            if (!simd::any(w.lit)) continue;
+            c.shadow_rays += lanes_in(w.lit);
             const V3 origin = s.above;  // lit: to_light leaves on the normal's side
             Packet shadow;
             shadow.ox = origin.x, shadow.oy = origin.y, shadow.oz = origin.z;
-            shadow.dx = to_light.x, shadow.dy = to_light.y, shadow.dz = to_light.z;
+            shadow.dx = w.to_light.x, shadow.dy = w.to_light.y, shadow.dz = w.to_light.z;
             shadow.template finish<kBvh>();
-            if constexpr (kGlass && !kBvh) {
-                // Brute force with glass: one pass over the objects says both whether and how
-                // much of the light each lane keeps, counted as chapter 09 counts it.
-                const V3 share = glass->template through<kDivideOnce>(shadow, lit, distance, c);
-                const maskv dimmed = simd::ne(share.x, 1.0f) | simd::ne(share.y, 1.0f) | simd::ne(share.z, 1.0f);
-                c.hits += lanes_in(lit & dimmed);
-                if (shadowed != nullptr) *shadowed |= lit & dimmed;
-                const maskv open = lit & (simd::gt(share.x, 0.0f) | simd::gt(share.y, 0.0f) | simd::gt(share.z, 0.0f));
-                if (!simd::any(open)) continue;
-                const V3 arriving = diffuse_and_specular(s, light, to_light, l_dot_n, to_eye, open);
-                sum = select(open, sum + share * arriving, sum);  // share is 1, exactly, where nothing blocks
-                continue;
-            }
-            const maskv blocked = search.occluded<kBvh, kSkip, kDivideOnce>(shadow, lit, distance, c);
-            maskv open = lit & ~blocked;
+            const maskv blocked = search.occluded<kBvh, kSkip, kDivideOnce>(shadow, w.lit, w.distance, c);
             if (shadowed != nullptr) *shadowed |= blocked;
-            if (kGlass && simd::any(blocked)) {
-                const V3 share = glass->template through<kDivideOnce>(shadow, blocked, distance, c);
-                open |= blocked & (simd::gt(share.x, 0.0f) | simd::gt(share.y, 0.0f) | simd::gt(share.z, 0.0f));
-                if (!simd::any(open)) continue;
-                const V3 arriving = diffuse_and_specular(s, light, to_light, l_dot_n, to_eye, open);
-                sum = select(open, sum + share * arriving, sum);  // share is 1, exactly, where nothing blocks
-                continue;
-            }
+            const maskv open = w.lit & ~blocked;
             if (!simd::any(open)) continue;
-            sum = select(open, sum + diffuse_and_specular(s, light, to_light, l_dot_n, to_eye, open), sum);
+            sum = select(open, sum + arriving(s, light, w, to_eye, open), sum);
         }
         return sum;
     }
 
-private:
-    // common/shading/phong.hpp's diffuse_and_specular for 16 lanes.
-    RAYSTEP_HOT V3 diffuse_and_specular(const Surface& s, const PointLight& light, const V3& to_light,
-                            floatv l_dot_n, const V3& to_eye, maskv open) const
+    // common/shading/phong.hpp's diffuse_and_specular for the `open` lanes: what the light
+    // brings where nothing is in its way. In two parts, so that glass can wait for its shadow
+    // rays before the highlight's power (light_queues.hpp): the diffuse term and r.e first.
+    RAYSTEP_HOT V3 arriving(const Surface& s, const PointLight& light, const TowardsLight& w, const V3& to_eye,
+                            maskv open) const
     {
-        const V3 intensity = splat(light.intensity);
-        const V3 diffuse = (s.colour * intensity) * (s.diffuse * l_dot_n);
-        const floatv r_dot_e = dot(reflect(-to_light, s.normal), to_eye);
+        return plus_highlight(diffuse(s, light, w), light, highlight_cosine(s, w, to_eye), s.specular, s.shininess,
+                              s.object, open);
+    }
+    RAYSTEP_HOT static V3 diffuse(const Surface& s, const PointLight& light, const TowardsLight& w)
+    {
+        return (s.colour * splat(light.intensity)) * (s.diffuse * w.l_dot_n);
+    }
+    // r.e: the cosine between the light's mirror direction and the way to the eye.
+    RAYSTEP_HOT static floatv highlight_cosine(const Surface& s, const TowardsLight& w, const V3& to_eye)
+    {
+        return dot(reflect(-w.to_light, s.normal), to_eye);
+    }
+    // The diffuse term plus the highlight, specular * (r.e)^shininess, in the `open` lanes
+    // where r.e > 0; without the two, those of each lane's object.
+    RAYSTEP_HOT V3 plus_highlight(const V3& diffuse, const PointLight& light, floatv r_dot_e, floatv specular,
+                                  floatv shininess, intv object, maskv open) const
+    {
         const maskv shiny = open & simd::gt(r_dot_e, 0.0f);
         if (!simd::any(shiny)) return diffuse;
-        const floatv highlight =
-            highlight_power(r_dot_e, s.shininess, shiny, shortcuts_.whole_power, one_shininess_,
-                            [&] { return field(Field::underflow_cut, s.object); });
-        return select(shiny, diffuse + intensity * (s.specular * highlight), diffuse);
+        const floatv highlight = highlight_power(r_dot_e, shininess, shiny, shortcuts_.whole_power, one_shininess_,
+                                                 [&] { return field(Field::underflow_cut, object); });
+        return select(shiny, diffuse + splat(light.intensity) * (specular * highlight), diffuse);
+    }
+    RAYSTEP_HOT V3 plus_highlight(const V3& diffuse, const PointLight& light, floatv r_dot_e, intv object, maskv open) const
+    {
+        return plus_highlight(diffuse, light, r_dot_e, field(Field::specular, object), field(Field::shininess, object),
+                              object, open);
     }
 
+private:
     // What shading fetches per lane, one array per field, in the scene's object order.
     enum class Field { cx, cy, cz, radius, inverse_radius, nx, ny, nz, px, py, pz, r, g, b,
                        ambient, diffuse, specular, shininess, reflectivity, is_plane, underflow_cut, count };

@@ -58,6 +58,24 @@ public:
     }
     //! endregion
 
+    // The share each `lit` lane's shadow ray keeps, with the lanes something is in the way of
+    // in `dimmed` (counted as hits, as chapter 09 counts them). By brute force, through() is
+    // the whole test; through a BVH, occluded() finds the blocked lanes and only they need it.
+    template <bool kBvh, bool kSkip, bool kDivideOnce>
+    V3 kept_share(const Packet& shadow, maskv lit, floatv distance, const HitSearch& search, Counters& c,
+                  maskv& dimmed) const
+    {
+        if constexpr (!kBvh) {
+            const V3 share = through<kDivideOnce>(shadow, lit, distance, c);
+            dimmed = lit & (simd::ne(share.x, 1.0f) | simd::ne(share.y, 1.0f) | simd::ne(share.z, 1.0f));
+            c.hits += lanes_in(dimmed);
+            return share;
+        } else {
+            dimmed = search.occluded<kBvh, kSkip, kDivideOnce>(shadow, lit, distance, c);
+            return simd::any(dimmed) ? through<kDivideOnce>(shadow, dimmed, distance, c) : splat(vec3(1.0f));
+        }
+    }
+
 private:
     //! region past_sphere
     // Chapter 09's share_through for the open lanes and sphere i: the first root t_a (the hit)

@@ -99,6 +99,31 @@ inline intv gather(const std::int32_t* base, intv index)
 #endif
 }
 
+// base[index[i]] = v[i] in the lanes of m, which must name different entries. AVX-512's
+// vscatterdps and vpscatterdd; elsewhere, a loop.
+template <typename T, typename V>
+inline void scatter_by_lane(T* base, intv index, maskv m, V v)
+{
+    for (int i = 0; i < kLanes; ++i)
+        if (lane_set(m, i)) base[index[i]] = v[i];
+}
+inline void scatter(float* base, intv index, maskv m, floatv v)
+{
+#if defined(__AVX512F__)
+    _mm512_mask_i32scatter_ps(base, m.bits, reinterpret_cast<__m512i>(index), reinterpret_cast<__m512>(v), 4);
+#else
+    scatter_by_lane(base, index, m, v);
+#endif
+}
+inline void scatter(std::int32_t* base, intv index, maskv m, intv v)
+{
+#if defined(__AVX512F__)
+    _mm512_mask_i32scatter_epi32(base, m.bits, reinterpret_cast<__m512i>(index), reinterpret_cast<__m512i>(v), 4);
+#else
+    scatter_by_lane(base, index, m, v);
+#endif
+}
+
 // a * b + c with one rounding where the target has fused multiply-adds (the compiler fuses
 // nothing by itself here: -ffp-contract=off), else two.
 inline floatv fma(floatv a, floatv b, floatv c)

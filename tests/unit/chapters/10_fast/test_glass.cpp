@@ -111,17 +111,26 @@ TEST_CASE("glass in packets: the rays of every depth regrouped into packets at l
     CHECK(lanes.occupancy(0) == 1.0);
     CHECK(lanes.lanes[0] == counters.primary_rays);
     std::uint64_t deeper = 0;
+    const auto bands = static_cast<std::uint64_t>((camera.height + s.band_rows - 1) / s.band_rows);
     for (std::size_t d = 1; d < lanes.lanes.size(); ++d) {
         INFO("depth " << d);
         CHECK(lanes.lanes[d] == counters.per_depth[d]);  // every ray traced in some packet
-        // At most one packet per band and depth is partial: a band is 8 rows of 320 pixels.
-        CHECK(lanes.packets[d] <= (lanes.lanes[d] + simd::kLanes - 1) / simd::kLanes + 30);
+        // At most one packet per band and depth is partial: the last of the band's queue.
+        CHECK(lanes.packets[d] <= (lanes.lanes[d] + simd::kLanes - 1) / simd::kLanes + bands);
         deeper += lanes.lanes[d];
     }
     CHECK(deeper == counters.reflection_rays + counters.refraction_rays_total());
     MESSAGE("mean occupancy of the secondary packets " << lanes.occupancy(-1));
     CHECK(lanes.occupancy(-1) >= 0.75);
     CHECK(lanes.peak_bytes > 0);
+    // The shadow rays, regrouped by light: every one traced in some packet, the packets nearly
+    // full where each packet's own would be about half full with 16 lanes (a lane facing away
+    // from a light sends it none).
+    CHECK(lanes.shadow_lanes == counters.shadow_rays);
+    MESSAGE("shadow packets: " << lanes.shadow_occupancy() << " live, " << lanes.shadow_occupancy(false)
+                               << " had each packet sent its own");
+    CHECK(lanes.shadow_occupancy() >= 0.9);
+    CHECK(lanes.shadow_occupancy(false) < lanes.shadow_occupancy() - 0.3);
 }
 
 TEST_CASE("the glass scene's image and glass counts do not depend on the number of threads")

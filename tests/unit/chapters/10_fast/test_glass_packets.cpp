@@ -286,6 +286,44 @@ TEST_CASE("a ray tree reads a packet's children as one run, and children in any 
     CHECK(compared == 2 * simd::kLanes);
 }
 
+TEST_CASE("a ray tree keeps its share of a ray's own light, and adds lights to rays in any order")
+{
+    // 16 rays: an ambient colour each, then two lights' terms added to scattered rays (the
+    // second light to every third ray only), then add_up: keeps * (ambient + light 0 + light 1),
+    // summed in that order.
+    RayTree tree;
+    tree.begin_depth();
+    REQUIRE(tree.grow(simd::kLanes) == 0);
+    tree.begin_depth();
+    const maskv all = simd::all_lanes();
+    tree.start(0, all);
+    V3 ambient, first, second;
+    floatv keeps;
+    intv backwards;
+    std::uint32_t every_third = 0;
+    for (int l = 0; l < simd::kLanes; ++l) {
+        ambient.x[l] = 0.01f * l, ambient.y[l] = 0.02f, ambient.z[l] = 0.1f + 0.001f * l;
+        first.x[l] = 0.3f + 0.01f * l, first.y[l] = 0.1f, first.z[l] = 0.7f - 0.02f * l;
+        second.x[l] = 0.05f, second.y[l] = 0.2f + 0.03f * l, second.z[l] = 0.11f;
+        keeps[l] = l % 2 == 0 ? 1.0f : 0.15f;
+        backwards[l] = simd::kLanes - 1 - l;
+        if (l % 3 == 0) every_third |= 1u << l;
+    }
+    tree.set_colour(0, all, ambient);
+    tree.set_keeps(0, simd::from_bitmask(0xaaaau & simd::kAllLanes), simd::splat(0.15f));  // the odd rays
+    tree.add_light(backwards, all, first);  // lane l brings light to ray 15 - l
+    tree.add_light(backwards, simd::from_bitmask(every_third), second);
+    tree.add_up();
+    const V3 c = tree.colours(0);
+    for (int ray = 0; ray < simd::kLanes; ++ray) {
+        const int l = simd::kLanes - 1 - ray;  // the lane that brought its light
+        vec3 sum = vec3(ambient.x[ray], ambient.y[ray], ambient.z[ray]) + vec3(first.x[l], first.y[l], first.z[l]);
+        if (l % 3 == 0) sum += vec3(second.x[l], second.y[l], second.z[l]);
+        INFO("ray " << ray);
+        CHECK(vec3(c.x[ray], c.y[ray], c.z[ray]) == sum * keeps[ray]);
+    }
+}
+
 TEST_CASE(
     "the media arena: each crossing worked out once, and the media it leads to are chapter 09's")
 {

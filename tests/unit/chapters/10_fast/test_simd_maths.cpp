@@ -182,3 +182,23 @@ TEST_CASE("expand undoes compress for every mask of a packet's lanes, and a gath
     const intv got = simd::gather(table, at);
     for (int l = 0; l < simd::kLanes; ++l) CHECK(got[l] == table[(5 * l + 3) % 8]);
 }
+
+TEST_CASE("a scatter writes the masked lanes to their entries and leaves every other entry")
+{
+    using simd::intv;
+    std::vector<float> floats(3 * simd::kLanes, -1.0f);
+    std::vector<std::int32_t> ints(3 * simd::kLanes, -1);
+    intv at{}, values{};
+    floatv v{};
+    for (int l = 0; l < simd::kLanes; ++l) at[l] = 3 * (simd::kLanes - 1 - l) + 1, values[l] = 10 + l, v[l] = 0.5f * l;
+    const maskv m = simd::from_bitmask(0x5a5au & simd::kAllLanes);
+    simd::scatter(floats.data(), at, m, v);
+    simd::scatter(ints.data(), at, m, values);
+    for (int i = 0; i < 3 * simd::kLanes; ++i) {
+        const int l = (i - 1) % 3 == 0 ? simd::kLanes - 1 - (i - 1) / 3 : -1;  // the lane aimed at entry i
+        const bool written = l >= 0 && simd::lane_set(m, l);
+        INFO("entry " << i);
+        CHECK(floats[static_cast<std::size_t>(i)] == (written ? 0.5f * l : -1.0f));
+        CHECK(ints[static_cast<std::size_t>(i)] == (written ? 10 + l : -1));
+    }
+}
