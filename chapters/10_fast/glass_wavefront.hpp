@@ -57,7 +57,7 @@ public:
         w.tree.begin_depth();  // the rays depth 0 sends on
         w.media.reset(scene_.objects.size());
         w.next.clear();
-        w.lights.begin_depth(0, static_cast<std::size_t>(rows * width));
+        w.lights.begin_depth(0, static_cast<std::size_t>(rows * width), scene_.lights.size());
         std::int32_t packet = 0;
         for (int y = y0; y < y1; ++y)
             for (int x0 = 0; x0 < width; x0 += kLanes, ++packet) {
@@ -77,7 +77,7 @@ public:
             w.tally.unregrouped[static_cast<std::size_t>(depth)] += w.now.packets_unregrouped();
             const std::size_t first = w.tree.size() - w.now.size();  // this depth's first ray
             w.tree.begin_depth();  // the rays this depth sends on
-            w.lights.begin_depth(static_cast<std::int32_t>(first), w.now.size());
+            w.lights.begin_depth(static_cast<std::int32_t>(first), w.now.size(), scene_.lights.size());
             for (std::size_t i = 0; i < w.now.size(); i += kLanes) {
                 Packet p;
                 floatv weight;

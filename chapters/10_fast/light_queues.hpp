@@ -44,7 +44,6 @@ public:
         V3 sum = s.colour * s.ambient;
         maskv dimmed_now = simd::no_lanes();
         bool waiting_from_here = false;
-        w.lights.queues.resize(scene_.lights.size());
         const intv rays = simd::splat_int(first) + simd::lane_numbers();
         for (std::size_t j = 0; j < scene_.lights.size(); ++j) {
             const PointLight& light = scene_.lights[j];
@@ -54,10 +53,7 @@ public:
             ++w.tally.shadow_unregrouped;
             // lit: to_light leaves on the normal's side, from the point just above the surface
             if (!waiting_from_here && lanes_in(way.lit) >= kFullEnough) {
-                Packet shadow;
-                shadow.ox = s.above.x, shadow.oy = s.above.y, shadow.oz = s.above.z;
-                shadow.dx = way.to_light.x, shadow.dy = way.to_light.y, shadow.dz = way.to_light.z;
-                shadow.template finish<kBvh>();
+                const Packet shadow = packet_along<kBvh>(s.above, way.to_light);
                 ++w.tally.shadow_packets, w.tally.shadow_lanes += lanes_in(way.lit);
                 maskv dimmed;
                 const V3 share = shadows_.kept_share<kBvh, kSkip, kDivideOnce>(shadow, way.lit, way.distance, search_, c, dimmed);
@@ -95,10 +91,7 @@ public:
                 ShadowQueue::Lanes r;
                 const int lanes = waiting.load(i, r);
                 const maskv live = simd::from_bitmask(lanes == kLanes ? simd::kAllLanes : (1u << lanes) - 1u);
-                Packet shadow;
-                shadow.ox = r.origin.x, shadow.oy = r.origin.y, shadow.oz = r.origin.z;
-                shadow.dx = r.direction.x, shadow.dy = r.direction.y, shadow.dz = r.direction.z;
-                shadow.template finish<kBvh>();
+                const Packet shadow = packet_along<kBvh>(r.origin, r.direction);
                 ++w.tally.shadow_packets, w.tally.shadow_lanes += static_cast<std::uint64_t>(lanes);
                 maskv dimmed;
                 const V3 share = shadows_.kept_share<kBvh, kSkip, kDivideOnce>(shadow, live, r.distance, search_, c, dimmed);

@@ -34,6 +34,17 @@ struct Packet {
     }
 };
 
+// The packet of rays from `origin` along `direction`, finished (a shadow packet, for one).
+template <bool kBoxes>
+RAYSTEP_HOT Packet packet_along(const V3& origin, const V3& direction)
+{
+    Packet p;
+    p.ox = origin.x, p.oy = origin.y, p.oz = origin.z;
+    p.dx = direction.x, p.dy = direction.y, p.dz = direction.z;
+    p.template finish<kBoxes>();
+    return p;
+}
+
 struct LaneHits {
     maskv hit;
     floatv t;

@@ -104,11 +104,8 @@ public:
             const TowardsLight w = towards(s, light, hit);
             if (!simd::any(w.lit)) continue;
             c.shadow_rays += lanes_in(w.lit);
-            const V3 origin = s.above;  // lit: to_light leaves on the normal's side
-            Packet shadow;
-            shadow.ox = origin.x, shadow.oy = origin.y, shadow.oz = origin.z;
-            shadow.dx = w.to_light.x, shadow.dy = w.to_light.y, shadow.dz = w.to_light.z;
-            shadow.template finish<kBvh>();
+            // lit: to_light leaves on the normal's side of the point just above the surface
+            const Packet shadow = packet_along<kBvh>(s.above, w.to_light);
             const maskv blocked = search.occluded<kBvh, kSkip, kDivideOnce>(shadow, w.lit, w.distance, c);
             if (shadowed != nullptr) *shadowed |= blocked;
             const maskv open = w.lit & ~blocked;

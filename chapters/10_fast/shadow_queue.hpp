@@ -88,9 +88,11 @@ struct LightQueues {
     std::int32_t first_ray = 0;        // the depth's first ray in the tree
     std::vector<std::int32_t> dimmed;  // by ray number less first_ray: 1 once counted
 
-    // A depth of `rays` rays, from ray `first` on, starts: none of them counted yet.
-    void begin_depth(std::int32_t first, std::size_t rays)
+    // A depth of `rays` rays, from ray `first` on, starts, in a scene of `lights` lights: none
+    // of them counted yet.
+    void begin_depth(std::int32_t first, std::size_t rays, std::size_t lights)
     {
+        queues.resize(lights);
         first_ray = first;
         dimmed.assign(rays + kLanes, 0);
     }
