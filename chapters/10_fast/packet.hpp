@@ -42,6 +42,9 @@ RAYSTEP_HOT Packet packet_along(const V3& origin, const V3& direction)
     p.ox = origin.x, p.oy = origin.y, p.oz = origin.z;
     p.dx = direction.x, p.dy = direction.y, p.dz = direction.z;
     p.template finish<kBoxes>();
+    // finish() sets a, inv_a and valid (cppcheck does not follow it), and the inverse directions
+    // only for boxes: without them no box test reads them.
+    // cppcheck-suppress uninitStructMember
     return p;
 }
 
