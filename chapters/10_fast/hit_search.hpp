@@ -95,11 +95,13 @@ public:
     // it are skipped untested (still counted, as chapter 07 counts every sphere it looks at).
     //! region closest_lanes
     template <bool kBvh, bool kSkip, bool kDivideOnce>
-    void closest(const Packet& p, maskv live, bool from_eye, floatv& best_t, intv& best_i,
+    void closest(const Packet& p, maskv live, bool from_eye, floatv& closest_t, intv& closest_object,
                  Counters& c, const Cone* cone = nullptr) const
     {
-        best_t = simd::splat(INFINITY);
-        best_i = simd::splat_int(-1);
+        // The best so far in locals, written out once: kept in the references, every sphere's
+        // result would go to memory and back (a floatv reference may be one of p's fields).
+        floatv best_t = simd::splat(INFINITY);
+        intv best_i = simd::splat_int(-1);
         if constexpr (!kBvh) {
             c.intersection_tests += lanes_in(live) * static_cast<std::uint64_t>(soa_.size());
             for (int i = 0; i < soa_.size(); ++i) {
@@ -131,6 +133,8 @@ public:
             best_i = simd::select(better, simd::splat_int(plane.object), best_i);
         }
         c.hits += lanes_in(live & simd::ge(best_i, 0));
+        closest_t = best_t;
+        closest_object = best_i;
     }
     //! endregion
 
