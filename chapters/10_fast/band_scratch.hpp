@@ -115,19 +115,25 @@ private:
 // reflected ray keeps its parent's entry, a transmitted one the entry its crossing leads to.
 // A scene has few media (air, inside each glass, inside glass inside glass), and each crossing
 // from one entry through one surface, in or out, is worked out once and remembered. What
-// packets need of an entry, its index and whether it absorbs, is one gather per packet.
+// packets need of an entry, its index and whether it absorbs, is a table of one entry each:
+// up to 16 entries, a permute of one register (lookup16), beyond that a gather.
 struct MediaArena {
     std::vector<Media> media{Media{}};
-    std::vector<float> index{kAirIndex};  // its innermost medium's refractive index
-    std::vector<std::int32_t> absorbs{0};  // its innermost medium absorbs: rays in it are dimmed
+    // Per entry (the first 16 always there, unused ones 0): its innermost medium's refractive
+    // index, and 1 where that medium absorbs (rays in it are dimmed), else 0.
+    std::vector<float> index = table_of(kAirIndex), absorbs = table_of(0.0f);
 
     // A band starts with air alone; `objects` is the scene's object count.
     void reset(std::size_t objects)
     {
-        media.resize(1), index.resize(1), absorbs.resize(1);
+        media.resize(1), index = table_of(kAirIndex), absorbs = table_of(0.0f);
         objects_ = objects;
         crossings_.assign(2 * objects, -1);
     }
+
+    // The refractive index of each lane's entry, and which lanes' entries absorb.
+    floatv index_of(intv entry) const { return look_up(index, entry); }
+    maskv absorbing(intv entry) const { return simd::ne(look_up(absorbs, entry), 0.0f); }
 
     // The entries the crossings of lanes m lead to, where they are known already; -1 where not
     // (crossed() works them out), 0 in the other lanes.
@@ -149,18 +155,34 @@ struct MediaArena {
         const Media after = media[static_cast<std::size_t>(from)].crossed(
             object, m.refractive_index, entering, m.absorption);
         media.push_back(after);
-        index.push_back(after.index());
-        absorbs.push_back(after.absorption() != vec3(0.0f));
+        set_entry(index, media.size() - 1, after.index());
+        set_entry(absorbs, media.size() - 1, after.absorption() != vec3(0.0f) ? 1.0f : 0.0f);
         crossings_.resize(media.size() * objects_ * 2, -1);  // a row of crossings for the new entry
         return crossings_[at] = static_cast<std::int32_t>(media.size() - 1);
     }
     std::size_t bytes() const
     {
-        return media.capacity() * sizeof(Media) + index.capacity() * sizeof(float) +
-               (absorbs.capacity() + crossings_.capacity()) * sizeof(std::int32_t);
+        return media.capacity() * sizeof(Media) + (index.capacity() + absorbs.capacity()) * sizeof(float) +
+               crossings_.capacity() * sizeof(std::int32_t);
     }
 
 private:
+    static std::vector<float> table_of(float air)
+    {
+        std::vector<float> table(16, 0.0f);
+        table[0] = air;
+        return table;
+    }
+    static void set_entry(std::vector<float>& table, std::size_t e, float v)
+    {
+        if (e < table.size()) table[e] = v;
+        else table.push_back(v);
+    }
+    static floatv look_up(const std::vector<float>& table, intv entry)
+    {
+        return table.size() == 16 ? simd::lookup16(table.data(), entry) : simd::gather(table.data(), entry);
+    }
+
     std::size_t objects_ = 0;
     std::vector<std::int32_t>
         crossings_;  // [(from * objects + object) * 2 + entering]: the entry, or -1

@@ -9,6 +9,7 @@
 // from chapter 09's direct_light_through_glass. docs/10-fast.md, "Glass".
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <optional>
@@ -27,12 +28,16 @@ public:
         : scene_(scene), settings_(glass_settings_for(scene, max_depth))
     {
         for (const Object& o : scene.objects) transparency_.push_back(o.material.transparency);
+        transparency_.resize(std::max<std::size_t>(transparency_.size(), 16), 0.0f);  // lookup16's table
     }
 
-    // The transparency of each `hit` lane's object (object 0's in the other lanes).
+    // The transparency of each `hit` lane's object (object 0's in the other lanes). Up to 16
+    // objects, a permute of one register (as Shader::field fetches), not a gather from memory.
     floatv transparency(maskv hit, intv object) const
     {
-        return simd::gather(transparency_.data(), simd::select(hit, object, simd::splat_int(0)));
+        const intv i = simd::select(hit, object, simd::splat_int(0));
+        return transparency_.size() == 16 ? simd::lookup16(transparency_.data(), i)
+                                          : simd::gather(transparency_.data(), i);
     }
 
     // Which of the `hit` lanes hit a transparent object.

@@ -148,7 +148,7 @@ private:
         const Lanes at{first, weight, medium, packet};
         if (simd::any(opaque)) opaque_lanes(p, opaque, depth, at, s, w, c);
         if (simd::any(on_glass)) glass_lanes(p, on_glass, object, depth, at, s, w, c);
-        const maskv absorbing = hit & simd::ne(simd::gather(w.media.absorbs.data(), medium), 0);
+        const maskv absorbing = hit & w.media.absorbing(medium);
         for_lanes(absorbing, [&](int l) {
             const float length = glm::length(vec3(p.dx[l], p.dy[l], p.dz[l]));
             w.tree.set_absorbed(first + l, beer_lambert(w.media.media[static_cast<std::size_t>(medium[l])].absorption(),
@@ -196,7 +196,7 @@ private:
             beyond[l] = w.media.crossed(medium[l], object[l], m, simd::lane_set(entering, l));
         });
         const intv from = simd::select(on_glass, medium, simd::splat_int(0));
-        const floatv n1 = simd::gather(w.media.index.data(), from), n2 = simd::gather(w.media.index.data(), beyond);
+        const floatv n1 = w.media.index_of(from), n2 = w.media.index_of(beyond);
         const SplitLanes split = split_lanes(d, s.normal, n1, n2);
         c.fresnel_terms += lanes_in(on_glass);
         c.total_internal_reflections += lanes_in(on_glass & ~split.transmitted);

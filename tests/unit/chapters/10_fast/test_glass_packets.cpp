@@ -6,6 +6,7 @@
 // Built with chapter 10's own flags (-march=native), so it tests the code 10_fast runs.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -348,6 +349,41 @@ TEST_CASE(
     CHECK(arena.media[static_cast<std::size_t>(out)].count == 1);
     CHECK(arena.media[static_cast<std::size_t>(out)].index() == 1.0f);
     CHECK_FALSE(arena.absorbs[static_cast<std::size_t>(out)]);
+}
+
+TEST_CASE("the media arena's index and absorption per lane: by permute up to 16 entries, by gather past")
+{
+    // Entry k + 1 is the inside of object k, entered from air: 20 objects make 21 entries, so
+    // the tables outgrow one register part way. Odd objects absorb.
+    const int objects = 20;
+    MediaArena arena;
+    arena.reset(objects);
+    auto check_every_entry = [&] {
+        for (std::size_t first = 0; first < arena.media.size(); first += kLanes) {
+            intv entry;
+            for (int l = 0; l < kLanes; ++l)
+                entry[l] = static_cast<std::int32_t>(std::min(first + static_cast<std::size_t>(l), arena.media.size() - 1));
+            const floatv index = arena.index_of(entry);
+            const maskv absorbing = arena.absorbing(entry);
+            for (int l = 0; l < kLanes; ++l) {
+                const Media& m = arena.media[static_cast<std::size_t>(entry[l])];
+                INFO("entries " << arena.media.size() << ", lane " << l << ", entry " << entry[l]);
+                CHECK(index[l] == m.index());
+                CHECK(simd::lane_set(absorbing, l) == (m.absorption() != vec3(0.0f)));
+            }
+        }
+    };
+    for (int k = 0; k < objects; ++k) {
+        Material m;
+        m.refractive_index = 1.1f + 0.01f * static_cast<float>(k);
+        m.absorption = k % 2 == 1 ? vec3(0.5f, 0.0f, 0.0f) : vec3(0.0f);
+        CHECK(arena.crossed(0, k, m, true) == k + 1);
+        check_every_entry();
+    }
+    CHECK(arena.index.size() == 21);  // past 16: the gathers' table
+    arena.reset(objects);
+    CHECK(arena.index.size() == 16);  // a new band: one register again
+    check_every_entry();
 }
 
 TEST_CASE("rays pushed lane by lane are packed in lane order; a queue's last packet repeats a real ray")
