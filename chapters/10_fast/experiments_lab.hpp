@@ -118,6 +118,10 @@ inline std::vector<Step> make_steps(const Scene& scene, int max_depth, const Cam
         s.glass_in_packets = true;
         add_step("+ glass rays regrouped into full packets, depth by depth", s);
     }
+    // Last of the shading shortcuts: before the regrouping, glass lanes shade in chapter 09's
+    // code, which calls std::pow whatever this says.
+    s.shading.squarings_past_255 = true;
+    add_step("+ x^shininess past 255 squared too, not std::pow", s);
     if (fast::choose_kernel(scene, fast::Settings{}).bvh) {
         s.accel = fast::Accel::automatic;
         add_step("+ BVH (more than " + std::to_string(fast::kBvhCrossover) + " spheres)", s);

@@ -48,6 +48,7 @@ struct Settings {
     {
         Settings s;
         s.divide_once = false;
+        s.shading.squarings_past_255 = false;
         s.shading.rsqrt = false;
         return s;
     }

@@ -43,7 +43,7 @@ public:
           trace_(trace_settings_for(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit))),
           primary_(camera, settings.direction_table, settings.cones),
           search_(scene_, camera.eye, kernel_.bvh), shader_(scene_, settings.shading),
-          glass_shader_(scene_, {settings.shading.whole_power, false}),
+          glass_shader_(scene_, {settings.shading.whole_power, settings.shading.squarings_past_255, false}),
           glass_(scene_, std::clamp(settings.max_depth, 0, kMaxDepthLimit)),
           wavefront_(scene_, search_, shader_, settings.shading.rsqrt ? glass_shader_ : shader_, glass_, trace_),
           workers_(settings.threads > 0 ? settings.threads : default_threads(), settings.pin),

@@ -20,13 +20,19 @@
 
 namespace raystep::fast {
 
-// Two choices in shading, each measured in docs/10-fast.md (pixels changed, time saved).
+// Three choices in shading, each measured in docs/10-fast.md (pixels changed, time saved).
 struct ShadingShortcuts {
     // Exact: x^shininess for 16 lanes at once, by the same squarings as chapter 07's power(),
     // in every lane whose shininess is a whole number below 256 (the others lane by lane with
     // std::pow, as chapter 07 does).
     bool whole_power = true;
+    // A shortcut: with whole_power, a whole shininess from 256 up to kSquaredBelow squared too,
+    // where chapter 07 calls std::pow (highlights.hpp: within about n roundings of it).
+    bool squarings_past_255 = true;
     bool rsqrt = true;  // a shortcut: 1/sqrt by estimate and Newton step, not sqrt and divisions
+
+    // The whole shininess values below this are squared, the rest go to std::pow.
+    float squared_below() const { return whole_power && squarings_past_255 ? kSquaredBelow : 256.0f; }
 };
 
 // A hit surface seen by 16 lanes: the point and its error bound, the normal facing the ray,
@@ -44,7 +50,7 @@ public:
     {
         // Squarings only where chapter 07's power() squares too, so that the bits are its bits;
         // when every material has one whole shininess, its squarings are known in advance.
-        auto whole = [](const Object& o) { return raystep::squares_to(o.material.shininess); };
+        auto whole = [&](const Object& o) { return squares_to(o.material.shininess, shortcuts_.squared_below()); };
         auto same = [&](const Object& o) { return o.material.shininess == scene.objects.front().material.shininess; };
         const auto& objects = scene.objects;
         if (shortcuts_.whole_power && !objects.empty() && std::all_of(objects.begin(), objects.end(), whole) &&
@@ -140,7 +146,7 @@ public:
     {
         const maskv shiny = open & simd::gt(r_dot_e, 0.0f);
         if (!simd::any(shiny)) return diffuse;
-        const floatv highlight = highlight_power(r_dot_e, shininess, shiny, shortcuts_.whole_power, one_shininess_,
+        const floatv highlight = highlight_power(r_dot_e, shininess, shiny, shortcuts_.whole_power, shortcuts_.squared_below(), one_shininess_,
                                                  [&] { return field(Field::underflow_cut, object); });
         return select(shiny, diffuse + splat(light.intensity) * (specular * highlight), diffuse);
     }
@@ -198,8 +204,8 @@ inline void Shader::build_fields()
                                 pl.normal.x, pl.normal.y, pl.normal.z, pl.point.x, pl.point.y, pl.point.z,
                                 m.colour.r, m.colour.g, m.colour.b, m.ambient, m.diffuse,
                                 m.specular, m.shininess, m.reflectivity, plane ? 1.0f : 0.0f,
-                                // where chapter 07's power() squares, nothing is cut
-                                raystep::squares_to(m.shininess) ? 0.0f : simd::underflow_cut(m.shininess)};
+                                // where the power is squared, nothing is cut
+                                squares_to(m.shininess, shortcuts_.squared_below()) ? 0.0f : simd::underflow_cut(m.shininess)};
         for (std::size_t f = 0; f < std::size(values); ++f) fields_[f * stride_ + i] = values[f];
     }
 }

@@ -105,6 +105,39 @@ TEST_CASE("both whole powers of a packet give chapter 07's power() bits for ever
     CHECK(wrong_wide == 0);
 }
 
+TEST_CASE("the squarings shortcut: past 255, x^n by squarings stays within about n roundings of x^n")
+{
+    // Where the result is a normal float, its error relative to x^n in double; each squaring
+    // doubles the error it is given, so the bound grows with n: (n + 12) 2^-24, about 6e-5 at
+    // the shortcut's largest n. Below the normal range (a subnormal square keeps fewer digits)
+    // the same bound holds relative to the smallest normal float, 2^-126.
+    CHECK(fast::squares_to(1023.0f, fast::kSquaredBelow));
+    CHECK_FALSE(fast::squares_to(fast::kSquaredBelow, fast::kSquaredBelow));
+    CHECK_FALSE(fast::squares_to(300.5f, fast::kSquaredBelow));
+    CHECK(simd::lane_set(fast::squares_to(simd::splat(300.0f), fast::kSquaredBelow), 0));
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> near_one(0.0f, 1.0f);
+    double worst = 0.0;  // relative error over the bound
+    for (unsigned n = 256; n < static_cast<unsigned>(fast::kSquaredBelow); n += 7) {
+        for (int round = 0; round < 8; ++round) {
+            floatv x{};
+            for (int l = 0; l < simd::kLanes; ++l) x[l] = 1.0f - near_one(rng) * near_one(rng) * 0.2f;
+            const floatv power = simd::pow_whole(x, n);
+            for (int l = 0; l < simd::kLanes; ++l) {
+                const double want = std::pow(static_cast<double>(x[l]), static_cast<double>(n));
+                const double bound = (n + 12.0) * std::ldexp(1.0, -24);
+                if (want >= 1.17549435e-38)
+                    worst = std::max(worst, std::abs(power[l] - want) / want / bound);
+                else
+                    CHECK(std::abs(power[l] - want) <= bound * 1.17549435e-38);
+            }
+        }
+    }
+    INFO("worst relative error, as a share of (n + 12) 2^-24: " << worst);
+    CHECK(worst > 0.0);  // the squarings do round
+    CHECK(worst <= 1.0);
+}
+
 TEST_CASE("splat puts the value itself in every lane, -0 and infinities included")
 {
     const float values[] = {-0.0f, 0.0f, 1.5f, -3e38f, 1e-45f, INFINITY, -INFINITY};
