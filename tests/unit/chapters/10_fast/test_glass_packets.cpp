@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -384,6 +385,18 @@ TEST_CASE("the media arena's index and absorption per lane: by permute up to 16 
     arena.reset(objects);
     CHECK(arena.index.size() == 16);  // a new band: one register again
     check_every_entry();
+}
+
+TEST_CASE("threads' scratch memories side by side share no pair of cache lines")
+{
+    // The renderer keeps one BandScratch per thread in a vector: each must start on a 128-byte
+    // boundary of its own, so no two threads write into one pair of 64-byte lines.
+    const std::vector<BandScratch> scratch(3);
+    for (const BandScratch& w : scratch) {
+        const auto at = reinterpret_cast<std::uintptr_t>(&w);
+        CHECK(at % 128 == 0);
+    }
+    CHECK(sizeof(BandScratch) % 128 == 0);
 }
 
 TEST_CASE("rays pushed lane by lane are packed in lane order; a queue's last packet repeats a real ray")
