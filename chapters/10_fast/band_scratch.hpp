@@ -228,10 +228,10 @@ struct LaneTally {
 //! endregion
 
 // One thread's working memory, kept from band to band and frame to frame. Each starts 128
-// bytes apart from the next (cores fetch cache lines in pairs): side by side in the renderer's
-// vector, one thread's tally, written at every packet, shared a line with the next thread's
-// queue, read at every packet, and the two cores passed that line back and forth (the glass
-// scene on 2 threads took 27.1 ms a frame, 22.8 ms aligned, in 5 interleaved rounds).
+// bytes apart from the next (cores fetch cache lines in pairs): packed side by side in the
+// renderer's vector, one thread's tally, written at every packet, would share a line with the
+// next thread's queue, read at every packet, and the two cores would pass that line back and
+// forth (the glass scene on 2 threads: 27.1 ms a frame packed, 22.8 ms aligned).
 struct alignas(128) BandScratch {
     RayQueue now, next;
     RayTree tree;
