@@ -132,8 +132,8 @@ struct MediaArena {
     }
 
     // The refractive index of each lane's entry, and which lanes' entries absorb.
-    floatv index_of(intv entry) const { return look_up(index, entry); }
-    maskv absorbing(intv entry) const { return simd::ne(look_up(absorbs, entry), 0.0f); }
+    floatv index_of(intv entry) const { return simd::look_up(index.data(), index.size(), entry); }
+    maskv absorbing(intv entry) const { return simd::ne(simd::look_up(absorbs.data(), absorbs.size(), entry), 0.0f); }
 
     // The entries the crossings of lanes m lead to, where they are known already; -1 where not
     // (crossed() works them out), 0 in the other lanes.
@@ -177,10 +177,6 @@ private:
     {
         if (e < table.size()) table[e] = v;
         else table.push_back(v);
-    }
-    static floatv look_up(const std::vector<float>& table, intv entry)
-    {
-        return table.size() == 16 ? simd::lookup16(table.data(), entry) : simd::gather(table.data(), entry);
     }
 
     std::size_t objects_ = 0;

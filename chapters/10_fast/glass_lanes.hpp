@@ -36,8 +36,7 @@ public:
     floatv transparency(maskv hit, intv object) const
     {
         const intv i = simd::select(hit, object, simd::splat_int(0));
-        return transparency_.size() == 16 ? simd::lookup16(transparency_.data(), i)
-                                          : simd::gather(transparency_.data(), i);
+        return simd::look_up(transparency_.data(), transparency_.size(), i);
     }
 
     // Which of the `hit` lanes hit a transparent object.

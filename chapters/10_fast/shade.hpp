@@ -146,8 +146,9 @@ public:
     {
         const maskv shiny = open & simd::gt(r_dot_e, 0.0f);
         if (!simd::any(shiny)) return diffuse;
-        const floatv highlight = highlight_power(r_dot_e, shininess, shiny, shortcuts_.whole_power, shortcuts_.squared_below(), one_shininess_,
-                                                 [&] { return field(Field::underflow_cut, object); });
+        const floatv highlight =
+            highlight_power(r_dot_e, shininess, shiny, shortcuts_.whole_power, shortcuts_.squared_below(),
+                            one_shininess_, [&] { return field(Field::underflow_cut, object); });
         return select(shiny, diffuse + splat(light.intensity) * (specular * highlight), diffuse);
     }
     RAYSTEP_HOT V3 plus_highlight(const V3& diffuse, const PointLight& light, floatv r_dot_e, intv object, maskv open) const
@@ -167,7 +168,7 @@ private:
         const float* table = &fields_[static_cast<std::size_t>(f) * stride_];
         // Up to 16 objects a field fits one register, and a permute fetches it (far cheaper
         // than a gather from memory).
-        return stride_ == 16 ? simd::lookup16(table, object) : simd::gather(table, object);
+        return simd::look_up(table, stride_, object);
     }
     void on_spheres(const V3& rough, intv object, Surface& s) const;
     void on_planes(const V3& rough, maskv plane_lanes, intv object, Surface& s) const;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "chapters/10_fast/simd.hpp"
@@ -158,6 +159,13 @@ inline floatv lookup16(const float* table, intv index)
     for (int i = 0; i < kLanes; ++i) r[i] = table[index[i] & 15];
     return r;
 #endif
+}
+
+// table[index[i]] in lane i, from a table of `entries` floats: a permute (lookup16) where the
+// table is padded to exactly 16 entries, a gather where it is longer.
+inline floatv look_up(const float* table, std::size_t entries, intv index)
+{
+    return entries == 16 ? lookup16(table, index) : gather(table, index);
 }
 
 // copysign(magnitude, sign): the bits of |magnitude| with the sign bit of `sign`.

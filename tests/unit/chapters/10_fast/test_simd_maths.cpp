@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iterator>
 #include <random>
+#include <vector>
 
 #include "chapters/10_fast/highlights.hpp"
 #include "chapters/10_fast/shade.hpp"
@@ -136,6 +137,22 @@ TEST_CASE("the squarings shortcut: past 255, x^n by squarings stays within about
     INFO("worst relative error, as a share of (n + 12) 2^-24: " << worst);
     CHECK(worst > 0.0);  // the squarings do round
     CHECK(worst <= 1.0);
+}
+
+TEST_CASE("a table look-up reads table[i] in every lane, by permute from 16 entries and by gather past")
+{
+    for (const std::size_t entries : {std::size_t{16}, std::size_t{21}}) {
+        std::vector<float> table(entries);
+        for (std::size_t e = 0; e < entries; ++e) table[e] = 0.5f + static_cast<float>(e) * 1.25f;
+        simd::intv index{};
+        for (int l = 0; l < simd::kLanes; ++l)
+            index[l] = static_cast<std::int32_t>((static_cast<std::size_t>(l) * 7 + 3) % entries);
+        const floatv got = simd::look_up(table.data(), entries, index);
+        for (int l = 0; l < simd::kLanes; ++l) {
+            INFO(entries << " entries, lane " << l);
+            CHECK(got[l] == table[static_cast<std::size_t>(index[l])]);
+        }
+    }
 }
 
 TEST_CASE("splat puts the value itself in every lane, -0 and infinities included")
